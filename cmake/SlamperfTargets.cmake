@@ -1,0 +1,36 @@
+# Shared target settings: warnings (errors only for our own code), sanitizers, test registration.
+
+function(slamperf_target_defaults target)
+  target_compile_options(${target} PRIVATE
+    $<$<COMPILE_LANGUAGE:CXX>:-Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor
+      -Woverloaded-virtual -Wformat=2 -Wimplicit-fallthrough -Wcast-align>
+    $<$<COMPILE_LANGUAGE:C>:-Wall -Wextra -Wpedantic -Wshadow -Wformat=2>)
+  if(SLAMPERF_WERROR)
+    target_compile_options(${target} PRIVATE -Werror)
+  endif()
+endfunction()
+
+if(SLAMPERF_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# slamperf_add_test(<name> SOURCES <files...> [LIBS <targets...>] [LABELS <labels...>] [TIMEOUT s])
+# A GoogleTest executable registered with CTest, test by test (gtest_discover_tests), run from
+# the build tree. SLAMPERF_SHARED_DATA, SLAMPERF_BINARY_DIR, SLAMPERF_SOURCE_DIR,
+# SLAMPERF_PLUGIN_PATH and POCL_CACHE_DIR are set in the environment of every test unless the
+# caller set them (tests/support/test_main.cpp).
+function(slamperf_add_test name)
+  cmake_parse_arguments(T "" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  slamperf_target_defaults(${name})
+  # slamperf_test_support provides main(), which sets the test environment (test_main.cpp).
+  target_link_libraries(${name} PRIVATE ${T_LIBS} slamperf_test_support GTest::gtest GTest::gmock)
+  if(NOT T_TIMEOUT)
+    set(T_TIMEOUT 300)
+  endif()
+  gtest_discover_tests(${name}
+    DISCOVERY_TIMEOUT 120
+    DISCOVERY_MODE PRE_TEST
+    PROPERTIES TIMEOUT ${T_TIMEOUT} LABELS "${T_LABELS}")
+endfunction()

@@ -1,0 +1,25 @@
+# The slamperf executable and its core libraries. Each feature folder builds one static
+# library (slamperf_<folder>) and adds its sub-command source to the `slamperf` executable.
+configure_file(common/build_info.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/slamperf/build_info.h @ONLY)
+
+add_library(slamperf_common STATIC
+  common/error.cpp
+  common/build_info.cpp)
+add_library(slamperf::common ALIAS slamperf_common)
+target_include_directories(slamperf_common PUBLIC
+  ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_link_libraries(slamperf_common PUBLIC slamperf::sdk Threads::Threads)
+slamperf_target_defaults(slamperf_common)
+
+add_executable(slamperf cli/main.cpp cli/command_registry.cpp cli/cmd_version.cpp)
+target_link_libraries(slamperf PRIVATE slamperf::common Boost::program_options)
+slamperf_target_defaults(slamperf)
+set_target_properties(slamperf PROPERTIES ENABLE_EXPORTS ON)
+install(TARGETS slamperf RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# Feature folders, in dependency order. A folder is built when it has a CMakeLists.txt.
+foreach(feature dataset trajectory metrics convert generate run deploy)
+  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${feature}/CMakeLists.txt")
+    add_subdirectory(${feature})
+  endif()
+endforeach()

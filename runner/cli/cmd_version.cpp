@@ -1,0 +1,20 @@
+// `slamperf version` / `slamperf --version`: version, git hash and optional features.
+#include <cstdio>
+
+#include "cli/command_registry.h"
+#include "common/build_info.h"
+
+namespace {
+
+int run_version(const slamperf::cli::Args&) {
+  const auto& info = slamperf::build_info();
+  std::printf("slamperf %s (git %s, %s)\n", info.version.c_str(), info.git_hash.c_str(),
+              info.target_arch.c_str());
+  for (const auto& [feature, on] : info.features)
+    std::printf("  %-12s %s\n", feature.c_str(), on ? "yes" : "no (not built in)");
+  return 0;
+}
+
+}  // namespace
+
+SLAMPERF_COMMAND("version", "print version, git hash and optional features", run_version);

@@ -1,0 +1,41 @@
+#!/usr/bin/env bash
+# Installs dependencies, builds and runs every test suite: host, sanitizers (ASan+UBSan),
+# fuzzers and — when their toolchains are set up — the aarch64/armhf builds under QEMU.
+# Usage: scripts/run-tests.sh [stage ...]   (stages: host asan fuzz cross; default: all)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+stages=("$@"); [ ${#stages[@]} -gt 0 ] || stages=(host asan fuzz cross)
+export CCACHE_BASEDIR="$PWD" CCACHE_NOHASHDIR=1 CCACHE_MAXSIZE=8G
+JOBS=${JOBS:-$(nproc)}
+
+scripts/install-deps.sh
+
+declare -a timings
+stage() {  # stage <name> <command...>: runs and times one part, stops on failure
+  local name=$1; shift
+  local t0=$SECONDS
+  echo "=== [$name] $*"
+  "$@"
+  timings+=("$name: $((SECONDS - t0)) s")
+}
+want() { [[ " ${stages[*]} " == *" $1 "* ]]; }
+
+if want host; then
+  stage host-configure cmake --preset host
+  stage host-build cmake --build --preset host -j "$JOBS"
+  stage host-test ctest --preset host -j "$JOBS"
+fi
+if want asan; then
+  stage asan-configure cmake --preset asan
+  stage asan-build cmake --build --preset asan -j "$JOBS"
+  stage asan-test ctest --preset asan -j "$JOBS"
+fi
+if want fuzz && [ -x scripts/run-fuzzers.sh ]; then
+  stage fuzz scripts/run-fuzzers.sh
+fi
+if want cross && [ -x scripts/run-cross-tests.sh ]; then
+  stage cross scripts/run-cross-tests.sh
+fi
+
+echo "=== time per part"
+printf '  %s\n' "${timings[@]}"

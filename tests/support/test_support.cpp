@@ -1,0 +1,72 @@
+#include "support/test_support.h"
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <random>
+#include <sstream>
+
+namespace fs = std::filesystem;
+
+namespace slamperf::test {
+
+fs::path shared_data() {
+  const char* env = std::getenv("SLAMPERF_SHARED_DATA");
+  if (!env || !*env) return {};
+  fs::path p(env);
+  return fs::exists(p) ? fs::canonical(p) : fs::path{};
+}
+
+TempDir::TempDir() {
+  static std::atomic<int> counter{0};
+  const char* bin = std::getenv("SLAMPERF_BINARY_DIR");
+  fs::path base = bin ? fs::path(bin) / "test-tmp" : fs::temp_directory_path() / "slamperf-test";
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  std::string name = info ? std::string(info->test_suite_name()) + "." + info->name() : "tmp";
+  for (auto& ch : name)
+    if (ch == '/') ch = '_';
+  path_ = base / (name + "-" + std::to_string(getpid()) + "-" + std::to_string(counter++));
+  fs::remove_all(path_);
+  fs::create_directories(path_);
+}
+
+TempDir::~TempDir() {
+  if (!std::getenv("SLAMPERF_KEEP_TEST_TMP")) {
+    std::error_code ec;
+    fs::remove_all(path_, ec);
+  }
+}
+
+fs::path slamperf_exe() {
+  const char* bin = std::getenv("SLAMPERF_BINARY_DIR");
+  return fs::path(bin ? bin : ".") / "bin" / "slamperf";
+}
+
+std::string read_file(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+CommandResult run_command(const std::string& command_line) {
+  TempDir tmp;
+  fs::path out = tmp / "stdout", err = tmp / "stderr";
+  std::string full = "( " + command_line + " ) >'" + out.string() + "' 2>'" + err.string() + "'";
+  int status = std::system(full.c_str());
+  CommandResult r;
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  r.out = read_file(out);
+  r.err = read_file(err);
+  return r;
+}
+
+CommandResult run_slamperf(const std::string& args) {
+  return run_command("'" + slamperf_exe().string() + "' " + args);
+}
+
+}  // namespace slamperf::test

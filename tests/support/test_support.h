@@ -1,0 +1,52 @@
+// Helpers shared by all tests: locating real sample data, temp dirs, running the CLI.
+#pragma once
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+
+namespace slamperf::test {
+
+// ../shared/data (SLAMPERF_SHARED_DATA); empty path if absent.
+std::filesystem::path shared_data();
+
+// Skips the current test with a clear message when ../shared/data/<sub> is missing.
+#define SLAMPERF_REQUIRE_SHARED_DATA(sub)                                                  \
+  do {                                                                                     \
+    if (::slamperf::test::shared_data().empty() ||                                        \
+        !std::filesystem::exists(::slamperf::test::shared_data() / (sub)))                 \
+      GTEST_SKIP() << "real sample data ../shared/data/" << (sub)                          \
+                   << " not found (set SLAMPERF_SHARED_DATA); skipping";                 \
+  } while (0)
+
+// A fresh, empty directory under the build tree, removed at the end of the test.
+class TempDir {
+ public:
+  TempDir();
+  ~TempDir();
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  const std::filesystem::path& path() const { return path_; }
+  std::filesystem::path operator/(const std::string& name) const { return path_ / name; }
+
+ private:
+  std::filesystem::path path_;
+};
+
+// Path of the built `slamperf` executable.
+std::filesystem::path slamperf_exe();
+
+struct CommandResult {
+  int exit_code = -1;
+  std::string out;  // stdout
+  std::string err;  // stderr
+};
+
+// Runs a shell command line, capturing stdout and stderr.
+CommandResult run_command(const std::string& command_line);
+// Runs `slamperf <args>`.
+CommandResult run_slamperf(const std::string& args);
+
+std::string read_file(const std::filesystem::path& p);
+
+}  // namespace slamperf::test
