@@ -2,6 +2,7 @@
 # against this alone (installed, with find_package(slamperf) or pkg-config slamperf).
 add_library(slamperf_sdk INTERFACE)
 add_library(slamperf::sdk ALIAS slamperf_sdk)
+set_target_properties(slamperf_sdk PROPERTIES EXPORT_NAME sdk)
 target_include_directories(slamperf_sdk INTERFACE
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)

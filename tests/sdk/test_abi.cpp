@@ -1,0 +1,33 @@
+// The ABI's compatibility rule and struct layout guarantees.
+#include <gtest/gtest.h>
+#include <slamperf/plugin.h>
+
+#include <cstddef>
+
+extern "C" int slamperf_sdk_c_abi_ok(void);
+int slamperf_sdk_cxx_abi_ok();
+
+TEST(SdkAbi, HeadersCompileAsCAndCxx) {
+  EXPECT_EQ(slamperf_sdk_c_abi_ok(), 1);
+  EXPECT_EQ(slamperf_sdk_cxx_abi_ok(), 1);
+}
+
+TEST(SdkAbi, CompatibilityRule) {
+  const slamperf_abi_version runner{1, 3};
+  EXPECT_TRUE(slamperf_abi_is_compatible(runner, {1, 0}));
+  EXPECT_TRUE(slamperf_abi_is_compatible(runner, {1, 3}));
+  EXPECT_FALSE(slamperf_abi_is_compatible(runner, {1, 4}));  // plugin needs newer runner
+  EXPECT_FALSE(slamperf_abi_is_compatible(runner, {2, 0}));
+  EXPECT_FALSE(slamperf_abi_is_compatible(runner, {0, 9}));
+}
+
+TEST(SdkAbi, VersionIsTheFirstDescriptorField) {
+  // The runner reads `abi` before anything else, so it must stay at offset 0 forever.
+  EXPECT_EQ(offsetof(slamperf_plugin_descriptor, abi), 0u);
+  EXPECT_EQ(offsetof(slamperf_abi_version, major), 0u);
+}
+
+TEST(SdkAbi, PayloadStructsHaveFixedSizes) {
+  EXPECT_EQ(sizeof(slamperf_imu_sample), 48u);
+  EXPECT_EQ(sizeof(slamperf_abi_version), 8u);
+}
