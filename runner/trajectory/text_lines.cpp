@@ -1,0 +1,128 @@
+#include "trajectory/text_lines.h"
+
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <system_error>
+
+#include "common/error.h"
+
+namespace slamperf::detail {
+
+std::string read_text_file(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    std::error_code ec;
+    const char* why = std::filesystem::exists(path, ec) ? "permission denied or not a file"
+                                                        : "no such file";
+    throw UserError(path.string() + ": cannot open: " + why);
+  }
+  std::ostringstream buffer;
+  buffer << in.rdbuf();
+  if (in.bad()) throw UserError(path.string() + ": read error");
+  return std::move(buffer).str();
+}
+
+TextLines::TextLines(const std::filesystem::path& path, std::string_view text)
+    : file_(path.string()), text_(text) {}
+
+bool TextLines::next(std::string_view& line) {
+  if (pos_ >= text_.size()) return false;
+  std::size_t end = text_.find('\n', pos_);
+  if (end == std::string_view::npos) end = text_.size();
+  line = text_.substr(pos_, end - pos_);
+  if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+  pos_ = end + 1;
+  ++line_number_;
+  return true;
+}
+
+void TextLines::fail(const std::string& reason) const {
+  throw UserError(file_ + ":" + std::to_string(line_number_) + ": " + reason);
+}
+
+void TextLines::split(std::string_view line, std::string_view separators,
+                      std::vector<std::string_view>& fields) const {
+  fields.clear();
+  std::size_t i = 0;
+  while (i < line.size()) {
+    while (i < line.size() && separators.find(line[i]) != std::string_view::npos) ++i;
+    if (i >= line.size()) break;
+    std::size_t j = i;
+    while (j < line.size() && separators.find(line[j]) == std::string_view::npos) ++j;
+    fields.push_back(line.substr(i, j - i));
+    i = j;
+  }
+}
+
+double TextLines::to_double(std::string_view field, const char* what) const {
+  double value = 0;
+  const char* begin = field.data();
+  const char* end = begin + field.size();
+  if (begin != end && *begin == '+') ++begin;  // from_chars rejects a leading '+'
+  auto [ptr, ec] = std::from_chars(begin, end, value);
+  if (ec == std::errc::result_out_of_range) fail(std::string(what) + " '" + std::string(field) + "' is out of range");
+  if (ec != std::errc() || ptr != end)
+    fail(std::string(what) + " '" + std::string(field) + "' is not a number");
+  if (!std::isfinite(value)) fail(std::string(what) + " is " + std::string(field) + " (not finite)");
+  return value;
+}
+
+int64_t TextLines::to_int64(std::string_view field, const char* what) const {
+  int64_t value = 0;
+  const char* begin = field.data();
+  const char* end = begin + field.size();
+  if (begin != end && *begin == '+') ++begin;
+  auto [ptr, ec] = std::from_chars(begin, end, value);
+  if (ec == std::errc::result_out_of_range) fail(std::string(what) + " '" + std::string(field) + "' is out of range");
+  if (ec != std::errc() || ptr != end)
+    fail(std::string(what) + " '" + std::string(field) + "' is not an integer");
+  return value;
+}
+
+int64_t TextLines::seconds_to_ns(std::string_view field, const char* what) const {
+  // Exact path for plain decimals: integer digits and up to 9 fraction digits are integers.
+  std::size_t i = 0;
+  bool negative = false;
+  if (i < field.size() && (field[i] == '-' || field[i] == '+')) negative = field[i++] == '-';
+  const std::size_t int_begin = i;
+  while (i < field.size() && field[i] >= '0' && field[i] <= '9') ++i;
+  const std::size_t int_end = i;
+  std::size_t frac_begin = i, frac_end = i;
+  if (i < field.size() && field[i] == '.') {
+    frac_begin = ++i;
+    while (i < field.size() && field[i] >= '0' && field[i] <= '9') ++i;
+    frac_end = i;
+  }
+  const bool has_digits = int_end > int_begin || frac_end > frac_begin;
+  if (i == field.size() && has_digits && int_end - int_begin <= 10) {
+    int64_t seconds = 0;
+    for (std::size_t k = int_begin; k < int_end; ++k) seconds = seconds * 10 + (field[k] - '0');
+    int64_t frac_ns = 0;
+    std::size_t digits = 0;
+    for (std::size_t k = frac_begin; k < frac_end && digits < 9; ++k, ++digits)
+      frac_ns = frac_ns * 10 + (field[k] - '0');
+    for (; digits < 9; ++digits) frac_ns *= 10;
+    // Round on the 10th fraction digit (the rest only matter for an exact tie, ignored).
+    if (frac_end - frac_begin > 9 && field[frac_begin + 9] >= '5') ++frac_ns;
+    const int64_t ns = seconds * 1'000'000'000 + frac_ns;
+    return negative ? -ns : ns;
+  }
+  // Exponent notation or very large values: through long double (64-bit mantissa).
+  const double seconds = to_double(field, what);
+  const long double ns = static_cast<long double>(seconds) * 1e9L;
+  if (std::fabs(ns) > 9.2e18L) fail(std::string(what) + " '" + std::string(field) + "' is out of range");
+  return static_cast<int64_t>(std::llround(ns));
+}
+
+bool is_blank_or_comment(std::string_view line) {
+  for (char c : line) {
+    if (c == '#') return true;
+    if (c != ' ' && c != '\t' && c != '\r') return false;
+  }
+  return true;
+}
+
+}  // namespace slamperf::detail
