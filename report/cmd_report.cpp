@@ -1,0 +1,122 @@
+// `slamperf report <outdir> [<outdir> ...] -o <report-dir>`: an HTML page of figures and a
+// comparison table, built by the slamperf_report Python package (report/slamperf_report).
+// This command finds the package and the interpreter, and exports each run's ground truth
+// from its dataset (manifest.json) so the trajectory figures have a reference.
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <boost/program_options.hpp>
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "cli/command_registry.h"
+#include "common/error.h"
+
+namespace fs = std::filesystem;
+namespace po = boost::program_options;
+
+namespace {
+
+fs::path package_dir() {
+  if (const char* env = std::getenv("SLAMPERF_REPORT_DIR")) return env;
+  const fs::path installed = SLAMPERF_REPORT_INSTALL_DIR;
+  if (fs::exists(installed / "slamperf_report")) return installed;
+  return SLAMPERF_REPORT_SOURCE_DIR;  // build tree
+}
+
+std::string python() {
+  const char* env = std::getenv("SLAMPERF_PYTHON");
+  return env && *env ? env : SLAMPERF_PYTHON_DEFAULT;
+}
+
+// Runs argv, returns its exit status (stdout/stderr inherited).
+int spawn(const std::vector<std::string>& argv, const std::vector<std::string>& env_add = {}) {
+  pid_t pid = fork();
+  if (pid < 0) throw slamperf::UserError("cannot fork to run " + argv[0]);
+  if (pid == 0) {
+    for (const auto& e : env_add) putenv(const_cast<char*>(e.c_str()));
+    std::vector<char*> args;
+    for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+    args.push_back(nullptr);
+    execvp(args[0], args.data());
+    std::fprintf(stderr, "slamperf report: error: cannot run %s\n", args[0]);
+    _exit(127);
+  }
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+// Ground truth of a run: groundtruth.tum in the run, else exported from its dataset.
+std::string ground_truth_for(const fs::path& run, const fs::path& gt_dir) {
+  if (fs::exists(run / "groundtruth.tum")) return {};
+  std::ifstream in(run / "manifest.json");
+  if (!in) return {};
+  nlohmann::json m = nlohmann::json::parse(in, nullptr, false);
+  if (m.is_discarded() || !m.contains("dataset") || !m["dataset"].contains("path") ||
+      !m["dataset"]["path"].is_string())
+    return {};
+  const fs::path dataset = m["dataset"]["path"].get<std::string>();
+  if (!fs::exists(dataset)) return {};
+  fs::create_directories(gt_dir);
+  const fs::path out =
+      gt_dir / (std::to_string(std::hash<std::string>{}(fs::absolute(run).string())) + ".tum");
+  // Our own export-gt; quiet when the dataset has no ground truth.
+  const int rc = spawn({"/proc/self/exe", "export-gt", dataset.string(), "-o", out.string()});
+  return rc == 0 && fs::exists(out) ? out.string() : std::string{};
+}
+
+int run_report(const slamperf::cli::Args& args) {
+  po::options_description opts("slamperf report <run-dir> [<run-dir> ...] -o <report-dir>");
+  std::vector<std::string> runs;
+  std::string output;
+  double target_fps = 30;
+  opts.add_options()("help,h", "this help")(
+      "output,o", po::value(&output)->required(), "report directory to write")(
+      "target-fps", po::value(&target_fps)->default_value(30),
+      "frame-rate target line in the time figures")(
+      "runs", po::value(&runs)->composing(), "result directories of slamperf run");
+  po::positional_options_description pos;
+  pos.add("runs", -1);
+  auto argv = slamperf::cli::to_argv(args);
+  po::variables_map vm;
+  po::store(po::command_line_parser(static_cast<int>(args.size()), argv.data())
+                .options(opts)
+                .positional(pos)
+                .run(),
+            vm);
+  if (vm.count("help")) {
+    std::printf("%s\n", (std::ostringstream() << opts).str().c_str());
+    return 0;
+  }
+  po::notify(vm);
+  if (runs.empty()) throw slamperf::UsageError("give at least one result directory");
+  if (!(target_fps > 0)) throw slamperf::UsageError("--target-fps must be > 0");
+
+  std::vector<std::string> cmd = {python(), "-m", "slamperf_report", "-o", output,
+                                  "--target-fps", std::to_string(target_fps)};
+  for (const auto& r : runs) {
+    if (!fs::exists(r)) throw slamperf::UserError(r + ": no such directory");
+    cmd.push_back(r);
+    const std::string gt = ground_truth_for(r, fs::path(output) / "groundtruth");
+    if (!gt.empty()) cmd.push_back("--gt=" + r + "=" + gt);
+  }
+  const int rc = spawn(cmd, {"PYTHONPATH=" + package_dir().string(), "MPLBACKEND=Agg",
+                             "PYTHONDONTWRITEBYTECODE=1"});
+  if (rc == 127) throw slamperf::UserError("cannot run " + python() +
+                                           " (install python3-matplotlib python3-numpy "
+                                           "python3-jinja2: scripts/install-deps.sh)");
+  return rc;
+}
+
+}  // namespace
+
+SLAMPERF_COMMAND("report", "HTML report with figures comparing result directories", run_report);
