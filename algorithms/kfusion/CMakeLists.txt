@@ -1,0 +1,28 @@
+# KinectFusion, one algorithm description (core/) and two back-ends, each its own plugin:
+# kfusion-cpp (C++ with OpenMP, cpu/) and kfusion-opencl (OpenCL 1.2 kernels, opencl/).
+add_library(kfusion_core STATIC
+  core/kfusion_config.cpp
+  core/pose_math.cpp
+  core/pipeline.cpp
+  core/surface_cloud.cpp
+  core/kfusion_algorithm.cpp)
+target_include_directories(kfusion_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/core)
+target_link_libraries(kfusion_core PUBLIC slamperf::sdk Eigen3::Eigen)
+slamperf_target_defaults(kfusion_core)
+set_target_properties(kfusion_core PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+
+if(NOT OpenMP_CXX_FOUND)
+  message(STATUS "slamperf: kfusion-cpp skipped (OpenMP not found: install libomp-dev or use GCC)")
+else()
+  add_library(kfusion_cpu STATIC cpu/cpu_backend.cpp)
+  target_include_directories(kfusion_cpu PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cpu)
+  target_link_libraries(kfusion_cpu PUBLIC kfusion_core OpenMP::OpenMP_CXX)
+  target_compile_options(kfusion_cpu PRIVATE -O3)
+  slamperf_target_defaults(kfusion_cpu)
+  set_target_properties(kfusion_cpu PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+  slamperf_add_plugin(kfusion-cpp SOURCES cpu/kfusion_cpp_plugin.cpp LIBS kfusion_cpu)
+endif()
+
+if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/opencl/CMakeLists.txt")
+  add_subdirectory(opencl)
+endif()

@@ -1,0 +1,341 @@
+#include "cpu_backend.h"
+
+#include "tsdf_sampling.h"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+namespace slamperf::kfusion {
+
+namespace {
+constexpr Float3 kInvalidNormal3{kInvalidNormal, 0, 0};
+}
+
+CpuBackend::CpuBackend(const BackendSetup& setup) : setup_(setup) {
+  size_[0] = setup.compute;
+  for (int l = 1; l < kPyramidLevels; ++l) size_[l] = size_[l - 1].half();
+  raw_metres_.resize(size_[0].pixels());
+  for (int l = 0; l < kPyramidLevels; ++l) {
+    depth_[l].resize(size_[l].pixels());
+    vertex_[l].resize(size_[l].pixels());
+    normal_[l].resize(size_[l].pixels());
+  }
+  ref_vertex_.assign(size_[0].pixels(), Float3{0, 0, 0});
+  ref_normal_.assign(size_[0].pixels(), kInvalidNormal3);
+  volume_.assign(setup.volume.voxels(), Voxel{static_cast<int16_t>(kTsdfScale), 0});
+  for (int i = 0; i <= 2 * kBilateralRadius; ++i) {
+    const float x = static_cast<float>(i - kBilateralRadius);
+    gaussian_[i] = std::exp(-(x * x) / (2 * 4.0f * 4.0f));  // SLAMBench's gaussian_delta = 4
+  }
+}
+
+std::string CpuBackend::describe() const {
+  return "C++/OpenMP, " + std::to_string(omp_get_max_threads()) + " threads";
+}
+
+void CpuBackend::preprocess(const uint16_t* raw, size_t stride, float metres_per_unit) {
+  const int W = size_[0].width, H = size_[0].height, r = setup_.ratio;
+  float max_depth = 0;
+#pragma omp parallel for reduction(max : max_depth) schedule(static)
+  for (int y = 0; y < H; ++y) {
+    const uint16_t* row = raw + static_cast<size_t>(y * r) * stride;
+    float* out = raw_metres_.data() + static_cast<size_t>(y) * static_cast<size_t>(W);
+    for (int x = 0; x < W; ++x) {
+      out[x] = static_cast<float>(row[x * r]) * metres_per_unit;
+      max_depth = std::max(max_depth, out[x]);
+    }
+  }
+  max_depth_ = max_depth;
+  // Bilateral filter, 5x5, range term exp(-d^2 / (2 e_d^2)); zero (missing) depth is skipped.
+  const float inv_2ed2 = 1.0f / (2 * kBilateralDelta * kBilateralDelta);
+  const float* in = raw_metres_.data();
+  float* out = depth_[0].data();
+#pragma omp parallel for schedule(static)
+  for (int y = 0; y < H; ++y) {
+    for (int x = 0; x < W; ++x) {
+      const size_t p = static_cast<size_t>(y) * static_cast<size_t>(W) + static_cast<size_t>(x);
+      const float c = in[p];
+      if (!(c > 0)) {
+        out[p] = 0;
+        continue;
+      }
+      float sum = 0, t = 0;
+      for (int dy = -kBilateralRadius; dy <= kBilateralRadius; ++dy) {
+        const int yy = std::clamp(y + dy, 0, H - 1);
+        const float gy = gaussian_[dy + kBilateralRadius];
+        const float* row = in + static_cast<size_t>(yy) * static_cast<size_t>(W);
+        for (int dx = -kBilateralRadius; dx <= kBilateralRadius; ++dx) {
+          const float v = row[std::clamp(x + dx, 0, W - 1)];
+          if (v > 0) {
+            const float d = v - c;
+            const float w = gy * gaussian_[dx + kBilateralRadius] * std::exp(-d * d * inv_2ed2);
+            sum += w * v;
+            t += w;
+          }
+        }
+      }
+      out[p] = sum / t;
+    }
+  }
+}
+
+void CpuBackend::build_pyramid() {
+  // Half-sampling: mean of the 2x2 block, over pixels within 3 e_d of the block's first pixel.
+  for (int l = 1; l < kPyramidLevels; ++l) {
+    const int W = size_[l].width, H = size_[l].height, inW = size_[l - 1].width;
+    const float* in = depth_[l - 1].data();
+    float* out = depth_[l].data();
+#pragma omp parallel for schedule(static)
+    for (int y = 0; y < H; ++y) {
+      for (int x = 0; x < W; ++x) {
+        const float* b = in + static_cast<size_t>(2 * y) * static_cast<size_t>(inW) + 2 * x;
+        const float c = b[0];
+        float sum = 0, n = 0;
+        const float v[4] = {b[0], b[1], b[inW], b[inW + 1]};
+        for (float s : v)
+          if (s > 0 && std::fabs(s - c) < 3 * kBilateralDelta) {
+            sum += s;
+            n += 1;
+          }
+        out[static_cast<size_t>(y) * static_cast<size_t>(W) + static_cast<size_t>(x)] =
+            c > 0 ? sum / n : 0.0f;
+      }
+    }
+  }
+  for (int l = 0; l < kPyramidLevels; ++l) {
+    const int W = size_[l].width, H = size_[l].height;
+    const Intrinsics k = setup_.k[l];
+    const float* d = depth_[l].data();
+    Float3* vert = vertex_[l].data();
+    Float3* norm = normal_[l].data();
+#pragma omp parallel for schedule(static)
+    for (int y = 0; y < H; ++y) {
+      for (int x = 0; x < W; ++x) {
+        const size_t p = static_cast<size_t>(y) * static_cast<size_t>(W) + static_cast<size_t>(x);
+        const float z = d[p];
+        vert[p] = z > 0 ? Float3{z * (static_cast<float>(x) - k.cx) / k.fx,
+                                 z * (static_cast<float>(y) - k.cy) / k.fy, z}
+                        : Float3{0, 0, 0};
+      }
+    }
+#pragma omp parallel for schedule(static)
+    for (int y = 0; y < H; ++y) {
+      const size_t up = static_cast<size_t>(std::max(y - 1, 0)) * static_cast<size_t>(W);
+      const size_t down = static_cast<size_t>(std::min(y + 1, H - 1)) * static_cast<size_t>(W);
+      const size_t row = static_cast<size_t>(y) * static_cast<size_t>(W);
+      for (int x = 0; x < W; ++x) {
+        const size_t left = static_cast<size_t>(std::max(x - 1, 0));
+        const size_t right = static_cast<size_t>(std::min(x + 1, W - 1));
+        const size_t xs = static_cast<size_t>(x);
+        const Float3 lv = vert[row + left], rv = vert[row + right];
+        const Float3 u = vert[up + xs], dn = vert[down + xs];
+        if (!(vert[row + xs].z > 0 && lv.z > 0 && rv.z > 0 && u.z > 0 && dn.z > 0)) {
+          norm[row + xs] = kInvalidNormal3;
+          continue;
+        }
+        const Float3 n = cross(dn - u, rv - lv);
+        const float len = length(n);
+        norm[row + xs] = len > 0 ? n * (1.0f / len) : kInvalidNormal3;
+      }
+    }
+  }
+}
+
+void CpuBackend::track(int level, const Mat4f& pose, const Mat4f& view, Reduction& out) {
+  const int W = size_[level].width, H = size_[level].height;
+  const int refW = size_[0].width, refH = size_[0].height;
+  const Float3* vert = vertex_[level].data();
+  const Float3* norm = normal_[level].data();
+  double total[Reduction::kSize] = {};
+#pragma omp parallel
+  {
+    double s[Reduction::kSize] = {};
+#pragma omp for schedule(static) nowait
+    for (int y = 0; y < H; ++y) {
+      for (int x = 0; x < W; ++x) {
+        const size_t p = static_cast<size_t>(y) * static_cast<size_t>(W) + static_cast<size_t>(x);
+        if (norm[p].x == kInvalidNormal) {
+          s[Reduction::kOtherRejects] += 1;
+          continue;
+        }
+        const Float3 pv = transform(pose, vert[p]);
+        const Float3 pp = transform(view, pv);
+        const float u = pp.x / pp.z, v = pp.y / pp.z;
+        // Written so that NaN coordinates fail the check.
+        if (!(pp.z > 0 && u >= 0 && u <= static_cast<float>(refW - 1) && v >= 0 &&
+              v <= static_cast<float>(refH - 1))) {
+          s[Reduction::kOtherRejects] += 1;
+          continue;
+        }
+        const size_t q = static_cast<size_t>(static_cast<int>(v + 0.5f)) * static_cast<size_t>(refW) +
+                         static_cast<size_t>(static_cast<int>(u + 0.5f));
+        const Float3 rn = ref_normal_[q];
+        if (rn.x == kInvalidNormal) {
+          s[Reduction::kOtherRejects] += 1;
+          continue;
+        }
+        const Float3 diff = ref_vertex_[q] - pv;
+        if (!(length(diff) <= kDistThreshold)) {
+          s[Reduction::kTooFar] += 1;
+          continue;
+        }
+        if (!(dot(rotate(pose, norm[p]), rn) >= kNormalThreshold)) {
+          s[Reduction::kNormalMismatch] += 1;
+          continue;
+        }
+        const float e = dot(rn, diff);
+        const Float3 c = cross(pv, rn);
+        const double J[6] = {rn.x, rn.y, rn.z, c.x, c.y, c.z};
+        s[Reduction::kErrorSquared] += static_cast<double>(e) * e;
+        int k = Reduction::kJtJ;
+        for (int i = 0; i < 6; ++i) {
+          s[Reduction::kJte + i] += J[i] * e;
+          for (int j = i; j < 6; ++j) s[k++] += J[i] * J[j];
+        }
+        s[Reduction::kInliers] += 1;
+      }
+    }
+#pragma omp critical
+    for (int i = 0; i < Reduction::kSize; ++i) total[i] += s[i];
+  }
+  for (int i = 0; i < Reduction::kSize; ++i) out.sums[i] = total[i];
+}
+
+void CpuBackend::integrate(const Mat4f& pose) {
+  const Mat4f inv = rigid_inverse(pose);  // volume to camera
+  const VolumeShape& vol = setup_.volume;
+  const int X = vol.res[0], Y = vol.res[1], Z = vol.res[2];
+  const float vx = vol.voxel_size(0), vy = vol.voxel_size(1), vz = vol.voxel_size(2);
+  const Intrinsics k = setup_.k[0];
+  const ImageSize size = size_[0];
+  const float mu = setup_.mu, inv_mu = 1.0f / setup_.mu;
+  const float zfar = max_depth_ + mu;
+  const float* depth = depth_[0].data();
+  Voxel* data = volume_.data();
+  // One step along x in camera coordinates; rows of voxels are clipped to the frustum
+  // analytically so voxels that cannot project into the image are never touched.
+  const Float3 step_x = rotate(inv, Float3{vx, 0, 0});
+  uint64_t updated = 0;
+#pragma omp parallel for schedule(dynamic, 2) reduction(+ : updated)
+  for (int z = 0; z < Z; ++z) {
+    for (int y = 0; y < Y; ++y) {
+      const Float3 a = transform(inv, Float3{0.5f * vx, (static_cast<float>(y) + 0.5f) * vy,
+                                             (static_cast<float>(z) + 0.5f) * vz});
+      int first = 0, last = -1;
+      if (!frustum_range(a, step_x, k, size, zfar, X, first, last)) continue;
+      Voxel* row = data + static_cast<size_t>(X) * (static_cast<size_t>(y) + static_cast<size_t>(Y) * static_cast<size_t>(z));
+      for (int x = first; x <= last; ++x) {
+        const Float3 p = a + step_x * static_cast<float>(x);
+        if (!(p.z >= 1e-4f)) continue;
+        const float iz = 1.0f / p.z;
+        const float fu = k.fx * p.x * iz + k.cx + 0.5f;
+        const float fv = k.fy * p.y * iz + k.cy + 0.5f;
+        if (!(fu >= 0 && fu < static_cast<float>(size.width) && fv >= 0 &&
+              fv < static_cast<float>(size.height)))
+          continue;
+        const float d = depth[static_cast<size_t>(static_cast<int>(fv)) * static_cast<size_t>(size.width) +
+                              static_cast<size_t>(static_cast<int>(fu))];
+        if (!(d > 0)) continue;
+        const float ux = p.x * iz, uy = p.y * iz;
+        const float diff = (d - p.z) * std::sqrt(1 + ux * ux + uy * uy);
+        if (!(diff > -mu)) continue;
+        const float sdf = std::min(1.0f, diff * inv_mu);
+        Voxel& v = row[x];
+        const float w = static_cast<float>(v.weight);
+        const float tsdf = std::clamp((w * (static_cast<float>(v.tsdf) * (1.0f / kTsdfScale)) + sdf) / (w + 1),
+                                      -1.0f, 1.0f);
+        v.tsdf = static_cast<int16_t>(tsdf * kTsdfScale);
+        v.weight = static_cast<int16_t>(std::min<int>(v.weight + 1, kMaxWeight));
+        ++updated;
+      }
+    }
+  }
+  integrated_voxels_ = updated;
+}
+
+void CpuBackend::raycast(const Mat4f& pose) {
+  const int W = size_[0].width, H = size_[0].height;
+  const Intrinsics k = setup_.k[0];
+  const VolumeShape& vol = setup_.volume;
+  const VolumeView view{volume_.data(), {vol.res[0], vol.res[1], vol.res[2]},
+                        {vol.dim[0], vol.dim[1], vol.dim[2]}};
+  const float step = std::min({vol.dim[0], vol.dim[1], vol.dim[2]}) /
+                     static_cast<float>(std::max({vol.res[0], vol.res[1], vol.res[2]}));
+  const float largestep = 0.75f * setup_.mu;
+  const Float3 origin = translation(pose);
+#pragma omp parallel for schedule(dynamic, 4)
+  for (int y = 0; y < H; ++y) {
+    for (int x = 0; x < W; ++x) {
+      const size_t p = static_cast<size_t>(y) * static_cast<size_t>(W) + static_cast<size_t>(x);
+      const Float3 dir = normalize(
+          rotate(pose, Float3{(static_cast<float>(x) - k.cx) / k.fx, (static_cast<float>(y) - k.cy) / k.fy, 1}));
+      // Ray-box intersection, clipped to the near and far planes.
+      float tmin = kNearPlane, tmax = kFarPlane;
+      const float o[3] = {origin.x, origin.y, origin.z}, d[3] = {dir.x, dir.y, dir.z};
+      for (int a = 0; a < 3; ++a) {
+        const float inv = 1.0f / d[a];
+        const float t0 = (0 - o[a]) * inv, t1 = (vol.dim[a] - o[a]) * inv;
+        tmin = std::fmax(tmin, std::fmin(t0, t1));
+        tmax = std::fmin(tmax, std::fmax(t0, t1));
+      }
+      float t = -1;
+      if (tmin < tmax) t = march_ray(view, origin, dir, tmin, tmax, step, largestep);
+      if (t > 0) {
+        const Float3 hit = origin + dir * t;
+        const Float3 g = gradient(view, hit);
+        const float len = length(g);
+        ref_vertex_[p] = hit;
+        ref_normal_[p] = len > 0 ? g * (1.0f / len) : kInvalidNormal3;
+      } else {
+        ref_vertex_[p] = Float3{0, 0, 0};
+        ref_normal_[p] = kInvalidNormal3;
+      }
+    }
+  }
+}
+
+void CpuBackend::render(uint8_t* rgb) {
+  const size_t n = size_[0].pixels();
+  const Float3 light{1, 1, -1};
+  const float ambient = 0.1f;
+#pragma omp parallel for schedule(static)
+  for (size_t p = 0; p < n; ++p) {
+    uint8_t c = 0;
+    const Float3 nrm = ref_normal_[p];
+    if (nrm.x != kInvalidNormal) {
+      const float diffuse = std::max(dot(nrm, normalize(light - ref_vertex_[p])), 0.0f);
+      c = static_cast<uint8_t>(std::clamp(diffuse + ambient, 0.0f, 1.0f) * 255.0f);
+    }
+    rgb[3 * p] = rgb[3 * p + 1] = rgb[3 * p + 2] = c;
+  }
+}
+
+void CpuBackend::read_volume(Voxel* out) {
+  std::memcpy(out, volume_.data(), volume_.size() * sizeof(Voxel));
+}
+void CpuBackend::write_volume(const Voxel* in) {
+  std::memcpy(volume_.data(), in, volume_.size() * sizeof(Voxel));
+}
+
+void CpuBackend::read_map(MapKind kind, int level, float* out) {
+  const size_t n = size_[level].pixels();
+  auto copy3 = [&](const std::vector<Float3>& v) { std::memcpy(out, v.data(), n * sizeof(Float3)); };
+  switch (kind) {
+    case MapKind::kFilteredDepth: std::memcpy(out, depth_[0].data(), size_[0].pixels() * sizeof(float)); break;
+    case MapKind::kDepth: std::memcpy(out, depth_[level].data(), n * sizeof(float)); break;
+    case MapKind::kVertex: copy3(vertex_[level]); break;
+    case MapKind::kNormal: copy3(normal_[level]); break;
+    case MapKind::kRaycastVertex: std::memcpy(out, ref_vertex_.data(), size_[0].pixels() * sizeof(Float3)); break;
+    case MapKind::kRaycastNormal: std::memcpy(out, ref_normal_.data(), size_[0].pixels() * sizeof(Float3)); break;
+  }
+}
+
+void CpuBackend::write_reference(const float* vertex, const float* normal) {
+  std::memcpy(ref_vertex_.data(), vertex, ref_vertex_.size() * sizeof(Float3));
+  std::memcpy(ref_normal_.data(), normal, ref_normal_.size() * sizeof(Float3));
+}
+
+}  // namespace slamperf::kfusion

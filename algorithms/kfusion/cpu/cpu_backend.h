@@ -1,0 +1,44 @@
+// The OpenMP C++ back-end: every kernel loops over rows (images) or slices (volume) in
+// parallel, with contiguous, vectorisable inner loops.
+#pragma once
+
+#include "backend.h"
+#include "vec3.h"
+
+#include <vector>
+
+namespace slamperf::kfusion {
+
+class CpuBackend final : public Backend {
+ public:
+  explicit CpuBackend(const BackendSetup& setup);
+  std::string describe() const override;
+
+  void preprocess(const uint16_t* raw, size_t stride, float metres_per_unit) override;
+  void build_pyramid() override;
+  void track(int level, const Mat4f& pose, const Mat4f& view, Reduction& out) override;
+  void integrate(const Mat4f& pose) override;
+  void raycast(const Mat4f& pose) override;
+  void render(uint8_t* rgb) override;
+  uint64_t last_integrated_voxels() const override { return integrated_voxels_; }
+
+  void read_volume(Voxel* out) override;
+  void write_volume(const Voxel* in) override;
+  void read_map(MapKind kind, int level, float* out) override;
+  void write_reference(const float* vertex, const float* normal) override;
+
+ private:
+  BackendSetup setup_;
+  ImageSize size_[kPyramidLevels];
+  std::vector<float> raw_metres_;  // level-0 depth before the bilateral filter
+  std::vector<float> depth_[kPyramidLevels];  // level 0 = filtered depth
+  std::vector<Float3> vertex_[kPyramidLevels];
+  std::vector<Float3> normal_[kPyramidLevels];
+  std::vector<Float3> ref_vertex_, ref_normal_;
+  std::vector<Voxel> volume_;
+  float gaussian_[2 * kBilateralRadius + 1];
+  float max_depth_ = 0;
+  uint64_t integrated_voxels_ = 0;
+};
+
+}  // namespace slamperf::kfusion

@@ -1,0 +1,132 @@
+// Reading the TSDF at arbitrary points (trilinear, nearest) and the clipping of a line of
+// voxels against the camera frustum; used by integration, raycast and rendering on the CPU.
+// opencl/kfusion_kernels.cl implements the same functions in OpenCL C.
+#pragma once
+
+#include "kfusion_types.h"
+#include "vec3.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace slamperf::kfusion {
+
+struct VolumeView {
+  const Voxel* data;
+  int res[3];
+  float dim[3];
+  float vox(int x, int y, int z) const {
+    return static_cast<float>(data[x + res[0] * (y + res[1] * z)].tsdf) * (1.0f / kTsdfScale);
+  }
+};
+
+// Trilinear TSDF at `pos` (metres, volume frame); voxel centres at (i + 0.5) * voxel size.
+inline float interp(const VolumeView& v, Float3 pos) {
+  const float sx = pos.x * static_cast<float>(v.res[0]) / v.dim[0] - 0.5f;
+  const float sy = pos.y * static_cast<float>(v.res[1]) / v.dim[1] - 0.5f;
+  const float sz = pos.z * static_cast<float>(v.res[2]) / v.dim[2] - 0.5f;
+  const float bx = std::floor(sx), by = std::floor(sy), bz = std::floor(sz);
+  const float fx = sx - bx, fy = sy - by, fz = sz - bz;
+  const int x0 = std::clamp(static_cast<int>(bx), 0, v.res[0] - 1);
+  const int y0 = std::clamp(static_cast<int>(by), 0, v.res[1] - 1);
+  const int z0 = std::clamp(static_cast<int>(bz), 0, v.res[2] - 1);
+  const int x1 = std::clamp(static_cast<int>(bx) + 1, 0, v.res[0] - 1);
+  const int y1 = std::clamp(static_cast<int>(by) + 1, 0, v.res[1] - 1);
+  const int z1 = std::clamp(static_cast<int>(bz) + 1, 0, v.res[2] - 1);
+  const float c00 = v.vox(x0, y0, z0) * (1 - fx) + v.vox(x1, y0, z0) * fx;
+  const float c10 = v.vox(x0, y1, z0) * (1 - fx) + v.vox(x1, y1, z0) * fx;
+  const float c01 = v.vox(x0, y0, z1) * (1 - fx) + v.vox(x1, y0, z1) * fx;
+  const float c11 = v.vox(x0, y1, z1) * (1 - fx) + v.vox(x1, y1, z1) * fx;
+  const float c0 = c00 * (1 - fy) + c10 * fy;
+  const float c1 = c01 * (1 - fy) + c11 * fy;
+  return c0 * (1 - fz) + c1 * fz;
+}
+
+// True when the voxel nearest to `pos` holds the "empty" value 1 (truncated or unseen), so a
+// raycast may keep its large step without the trilinear read.
+inline bool nearest_is_empty(const VolumeView& v, Float3 pos) {
+  const int x = std::clamp(static_cast<int>(pos.x * static_cast<float>(v.res[0]) / v.dim[0]), 0, v.res[0] - 1);
+  const int y = std::clamp(static_cast<int>(pos.y * static_cast<float>(v.res[1]) / v.dim[1]), 0, v.res[1] - 1);
+  const int z = std::clamp(static_cast<int>(pos.z * static_cast<float>(v.res[2]) / v.dim[2]), 0, v.res[2] - 1);
+  return v.data[x + v.res[0] * (y + v.res[1] * z)].tsdf == static_cast<int16_t>(kTsdfScale);
+}
+
+// Gradient of the TSDF by central differences one voxel apart (the surface normal).
+inline Float3 gradient(const VolumeView& v, Float3 pos) {
+  const float hx = v.dim[0] / static_cast<float>(v.res[0]);
+  const float hy = v.dim[1] / static_cast<float>(v.res[1]);
+  const float hz = v.dim[2] / static_cast<float>(v.res[2]);
+  return {interp(v, {pos.x + hx, pos.y, pos.z}) - interp(v, {pos.x - hx, pos.y, pos.z}),
+          interp(v, {pos.x, pos.y + hy, pos.z}) - interp(v, {pos.x, pos.y - hy, pos.z}),
+          interp(v, {pos.x, pos.y, pos.z + hz}) - interp(v, {pos.x, pos.y, pos.z - hz})};
+}
+
+// Narrows [lo, hi] to the t where c0 + c1 * t >= 0 (a linear frustum constraint).
+inline void clip_linear(float c0, float c1, float& lo, float& hi) {
+  if (c1 > 0) {
+    lo = std::max(lo, -c0 / c1);
+  } else if (c1 < 0) {
+    hi = std::min(hi, -c0 / c1);
+  } else if (!(c0 >= 0)) {
+    hi = -1;
+    lo = 1;
+  }
+}
+
+// Range of voxel indices t in [0, count) along the line p(t) = a + t * b (camera frame) that
+// can project into the image at a depth in [1e-4, zfar]; one voxel of margin, so exact
+// per-voxel checks still decide. Returns false when empty.
+inline bool frustum_range(Float3 a, Float3 b, const Intrinsics& k, ImageSize size, float zfar,
+                          int count, int& first, int& last) {
+  float lo = 0, hi = static_cast<float>(count - 1);
+  const float W = static_cast<float>(size.width), H = static_cast<float>(size.height);
+  clip_linear(a.z - 1e-4f, b.z, lo, hi);
+  clip_linear(zfar - a.z, -b.z, lo, hi);
+  clip_linear(k.fx * a.x + (k.cx + 0.5f) * a.z, k.fx * b.x + (k.cx + 0.5f) * b.z, lo, hi);
+  clip_linear((W - k.cx - 0.5f) * a.z - k.fx * a.x, (W - k.cx - 0.5f) * b.z - k.fx * b.x, lo, hi);
+  clip_linear(k.fy * a.y + (k.cy + 0.5f) * a.z, k.fy * b.y + (k.cy + 0.5f) * b.z, lo, hi);
+  clip_linear((H - k.cy - 0.5f) * a.z - k.fy * a.y, (H - k.cy - 0.5f) * b.z - k.fy * b.y, lo, hi);
+  if (!(lo <= hi)) return false;
+  first = std::max(0, static_cast<int>(std::floor(lo)) - 1);
+  last = std::min(count - 1, static_cast<int>(std::ceil(hi)) + 1);
+  return first <= last;
+}
+
+// Distance along the unit ray where it first crosses the surface, or -1 (SLAMBench's march:
+// large steps while far from the surface, one voxel near it, then linear interpolation).
+inline float march_ray(const VolumeView& v, Float3 origin, Float3 dir, float tnear, float tfar,
+                       float step, float largestep) {
+  float t = tnear;
+  float f_t = interp(v, origin + dir * t);
+  if (!(f_t > 0)) return -1;
+  float stepsize = largestep;
+  float t_prev = t;
+  bool prev_exact = true;  // f_t was read at t_prev (not skipped by nearest_is_empty)
+  for (t += stepsize; t < tfar; t += stepsize) {
+    const Float3 pos = origin + dir * t;
+    if (stepsize == largestep && nearest_is_empty(v, pos)) {
+      t_prev = t;
+      prev_exact = false;
+      continue;
+    }
+    const float f_tt = interp(v, pos);
+    if (f_tt < 0) {
+      if (!prev_exact) {  // overshot past skipped samples: resume from the last one, finely
+        t = t_prev;
+        f_t = interp(v, origin + dir * t);
+        if (!(f_t > 0)) return t;
+        prev_exact = true;
+        stepsize = step;
+        continue;
+      }
+      return t + stepsize * f_tt / (f_t - f_tt);
+    }
+    stepsize = f_tt < 0.8f ? step : largestep;
+    f_t = f_tt;
+    t_prev = t;
+    prev_exact = true;
+  }
+  return -1;
+}
+
+}  // namespace slamperf::kfusion
