@@ -1,0 +1,61 @@
+// Helpers shared by the dataset converters: directory checks, timestamp monotonicity,
+// nominal rates, ground-truth frames and the ordered image-writing loop.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <span>
+#include <string>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "convert/convert_options.h"
+#include "convert/image_pipeline.h"
+#include "dataset/container.h"
+#include "trajectory/trajectory.h"
+
+namespace slamperf::convert {
+
+// Throws UserError "<dir>: <what> directory not found" unless `dir` is a directory.
+void require_directory(const std::filesystem::path& dir, const std::string& what);
+// Throws UserError "<dir>: not a <layout> sequence (no <name>)" unless `dir/name` is a file.
+std::filesystem::path require_file(const std::filesystem::path& dir, const std::string& name,
+                                   const std::string& layout);
+
+dataset::WriterOptions writer_options(const ConvertOptions& options);
+
+// Throws UserError "file:line: timestamp ... is not after the previous one (line ...)" unless
+// stamps are strictly increasing. `lines` gives the source line of each stamp.
+void require_increasing(std::span<const int64_t> stamps, std::span<const size_t> lines,
+                        const std::filesystem::path& file);
+
+// (n-1) / (last - first), 0 for fewer than two stamps.
+double nominal_rate_hz(std::span<const int64_t> stamps);
+
+dataset::PoseSample to_pose_sample(const Eigen::Isometry3d& pose);
+dataset::Matrix4 to_matrix4(const Eigen::Isometry3d& pose);
+
+// Size of a camera's images, from decoding its first listed image (also checks the format).
+ImageSize probe_image(const ImageJob& job);
+
+// Adds the "groundtruth" sensor and one frame per pose. `stamps` may differ from the
+// trajectory's own (ICL-NUIM, rgbd-folder map indices to time). Returns the frame count.
+uint64_t write_ground_truth(dataset::ContainerWriter& writer, uint16_t sensor_id,
+                            std::span<const int64_t> stamps, const Trajectory& trajectory);
+
+// Decodes `jobs` in parallel and adds them to the writer in order; counts frames per sensor
+// name and decoded bytes in `summary`.
+void write_images(dataset::ContainerWriter& writer, const std::vector<ImageJob>& jobs,
+                  const std::vector<std::string>& sensor_names, const ConvertOptions& options,
+                  ConvertSummary& summary);
+
+// Adds options.metadata plus the given pairs.
+void write_metadata(dataset::ContainerWriter& writer, const ConvertOptions& options,
+                    const std::vector<std::pair<std::string, std::string>>& extra);
+
+// Removes jobs whose file is missing; returns how many were removed. Used for "listed in an
+// index but not on disk", which is a warning, not an error (the EuRoC sample has four).
+size_t drop_missing_files(std::vector<ImageJob>& jobs);
+
+}  // namespace slamperf::convert
