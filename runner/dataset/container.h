@@ -79,6 +79,9 @@ class Container {
   static Container open(const std::filesystem::path& path, ReadMode mode = ReadMode::Mmap);
   // True if the file starts with the container magic (cheap; no validation).
   static bool is_container(const std::filesystem::path& path);
+  // Reads a container held in memory (fuzzing, tests); behaves like Mmap mode, with `name`
+  // standing for the file name in error messages.
+  static Container open_buffer(std::vector<uint8_t> bytes, const std::string& name);
 
   Container(Container&&) noexcept;
   Container& operator=(Container&&) noexcept;
@@ -87,6 +90,7 @@ class Container {
   const std::filesystem::path& path() const;
   uint32_t format_version() const;
   uint64_t file_size() const;
+  ReadMode mode() const;
 
   const std::vector<SensorDesc>& sensors() const;
   const SensorDesc* find_sensor(SensorType type, size_t nth = 0) const;  // nullptr if none
@@ -110,6 +114,7 @@ class Container {
 
  private:
   struct Impl;
+  friend struct ContainerAccess;  // validate.cpp reads the frame records behind the index
   explicit Container(std::unique_ptr<Impl> impl);
   std::unique_ptr<Impl> impl_;
 };

@@ -41,6 +41,7 @@ enum class PixelFormat : uint8_t {
   DepthU16 = SLAMPERF_PIXEL_DEPTH_U16,
 };
 uint32_t bytes_per_pixel(PixelFormat format);  // 3, 1, 2; 0 for None
+const char* to_string(PixelFormat format);     // "none", "rgb8", "grey8", "depth-u16"
 
 using Matrix4 = std::array<double, 16>;  // row-major
 constexpr Matrix4 kIdentity4 = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};

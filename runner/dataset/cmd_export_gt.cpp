@@ -1,0 +1,73 @@
+// `slamperf export-gt <file> -o traj.tum`: the ground-truth trajectory as TUM text,
+// "t tx ty tz qx qy qz qw", t in seconds with exactly 9 decimals (from the int64 ns, no
+// floating point), pose values in the shortest form that reads back to the same double.
+#include <boost/program_options.hpp>
+#include <cerrno>
+#include <charconv>
+#include <cstdio>
+#include <cstring>
+#include <iostream>
+
+#include "cli/command_registry.h"
+#include "common/error.h"
+#include "dataset/container.h"
+#include "dataset/tum_time.h"
+
+namespace po = boost::program_options;
+
+namespace slamperf::dataset {
+namespace {
+
+void append_double(std::string& line, double v) {
+  char buf[32];
+  auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
+  SLAMPERF_CHECK(ec == std::errc());
+  line += ' ';
+  line.append(buf, end);
+}
+
+int run_export_gt(const cli::Args& args) {
+  po::options_description options("slamperf export-gt <file> -o <traj.tum>");
+  options.add_options()("help,h", "show this help")("output,o", po::value<std::string>()->required(),
+                                                      "TUM trajectory to write")(
+      "file", po::value<std::string>()->required(), "container file");
+  po::positional_options_description positional;
+  positional.add("file", 1);
+  auto argv = cli::to_argv(args);
+  po::variables_map vm;
+  po::store(po::command_line_parser(static_cast<int>(args.size()), argv.data())
+                .options(options).positional(positional).run(), vm);
+  if (vm.count("help")) {
+    std::cout << options << "\n";
+    return 0;
+  }
+  po::notify(vm);
+  const std::string file = vm["file"].as<std::string>();
+  const std::string output = vm["output"].as<std::string>();
+
+  const Container c = Container::open(file);
+  const SensorDesc* gt = c.find_sensor(SensorType::GtTrajectory);
+  if (!gt) throw UserError(file + ": no ground-truth trajectory in this container");
+  const auto poses = c.ground_truth();
+
+  std::string text = "# ground truth '" + gt->name + "' of " + file + "\n# timestamp tx ty tz qx qy qz qw\n";
+  for (const auto& [t_ns, p] : poses) {
+    std::string line = format_tum_seconds(t_ns);
+    for (double v : p.t) append_double(line, v);
+    for (double v : p.q) append_double(line, v);
+    text += line;
+    text += '\n';
+  }
+  std::FILE* f = std::fopen(output.c_str(), "w");
+  if (!f) throw UserError(output + ": cannot create: " + std::strerror(errno));
+  const bool ok = std::fwrite(text.data(), 1, text.size(), f) == text.size();
+  if (std::fclose(f) != 0 || !ok) throw UserError(output + ": write failed: " + std::strerror(errno));
+  std::printf("%s: %zu poses of '%s' written to %s\n", file.c_str(), poses.size(), gt->name.c_str(), output.c_str());
+  return 0;
+}
+
+}  // namespace
+}  // namespace slamperf::dataset
+
+SLAMPERF_COMMAND("export-gt", "write a container's ground-truth trajectory as TUM text",
+                 slamperf::dataset::run_export_gt);

@@ -1,0 +1,70 @@
+// `slamperf validate <file>`: reads every frame and prints each check as ok or FAILED with
+// the first problem (file and offset). Exit 0 when all pass, 1 otherwise.
+#include <boost/program_options.hpp>
+#include <cstdio>
+#include <iostream>
+
+#include "cli/command_registry.h"
+#include "common/error.h"
+#include "dataset/container.h"
+
+namespace po = boost::program_options;
+
+namespace slamperf::dataset {
+namespace {
+
+void print_check(const ValidationCheck& c) {
+  std::printf("  %-14s %-6s %s\n", c.name.c_str(), c.ok ? "ok" : "FAILED", c.detail.c_str());
+}
+
+int run_validate(const cli::Args& args) {
+  po::options_description options("slamperf validate <file> [--stream]");
+  options.add_options()("help,h", "show this help")("stream", "read with pread() instead of mmap")(
+      "file", po::value<std::string>()->required(), "container file");
+  po::positional_options_description positional;
+  positional.add("file", 1);
+  auto argv = cli::to_argv(args);
+  po::variables_map vm;
+  po::store(po::command_line_parser(static_cast<int>(args.size()), argv.data())
+                .options(options).positional(positional).run(), vm);
+  if (vm.count("help")) {
+    std::cout << options << "\n";
+    return 0;
+  }
+  po::notify(vm);
+  const std::string file = vm["file"].as<std::string>();
+
+  std::printf("%s:\n", file.c_str());
+  std::vector<ValidationCheck> checks;
+  try {
+    const Container c = Container::open(file, vm.count("stream") ? ReadMode::Stream : ReadMode::Mmap);
+    checks = validate(c);
+  } catch (const UserError& e) {
+    print_check({"structure", false, e.what()});
+    std::fflush(stdout);
+    throw;  // and one line on stderr, exit 1
+  }
+  size_t failed = 0;
+  for (const ValidationCheck& c : checks) {
+    print_check(c);
+    failed += c.ok ? 0 : 1;
+  }
+  if (failed) {
+    std::printf("FAILED: %zu of %zu checks\n", failed, checks.size());
+    std::fflush(stdout);
+    for (const ValidationCheck& c : checks)
+      if (!c.ok) {
+        std::fprintf(stderr, "slamperf validate: error: %s: %s\n", c.name.c_str(), c.detail.c_str());
+        break;
+      }
+    return 1;
+  }
+  std::printf("ok: all %zu checks passed\n", checks.size());
+  return 0;
+}
+
+}  // namespace
+}  // namespace slamperf::dataset
+
+SLAMPERF_COMMAND("validate", "read every frame of a container and check index, CRCs, ordering, sizes",
+                 slamperf::dataset::run_validate);
