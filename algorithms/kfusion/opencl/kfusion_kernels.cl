@@ -1,0 +1,345 @@
+// KinectFusion kernels, OpenCL C 1.1/1.2 (PoCL, Mali-T628, NVIDIA). Buffers only; float3
+// data packed as 3 floats (vload3/vstore3); every bounds check is written so NaN fails it.
+// The CPU counterparts are in cpu/cpu_backend.cpp and cpu/tsdf_sampling.h.
+
+// No fused multiply-add: keeps results within rounding of the CPU back-end (same association).
+#pragma OPENCL FP_CONTRACT OFF
+
+typedef struct { float4 r[4]; } Mat4;  // row-major rigid or projective transform
+
+#define TSDF_SCALE 32766.0f
+#define INVALID_NORMAL -2.0f
+#define BILATERAL_DELTA 0.1f
+#define BILATERAL_RADIUS 2
+#define DIST_THRESHOLD 0.1f
+#define NORMAL_THRESHOLD 0.8f
+#define MAX_WEIGHT 100
+#define NEAR_PLANE 0.4f
+#define FAR_PLANE 4.0f
+#define REDUCTION_SIZE 32
+
+inline float3 mat_transform(const Mat4 m, const float3 p) {
+  return (float3)(dot(m.r[0].xyz, p) + m.r[0].w, dot(m.r[1].xyz, p) + m.r[1].w,
+                  dot(m.r[2].xyz, p) + m.r[2].w);
+}
+inline float3 mat_rotate(const Mat4 m, const float3 p) {
+  return (float3)(dot(m.r[0].xyz, p), dot(m.r[1].xyz, p), dot(m.r[2].xyz, p));
+}
+// Explicit arithmetic (no fused dot) where the CPU code must be matched closely.
+inline float3 xform(const Mat4 m, const float3 p) {
+  return (float3)(m.r[0].x * p.x + m.r[0].y * p.y + m.r[0].z * p.z + m.r[0].w,
+                  m.r[1].x * p.x + m.r[1].y * p.y + m.r[1].z * p.z + m.r[1].w,
+                  m.r[2].x * p.x + m.r[2].y * p.y + m.r[2].z * p.z + m.r[2].w);
+}
+inline float3 rot(const Mat4 m, const float3 p) {
+  return (float3)(m.r[0].x * p.x + m.r[0].y * p.y + m.r[0].z * p.z,
+                  m.r[1].x * p.x + m.r[1].y * p.y + m.r[1].z * p.z,
+                  m.r[2].x * p.x + m.r[2].y * p.y + m.r[2].z * p.z);
+}
+
+__kernel void init_volume(__global short2* volume, const uint count) {
+  const uint i = get_global_id(0);
+  if (i < count) volume[i] = (short2)((short)TSDF_SCALE, 0);
+}
+
+// Depth to metres (every ratio-th raw pixel) with the sensor's scale.
+__kernel void depth_to_metres(__global float* out, const uint2 size, __global const ushort* raw,
+                              const uint raw_stride, const int ratio, const float metres_per_unit) {
+  const uint x = get_global_id(0), y = get_global_id(1);
+  if (x >= size.x || y >= size.y) return;
+  out[x + y * size.x] = (float)raw[x * ratio + y * ratio * raw_stride] * metres_per_unit;
+}
+
+__kernel void bilateral_filter(__global float* out, __global const float* in, const uint2 size,
+                               __constant float* gaussian) {
+  const int x = get_global_id(0), y = get_global_id(1);
+  const int W = size.x, H = size.y;
+  if (x >= W || y >= H) return;
+  const float c = in[x + y * W];
+  if (!(c > 0)) {
+    out[x + y * W] = 0;
+    return;
+  }
+  const float inv_2ed2 = 1.0f / (2 * BILATERAL_DELTA * BILATERAL_DELTA);
+  float sum = 0, t = 0;
+  for (int dy = -BILATERAL_RADIUS; dy <= BILATERAL_RADIUS; ++dy) {
+    const int yy = clamp(y + dy, 0, H - 1);
+    const float gy = gaussian[dy + BILATERAL_RADIUS];
+    for (int dx = -BILATERAL_RADIUS; dx <= BILATERAL_RADIUS; ++dx) {
+      const float v = in[clamp(x + dx, 0, W - 1) + yy * W];
+      if (v > 0) {
+        const float d = v - c;
+        const float w = gy * gaussian[dx + BILATERAL_RADIUS] * exp(-d * d * inv_2ed2);
+        sum += w * v;
+        t += w;
+      }
+    }
+  }
+  out[x + y * W] = sum / t;
+}
+
+__kernel void half_sample(__global float* out, const uint2 size, __global const float* in) {
+  const uint x = get_global_id(0), y = get_global_id(1);
+  if (x >= size.x || y >= size.y) return;
+  const uint inW = 2 * size.x;
+  const uint b = 2 * x + 2 * y * inW;
+  const float c = in[b];
+  const float v[4] = {in[b], in[b + 1], in[b + inW], in[b + inW + 1]};
+  float sum = 0, n = 0;
+  for (int i = 0; i < 4; ++i)
+    if (v[i] > 0 && fabs(v[i] - c) < 3 * BILATERAL_DELTA) {
+      sum += v[i];
+      n += 1;
+    }
+  out[x + y * size.x] = c > 0 ? sum / n : 0.0f;
+}
+
+__kernel void depth_to_vertex(__global float* vertex, const uint2 size, __global const float* depth,
+                              const float4 k /* fx fy cx cy */) {
+  const uint x = get_global_id(0), y = get_global_id(1);
+  if (x >= size.x || y >= size.y) return;
+  const float z = depth[x + y * size.x];
+  const float3 v = z > 0 ? (float3)(z * ((float)x - k.z) / k.x, z * ((float)y - k.w) / k.y, z)
+                         : (float3)(0, 0, 0);
+  vstore3(v, x + y * size.x, vertex);
+}
+
+__kernel void vertex_to_normal(__global float* normal, const uint2 size, __global const float* vertex) {
+  const int x = get_global_id(0), y = get_global_id(1);
+  const int W = size.x, H = size.y;
+  if (x >= W || y >= H) return;
+  const float3 c = vload3(x + y * W, vertex);
+  const float3 l = vload3(max(x - 1, 0) + y * W, vertex);
+  const float3 r = vload3(min(x + 1, W - 1) + y * W, vertex);
+  const float3 u = vload3(x + max(y - 1, 0) * W, vertex);
+  const float3 d = vload3(x + min(y + 1, H - 1) * W, vertex);
+  if (!(c.z > 0 && l.z > 0 && r.z > 0 && u.z > 0 && d.z > 0)) {
+    vstore3((float3)(INVALID_NORMAL, 0, 0), x + y * W, normal);
+    return;
+  }
+  const float3 dyv = d - u, dxv = r - l;
+  const float3 n = (float3)(dyv.y * dxv.z - dyv.z * dxv.y, dyv.z * dxv.x - dyv.x * dxv.z,
+                            dyv.x * dxv.y - dyv.y * dxv.x);
+  const float len = sqrt(n.x * n.x + n.y * n.y + n.z * n.z);
+  vstore3(len > 0 ? n * (1.0f / len) : (float3)(INVALID_NORMAL, 0, 0), x + y * W, normal);
+}
+
+// ICP association and its reduction in one pass: each work-item sums the 32 values over a
+// strided set of pixels into private registers (no local memory, no barriers, so PoCL keeps
+// its fast work-group method); the host adds the per-item partial sums in double.
+__kernel void track_reduce(__global float* partial, const uint2 size, __global const float* in_vertex,
+                           __global const float* in_normal, const uint2 ref_size,
+                           __global const float* ref_vertex, __global const float* ref_normal,
+                           const Mat4 pose, const Mat4 view) {
+  const uint gid = get_global_id(0), items = get_global_size(0);
+  const uint n = size.x * size.y;
+  float s[REDUCTION_SIZE];
+  for (int i = 0; i < REDUCTION_SIZE; ++i) s[i] = 0;
+  for (uint p = gid; p < n; p += items) {
+    const float3 nin = vload3(p, in_normal);
+    if (nin.x == INVALID_NORMAL) {
+      s[31] += 1;
+      continue;
+    }
+    const float3 pv = xform(pose, vload3(p, in_vertex));
+    const float3 pp = xform(view, pv);
+    const float u = pp.x / pp.z, v = pp.y / pp.z;
+    if (!(pp.z > 0 && u >= 0 && u <= (float)(ref_size.x - 1) && v >= 0 && v <= (float)(ref_size.y - 1))) {
+      s[31] += 1;
+      continue;
+    }
+    const uint q = (uint)(u + 0.5f) + (uint)(v + 0.5f) * ref_size.x;
+    const float3 rn = vload3(q, ref_normal);
+    if (rn.x == INVALID_NORMAL) {
+      s[31] += 1;
+      continue;
+    }
+    const float3 diff = vload3(q, ref_vertex) - pv;
+    if (!(sqrt(diff.x * diff.x + diff.y * diff.y + diff.z * diff.z) <= DIST_THRESHOLD)) {
+      s[29] += 1;
+      continue;
+    }
+    const float3 pn = rot(pose, nin);
+    if (!(pn.x * rn.x + pn.y * rn.y + pn.z * rn.z >= NORMAL_THRESHOLD)) {
+      s[30] += 1;
+      continue;
+    }
+    const float e = rn.x * diff.x + rn.y * diff.y + rn.z * diff.z;
+    const float J[6] = {rn.x, rn.y, rn.z, pv.y * rn.z - pv.z * rn.y, pv.z * rn.x - pv.x * rn.z,
+                        pv.x * rn.y - pv.y * rn.x};
+    s[0] += e * e;
+    int k = 7;
+    for (int i = 0; i < 6; ++i) {
+      s[1 + i] += J[i] * e;
+      for (int j = i; j < 6; ++j) s[k++] += J[i] * J[j];
+    }
+    s[28] += 1;
+  }
+  for (int i = 0; i < REDUCTION_SIZE; ++i) partial[gid * REDUCTION_SIZE + i] = s[i];
+}
+
+// Narrows [lo, hi] to the t where c0 + c1 t >= 0 (see frustum_range in tsdf_sampling.h).
+inline void clip_linear(const float c0, const float c1, float* lo, float* hi) {
+  if (c1 > 0) *lo = fmax(*lo, -c0 / c1);
+  else if (c1 < 0) *hi = fmin(*hi, -c0 / c1);
+  else if (!(c0 >= 0)) { *hi = -1; *lo = 1; }
+}
+
+// One work-item per (x, y) column of voxels, marching z; the column is clipped to the camera
+// frustum analytically so voxels that cannot project into the image are never read.
+__kernel void integrate(__global short2* volume, const uint4 res, const float4 dim,
+                        __global const float* depth, const uint2 size, const Mat4 inv_pose,
+                        const float4 k, const float mu, const float zfar) {
+  const uint x = get_global_id(0), y = get_global_id(1);
+  if (x >= res.x || y >= res.y) return;
+  const float vx = dim.x / res.x, vy = dim.y / res.y, vz = dim.z / res.z;
+  const float3 a = xform(inv_pose, (float3)(((float)x + 0.5f) * vx, ((float)y + 0.5f) * vy, 0.5f * vz));
+  const float3 b = rot(inv_pose, (float3)(0, 0, vz));
+  const float W = (float)size.x, H = (float)size.y;
+  float lo = 0, hi = (float)(res.z - 1);
+  clip_linear(a.z - 1e-4f, b.z, &lo, &hi);
+  clip_linear(zfar - a.z, -b.z, &lo, &hi);
+  clip_linear(k.x * a.x + (k.z + 0.5f) * a.z, k.x * b.x + (k.z + 0.5f) * b.z, &lo, &hi);
+  clip_linear((W - k.z - 0.5f) * a.z - k.x * a.x, (W - k.z - 0.5f) * b.z - k.x * b.x, &lo, &hi);
+  clip_linear(k.y * a.y + (k.w + 0.5f) * a.z, k.y * b.y + (k.w + 0.5f) * b.z, &lo, &hi);
+  clip_linear((H - k.w - 0.5f) * a.z - k.y * a.y, (H - k.w - 0.5f) * b.z - k.y * b.y, &lo, &hi);
+  if (!(lo <= hi)) return;
+  const int first = max(0, (int)floor(lo) - 1), last = min((int)res.z - 1, (int)ceil(hi) + 1);
+  const float inv_mu = 1.0f / mu;
+  for (int z = first; z <= last; ++z) {
+    const float3 p = a + b * (float)z;
+    if (!(p.z >= 1e-4f)) continue;
+    const float iz = 1.0f / p.z;
+    const float fu = k.x * p.x * iz + k.z + 0.5f, fv = k.y * p.y * iz + k.w + 0.5f;
+    if (!(fu >= 0 && fu < W && fv >= 0 && fv < H)) continue;
+    const float d = depth[(uint)fu + (uint)fv * size.x];
+    if (!(d > 0)) continue;
+    const float ux = p.x * iz, uy = p.y * iz;
+    const float diff = (d - p.z) * sqrt(1 + ux * ux + uy * uy);
+    if (!(diff > -mu)) continue;
+    const float sdf = fmin(1.0f, diff * inv_mu);
+    const uint idx = x + res.x * (y + res.y * (uint)z);
+    const short2 v = volume[idx];
+    const float w = (float)v.y;
+    const float tsdf = clamp((w * ((float)v.x * (1.0f / TSDF_SCALE)) + sdf) / (w + 1), -1.0f, 1.0f);
+    volume[idx] = (short2)((short)(tsdf * TSDF_SCALE), (short)min((int)v.y + 1, MAX_WEIGHT));
+  }
+}
+
+inline float vox(__global const short2* v, const uint4 res, const int x, const int y, const int z) {
+  return (float)v[x + res.x * (y + res.y * z)].x * (1.0f / TSDF_SCALE);
+}
+
+inline float interp(__global const short2* v, const uint4 res, const float4 dim, const float3 pos) {
+  const float sx = pos.x * (float)res.x / dim.x - 0.5f;
+  const float sy = pos.y * (float)res.y / dim.y - 0.5f;
+  const float sz = pos.z * (float)res.z / dim.z - 0.5f;
+  const float bx = floor(sx), by = floor(sy), bz = floor(sz);
+  const float fx = sx - bx, fy = sy - by, fz = sz - bz;
+  const int X = res.x - 1, Y = res.y - 1, Z = res.z - 1;
+  const int x0 = clamp((int)bx, 0, X), y0 = clamp((int)by, 0, Y), z0 = clamp((int)bz, 0, Z);
+  const int x1 = clamp((int)bx + 1, 0, X), y1 = clamp((int)by + 1, 0, Y), z1 = clamp((int)bz + 1, 0, Z);
+  const float c00 = vox(v, res, x0, y0, z0) * (1 - fx) + vox(v, res, x1, y0, z0) * fx;
+  const float c10 = vox(v, res, x0, y1, z0) * (1 - fx) + vox(v, res, x1, y1, z0) * fx;
+  const float c01 = vox(v, res, x0, y0, z1) * (1 - fx) + vox(v, res, x1, y0, z1) * fx;
+  const float c11 = vox(v, res, x0, y1, z1) * (1 - fx) + vox(v, res, x1, y1, z1) * fx;
+  const float c0 = c00 * (1 - fy) + c10 * fy;
+  const float c1 = c01 * (1 - fy) + c11 * fy;
+  return c0 * (1 - fz) + c1 * fz;
+}
+
+inline bool nearest_is_empty(__global const short2* v, const uint4 res, const float4 dim, const float3 pos) {
+  const int x = clamp((int)(pos.x * (float)res.x / dim.x), 0, (int)res.x - 1);
+  const int y = clamp((int)(pos.y * (float)res.y / dim.y), 0, (int)res.y - 1);
+  const int z = clamp((int)(pos.z * (float)res.z / dim.z), 0, (int)res.z - 1);
+  return v[x + res.x * (y + res.y * z)].x == (short)TSDF_SCALE;
+}
+
+inline float march_ray(__global const short2* v, const uint4 res, const float4 dim, const float3 origin,
+                       const float3 dir, const float tnear, const float tfar, const float step,
+                       const float largestep) {
+  float t = tnear;
+  float f_t = interp(v, res, dim, origin + dir * t);
+  if (!(f_t > 0)) return -1;
+  float stepsize = largestep;
+  float t_prev = t;
+  bool prev_exact = true;
+  for (t += stepsize; t < tfar; t += stepsize) {
+    const float3 pos = origin + dir * t;
+    if (stepsize == largestep && nearest_is_empty(v, res, dim, pos)) {
+      t_prev = t;
+      prev_exact = false;
+      continue;
+    }
+    const float f_tt = interp(v, res, dim, pos);
+    if (f_tt < 0) {
+      if (!prev_exact) {
+        t = t_prev;
+        f_t = interp(v, res, dim, origin + dir * t);
+        if (!(f_t > 0)) return t;
+        prev_exact = true;
+        stepsize = step;
+        continue;
+      }
+      return t + stepsize * f_tt / (f_t - f_tt);
+    }
+    stepsize = f_tt < 0.8f ? step : largestep;
+    f_t = f_tt;
+    t_prev = t;
+    prev_exact = true;
+  }
+  return -1;
+}
+
+__kernel void raycast(__global float* ref_vertex, __global float* ref_normal, const uint2 size,
+                      __global const short2* volume, const uint4 res, const float4 dim,
+                      const Mat4 pose, const float4 k, const float step, const float largestep) {
+  const uint x = get_global_id(0), y = get_global_id(1);
+  if (x >= size.x || y >= size.y) return;
+  const uint p = x + y * size.x;
+  float3 dir = rot(pose, (float3)(((float)x - k.z) / k.x, ((float)y - k.w) / k.y, 1));
+  dir = dir * (1.0f / sqrt(dir.x * dir.x + dir.y * dir.y + dir.z * dir.z));
+  const float3 origin = (float3)(pose.r[0].w, pose.r[1].w, pose.r[2].w);
+  float tmin = NEAR_PLANE, tmax = FAR_PLANE;
+  const float o[3] = {origin.x, origin.y, origin.z}, d[3] = {dir.x, dir.y, dir.z};
+  const float D[3] = {dim.x, dim.y, dim.z};
+  for (int a = 0; a < 3; ++a) {
+    const float inv = 1.0f / d[a];
+    const float t0 = (0 - o[a]) * inv, t1 = (D[a] - o[a]) * inv;
+    tmin = fmax(tmin, fmin(t0, t1));
+    tmax = fmin(tmax, fmax(t0, t1));
+  }
+  float t = -1;
+  if (tmin < tmax) t = march_ray(volume, res, dim, origin, dir, tmin, tmax, step, largestep);
+  if (t > 0) {
+    const float3 hit = origin + dir * t;
+    const float hx = dim.x / res.x, hy = dim.y / res.y, hz = dim.z / res.z;
+    const float3 g = (float3)(
+        interp(volume, res, dim, hit + (float3)(hx, 0, 0)) - interp(volume, res, dim, hit - (float3)(hx, 0, 0)),
+        interp(volume, res, dim, hit + (float3)(0, hy, 0)) - interp(volume, res, dim, hit - (float3)(0, hy, 0)),
+        interp(volume, res, dim, hit + (float3)(0, 0, hz)) - interp(volume, res, dim, hit - (float3)(0, 0, hz)));
+    const float len = sqrt(g.x * g.x + g.y * g.y + g.z * g.z);
+    vstore3(hit, p, ref_vertex);
+    vstore3(len > 0 ? g * (1.0f / len) : (float3)(INVALID_NORMAL, 0, 0), p, ref_normal);
+  } else {
+    vstore3((float3)(0, 0, 0), p, ref_vertex);
+    vstore3((float3)(INVALID_NORMAL, 0, 0), p, ref_normal);
+  }
+}
+
+__kernel void render_shaded(__global uchar* rgb, const uint count, __global const float* ref_vertex,
+                            __global const float* ref_normal) {
+  const uint p = get_global_id(0);
+  if (p >= count) return;
+  const float3 n = vload3(p, ref_normal);
+  uchar c = 0;
+  if (n.x != INVALID_NORMAL) {
+    float3 l = (float3)(1, 1, -1) - vload3(p, ref_vertex);
+    l = l * (1.0f / sqrt(l.x * l.x + l.y * l.y + l.z * l.z));
+    const float diffuse = fmax(n.x * l.x + n.y * l.y + n.z * l.z, 0.0f);
+    c = (uchar)(clamp(diffuse + 0.1f, 0.0f, 1.0f) * 255.0f);
+  }
+  rgb[3 * p] = c;
+  rgb[3 * p + 1] = c;
+  rgb[3 * p + 2] = c;
+}

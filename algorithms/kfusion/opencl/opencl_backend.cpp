@@ -1,0 +1,261 @@
+#include "opencl_backend.h"
+
+#include "kfusion_kernels_source.h"  // generated: kKfusionKernelsSource
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+namespace slamperf::kfusion {
+
+namespace {
+
+template <class T>
+void set_arg(cl_kernel k, cl_uint i, const T& v) {
+  cl::check(clSetKernelArg(k, i, sizeof(T), &v), "clSetKernelArg");
+}
+template <class... T>
+void set_args(cl_kernel k, const T&... v) {
+  cl_uint i = 0;
+  (set_arg(k, i++, v), ...);
+}
+cl_uint2 u2(ImageSize s) { return {{static_cast<cl_uint>(s.width), static_cast<cl_uint>(s.height)}}; }
+cl_float4 f4(const Intrinsics& k) { return {{k.fx, k.fy, k.cx, k.cy}}; }
+
+}  // namespace
+
+OpenclBackend::OpenclBackend(const BackendSetup& setup, const cl::DeviceChoice& choice,
+                             std::function<void(int64_t)> gpu_memory)
+    : setup_(setup), device_(cl::select_device(choice)), gpu_memory_(std::move(gpu_memory)) {
+  rt_ = std::make_unique<cl::Runtime>(device_, kKfusionKernelsSource);
+  startup_.build_seconds = rt_->build_seconds();
+  size_[0] = setup.compute;
+  for (int l = 1; l < kPyramidLevels; ++l) size_[l] = size_[l - 1].half();
+  const size_t n0 = size_[0].pixels();
+  raw_ = buffer(setup.input.pixels() * sizeof(uint16_t));
+  metres_ = buffer(n0 * sizeof(float));
+  gaussian_ = buffer((2 * kBilateralRadius + 1) * sizeof(float));
+  for (int l = 0; l < kPyramidLevels; ++l) {
+    depth_[l] = buffer(size_[l].pixels() * sizeof(float));
+    vertex_[l] = buffer(size_[l].pixels() * 3 * sizeof(float));
+    normal_[l] = buffer(size_[l].pixels() * 3 * sizeof(float));
+  }
+  ref_vertex_ = buffer(n0 * 3 * sizeof(float));
+  ref_normal_ = buffer(n0 * 3 * sizeof(float));
+  volume_ = buffer(setup.volume.voxels() * sizeof(Voxel));
+  partial_ = buffer(reduce_items_ * Reduction::kSize * sizeof(float));
+  rgb_ = buffer(n0 * 3);
+  partial_host_.resize(reduce_items_ * Reduction::kSize);
+
+  k_init_volume_ = rt_->create_kernel("init_volume");
+  k_depth_to_metres_ = rt_->create_kernel("depth_to_metres");
+  k_bilateral_ = rt_->create_kernel("bilateral_filter");
+  k_half_sample_ = rt_->create_kernel("half_sample");
+  k_depth_to_vertex_ = rt_->create_kernel("depth_to_vertex");
+  k_vertex_to_normal_ = rt_->create_kernel("vertex_to_normal");
+  k_track_reduce_ = rt_->create_kernel("track_reduce");
+  k_integrate_ = rt_->create_kernel("integrate");
+  k_raycast_ = rt_->create_kernel("raycast");
+  k_render_ = rt_->create_kernel("render_shaded");
+
+  // Work-group sizes within what the device (and each kernel) allows, e.g. 256 on Mali.
+  size_t max_wg = 0;
+  cl::check(clGetDeviceInfo(rt_->device(), CL_DEVICE_MAX_WORK_GROUP_SIZE, sizeof(max_wg), &max_wg, nullptr),
+            "CL_DEVICE_MAX_WORK_GROUP_SIZE");
+  for (cl_kernel k : {k_bilateral_, k_integrate_, k_raycast_, k_track_reduce_}) {
+    size_t wg = 0;
+    cl::check(clGetKernelWorkGroupInfo(k, rt_->device(), CL_KERNEL_WORK_GROUP_SIZE, sizeof(wg), &wg, nullptr),
+              "CL_KERNEL_WORK_GROUP_SIZE");
+    max_wg = std::min(max_wg, wg);
+  }
+  while (local2d_[0] * local2d_[1] > max_wg && local2d_[1] > 1) local2d_[1] /= 2;
+  while (local2d_[0] * local2d_[1] > max_wg && local2d_[0] > 1) local2d_[0] /= 2;
+  reduce_local_ = std::min(reduce_local_, max_wg);
+
+  float g[2 * kBilateralRadius + 1];
+  for (int i = 0; i <= 2 * kBilateralRadius; ++i) {
+    const float x = static_cast<float>(i - kBilateralRadius);
+    g[i] = std::exp(-(x * x) / (2 * 4.0f * 4.0f));
+  }
+  cl::check(clEnqueueWriteBuffer(rt_->queue(), gaussian_, CL_TRUE, 0, sizeof(g), g, 0, nullptr, nullptr),
+            "write gaussian");
+  warm_up();
+  init_volume();
+  finish();
+}
+
+OpenclBackend::~OpenclBackend() {
+  for (cl_kernel k : {k_init_volume_, k_depth_to_metres_, k_bilateral_, k_half_sample_, k_depth_to_vertex_,
+                      k_vertex_to_normal_, k_track_reduce_, k_integrate_, k_raycast_, k_render_})
+    if (k) clReleaseKernel(k);
+  for (auto& [m, bytes] : buffers_) {
+    clReleaseMemObject(m);
+    gpu_memory_(-static_cast<int64_t>(bytes));
+  }
+}
+
+cl_mem OpenclBackend::buffer(size_t bytes) {
+  cl_mem m = rt_->create_buffer(bytes);
+  buffers_.emplace_back(m, bytes);
+  gpu_memory_(static_cast<int64_t>(bytes));
+  return m;
+}
+
+void OpenclBackend::run2d(cl_kernel k, size_t w, size_t h) {
+  const size_t global[2] = {cl::padded(w, local2d_[0]), cl::padded(h, local2d_[1])};
+  cl::check(clEnqueueNDRangeKernel(rt_->queue(), k, 2, nullptr, global, local2d_, 0, nullptr, nullptr),
+            "clEnqueueNDRangeKernel");
+}
+
+void OpenclBackend::run1d(cl_kernel k, size_t n, size_t local) {
+  const size_t global = cl::padded(n, local);
+  cl::check(clEnqueueNDRangeKernel(rt_->queue(), k, 1, nullptr, &global, &local, 0, nullptr, nullptr),
+            "clEnqueueNDRangeKernel");
+}
+
+void OpenclBackend::finish() { cl::check(clFinish(rt_->queue()), "clFinish"); }
+
+void OpenclBackend::init_volume() {
+  const cl_uint count = static_cast<cl_uint>(setup_.volume.voxels());
+  set_args(k_init_volume_, volume_, count);
+  run1d(k_init_volume_, count, 64);
+}
+
+void OpenclBackend::warm_up() {
+  // One pass of every kernel on an empty frame, so that PoCL's per-local-size compilation
+  // (or a GPU driver's lazy JIT) happens here and not in the first timed frame.
+  const auto t0 = std::chrono::steady_clock::now();
+  std::vector<uint16_t> zero(setup_.input.pixels(), 0);
+  init_volume();
+  preprocess(zero.data(), static_cast<size_t>(setup_.input.width), 0.001f);
+  build_pyramid();
+  Mat4f id{};
+  id.m[0] = id.m[5] = id.m[10] = id.m[15] = 1;
+  Reduction red{};
+  for (int l = 0; l < kPyramidLevels; ++l) track(l, id, id, red);
+  integrate(id);
+  raycast(id);
+  std::vector<uint8_t> rgb(size_[0].pixels() * 3);
+  render(rgb.data());
+  finish();
+  startup_.first_launch_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+void OpenclBackend::preprocess(const uint16_t* raw, size_t stride, float metres_per_unit) {
+  const int r = setup_.ratio;
+  uint16_t max_raw = 0;
+  for (int y = 0; y < size_[0].height; ++y) {
+    const uint16_t* row = raw + static_cast<size_t>(y * r) * stride;
+    for (int x = 0; x < size_[0].width; ++x) max_raw = std::max(max_raw, row[x * r]);
+  }
+  max_depth_ = static_cast<float>(max_raw) * metres_per_unit;
+  const size_t bytes = (static_cast<size_t>(setup_.input.height - 1) * stride +
+                        static_cast<size_t>(setup_.input.width)) * sizeof(uint16_t);
+  cl::check(clEnqueueWriteBuffer(rt_->queue(), raw_, CL_TRUE, 0, bytes, raw, 0, nullptr, nullptr), "write depth");
+  set_args(k_depth_to_metres_, metres_, u2(size_[0]), raw_, static_cast<cl_uint>(stride), static_cast<cl_int>(r),
+           metres_per_unit);
+  run2d(k_depth_to_metres_, static_cast<size_t>(size_[0].width), static_cast<size_t>(size_[0].height));
+  set_args(k_bilateral_, depth_[0], metres_, u2(size_[0]), gaussian_);
+  run2d(k_bilateral_, static_cast<size_t>(size_[0].width), static_cast<size_t>(size_[0].height));
+}
+
+void OpenclBackend::build_pyramid() {
+  for (int l = 1; l < kPyramidLevels; ++l) {
+    set_args(k_half_sample_, depth_[l], u2(size_[l]), depth_[l - 1]);
+    run2d(k_half_sample_, static_cast<size_t>(size_[l].width), static_cast<size_t>(size_[l].height));
+  }
+  for (int l = 0; l < kPyramidLevels; ++l) {
+    const size_t w = static_cast<size_t>(size_[l].width), h = static_cast<size_t>(size_[l].height);
+    set_args(k_depth_to_vertex_, vertex_[l], u2(size_[l]), depth_[l], f4(setup_.k[l]));
+    run2d(k_depth_to_vertex_, w, h);
+    set_args(k_vertex_to_normal_, normal_[l], u2(size_[l]), vertex_[l]);
+    run2d(k_vertex_to_normal_, w, h);
+  }
+}
+
+void OpenclBackend::track(int level, const Mat4f& pose, const Mat4f& view, Reduction& out) {
+  set_args(k_track_reduce_, partial_, u2(size_[level]), vertex_[level], normal_[level], u2(size_[0]),
+           ref_vertex_, ref_normal_, pose, view);
+  run1d(k_track_reduce_, reduce_items_, reduce_local_);
+  cl::check(clEnqueueReadBuffer(rt_->queue(), partial_, CL_TRUE, 0, partial_host_.size() * sizeof(float),
+                                partial_host_.data(), 0, nullptr, nullptr),
+            "read reduction");
+  for (double& s : out.sums) s = 0;
+  for (size_t i = 0; i < reduce_items_; ++i)
+    for (int j = 0; j < Reduction::kSize; ++j)
+      out.sums[j] += partial_host_[i * Reduction::kSize + static_cast<size_t>(j)];
+}
+
+void OpenclBackend::integrate(const Mat4f& pose) {
+  const Mat4f inv = [&] {  // rigid inverse, as in cpu/vec3.h
+    const float* r = pose.m;
+    Mat4f o{};
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) o.m[i * 4 + j] = r[j * 4 + i];
+    for (int i = 0; i < 3; ++i)
+      o.m[i * 4 + 3] = -(o.m[i * 4 + 0] * r[3] + o.m[i * 4 + 1] * r[7] + o.m[i * 4 + 2] * r[11]);
+    o.m[15] = 1;
+    return o;
+  }();
+  const VolumeShape& v = setup_.volume;
+  const cl_uint4 res = {{static_cast<cl_uint>(v.res[0]), static_cast<cl_uint>(v.res[1]),
+                         static_cast<cl_uint>(v.res[2]), 0}};
+  const cl_float4 dim = {{v.dim[0], v.dim[1], v.dim[2], 0}};
+  set_args(k_integrate_, volume_, res, dim, depth_[0], u2(size_[0]), inv, f4(setup_.k[0]), setup_.mu,
+           max_depth_ + setup_.mu);
+  run2d(k_integrate_, static_cast<size_t>(v.res[0]), static_cast<size_t>(v.res[1]));
+}
+
+void OpenclBackend::raycast(const Mat4f& pose) {
+  const VolumeShape& v = setup_.volume;
+  const cl_uint4 res = {{static_cast<cl_uint>(v.res[0]), static_cast<cl_uint>(v.res[1]),
+                         static_cast<cl_uint>(v.res[2]), 0}};
+  const cl_float4 dim = {{v.dim[0], v.dim[1], v.dim[2], 0}};
+  const float step = std::min({v.dim[0], v.dim[1], v.dim[2]}) / static_cast<float>(std::max({v.res[0], v.res[1], v.res[2]}));
+  const float largestep = 0.75f * setup_.mu;
+  set_args(k_raycast_, ref_vertex_, ref_normal_, u2(size_[0]), volume_, res, dim, pose, f4(setup_.k[0]), step,
+           largestep);
+  run2d(k_raycast_, static_cast<size_t>(size_[0].width), static_cast<size_t>(size_[0].height));
+}
+
+void OpenclBackend::render(uint8_t* rgb) {
+  const cl_uint n = static_cast<cl_uint>(size_[0].pixels());
+  set_args(k_render_, rgb_, n, ref_vertex_, ref_normal_);
+  run1d(k_render_, n, 64);
+  cl::check(clEnqueueReadBuffer(rt_->queue(), rgb_, CL_TRUE, 0, static_cast<size_t>(n) * 3, rgb, 0, nullptr, nullptr),
+            "read rendering");
+}
+
+void OpenclBackend::read_volume(Voxel* out) {
+  cl::check(clEnqueueReadBuffer(rt_->queue(), volume_, CL_TRUE, 0, setup_.volume.voxels() * sizeof(Voxel), out, 0,
+                                nullptr, nullptr),
+            "read volume");
+}
+
+void OpenclBackend::write_volume(const Voxel* in) {
+  cl::check(clEnqueueWriteBuffer(rt_->queue(), volume_, CL_TRUE, 0, setup_.volume.voxels() * sizeof(Voxel), in, 0,
+                                 nullptr, nullptr),
+            "write volume");
+}
+
+void OpenclBackend::read_map(MapKind kind, int level, float* out) {
+  cl_mem m = nullptr;
+  size_t n = size_[level].pixels();
+  switch (kind) {
+    case MapKind::kFilteredDepth: m = depth_[0]; n = size_[0].pixels(); break;
+    case MapKind::kDepth: m = depth_[level]; break;
+    case MapKind::kVertex: m = vertex_[level]; n *= 3; break;
+    case MapKind::kNormal: m = normal_[level]; n *= 3; break;
+    case MapKind::kRaycastVertex: m = ref_vertex_; n = size_[0].pixels() * 3; break;
+    case MapKind::kRaycastNormal: m = ref_normal_; n = size_[0].pixels() * 3; break;
+  }
+  cl::check(clEnqueueReadBuffer(rt_->queue(), m, CL_TRUE, 0, n * sizeof(float), out, 0, nullptr, nullptr), "read map");
+}
+
+void OpenclBackend::write_reference(const float* vertex, const float* normal) {
+  const size_t bytes = size_[0].pixels() * 3 * sizeof(float);
+  cl::check(clEnqueueWriteBuffer(rt_->queue(), ref_vertex_, CL_TRUE, 0, bytes, vertex, 0, nullptr, nullptr), "write");
+  cl::check(clEnqueueWriteBuffer(rt_->queue(), ref_normal_, CL_TRUE, 0, bytes, normal, 0, nullptr, nullptr), "write");
+}
+
+}  // namespace slamperf::kfusion

@@ -1,0 +1,67 @@
+// The OpenCL back-end: the kernels of kfusion_kernels.cl on buffers, built and warmed up once
+// at construction so compilation and first-launch costs stay out of the frame timing.
+#pragma once
+
+#include "backend.h"
+#include "cl_runtime.h"
+
+#include <functional>
+#include <memory>
+#include <vector>
+
+namespace slamperf::kfusion {
+
+struct OpenclStartup {
+  double build_seconds = 0;         // clBuildProgram
+  double first_launch_seconds = 0;  // warm-up of every kernel (PoCL compiles per local size)
+};
+
+class OpenclBackend final : public Backend {
+ public:
+  // `gpu_memory` receives +bytes for every device allocation and -bytes when released.
+  OpenclBackend(const BackendSetup& setup, const cl::DeviceChoice& choice,
+                std::function<void(int64_t)> gpu_memory);
+  ~OpenclBackend() override;
+  std::string describe() const override { return "OpenCL " + device_.description; }
+  const OpenclStartup& startup() const { return startup_; }
+
+  void preprocess(const uint16_t* raw, size_t stride, float metres_per_unit) override;
+  void build_pyramid() override;
+  void track(int level, const Mat4f& pose, const Mat4f& view, Reduction& out) override;
+  void integrate(const Mat4f& pose) override;
+  void raycast(const Mat4f& pose) override;
+  void render(uint8_t* rgb) override;
+  void finish() override;
+
+  void read_volume(Voxel* out) override;
+  void write_volume(const Voxel* in) override;
+  void read_map(MapKind kind, int level, float* out) override;
+  void write_reference(const float* vertex, const float* normal) override;
+
+ private:
+  cl_mem buffer(size_t bytes);
+  void run2d(cl_kernel k, size_t w, size_t h);
+  void run1d(cl_kernel k, size_t n, size_t local);
+  void init_volume();
+  void warm_up();
+
+  BackendSetup setup_;
+  ImageSize size_[kPyramidLevels];
+  cl::SelectedDevice device_;
+  std::unique_ptr<cl::Runtime> rt_;
+  std::function<void(int64_t)> gpu_memory_;
+  std::vector<std::pair<cl_mem, size_t>> buffers_;
+  cl_mem raw_ = nullptr, metres_ = nullptr, gaussian_ = nullptr, volume_ = nullptr;
+  cl_mem depth_[kPyramidLevels] = {}, vertex_[kPyramidLevels] = {}, normal_[kPyramidLevels] = {};
+  cl_mem ref_vertex_ = nullptr, ref_normal_ = nullptr, partial_ = nullptr, rgb_ = nullptr;
+  cl_kernel k_init_volume_ = nullptr, k_depth_to_metres_ = nullptr, k_bilateral_ = nullptr,
+            k_half_sample_ = nullptr, k_depth_to_vertex_ = nullptr, k_vertex_to_normal_ = nullptr,
+            k_track_reduce_ = nullptr, k_integrate_ = nullptr, k_raycast_ = nullptr, k_render_ = nullptr;
+  size_t local2d_[2] = {16, 8};
+  size_t reduce_items_ = 1024, reduce_local_ = 64;
+  std::vector<float> partial_host_;
+  float max_depth_ = 0;
+  OpenclStartup startup_;
+};
+
+}  // namespace slamperf::kfusion

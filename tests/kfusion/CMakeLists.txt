@@ -1,0 +1,24 @@
+# KinectFusion tests: plugin behaviour through the C ABI (a small host harness that dlopens the
+# plugin), accuracy on synthetic room sequences, back-end agreement, and kernel-level
+# comparisons of the OpenCL kernels with their CPU counterparts.
+if(NOT TARGET kfusion-cpp)
+  message(STATUS "slamperf: kfusion tests skipped (kfusion-cpp is not built)")
+  return()
+endif()
+add_library(kfusion_test_harness STATIC plugin_harness.cpp synthetic_scene.cpp sequence_run.cpp)
+target_include_directories(kfusion_test_harness PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(kfusion_test_harness PUBLIC slamperf::sdk Eigen3::Eigen ${CMAKE_DL_LIBS})
+target_compile_options(kfusion_test_harness PRIVATE -O2)
+slamperf_target_defaults(kfusion_test_harness)
+
+slamperf_add_test(test_kfusion_plugin SOURCES test_kfusion_plugin.cpp LIBS kfusion_test_harness)
+add_dependencies(test_kfusion_plugin kfusion-cpp)
+slamperf_add_test(test_kfusion_accuracy SOURCES test_kfusion_accuracy.cpp LIBS kfusion_test_harness
+                  LABELS slow TIMEOUT 600)
+add_dependencies(test_kfusion_accuracy kfusion-cpp)
+if(TARGET kfusion-opencl)
+  add_dependencies(test_kfusion_plugin kfusion-opencl)
+  add_dependencies(test_kfusion_accuracy kfusion-opencl)
+  slamperf_add_test(test_kfusion_kernels SOURCES test_kfusion_kernels.cpp
+                    LIBS kfusion_test_harness kfusion_cpu kfusion_opencl_backend)
+endif()

@@ -1,0 +1,178 @@
+// Kernel-level agreement: every OpenCL kernel against its CPU (OpenMP) counterpart on the
+// same inputs — preprocessing, pyramid/vertex/normal maps, ICP track+reduce, integration,
+// raycast and rendering.
+#include "cpu_backend.h"
+#include "opencl_backend.h"
+#include "pose_math.h"
+#include "synthetic_scene.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <iostream>
+#include <memory>
+#include <stdexcept>
+
+namespace slamperf::test {
+namespace {
+
+using kfusion::BackendSetup;
+using kfusion::MapKind;
+
+class KernelAgreement : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    SequenceOptions opt;
+    opt.frames = 2;
+    opt.sweep_fraction = 1.0 / 299;  // two consecutive frames of the 300-frame sweep
+    opt.kinect_noise = true;  // exercise the bilateral filter's range term
+    seq_ = make_room_sequence(opt);
+    const SceneCamera& c = seq_.camera;
+    setup_.input = {c.width, c.height};
+    setup_.ratio = 1;
+    setup_.compute = setup_.input;
+    setup_.k[0] = {static_cast<float>(c.fx), static_cast<float>(c.fy), static_cast<float>(c.cx),
+                   static_cast<float>(c.cy)};
+    for (int l = 1; l < kfusion::kPyramidLevels; ++l) setup_.k[l] = setup_.k[l - 1].half();
+    setup_.volume = {{128, 128, 128}, {8, 8, 8}};
+    setup_.mu = 0.1f;
+    cpu_ = std::make_unique<kfusion::CpuBackend>(setup_);
+    try {
+      gpu_ = std::make_unique<kfusion::OpenclBackend>(setup_, kfusion::cl::DeviceChoice{}, [](int64_t) {});
+    } catch (const std::runtime_error& e) {
+      GTEST_SKIP() << "no usable OpenCL device: " << e.what();
+    }
+    pose0_ = Eigen::Matrix4d::Identity();
+    pose0_.topRightCorner<3, 1>() = Eigen::Vector3d(4, 4, 4);
+  }
+
+  void both_preprocess(size_t frame) {
+    for (kfusion::Backend* b : {static_cast<kfusion::Backend*>(cpu_.get()), static_cast<kfusion::Backend*>(gpu_.get())}) {
+      b->preprocess(seq_.depth[frame].data(), static_cast<size_t>(seq_.camera.width),
+                    static_cast<float>(1.0 / seq_.camera.depth_scale));
+      b->build_pyramid();
+      b->finish();
+    }
+  }
+
+  std::vector<float> map(kfusion::Backend& b, MapKind kind, int level, size_t per_pixel) {
+    const size_t n = static_cast<size_t>(setup_.compute.width >> level) * static_cast<size_t>(setup_.compute.height >> level);
+    std::vector<float> v(n * per_pixel);
+    b.read_map(kind, level, v.data());
+    return v;
+  }
+
+  // Fraction of elements differing by more than `tol`.
+  static double mismatch(const std::vector<float>& a, const std::vector<float>& b, float tol) {
+    EXPECT_EQ(a.size(), b.size());
+    size_t bad = 0;
+    for (size_t i = 0; i < a.size(); ++i)
+      if (!(std::fabs(a[i] - b[i]) <= tol)) ++bad;
+    return static_cast<double>(bad) / static_cast<double>(a.size());
+  }
+
+  SyntheticSequence seq_;
+  BackendSetup setup_;
+  std::unique_ptr<kfusion::CpuBackend> cpu_;
+  std::unique_ptr<kfusion::OpenclBackend> gpu_;
+  Eigen::Matrix4d pose0_;
+};
+
+TEST_F(KernelAgreement, DepthToMetresAndBilateralFilter) {
+  both_preprocess(0);
+  const auto a = map(*cpu_, MapKind::kFilteredDepth, 0, 1), b = map(*gpu_, MapKind::kFilteredDepth, 0, 1);
+  EXPECT_EQ(mismatch(a, b, 1e-5f), 0.0);
+  size_t valid = 0;
+  for (float d : a) valid += d > 0.4f;
+  EXPECT_GT(valid, a.size() * 9 / 10);  // the room fills the view
+}
+
+TEST_F(KernelAgreement, HalfSampleVertexAndNormalMaps) {
+  both_preprocess(0);
+  for (int l = 0; l < kfusion::kPyramidLevels; ++l) {
+    EXPECT_EQ(mismatch(map(*cpu_, MapKind::kDepth, l, 1), map(*gpu_, MapKind::kDepth, l, 1), 1e-5f), 0.0) << l;
+    EXPECT_EQ(mismatch(map(*cpu_, MapKind::kVertex, l, 3), map(*gpu_, MapKind::kVertex, l, 3), 1e-5f), 0.0) << l;
+    // Normals come from differences of nearby vertices: allow float noise on a few pixels.
+    EXPECT_LE(mismatch(map(*cpu_, MapKind::kNormal, l, 3), map(*gpu_, MapKind::kNormal, l, 3), 1e-3f), 1e-3) << l;
+  }
+}
+
+TEST_F(KernelAgreement, Integration) {
+  both_preprocess(0);
+  const kfusion::Mat4f pose = kfusion::to_mat4f(pose0_);
+  cpu_->integrate(pose);
+  gpu_->integrate(pose);
+  gpu_->finish();
+  const size_t n = setup_.volume.voxels();
+  std::vector<kfusion::Voxel> a(n), b(n);
+  cpu_->read_volume(a.data());
+  gpu_->read_volume(b.data());
+  size_t touched = 0, bad = 0;
+  for (size_t i = 0; i < n; ++i) {
+    touched += a[i].weight > 0;
+    if (a[i].weight != b[i].weight || std::abs(a[i].tsdf - b[i].tsdf) > 3) ++bad;
+  }
+  EXPECT_GT(touched, 30000u);  // the view frustum holds ~4% of the 8 m cube
+  EXPECT_EQ(cpu_->last_integrated_voxels(), touched);
+  // Voxels exactly on a frustum or truncation boundary may fall either way in float.
+  EXPECT_LE(static_cast<double>(bad), 1e-4 * static_cast<double>(touched)) << bad << " of " << touched;
+}
+
+TEST_F(KernelAgreement, RaycastAndRender) {
+  both_preprocess(0);
+  const kfusion::Mat4f pose = kfusion::to_mat4f(pose0_);
+  cpu_->integrate(pose);
+  std::vector<kfusion::Voxel> vol(setup_.volume.voxels());
+  cpu_->read_volume(vol.data());
+  gpu_->write_volume(vol.data());  // identical input volume
+  cpu_->raycast(pose);
+  gpu_->raycast(pose);
+  gpu_->finish();
+  const auto va = map(*cpu_, MapKind::kRaycastVertex, 0, 3), vb = map(*gpu_, MapKind::kRaycastVertex, 0, 3);
+  const auto na = map(*cpu_, MapKind::kRaycastNormal, 0, 3), nb = map(*gpu_, MapKind::kRaycastNormal, 0, 3);
+  EXPECT_LE(mismatch(va, vb, 1e-3f), 1e-3);
+  EXPECT_LE(mismatch(na, nb, 1e-2f), 1e-3);
+  size_t hits = 0;
+  for (size_t p = 0; p < na.size(); p += 3) hits += na[p] != kfusion::kInvalidNormal;
+  EXPECT_GT(hits, na.size() / 3 * 8 / 10);
+  std::vector<uint8_t> ra(setup_.compute.pixels() * 3), rb(ra.size());
+  cpu_->render(ra.data());
+  gpu_->render(rb.data());
+  size_t bad = 0;
+  for (size_t i = 0; i < ra.size(); ++i) bad += std::abs(ra[i] - rb[i]) > 2;
+  EXPECT_LE(static_cast<double>(bad), 1e-3 * static_cast<double>(ra.size()));
+}
+
+TEST_F(KernelAgreement, TrackAndReduceEveryLevel) {
+  both_preprocess(0);
+  const kfusion::Mat4f pose = kfusion::to_mat4f(pose0_);
+  cpu_->integrate(pose);
+  cpu_->raycast(pose);
+  const auto rv = map(*cpu_, MapKind::kRaycastVertex, 0, 3), rn = map(*cpu_, MapKind::kRaycastNormal, 0, 3);
+  gpu_->write_reference(rv.data(), rn.data());  // identical reference maps
+  both_preprocess(1);
+  const kfusion::Mat4f view =
+      kfusion::to_mat4f(kfusion::camera_matrix(setup_.k[0]) * kfusion::rigid_inverse(pose0_));
+  for (int l = 0; l < kfusion::kPyramidLevels; ++l) {
+    kfusion::Reduction a{}, b{};
+    cpu_->track(l, pose, view, a);
+    gpu_->track(l, pose, view, b);
+    const double inliers = a.sums[kfusion::Reduction::kInliers];
+    EXPECT_GT(inliers, 0.5 * static_cast<double>(setup_.compute.pixels() >> (2 * l))) << l;
+    EXPECT_NEAR(b.sums[kfusion::Reduction::kInliers], inliers, 1e-3 * inliers) << l;
+    double total = 0;
+    for (int i = 28; i < 32; ++i) total += b.sums[i];
+    EXPECT_EQ(total, static_cast<double>(setup_.compute.pixels() >> (2 * l))) << "every pixel counted once";
+    // Pixels on an association threshold may fall either way; what matters is the 6-DoF
+    // step solved from the sums.
+    EXPECT_NEAR(a.sums[0], b.sums[0], 0.02 * a.sums[0]) << l;
+    kfusion::Vector6d xa, xb;
+    ASSERT_TRUE(kfusion::solve_icp_step(a.sums, xa)) << l;
+    ASSERT_TRUE(kfusion::solve_icp_step(b.sums, xb)) << l;
+    EXPECT_LE((xa - xb).norm(), 1e-4 + 0.02 * xa.norm()) << "level " << l << ": " << xa.transpose()
+                                                          << " vs " << xb.transpose();
+  }
+}
+
+}  // namespace
+}  // namespace slamperf::test
