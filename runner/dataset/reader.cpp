@@ -27,6 +27,13 @@ std::string frame_label(const ContainerAccess::Impl& c, size_t i) {
          std::to_string(e.timestamp_ns) + " ns)";
 }
 
+// Upper bound of what a codec can expand `stored` bytes to (LZ4: < 255x; zstd: a 4-byte RLE
+// block yields at most 128 KiB). Stops a forged index from asking for huge buffers.
+uint64_t max_decoded_size(Compression codec, uint64_t stored) {
+  const uint64_t factor = codec == Compression::Lz4 ? 256 : 32768;
+  return stored > kMaxFrameBytes ? kMaxFrameBytes : stored * factor + 1024;
+}
+
 void parse(ContainerAccess::Impl& c) {
   const FileSource& src = c.source;
   const std::string& file = src.name();
@@ -98,6 +105,9 @@ void parse(ContainerAccess::Impl& c) {
     if (e.compression == Compression::None && e.stored_size != e.raw_size)
       in.fail_at(at + 24, which + ": uncompressed frame with stored size " + std::to_string(e.stored_size) +
                               " != raw size " + std::to_string(e.raw_size));
+    if (e.compression != Compression::None && e.raw_size > max_decoded_size(e.compression, e.stored_size))
+      in.fail_at(at + 32, which + ": raw size " + std::to_string(e.raw_size) + " cannot come from " +
+                              std::to_string(e.stored_size) + " bytes of " + to_string(e.compression));
     if (e.raw_size > kMaxFrameBytes)
       in.fail_at(at + 32, which + ": raw size " + std::to_string(e.raw_size) + " exceeds the limit of " +
                               std::to_string(kMaxFrameBytes) + " bytes");
