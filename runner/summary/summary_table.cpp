@@ -1,0 +1,110 @@
+#include "summary/summary_table.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <vector>
+
+namespace slamperf::summary {
+namespace {
+
+// A number at a JSON path, NaN when absent or not a number.
+double at(const nlohmann::json& j, std::initializer_list<const char*> path) {
+  const nlohmann::json* cur = &j;
+  for (const char* key : path) {
+    if (!cur->is_object() || !cur->contains(key)) return NAN;
+    cur = &(*cur)[key];
+  }
+  return cur->is_number() ? cur->get<double>() : NAN;
+}
+
+// Fixed-point with `decimals`, or `decimals` significant digits when `significant`.
+std::string fmt(double v, int decimals, double scale = 1.0, bool significant = false) {
+  if (!std::isfinite(v)) return "-";
+  char buf[64];
+  if (significant)
+    std::snprintf(buf, sizeof buf, "%.*g", decimals, v * scale);
+  else
+    std::snprintf(buf, sizeof buf, "%.*f", decimals, v * scale);
+  return buf;
+}
+
+std::string text(const nlohmann::json& j, const char* key, const char* fallback = "-") {
+  return j.contains(key) && j[key].is_string() ? j[key].get<std::string>() : fallback;
+}
+
+}  // namespace
+
+bool stdout_supports_color() {
+  if (std::getenv("NO_COLOR")) return false;
+  const char* term = std::getenv("TERM");
+  return isatty(STDOUT_FILENO) && term && std::strcmp(term, "dumb") != 0;
+}
+
+std::string render_table(const nlohmann::json& summary, const TableStyle& style) {
+  const std::vector<std::string> header = {
+      "algorithm", "status", "ok/lost", "fps", "p95 ms", "ATE cm", "RPE cm",
+      "heap MB", "RSS MB", "GPU MB", "J/frame", "W mean", "dyn J"};
+  std::vector<std::vector<std::string>> rows;
+  std::vector<bool> failed;
+  bool any_energy = false;
+  const double mb = 1.0 / (1024.0 * 1024.0);
+  if (summary.contains("algorithms") && summary["algorithms"].is_array()) {
+    for (const auto& a : summary["algorithms"]) {
+      const auto& energy = a.contains("energy") ? a["energy"] : nlohmann::json::object();
+      const double median = at(a, {"frame_time_s", "median"});
+      const double ok = at(a, {"frames", "ok"}), lost = at(a, {"frames", "lost"});
+      std::string ok_lost = fmt(ok, 0) + "/" + fmt(lost, 0);
+      double j_frame = at(energy, {"scope_total", "J_per_frame_median"});
+      any_energy = any_energy || std::isfinite(j_frame);
+      rows.push_back({text(a, "alias"), text(a, "status", "unknown"), ok_lost,
+                      fmt(median > 0 ? 1.0 / median : NAN, 1),
+                      fmt(at(a, {"frame_time_s", "p95"}), 2, 1e3),
+                      fmt(at(a, {"ate", "rmse"}), 2, 100),
+                      fmt(at(a, {"rpe", "trans", "rmse"}), 3, 100),
+                      fmt(at(a, {"memory", "heap_peak_bytes"}), 1, mb),
+                      fmt(at(a, {"memory", "rss_peak_bytes"}), 1, mb),
+                      fmt(at(a, {"memory", "gpu_peak_bytes"}), 1, mb),
+                      fmt(j_frame, 4, 1, true), fmt(at(energy, {"scope_total", "W_mean"}), 3, 1, true),
+                      fmt(at(energy, {"dynamic_J"}), 4, 1, true)});
+      failed.push_back(text(a, "status", "unknown") != "ok");
+    }
+  }
+  // Energy columns only when something measured energy.
+  const size_t ncols = any_energy ? header.size() : header.size() - 3;
+  std::vector<size_t> width(ncols);
+  for (size_t c = 0; c < ncols; ++c) {
+    width[c] = header[c].size();
+    for (const auto& r : rows) width[c] = std::max(width[c], r[c].size());
+  }
+  auto line = [&](const std::vector<std::string>& cells) {
+    std::string out;
+    for (size_t c = 0; c < ncols; ++c) {
+      std::string cell = cells[c];
+      std::string pad(width[c] - cell.size(), ' ');
+      out += c < 2 ? cell + pad : pad + cell;  // names left, numbers right
+      out += c + 1 < ncols ? "  " : "";
+    }
+    return out;
+  };
+  std::string out = line(header) + "\n";
+  for (size_t i = 0; i < rows.size(); ++i) {
+    std::string l = line(rows[i]);
+    if (failed[i] && style.color) l = "\033[31m" + l + "\033[0m";
+    out += l + "\n";
+    if (failed[i] && summary["algorithms"][i].contains("error") &&
+        summary["algorithms"][i]["error"].is_string()) {
+      std::string err = "  " + rows[i][0] + ": " +
+                        summary["algorithms"][i]["error"].get<std::string>() + "\n";
+      out += style.color ? "\033[31m" + err + "\033[0m" : err;
+    }
+  }
+  if (!any_energy) out += "(no energy measured: run with --power on a board with sensors)\n";
+  return out;
+}
+
+}  // namespace slamperf::summary

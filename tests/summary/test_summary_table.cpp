@@ -1,0 +1,70 @@
+// The end-of-run terminal table: values, units, energy columns only when measured, failures.
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "summary/summary_table.h"
+#include "support/test_support.h"
+
+using nlohmann::json;
+
+namespace {
+
+json two_algorithms(bool with_energy) {
+  json ok = {{"alias", "fast"},
+             {"status", "ok"},
+             {"frames", {{"ok", 298}, {"lost", 2}}},
+             {"frame_time_s", {{"median", 0.004}, {"p95", 0.0062}}},
+             {"ate", {{"rmse", 0.0123}}},
+             {"rpe", {{"trans", {{"rmse", 0.00041}}}}},
+             {"memory", {{"heap_peak_bytes", 10 * 1048576}, {"rss_peak_bytes", 64 * 1048576},
+                         {"gpu_peak_bytes", 0}}}};
+  if (with_energy)
+    ok["energy"] = {{"scope_total", {{"J_per_frame_median", 0.0215}, {"W_mean", 4.75}}},
+                    {"dynamic_J", 1.5}};
+  json bad = {{"alias", "broken"}, {"status", "crashed"},
+              {"error", "killed by signal 11 (Segmentation fault)"}, {"frames", {{"ok", 7}, {"lost", 0}}}};
+  return {{"algorithms", {ok, bad}}};
+}
+
+}  // namespace
+
+TEST(SummaryTable, ShowsEveryColumnWithUnits) {
+  std::string t = slamperf::summary::render_table(two_algorithms(true));
+  for (const char* h : {"algorithm", "ok/lost", "fps", "p95 ms", "ATE cm", "RPE cm", "heap MB",
+                        "RSS MB", "GPU MB", "J/frame", "W mean", "dyn J"})
+    EXPECT_NE(t.find(h), std::string::npos) << h << "\n" << t;
+  EXPECT_NE(t.find("298/2"), std::string::npos) << t;
+  EXPECT_NE(t.find("250.0"), std::string::npos) << t;  // 1 / 4 ms
+  EXPECT_NE(t.find("6.20"), std::string::npos) << t;   // p95 in ms
+  EXPECT_NE(t.find("1.23"), std::string::npos) << t;   // ATE in cm
+  EXPECT_NE(t.find("0.041"), std::string::npos) << t;  // RPE in cm
+  EXPECT_NE(t.find("64.0"), std::string::npos) << t;   // RSS MB
+  EXPECT_NE(t.find("0.0215"), std::string::npos) << t;
+  EXPECT_NE(t.find("4.75"), std::string::npos) << t;
+  EXPECT_EQ(t.find("\033["), std::string::npos) << "no colour unless asked";
+}
+
+TEST(SummaryTable, NoEnergyColumnsWithoutPowerData) {
+  std::string t = slamperf::summary::render_table(two_algorithms(false));
+  EXPECT_EQ(t.find("J/frame"), std::string::npos) << t;
+  EXPECT_NE(t.find("no energy measured"), std::string::npos) << t;
+}
+
+TEST(SummaryTable, FailuresInRedWithTheirError) {
+  std::string t = slamperf::summary::render_table(two_algorithms(false), {.color = true});
+  EXPECT_NE(t.find("\033[31mbroken"), std::string::npos) << t;
+  EXPECT_NE(t.find("Segmentation fault"), std::string::npos) << t;
+  EXPECT_EQ(t.find("\033[31mfast"), std::string::npos) << t;
+}
+
+TEST(SummaryTable, CommandReadsAResultDirectory) {
+  slamperf::test::TempDir dir;
+  std::ofstream(dir / "summary.json") << two_algorithms(true).dump();
+  auto r = slamperf::test::run_slamperf("summary '" + dir.path().string() + "'");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("fast"), std::string::npos);
+  auto missing = slamperf::test::run_slamperf("summary '" + (dir / "nope").string() + "'");
+  EXPECT_EQ(missing.exit_code, 1);
+  EXPECT_NE(missing.err.find("summary.json: cannot open"), std::string::npos) << missing.err;
+}
