@@ -27,7 +27,7 @@ fs::path require_file(const fs::path& dir, const std::string& name, const std::s
   fs::path file = dir / name;
   std::error_code ec;
   if (!fs::is_regular_file(file, ec))
-    throw UserError(dir.string() + ": not a " + layout + " sequence (no " + name + ")");
+    throw UserError(dir.string() + ": no " + name + " (" + layout + " layout)");
   return file;
 }
 
@@ -56,6 +56,8 @@ dataset::PoseSample to_pose_sample(const Eigen::Isometry3d& pose) {
   const Eigen::Vector3d t = pose.translation();
   Eigen::Quaterniond q(pose.rotation());
   q.normalize();
+  // q and -q are the same rotation; store the one with w >= 0 so output is canonical.
+  if (q.w() < 0) q.coeffs() = -q.coeffs();
   s.t[0] = t.x(), s.t[1] = t.y(), s.t[2] = t.z();
   s.q[0] = q.x(), s.q[1] = q.y(), s.q[2] = q.z(), s.q[3] = q.w();
   return s;

@@ -19,7 +19,7 @@ namespace slamperf::convert {
 
 // Throws UserError "<dir>: <what> directory not found" unless `dir` is a directory.
 void require_directory(const std::filesystem::path& dir, const std::string& what);
-// Throws UserError "<dir>: not a <layout> sequence (no <name>)" unless `dir/name` is a file.
+// Throws UserError "<dir>: no <name> (<layout> layout)" unless `dir/name` is a file.
 std::filesystem::path require_file(const std::filesystem::path& dir, const std::string& name,
                                    const std::string& layout);
 
@@ -33,6 +33,7 @@ void require_increasing(std::span<const int64_t> stamps, std::span<const size_t>
 // (n-1) / (last - first), 0 for fewer than two stamps.
 double nominal_rate_hz(std::span<const int64_t> stamps);
 
+// Quaternion normalised, with w >= 0 (the source file's sign is not kept).
 dataset::PoseSample to_pose_sample(const Eigen::Isometry3d& pose);
 dataset::Matrix4 to_matrix4(const Eigen::Isometry3d& pose);
 

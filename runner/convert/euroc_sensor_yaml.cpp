@@ -43,6 +43,8 @@ std::vector<double> numbers(const YAML::Node& n, const fs::path& file, const std
   return out;
 }
 
+EurocSensorYaml parse_sensor(const YAML::Node& root, const fs::path& file, EurocSensorKind kind);
+
 }  // namespace
 
 EurocSensorYaml read_euroc_sensor_yaml(const fs::path& file, EurocSensorKind kind) {
@@ -55,9 +57,19 @@ EurocSensorYaml read_euroc_sensor_yaml(const fs::path& file, EurocSensorKind kin
     throw UserError(file.string() + ":" + std::to_string(e.mark.line + 1) + ": invalid YAML: " + e.msg);
   }
   if (!root.IsMap()) throw UserError(file.string() + ": not a sensor.yaml (expected a mapping)");
+  try {
+    return parse_sensor(root, file, kind);
+  } catch (const YAML::Exception& e) {  // e.g. a subscript on a scalar where a map belongs
+    throw UserError(file.string() + ":" + std::to_string(e.mark.line + 1) + ": unexpected structure: " + e.msg);
+  }
+}
+
+namespace {
+
+EurocSensorYaml parse_sensor(const YAML::Node& root, const fs::path& file, EurocSensorKind kind) {
   EurocSensorYaml s;
   const YAML::Node tbs = require(root, file, "T_BS");
-  const std::vector<double> m = numbers(require(tbs, file, "T_BS.data"), file, "T_BS.data");
+  const std::vector<double> m = numbers(tbs["data"], file, "T_BS.data");
   if (m.size() != 16) fail(file, "T_BS.data", "expected 16 values, got " + std::to_string(m.size()));
   if (tbs["rows"] && tbs["cols"] &&
       (number(tbs["rows"], file, "T_BS.rows") != 4 || number(tbs["cols"], file, "T_BS.cols") != 4))
@@ -102,4 +114,5 @@ EurocSensorYaml read_euroc_sensor_yaml(const fs::path& file, EurocSensorKind kin
   return s;
 }
 
+}  // namespace
 }  // namespace slamperf::convert

@@ -46,7 +46,7 @@ Eigen::Isometry3d iclnuim_to_positive_fy(const Eigen::Isometry3d& pose) {
 
 ConvertSummary convert_iclnuim(const fs::path& dir, const fs::path& out, const ConvertOptions& options) {
   require_directory(dir, "ICL-NUIM sequence");
-  const fs::path assoc = require_file(dir, "associations.txt", "ICL-NUIM (TUM-compatible)");
+  const fs::path assoc = require_file(dir, "associations.txt", "ICL-NUIM TUM-compatible");
   const double rate = options.iclnuim_frame_rate_hz;
   if (!(rate > 0) || !std::isfinite(rate))
     throw UsageError("--frame-rate must be positive, got " + std::to_string(rate));

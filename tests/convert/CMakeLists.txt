@@ -1,0 +1,13 @@
+# Converter tests: building blocks, the four converters on real sample data, and the CLI.
+add_library(slamperf_convert_test_helpers STATIC convert_test_helpers.cpp)
+target_link_libraries(slamperf_convert_test_helpers PUBLIC slamperf::convert slamperf::dataset
+  slamperf_test_support GTest::gtest PRIVATE opencv_core opencv_imgproc opencv_imgcodecs)
+slamperf_target_defaults(slamperf_convert_test_helpers)
+
+slamperf_add_test(test_convert
+  SOURCES test_convert_parsing.cpp test_convert_tum.cpp test_convert_iclnuim.cpp
+          test_convert_euroc.cpp test_convert_rgbd_folder.cpp
+  LIBS slamperf_convert_test_helpers slamperf::convert opencv_core opencv_imgcodecs Eigen3::Eigen)
+
+slamperf_add_test(test_convert_cli SOURCES test_convert_cli.cpp LIBS slamperf_convert_test_helpers)
+add_dependencies(test_convert_cli slamperf)
