@@ -21,6 +21,8 @@ else()
   slamperf_target_defaults(kfusion_cpu)
   set_target_properties(kfusion_cpu PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
   slamperf_add_plugin(kfusion-cpp SOURCES cpu/kfusion_cpp_plugin.cpp LIBS kfusion_cpu)
+  # libgomp's idle worker threads outlive dlclose(): keep the plugin (and libgomp) mapped.
+  target_link_options(kfusion-cpp PRIVATE -Wl,-z,nodelete)
 endif()
 
 if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/opencl/CMakeLists.txt")

@@ -121,7 +121,7 @@ TEST_P(KFusionPlugin, ReportsLostWhenTheDepthStopsMatchingTheModel) {
   // From frame 5 on, the camera "sees" a flat wall 1 m away: ICP cannot align it.
   for (size_t i = 5; i < seq.depth.size(); ++i)
     std::fill(seq.depth[i].begin(), seq.depth[i].end(), static_cast<uint16_t>(5000));
-  const SequenceRun run = run_sequence(GetParam(), seq, {{"volume-resolution", "64,64,64"}}, false);
+  const SequenceRun run = run_sequence(GetParam(), seq, {{"volume-resolution", "128,128,128"}}, false);
   for (size_t i = 0; i < 5; ++i) EXPECT_EQ(run.status[i], SLAMPERF_TRACKING_OK) << i;
   EXPECT_EQ(run.status[6], SLAMPERF_TRACKING_LOST);
   // A lost frame keeps the last good pose.
@@ -134,7 +134,7 @@ TEST_P(KFusionPlugin, RendersEveryNthFrameWhenAsked) {
   opt.sweep_fraction = 5.0 / 300;
   const SyntheticSequence seq = make_room_sequence(opt);
   PluginHarness h(GetParam());
-  ASSERT_TRUE(h.configure({{"volume-resolution", "64,64,64"}, {"render", "true"}, {"rendering-rate", "2"}}));
+  ASSERT_TRUE(h.configure({{"volume-resolution", "128,128,128"}, {"render", "true"}, {"rendering-rate", "2"}}));
   ASSERT_TRUE(h.init({depth_sensor_info(seq.camera)}));
   int rendered = 0;
   for (size_t i = 0; i < seq.depth.size(); ++i) {

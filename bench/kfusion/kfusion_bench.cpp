@@ -1,0 +1,246 @@
+// One-command KinectFusion benchmark: kfusion-cpp, kfusion-opencl and the opencv-rgbd ICP
+// baseline on the same generated sequence in one run, plus TSDF integration bandwidth against
+// a memcpy measured in the same run. Prints fps, per-stage ms, ATE and the ratios.
+//
+//   kfusion_bench [--frames N] [--noise] [--threads-note]
+#include "cpu_backend.h"
+#include "pose_math.h"
+#include "sequence_run.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <ctime>
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace {
+
+using namespace slamperf;
+using Clock = std::chrono::steady_clock;
+
+// CPU time of the whole process (all threads): on a machine shared with other work, the
+// wall-clock fps depends on the load, the CPU time per frame much less.
+double process_cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + static_cast<double>(ts.tv_nsec) * 1e-9;
+}
+
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+bool have_plugin(const std::string& name) {
+  const char* dir = std::getenv("SLAMPERF_PLUGIN_PATH");
+  return dir && std::filesystem::exists(std::filesystem::path(dir) / ("lib" + name + ".so"));
+}
+
+// memcpy bandwidth, bytes read + written per second, best of several passes over 64 MiB.
+double memcpy_bandwidth() {
+  const size_t n = 64u << 20;
+  std::vector<char> a(n, 1), b(n, 2);
+  double best = 0;
+  for (int i = 0; i < 8; ++i) {
+    const auto t0 = Clock::now();
+    std::memcpy(b.data(), a.data(), n);
+    const double s = seconds_since(t0);
+    best = std::max(best, 2.0 * static_cast<double>(n) / s);
+    a[static_cast<size_t>(i)] = b[static_cast<size_t>(i) + 1];  // keep the copies observable
+  }
+  return best;
+}
+
+struct IntegrationBandwidth {
+  double touched_bytes_per_s = 0;  // voxels actually read and written
+  double dense_bytes_per_s = 0;    // whole volume per integration (what a dense sweep moves)
+  double ms_per_integration = 0;
+};
+
+// The CPU integration kernel on its own, along the ground-truth poses.
+IntegrationBandwidth integration_bandwidth(const test::SyntheticSequence& seq, const kfusion::VolumeShape& vol,
+                                           const Eigen::Vector3d& start) {
+  kfusion::BackendSetup setup;
+  setup.input = {seq.camera.width, seq.camera.height};
+  setup.compute = setup.input;
+  setup.k[0] = {static_cast<float>(seq.camera.fx), static_cast<float>(seq.camera.fy),
+                static_cast<float>(seq.camera.cx), static_cast<float>(seq.camera.cy)};
+  for (int l = 1; l < kfusion::kPyramidLevels; ++l) setup.k[l] = setup.k[l - 1].half();
+  setup.volume = vol;
+  kfusion::CpuBackend cpu(setup);
+  Eigen::Matrix4d T_volume_world = Eigen::Matrix4d::Identity();
+  T_volume_world.topRightCorner<3, 1>() = start;
+  double seconds = 0;
+  uint64_t voxels = 0;
+  size_t count = 0;
+  for (size_t i = 0; i < seq.depth.size(); i += 3) {
+    cpu.preprocess(seq.depth[i].data(), static_cast<size_t>(seq.camera.width),
+                   static_cast<float>(1.0 / seq.camera.depth_scale));
+    const auto t0 = Clock::now();
+    cpu.integrate(kfusion::to_mat4f(T_volume_world * seq.poses[i]));
+    seconds += seconds_since(t0);
+    voxels += cpu.last_integrated_voxels();
+    ++count;
+  }
+  IntegrationBandwidth b;
+  b.touched_bytes_per_s = static_cast<double>(voxels) * 2 * sizeof(kfusion::Voxel) / seconds;
+  b.dense_bytes_per_s = static_cast<double>(count) * static_cast<double>(vol.voxels()) * 2 * sizeof(kfusion::Voxel) / seconds;
+  b.ms_per_integration = seconds * 1e3 / static_cast<double>(count);
+  return b;
+}
+
+struct Result {
+  std::string name;
+  double fps = 0, ms = 0, ate_cm = 0, cpu_ms = 0;
+  int lost = 0;
+  std::vector<std::pair<std::string, double>> phase_ms;
+  bool ran = false;
+};
+
+void print(const Result& r) {
+  std::printf("%-16s %7.1f fps %7.2f ms/frame (cpu %7.2f ms)  ATE %6.2f cm  lost %3d ", r.name.c_str(), r.fps, r.ms,
+              r.cpu_ms, r.ate_cm, r.lost);
+  for (const auto& [name, ms] : r.phase_ms) std::printf(" %s %.2f", name.c_str(), ms);
+  std::printf("\n");
+}
+
+Result run_kfusion(const std::string& plugin, const test::SyntheticSequence& seq,
+                   const std::map<std::string, std::string>& params) {
+  Result r;
+  r.name = plugin;
+  const double cpu0 = process_cpu_seconds();
+  const test::SequenceRun run = test::run_sequence(plugin, seq, params, false);
+  const double frames = static_cast<double>(run.poses.size());
+  r.cpu_ms = (process_cpu_seconds() - cpu0) * 1e3 / frames;  // includes init
+  r.ms = static_cast<double>(run.process_ns) / 1e6 / frames;
+  r.fps = 1e3 / r.ms;
+  r.ate_cm = test::ate_rmse(seq, run) * 100;
+  r.lost = test::lost_frames(run);
+  for (const auto& p : run.phases) r.phase_ms.emplace_back(p.name, static_cast<double>(p.total_ns) / 1e6 / frames);
+  for (const auto& l : run.logs)
+    if (l.find("first launch") != std::string::npos || l.find("back-end") != std::string::npos)
+      std::printf("  %s: %s\n", plugin.c_str(), l.c_str());
+  r.ran = true;
+  return r;
+}
+
+// opencv-rgbd needs RGB with the depth: a grey image shaded from the depth is enough for ICP.
+Result run_opencv_icp(const test::SyntheticSequence& seq) {
+  Result r;
+  r.name = "opencv-rgbd/icp";
+  test::PluginHarness h("opencv-rgbd");
+  if (!h.configure({{"method", "icp"}})) return r;
+  slamperf_sensor_info rgb = test::depth_sensor_info(seq.camera), depth = test::depth_sensor_info(seq.camera);
+  rgb.id = 0;
+  rgb.type = SLAMPERF_SENSOR_RGB;
+  rgb.name = "rgb";
+  rgb.camera.pixel_format = SLAMPERF_PIXEL_RGB8;
+  if (!h.init({rgb, depth})) {
+    std::printf("  opencv-rgbd: init failed: %s\n", h.logs().empty() ? "?" : h.logs().back().c_str());
+    return r;
+  }
+  test::SequenceRun run;
+  const double cpu0 = process_cpu_seconds();
+  std::vector<uint8_t> img(seq.depth[0].size() * 3);
+  for (size_t i = 0; i < seq.depth.size(); ++i) {
+    for (size_t p = 0; p < seq.depth[i].size(); ++p)
+      img[3 * p] = img[3 * p + 1] = img[3 * p + 2] = static_cast<uint8_t>(seq.depth[i][p] / 80);
+    slamperf_frame f = test::depth_frame(seq, i);
+    f.sensor_id = 0;
+    f.data = img.data();
+    f.stride_bytes = f.width * 3;
+    f.size_bytes = img.size();
+    f.pixel_format = SLAMPERF_PIXEL_RGB8;
+    h.feed(f);
+    h.feed(test::depth_frame(seq, i));
+    Eigen::Matrix4d T;
+    for (int k = 0; k < 16; ++k) T(k / 4, k % 4) = h.outputs().T_world_body[k];
+    run.poses.push_back(T);
+    run.status.push_back(h.outputs().tracking_status);
+  }
+  const double frames = static_cast<double>(run.poses.size());
+  r.cpu_ms = (process_cpu_seconds() - cpu0) * 1e3 / frames;
+  r.ms = static_cast<double>(h.process_ns()) / 1e6 / frames;
+  r.fps = 1e3 / r.ms;
+  r.ate_cm = test::ate_rmse(seq, run) * 100;
+  r.lost = test::lost_frames(run);
+  r.ran = true;
+  return r;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int frames = 300;
+  bool noise = true;
+  std::string only;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--frames" && i + 1 < argc) frames = std::atoi(argv[++i]);
+    else if (a == "--noise-free") noise = false;
+    else if (a == "--only" && i + 1 < argc) only = argv[++i];
+    else {
+      std::fprintf(stderr, "kfusion_bench: unknown option '%s' (use --frames N, --noise-free, --only PLUGIN)\n", a.c_str());
+      return 2;
+    }
+  }
+  if (frames < 10) {
+    std::fprintf(stderr, "kfusion_bench: --frames must be >= 10\n");
+    return 2;
+  }
+  setenv("SLAMPERF_PLUGIN_PATH", SLAMPERF_BENCH_PLUGIN_PATH, 0);
+  setenv("POCL_CACHE_DIR", SLAMPERF_BENCH_POCL_CACHE, 0);
+
+  test::SequenceOptions opt;
+  opt.frames = frames;
+  opt.kinect_noise = noise;
+  opt.sweep_fraction = std::min(1.0, frames / 300.0);
+  std::printf("kfusion bench: %d frames 320x240 (%s), volume 256^3 over 4.8 m, integration every frame\n", frames,
+              noise ? "Kinect noise" : "noise-free");
+  const test::SyntheticSequence seq = test::make_room_sequence(opt);
+  // SLAMBench's comparison settings (facts-algorithms.md §8).
+  const std::map<std::string, std::string> params = {{"volume-size", "4.8,4.8,4.8"},
+                                                     {"volume-resolution", "256,256,256"},
+                                                     {"volume-direction", "2.4,2.4,1.2"},
+                                                     {"integration-rate", "1"}};
+  std::vector<Result> results;
+  for (const char* p : {"kfusion-cpp", "kfusion-opencl"}) {
+    if (!only.empty() && only != p) continue;
+    if (have_plugin(p)) results.push_back(run_kfusion(p, seq, params));
+    else std::printf("  %s not built: skipped\n", p);
+  }
+  if (!only.empty() && only != "opencv-rgbd") {
+  } else if (have_plugin("opencv-rgbd")) results.push_back(run_opencv_icp(seq));
+  else std::printf("  opencv-rgbd not built: baseline skipped\n");
+  for (const Result& r : results)
+    if (r.ran) print(r);
+
+  const double memcpy_bw = memcpy_bandwidth();
+  const kfusion::VolumeShape vol{{256, 256, 256}, {4.8f, 4.8f, 4.8f}};
+  const IntegrationBandwidth ib = integration_bandwidth(seq, vol, {2.4, 2.4, 1.2});
+  std::printf("memcpy %.2f GB/s (read+write); integration %.2f ms: touched voxels %.2f GB/s = %.0f%% of memcpy, "
+              "dense-volume equivalent %.2f GB/s = %.0f%%\n",
+              memcpy_bw / 1e9, ib.ms_per_integration, ib.touched_bytes_per_s / 1e9,
+              100 * ib.touched_bytes_per_s / memcpy_bw, ib.dense_bytes_per_s / 1e9, 100 * ib.dense_bytes_per_s / memcpy_bw);
+
+  auto find = [&](const std::string& n) -> const Result* {
+    for (const Result& r : results)
+      if (r.name == n && r.ran) return &r;
+    return nullptr;
+  };
+  const Result* cpp = find("kfusion-cpp");
+  const Result* ocl = find("kfusion-opencl");
+  const Result* cv = find("opencv-rgbd/icp");
+  std::printf("ratios:\n");
+  if (cpp && cv) std::printf("  kfusion-cpp / opencv-rgbd(icp) fps      %.2f  (goal >= 1)\n", cpp->fps / cv->fps);
+  if (cpp && ocl) std::printf("  kfusion-opencl / kfusion-cpp fps        %.2f  (goal >= 0.67)\n", ocl->fps / cpp->fps);
+  if (cpp) std::printf("  kfusion-cpp / SLAMBench OpenMP 13.5 fps %.2f  (goal >= 2)\n", cpp->fps / 13.5);
+  if (ocl) std::printf("  kfusion-opencl / SLAMBench OpenCL 9.6   %.2f  (goal >= 2)\n", ocl->fps / 9.6);
+  std::printf("  integration / memcpy bandwidth          %.2f  (goal >= 0.30; dense-equivalent %.2f)\n",
+              ib.touched_bytes_per_s / memcpy_bw, ib.dense_bytes_per_s / memcpy_bw);
+  return 0;
+}
