@@ -1,0 +1,40 @@
+#include "metrics/umeyama.h"
+
+#include <Eigen/SVD>
+#include <limits>
+#include <string>
+
+#include "common/error.h"
+
+namespace slamperf::metrics {
+
+Similarity umeyama_alignment(const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd& y,
+                             bool with_scale) {
+  SLAMPERF_CHECK(x.cols() == y.cols());
+  const double n = static_cast<double>(x.cols());
+  const Eigen::Vector3d mean_x = x.rowwise().mean();
+  const Eigen::Vector3d mean_y = y.rowwise().mean();
+  const Eigen::Matrix3Xd dx = x.colwise() - mean_x;
+  const Eigen::Matrix3Xd dy = y.colwise() - mean_y;
+  const double sigma_x = dx.squaredNorm() / n;               // eq. 36
+  const Eigen::Matrix3d cov_xy = (dy * dx.transpose()) / n;  // eq. 38
+
+  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(cov_xy, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  const Eigen::Vector3d d = svd.singularValues();
+  int rank = 0;
+  for (int k = 0; k < 3; ++k) rank += d(k) > std::numeric_limits<double>::epsilon();
+  if (rank < 2)
+    throw UserError("degenerate alignment: the " + std::to_string(x.cols()) +
+                    " matched positions are collinear or coincide (covariance rank " +
+                    std::to_string(rank) + " < 2); use --align none or origin");
+
+  Eigen::Matrix3d s = Eigen::Matrix3d::Identity();  // eq. 39
+  if (svd.matrixU().determinant() * svd.matrixV().determinant() < 0) s(2, 2) = -1;
+  Similarity result;
+  result.rotation = svd.matrixU() * s * svd.matrixV().transpose();  // eq. 40
+  result.scale = with_scale ? (d.asDiagonal() * s).trace() / sigma_x : 1.0;  // eq. 42
+  result.translation = mean_y - result.scale * (result.rotation * mean_x);  // eq. 41
+  return result;
+}
+
+}  // namespace slamperf::metrics
