@@ -12,6 +12,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstring>
+#include <ctime>
 #include <filesystem>
 #include <functional>
 #include <iostream>
@@ -43,9 +44,18 @@ struct Variant {
 
 struct Result {
   std::string name;
-  double seconds;
+  double seconds;       // CPU time of this thread (user + system, page faults included)
+  double wall_seconds;  // for reference; inflated when other processes compete for the cores
   uint64_t bytes;
 };
+
+// The machine is shared (2 cores, parallel builds): CPU time of the reading thread is the
+// stable measure; wall time is shown next to it.
+double thread_cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
 
 ds::SensorDesc camera(ds::SensorType type, const slamperf::bench::FramePair& f) {
   ds::SensorDesc s;
@@ -78,11 +88,13 @@ double write_container(const fs::path& path, const slamperf::bench::BenchFrames&
 }
 
 Result best_of(const Variant& v, int repeat) {
-  Result r{v.name, 1e30, 0};
+  Result r{v.name, 1e30, 1e30, 0};
   for (int i = 0; i < repeat; ++i) {
     const auto t0 = Clock::now();
+    const double c0 = thread_cpu_seconds();
     r.bytes = v.pass();
-    r.seconds = std::min(r.seconds, std::chrono::duration<double>(Clock::now() - t0).count());
+    r.seconds = std::min(r.seconds, thread_cpu_seconds() - c0);
+    r.wall_seconds = std::min(r.wall_seconds, std::chrono::duration<double>(Clock::now() - t0).count());
   }
   return r;
 }
@@ -200,14 +212,26 @@ int main(int argc, char** argv) {
   for (const Variant& v : variants) results.push_back(best_of(v, repeat));
 
   const double base = results[0].seconds;
-  const double raw_pread = results[3].seconds;
-  std::printf("\n%-22s %10s %10s %12s %14s\n", "read variant", "frames/s", "MB/s", "x memcpy", "x raw pread");
+  // Compressed rows are compared with the raw row of the same mode and check.
+  auto raw_row = [&](const std::string& name) -> double {
+    if (name.rfind("raw", 0) == 0 || name.rfind("memcpy", 0) == 0) return 0;
+    const bool pread = name.find("pread") != std::string::npos, crc = name.find("+crc") != std::string::npos;
+    const std::string twin = std::string("raw ") + (pread ? "pread" : "mmap") + (crc ? " +crc" : pread ? "" : " zero-copy");
+    for (const Result& r : results)
+      if (r.name == twin) return r.seconds;
+    return 0;
+  };
+  std::printf("\n%-22s %10s %10s %10s %10s %12s\n", "read variant", "frames/s", "MB/s", "wall MB/s", "x memcpy",
+              "x raw same mode");
   for (const Result& r : results) {
     const double fps = static_cast<double>(raw.size()) / r.seconds;
-    std::printf("%-22s %10.0f %10.0f %12.2f %14.2f\n", r.name.c_str(), fps,
-                static_cast<double>(r.bytes) / r.seconds / 1e6, base / r.seconds, raw_pread / r.seconds);
+    std::printf("%-22s %10.0f %10.0f %10.0f %10.2f %12.2f\n", r.name.c_str(), fps,
+                static_cast<double>(r.bytes) / r.seconds / 1e6, static_cast<double>(r.bytes) / r.wall_seconds / 1e6,
+                base / r.seconds, raw_row(r.name) / r.seconds);
   }
-  std::printf("\n(x memcpy / x raw pread: throughput relative to that row, > 1 is faster; best of %d passes)\n", repeat);
+  std::printf("\nframes/s and MB/s from the reading thread's CPU time (best of %d passes); x memcpy and\n"
+              "x raw same mode: throughput relative to memcpy and to the raw container read the same way\n"
+              "(> 1 is faster; 0 where it does not apply).\n", repeat);
   if (dir.empty()) fs::remove_all(work);
   return 0;
 }

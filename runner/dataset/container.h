@@ -33,11 +33,15 @@ struct FrameEntry {
   uint64_t stored_size = 0;  // bytes on disk
   uint64_t raw_size = 0;     // bytes after decompression
   uint32_t crc32 = 0;        // CRC32 (IEEE) of the raw payload
+  uint32_t stored_crc32 = 0; // CRC32 of the stored bytes (== crc32 when uncompressed); read() checks this one
 };
 
 struct WriterOptions {
   Compression compression = Compression::None;
   int level = 0;  // 0 = the codec's default
+  // A frame is stored compressed only if that saves at least this fraction of its size;
+  // otherwise raw (zero-copy in mmap, nothing to decode). Noisy colour saves ~3% with lz4.
+  double min_saving = 0.125;
   // Per sensor type: store frames of these types compressed (images by default); IMU and
   // poses are tiny and always stored raw.
 };
@@ -102,7 +106,9 @@ class Container {
   // Indices (into the global list) of one sensor's frames, in time order.
   std::span<const uint32_t> frames_of(uint16_t sensor_id) const;
 
-  // Payload of a frame, decompressed and CRC-checked. Zero-copy (the span points into the
+  // Payload of a frame, decompressed and CRC-checked (the CRC of the stored bytes, checked
+  // before decoding: cheaper than the raw CRC for compressed frames, and as strong, since
+  // decoding is deterministic; validate() checks both). Zero-copy (the span points into the
   // mapping) for uncompressed frames in Mmap mode; otherwise decoded into `scratch`, which
   // is resized as needed (reuse it across calls to avoid allocation).
   std::span<const uint8_t> read(size_t index, std::vector<uint8_t>& scratch) const;

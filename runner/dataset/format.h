@@ -29,7 +29,7 @@ inline constexpr uint32_t kTrailerTag = tag('S', 'Q', 'E', 'N');
 inline constexpr uint64_t kFrameHeaderSize = 48;
 inline constexpr uint64_t kPayloadAlignment = 8;  // frame records start on 8-byte boundaries
 inline constexpr uint64_t kIndexHeaderSize = 16;
-inline constexpr uint64_t kIndexEntrySize = 40;
+inline constexpr uint64_t kIndexEntrySize = 48;
 inline constexpr uint64_t kTableHeaderSize = 12;
 inline constexpr uint64_t kTrailerSize = 48;
 

@@ -63,6 +63,8 @@ void encode_index_entry(const FrameEntry& e, std::vector<uint8_t>& out) {
   w.u64(e.offset - format::kFrameHeaderSize);  // the record, not the payload
   w.u64(e.stored_size);
   w.u64(e.raw_size);
+  w.u32(e.stored_crc32);
+  w.u32(0);  // reserved
 }
 
 void encode_trailer(const Trailer& t, std::vector<uint8_t>& out) {
@@ -146,6 +148,8 @@ FrameEntry decode_index_entry(ByteReader& in) {
   e.offset = in.u64();  // record offset for now; the reader checks it and adds the header size
   e.stored_size = in.u64();
   e.raw_size = in.u64();
+  e.stored_crc32 = in.u32();
+  in.u32();  // reserved
   return e;
 }
 

@@ -105,6 +105,8 @@ void parse(ContainerAccess::Impl& c) {
     if (e.compression == Compression::None && e.stored_size != e.raw_size)
       in.fail_at(at + 24, which + ": uncompressed frame with stored size " + std::to_string(e.stored_size) +
                               " != raw size " + std::to_string(e.raw_size));
+    if (e.compression == Compression::None && e.stored_crc32 != e.crc32)
+      in.fail_at(at + 40, which + ": uncompressed frame with two different CRCs");
     if (e.compression != Compression::None && e.raw_size > max_decoded_size(e.compression, e.stored_size))
       in.fail_at(at + 32, which + ": raw size " + std::to_string(e.raw_size) + " cannot come from " +
                               std::to_string(e.stored_size) + " bytes of " + to_string(e.compression));
@@ -176,44 +178,57 @@ std::span<const uint32_t> Container::frames_of(uint16_t sensor_id) const {
   return impl_->per_sensor[sensor_id];
 }
 
-std::span<const uint8_t> Container::read_unchecked(size_t index, std::vector<uint8_t>& scratch) const {
-  const Impl& c = *impl_;
-  const FrameEntry& e = frame(index);
+namespace {
+
+[[noreturn]] void crc_mismatch(const ContainerAccess::Impl& c, size_t index, uint32_t expected, uint32_t computed) {
+  char detail[80];
+  std::snprintf(detail, sizeof detail, ": CRC mismatch (index 0x%08x, stored bytes 0x%08x)", expected, computed);
+  throw UserError(offset_error(c.source.name(), c.entries[index].offset, frame_label(c, index) + detail));
+}
+
+[[noreturn]] void corrupt(const ContainerAccess::Impl& c, size_t index) {
+  const FrameEntry& e = c.entries[index];
+  throw UserError(offset_error(c.source.name(), e.offset,
+                               frame_label(c, index) + ": corrupt " + to_string(e.compression) + " payload"));
+}
+
+// The one read path: stored bytes from the map or by pread, CRC of the stored bytes if
+// `check`, then decoding into `scratch` (compressed frames only).
+std::span<const uint8_t> read_payload(const ContainerAccess::Impl& c, size_t index, std::vector<uint8_t>& scratch,
+                                      bool check) {
+  const FrameEntry& e = c.entries[index];
   const FileSource& src = c.source;
   const auto raw_size = static_cast<size_t>(e.raw_size);
+  const auto stored_size = static_cast<size_t>(e.stored_size);
+  std::span<const uint8_t> stored;
   if (src.is_mapped()) {
-    auto stored = src.view(e.offset, e.stored_size);
+    stored = src.view(e.offset, stored_size);
+    if (check && crc32(stored) != e.stored_crc32) crc_mismatch(c, index, e.stored_crc32, crc32(stored));
     if (e.compression == Compression::None) return stored;  // zero-copy
     scratch.resize(raw_size);
-    if (!decompress(e.compression, stored, std::span(scratch.data(), raw_size)))
-      throw UserError(offset_error(src.name(), e.offset, frame_label(c, index) + ": corrupt " +
-                                                             to_string(e.compression) + " payload"));
-    return {scratch.data(), raw_size};
+  } else {
+    // Stored bytes go behind the decoded ones in the same buffer: no second allocation.
+    const size_t behind = e.compression == Compression::None ? 0 : raw_size;
+    scratch.resize(behind + stored_size);
+    src.read(e.offset, std::span(scratch.data() + behind, stored_size));
+    stored = std::span(scratch.data() + behind, stored_size);
+    if (check && crc32(stored) != e.stored_crc32) crc_mismatch(c, index, e.stored_crc32, crc32(stored));
+    if (e.compression == Compression::None) return stored;
   }
-  if (e.compression == Compression::None) {
-    scratch.resize(raw_size);
-    src.read(e.offset, std::span(scratch.data(), raw_size));
-    return {scratch.data(), raw_size};
-  }
-  // Stored bytes go behind the decoded ones in the same buffer: no second allocation.
-  const auto stored_size = static_cast<size_t>(e.stored_size);
-  scratch.resize(raw_size + stored_size);
-  src.read(e.offset, std::span(scratch.data() + raw_size, stored_size));
-  if (!decompress(e.compression, std::span(scratch.data() + raw_size, stored_size), std::span(scratch.data(), raw_size)))
-    throw UserError(offset_error(src.name(), e.offset, frame_label(c, index) + ": corrupt " +
-                                                           to_string(e.compression) + " payload"));
+  if (!decompress(e.compression, stored, std::span(scratch.data(), raw_size))) corrupt(c, index);
   return {scratch.data(), raw_size};
 }
 
+}  // namespace
+
+std::span<const uint8_t> Container::read_unchecked(size_t index, std::vector<uint8_t>& scratch) const {
+  SLAMPERF_CHECK(index < impl_->entries.size());
+  return read_payload(*impl_, index, scratch, false);
+}
+
 std::span<const uint8_t> Container::read(size_t index, std::vector<uint8_t>& scratch) const {
-  auto payload = read_unchecked(index, scratch);
-  const FrameEntry& e = impl_->entries[index];
-  if (uint32_t computed = crc32(payload); computed != e.crc32) {
-    char detail[64];
-    std::snprintf(detail, sizeof detail, ": CRC mismatch (index 0x%08x, payload 0x%08x)", e.crc32, computed);
-    throw UserError(offset_error(impl_->source.name(), e.offset, frame_label(*impl_, index) + detail));
-  }
-  return payload;
+  SLAMPERF_CHECK(index < impl_->entries.size());
+  return read_payload(*impl_, index, scratch, true);
 }
 
 std::vector<std::pair<int64_t, PoseSample>> Container::ground_truth() const {

@@ -44,11 +44,10 @@ std::string label(const ContainerAccess::Impl& c, size_t i) {
          std::to_string(e.timestamp_ns) + " ns)";
 }
 
-ValidationCheck check_index(const ContainerAccess::Impl& c, std::vector<uint32_t>& stored_crcs) {
+ValidationCheck check_index(const ContainerAccess::Impl& c) {
   CheckResult result("index");
   const std::string& file = c.source.name();
   std::vector<uint8_t> header(format::kFrameHeaderSize);
-  stored_crcs.assign(c.entries.size(), 0);
   for (size_t i = 0; i < c.entries.size(); ++i) {
     const FrameEntry& e = c.entries[i];
     const uint64_t record = e.offset - format::kFrameHeaderSize;
@@ -56,9 +55,9 @@ ValidationCheck check_index(const ContainerAccess::Impl& c, std::vector<uint32_t
       c.source.read(record, header);
       FrameHeader h = decode_frame_header(ByteReader(header, record, file));
       if (h.sensor_id != e.sensor_id || h.timestamp_ns != e.timestamp_ns || h.compression != e.compression ||
-          h.stored_size != e.stored_size || h.raw_size != e.raw_size || h.payload_crc != e.crc32)
+          h.stored_size != e.stored_size || h.raw_size != e.raw_size || h.payload_crc != e.crc32 ||
+          h.stored_crc != e.stored_crc32)
         result.problem(at(file, record, label(c, i) + ": frame header disagrees with the index"));
-      stored_crcs[i] = h.stored_crc;
     } catch (const UserError& error) {
       result.problem(error.what());
     }
@@ -123,8 +122,7 @@ std::vector<ValidationCheck> validate(const Container& container) {
   checks.push_back({"structure", true,
                     "format version " + std::to_string(c.format_version) + ", " + std::to_string(c.sensors.size()) +
                         " sensors, " + std::to_string(c.entries.size()) + " frames; header, trailer, table and index CRCs ok"});
-  std::vector<uint32_t> stored_crcs;  // from the frame headers
-  checks.push_back(check_index(c, stored_crcs));
+  checks.push_back(check_index(c));
   checks.push_back(check_ordering(c));
 
   CheckResult sizes("payload-sizes"), crc("crc"), gt("ground-truth");
@@ -135,7 +133,7 @@ std::vector<ValidationCheck> validate(const Container& container) {
     if (e.compression != Compression::None) {
       // CRC of the stored bytes too: some bits (zstd's unused header bit) do not change the output.
       auto stored = c.source.read(e.offset, e.stored_size);
-      if (crc32(stored) != stored_crcs[i])
+      if (crc32(stored) != e.stored_crc32)
         crc.problem(at(c.source.name(), e.offset, label(c, i) + ": CRC mismatch of the stored (compressed) bytes"));
     }
     std::span<const uint8_t> payload;

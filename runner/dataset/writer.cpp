@@ -109,10 +109,11 @@ void ContainerWriter::add_frame(uint16_t sensor_id, int64_t timestamp_ns, std::s
   std::span<const uint8_t> stored = payload;
   if (codec != Compression::None) {
     compress(codec, w.options.level, payload, w.compressed);
-    if (w.compressed.size() < payload.size())
+    const double saved = 1.0 - static_cast<double>(w.compressed.size()) / static_cast<double>(payload.size());
+    if (!payload.empty() && saved >= w.options.min_saving && w.compressed.size() < payload.size())
       stored = w.compressed;
     else
-      codec = Compression::None;  // incompressible frame: raw is smaller and zero-copy
+      codec = Compression::None;  // (nearly) incompressible: raw reads faster and zero-copy
   }
 
   const uint32_t payload_crc = crc32(payload);
@@ -127,7 +128,7 @@ void ContainerWriter::add_frame(uint16_t sensor_id, int64_t timestamp_ns, std::s
   w.write(std::span(kZeros, format::align_up(w.position, format::kPayloadAlignment) - w.position));
 
   w.index.push_back(FrameEntry{timestamp_ns, sensor_id, codec, record_offset + format::kFrameHeaderSize,
-                               stored.size(), payload.size(), h.payload_crc});
+                               stored.size(), payload.size(), payload_crc, stored_crc});
   w.last_timestamp[sensor_id] = timestamp_ns;
   w.has_frame[sensor_id] = true;
 }

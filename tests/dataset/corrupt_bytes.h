@@ -47,6 +47,6 @@ inline void reseal(std::vector<uint8_t>& b) {
 // Re-seals the frame header of the record at `record`.
 inline void reseal_frame_header(std::vector<uint8_t>& b, size_t record) { put_u32(b, record + 44, crc_of(b, record, 44)); }
 
-inline size_t index_entry(const Layout& l, size_t i) { return l.index + 16 + 40 * i; }
+inline size_t index_entry(const Layout& l, size_t i) { return l.index + 16 + 48 * i; }
 
 }  // namespace slamperf::dataset::testing
