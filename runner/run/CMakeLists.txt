@@ -1,0 +1,41 @@
+# slamperf_run: the benchmark runner behind `slamperf run`, `slamperf list`, `slamperf params`:
+# plugin loading and parameters, the isolated frame loop, result files (docs/results-format.md).
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)  # SHA-256 of datasets and plugins (libssl-dev)
+
+add_library(slamperf_run STATIC
+  measurement_registry.cpp
+  param_store.cpp
+  plugin_library.cpp
+  plugin_search.cpp
+  plugin_host.cpp
+  heap_counters.cpp
+  sensor_selection.cpp
+  frame_schedule.cpp
+  frame_feeder.cpp
+  child_protocol.cpp
+  algorithm_child.cpp
+  algorithm_result.cpp
+  algorithm_supervisor.cpp
+  results_writer.cpp
+  frame_table_io.cpp
+  run_plan.cpp
+  run_accuracy.cpp
+  run_session.cpp
+  input_resolution.cpp
+  file_hash.cpp
+  host_info.cpp
+  json_file.cpp)
+add_library(slamperf::run ALIAS slamperf_run)
+target_link_libraries(slamperf_run PUBLIC
+  slamperf::common slamperf_dataset slamperf_metrics slamperf_trajectory slamperf_convert
+  Boost::program_options nlohmann_json::nlohmann_json Eigen3::Eigen
+  PRIVATE OpenSSL::Crypto ${CMAKE_DL_LIBS} Threads::Threads)
+target_compile_definitions(slamperf_run PRIVATE SLAMPERF_INSTALL_LIBDIR="${CMAKE_INSTALL_LIBDIR}")
+slamperf_target_defaults(slamperf_run)
+
+target_sources(slamperf PRIVATE cmd_run.cpp cmd_list.cpp cmd_params.cpp)
+# The allocator interposer must live in the executable; sanitizers bring their own malloc.
+if(NOT SLAMPERF_SANITIZE)
+  target_sources(slamperf PRIVATE heap_interpose.cpp)
+endif()
+target_link_libraries(slamperf PRIVATE slamperf_run)

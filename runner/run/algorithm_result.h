@@ -1,0 +1,47 @@
+// What the parent learns about one algorithm while its child runs: every frame record (for
+// statistics and the trajectory), the plugin's log, and the outcome. Turned into the
+// algorithm's summary.json block after the child has exited.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "run/algorithm_spec.h"
+#include "run/child_protocol.h"
+#include "run/measurement.h"
+#include "trajectory/trajectory.h"
+
+namespace slamperf::run {
+
+struct AlgorithmResult {
+  std::string status = "ok";  // ok | failed | crashed | timeout
+  std::optional<std::string> error;
+  std::optional<int64_t> failure_frame;
+  std::vector<std::string> phases;
+  std::vector<double> durations_s;
+  std::vector<double> cpu_s;
+  std::vector<double> phase_total_s;
+  std::vector<int64_t> phase_frames;
+  int64_t count_ok = 0, count_lost = 0, count_initialising = 0, count_failed = 0, skipped = 0;
+  int64_t heap_peak = -1, rss_peak = -1, gpu_peak = -1;
+  std::optional<int64_t> heap_end;
+  std::vector<FrameInterval> intervals;
+  Trajectory trajectory;
+  nlohmann::json log = nlohmann::json::array();
+  nlohmann::json harness = nlohmann::json::object();
+  nlohmann::json reports = nlohmann::json::object();
+
+  void add_frame(const FrameRecordWire& record, const int64_t* phase_ns);
+};
+
+// The summary.json block of one algorithm (without accuracy and measurement blocks).
+nlohmann::json summary_block(const AlgorithmSpec& spec, const AlgorithmResult& result);
+
+// numpy-compatible statistics (median: mean of the middle two; percentile: linear).
+double percentile(std::vector<double> values, double p);
+
+}  // namespace slamperf::run

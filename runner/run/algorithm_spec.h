@@ -1,0 +1,31 @@
+// One algorithm of a run, fully resolved before anything runs: plugin, validated parameters,
+// chosen sensors and the frames it will see.
+#pragma once
+
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "run/frame_schedule.h"
+#include "run/param_store.h"
+#include "run/plugin_library.h"
+#include "run/sensor_selection.h"
+
+namespace slamperf::run {
+
+struct AlgorithmSpec {
+  std::string alias;
+  std::shared_ptr<PluginLibrary> library;
+  ParamStore params;
+  SensorSelection sensors;
+  FrameSchedule schedule;
+};
+
+struct LoopOptions {
+  bool realtime = false;
+  bool preload = false;
+  double frame_timeout_s = 60;
+};
+
+}  // namespace slamperf::run

@@ -1,0 +1,52 @@
+// `slamperf list`: the plugins found on the plugin path, with their sensor sets.
+#include <boost/program_options.hpp>
+#include <cstdio>
+#include <exception>
+#include <iostream>
+
+#include "cli/command_registry.h"
+#include "common/error.h"
+#include "run/plugin_library.h"
+#include "run/plugin_search.h"
+
+namespace po = boost::program_options;
+
+namespace {
+
+int run_list(const slamperf::cli::Args& args) {
+  using namespace slamperf;
+  po::options_description desc("usage: slamperf list\n\nLists the plugins on the plugin path");
+  bool help = false;
+  desc.add_options()("help,h", po::bool_switch(&help), "show this help");
+  auto argv = cli::to_argv(args);
+  po::variables_map vm;
+  po::store(po::command_line_parser(static_cast<int>(args.size()), const_cast<char**>(argv.data())).options(desc).run(), vm);
+  po::notify(vm);
+  if (help) {
+    std::cout << desc << "\n";
+    return 0;
+  }
+  std::printf("plugin path:");
+  for (const auto& d : run::plugin_search_path()) std::printf(" %s", d.c_str());
+  std::printf("\n");
+  auto files = run::all_plugin_files();
+  if (files.empty()) std::printf("no plugins found\n");
+  for (const auto& f : files) {
+    try {
+      auto lib = run::PluginLibrary::load(f);
+      const auto& d = lib->descriptor();
+      std::string sets;
+      for (uint32_t s : lib->sensor_sets()) sets += (sets.empty() ? "" : " | ") + run::sensor_set_to_string(s);
+      std::printf("%-20s %-8s sensors: %-28s %s\n", d.name, d.version ? d.version : "", sets.c_str(),
+                  d.description ? d.description : "");
+      std::printf("%-20s %s\n", "", f.c_str());
+    } catch (const std::exception& e) {
+      std::printf("%-20s not loadable: %s\n", f.filename().c_str(), e.what());
+    }
+  }
+  return 0;
+}
+
+}  // namespace
+
+SLAMPERF_COMMAND("list", "list the algorithm plugins found, with their sensor sets", run_list);

@@ -1,0 +1,57 @@
+// Delivers the scheduled frames' payloads to the frame loop with reading, decompression and
+// CRC checks done ahead: by a prefetch thread (default; a small ring of reused buffers, so no
+// allocation in steady state) or all up front into memory (--preload). Runs in the child.
+#pragma once
+
+#include <condition_variable>
+#include <cstdint>
+#include <mutex>
+#include <span>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "dataset/container.h"
+#include "run/frame_schedule.h"
+
+namespace slamperf::run {
+
+class FrameFeeder {
+ public:
+  FrameFeeder(const dataset::Container& container, const FrameSchedule& schedule, bool preload);
+  ~FrameFeeder();
+  FrameFeeder(const FrameFeeder&) = delete;
+  FrameFeeder& operator=(const FrameFeeder&) = delete;
+
+  // Payload of schedule item `index` (called with 0, 1, 2, ... in order); valid until the next
+  // call. Throws UserError if the dataset could not be read.
+  std::span<const uint8_t> get(size_t index);
+  // Nanoseconds the loop spent waiting for the prefetch thread.
+  int64_t wait_ns() const { return wait_ns_; }
+
+ private:
+  static constexpr size_t kSlots = 4;
+  struct Slot {
+    std::vector<uint8_t> scratch;
+    std::span<const uint8_t> data;
+  };
+  void prefetch_loop();
+
+  const dataset::Container& container_;
+  const FrameSchedule& schedule_;
+  bool preload_;
+  std::vector<std::vector<uint8_t>> preloaded_;
+  std::vector<std::span<const uint8_t>> preloaded_spans_;
+  Slot slots_[kSlots];
+  std::mutex mutex_;
+  std::condition_variable cv_;
+  size_t produced_ = 0;   // items ready
+  size_t consumed_ = 0;   // items released by the consumer
+  bool stop_ = false;
+  bool failed_ = false;
+  char error_[512] = {};
+  int64_t wait_ns_ = 0;
+  std::thread thread_;
+};
+
+}  // namespace slamperf::run

@@ -1,0 +1,31 @@
+#include "run/json_file.h"
+
+#include <ctime>
+#include <fstream>
+
+#include "common/error.h"
+
+namespace slamperf::run {
+
+void write_json_atomic(const std::filesystem::path& path, const nlohmann::json& value) {
+  std::filesystem::path tmp = path;
+  tmp += ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::trunc);
+    out << value.dump(2) << '\n';
+    out.flush();
+    if (!out) throw UserError("cannot write '" + tmp.string() + "'");
+  }
+  std::filesystem::rename(tmp, path);
+}
+
+std::string utc_now_iso8601() {
+  std::time_t now = std::time(nullptr);
+  std::tm tm{};
+  gmtime_r(&now, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return buf;
+}
+
+}  // namespace slamperf::run

@@ -1,0 +1,13 @@
+// Writing a JSON result file atomically (temporary file + rename): readers never see half.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+
+namespace slamperf::run {
+
+void write_json_atomic(const std::filesystem::path& path, const nlohmann::json& value);
+std::string utc_now_iso8601();
+
+}  // namespace slamperf::run

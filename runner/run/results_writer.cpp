@@ -1,0 +1,238 @@
+#include "run/results_writer.h"
+
+#include <unistd.h>
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cinttypes>
+#include <cmath>
+
+#include "common/error.h"
+#include "run/frame_table_io.h"
+#include "run/plugin_host.h"
+
+namespace slamperf::run {
+namespace {
+
+const std::vector<std::string> kBefore = {"algorithm", "frame", "timestamp_ns", "begin_ns", "end_ns",
+                                          "duration_s", "cpu_s", "thread_cpu_s"};
+const std::vector<std::string> kAfter = {"heap_bytes", "heap_peak_bytes", "rss_bytes", "gpu_bytes",
+                                         "status", "tx", "ty", "tz", "qx", "qy", "qz", "qw"};
+
+std::FILE* open_or_throw(const std::filesystem::path& p, const char* mode) {
+  std::FILE* f = std::fopen(p.c_str(), mode);
+  if (!f) throw UserError("cannot write '" + p.string() + "'");
+  return f;
+}
+
+void add_int(std::string& s, int64_t v) {
+  char buf[32];
+  int n = std::snprintf(buf, sizeof buf, "%" PRId64, v);
+  s.append(buf, static_cast<size_t>(n));
+}
+void add_opt(std::string& s, int64_t v) {
+  if (v >= 0) add_int(s, v);
+}
+// Seconds: 9 significant digits; poses: 17 (round-trip).
+void add_num(std::string& s, double v, bool full = false) {
+  char buf[40];
+  int n = full ? std::snprintf(buf, sizeof buf, "%.17g", v) : std::snprintf(buf, sizeof buf, "%.9g", v);
+  s.append(buf, static_cast<size_t>(n));
+}
+
+}  // namespace
+
+void rotation_to_quaternion(const double T[16], double q[4]) {
+  Eigen::Matrix3d R;
+  R << T[0], T[1], T[2], T[4], T[5], T[6], T[8], T[9], T[10];
+  Eigen::Quaterniond quat(R);
+  quat.normalize();
+  if (quat.w() < 0) quat.coeffs() *= -1;
+  q[0] = quat.x();
+  q[1] = quat.y();
+  q[2] = quat.z();
+  q[3] = quat.w();
+}
+
+ResultsWriter::ResultsWriter(const std::filesystem::path& output_dir, bool log_frames, bool progress)
+    : dir_(output_dir), csv_path_(output_dir / "frames.csv"), log_frames_(log_frames),
+      progress_(progress) {
+  csv_ = open_or_throw(csv_path_, "w");
+  line_.reserve(1024);
+}
+
+ResultsWriter::~ResultsWriter() {
+  if (csv_) std::fclose(csv_);
+  if (tum_) std::fclose(tum_);
+}
+
+void ResultsWriter::close() {
+  if (csv_) std::fclose(csv_);
+  csv_ = nullptr;
+}
+
+std::filesystem::path ResultsWriter::trajectory_path(const std::string& alias) const {
+  return dir_ / (alias + ".tum");
+}
+
+std::vector<std::string> ResultsWriter::header() const {
+  std::vector<std::string> h = kBefore;
+  for (const auto& p : phase_cols_) h.push_back("phase_" + p + "_s");
+  h.insert(h.end(), kAfter.begin(), kAfter.end());
+  h.insert(h.end(), counter_cols_.begin(), counter_cols_.end());
+  return h;
+}
+
+void ResultsWriter::write_header_or_widen() {
+  auto h = header();
+  if (!header_written_) {
+    line_.clear();
+    for (size_t i = 0; i < h.size(); ++i) {
+      if (i) line_ += ',';
+      append_csv_cell(line_, h[i]);
+    }
+    line_ += '\n';
+    std::fputs(line_.c_str(), csv_);
+    std::fflush(csv_);
+    header_written_ = true;
+    return;
+  }
+  // A later algorithm brought new columns: rewrite the file with the wider header.
+  std::fflush(csv_);
+  FrameTable old = load_frame_table(csv_path_);
+  FrameTable wide;
+  wide.header = h;
+  for (const auto& row : old.rows) {
+    std::vector<std::string> cells(h.size());
+    for (size_t c = 0; c < old.header.size(); ++c) {
+      auto it = std::find(h.begin(), h.end(), old.header[c]);
+      if (it != h.end()) cells[static_cast<size_t>(it - h.begin())] = row[c];
+    }
+    wide.rows.push_back(std::move(cells));
+  }
+  std::fclose(csv_);
+  csv_ = nullptr;
+  save_frame_table_atomic(wide, csv_path_);
+  csv_ = open_or_throw(csv_path_, "a");
+}
+
+void ResultsWriter::begin_algorithm(const std::string& alias, const std::vector<std::string>& phases,
+                                    const std::vector<std::string>& counters, int64_t frames_in_window) {
+  if (!csv_) csv_ = open_or_throw(csv_path_, "a");
+  bool widened = false;
+  for (const auto& p : phases)
+    if (std::find(phase_cols_.begin(), phase_cols_.end(), p) == phase_cols_.end()) {
+      phase_cols_.push_back(p);
+      widened = true;
+    }
+  for (const auto& c : counters)
+    if (std::find(counter_cols_.begin(), counter_cols_.end(), c) == counter_cols_.end()) {
+      counter_cols_.push_back(c);
+      widened = true;
+    }
+  if (!header_written_ || widened) write_header_or_widen();
+  phase_map_.assign(phase_cols_.size(), -1);
+  for (size_t i = 0; i < phase_cols_.size(); ++i)
+    for (size_t k = 0; k < phases.size(); ++k)
+      if (phases[k] == phase_cols_[i]) phase_map_[i] = static_cast<int>(k);
+  counter_map_.assign(counter_cols_.size(), -1);
+  for (size_t i = 0; i < counter_cols_.size(); ++i)
+    for (size_t k = 0; k < counters.size(); ++k)
+      if (counters[k] == counter_cols_[i]) counter_map_[i] = static_cast<int>(k);
+  alias_ = alias;
+  if (tum_) std::fclose(tum_);
+  tum_ = open_or_throw(trajectory_path(alias), "w");
+  frames_in_window_ = frames_in_window;
+  frames_done_ = 0;
+  started_ns_ = monotonic_ns();
+  last_progress_ns_ = 0;
+  if (log_frames_) {
+    std::printf("# %s\n", alias.c_str());
+    std::printf("%-8s %-20s %-12s %-10s %-14s %-14s %s\n", "frame", "timestamp", "duration_s",
+                "cpu_s", "heap_peak_B", "rss_B", "status");
+    std::fflush(stdout);
+  }
+}
+
+void ResultsWriter::frame(const FrameRecordWire& r, std::span<const int64_t> phases,
+                          std::span<const int64_t> counters) {
+  double q[4];
+  rotation_to_quaternion(r.T_world_body, q);
+  const double t[3] = {r.T_world_body[3], r.T_world_body[7], r.T_world_body[11]};
+  const char* status = to_string(static_cast<FrameStatus>(r.status));
+
+  line_.clear();
+  append_csv_cell(line_, alias_);
+  for (int64_t v : {r.frame, r.timestamp_ns, r.begin_ns, r.end_ns}) {
+    line_ += ',';
+    add_int(line_, v);
+  }
+  line_ += ',';
+  add_num(line_, static_cast<double>(r.end_ns - r.begin_ns) / 1e9);
+  line_ += ',';
+  add_num(line_, static_cast<double>(r.cpu_ns) / 1e9);
+  line_ += ',';
+  add_num(line_, static_cast<double>(r.thread_cpu_ns) / 1e9);
+  for (int k : phase_map_) {
+    line_ += ',';
+    if (k >= 0 && static_cast<size_t>(k) < phases.size()) add_num(line_, static_cast<double>(phases[k]) / 1e9);
+  }
+  for (int64_t v : {r.heap_bytes, r.heap_peak_bytes, r.rss_bytes, r.gpu_bytes}) {
+    line_ += ',';
+    add_opt(line_, v);
+  }
+  line_ += ',';
+  line_ += status;
+  for (double v : {t[0], t[1], t[2], q[0], q[1], q[2], q[3]}) {
+    line_ += ',';
+    add_num(line_, v, true);
+  }
+  for (int k : counter_map_) {
+    line_ += ',';
+    if (k >= 0 && static_cast<size_t>(k) < counters.size() && counters[k] != -1) add_int(line_, counters[k]);
+  }
+  line_ += '\n';
+  std::fwrite(line_.data(), 1, line_.size(), csv_);
+  std::fflush(csv_);
+
+  std::fprintf(tum_, "%" PRId64 ".%09" PRId64 " %.17g %.17g %.17g %.17g %.17g %.17g %.17g\n",
+               r.timestamp_ns / 1000000000, r.timestamp_ns % 1000000000, t[0], t[1], t[2], q[0], q[1],
+               q[2], q[3]);
+  std::fflush(tum_);
+
+  if (log_frames_) {
+    std::printf("%-8" PRId64 " %-20.9f %-12.6f %-10.6f %-14" PRId64 " %-14" PRId64 " %s\n", r.frame,
+                static_cast<double>(r.timestamp_ns) / 1e9, static_cast<double>(r.end_ns - r.begin_ns) / 1e9,
+                static_cast<double>(r.cpu_ns) / 1e9, r.heap_peak_bytes, r.rss_bytes, status);
+    std::fflush(stdout);
+  }
+  ++frames_done_;
+  progress(false);
+}
+
+void ResultsWriter::progress(bool final) {
+  if (!progress_) return;
+  int64_t now = monotonic_ns();
+  if (!final && now - last_progress_ns_ < 100000000) return;
+  last_progress_ns_ = now;
+  double elapsed = static_cast<double>(now - started_ns_) / 1e9;
+  double fps = elapsed > 0 ? static_cast<double>(frames_done_) / elapsed : 0;
+  double eta = fps > 0 ? static_cast<double>(frames_in_window_ - frames_done_) / fps : 0;
+  int width = 30;
+  int filled = frames_in_window_ > 0 ? static_cast<int>(width * frames_done_ / frames_in_window_) : 0;
+  filled = std::clamp(filled, 0, width);
+  std::fprintf(stderr, "\r%-16s [%s%s] frame %" PRId64 "/%" PRId64 "  %7.1f fps  ETA %5.0f s ", alias_.c_str(),
+               std::string(static_cast<size_t>(filled), '#').c_str(),
+               std::string(static_cast<size_t>(width - filled), ' ').c_str(), frames_done_,
+               frames_in_window_, fps, eta);
+  if (final) std::fputc('\n', stderr);
+  std::fflush(stderr);
+}
+
+void ResultsWriter::end_algorithm() {
+  if (tum_) std::fclose(tum_);
+  tum_ = nullptr;
+  if (alias_.size()) progress(true);
+}
+
+}  // namespace slamperf::run

@@ -1,0 +1,56 @@
+// The parent's incremental result files: frames.csv (one row per processed frame and
+// algorithm) and <alias>.tum, each line flushed as it arrives; plus the per-frame table of
+// --log-frames on stdout and the progress line on a terminal.
+#pragma once
+
+#include <cstdint>
+#include <cstdio>
+#include <filesystem>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "run/child_protocol.h"
+
+namespace slamperf::run {
+
+class ResultsWriter {
+ public:
+  ResultsWriter(const std::filesystem::path& output_dir, bool log_frames, bool progress);
+  ~ResultsWriter();
+  ResultsWriter(const ResultsWriter&) = delete;
+  ResultsWriter& operator=(const ResultsWriter&) = delete;
+
+  // Called when an algorithm's child reports its phases and counter columns. Widens (and
+  // atomically rewrites) frames.csv when they bring columns the header lacks.
+  void begin_algorithm(const std::string& alias, const std::vector<std::string>& phases,
+                       const std::vector<std::string>& counters, int64_t frames_in_window);
+  void frame(const FrameRecordWire& record, std::span<const int64_t> phases,
+             std::span<const int64_t> counters);
+  void end_algorithm();
+
+  const std::filesystem::path& frames_csv() const { return csv_path_; }
+  std::filesystem::path trajectory_path(const std::string& alias) const;
+  // Closes frames.csv so that it can be rewritten, and reopens it for appending.
+  void close();
+
+ private:
+  std::vector<std::string> header() const;
+  void write_header_or_widen();
+  void progress(bool final);
+
+  std::filesystem::path dir_, csv_path_;
+  bool log_frames_, progress_;
+  std::FILE* csv_ = nullptr;
+  std::FILE* tum_ = nullptr;
+  bool header_written_ = false;
+  std::vector<std::string> phase_cols_, counter_cols_;
+  std::vector<int> phase_map_, counter_map_;  // column -> index in this algorithm's arrays
+  std::string alias_, line_;
+  int64_t frames_in_window_ = 0, frames_done_ = 0, started_ns_ = 0, last_progress_ns_ = 0;
+};
+
+// Unit quaternion (x y z w, w >= 0) of the rotation part of a row-major 4x4.
+void rotation_to_quaternion(const double T[16], double q[4]);
+
+}  // namespace slamperf::run

@@ -1,0 +1,163 @@
+#include "run/run_session.h"
+
+#include <cstdio>
+
+#include "common/build_info.h"
+#include "common/error.h"
+#include "dataset/container.h"
+#include "run/algorithm_supervisor.h"
+#include "run/file_hash.h"
+#include "run/frame_table_io.h"
+#include "run/heap_counters.h"
+#include "run/host_info.h"
+#include "run/json_file.h"
+#include "run/results_writer.h"
+#include "run/run_accuracy.h"
+#include "run/run_plan.h"
+
+namespace fs = std::filesystem;
+
+namespace slamperf::run {
+namespace {
+
+nlohmann::json dataset_json(const dataset::Container& c, const nlohmann::json& provenance) {
+  nlohmann::json sensors = nlohmann::json::array();
+  for (const auto& s : c.sensors()) {
+    nlohmann::json j = {{"id", s.id}, {"name", s.name}, {"type", dataset::to_string(s.type)}, {"rate_hz", s.rate_hz}};
+    if (s.camera.width) {
+      j["width"] = s.camera.width;
+      j["height"] = s.camera.height;
+    }
+    j["frames"] = c.frames_of(s.id).size();
+    sensors.push_back(j);
+  }
+  nlohmann::json metadata = nlohmann::json::object();
+  for (const auto& [k, v] : c.metadata()) metadata[k] = v;
+  nlohmann::json j = {{"path", fs::absolute(c.path()).string()},
+                      {"sha256", sha256_file(c.path())},
+                      {"size_bytes", c.file_size()},
+                      {"format_version", c.format_version()},
+                      {"frames", c.frame_count()},
+                      {"sensors", sensors},
+                      {"metadata", metadata}};
+  j.update(provenance);
+  return j;
+}
+
+nlohmann::json build_json() {
+  const auto& info = build_info();
+  nlohmann::json features = nlohmann::json::object();
+  for (const auto& [name, on] : info.features) features[name] = on;
+  features["heap_tracking"] = heap::tracking_available();
+  return {{"version", info.version}, {"git_hash", info.git_hash}, {"target_arch", info.target_arch},
+          {"features", features}};
+}
+
+nlohmann::json harness_total(const nlohmann::json& algorithms) {
+  double loop = 0, outside_us_frames = 0;
+  int64_t frames = 0;
+  nlohmann::json allocs = nullptr;
+  for (const auto& a : algorithms) {
+    if (!a.contains("harness") || !a["harness"].contains("loop_wall_s")) continue;
+    const auto& h = a["harness"];
+    int64_t n = a["frames"]["processed"].get<int64_t>();
+    loop += h["loop_wall_s"].get<double>();
+    outside_us_frames += h["outside_plugin_us_per_frame"].get<double>() * static_cast<double>(n);
+    frames += n;
+    if (!h["runner_allocations_steady_state"].is_null())
+      allocs = (allocs.is_null() ? 0 : allocs.get<uint64_t>()) + h["runner_allocations_steady_state"].get<uint64_t>();
+  }
+  return {{"loop_wall_s", loop},
+          {"outside_plugin_us_per_frame", frames ? outside_us_frames / static_cast<double>(frames) : 0.0},
+          {"runner_allocations_steady_state", allocs}};
+}
+
+}  // namespace
+
+int execute_run(const RunRequest& request, std::vector<std::unique_ptr<Measurement>> measurements) {
+  heap::Scope runner(true);
+  nlohmann::json provenance = {{"source_directory", nullptr}};
+  fs::path input = resolve_input(request.input, request.output_dir, provenance);
+  dataset::Container container = dataset::Container::open(input);
+  RunPlan plan = make_plan(container, request.algorithms, request.params, request.start, request.frames);
+
+  std::error_code ec;
+  fs::create_directories(request.output_dir, ec);
+  if (ec) throw UserError("cannot create output directory '" + request.output_dir.string() + "': " + ec.message());
+
+  nlohmann::json manifest;
+  manifest["schema_version"] = 1;
+  manifest["hash"] = "sha256";
+  manifest["started_utc"] = utc_now_iso8601();
+  manifest["finished_utc"] = nullptr;
+  manifest["command_line"] = request.command_line;
+  manifest["slamperf"] = build_json();
+  manifest["options"] = request.options_json;
+  manifest["dataset"] = dataset_json(container, provenance);
+  manifest["algorithms"] = nlohmann::json::array();
+  for (const auto& spec : plan.algorithms) {
+    const auto& d = spec.library->descriptor();
+    manifest["algorithms"].push_back(
+        {{"alias", spec.alias},
+         {"plugin", spec.library->name()},
+         {"plugin_version", d.version ? d.version : ""},
+         {"path", spec.library->path().string()},
+         {"sha256", sha256_file(spec.library->path())},
+         {"abi", std::to_string(d.abi.major) + "." + std::to_string(d.abi.minor)},
+         {"sensor_set", sensor_set_names(spec.sensors.set)},
+         {"parameters", spec.params.values_json()}});
+  }
+  manifest["host"] = host_info();
+  manifest["measurements"] = nlohmann::json::object();
+  const fs::path manifest_path = request.output_dir / "manifest.json";
+  const fs::path summary_path = request.output_dir / "summary.json";
+  write_json_atomic(manifest_path, manifest);
+
+  std::vector<Measurement*> active;
+  for (auto& m : measurements) active.push_back(m.get());
+  RunInfo info{request.output_dir, {}};
+  for (const auto& spec : plan.algorithms) info.aliases.push_back(spec.alias);
+  for (auto* m : active) m->begin_run(info);
+
+  nlohmann::json summary;
+  summary["schema_version"] = 1;
+  summary["status"] = "running";
+  summary["dataset"] = {{"path", manifest["dataset"]["path"]}, {"frames", container.frame_count()}};
+  summary["algorithms"] = nlohmann::json::array();
+  write_json_atomic(summary_path, summary);
+
+  const Trajectory ground_truth = ground_truth_trajectory(container);
+  ResultsWriter writer(request.output_dir, request.log_frames, request.progress);
+  bool all_ok = true;
+  for (size_t i = 0; i < plan.algorithms.size(); ++i) {
+    const AlgorithmSpec& spec = plan.algorithms[i];
+    AlgorithmResult result = run_isolated(spec, container, request.loop, active, request.output_dir, writer);
+    nlohmann::json block = summary_block(spec, result);
+    add_accuracy(ground_truth, result.trajectory, spec.sensors.monocular, block);
+    block["harness"] = result.harness;
+    for (auto* m : active) m->end_algorithm(spec.alias, result.intervals, block);
+    manifest["algorithms"][i]["measurements"] = result.reports;
+    all_ok = all_ok && result.status == "ok";
+    if (result.status != "ok" && !request.log_frames)
+      std::fprintf(stderr, "slamperf run: %s: %s: %s\n", spec.alias.c_str(), result.status.c_str(),
+                   result.error.value_or("").c_str());
+    summary["algorithms"].push_back(block);
+    write_json_atomic(summary_path, summary);
+  }
+  writer.close();
+
+  if (!active.empty()) {
+    FrameTable table = load_frame_table(writer.frames_csv());
+    const size_t columns = table.header.size();
+    for (auto* m : active) m->end_run(table, summary, manifest);
+    if (table.header.size() != columns) save_frame_table_atomic(table, writer.frames_csv());
+  }
+  summary["harness"] = harness_total(summary["algorithms"]);
+  summary["status"] = all_ok ? "ok" : "failed";
+  write_json_atomic(summary_path, summary);
+  manifest["finished_utc"] = utc_now_iso8601();
+  write_json_atomic(manifest_path, manifest);
+  return all_ok ? 0 : 3;
+}
+
+}  // namespace slamperf::run

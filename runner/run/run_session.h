@@ -1,0 +1,40 @@
+// One `slamperf run`: opens the input, validates the plan, runs every algorithm isolated one
+// after another, and writes the result files (docs/results-format.md).
+#pragma once
+
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "run/algorithm_spec.h"
+#include "run/measurement.h"
+
+namespace slamperf::run {
+
+struct RunRequest {
+  std::filesystem::path input;
+  std::vector<std::string> algorithms;  // -a arguments
+  std::vector<std::string> params;      // -p arguments
+  std::optional<int64_t> frames;
+  int64_t start = 0;
+  LoopOptions loop;
+  bool log_frames = false;
+  bool progress = false;
+  std::filesystem::path output_dir;
+  std::vector<std::string> command_line;
+  nlohmann::json options_json;  // as given, for the manifest
+};
+
+// Returns the exit status: 0 all completed, 3 when an algorithm failed, crashed or timed out.
+// Throws UserError / UsageError for anything wrong before the first algorithm runs.
+int execute_run(const RunRequest& request, std::vector<std::unique_ptr<Measurement>> measurements);
+
+// The container to run from: `input` itself, or for a dataset directory a converted copy in
+// the cache ($XDG_CACHE_HOME/slamperf, ~/.cache/slamperf, else <output_dir>/cache), keyed by
+// the directory's content (names, sizes, modification times).
+std::filesystem::path resolve_input(const std::filesystem::path& input, const std::filesystem::path& output_dir,
+                                    nlohmann::json& provenance);
+
+}  // namespace slamperf::run
