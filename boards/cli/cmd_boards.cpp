@@ -1,0 +1,144 @@
+// `slamperf boards`: list the board profiles; `boards detect` identifies this board (or a
+// sysfs tree); `boards simulate` keeps a fixture tree's sensors changing for demos and tests.
+#include <boost/program_options.hpp>
+
+#include <csignal>
+#include <cstdio>
+#include <iostream>
+
+#include "cli/command_registry.h"
+#include "common/error.h"
+#include "detect/board_detect.h"
+#include "profile/board_profile.h"
+#include "simulate/sensor_simulator.h"
+
+namespace po = boost::program_options;
+
+namespace {
+
+using slamperf::UsageError;
+using namespace slamperf::boards;
+
+po::variables_map parse(const slamperf::cli::Args& args, size_t skip, const po::options_description& opts) {
+  std::vector<std::string> rest(args.begin() + static_cast<long>(skip), args.end());
+  po::variables_map vm;
+  po::store(po::command_line_parser(rest).options(opts).run(), vm);  // unknown options throw
+  po::notify(vm);
+  return vm;
+}
+
+int list_profiles() {
+  std::printf("%-18s %-9s %-6s %s\n", "board", "clusters", "rails", "description");
+  for (const auto& p : builtin_profiles()) {
+    std::string clusters;
+    for (const auto& c : p.clusters) clusters += (clusters.empty() ? "" : "+") + std::to_string(c.cpus.size());
+    std::printf("%-18s %-9s %-6s %s\n", p.name.c_str(), clusters.empty() ? "hwloc" : clusters.c_str(),
+                p.rails.empty() ? (p.discover.empty() ? "0" : "auto") : std::to_string(p.rails.size()).c_str(),
+                p.description.c_str());
+  }
+  return 0;
+}
+
+std::string khz(long v) { return v < 0 ? "?" : std::to_string(v / 1000) + " MHz"; }
+
+int detect(const slamperf::cli::Args& args) {
+  po::options_description opts("slamperf boards detect [--sysfs-root DIR] [--board NAME]");
+  opts.add_options()("help,h", "this help")
+      ("sysfs-root", po::value<std::string>()->default_value("/"), "root of /sys and /proc (a fixture tree in tests)")
+      ("board", po::value<std::string>()->default_value("auto"), "check a named profile instead of detecting");
+  auto vm = parse(args, 2, opts);
+  if (vm.count("help")) {
+    std::cout << opts;
+    return 0;
+  }
+  const auto d = detect_board(vm["sysfs-root"].as<std::string>(), vm["board"].as<std::string>());
+  std::printf("board: %s (%s)\n", d.profile->name.c_str(), d.profile->description.c_str());
+  std::printf("model: %s\n", d.model.empty() ? "(no device tree)" : d.model.c_str());
+  std::printf("why: %s\n", d.reason.c_str());
+  std::printf("clusters:\n");
+  if (d.profile->clusters.empty()) std::printf("  (from hwloc at run time)\n");
+  for (const auto& c : d.profile->clusters) {
+    std::string gov = "?", freq;
+    for (const auto& s : d.cpus)
+      if (!c.cpus.empty() && s.cpu == c.cpus.front()) {
+        gov = s.governor.empty() ? "(no cpufreq)" : s.governor;
+        freq = khz(s.cur_khz) + " (" + khz(s.min_khz) + " .. " + khz(s.max_khz) + ")";
+      }
+    std::printf("  %-8s cpus %-6s %-13s governor %s %s\n", c.name.c_str(), format_cpu_list(c.cpus).c_str(),
+                c.core.c_str(), gov.c_str(), freq.c_str());
+  }
+  std::printf("cpus:");
+  if (d.cpus.empty()) std::printf(" (none under this root)");
+  std::printf("\n");
+  for (const auto& s : d.cpus)
+    if (!s.governor.empty() || s.capacity >= 0)
+      std::printf("  cpu%-3d %-12s cur %-10s max %-10s capacity %s\n", s.cpu, s.governor.c_str(),
+                  khz(s.cur_khz).c_str(), khz(s.max_khz).c_str(),
+                  s.capacity < 0 ? "?" : std::to_string(s.capacity).c_str());
+  std::printf("rails found: %zu\n", d.sensors.sensors.size());
+  for (const auto& s : d.sensors.sensors)
+    std::printf("  %-16s %-14s period %8.4f s  %s%s\n", s.rail.c_str(), s.driver.c_str(), s.period_s,
+                s.location.c_str(), s.parent.empty() ? "" : ("  (part of " + s.parent + ")").c_str());
+  for (const auto& m : d.sensors.missing) std::printf("  missing %s\n", m.c_str());
+  std::vector<std::string> missing_scope;
+  auto scope = scope_indices(*d.profile, d.sensors.sensors, &missing_scope);
+  std::string names;
+  for (size_t i : scope) names += (names.empty() ? "" : " + ") + d.sensors.sensors[i].rail;
+  std::printf("total energy scope: %s%s\n", names.empty() ? "(none)" : names.c_str(),
+              d.profile->scope_note.empty() ? "" : ("  -- " + d.profile->scope_note).c_str());
+  for (const auto& t : d.temperatures) std::printf("temperature: %-14s %.1f C\n", t.zone.c_str(), t.celsius);
+  return 0;
+}
+
+std::atomic<bool> g_stop{false};
+void on_signal(int) { g_stop = true; }
+
+int simulate(const slamperf::cli::Args& args) {
+  po::options_description opts("slamperf boards simulate --board NAME --root DIR [options]");
+  opts.add_options()("help,h", "this help")
+      ("board", po::value<std::string>()->required(), "board profile whose sensors to animate")
+      ("root", po::value<std::string>()->required(), "a sysfs tree (copy of boards/fixtures/<tree>)")
+      ("duration", po::value<double>()->default_value(0), "seconds to run (0: until SIGINT/SIGTERM)")
+      ("pid", po::value<int>()->default_value(0), "follow this process's CPU load (0: whole machine)")
+      ("load", po::value<double>()->default_value(-1), "fixed load 0..1 instead of measuring");
+  std::vector<std::string> rest(args.begin() + 2, args.end());
+  po::variables_map vm;
+  po::store(po::command_line_parser(rest).options(opts).run(), vm);
+  if (vm.count("help")) {
+    std::cout << opts;
+    return 0;
+  }
+  po::notify(vm);
+  SimulatorOptions o;
+  o.root = vm["root"].as<std::string>();
+  o.duration_s = vm["duration"].as<double>();
+  o.pid = vm["pid"].as<int>();
+  o.fixed_load = vm["load"].as<double>();
+  if (o.duration_s < 0) throw UsageError("--duration must be >= 0");
+  if (o.fixed_load > 1) throw UsageError("--load must be within 0..1 (or -1 to measure)");
+  const auto& profile = find_profile(vm["board"].as<std::string>());
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  auto stats = run_simulator(profile, o, g_stop);
+  std::printf("simulated %zu sensors, %zu updates\n", stats.sensors, stats.updates);
+  return 0;
+}
+
+int run_boards(const slamperf::cli::Args& args) {
+  if (args.size() < 2) return list_profiles();
+  const std::string& sub = args[1];
+  if (sub == "detect") return detect(args);
+  if (sub == "simulate") return simulate(args);
+  if (sub == "list") return list_profiles();
+  if (sub == "-h" || sub == "--help") {
+    std::printf("usage: slamperf boards [list]             list board profiles\n"
+                "       slamperf boards detect [--sysfs-root DIR] [--board NAME]\n"
+                "       slamperf boards simulate --board NAME --root DIR [--duration S] [--pid PID] [--load X]\n");
+    return 0;
+  }
+  throw UsageError("unknown boards sub-command '" + sub + "' (list, detect, simulate)");
+}
+
+}  // namespace
+
+SLAMPERF_COMMAND("boards", "list board profiles, detect this board, simulate a board's sensors", run_boards);

@@ -1,0 +1,46 @@
+# Power, counters and pinning (issue 4). One folder per sensor back-end; slamperf_power is the
+# library. The `slamperf run` measurement ("power") and the `power` command go into the
+# slamperf executable.
+add_library(slamperf_power STATIC
+  sysfs/sysfs_file.cpp
+  sensor/rail_sensor.cpp
+  sensor/discovery.cpp
+  ina231/ina231_vendor.cpp
+  hwmon/ina231_hwmon.cpp
+  hwmon/generic_hwmon.cpp
+  ina3221/ina3221x_iio.cpp
+  ina3221/ina3221_hwmon.cpp
+  rapl/powercap.cpp
+  attribution/energy_curve.cpp
+  attribution/frame_energy.cpp
+  attribution/energy_report.cpp
+  sampler/power_sampler.cpp
+  papi/system_papi.cpp
+  papi/frame_counters.cpp
+  pinning/cpu_topology.cpp
+  gpio/gpiod_frame_marker.cpp
+  gpio/trace_import.cpp
+  gpumem/nvmap.cpp)
+add_library(slamperf::power ALIAS slamperf_power)
+target_include_directories(slamperf_power PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(slamperf_power PUBLIC slamperf::common nlohmann_json::nlohmann_json Threads::Threads)
+# Optional libraries degrade to a clear message at run time (DESIGN.md "Boards and cross builds").
+foreach(opt PAPI GPIOD HWLOC)
+  target_compile_definitions(slamperf_power PRIVATE SLAMPERF_HAVE_${opt}=${SLAMPERF_HAVE_${opt}})
+  if(SLAMPERF_HAVE_${opt})
+    target_link_libraries(slamperf_power PRIVATE PkgConfig::${opt})
+  endif()
+endforeach()
+slamperf_target_defaults(slamperf_power)
+
+target_sources(slamperf PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/cli/cmd_power.cpp)
+target_link_libraries(slamperf PRIVATE slamperf::power)
+
+# The measurement needs the runner's FrameTable and registry (runner/run).
+if(TARGET slamperf_run)
+  add_library(slamperf_power_run STATIC measurement/board_measurement.cpp)
+  target_link_libraries(slamperf_power_run PUBLIC slamperf::power slamperf::boards slamperf_run)
+  slamperf_target_defaults(slamperf_power_run)
+  target_sources(slamperf PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/measurement/power_provider.cpp)
+  target_link_libraries(slamperf PRIVATE slamperf_power_run)
+endif()

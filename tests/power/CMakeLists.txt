@@ -1,0 +1,15 @@
+# Power back-ends, energy attribution, sampler, PAPI, pinning, GPIO import (issue 4).
+slamperf_add_test(test_power_attribution SOURCES test_attribution.cpp LIBS slamperf::power)
+slamperf_add_test(test_power_readers SOURCES test_readers.cpp LIBS slamperf::power)
+slamperf_add_test(test_power_sampler SOURCES test_sampler.cpp LIBS slamperf::power)
+slamperf_add_test(test_power_papi SOURCES test_papi.cpp LIBS slamperf::power)
+slamperf_add_test(test_power_pinning SOURCES test_pinning.cpp LIBS slamperf::power)
+slamperf_add_test(test_power_import SOURCES test_import.cpp LIBS slamperf::power)
+add_dependencies(test_power_import slamperf)
+
+# The "power" measurement inside `slamperf run` (needs the runner and its test plugins).
+if(TARGET slamperf_power_run AND TARGET slamperf_generate)
+  slamperf_add_test(test_power_run SOURCES test_power_run.cpp ../run/run_test_data.cpp
+    LIBS slamperf_power_run slamperf_generate)
+  add_dependencies(test_power_run slamperf test-noop)
+endif()

@@ -1,0 +1,156 @@
+// The "power" measurement of `slamperf run`: driven directly over a simulated board tree, and
+// end to end through the CLI with the no-op test plugin and `slamperf boards simulate`.
+#include <gtest/gtest.h>
+
+#include <signal.h>
+
+#include <atomic>
+#include <fstream>
+#include <thread>
+
+#include "../run/run_test_data.h"
+#include "measurement/board_measurement.h"
+#include "power_fixtures.h"
+#include "profile/board_profile.h"
+#include "simulate/sensor_simulator.h"
+#include "support/test_support.h"
+
+using namespace slamperf;
+using slamperf::test::copy_fixture;
+using slamperf::test::TempDir;
+
+namespace {
+
+// Runs the simulator over `root` at a fixed load until destroyed.
+struct SimulatedBoard {
+  std::atomic<bool> stop{false};
+  std::thread thread;
+  SimulatedBoard(const std::string& board, const std::filesystem::path& root, double load) {
+    thread = std::thread([=, this] {
+      boards::SimulatorOptions o{root, 0, 0, load};
+      boards::run_simulator(boards::find_profile(board), o, stop);
+    });
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  ~SimulatedBoard() {
+    stop = true;
+    thread.join();
+  }
+};
+
+}  // namespace
+
+TEST(PowerMeasurement, EnergyBlockColumnsRawSamplesAndManifest) {
+  TempDir dir;
+  const auto root = copy_fixture("odroid-xu3-mainline", dir.path());
+  SimulatedBoard sim("odroid-xu3", root, 0.5);
+  power::BoardMeasurementOptions o;
+  o.board = "auto";
+  o.sysfs_root = root;
+  o.power = true;
+  o.rate_hz = 500;
+  o.idle_baseline_s = 0.2;
+  power::BoardMeasurement m(o);
+  std::filesystem::create_directories(dir / "out");
+  m.begin_run({dir / "out", {"alg"}});
+  std::vector<run::FrameInterval> frames;
+  for (int k = 0; k < 5; ++k) {
+    const int64_t b = power::monotonic_ns();
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    frames.push_back({b, power::monotonic_ns()});
+  }
+  nlohmann::json block;
+  m.end_algorithm("alg", frames, block);
+  run::FrameTable table;
+  table.header = {"algorithm", "frame", "begin_ns", "end_ns"};
+  for (size_t k = 0; k < frames.size(); ++k)
+    table.rows.push_back({"alg", std::to_string(k), std::to_string(frames[k].begin_ns), std::to_string(frames[k].end_ns)});
+  nlohmann::json summary = {{"algorithms", nlohmann::json::array({{{"alias", "alg"}, {"energy", block["energy"]}}})}};
+  nlohmann::json manifest;
+  m.end_run(table, summary, manifest);
+
+  // Half load on every rail: A15 3.075 + A7 0.325 + GPU 0.09 + MEM 0.285 W (profile waveform).
+  const double watts = 3.775;
+  double seconds = 0;
+  for (const auto& f : frames) seconds += static_cast<double>(f.end_ns - f.begin_ns) * 1e-9;
+  const auto& e = summary["algorithms"][0]["energy"];
+  EXPECT_EQ(e["scope_total"]["rails"], nlohmann::json::array({"A15", "A7", "GPU", "MEM"}));
+  EXPECT_NEAR(e["scope_total"]["J_total"].get<double>(), watts * seconds, watts * seconds * 0.01) << e.dump(1);
+  EXPECT_NEAR(e["rails"]["A15"]["W_mean"].get<double>(), 3.075, 0.01);
+  EXPECT_NEAR(e["idle_W"].get<double>(), watts, 0.01);  // constant load: idle = busy
+  EXPECT_NEAR(e["dynamic_J"].get<double>(), 0, 0.01);
+  EXPECT_FALSE(e["resolution_limited"].get<bool>());  // 50 ms frames, 4 ms sensor
+  EXPECT_DOUBLE_EQ(e["sensor_period_s"].get<double>(), 0.004);
+  EXPECT_GE(e["sampler_cpu_percent"].get<double>(), 0);
+  const int col = table.column("energy_A15_j");
+  ASSERT_GE(col, 0);
+  EXPECT_NEAR(std::stod(table.rows[2][static_cast<size_t>(col)]), 3.075 * 0.05, 3.075 * 0.05 * 0.05);
+  EXPECT_GE(table.column("energy_total_j"), 0);
+  EXPECT_EQ(table.rows[0][static_cast<size_t>(table.column("energy_resolution_limited"))], "0");
+  const auto& p = manifest["measurements"]["power"];
+  EXPECT_EQ(p["board"], "odroid-xu3");
+  EXPECT_EQ(p["rails"].size(), 4u);
+  EXPECT_EQ(p["rails"][0]["driver"], "ina231-hwmon");
+  EXPECT_TRUE(p["rails"][0]["valid"].get<bool>());
+  EXPECT_GT(p["sampler"]["achieved_hz"].get<double>(), 250);
+  EXPECT_TRUE(p["idle"]["rails"]["A15"]["drift_W"].is_number());
+  const auto csv = test::read_file(dir / "out/power.csv");
+  EXPECT_EQ(csv.rfind("t_ns,rail,value,unit\n", 0), 0u);
+  EXPECT_NE(csv.find(",MEM,"), std::string::npos);
+}
+
+TEST(PowerRun, EndToEndOnASimulatedXu3WithPinningAndPapi) {
+  TempDir dir;
+  const auto root = copy_fixture("odroid-xu3-vendor", dir.path());
+  const auto pidfile = dir / "sim.pid";
+  auto sim = test::run_command("'" + test::slamperf_exe().string() + "' boards simulate --board odroid-xu3 --root '" +
+                               root.string() + "' --duration 30 > /dev/null 2>&1 & echo $! > '" + pidfile.string() + "'");
+  ASSERT_EQ(sim.exit_code, 0);
+  const int pid = std::stoi(test::read_file(pidfile));
+  const auto out = dir / "out";
+  auto r = test::run_slamperf("run -i '" + test::rgbd_sequence().string() + "' -a test-noop -o '" + out.string() +
+                              "' --board odroid-xu3 --power --sysfs-root '" + root.string() +
+                              "' --idle-baseline 0.6 --pin cpus:0 --papi PAPI_TOT_CYC");
+  kill(pid, SIGTERM);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  auto summary = test::read_json(out / "summary.json");
+  auto e = test::algorithm_block(summary, "test-noop")["energy"];
+  ASSERT_TRUE(e.is_object()) << summary.dump(1);
+  EXPECT_TRUE(e["resolution_limited"].get<bool>());  // ms frames against a 264 ms sensor
+  EXPECT_DOUBLE_EQ(e["sensor_period_s"].get<double>(), 0.263808);
+  EXPECT_GT(e["scope_total"]["J_total"].get<double>(), 0);
+  EXPECT_GT(e["idle_W"].get<double>(), 0.5);  // the enabled sensors publish the idle waveform
+  auto frames = test::read_frames(out / "frames.csv");
+  for (const char* c : {"papi_PAPI_TOT_CYC", "energy_A15_j", "energy_MEM_j", "energy_total_j", "energy_resolution_limited"})
+    EXPECT_GE(frames.column(c), 0) << c;
+  auto manifest = test::read_json(out / "manifest.json");
+  EXPECT_EQ(manifest["measurements"]["power"]["board"], "odroid-xu3");
+  EXPECT_EQ(manifest["measurements"]["power"]["rails"][0]["driver"], "ina231-vendor");
+  const auto& child = manifest["algorithms"][0]["measurements"]["power"];
+  EXPECT_EQ(child["binding"]["bound_cpus"], nlohmann::json::array({0})) << child.dump(1);
+  EXPECT_TRUE(child["papi"].is_object());
+  // On this PMU-less VM PAPI cannot count: a warning that names the reason; the run went on.
+  if (!child["papi"]["counting"].get<bool>()) {
+    EXPECT_NE(r.err.find("papi: warning"), std::string::npos) << r.err;
+  }
+  EXPECT_TRUE(std::filesystem::exists(out / "power.csv"));
+}
+
+TEST(PowerRun, BadMeasurementOptionsAreClearErrors) {
+  TempDir dir;
+  const std::string run = "run -i '" + test::rgbd_sequence().string() + "' -a test-noop -o '" + (dir / "o").string() + "' ";
+  auto r = test::run_slamperf(run + "--power-rate 5");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--power-rate needs --power"), std::string::npos) << r.err;
+  r = test::run_slamperf(run + "--pin medium");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--pin medium"), std::string::npos) << r.err;
+  r = test::run_slamperf(run + "--board odroid-c2 --power");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("unknown board 'odroid-c2'"), std::string::npos) << r.err;
+  r = test::run_slamperf(run + "--power --sysfs-root '" + test::fixture("odroid-xu4").string() + "'");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("board odroid-xu4: no power rail found"), std::string::npos) << r.err;
+  r = test::run_slamperf(run + "--power --power --sysfs-root /");
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+}
