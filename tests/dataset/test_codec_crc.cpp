@@ -74,3 +74,31 @@ TEST(TumTime, NineDecimalsExactFromNanoseconds) {
 }
 
 }  // namespace
+
+namespace {
+
+// The folding (PCLMULQDQ) path must agree with the bytewise definition for every length and
+// alignment, including the table-driven tail.
+uint32_t crc_bitwise(std::span<const uint8_t> data) {
+  uint32_t c = 0xFFFFFFFFu;
+  for (uint8_t b : data) {
+    c ^= b;
+    for (int k = 0; k < 8; ++k) c = (c & 1) ? (c >> 1) ^ 0xEDB88320u : c >> 1;
+  }
+  return ~c;
+}
+
+TEST(Crc32, AllLengthsAndAlignmentsMatchTheBitwiseDefinition) {
+  std::vector<uint8_t> data(4096 + 64);
+  uint32_t state = 99;
+  for (auto& b : data) b = static_cast<uint8_t>((state = state * 1103515245u + 12345u) >> 16);
+  for (size_t offset : {0u, 1u, 7u, 13u})
+    for (size_t n = 0; n <= 300; ++n) {
+      auto s = std::span(data).subspan(offset, n);
+      ASSERT_EQ(ds::crc32(s), crc_bitwise(s)) << "offset " << offset << " length " << n;
+    }
+  auto big = std::span(data).subspan(3, 4096 + 17);
+  EXPECT_EQ(ds::crc32(big), crc_bitwise(big));
+}
+
+}  // namespace
