@@ -1,0 +1,67 @@
+#!/usr/bin/env bash
+# Creates (once) the root file system a cross build compiles against and its tests run in under
+# qemu-user: Debian's packages for the target architecture, resolved by apt and unpacked with
+# mmdebstrap --variant=extract into a folder of their own, so nothing of the host's dpkg
+# database changes. (Installing the :arm64/:armhf -dev packages into the host root instead makes
+# apt remove the host's libopencv-dev: libgdal32, libgdcm-dev and libopenexr-dev are not
+# Multi-Arch co-installable.)
+#
+# Usage: qemu/make-sysroot.sh <arm64|armhf> [--suite SUITE] [--dir DIR] [--packages LIST] [--list]
+#   default DIR: ${SLAMPERF_SYSROOT_CACHE:-$HOME/.cache/slamperf/sysroots}/debian-SUITE-ARCH
+#   --packages: comma-separated, replaces the default set (e.g. "libc6" for a bare board root)
+# Prints the sysroot's path on stdout. Re-running with the same arguments is a no-op.
+set -euo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
+arch=${1:?usage: $0 <arm64|armhf> [--suite SUITE] [--dir DIR] [--packages LIST]}; shift
+case $arch in arm64|armhf) ;; *) echo "$0: unknown architecture '$arch' (arm64 or armhf)" >&2; exit 2 ;; esac
+suite=bookworm dir="" packages="" list_only=0
+while [ $# -gt 0 ]; do
+  case $1 in
+    --suite) suite=$2; shift 2 ;;
+    --dir) dir=$2; shift 2 ;;
+    --packages) packages=$2; shift 2 ;;
+    --list) list_only=1; shift ;;
+    *) echo "$0: unknown option '$1'" >&2; exit 2 ;;
+  esac
+done
+[ -n "$dir" ] || dir="${SLAMPERF_SYSROOT_CACHE:-$HOME/.cache/slamperf/sysroots}/debian-$suite-$arch"
+
+# The target's -dev packages: every library/header package of scripts/install-deps.sh (so a
+# dependency another part of the project adds there reaches the cross builds too), with
+# libopencv-dev replaced by the modules we use (the meta package pulls VTK, Qt and GDAL).
+host_packages() {
+  sed -n '/^HOST_PKGS=(/,/^)/p' "$here/../scripts/install-deps.sh" | sed '1d;$d' | tr -s ' \t' '\n' | sed '/^$/d'
+}
+DEFAULT_PACKAGES=(libc6-dev libstdc++-12-dev)
+while IFS= read -r p; do
+  case $p in
+    libopencv-dev) DEFAULT_PACKAGES+=(libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev
+                                      libopencv-calib3d-dev libopencv-features2d-dev) ;;
+    libopencv-contrib-dev|libclang-rt-*|libbenchmark-dev) ;;   # optional / host-only tools
+    lib*-dev|*-opencl-dev|*-headers|nlohmann-json3-dev) DEFAULT_PACKAGES+=("$p") ;;
+  esac
+done < <(host_packages)
+if [ -z "$packages" ]; then packages=$(IFS=,; echo "${DEFAULT_PACKAGES[*]}"); fi
+if [ $list_only -eq 1 ]; then echo "$packages"; exit 0; fi
+stamp="$dir/.slamperf-sysroot"
+want="suite=$suite arch=$arch packages=$packages"
+if [ -f "$stamp" ] && [ "$(cat "$stamp")" = "$want" ]; then echo "$dir"; exit 0; fi
+
+command -v mmdebstrap >/dev/null || { echo "$0: mmdebstrap not found (run scripts/install-cross-deps.sh)" >&2; exit 127; }
+mirror=${SLAMPERF_DEBIAN_MIRROR:-http://deb.debian.org/debian}
+sources=("deb $mirror $suite main")
+case $suite in
+  bookworm|trixie) sources+=("deb ${mirror%/debian}/debian-security $suite-security main") ;;
+esac
+tmp="$dir.tmp.$$"
+rm -rf "$tmp"
+mkdir -p "$(dirname "$dir")"
+echo "make-sysroot: unpacking Debian $suite $arch into $dir ..." >&2
+mmdebstrap --quiet --mode=root --variant=extract --architectures="$arch" --include="$packages" \
+  "$suite" "$tmp" "${sources[@]}" >&2
+rm -f "$tmp"/var/cache/apt/archives/*.deb   # the unpacked files are all we need
+"$here/relative-symlinks.sh" "$tmp" >&2
+rm -rf "$dir"
+mv "$tmp" "$dir"
+echo "$want" >"$stamp"
+echo "$dir"
