@@ -260,8 +260,7 @@ void CpuBackend::raycast(const Mat4f& pose) {
   const int W = size_[0].width, H = size_[0].height;
   const Intrinsics k = setup_.k[0];
   const VolumeShape& vol = setup_.volume;
-  const VolumeView view{volume_.data(), {vol.res[0], vol.res[1], vol.res[2]},
-                        {vol.dim[0], vol.dim[1], vol.dim[2]}};
+  const VolumeView view(volume_.data(), vol);
   const float step = std::min({vol.dim[0], vol.dim[1], vol.dim[2]}) /
                      static_cast<float>(std::max({vol.res[0], vol.res[1], vol.res[2]}));
   const float largestep = 0.75f * setup_.mu;

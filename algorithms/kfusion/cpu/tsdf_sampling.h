@@ -15,6 +15,14 @@ struct VolumeView {
   const Voxel* data;
   int res[3];
   float dim[3];
+  float scale[3];  // res / dim: voxels per metre (a multiply per sample instead of a divide)
+  VolumeView(const Voxel* d, const VolumeShape& s) : data(d) {
+    for (int a = 0; a < 3; ++a) {
+      res[a] = s.res[a];
+      dim[a] = s.dim[a];
+      scale[a] = static_cast<float>(s.res[a]) / s.dim[a];
+    }
+  }
   float vox(int x, int y, int z) const {
     return static_cast<float>(data[x + res[0] * (y + res[1] * z)].tsdf) * (1.0f / kTsdfScale);
   }
@@ -22,9 +30,9 @@ struct VolumeView {
 
 // Trilinear TSDF at `pos` (metres, volume frame); voxel centres at (i + 0.5) * voxel size.
 inline float interp(const VolumeView& v, Float3 pos) {
-  const float sx = pos.x * static_cast<float>(v.res[0]) / v.dim[0] - 0.5f;
-  const float sy = pos.y * static_cast<float>(v.res[1]) / v.dim[1] - 0.5f;
-  const float sz = pos.z * static_cast<float>(v.res[2]) / v.dim[2] - 0.5f;
+  const float sx = pos.x * v.scale[0] - 0.5f;
+  const float sy = pos.y * v.scale[1] - 0.5f;
+  const float sz = pos.z * v.scale[2] - 0.5f;
   const float bx = std::floor(sx), by = std::floor(sy), bz = std::floor(sz);
   const float fx = sx - bx, fy = sy - by, fz = sz - bz;
   const int x0 = std::clamp(static_cast<int>(bx), 0, v.res[0] - 1);
@@ -45,9 +53,9 @@ inline float interp(const VolumeView& v, Float3 pos) {
 // True when the voxel nearest to `pos` holds the "empty" value 1 (truncated or unseen), so a
 // raycast may keep its large step without the trilinear read.
 inline bool nearest_is_empty(const VolumeView& v, Float3 pos) {
-  const int x = std::clamp(static_cast<int>(pos.x * static_cast<float>(v.res[0]) / v.dim[0]), 0, v.res[0] - 1);
-  const int y = std::clamp(static_cast<int>(pos.y * static_cast<float>(v.res[1]) / v.dim[1]), 0, v.res[1] - 1);
-  const int z = std::clamp(static_cast<int>(pos.z * static_cast<float>(v.res[2]) / v.dim[2]), 0, v.res[2] - 1);
+  const int x = std::clamp(static_cast<int>(pos.x * v.scale[0]), 0, v.res[0] - 1);
+  const int y = std::clamp(static_cast<int>(pos.y * v.scale[1]), 0, v.res[1] - 1);
+  const int z = std::clamp(static_cast<int>(pos.z * v.scale[2]), 0, v.res[2] - 1);
   return v.data[x + v.res[0] * (y + v.res[1] * z)].tsdf == static_cast<int16_t>(kTsdfScale);
 }
 

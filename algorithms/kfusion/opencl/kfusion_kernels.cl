@@ -230,10 +230,11 @@ inline float vox(__global const short2* v, const uint4 res, const int x, const i
   return (float)v[x + res.x * (y + res.y * z)].x * (1.0f / TSDF_SCALE);
 }
 
-inline float interp(__global const short2* v, const uint4 res, const float4 dim, const float3 pos) {
-  const float sx = pos.x * (float)res.x / dim.x - 0.5f;
-  const float sy = pos.y * (float)res.y / dim.y - 0.5f;
-  const float sz = pos.z * (float)res.z / dim.z - 0.5f;
+// `scale` = res / dim (voxels per metre), computed once per work-item.
+inline float interp(__global const short2* v, const uint4 res, const float4 scale, const float3 pos) {
+  const float sx = pos.x * scale.x - 0.5f;
+  const float sy = pos.y * scale.y - 0.5f;
+  const float sz = pos.z * scale.z - 0.5f;
   const float bx = floor(sx), by = floor(sy), bz = floor(sz);
   const float fx = sx - bx, fy = sy - by, fz = sz - bz;
   const int X = res.x - 1, Y = res.y - 1, Z = res.z - 1;
@@ -248,34 +249,34 @@ inline float interp(__global const short2* v, const uint4 res, const float4 dim,
   return c0 * (1 - fz) + c1 * fz;
 }
 
-inline bool nearest_is_empty(__global const short2* v, const uint4 res, const float4 dim, const float3 pos) {
-  const int x = clamp((int)(pos.x * (float)res.x / dim.x), 0, (int)res.x - 1);
-  const int y = clamp((int)(pos.y * (float)res.y / dim.y), 0, (int)res.y - 1);
-  const int z = clamp((int)(pos.z * (float)res.z / dim.z), 0, (int)res.z - 1);
+inline bool nearest_is_empty(__global const short2* v, const uint4 res, const float4 scale, const float3 pos) {
+  const int x = clamp((int)(pos.x * scale.x), 0, (int)res.x - 1);
+  const int y = clamp((int)(pos.y * scale.y), 0, (int)res.y - 1);
+  const int z = clamp((int)(pos.z * scale.z), 0, (int)res.z - 1);
   return v[x + res.x * (y + res.y * z)].x == (short)TSDF_SCALE;
 }
 
-inline float march_ray(__global const short2* v, const uint4 res, const float4 dim, const float3 origin,
+inline float march_ray(__global const short2* v, const uint4 res, const float4 scale, const float3 origin,
                        const float3 dir, const float tnear, const float tfar, const float step,
                        const float largestep) {
   float t = tnear;
-  float f_t = interp(v, res, dim, origin + dir * t);
+  float f_t = interp(v, res, scale, origin + dir * t);
   if (!(f_t > 0)) return -1;
   float stepsize = largestep;
   float t_prev = t;
   bool prev_exact = true;
   for (t += stepsize; t < tfar; t += stepsize) {
     const float3 pos = origin + dir * t;
-    if (stepsize == largestep && nearest_is_empty(v, res, dim, pos)) {
+    if (stepsize == largestep && nearest_is_empty(v, res, scale, pos)) {
       t_prev = t;
       prev_exact = false;
       continue;
     }
-    const float f_tt = interp(v, res, dim, pos);
+    const float f_tt = interp(v, res, scale, pos);
     if (f_tt < 0) {
       if (!prev_exact) {
         t = t_prev;
-        f_t = interp(v, res, dim, origin + dir * t);
+        f_t = interp(v, res, scale, origin + dir * t);
         if (!(f_t > 0)) return t;
         prev_exact = true;
         stepsize = step;
@@ -297,6 +298,7 @@ __kernel void raycast(__global float* ref_vertex, __global float* ref_normal, co
   const uint x = get_global_id(0), y = get_global_id(1);
   if (x >= size.x || y >= size.y) return;
   const uint p = x + y * size.x;
+  const float4 scale = (float4)((float)res.x / dim.x, (float)res.y / dim.y, (float)res.z / dim.z, 0);
   float3 dir = rot(pose, (float3)(((float)x - k.z) / k.x, ((float)y - k.w) / k.y, 1));
   dir = dir * (1.0f / sqrt(dir.x * dir.x + dir.y * dir.y + dir.z * dir.z));
   const float3 origin = (float3)(pose.r[0].w, pose.r[1].w, pose.r[2].w);
@@ -310,14 +312,14 @@ __kernel void raycast(__global float* ref_vertex, __global float* ref_normal, co
     tmax = fmin(tmax, fmax(t0, t1));
   }
   float t = -1;
-  if (tmin < tmax) t = march_ray(volume, res, dim, origin, dir, tmin, tmax, step, largestep);
+  if (tmin < tmax) t = march_ray(volume, res, scale, origin, dir, tmin, tmax, step, largestep);
   if (t > 0) {
     const float3 hit = origin + dir * t;
     const float hx = dim.x / res.x, hy = dim.y / res.y, hz = dim.z / res.z;
     const float3 g = (float3)(
-        interp(volume, res, dim, hit + (float3)(hx, 0, 0)) - interp(volume, res, dim, hit - (float3)(hx, 0, 0)),
-        interp(volume, res, dim, hit + (float3)(0, hy, 0)) - interp(volume, res, dim, hit - (float3)(0, hy, 0)),
-        interp(volume, res, dim, hit + (float3)(0, 0, hz)) - interp(volume, res, dim, hit - (float3)(0, 0, hz)));
+        interp(volume, res, scale, hit + (float3)(hx, 0, 0)) - interp(volume, res, scale, hit - (float3)(hx, 0, 0)),
+        interp(volume, res, scale, hit + (float3)(0, hy, 0)) - interp(volume, res, scale, hit - (float3)(0, hy, 0)),
+        interp(volume, res, scale, hit + (float3)(0, 0, hz)) - interp(volume, res, scale, hit - (float3)(0, 0, hz)));
     const float len = sqrt(g.x * g.x + g.y * g.y + g.z * g.z);
     vstore3(hit, p, ref_vertex);
     vstore3(len > 0 ? g * (1.0f / len) : (float3)(INVALID_NORMAL, 0, 0), p, ref_normal);
