@@ -1,0 +1,78 @@
+// The generator's indoor scene: analytic primitives, exact ray intersection, the exact
+// distance to the nearest surface (for tests of anything that reconstructs the scene) and
+// surface sampling for the ground-truth point cloud.
+//
+// World frame: z up, floor at z = 0. The room is the inside of [0,5] x [0,4] x [0,3] m.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <vector>
+
+#include "generate/texture.h"
+
+namespace slamperf::generate {
+
+struct SurfaceHit {
+  double t = 0;                 // ray parameter: hit = origin + t * direction
+  Eigen::Vector3d normal;       // unit, world frame, facing the ray's side
+  int material = 0;
+  float u = 0, v = 0;           // surface coordinates in metres (texture lookup)
+};
+
+// A box rotated by `yaw` about the world z axis.
+struct SceneBox {
+  Eigen::Vector3d centre;
+  Eigen::Vector3d half_size;
+  double yaw = 0;
+  int material = 0;
+};
+struct SceneSphere {
+  Eigen::Vector3d centre;
+  double radius = 0;
+  int material = 0;
+};
+// Vertical capped cylinder standing on `base` (centre of its bottom disc).
+struct SceneCylinder {
+  Eigen::Vector3d base;
+  double radius = 0, height = 0;
+  int material = 0;
+};
+
+class Scene {
+ public:
+  // The default room with its objects; `seed` changes the textures only.
+  static Scene room(uint64_t seed);
+
+  // Nearest intersection with t > 0 along origin + t * direction (direction need not be
+  // unit). Rays from inside the room always hit something.
+  bool intersect(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
+                 SurfaceHit& hit) const;
+
+  // Exact (unsigned) distance from p to the nearest surface of the scene.
+  double distance_to_surface(const Eigen::Vector3d& p) const;
+  // True if p is inside an object or outside the room.
+  bool inside_solid(const Eigen::Vector3d& p) const;
+
+  // Points on the visible surfaces (not under or inside another object), on a regular grid
+  // per face with the spacing that gives about `approx_count` points.
+  std::vector<Eigen::Vector3f> sample_surface(int approx_count) const;
+
+  Rgb albedo(const SurfaceHit& hit) const { return textures_.albedo(hit.material, hit.u, hit.v); }
+  const Eigen::Vector3d& light_position() const { return light_; }
+  const Eigen::Vector3d& room_min() const { return room_min_; }
+  const Eigen::Vector3d& room_max() const { return room_max_; }
+  const std::vector<SceneBox>& boxes() const { return boxes_; }
+
+ private:
+  Scene(uint64_t seed, std::vector<MaterialKind> materials);
+
+  Eigen::Vector3d room_min_, room_max_;
+  std::vector<SceneBox> boxes_;
+  std::vector<SceneSphere> spheres_;
+  std::vector<SceneCylinder> cylinders_;
+  Eigen::Vector3d light_;
+  TextureSet textures_;
+};
+
+}  // namespace slamperf::generate
