@@ -16,9 +16,12 @@ add_dependencies(test_kfusion_plugin kfusion-cpp)
 slamperf_add_test(test_kfusion_accuracy SOURCES test_kfusion_accuracy.cpp LIBS kfusion_test_harness
                   LABELS slow TIMEOUT 600)
 add_dependencies(test_kfusion_accuracy kfusion-cpp)
+slamperf_add_test(test_kfusion_tum SOURCES test_kfusion_tum.cpp LIBS kfusion_test_harness opencv_imgcodecs opencv_core)
+add_dependencies(test_kfusion_tum kfusion-cpp)
 if(TARGET kfusion-opencl)
   add_dependencies(test_kfusion_plugin kfusion-opencl)
   add_dependencies(test_kfusion_accuracy kfusion-opencl)
+  add_dependencies(test_kfusion_tum kfusion-opencl)
   slamperf_add_test(test_kfusion_kernels SOURCES test_kfusion_kernels.cpp
                     LIBS kfusion_test_harness kfusion_cpu kfusion_opencl_backend)
 endif()
