@@ -47,4 +47,4 @@ rails:
     simulate: {idle_W: 0.3, max_W: 3.0}
 scope_total:
   rails: [GPU, CPU, SOC, CV, VDDRQ, SYS5V]
-  note: sum of the six module rails: there is no input rail
+  note: "sum of the six module rails (there is no input rail)"

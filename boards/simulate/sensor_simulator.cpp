@@ -85,6 +85,7 @@ struct SimulatedRail {
   double volts = 5.0;
   int64_t period_ns = 0;
   int64_t next_ns = 0;
+  int64_t last_ns = 0;
   CpuClock last;
   double energy_uj = 0, range_uj = 0;
 };
@@ -151,6 +152,13 @@ SimulatorStats run_simulator(const BoardProfile& profile, const SimulatorOptions
     if (auto e = power::read_number(r.dir / "energy_uj")) r.energy_uj = *e;
     r.period_ns = static_cast<int64_t>(std::max(s.period_s, 0.001) * 1e9);
     r.next_ns = start + r.period_ns;
+    r.last_ns = start;
+    // Keep the tree's own bus voltage, so V x I readers see the board's numbers.
+    for (const char* f : {"sensor_V", "in1_input"})
+      if (auto v = power::read_number(r.dir / f); v && *v > 0) r.volts = std::string(f) == "sensor_V" ? *v : *v / 1000;
+    if (!r.channel.empty())
+      for (const std::string& f : {"in_voltage" + r.channel + "_input", "in" + r.channel + "_input"})
+        if (auto v = power::read_number(r.dir / f); v && *v > 0) r.volts = *v / 1000;
     r.last = CpuClock::now(options.pid);
     r.sensor = std::move(s);
     rails.push_back(std::move(r));
@@ -171,7 +179,9 @@ SimulatorStats run_simulator(const BoardProfile& profile, const SimulatorOptions
       CpuClock c = CpuClock::now(options.pid);
       const double load = options.fixed_load >= 0 ? options.fixed_load : CpuClock::load_between(r.last, c);
       r.last = c;
-      publish(r, r.idle_W + (r.max_W - r.idle_W) * load, static_cast<double>(r.period_ns) * 1e-9);
+      // Counters integrate over the time that really passed (wake-ups can be late).
+      publish(r, r.idle_W + (r.max_W - r.idle_W) * load, static_cast<double>(now - r.last_ns) * 1e-9);
+      r.last_ns = now;
       r.next_ns += r.period_ns;
       if (r.next_ns <= now) r.next_ns = now + r.period_ns;
       ++stats.updates;
