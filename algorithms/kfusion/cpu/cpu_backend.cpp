@@ -12,6 +12,9 @@ namespace slamperf::kfusion {
 
 namespace {
 constexpr Float3 kInvalidNormal3{kInvalidNormal, 0, 0};
+// Below this many pixels a loop runs on one thread: waking the team costs more than it saves
+// (and much more on a loaded machine). Level 2 of a 320x240 pyramid is 4800 pixels.
+constexpr int kMinParallelPixels = 16384;
 }
 
 CpuBackend::CpuBackend(const BackendSetup& setup) : setup_(setup) {
@@ -88,7 +91,7 @@ void CpuBackend::build_pyramid() {
     const int W = size_[l].width, H = size_[l].height, inW = size_[l - 1].width;
     const float* in = depth_[l - 1].data();
     float* out = depth_[l].data();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (W * H >= kMinParallelPixels)
     for (int y = 0; y < H; ++y) {
       for (int x = 0; x < W; ++x) {
         const float* b = in + static_cast<size_t>(2 * y) * static_cast<size_t>(inW) + 2 * x;
@@ -111,7 +114,7 @@ void CpuBackend::build_pyramid() {
     const float* d = depth_[l].data();
     Float3* vert = vertex_[l].data();
     Float3* norm = normal_[l].data();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (W * H >= kMinParallelPixels)
     for (int y = 0; y < H; ++y) {
       for (int x = 0; x < W; ++x) {
         const size_t p = static_cast<size_t>(y) * static_cast<size_t>(W) + static_cast<size_t>(x);
@@ -121,7 +124,7 @@ void CpuBackend::build_pyramid() {
                         : Float3{0, 0, 0};
       }
     }
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (W * H >= kMinParallelPixels)
     for (int y = 0; y < H; ++y) {
       const size_t up = static_cast<size_t>(std::max(y - 1, 0)) * static_cast<size_t>(W);
       const size_t down = static_cast<size_t>(std::min(y + 1, H - 1)) * static_cast<size_t>(W);
@@ -150,7 +153,7 @@ void CpuBackend::track(int level, const Mat4f& pose, const Mat4f& view, Reductio
   const Float3* vert = vertex_[level].data();
   const Float3* norm = normal_[level].data();
   double total[Reduction::kSize] = {};
-#pragma omp parallel
+#pragma omp parallel if (W * H >= kMinParallelPixels)
   {
     double s[Reduction::kSize] = {};
 #pragma omp for schedule(static) nowait
