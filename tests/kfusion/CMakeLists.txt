@@ -13,14 +13,20 @@ slamperf_target_defaults(kfusion_test_harness)
 
 slamperf_add_test(test_kfusion_plugin SOURCES test_kfusion_plugin.cpp LIBS kfusion_test_harness)
 add_dependencies(test_kfusion_plugin kfusion-cpp)
-slamperf_add_test(test_kfusion_accuracy SOURCES test_kfusion_accuracy.cpp LIBS kfusion_test_harness
-                  LABELS slow TIMEOUT 600)
-add_dependencies(test_kfusion_accuracy kfusion-cpp)
+# The 300-frame accuracy runs are numeric checks of optimised code: too slow under the
+# sanitizers, which the plugin and kernel tests already exercise.
+if(NOT SLAMPERF_SANITIZE)
+  slamperf_add_test(test_kfusion_accuracy SOURCES test_kfusion_accuracy.cpp LIBS kfusion_test_harness
+                    LABELS slow TIMEOUT 900)
+  add_dependencies(test_kfusion_accuracy kfusion-cpp)
+endif()
 slamperf_add_test(test_kfusion_tum SOURCES test_kfusion_tum.cpp LIBS kfusion_test_harness opencv_imgcodecs opencv_core)
 add_dependencies(test_kfusion_tum kfusion-cpp)
 if(TARGET kfusion-opencl)
   add_dependencies(test_kfusion_plugin kfusion-opencl)
-  add_dependencies(test_kfusion_accuracy kfusion-opencl)
+  if(TARGET test_kfusion_accuracy)
+    add_dependencies(test_kfusion_accuracy kfusion-opencl)
+  endif()
   add_dependencies(test_kfusion_tum kfusion-opencl)
   slamperf_add_test(test_kfusion_kernels SOURCES test_kfusion_kernels.cpp
                     LIBS kfusion_test_harness kfusion_cpu kfusion_opencl_backend)
