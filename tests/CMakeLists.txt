@@ -8,6 +8,13 @@ target_compile_definitions(slamperf_test_support PRIVATE
   SLAMPERF_DEFAULT_BINARY_DIR="${CMAKE_BINARY_DIR}"
   SLAMPERF_DEFAULT_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   SLAMPERF_DEFAULT_PLUGIN_PATH="${SLAMPERF_PLUGIN_OUTPUT_DIR}")
+# Cross builds: the `slamperf` executable that tests start runs under the same qemu-user
+# wrapper as the tests themselves (works without binfmt_misc).
+if(CMAKE_CROSSCOMPILING_EMULATOR)
+  list(JOIN CMAKE_CROSSCOMPILING_EMULATOR "' '" slamperf_test_emulator)
+  target_compile_definitions(slamperf_test_support PRIVATE
+    SLAMPERF_DEFAULT_EMULATOR="'${slamperf_test_emulator}' ")
+endif()
 slamperf_target_defaults(slamperf_test_support)
 
 slamperf_add_test(test_cli SOURCES cli/test_cli.cpp)

@@ -66,7 +66,12 @@ CommandResult run_command(const std::string& command_line) {
 }
 
 CommandResult run_slamperf(const std::string& args) {
-  return run_command("'" + slamperf_exe().string() + "' " + args);
+#ifdef SLAMPERF_DEFAULT_EMULATOR
+  const std::string emulator = SLAMPERF_DEFAULT_EMULATOR;  // "'qemu/emulator.sh' 'aarch64' 'root' "
+#else
+  const std::string emulator;
+#endif
+  return run_command(emulator + "'" + slamperf_exe().string() + "' " + args);
 }
 
 }  // namespace slamperf::test

@@ -1,0 +1,21 @@
+// Runs a local program (ssh, rsync) from an argv vector — never through a shell — and captures
+// what it printed, so a failure can be turned into one clear line.
+#pragma once
+#include <string>
+#include <vector>
+
+namespace slamperf::deploy {
+
+struct ProcessResult {
+  int exit_code = -1;    // 128 + signal when killed; 127 when the program is missing
+  std::string out;
+  std::string err;
+};
+
+// stdout is captured unless pass_stdout (then it goes to our stdout, e.g. streamed progress).
+ProcessResult run_process(const std::vector<std::string>& argv, bool pass_stdout = false);
+
+// The last non-empty line of a program's stderr (ssh/rsync put the reason there).
+std::string last_line(const std::string& text);
+
+}  // namespace slamperf::deploy
