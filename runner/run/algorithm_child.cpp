@@ -47,6 +47,9 @@ class RssReader {
   int64_t page_;
 };
 
+// Processed frames before the runner's allocation count is expected to stay flat.
+constexpr int64_t kWarmupFrames = 5;
+
 class ChildRun {
  public:
   ChildRun(const AlgorithmSpec& spec, const dataset::Container& container, const LoopOptions& options,
@@ -225,7 +228,8 @@ class ChildRun {
       }
       std::memcpy(tail + 8 * phases, counter_values.data(), 8 * counters);
       write_message(fd_, MessageType::Frame, record);
-      if (processed++ == 0) runner_allocs_after_first = hc.runner_allocations.load(std::memory_order_relaxed);
+      // Steady state starts once the prefetch ring's buffers have been sized.
+      if (++processed == kWarmupFrames) runner_allocs_after_first = hc.runner_allocations.load(std::memory_order_relaxed);
       if (!ok) {
         end["status"] = "failed";
         end["error"] = "process_once or update_outputs returned false";
@@ -243,7 +247,8 @@ class ChildRun {
         {"realtime_sleep_s", sleep_ns / 1e9},
         {"outside_plugin_us_per_frame", processed ? outside / 1e3 / static_cast<double>(processed) : 0.0},
         {"runner_allocations_steady_state",
-         heap_on ? nlohmann::json(hc.runner_allocations.load() - runner_allocs_after_first) : nlohmann::json(nullptr)}};
+         heap_on && processed >= kWarmupFrames ? nlohmann::json(hc.runner_allocations.load() - runner_allocs_after_first)
+                                               : nlohmann::json(nullptr)}};
   }
 
   int finish(nlohmann::json& end, const std::string& status, std::optional<std::string> error,

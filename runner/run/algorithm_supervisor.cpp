@@ -102,6 +102,7 @@ AlgorithmResult run_isolated(const AlgorithmSpec& spec, const dataset::Container
                              const std::filesystem::path& output_dir, ResultsWriter& writer) {
   AlgorithmResult result;
   SharedChildStatus* status = create_shared_status();
+  status->stage_started_ns.store(monotonic_ns());  // the timeout clock starts at fork
   int fds[2];
   if (pipe2(fds, O_CLOEXEC) != 0) throw UserError(std::string("pipe failed: ") + std::strerror(errno));
   std::fflush(nullptr);  // nothing buffered may be written twice
