@@ -27,7 +27,7 @@ struct BoxFrame {
   Vector3d to_local(const Vector3d& v) const { return {c * v.x() + s * v.y(), -s * v.x() + c * v.y(), v.z()}; }
   Vector3d to_world(const Vector3d& v) const { return {c * v.x() - s * v.y(), s * v.x() + c * v.y(), v.z()}; }
 };
-BoxFrame frame_of(const SceneBox& b) { return {std::cos(b.yaw), std::sin(b.yaw)}; }
+BoxFrame frame_of(const SceneBox& b) { return {b.cos_yaw, b.sin_yaw}; }
 
 // Slab test in the box's frame: entry parameter and the entry face's axis and sign.
 bool slab_entry(const Vector3d& o, const Vector3d& d, const Vector3d& half, double& t_near,
@@ -101,7 +101,7 @@ Scene Scene::room(uint64_t seed) {
   s.light_ = {2.5, 2.0, 2.8};
   int m = 6;
   auto box = [&](Vector3d centre, Vector3d half, double yaw_deg) {
-    s.boxes_.push_back({centre, half, yaw_deg * kDeg, m++});
+    s.boxes_.push_back({centre, half, yaw_deg * kDeg, m++, std::cos(yaw_deg * kDeg), std::sin(yaw_deg * kDeg)});
   };
   box({4.2, 2.8, 0.375}, {0.4, 0.6, 0.375}, 0);     // table by the x=5 wall
   box({4.3, 3.0, 0.875}, {0.15, 0.2, 0.125}, 20);   // box on the table
@@ -120,39 +120,42 @@ Scene Scene::room(uint64_t seed) {
   return s;
 }
 
-bool Scene::intersect(const Vector3d& o, const Vector3d& d, SurfaceHit& hit) const {
-  double best = kInf;
-  // Room (from inside): the exit face of the slab.
-  {
-    int axis = -1;
-    for (int i = 0; i < 3; ++i) {
-      double t = kInf;
-      if (d[i] > 0) t = (room_max_[i] - o[i]) / d[i];
-      else if (d[i] < 0) t = (room_min_[i] - o[i]) / d[i];
-      if (t < best) {
-        best = t;
-        axis = i;
-      }
-    }
-    if (axis >= 0) {
-      const bool positive = d[axis] > 0;
-      hit.normal = Vector3d::Zero();
-      hit.normal[axis] = positive ? -1.0 : 1.0;
-      static constexpr int kMaterialOfFace[3][2] = {{2, 3}, {4, 5}, {0, 1}};
-      hit.material = kMaterialOfFace[axis][positive ? 1 : 0];
-      const Vector3d p = o + best * d;
-      if (axis == 2) hit.u = static_cast<float>(p.x()), hit.v = static_cast<float>(p.y());
-      else if (axis == 0) hit.u = static_cast<float>(p.y()), hit.v = static_cast<float>(p.z());
-      else hit.u = static_cast<float>(p.x()), hit.v = static_cast<float>(p.z());
+bool Scene::intersect_room(const Vector3d& o, const Vector3d& d, double& best, SurfaceHit& hit) const {
+  // From inside: the exit face of the slab.
+  int axis = -1;
+  for (int i = 0; i < 3; ++i) {
+    double t = kInf;
+    if (d[i] > 0) t = (room_max_[i] - o[i]) / d[i];
+    else if (d[i] < 0) t = (room_min_[i] - o[i]) / d[i];
+    if (t < best) {
+      best = t;
+      axis = i;
     }
   }
-  for (const auto& b : boxes_) {
+  if (axis < 0) return false;
+  const bool positive = d[axis] > 0;
+  hit.normal = Vector3d::Zero();
+  hit.normal[axis] = positive ? -1.0 : 1.0;
+  static constexpr int kMaterialOfFace[3][2] = {{2, 3}, {4, 5}, {0, 1}};
+  hit.material = kMaterialOfFace[axis][positive ? 1 : 0];
+  const Vector3d p = o + best * d;
+  if (axis == 2) hit.u = static_cast<float>(p.x()), hit.v = static_cast<float>(p.y());
+  else if (axis == 0) hit.u = static_cast<float>(p.y()), hit.v = static_cast<float>(p.z());
+  else hit.u = static_cast<float>(p.x()), hit.v = static_cast<float>(p.z());
+  return true;
+}
+
+void Scene::intersect_object(int object, const Vector3d& o, const Vector3d& d, double& best,
+                             SurfaceHit& hit) const {
+  const auto n_boxes = static_cast<int>(boxes_.size()), n_spheres = static_cast<int>(spheres_.size());
+  if (object < n_boxes) {
+    const SceneBox& b = boxes_[static_cast<size_t>(object)];
     const BoxFrame f = frame_of(b);
     const Vector3d lo = f.to_local(o - b.centre), ld = f.to_local(d);
     double t;
     int axis = 0;
     double sign = 1;
-    if (!slab_entry(lo, ld, b.half_size, t, axis, sign) || t >= best) continue;
+    if (!slab_entry(lo, ld, b.half_size, t, axis, sign) || t >= best) return;
     best = t;
     Vector3d n = Vector3d::Zero();
     n[axis] = sign;
@@ -163,57 +166,99 @@ bool Scene::intersect(const Vector3d& o, const Vector3d& d, SurfaceHit& hit) con
     const double face_offset = 3.0 * (2 * axis + (sign > 0 ? 1 : 0));
     hit.u = static_cast<float>(lp[a1] + face_offset);
     hit.v = static_cast<float>(lp[a2]);
+    return;
   }
-  for (const auto& s : spheres_) {
+  if (object < n_boxes + n_spheres) {
+    const SceneSphere& s = spheres_[static_cast<size_t>(object - n_boxes)];
     const Vector3d oc = o - s.centre;
     const double a = d.squaredNorm(), half_b = oc.dot(d), c = oc.squaredNorm() - s.radius * s.radius;
     const double disc = half_b * half_b - a * c;
-    if (disc < 0) continue;
+    if (disc < 0) return;
     const double t = (-half_b - std::sqrt(disc)) / a;
-    if (t <= kMinT || t >= best) continue;
+    if (t <= kMinT || t >= best) return;
     best = t;
     const Vector3d q = (oc + t * d) / s.radius;
     hit.normal = q;
     hit.material = s.material;
     hit.u = static_cast<float>(s.radius * std::atan2(q.y(), q.x()));
     hit.v = static_cast<float>(s.radius * std::acos(std::clamp(q.z(), -1.0, 1.0)));
+    return;
   }
-  for (const auto& c : cylinders_) {
-    const double ox = o.x() - c.base.x(), oy = o.y() - c.base.y();
-    const double a = d.x() * d.x() + d.y() * d.y();
-    if (a > 0) {
-      const double half_b = ox * d.x() + oy * d.y(), cc = ox * ox + oy * oy - c.radius * c.radius;
-      const double disc = half_b * half_b - a * cc;
-      if (disc >= 0) {
-        const double t = (-half_b - std::sqrt(disc)) / a;
-        const double z = o.z() + t * d.z() - c.base.z();
-        if (t > kMinT && t < best && z >= 0 && z <= c.height) {
-          best = t;
-          const double nx = (ox + t * d.x()) / c.radius, ny = (oy + t * d.y()) / c.radius;
-          hit.normal = {nx, ny, 0};
-          hit.material = c.material;
-          hit.u = static_cast<float>(c.radius * std::atan2(ny, nx));
-          hit.v = static_cast<float>(z);
-        }
-      }
-    }
-    if (d.z() != 0) {
-      for (double cap_z : {c.base.z(), c.base.z() + c.height}) {
-        const double t = (cap_z - o.z()) / d.z();
-        if (t <= kMinT || t >= best) continue;
-        const double hx = ox + t * d.x(), hy = oy + t * d.y();
-        if (hx * hx + hy * hy > c.radius * c.radius) continue;
+  const SceneCylinder& c = cylinders_[static_cast<size_t>(object - n_boxes - n_spheres)];
+  const double ox = o.x() - c.base.x(), oy = o.y() - c.base.y();
+  const double a = d.x() * d.x() + d.y() * d.y();
+  if (a > 0) {
+    const double half_b = ox * d.x() + oy * d.y(), cc = ox * ox + oy * oy - c.radius * c.radius;
+    const double disc = half_b * half_b - a * cc;
+    if (disc >= 0) {
+      const double t = (-half_b - std::sqrt(disc)) / a;
+      const double z = o.z() + t * d.z() - c.base.z();
+      if (t > kMinT && t < best && z >= 0 && z <= c.height) {
         best = t;
-        hit.normal = {0, 0, o.z() > cap_z ? 1.0 : -1.0};
+        const double nx = (ox + t * d.x()) / c.radius, ny = (oy + t * d.y()) / c.radius;
+        hit.normal = {nx, ny, 0};
         hit.material = c.material;
-        hit.u = static_cast<float>(hx + 10.0);
-        hit.v = static_cast<float>(hy);
+        hit.u = static_cast<float>(c.radius * std::atan2(ny, nx));
+        hit.v = static_cast<float>(z);
       }
     }
   }
+  if (d.z() == 0) return;
+  for (double cap_z : {c.base.z(), c.base.z() + c.height}) {
+    const double t = (cap_z - o.z()) / d.z();
+    if (t <= kMinT || t >= best) continue;
+    const double hx = ox + t * d.x(), hy = oy + t * d.y();
+    if (hx * hx + hy * hy > c.radius * c.radius) continue;
+    best = t;
+    hit.normal = {0, 0, o.z() > cap_z ? 1.0 : -1.0};
+    hit.material = c.material;
+    hit.u = static_cast<float>(hx + 10.0);
+    hit.v = static_cast<float>(hy);
+  }
+}
+
+bool Scene::intersect(const Vector3d& o, const Vector3d& d, SurfaceHit& hit) const {
+  double best = kInf;
+  intersect_room(o, d, best, hit);
+  for (int i = 0; i < object_count(); ++i) intersect_object(i, o, d, best, hit);
   if (best == kInf) return false;
   hit.t = best;
   return true;
+}
+
+bool Scene::intersect(const Vector3d& o, const Vector3d& d, std::span<const uint16_t> objects,
+                      SurfaceHit& hit) const {
+  double best = kInf;
+  intersect_room(o, d, best, hit);
+  for (uint16_t i : objects) intersect_object(i, o, d, best, hit);
+  if (best == kInf) return false;
+  hit.t = best;
+  return true;
+}
+
+int Scene::object_count() const {
+  return static_cast<int>(boxes_.size() + spheres_.size() + cylinders_.size());
+}
+
+void Scene::object_bounds(int object, Vector3d& lo, Vector3d& hi) const {
+  const auto n_boxes = static_cast<int>(boxes_.size()), n_spheres = static_cast<int>(spheres_.size());
+  if (object < n_boxes) {
+    const SceneBox& b = boxes_[static_cast<size_t>(object)];
+    // Extent of a box rotated about z.
+    const double ex = std::fabs(b.cos_yaw) * b.half_size.x() + std::fabs(b.sin_yaw) * b.half_size.y();
+    const double ey = std::fabs(b.sin_yaw) * b.half_size.x() + std::fabs(b.cos_yaw) * b.half_size.y();
+    const Vector3d e{ex, ey, b.half_size.z()};
+    lo = b.centre - e;
+    hi = b.centre + e;
+  } else if (object < n_boxes + n_spheres) {
+    const SceneSphere& s = spheres_[static_cast<size_t>(object - n_boxes)];
+    lo = s.centre - Vector3d::Constant(s.radius);
+    hi = s.centre + Vector3d::Constant(s.radius);
+  } else {
+    const SceneCylinder& c = cylinders_[static_cast<size_t>(object - n_boxes - n_spheres)];
+    lo = c.base - Vector3d(c.radius, c.radius, 0);
+    hi = c.base + Vector3d(c.radius, c.radius, c.height);
+  }
 }
 
 double Scene::distance_to_surface(const Vector3d& p) const {

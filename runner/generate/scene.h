@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "generate/texture.h"
@@ -26,6 +27,7 @@ struct SceneBox {
   Eigen::Vector3d half_size;
   double yaw = 0;
   int material = 0;
+  double cos_yaw = 1, sin_yaw = 0;  // cached: intersection runs per pixel
 };
 struct SceneSphere {
   Eigen::Vector3d centre;
@@ -48,6 +50,12 @@ class Scene {
   // unit). Rays from inside the room always hit something.
   bool intersect(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
                  SurfaceHit& hit) const;
+  // Same, testing the room and only the listed objects (the renderer culls per image tile).
+  bool intersect(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
+                 std::span<const uint16_t> objects, SurfaceHit& hit) const;
+  // Objects are numbered 0..object_count()-1; bounds are a world-axis-aligned box around one.
+  int object_count() const;
+  void object_bounds(int object, Eigen::Vector3d& lo, Eigen::Vector3d& hi) const;
 
   // Exact (unsigned) distance from p to the nearest surface of the scene.
   double distance_to_surface(const Eigen::Vector3d& p) const;
@@ -66,6 +74,9 @@ class Scene {
 
  private:
   Scene(uint64_t seed, std::vector<MaterialKind> materials);
+  bool intersect_room(const Eigen::Vector3d& o, const Eigen::Vector3d& d, double& best, SurfaceHit& hit) const;
+  void intersect_object(int object, const Eigen::Vector3d& o, const Eigen::Vector3d& d, double& best,
+                        SurfaceHit& hit) const;
 
   Eigen::Vector3d room_min_, room_max_;
   std::vector<SceneBox> boxes_;

@@ -154,3 +154,25 @@ TEST(GenerateRender, KinectDepthNoiseFollowsTheModel) {
   EXPECT_GT(dropped_fraction, 0.001);  // edges exist in the view
   EXPECT_LT(dropped_fraction, 0.10);
 }
+
+// The renderer culls objects per image tile; it must see exactly what testing every object
+// along every ray sees.
+TEST(GenerateRender, TileCullingMatchesFullRayCasting) {
+  const Scene scene = Scene::room(1);
+  const PinholeCamera cam = camera(160, 120);
+  RenderedView view;
+  for (const auto& name : trajectory_names()) {
+    const auto traj = make_trajectory(name, 10.0);
+    for (int k = 0; k <= 40; ++k) {
+      const MotionState m = traj->at(10.0 * k / 40);
+      render_view(scene, cam, m.R_world_body, m.p_world, view);
+      for (int v = 0; v < cam.height; ++v)
+        for (int u = 0; u < cam.width; ++u) {
+          SurfaceHit hit;
+          ASSERT_TRUE(scene.intersect(m.p_world, m.R_world_body * back_project(cam, u, v, 1.0), hit));
+          ASSERT_EQ(view.depth[static_cast<size_t>(v * cam.width + u)], static_cast<float>(hit.t))
+              << name << " k=" << k << " u=" << u << " v=" << v;
+        }
+    }
+  }
+}
