@@ -83,11 +83,11 @@ void print_text(const Container& c, const std::vector<SensorStats>& stats, const
                 ratio(st.raw_bytes, st.stored_bytes), st.by_codec[0], st.by_codec[1], st.by_codec[2]);
     if (format::is_camera(s.type)) {
       const CameraModel& m = s.camera;
-      std::printf("      %ux%u %s, fx %.6g fy %.6g cx %.6g cy %.6g, distortion %s [%.6g %.6g %.6g %.6g %.6g]\n",
+      std::printf("      %ux%u %s, fx %.9g fy %.9g cx %.9g cy %.9g, distortion %s [%.9g %.9g %.9g %.9g %.9g]\n",
                   m.width, m.height, to_string(m.pixel_format), m.fx, m.fy, m.cx, m.cy, to_string(m.distortion),
                   m.distortion_coeffs[0], m.distortion_coeffs[1], m.distortion_coeffs[2], m.distortion_coeffs[3],
                   m.distortion_coeffs[4]);
-      if (s.type == SensorType::Depth) std::printf("      depth scale %.6g units per metre\n", m.depth_scale);
+      if (s.type == SensorType::Depth) std::printf("      depth scale %.9g units per metre\n", m.depth_scale);
     }
     if (s.type == SensorType::Imu)
       std::printf("      gyro noise %.6g rad/s/sqrt(Hz), gyro random walk %.6g, accel noise %.6g m/s^2/sqrt(Hz), "
@@ -133,8 +133,17 @@ int run_info(const cli::Args& args) {
     stored += e.stored_size;
     raw += e.raw_size;
   }
-  const int64_t start = c.frame_count() ? c.frame(0).timestamp_ns : 0;
-  const int64_t end = c.frame_count() ? c.frame(c.frame_count() - 1).timestamp_ns : 0;
+  // The time span of the sequence: a ground-truth point cloud (by convention at t = 0) is not
+  // part of it, or a TUM sequence would last 1.3e9 s.
+  int64_t start = 0, end = 0;
+  bool any = false;
+  for (size_t i = 0; i < c.frame_count(); ++i) {
+    const FrameEntry& e = c.frame(i);
+    if (c.sensors()[e.sensor_id].type == SensorType::GtPointCloud) continue;
+    if (!any) start = e.timestamp_ns;
+    end = e.timestamp_ns;
+    any = true;
+  }
 
   ordered_json j;
   j["file"] = c.path().string();

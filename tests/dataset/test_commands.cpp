@@ -32,8 +32,9 @@ TEST(InfoCommand, JsonHasSensorsCountsDurationAndCompression) {
   EXPECT_EQ(j["format_version"], 1);
   EXPECT_EQ(j["frame_count"], 4 * 5 + 1);
   EXPECT_EQ(j["file_size"], std::filesystem::file_size(dir / "s.seq"));
-  EXPECT_EQ(j["start_ns"], 0);
+  EXPECT_EQ(j["start_ns"], dt::sample_timestamp(0, 0));  // the point cloud at t = 0 is not counted
   EXPECT_EQ(j["end_ns"], dt::sample_timestamp(4, 3));
+  EXPECT_NEAR(j["duration_s"].get<double>(), 3 * 0.033333333 + 4e-9, 1e-9);
   EXPECT_TRUE(j["ground_truth"]["trajectory"].get<bool>());
   EXPECT_TRUE(j["ground_truth"]["pointcloud"].get<bool>());
   EXPECT_GT(j["compression_ratio"].get<double>(), 1.0);
