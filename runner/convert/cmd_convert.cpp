@@ -70,7 +70,11 @@ bool parse(const slamperf::cli::Args& args, const po::options_description& optio
 
 ConvertOptions to_options(const Common& c, const slamperf::cli::Args& args) {
   ConvertOptions o;
-  o.image_compression = slamperf::dataset::parse_compression(c.compression);
+  try {
+    o.image_compression = slamperf::dataset::parse_compression(c.compression);
+  } catch (const slamperf::UserError& e) {
+    throw UsageError(std::string("--compression: ") + e.what());
+  }
   o.compression_level = c.level;
   o.decode_threads = c.threads;
   std::string line = "slamperf";

@@ -46,11 +46,13 @@ dataset::CameraModel camera_model(const FreiburgCamera& cam, ImageSize size, dat
 }  // namespace
 
 ConvertSummary convert_tum(const fs::path& dir, const fs::path& out, const ConvertOptions& options) {
+  // Options first: a usage error is reported as such whatever the directory holds.
+  if (!(options.tum_max_diff_s > 0) || options.tum_max_diff_s > 10)
+    throw UsageError("--max-diff must be in (0, 10] seconds, got " + std::to_string(options.tum_max_diff_s));
+  if (!options.tum_camera.empty()) freiburg_camera(options.tum_camera);
   require_directory(dir, "TUM sequence");
   const fs::path rgb_txt = require_file(dir, "rgb.txt", "TUM RGB-D");
   const fs::path depth_txt = require_file(dir, "depth.txt", "TUM RGB-D");
-  if (!(options.tum_max_diff_s > 0) || options.tum_max_diff_s > 10)
-    throw UsageError("--max-diff must be in (0, 10] seconds, got " + std::to_string(options.tum_max_diff_s));
 
   std::string camera_name = options.tum_camera.empty() ? freiburg_camera_from_path(dir) : options.tum_camera;
   if (camera_name.empty())

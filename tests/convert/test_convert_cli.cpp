@@ -78,7 +78,7 @@ TEST(ConvertCli, UsageErrorsExitTwoWithOneLine) {
   const std::vector<Case> cases = {
       {"convert tum " + q(tmp.path()) + out + " --bogus", "unrecognised option '--bogus'"},
       {"convert tum " + q(tmp.path()) + out + " -o " + q(tmp / "y"), "cannot be specified more than once"},
-      {"convert tum " + q(tmp.path()) + " " + q(tmp.path()) + out, "cannot be specified more than once"},
+      {"convert tum " + q(tmp.path()) + " " + q(tmp.path()) + out, "too many positional options"},
       {"convert tum " + q(tmp.path()), "the option '--output' is required"},
       {"convert lidar " + q(tmp.path()) + out, "unknown format 'lidar'"},
       {"convert euroc " + q(tmp.path()) + out + " --compression lzma", "lzma"},
