@@ -6,6 +6,8 @@
 //
 //   bench_power [--seconds S] [--rate HZ] [--fixture DIR]
 #include <time.h>
+#include <pthread.h>
+#include <sched.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -36,12 +38,17 @@ double timer_only_cpu_percent(double rate_hz, double seconds, double* achieved) 
   std::atomic<uint64_t> ticks{0};
   const int64_t start = monotonic_ns();
   std::thread t([&] {
+    sched_param param{};
+    param.sched_priority = 1;
+    pthread_setschedparam(pthread_self(), SCHED_FIFO, &param);  // as the sampler does
     const auto interval = static_cast<int64_t>(1e9 / rate_hz);
     int64_t next = monotonic_ns();
     const int64_t end = next + static_cast<int64_t>(seconds * 1e9);
     while (next < end) {
       ticks.fetch_add(1);
       next += interval;
+      const int64_t now = monotonic_ns();
+      if (next < now - interval) next = now;  // the sampler's policy: skip, do not burst
       timespec ts{static_cast<time_t>(next / 1'000'000'000), static_cast<long>(next % 1'000'000'000)};
       clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr);
     }
@@ -68,6 +75,10 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
+  if (!fs::is_directory(fixture)) {
+    std::fprintf(stderr, "bench_power: --fixture %s: not a directory\n", fixture.c_str());
+    return 1;
+  }
   const fs::path root = fs::temp_directory_path() / ("bench_power_" + std::to_string(::getpid()));
   fs::copy(fixture, root, fs::copy_options::recursive);
   std::vector<SensorRule> rules;
@@ -93,7 +104,8 @@ int main(int argc, char** argv) {
   for (const auto& s : sampler.snapshot()) samples += s.samples.size();
   fs::remove_all(root);
 
-  std::printf("bench_power: %s, 4 rails, %.0f Hz requested, %.1f s each\n", fixture.filename().c_str(), rate, seconds);
+  std::printf("bench_power: %s, 4 rails, %.0f Hz requested, %.1f s each, SCHED_FIFO %s\n", fixture.filename().c_str(),
+              rate, seconds, sampler.realtime() ? "yes" : "no (not permitted)");
   std::printf("  baseline (timer only, no reads): %8.1f Hz  %6.3f %% of one core\n", base_rate, base_cpu);
   std::printf("  sampler (4 preads + timestamps):  %8.1f Hz  %6.3f %% of one core  (%zu samples)\n", achieved, cpu, samples);
   std::printf("  ratio sampler/baseline CPU: %.2fx; reads cost %.3f %% of one core\n",

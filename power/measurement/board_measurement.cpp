@@ -327,7 +327,7 @@ void BoardMeasurement::end_run(run::FrameTable& table, nlohmann::json& summary, 
   m["idle"] = {{"seconds", options_.idle_baseline_s}, {"rails", idle_json}, {"scope_W", json_number(scope_idle_W)}};
   m["sampler"] = {{"rate_hz", s_->sampler->rate_hz()}, {"achieved_hz", s_->sampler->achieved_rate_hz()},
                   {"cpu_percent", s_->sampler->cpu_percent()}, {"garbage_reads", s_->sampler->garbage_reads()},
-                  {"cpus", s_->sampler_cpus}, {"clock", "CLOCK_MONOTONIC"}};
+                  {"cpus", s_->sampler_cpus}, {"sched_fifo", s_->sampler->realtime()}, {"clock", "CLOCK_MONOTONIC"}};
   m["raw_samples"] = "power.csv";
 }
 

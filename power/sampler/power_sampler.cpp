@@ -56,6 +56,11 @@ std::vector<int> PowerSampler::start(const std::vector<int>& cpus) {
   running_ = true;
   start_ns_ = monotonic_ns();
   thread_ = std::thread([this] { loop(); });
+  // Lowest real-time priority: a few preads per period, but on time even when the measured
+  // algorithm saturates the CPUs. Without the privilege it stays a normal thread.
+  sched_param param{};
+  param.sched_priority = 1;
+  realtime_ = pthread_setschedparam(thread_.native_handle(), SCHED_FIFO, &param) == 0;
   if (!cpus_.empty()) {
     cpu_set_t set;
     CPU_ZERO(&set);
@@ -103,23 +108,28 @@ void PowerSampler::loop() {
   std::vector<ReadStatus> status(sensors_.size());
   std::vector<int64_t> stamps(sensors_.size());
   while (running_.load(std::memory_order_relaxed)) {
+    // One clock read between consecutive reads: each stamp is the midpoint of its read.
+    int64_t before = monotonic_ns();
     for (size_t i = 0; i < sensors_.size(); ++i) {
-      const int64_t before = monotonic_ns();
       status[i] = sensors_[i].reader->read(values[i]);
-      stamps[i] = before + (monotonic_ns() - before) / 2;  // midpoint of the read
+      const int64_t after = monotonic_ns();
+      stamps[i] = before + (after - before) / 2;
+      before = after;
     }
     {
       std::lock_guard lock(mutex_);
       for (size_t i = 0; i < sensors_.size(); ++i) record(i, stamps[i], status[i], values[i]);
     }
-    sweeps_.fetch_add(1, std::memory_order_relaxed);
-    thread_cpu_ns_.store(thread_cpu_ns(), std::memory_order_relaxed);
+    // The thread's CPU clock is a system call: refresh it every 32 sweeps (and at the end).
+    if ((sweeps_.fetch_add(1, std::memory_order_relaxed) & 31) == 0)
+      thread_cpu_ns_.store(thread_cpu_ns(), std::memory_order_relaxed);
     next += interval;
     const int64_t now = monotonic_ns();
     if (next < now - interval) next = now;  // fell behind: skip, do not burst
     timespec ts{static_cast<time_t>(next / 1'000'000'000), static_cast<long>(next % 1'000'000'000)};
     clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr);
   }
+  thread_cpu_ns_.store(thread_cpu_ns(), std::memory_order_relaxed);
 }
 
 std::vector<RailSeries> PowerSampler::snapshot() const {

@@ -38,6 +38,8 @@ class PowerSampler {
   // Sweeps (reads of every rail) per second actually achieved.
   double achieved_rate_hz() const;
   uint64_t garbage_reads() const { return garbage_reads_.load(); }
+  // Whether the thread got SCHED_FIFO (root/CAP_SYS_NICE): deadlines then survive a loaded CPU.
+  bool realtime() const { return realtime_; }
 
   // All raw samples as "t_ns,rail,value,unit" (unit W for power rails, J for counters).
   void write_csv(const std::filesystem::path& path) const;
@@ -54,6 +56,7 @@ class PowerSampler {
   std::thread thread_;
   std::atomic<bool> running_{false};
   std::vector<int> cpus_;
+  bool realtime_ = false;
   std::atomic<int64_t> start_ns_{0}, stop_ns_{0}, thread_cpu_ns_{0};
   std::atomic<uint64_t> sweeps_{0}, garbage_reads_{0};
 };
