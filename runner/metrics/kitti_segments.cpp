@@ -1,5 +1,6 @@
 #include "metrics/kitti_segments.h"
 
+#include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -11,6 +12,7 @@ namespace {
 
 constexpr float kLengths[] = {100, 200, 300, 400, 500, 600, 700, 800};
 constexpr int32_t kStepSize = 10;  // "every second" at 10 Hz
+using Matrix4 = Eigen::Matrix4d;
 
 // dist_i = dist_{i-1} + ‖Δt‖, in float as the devkit's trajectoryDistances.
 std::vector<float> trajectory_distances(const Poses& poses) {
@@ -58,9 +60,12 @@ std::vector<KittiSegmentError> kitti_segment_errors(const Poses& ref, const Pose
       const auto it = std::upper_bound(dist.begin() + first, dist.end(), target);
       if (it == dist.end()) continue;
       const auto last = static_cast<int32_t>(it - dist.begin());
-      const Eigen::Isometry3d delta_gt = ref[first].inverse(Eigen::Isometry) * ref[last];
-      const Eigen::Isometry3d delta_est = est[first].inverse(Eigen::Isometry) * est[last];
-      const Eigen::Matrix4d error = (delta_est.inverse(Eigen::Isometry) * delta_gt).matrix();
+      // General 4x4 inverses as the devkit's Matrix::inv, not rigid ones: r_err is acos of a
+      // float32 value near 1, where one float ulp moves the angle by ~3e-4 rad, so the double
+      // matrices must be formed the same way to reproduce a reference bit for bit.
+      const Matrix4 delta_gt = ref[first].matrix().inverse() * ref[last].matrix();
+      const Matrix4 delta_est = est[first].matrix().inverse() * est[last].matrix();
+      const Matrix4 error = delta_est.inverse() * delta_gt;
       const float num_frames = static_cast<float>(last - first + 1);
       KittiSegmentError segment;
       segment.first_frame = first;

@@ -1,5 +1,6 @@
 #include "metrics/umeyama.h"
 
+#include <Eigen/LU>
 #include <Eigen/SVD>
 #include <limits>
 #include <string>

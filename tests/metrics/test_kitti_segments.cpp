@@ -79,10 +79,12 @@ TEST_P(KittiExamples, MatchesLiteralDevkit) {
   EXPECT_NEAR(r.kitti->t_rel_percent, t_rel, 1e-6 * t_rel);
   EXPECT_NEAR(r.kitti->r_rel_deg_per_100m, r_rel, 1e-6 * r_rel);
   EXPECT_GT(t_rel, 0.1);  // real estimates drift: a non-trivial value is being compared
-  // SE(3) alignment leaves segment errors unchanged (up to float rounding).
+  // SE(3) alignment leaves segment errors unchanged up to rounding; r_rel, an acos of float32
+  // values near 1 (devkit), amplifies last-bit changes of the poses to ~1e-4 relative.
   options.align = Align::SE3;
   const EvalResult aligned = evaluate(gt, est, options);
   EXPECT_NEAR(aligned.kitti->t_rel_percent, t_rel, 1e-5 * t_rel);
+  EXPECT_NEAR(aligned.kitti->r_rel_deg_per_100m, r_rel, 1e-3 * r_rel);
 }
 
 INSTANTIATE_TEST_SUITE_P(Examples, KittiExamples,

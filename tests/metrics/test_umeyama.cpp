@@ -18,8 +18,7 @@ Poses random_walk(std::size_t n, unsigned seed) {
   Eigen::Isometry3d p = Eigen::Isometry3d::Identity();
   for (std::size_t i = 0; i < n; ++i) {
     p.translation() += Eigen::Vector3d(step(rng), step(rng), step(rng));
-    p.linear() = (p.linear() * Eigen::AngleAxisd(step(rng), Eigen::Vector3d(1, 2, 3).normalized()))
-                     .toRotationMatrix();
+    p.linear() = p.linear() * Eigen::AngleAxisd(step(rng), Eigen::Vector3d(1, 2, 3).normalized());
     poses.push_back(p);
   }
   return poses;
@@ -49,8 +48,8 @@ TEST(Umeyama, RecoversSim3) {
   Poses est = transformed_by_inverse(ref, s);
   const AlignmentResult a = align_estimate(ref, est, Align::Sim3);
   EXPECT_NEAR(a.scale, s.c, 1e-12);
-  EXPECT_TRUE(a.matrix.topLeftCorner<3, 3>().isApprox(s.c * s.r, 1e-12));
-  EXPECT_TRUE(a.matrix.topRightCorner<3, 1>().isApprox(s.t, 1e-12));
+  EXPECT_TRUE((a.matrix.topLeftCorner<3, 3>().isApprox(s.c * s.r, 1e-12)));
+  EXPECT_TRUE((a.matrix.topRightCorner<3, 1>().isApprox(s.t, 1e-12)));
   for (std::size_t i = 0; i < ref.size(); ++i) {
     EXPECT_LT((est[i].translation() - ref[i].translation()).norm(), 1e-10);
     EXPECT_TRUE(est[i].linear().isApprox(ref[i].linear(), 1e-12));
@@ -64,8 +63,8 @@ TEST(Umeyama, Se3KeepsScaleOneAndRecoversRigidMotion) {
   Poses est = transformed_by_inverse(ref, s);
   const AlignmentResult a = align_estimate(ref, est, Align::SE3);
   EXPECT_EQ(a.scale, 1.0);
-  EXPECT_TRUE(a.matrix.topLeftCorner<3, 3>().isApprox(s.r, 1e-12));
-  EXPECT_TRUE(a.matrix.topRightCorner<3, 1>().isApprox(s.t, 1e-12));
+  EXPECT_TRUE((a.matrix.topLeftCorner<3, 3>().isApprox(s.r, 1e-12)));
+  EXPECT_TRUE((a.matrix.topRightCorner<3, 1>().isApprox(s.t, 1e-12)));
 }
 
 TEST(Umeyama, ScaleOnlyRescalesPositions) {

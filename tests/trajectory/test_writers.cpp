@@ -1,6 +1,7 @@
 // Writers round-trip through the readers.
 #include <gtest/gtest.h>
 
+#include "common/error.h"
 #include "support/test_support.h"
 #include "trajectory/trajectory_io.h"
 
