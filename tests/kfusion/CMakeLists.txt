@@ -30,4 +30,14 @@ if(TARGET kfusion-opencl)
   add_dependencies(test_kfusion_tum kfusion-opencl)
   slamperf_add_test(test_kfusion_kernels SOURCES test_kfusion_kernels.cpp
                     LIBS kfusion_test_harness kfusion_cpu kfusion_opencl_backend)
+  # End to end through the CLI: `slamperf generate` sequences, one `slamperf run` of both
+  # back-ends, accuracy and agreement from summary.json and the .tum files.
+  if(NOT SLAMPERF_SANITIZE)
+    slamperf_add_test(test_kfusion_run SOURCES test_kfusion_run.cpp LIBS nlohmann_json::nlohmann_json Eigen3::Eigen
+                      LABELS slow TIMEOUT 1800)
+    add_dependencies(test_kfusion_run slamperf kfusion-cpp kfusion-opencl)
+  endif()
 endif()
+# TUM-layout and ICL-NUIM-layout directories given straight to `slamperf run` (converted on the fly).
+slamperf_add_test(test_kfusion_layouts SOURCES test_kfusion_layouts.cpp LIBS nlohmann_json::nlohmann_json)
+add_dependencies(test_kfusion_layouts slamperf kfusion-cpp)
