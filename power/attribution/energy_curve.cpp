@@ -49,10 +49,9 @@ EnergyCurve EnergyCurve::build(std::span<const Sample> samples, Reconstruction r
                    : std::vector<Sample>(samples.begin(), samples.end());
   if (reconstruction == Reconstruction::held_backward && period_ns > 0) knots = limit_to_windows(knots, period_ns);
   if (knots.empty()) return c;
-  // A constant rail has a single distinct value: keep the last read as a second knot so the
-  // curve spans the whole sampled interval.
-  if (knots.size() == 1 && samples.size() > 1 && reconstruction != Reconstruction::counter)
-    knots.push_back({samples.back().t_ns, samples.back().value});
+  // Reads after the last change still confirm that value: keep the last read as a knot so
+  // the curve spans the whole sampled interval (a constant rail has one distinct value).
+  if (samples.back().t_ns > knots.back().t_ns) knots.push_back({samples.back().t_ns, knots.back().value});
   const size_t n = knots.size();
   c.t_.resize(n);
   c.e_.resize(n);
