@@ -238,6 +238,8 @@ class ChildRun {
       }
     }
     const int64_t loop_ns = monotonic_ns() - loop_start;
+    // Snapshot before building the report below, whose JSON allocations are not the loop's.
+    const uint64_t runner_allocs_end = hc.runner_allocations.load(std::memory_order_relaxed);
     const int64_t outside = loop_ns - plugin_ns - feeder.wait_ns() - sleep_ns;
     end["frames_skipped"] = skipped;
     end["harness"] = {
@@ -247,7 +249,7 @@ class ChildRun {
         {"realtime_sleep_s", sleep_ns / 1e9},
         {"outside_plugin_us_per_frame", processed ? outside / 1e3 / static_cast<double>(processed) : 0.0},
         {"runner_allocations_steady_state",
-         heap_on && processed >= kWarmupFrames ? nlohmann::json(hc.runner_allocations.load() - runner_allocs_after_first)
+         heap_on && processed >= kWarmupFrames ? nlohmann::json(runner_allocs_end - runner_allocs_after_first)
                                                : nlohmann::json(nullptr)}};
   }
 

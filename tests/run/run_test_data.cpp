@@ -1,0 +1,71 @@
+#include "run_test_data.h"
+
+#include <unistd.h>
+
+#include <cstdlib>
+
+#include "generate/generator.h"
+#include "run/frame_table_io.h"
+#include "support/test_support.h"
+
+namespace fs = std::filesystem;
+
+namespace slamperf::test {
+namespace {
+
+struct GeneratedFile {
+  fs::path path;
+  ~GeneratedFile() {
+    std::error_code ec;
+    if (!path.empty()) fs::remove(path, ec);
+  }
+};
+
+}  // namespace
+
+const fs::path& rgbd_sequence() {
+  static GeneratedFile file;
+  if (file.path.empty()) {
+    const char* bin = std::getenv("SLAMPERF_BINARY_DIR");
+    fs::path dir = fs::path(bin ? bin : ".") / "test-tmp";
+    fs::create_directories(dir);
+    fs::path out = dir / ("run-rgbd-" + std::to_string(getpid()) + ".spseq");
+    generate::GeneratorOptions options;
+    options.frames = 12;
+    options.width = 64;
+    options.height = 48;
+    options.fx = options.fy = 50;
+    options.cx = 31.5;
+    options.cy = 23.5;
+    options.gt_points = 500;
+    options.compression = "none";
+    options.threads = 1;
+    generate::generate_sequence(options, out);
+    file.path = out;
+  }
+  return file.path;
+}
+
+fs::path test_plugin(const std::string& name) {
+  const char* dir = std::getenv("SLAMPERF_PLUGIN_PATH");
+  return fs::path(dir ? dir : ".") / ("lib" + name + ".so");
+}
+
+nlohmann::json read_json(const fs::path& path) { return nlohmann::json::parse(read_file(path)); }
+
+run::FrameTable read_frames(const fs::path& path) { return run::load_frame_table(path); }
+
+size_t rows_of(const run::FrameTable& table, const std::string& alias) {
+  int col = table.column("algorithm");
+  size_t n = 0;
+  for (const auto& row : table.rows) n += row[static_cast<size_t>(col)] == alias ? 1 : 0;
+  return n;
+}
+
+nlohmann::json algorithm_block(const nlohmann::json& summary, const std::string& alias) {
+  for (const auto& a : summary["algorithms"])
+    if (a["alias"] == alias) return a;
+  return nullptr;
+}
+
+}  // namespace slamperf::test

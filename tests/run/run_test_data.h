@@ -1,0 +1,26 @@
+// Inputs shared by the runner's tests: a small generated RGB-D sequence (with ground truth),
+// made once per test binary, and helpers to read the result files.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <string>
+
+#include "run/measurement.h"
+
+namespace slamperf::test {
+
+// 12 frames of 64x48 RGB-D at 30 Hz with ground truth, uncompressed.
+const std::filesystem::path& rgbd_sequence();
+// Path of a built test plugin (lib<name>.so in SLAMPERF_PLUGIN_PATH).
+std::filesystem::path test_plugin(const std::string& name);
+
+nlohmann::json read_json(const std::filesystem::path& path);
+run::FrameTable read_frames(const std::filesystem::path& path);
+// Rows of frames.csv belonging to one algorithm.
+size_t rows_of(const run::FrameTable& table, const std::string& alias);
+// The summary.json block of one alias.
+nlohmann::json algorithm_block(const nlohmann::json& summary, const std::string& alias);
+
+}  // namespace slamperf::test
