@@ -16,6 +16,7 @@ if(SLAMPERF_SANITIZE)
 endif()
 
 # slamperf_add_test(<name> SOURCES <files...> [LIBS <targets...>] [LABELS <labels...>] [TIMEOUT s])
+# Test names are prefixed with the executable's name (ctest -R '^test_metrics\.').
 # A GoogleTest executable registered with CTest, test by test (gtest_discover_tests), run from
 # the build tree. SLAMPERF_SHARED_DATA, SLAMPERF_BINARY_DIR, SLAMPERF_SOURCE_DIR,
 # SLAMPERF_PLUGIN_PATH and POCL_CACHE_DIR are set in the environment of every test unless the
@@ -32,5 +33,6 @@ function(slamperf_add_test name)
   gtest_discover_tests(${name}
     DISCOVERY_TIMEOUT 120
     DISCOVERY_MODE PRE_TEST
+    TEST_PREFIX "${name}."
     PROPERTIES TIMEOUT ${T_TIMEOUT} LABELS "${T_LABELS}")
 endfunction()

@@ -131,15 +131,24 @@ def read_power_csv(path: str) -> PowerTrace:
     if tcol is None:
         tcol = next((i for i, h in enumerate(lower) if h.endswith("_ns")), 0)
     if "rail" in lower:
+        # Long form, as slamperf run writes it: t_ns,rail,value,unit (W, or J for counters).
         rcol = lower.index("rail")
-        wcol = next(i for i, h in enumerate(lower) if h in ("power_w", "watts", "w", "value_w", "power"))
+        wcol = next(i for i, h in enumerate(lower) if h in ("value", "power_w", "watts", "w", "value_w", "power"))
+        ucol = lower.index("unit") if "unit" in lower else None
         series: Dict[str, Dict[int, float]] = {}
+        units: Dict[str, str] = {}
         for r in rows[1:]:
             if len(r) <= max(tcol, rcol, wcol):
                 continue
             series.setdefault(r[rcol], {})[int(float(r[tcol]))] = to_float(r[wcol])
+            if ucol is not None and len(r) > ucol:
+                units[r[rcol]] = r[ucol].strip()
         times = sorted({t for s in series.values() for t in s})
-        rails = {name: [s.get(t, math.nan) for t in times] for name, s in series.items()}
+        rails = {}
+        for name, s in series.items():
+            if units.get(name, "W").upper() == "J":
+                s = _counter_to_power(s)  # energy counter: power from its differences
+            rails[name] = [s.get(t, math.nan) for t in times]
         return PowerTrace(times, rails)
     # Wide: every other numeric column whose name looks like a rail's power.
     cols = [i for i, h in enumerate(lower) if i != tcol and not h.endswith("_ns")
@@ -152,6 +161,20 @@ def read_power_csv(path: str) -> PowerTrace:
         for i in cols:
             rails[header[i]].append(to_float(r[i]))
     return PowerTrace(times, rails)
+
+
+def _counter_to_power(samples: Dict[int, float]) -> Dict[int, float]:
+    """Mean power between successive distinct readings of an energy counter (J)."""
+    out: Dict[int, float] = {}
+    pts = sorted(samples.items())
+    last_t, last_e = None, None
+    for t, e in pts:
+        if last_e is not None and e != last_e and t > last_t:
+            out[t] = (e - last_e) / ((t - last_t) * 1e-9) if e >= last_e else math.nan
+            last_t, last_e = t, e
+        elif last_e is None:
+            last_t, last_e = t, e
+    return out
 
 
 def _short_id(path: str, used: set) -> str:

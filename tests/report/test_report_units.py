@@ -2,6 +2,7 @@
 best-per-column marking, trajectory alignment, and a full page from hand-made runs."""
 
 import json
+import math
 import os
 import sys
 import tempfile
@@ -101,6 +102,14 @@ class LoaderTest(unittest.TestCase):
             p = read_power_csv(long_p)
             self.assertEqual(p.t_ns, [10, 20])
             self.assertEqual(p.rails["A15"], [1.0, 2.0])
+            runner_p = os.path.join(root, "runner.csv")
+            with open(runner_p, "w") as f:
+                f.write("t_ns,rail,value,unit\n0,A15,1.5,W\n0,PKG,10.0,J\n"
+                        "1000000000,A15,1.5,W\n1000000000,PKG,12.0,J\n")
+            p = read_power_csv(runner_p)
+            self.assertEqual(p.rails["A15"], [1.5, 1.5])
+            self.assertTrue(math.isnan(p.rails["PKG"][0]))
+            self.assertAlmostEqual(p.rails["PKG"][1], 2.0)  # 2 J over 1 s
             wide_p = os.path.join(root, "wide.csv")
             with open(wide_p, "w") as f:
                 f.write("t_ns,VDD_IN\n5,3.5\n9,3.25\n")
