@@ -28,6 +28,7 @@ add_library(slamperf_run STATIC
 add_library(slamperf::run ALIAS slamperf_run)
 target_link_libraries(slamperf_run PUBLIC
   slamperf::common slamperf_dataset slamperf_metrics slamperf_trajectory slamperf_convert
+  slamperf_summary
   Boost::program_options nlohmann_json::nlohmann_json Eigen3::Eigen
   PRIVATE OpenSSL::Crypto ${CMAKE_DL_LIBS} Threads::Threads)
 target_compile_definitions(slamperf_run PRIVATE SLAMPERF_INSTALL_LIBDIR="${CMAKE_INSTALL_LIBDIR}")

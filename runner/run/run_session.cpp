@@ -14,6 +14,7 @@
 #include "run/results_writer.h"
 #include "run/run_accuracy.h"
 #include "run/run_plan.h"
+#include "summary/summary_table.h"
 
 namespace fs = std::filesystem;
 
@@ -157,6 +158,11 @@ int execute_run(const RunRequest& request, std::vector<std::unique_ptr<Measureme
   write_json_atomic(summary_path, summary);
   manifest["finished_utc"] = utc_now_iso8601();
   write_json_atomic(manifest_path, manifest);
+  // The compact per-algorithm table, on the terminal channel (stderr, like the progress bar),
+  // so stdout stays the machine-readable --log-frames table.
+  summary::TableStyle style;
+  style.color = summary::supports_color(stderr);
+  std::fputs(summary::render_table(summary, style).c_str(), stderr);
   return all_ok ? 0 : 3;
 }
 

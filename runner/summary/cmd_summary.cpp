@@ -23,7 +23,7 @@ int run_summary(const slamperf::cli::Args& args) {
   auto summary = nlohmann::json::parse(in, nullptr, false);
   if (summary.is_discarded()) throw slamperf::UserError(path.string() + ": not valid JSON");
   slamperf::summary::TableStyle style;
-  style.color = slamperf::summary::stdout_supports_color();
+  style.color = slamperf::summary::supports_color(stdout);
   std::fputs(slamperf::summary::render_table(summary, style).c_str(), stdout);
   return 0;
 }

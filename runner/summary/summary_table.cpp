@@ -39,10 +39,10 @@ std::string text(const nlohmann::json& j, const char* key, const char* fallback 
 
 }  // namespace
 
-bool stdout_supports_color() {
+bool supports_color(std::FILE* stream) {
   if (std::getenv("NO_COLOR")) return false;
   const char* term = std::getenv("TERM");
-  return isatty(STDOUT_FILENO) && term && std::strcmp(term, "dumb") != 0;
+  return isatty(fileno(stream)) && term && std::strcmp(term, "dumb") != 0;
 }
 
 std::string render_table(const nlohmann::json& summary, const TableStyle& style) {

@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cstdio>
 #include <string>
 
 namespace slamperf::summary {
@@ -17,7 +18,7 @@ struct TableStyle {
 // mean power of the board's total scope and dynamic energy, each with its unit.
 std::string render_table(const nlohmann::json& summary, const TableStyle& style = {});
 
-// True when stdout is a terminal that supports colour (and NO_COLOR is not set).
-bool stdout_supports_color();
+// True when `stream` is a terminal that supports colour (and NO_COLOR is not set).
+bool supports_color(std::FILE* stream);
 
 }  // namespace slamperf::summary
