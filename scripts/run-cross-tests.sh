@@ -3,21 +3,16 @@
 # test suites under qemu-user, printing the time of each part.
 # Usage: scripts/run-cross-tests.sh [aarch64] [armhf]     (default: both)
 # Environment: JOBS (default nproc), SLAMPERF_SYSROOT_CACHE (sysroots, kept between runs),
-#   SLAMPERF_CROSS_FULL=1 to build everything and run the whole suite emulated (slow: the
-#   default is the core subset below, which keeps CI inside its time budget on 2 cores).
-# Core subset: the test executables of the dataset container, trajectory formats, metrics,
-# power attribution/readers/sampler/PAPI/pinning, the remote-target layer and the SDK — the
-# code whose correctness depends on the architecture (endianness, word size, alignment, CRC
-# paths, sysfs parsing) — built and run under qemu-user.
+#   SLAMPERF_FULL_STAGES=1 to build everything and run the whole suite emulated (slow: the
+#   default is the core subset of scripts/core-tests.sh, which keeps CI inside its time budget
+#   on 2 cores).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 presets=("$@"); [ ${#presets[@]} -gt 0 ] || presets=(aarch64 armhf)
 JOBS=${JOBS:-$(nproc)}
 export CCACHE_BASEDIR=${CCACHE_BASEDIR:-$PWD} CCACHE_NOHASHDIR=1
 
-CORE_TESTS=(test_dataset_container test_dataset_corruption test_trajectory test_metrics
-            test_power_attribution test_power_readers test_power_sampler test_power_papi
-            test_power_pinning test_remote_target test_sdk)
+source scripts/core-tests.sh
 declare -a timings
 part() {  # part <name> <command...>: runs and times one part, stops on failure
   local name=$1; shift
@@ -36,14 +31,13 @@ for preset in "${presets[@]}"; do
   esac
   part "$preset-sysroot" qemu/make-sysroot.sh "$arch"
   part "$preset-configure" cmake --preset "$preset"
-  if [ "${SLAMPERF_CROSS_FULL:-0}" = 1 ]; then
+  if [ "${SLAMPERF_FULL_STAGES:-0}" = 1 ]; then
     part "$preset-build" cmake --build --preset "$preset" -j "$JOBS"
     echo "note: OpenCL tests skip under emulation: the $arch sysroot has the ICD loader but no OpenCL driver (pocl:$arch cannot be installed next to the rest)"
     part "$preset-test" ctest --preset "$preset" -j "$JOBS"
   else
     part "$preset-build" cmake --build --preset "$preset" -j "$JOBS" --target "${CORE_TESTS[@]}"
-    regex="^($(IFS='|'; echo "${CORE_TESTS[*]}"))\\."
-    part "$preset-test" ctest --preset "$preset" -j "$JOBS" -R "$regex"
+    part "$preset-test" ctest --preset "$preset" -j "$JOBS" -R "$(core_tests_regex)"
   fi
 done
 

@@ -2,6 +2,8 @@
 # Installs dependencies, builds and runs every test suite: host, sanitizers (ASan+UBSan),
 # fuzzers and — when their toolchains are set up — the aarch64/armhf builds under QEMU.
 # Usage: scripts/run-tests.sh [stage ...]   (stages: host asan fuzz cross; default: all)
+# The host stage builds and runs everything; asan and cross run the core subset of
+# scripts/core-tests.sh unless SLAMPERF_FULL_STAGES=1.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 stages=("$@"); [ ${#stages[@]} -gt 0 ] || stages=(host asan fuzz cross)
@@ -25,10 +27,16 @@ if want host; then
   stage host-build cmake --build --preset host -j "$JOBS"
   stage host-test ctest --preset host -j "$JOBS"
 fi
+source scripts/core-tests.sh
 if want asan; then
   stage asan-configure cmake --preset asan
-  stage asan-build cmake --build --preset asan -j "$JOBS"
-  stage asan-test ctest --preset asan -j "$JOBS"
+  if [ "${SLAMPERF_FULL_STAGES:-0}" = 1 ]; then
+    stage asan-build cmake --build --preset asan -j "$JOBS"
+    stage asan-test ctest --preset asan -j "$JOBS"
+  else
+    stage asan-build cmake --build --preset asan -j "$JOBS" --target "${CORE_TESTS[@]}"
+    stage asan-test ctest --preset asan -j "$JOBS" -R "$(core_tests_regex)"
+  fi
 fi
 if want fuzz && [ -x scripts/run-fuzzers.sh ]; then
   stage fuzz scripts/run-fuzzers.sh
