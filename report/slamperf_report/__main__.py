@@ -18,7 +18,7 @@ def main(argv=None) -> int:
                     help="frame-rate target line in the time figures (default 30)")
     ap.add_argument("--gt", action="append", default=[], metavar="RUN_DIR=FILE",
                     help="ground truth (TUM) for a run without groundtruth.tum")
-    args = ap.parse_args(argv)
+    args = ap.parse_intermixed_args(argv)  # --gt may follow a run directory
     runs, skipped = load_runs(args.runs)
     gt_files = dict(g.split("=", 1) for g in args.gt if "=" in g)
     for run in runs:

@@ -3,6 +3,8 @@
 #include <cstdio>
 #include <iostream>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "cli/command_registry.h"
 #include "common/error.h"
@@ -40,13 +42,24 @@ int run_eval(const cli::Args& args) {
       ("kitti-segments", po::bool_switch(&options.kitti_segments),
        "KITTI devkit t_rel [%] and r_rel [deg/100 m] over 100..800 m segments")
       ("json", po::bool_switch(&json), "print one JSON object instead of the table");
+  // Positional arguments are never valid: collect them to name the first one in the error.
+  std::vector<std::string> stray;
+  po::options_description hidden;
+  hidden.add_options()("unexpected", po::value(&stray));
+  po::options_description all;
+  all.add(desc).add(hidden);
+  po::positional_options_description positional;
+  positional.add("unexpected", -1);
   const auto argv = cli::to_argv(args);
   po::variables_map vm;
   po::store(po::command_line_parser(static_cast<int>(args.size()), argv.data())
-                .options(desc)
-                .positional(po::positional_options_description())
+                .options(all)
+                .positional(positional)
                 .run(),
             vm);
+  if (!vm["unexpected"].empty())
+    throw slamperf::UsageError("unexpected argument '" + vm["unexpected"].as<std::vector<std::string>>()[0] +
+                     "'");
   if (vm.count("help")) {
     std::ostringstream text;
     text << desc;
