@@ -92,7 +92,8 @@ void FileSource::release() noexcept {
 std::span<const uint8_t> FileSource::view(uint64_t offset, uint64_t length) const {
   if (!mapped_ || !contains(offset, length))
     throw UserError(offset_error(name_, offset, "range of " + std::to_string(length) + " bytes outside the file"));
-  return {mapped_ + offset, length};
+  // contains() bounded both by the mapped size, which fits size_t (also on 32-bit ARM).
+  return {mapped_ + static_cast<size_t>(offset), static_cast<size_t>(length)};
 }
 
 void FileSource::read(uint64_t offset, std::span<uint8_t> out) const {

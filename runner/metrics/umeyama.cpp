@@ -2,6 +2,7 @@
 
 #include <Eigen/LU>
 #include <Eigen/SVD>
+#include <algorithm>
 #include <limits>
 #include <string>
 
@@ -22,8 +23,14 @@ Similarity umeyama_alignment(const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd& 
 
   const Eigen::JacobiSVD<Eigen::Matrix3d> svd(cov_xy, Eigen::ComputeFullU | Eigen::ComputeFullV);
   const Eigen::Vector3d d = svd.singularValues();
+  // Numerical rank. evo counts singular values above machine eps in absolute terms, which makes
+  // the verdict on collinear input depend on rounding noise (it differed between x86-64 and
+  // aarch64); relative to the largest singular value (numpy matrix_rank's tolerance) it does
+  // not. For any non-degenerate trajectory both rules agree.
+  const double tolerance =
+      std::max(d(0) * 3.0, 1.0) * std::numeric_limits<double>::epsilon();
   int rank = 0;
-  for (int k = 0; k < 3; ++k) rank += d(k) > std::numeric_limits<double>::epsilon();
+  for (int k = 0; k < 3; ++k) rank += d(k) > tolerance;
   if (rank < 2)
     throw UserError("degenerate alignment: the " + std::to_string(x.cols()) +
                     " matched positions are collinear or coincide (covariance rank " +
