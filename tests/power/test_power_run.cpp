@@ -84,7 +84,9 @@ TEST(PowerMeasurement, EnergyBlockColumnsRawSamplesAndManifest) {
   EXPECT_GE(e["sampler_cpu_percent"].get<double>(), 0);
   const int col = table.column("energy_A15_j");
   ASSERT_GE(col, 0);
-  EXPECT_NEAR(std::stod(table.rows[2][static_cast<size_t>(col)]), 3.075 * 0.05, 3.075 * 0.05 * 0.05);
+  // Expected from the frame's own measured duration (sleep_for(50 ms) overruns under load).
+  const double frame2_s = static_cast<double>(frames[2].end_ns - frames[2].begin_ns) * 1e-9;
+  EXPECT_NEAR(std::stod(table.rows[2][static_cast<size_t>(col)]), 3.075 * frame2_s, 3.075 * frame2_s * 0.05);
   EXPECT_GE(table.column("energy_total_j"), 0);
   EXPECT_EQ(table.rows[0][static_cast<size_t>(table.column("energy_resolution_limited"))], "0");
   const auto& p = manifest["measurements"]["power"];

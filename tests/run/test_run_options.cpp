@@ -104,10 +104,13 @@ TEST(RunOptions, RealtimeFollowsTheDatasetClock) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   auto frames = read_frames(out / "frames.csv");
   ASSERT_EQ(frames.rows.size(), 6u);
-  // Frames are released at the dataset's 30 Hz: begin times follow the timestamps.
+  // Frames are released at the dataset's 30 Hz: begin times follow the timestamps (a free
+  // run of the no-op plugin takes well under 1 ms for all six). The schedule is anchored
+  // before the first frame, so that frame may start late by the loop's start-up, under load a
+  // few ms: hence the 20 ms slack on the 167 ms span.
   int64_t wall = std::stoll(frames.rows.back()[3]) - std::stoll(frames.rows.front()[3]);
   int64_t data = std::stoll(frames.rows.back()[2]) - std::stoll(frames.rows.front()[2]);
-  EXPECT_GE(wall, data - 2000000);
+  EXPECT_GE(wall, data - 20000000);
   EXPECT_LT(wall, data + 100000000);
   EXPECT_EQ(read_json(out / "manifest.json")["options"]["realtime"], true);
 }
