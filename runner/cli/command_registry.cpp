@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <iostream>
 
 namespace slamperf::cli {
 namespace {
@@ -32,6 +33,24 @@ std::vector<const char*> to_argv(const Args& args) {
   for (const auto& a : args) argv.push_back(a.c_str());
   argv.push_back(nullptr);
   return argv;
+}
+
+bool parse_options(const Args& args, const boost::program_options::options_description& options,
+                   const boost::program_options::positional_options_description& positional,
+                   boost::program_options::variables_map& vm) {
+  namespace po = boost::program_options;
+  auto argv = to_argv(args);
+  po::store(po::command_line_parser(static_cast<int>(args.size()), argv.data())
+                .options(options)
+                .positional(positional)
+                .run(),
+            vm);
+  if (vm.count("help")) {
+    std::cout << options << "\n";
+    return false;
+  }
+  po::notify(vm);
+  return true;
 }
 
 }  // namespace slamperf::cli

@@ -1,6 +1,8 @@
 // Sub-commands of the `slamperf` executable. Each feature folder adds one source file to the
 // executable that registers its command with SLAMPERF_COMMAND, so main.cpp stays thin.
 #pragma once
+#include <boost/program_options.hpp>
+
 #include <string>
 #include <vector>
 
@@ -27,6 +29,13 @@ struct CommandRegistrar {
 // Parses argv-style vectors with Boost.Program_options; throws UsageError on bad options,
 // unknown options and duplicates.
 std::vector<const char*> to_argv(const Args& args);
+
+// Parses `args` into `vm` (then notify()), with `positional` mapping bare arguments. On
+// --help/-h (an option named "help" in `options`) prints the help to stdout and returns false:
+// the command then exits 0. Boost errors propagate (main turns them into a usage error).
+bool parse_options(const Args& args, const boost::program_options::options_description& options,
+                   const boost::program_options::positional_options_description& positional,
+                   boost::program_options::variables_map& vm);
 
 }  // namespace slamperf::cli
 

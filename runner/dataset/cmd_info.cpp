@@ -109,15 +109,8 @@ int run_info(const cli::Args& args) {
       "file", po::value<std::string>()->required(), "container file");
   po::positional_options_description positional;
   positional.add("file", 1);
-  auto argv = cli::to_argv(args);
   po::variables_map vm;
-  po::store(po::command_line_parser(static_cast<int>(args.size()), argv.data())
-                .options(options).positional(positional).run(), vm);
-  if (vm.count("help")) {
-    std::cout << options << "\n";
-    return 0;
-  }
-  po::notify(vm);
+  if (!cli::parse_options(args, options, positional, vm)) return 0;
 
   const Container c = Container::open(vm["file"].as<std::string>());
   std::vector<SensorStats> stats(c.sensors().size());
