@@ -13,6 +13,7 @@
 #include "common/error.h"
 #include "run/algorithm_child.h"
 #include "run/plugin_host.h"
+#include "run/run_interrupt.h"
 
 namespace slamperf::run {
 namespace {
@@ -110,6 +111,7 @@ AlgorithmResult run_isolated(const AlgorithmSpec& spec, const dataset::Container
   if (pid < 0) throw UserError(std::string("fork failed: ") + std::strerror(errno));
   if (pid == 0) {
     close(fds[0]);
+    reset_interrupt_handlers_in_child();
     run_algorithm_child(spec, container, options, measurements, output_dir, fds[1], status);
   }
   close(fds[1]);
@@ -122,7 +124,18 @@ AlgorithmResult run_isolated(const AlgorithmSpec& spec, const dataset::Container
   bool timed_out = false;
   std::string timeout_where;
   int64_t timeout_frame = -1;
+  int stop_signal = 0;           // the run was asked to stop (run_interrupt.h)
+  int64_t stop_sent_ns = 0;
+  std::string stop_where;
   while (true) {
+    if (const int sig = interrupt_signal(); sig != 0 && stop_signal == 0) {
+      stop_signal = sig;
+      stop_where = where(*status);
+      stop_sent_ns = monotonic_ns();
+      kill(pid, SIGTERM);
+    } else if (stop_signal != 0 && monotonic_ns() - stop_sent_ns > 2'000'000'000) {
+      kill(pid, SIGKILL);  // a plugin that blocks SIGTERM
+    }
     pollfd p{fds[0], POLLIN, 0};
     int rc = poll(&p, 1, 100);
     if (rc < 0 && errno != EINTR) break;
@@ -148,7 +161,12 @@ AlgorithmResult run_isolated(const AlgorithmSpec& spec, const dataset::Container
   while (waitpid(pid, &wstatus, 0) < 0 && errno == EINTR) {
   }
   const auto& end = collector.end();
-  if (timed_out) {
+  if (stop_signal != 0 && end.is_null()) {
+    result.status = "interrupted";
+    result.error = std::string("stopped by SIG") + sigabbrev_np(stop_signal) + " " + stop_where +
+                   " (the frames measured before are kept)";
+    if (status->frame.load() >= 0) result.failure_frame = status->frame.load();
+  } else if (timed_out) {
     result.status = "timeout";
     char secs[32];
     std::snprintf(secs, sizeof secs, "%g", options.frame_timeout_s);

@@ -1,6 +1,7 @@
 #include "run/run_session.h"
 
 #include <cstdio>
+#include <cstring>
 
 #include "common/build_info.h"
 #include "common/error.h"
@@ -13,6 +14,7 @@
 #include "run/json_file.h"
 #include "run/results_writer.h"
 #include "run/run_accuracy.h"
+#include "run/run_interrupt.h"
 #include "run/run_plan.h"
 #include "summary/summary_table.h"
 
@@ -77,6 +79,7 @@ nlohmann::json harness_total(const nlohmann::json& algorithms) {
 
 int execute_run(const RunRequest& request, std::vector<std::unique_ptr<Measurement>> measurements) {
   heap::Scope runner(true);
+  InterruptGuard interrupt_guard;
   nlohmann::json provenance = {{"source_directory", nullptr}};
   fs::path input = resolve_input(request.input, request.output_dir, provenance);
   dataset::Container container = dataset::Container::open(input);
@@ -132,7 +135,13 @@ int execute_run(const RunRequest& request, std::vector<std::unique_ptr<Measureme
   bool all_ok = true;
   for (size_t i = 0; i < plan.algorithms.size(); ++i) {
     const AlgorithmSpec& spec = plan.algorithms[i];
-    AlgorithmResult result = run_isolated(spec, container, request.loop, active, request.output_dir, writer);
+    AlgorithmResult result;
+    if (interrupt_signal() == 0) {
+      result = run_isolated(spec, container, request.loop, active, request.output_dir, writer);
+    } else {
+      result.status = "interrupted";
+      result.error = "not started: the run was stopped before it";
+    }
     nlohmann::json block = summary_block(spec, result);
     add_accuracy(ground_truth, result.trajectory, spec.sensors.monocular, block);
     block["harness"] = result.harness;
@@ -154,7 +163,8 @@ int execute_run(const RunRequest& request, std::vector<std::unique_ptr<Measureme
     if (table.header.size() != columns) save_frame_table_atomic(table, writer.frames_csv());
   }
   summary["harness"] = harness_total(summary["algorithms"]);
-  summary["status"] = all_ok ? "ok" : "failed";
+  const int stop_signal = interrupt_signal();
+  summary["status"] = stop_signal != 0 ? "interrupted" : all_ok ? "ok" : "failed";
   write_json_atomic(summary_path, summary);
   manifest["finished_utc"] = utc_now_iso8601();
   write_json_atomic(manifest_path, manifest);
@@ -163,6 +173,11 @@ int execute_run(const RunRequest& request, std::vector<std::unique_ptr<Measureme
   summary::TableStyle style;
   style.color = summary::supports_color(stderr);
   std::fputs(summary::render_table(summary, style).c_str(), stderr);
+  if (stop_signal != 0) {
+    std::fprintf(stderr, "slamperf run: stopped by SIG%s; results of the frames measured are in %s\n",
+                 sigabbrev_np(stop_signal), request.output_dir.string().c_str());
+    return 128 + stop_signal;
+  }
   return all_ok ? 0 : 3;
 }
 

@@ -112,3 +112,50 @@ TEST(RunIsolation, KillNineKeepsEveryMeasuredRow) {
   std::string tum = read_file(out / "h.tum");
   EXPECT_EQ(std::count(tum.begin(), tum.end(), '\n'), 6);
 }
+
+TEST(RunIsolation, InterruptStopsTheRunAndCompletesTheResultFiles) {
+  TempDir out;
+  const fs::path pid_file = out / "pid", rc_file = out / "rc";
+  // The first algorithm hangs at frame 6 with no timeout; SIGINT (Ctrl-C, or `slamperf remote`
+  // stopping a run on the board) must end the run with its 6 rows kept and the files complete.
+  std::string cmd = "( '" + slamperf_exe().string() + "' " +
+                    run_args(out, "-a test-misbehave=h -p h.mode=hang -p h.at-frame=6 --frame-timeout 0 -a test-noop") +
+                    " >/dev/null 2>'" + (out / "err").string() + "' & echo $! > '" + pid_file.string() +
+                    "'; wait $!; echo $? > '" + rc_file.string() + "' ) &";
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  pid_t runner = 0;
+  for (int i = 0; i < 200 && runner == 0; ++i) {
+    std::ifstream(pid_file) >> runner;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  ASSERT_GT(runner, 0);
+  size_t rows = 0;
+  for (int i = 0; i < 1000 && rows < 6; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    if (fs::exists(out / "frames.csv")) {
+      std::string csv = read_file(out / "frames.csv");
+      rows = static_cast<size_t>(std::count(csv.begin(), csv.end(), '\n'));
+      rows = rows > 0 ? rows - 1 : 0;
+    }
+  }
+  ASSERT_EQ(rows, 6u);
+  kill(runner, SIGINT);
+  int rc = -1;
+  for (int i = 0; i < 1000 && rc < 0; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    std::ifstream(rc_file) >> rc;
+  }
+  EXPECT_EQ(rc, 130) << read_file(out / "err");
+  EXPECT_NE(read_file(out / "err").find("stopped by SIGINT"), std::string::npos) << read_file(out / "err");
+  auto summary = read_json(out / "summary.json");
+  EXPECT_EQ(summary["status"], "interrupted");
+  auto h = algorithm_block(summary, "h");
+  EXPECT_EQ(h["status"], "interrupted");
+  EXPECT_EQ(h["frames"]["processed"], 6);
+  EXPECT_NE(h["error"].get<std::string>().find("SIGINT"), std::string::npos) << h["error"];
+  auto noop = algorithm_block(summary, "test-noop");
+  EXPECT_EQ(noop["status"], "interrupted");
+  EXPECT_EQ(noop["frames"]["processed"], 0);
+  EXPECT_FALSE(read_json(out / "manifest.json")["finished_utc"].is_null());
+  EXPECT_EQ(read_frames(out / "frames.csv").rows.size(), 6u);
+}

@@ -1,0 +1,49 @@
+#include "run/run_interrupt.h"
+
+#include <signal.h>
+
+#include <atomic>
+
+namespace slamperf::run {
+namespace {
+
+std::atomic<int> g_signal{0};
+constexpr int kStopSignals[] = {SIGINT, SIGTERM, SIGHUP};
+struct sigaction g_previous[3];
+struct sigaction g_previous_pipe;
+
+void on_stop_signal(int sig) {
+  int expected = 0;
+  g_signal.compare_exchange_strong(expected, sig);
+}
+
+}  // namespace
+
+InterruptGuard::InterruptGuard() {
+  g_signal.store(0);
+  struct sigaction sa{};
+  sa.sa_handler = on_stop_signal;
+  sigemptyset(&sa.sa_mask);
+  sa.sa_flags = 0;
+  for (int i = 0; i < 3; ++i) sigaction(kStopSignals[i], &sa, &g_previous[i]);
+  struct sigaction ignore{};
+  ignore.sa_handler = SIG_IGN;
+  sigemptyset(&ignore.sa_mask);
+  sigaction(SIGPIPE, &ignore, &g_previous_pipe);
+}
+
+InterruptGuard::~InterruptGuard() {
+  for (int i = 0; i < 3; ++i) sigaction(kStopSignals[i], &g_previous[i], nullptr);
+  sigaction(SIGPIPE, &g_previous_pipe, nullptr);
+}
+
+int interrupt_signal() { return g_signal.load(); }
+
+void reset_interrupt_handlers_in_child() {
+  struct sigaction sa{};
+  sa.sa_handler = SIG_DFL;
+  sigemptyset(&sa.sa_mask);
+  for (int sig : kStopSignals) sigaction(sig, &sa, nullptr);
+}
+
+}  // namespace slamperf::run

@@ -1,0 +1,25 @@
+// Stopping a `slamperf run` early (Ctrl-C, `kill`, a dropped ssh session, `slamperf remote`'s
+// stop): SIGINT/SIGTERM/SIGHUP only set a flag; the supervisor then stops the running child,
+// keeps every frame it measured, marks the algorithm "interrupted", skips the rest and the
+// result files are completed as usual. SIGPIPE is ignored so that a vanished terminal or ssh
+// channel cannot kill the runner while it writes progress.
+#pragma once
+
+namespace slamperf::run {
+
+class InterruptGuard {
+ public:
+  InterruptGuard();   // installs the handlers (without SA_RESTART: poll() wakes up)
+  ~InterruptGuard();  // restores the previous ones
+  InterruptGuard(const InterruptGuard&) = delete;
+  InterruptGuard& operator=(const InterruptGuard&) = delete;
+};
+
+// The signal that asked the run to stop, or 0.
+int interrupt_signal();
+
+// In a forked algorithm child: default dispositions again, so the parent's stop (SIGTERM) and a
+// terminal's Ctrl-C end it at once.
+void reset_interrupt_handlers_in_child();
+
+}  // namespace slamperf::run
