@@ -45,7 +45,21 @@ if [ -z "$packages" ]; then packages=$(IFS=,; echo "${DEFAULT_PACKAGES[*]}"); fi
 if [ $list_only -eq 1 ]; then echo "$packages"; exit 0; fi
 stamp="$dir/.slamperf-sysroot"
 want="suite=$suite arch=$arch packages=$packages"
-if [ -f "$stamp" ] && [ "$(cat "$stamp")" = "$want" ]; then echo "$dir"; exit 0; fi
+
+# --variant=extract runs no maintainer scripts, so the links update-alternatives would make are
+# missing: libblas.so.3 and liblapack.so.3 (needed by libopencv_core, libarmadillo, ...) exist
+# only as usr/lib/<triplet>/{blas,lapack}/. Link them where the linker and the loader look.
+# Cheap and idempotent: also repairs a sysroot unpacked before this step existed.
+provide_alternatives() {
+  local root=$1 libdir lib
+  for libdir in "$root"/usr/lib/*-linux-gnu*; do
+    for lib in "$libdir"/blas/lib*.so* "$libdir"/lapack/lib*.so*; do
+      [ -e "$lib" ] || continue
+      [ -e "$libdir/${lib##*/}" ] || ln -s "$(basename "$(dirname "$lib")")/${lib##*/}" "$libdir/${lib##*/}"
+    done
+  done
+}
+if [ -f "$stamp" ] && [ "$(cat "$stamp")" = "$want" ]; then provide_alternatives "$dir"; echo "$dir"; exit 0; fi
 
 command -v mmdebstrap >/dev/null || { echo "$0: mmdebstrap not found (run scripts/install-cross-deps.sh)" >&2; exit 127; }
 mirror=${SLAMPERF_DEBIAN_MIRROR:-http://deb.debian.org/debian}
@@ -61,6 +75,7 @@ mmdebstrap --quiet --mode=root --variant=extract --architectures="$arch" --inclu
   "$suite" "$tmp" "${sources[@]}" >&2
 rm -f "$tmp"/var/cache/apt/archives/*.deb   # the unpacked files are all we need
 "$here/relative-symlinks.sh" "$tmp" >&2
+provide_alternatives "$tmp"
 rm -rf "$dir"
 mv "$tmp" "$dir"
 echo "$want" >"$stamp"
