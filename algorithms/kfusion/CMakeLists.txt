@@ -17,7 +17,10 @@ else()
   add_library(kfusion_cpu STATIC cpu/cpu_backend.cpp)
   target_include_directories(kfusion_cpu PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cpu)
   target_link_libraries(kfusion_cpu PUBLIC kfusion_core OpenMP::OpenMP_CXX)
-  target_compile_options(kfusion_cpu PRIVATE -O3)
+  # -fno-math-errno / -fno-trapping-math: no errno from sqrt and no FP-exception flags to keep
+  # (neither changes a computed value nor the instruction set), which lets the branch-free
+  # inner loops (integration) be if-converted and vectorised.
+  target_compile_options(kfusion_cpu PRIVATE -O3 -fno-math-errno -fno-trapping-math)
   slamperf_target_defaults(kfusion_cpu)
   set_target_properties(kfusion_cpu PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
   slamperf_add_plugin(kfusion-cpp SOURCES cpu/kfusion_cpp_plugin.cpp LIBS kfusion_cpu)

@@ -5,6 +5,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstring>
 
@@ -29,6 +30,7 @@ CpuBackend::CpuBackend(const BackendSetup& setup) : setup_(setup) {
   ref_vertex_.assign(size_[0].pixels(), Float3{0, 0, 0});
   ref_normal_.assign(size_[0].pixels(), kInvalidNormal3);
   volume_.assign(setup.volume.voxels(), Voxel{static_cast<int16_t>(kTsdfScale), 0});
+  block_occupied_.assign(BlockGrid(setup.volume).blocks(), 0);
   for (int i = 0; i <= 2 * kBilateralRadius; ++i) {
     const float x = static_cast<float>(i - kBilateralRadius);
     gaussian_[i] = std::exp(-(x * x) / (2 * 4.0f * 4.0f));  // SLAMBench's gaussian_delta = 4
@@ -207,6 +209,77 @@ void CpuBackend::track(int level, const Mat4f& pose, const Mat4f& view, Reductio
   for (int i = 0; i < Reduction::kSize; ++i) out.sums[i] = total[i];
 }
 
+namespace {
+
+// What integrate_row needs besides the row itself.
+struct RowParams {
+  float fx, fy, cx, cy;  // level-0 intrinsics
+  float width, height;   // image size as float (bounds)
+  int stride;            // image width in pixels
+  const float* depth;
+  float mu, inv_mu;
+};
+
+// x86-64: the row kernel is also compiled for AVX2 (8 lanes; no FMA, so the results are
+// bit-identical to the baseline SSE2 clone) and picked at load time by the CPU.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__SANITIZE_ADDRESS__)
+#define KFUSION_ROW_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define KFUSION_ROW_CLONES
+#endif
+
+// TSDF update of voxels [first, last] of one line of voxels along x, whose centres are
+// a + x * b in camera coordinates. Branch-free (every condition is a mask, voxels that are not
+// updated are written back unchanged) so the loop vectorises; flags[x] = 1 where a non-empty
+// value was written. Returns the number of voxels updated.
+KFUSION_ROW_CLONES
+uint32_t integrate_row(Voxel* __restrict row, uint8_t* __restrict flags, int first, int last, Float3 a, Float3 b,
+                       const RowParams& P) {
+  uint32_t updated = 0;
+  const float fx = P.fx, fy = P.fy, cx = P.cx, cy = P.cy, W = P.width, H = P.height, mu = P.mu,
+              inv_mu = P.inv_mu;
+  const int stride = P.stride;
+  const float* __restrict depth = P.depth;
+#pragma omp simd reduction(+ : updated)
+  for (int x = first; x <= last; ++x) {
+    const float t = static_cast<float>(x);
+    const float px = a.x + b.x * t, py = a.y + b.y * t, pz = a.z + b.z * t;
+    const float iz = 1.0f / pz;
+    const float fu = fx * px * iz + cx + 0.5f;
+    const float fv = fy * py * iz + cy + 0.5f;
+    // Written so that NaN coordinates fail the check; `&`, not `&&`: every condition is
+    // evaluated (no branches), which is what lets the loop vectorise.
+    const bool inside = (pz >= 1e-4f) & (fu >= 0) & (fu < W) & (fv >= 0) & (fv < H);
+    // The pixel read is clamped into the image (NaN to 0) and so always valid; `inside`
+    // decides whether it counts. Inside the image it is the pixel (int)fu, (int)fv.
+    const float cu = fu > 0.0f ? (fu < W - 1 ? fu : W - 1) : 0.0f;
+    const float cv = fv > 0.0f ? (fv < H - 1 ? fv : H - 1) : 0.0f;
+    const float d = depth[static_cast<int>(cv) * stride + static_cast<int>(cu)];
+    const float ux = px * iz, uy = py * iz;
+    const float diff = (d - pz) * std::sqrt(1 + ux * ux + uy * uy);
+    const bool update = inside & (d > 0) & (diff > -mu);
+    // std::min / std::clamp spelt out on values (they return references, which the
+    // vectoriser cannot follow); same comparisons, same results.
+    const float scaled = diff * inv_mu;
+    const float sdf = scaled < 1.0f ? scaled : 1.0f;
+    const int16_t old_tsdf = row[x].tsdf, old_weight = row[x].weight;
+    const float w = static_cast<float>(old_weight);
+    const float mean = (w * (static_cast<float>(old_tsdf) * (1.0f / kTsdfScale)) + sdf) / (w + 1);
+    const float tsdf = mean < -1.0f ? -1.0f : (1.0f < mean ? 1.0f : mean);
+    const int16_t new_tsdf = static_cast<int16_t>(update ? tsdf * kTsdfScale : static_cast<float>(old_tsdf));
+    const int next_weight = old_weight + 1;
+    const int16_t new_weight = update ? static_cast<int16_t>(kMaxWeight < next_weight ? kMaxWeight : next_weight)
+                                      : old_weight;
+    row[x].tsdf = new_tsdf;
+    row[x].weight = new_weight;
+    flags[x] = update & (new_tsdf != static_cast<int16_t>(kTsdfScale));
+    updated += update ? 1u : 0u;
+  }
+  return updated;
+}
+
+}  // namespace
+
 void CpuBackend::integrate(const Mat4f& pose) {
   const Mat4f inv = rigid_inverse(pose);  // volume to camera
   const VolumeShape& vol = setup_.volume;
@@ -214,45 +287,36 @@ void CpuBackend::integrate(const Mat4f& pose) {
   const float vx = vol.voxel_size(0), vy = vol.voxel_size(1), vz = vol.voxel_size(2);
   const Intrinsics k = setup_.k[0];
   const ImageSize size = size_[0];
-  const float mu = setup_.mu, inv_mu = 1.0f / setup_.mu;
-  const float zfar = max_depth_ + mu;
-  const float* depth = depth_[0].data();
+  const float zfar = max_depth_ + setup_.mu;
+  const RowParams params{k.fx, k.fy, k.cx, k.cy, static_cast<float>(size.width), static_cast<float>(size.height),
+                         size.width, depth_[0].data(), setup_.mu, 1.0f / setup_.mu};
   Voxel* data = volume_.data();
+  uint8_t* occupied = block_occupied_.data();
+  const BlockGrid grid(vol);
   // One step along x in camera coordinates; rows of voxels are clipped to the frustum
   // analytically so voxels that cannot project into the image are never touched.
   const Float3 step_x = rotate(inv, Float3{vx, 0, 0});
   uint64_t updated = 0;
 #pragma omp parallel for schedule(dynamic, 2) reduction(+ : updated)
   for (int z = 0; z < Z; ++z) {
+    alignas(64) uint8_t flags[512 + kBlockSize];  // volume-resolution <= 512
     for (int y = 0; y < Y; ++y) {
       const Float3 a = transform(inv, Float3{0.5f * vx, (static_cast<float>(y) + 0.5f) * vy,
                                              (static_cast<float>(z) + 0.5f) * vz});
       int first = 0, last = -1;
       if (!frustum_range(a, step_x, k, size, zfar, X, first, last)) continue;
       Voxel* row = data + static_cast<size_t>(X) * (static_cast<size_t>(y) + static_cast<size_t>(Y) * static_cast<size_t>(z));
-      for (int x = first; x <= last; ++x) {
-        const Float3 p = a + step_x * static_cast<float>(x);
-        if (!(p.z >= 1e-4f)) continue;
-        const float iz = 1.0f / p.z;
-        const float fu = k.fx * p.x * iz + k.cx + 0.5f;
-        const float fv = k.fy * p.y * iz + k.cy + 0.5f;
-        if (!(fu >= 0 && fu < static_cast<float>(size.width) && fv >= 0 &&
-              fv < static_cast<float>(size.height)))
-          continue;
-        const float d = depth[static_cast<size_t>(static_cast<int>(fv)) * static_cast<size_t>(size.width) +
-                              static_cast<size_t>(static_cast<int>(fu))];
-        if (!(d > 0)) continue;
-        const float ux = p.x * iz, uy = p.y * iz;
-        const float diff = (d - p.z) * std::sqrt(1 + ux * ux + uy * uy);
-        if (!(diff > -mu)) continue;
-        const float sdf = std::min(1.0f, diff * inv_mu);
-        Voxel& v = row[x];
-        const float w = static_cast<float>(v.weight);
-        const float tsdf = std::clamp((w * (static_cast<float>(v.tsdf) * (1.0f / kTsdfScale)) + sdf) / (w + 1),
-                                      -1.0f, 1.0f);
-        v.tsdf = static_cast<int16_t>(tsdf * kTsdfScale);
-        v.weight = static_cast<int16_t>(std::min<int>(v.weight + 1, kMaxWeight));
-        ++updated;
+      updated += integrate_row(row, flags, first, last, a, step_x, params);
+      // Occupancy of the blocks this line crosses (bytes only ever set to 1, so concurrent
+      // threads writing the same block agree).
+      for (int b = first >> kBlockShift; b <= last >> kBlockShift; ++b) {
+        const int x0 = std::max(first, b << kBlockShift), x1 = std::min(last, (b << kBlockShift) + kBlockSize - 1);
+        uint8_t any = 0;
+        for (int x = x0; x <= x1; ++x) any |= flags[x];
+        if (any) {
+          std::atomic_ref<uint8_t> o(occupied[grid.index(b << kBlockShift, y, z)]);
+          if (!o.load(std::memory_order_relaxed)) o.store(1, std::memory_order_relaxed);
+        }
       }
     }
   }
@@ -263,7 +327,7 @@ void CpuBackend::raycast(const Mat4f& pose) {
   const int W = size_[0].width, H = size_[0].height;
   const Intrinsics k = setup_.k[0];
   const VolumeShape& vol = setup_.volume;
-  const VolumeView view(volume_.data(), vol);
+  const VolumeView view(volume_.data(), vol, block_occupied_.data());
   const float step = std::min({vol.dim[0], vol.dim[1], vol.dim[2]}) /
                      static_cast<float>(std::max({vol.res[0], vol.res[1], vol.res[2]}));
   const float largestep = 0.75f * setup_.mu;
@@ -320,6 +384,7 @@ void CpuBackend::read_volume(Voxel* out) {
 }
 void CpuBackend::write_volume(const Voxel* in) {
   std::memcpy(volume_.data(), in, volume_.size() * sizeof(Voxel));
+  block_occupied_ = block_occupancy(volume_.data(), setup_.volume);
 }
 
 void CpuBackend::read_map(MapKind kind, int level, float* out) {

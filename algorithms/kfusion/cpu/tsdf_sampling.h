@@ -4,6 +4,7 @@
 #pragma once
 
 #include "kfusion_types.h"
+#include "tsdf_blocks.h"
 #include "vec3.h"
 
 #include <algorithm>
@@ -13,12 +14,16 @@ namespace slamperf::kfusion {
 
 struct VolumeView {
   const Voxel* data;
+  const uint8_t* occupied;  // tsdf_blocks.h, or null: then every block counts as occupied
   int res[3];
+  int blocks[3];
   float dim[3];
   float scale[3];  // res / dim: voxels per metre (a multiply per sample instead of a divide)
-  VolumeView(const Voxel* d, const VolumeShape& s) : data(d) {
+  VolumeView(const Voxel* d, const VolumeShape& s, const uint8_t* occ = nullptr) : data(d), occupied(occ) {
+    const BlockGrid g(s);
     for (int a = 0; a < 3; ++a) {
       res[a] = s.res[a];
+      blocks[a] = g.n[a];
       dim[a] = s.dim[a];
       scale[a] = static_cast<float>(s.res[a]) / s.dim[a];
     }
@@ -51,11 +56,15 @@ inline float interp(const VolumeView& v, Float3 pos) {
 }
 
 // True when the voxel nearest to `pos` holds the "empty" value 1 (truncated or unseen), so a
-// raycast may keep its large step without the trilinear read.
+// raycast may keep its large step without the trilinear read. A block whose occupancy byte is
+// 0 is empty throughout: answered without touching the volume.
 inline bool nearest_is_empty(const VolumeView& v, Float3 pos) {
   const int x = std::clamp(static_cast<int>(pos.x * v.scale[0]), 0, v.res[0] - 1);
   const int y = std::clamp(static_cast<int>(pos.y * v.scale[1]), 0, v.res[1] - 1);
   const int z = std::clamp(static_cast<int>(pos.z * v.scale[2]), 0, v.res[2] - 1);
+  if (v.occupied &&
+      !v.occupied[(x >> kBlockShift) + v.blocks[0] * ((y >> kBlockShift) + v.blocks[1] * (z >> kBlockShift))])
+    return true;
   return v.data[x + v.res[0] * (y + v.res[1] * z)].tsdf == static_cast<int16_t>(kTsdfScale);
 }
 

@@ -37,9 +37,15 @@ inline float3 rot(const Mat4 m, const float3 p) {
                   m.r[2].x * p.x + m.r[2].y * p.y + m.r[2].z * p.z);
 }
 
-__kernel void init_volume(__global short2* volume, const uint count) {
+// Block occupancy (core/tsdf_blocks.h): one byte per 8x8x8 voxels, 0 while every voxel of the
+// block holds the empty value TSDF_SCALE; integration sets it, the raycast reads it.
+#define BLOCK_SHIFT 3
+
+__kernel void init_volume(__global short2* volume, const uint count, __global uchar* occupied,
+                          const uint blocks) {
   const uint i = get_global_id(0);
   if (i < count) volume[i] = (short2)((short)TSDF_SCALE, 0);
+  if (i < blocks) occupied[i] = 0;
 }
 
 // Depth to metres (every ratio-th raw pixel) with the sensor's scale.
@@ -189,7 +195,8 @@ inline void clip_linear(const float c0, const float c1, float* lo, float* hi) {
 // frustum analytically so voxels that cannot project into the image are never read.
 __kernel void integrate(__global short2* volume, const uint4 res, const float4 dim,
                         __global const float* depth, const uint2 size, const Mat4 inv_pose,
-                        const float4 k, const float mu, const float zfar) {
+                        const float4 k, const float mu, const float zfar,
+                        __global uchar* occupied, const uint4 blocks) {
   const uint x = get_global_id(0), y = get_global_id(1);
   if (x >= res.x || y >= res.y) return;
   const float vx = dim.x / res.x, vy = dim.y / res.y, vz = dim.z / res.z;
@@ -206,6 +213,9 @@ __kernel void integrate(__global short2* volume, const uint4 res, const float4 d
   if (!(lo <= hi)) return;
   const int first = max(0, (int)floor(lo) - 1), last = min((int)res.z - 1, (int)ceil(hi) + 1);
   const float inv_mu = 1.0f / mu;
+  // This column's blocks: (x >> 3, y >> 3, z >> 3); the byte is written once per block.
+  const uint column_block = (x >> BLOCK_SHIFT) + blocks.x * (y >> BLOCK_SHIFT);
+  int marked_bz = -1;
   for (int z = first; z <= last; ++z) {
     const float3 p = a + b * (float)z;
     if (!(p.z >= 1e-4f)) continue;
@@ -222,7 +232,13 @@ __kernel void integrate(__global short2* volume, const uint4 res, const float4 d
     const short2 v = volume[idx];
     const float w = (float)v.y;
     const float tsdf = clamp((w * ((float)v.x * (1.0f / TSDF_SCALE)) + sdf) / (w + 1), -1.0f, 1.0f);
-    volume[idx] = (short2)((short)(tsdf * TSDF_SCALE), (short)min((int)v.y + 1, MAX_WEIGHT));
+    const short t = (short)(tsdf * TSDF_SCALE);
+    volume[idx] = (short2)(t, (short)min((int)v.y + 1, MAX_WEIGHT));
+    const int bz = z >> BLOCK_SHIFT;
+    if (t != (short)TSDF_SCALE && bz != marked_bz) {
+      occupied[column_block + blocks.x * blocks.y * (uint)bz] = 1;  // only ever 1: racing stores agree
+      marked_bz = bz;
+    }
   }
 }
 
@@ -249,14 +265,18 @@ inline float interp(__global const short2* v, const uint4 res, const float4 scal
   return c0 * (1 - fz) + c1 * fz;
 }
 
-inline bool nearest_is_empty(__global const short2* v, const uint4 res, const float4 scale, const float3 pos) {
+// An unoccupied block is empty throughout: answered from the block map, not the volume.
+inline bool nearest_is_empty(__global const short2* v, const uint4 res, const float4 scale,
+                             __global const uchar* occupied, const uint4 blocks, const float3 pos) {
   const int x = clamp((int)(pos.x * scale.x), 0, (int)res.x - 1);
   const int y = clamp((int)(pos.y * scale.y), 0, (int)res.y - 1);
   const int z = clamp((int)(pos.z * scale.z), 0, (int)res.z - 1);
+  if (!occupied[(x >> BLOCK_SHIFT) + blocks.x * ((y >> BLOCK_SHIFT) + blocks.y * (z >> BLOCK_SHIFT))]) return true;
   return v[x + res.x * (y + res.y * z)].x == (short)TSDF_SCALE;
 }
 
-inline float march_ray(__global const short2* v, const uint4 res, const float4 scale, const float3 origin,
+inline float march_ray(__global const short2* v, const uint4 res, const float4 scale,
+                       __global const uchar* occupied, const uint4 blocks, const float3 origin,
                        const float3 dir, const float tnear, const float tfar, const float step,
                        const float largestep) {
   float t = tnear;
@@ -267,7 +287,7 @@ inline float march_ray(__global const short2* v, const uint4 res, const float4 s
   bool prev_exact = true;
   for (t += stepsize; t < tfar; t += stepsize) {
     const float3 pos = origin + dir * t;
-    if (stepsize == largestep && nearest_is_empty(v, res, scale, pos)) {
+    if (stepsize == largestep && nearest_is_empty(v, res, scale, occupied, blocks, pos)) {
       t_prev = t;
       prev_exact = false;
       continue;
@@ -294,7 +314,8 @@ inline float march_ray(__global const short2* v, const uint4 res, const float4 s
 
 __kernel void raycast(__global float* ref_vertex, __global float* ref_normal, const uint2 size,
                       __global const short2* volume, const uint4 res, const float4 dim,
-                      const Mat4 pose, const float4 k, const float step, const float largestep) {
+                      const Mat4 pose, const float4 k, const float step, const float largestep,
+                      __global const uchar* occupied, const uint4 blocks) {
   const uint x = get_global_id(0), y = get_global_id(1);
   if (x >= size.x || y >= size.y) return;
   const uint p = x + y * size.x;
@@ -312,7 +333,7 @@ __kernel void raycast(__global float* ref_vertex, __global float* ref_normal, co
     tmax = fmin(tmax, fmax(t0, t1));
   }
   float t = -1;
-  if (tmin < tmax) t = march_ray(volume, res, scale, origin, dir, tmin, tmax, step, largestep);
+  if (tmin < tmax) t = march_ray(volume, res, scale, occupied, blocks, origin, dir, tmin, tmax, step, largestep);
   if (t > 0) {
     const float3 hit = origin + dir * t;
     const float hx = dim.x / res.x, hy = dim.y / res.y, hz = dim.z / res.z;

@@ -1,6 +1,7 @@
 #include "opencl_backend.h"
 
 #include "kfusion_kernels_source.h"  // generated: kKfusionKernelsSource
+#include "tsdf_blocks.h"
 
 #include <algorithm>
 #include <chrono>
@@ -21,6 +22,10 @@ void set_args(cl_kernel k, const T&... v) {
 }
 cl_uint2 u2(ImageSize s) { return {{static_cast<cl_uint>(s.width), static_cast<cl_uint>(s.height)}}; }
 cl_float4 f4(const Intrinsics& k) { return {{k.fx, k.fy, k.cx, k.cy}}; }
+cl_uint4 block_counts(const VolumeShape& v) {
+  const BlockGrid g(v);
+  return {{static_cast<cl_uint>(g.n[0]), static_cast<cl_uint>(g.n[1]), static_cast<cl_uint>(g.n[2]), 0}};
+}
 
 }  // namespace
 
@@ -43,6 +48,7 @@ OpenclBackend::OpenclBackend(const BackendSetup& setup, const cl::DeviceChoice& 
   ref_vertex_ = buffer(n0 * 3 * sizeof(float));
   ref_normal_ = buffer(n0 * 3 * sizeof(float));
   volume_ = buffer(setup.volume.voxels() * sizeof(Voxel));
+  occupied_ = buffer(BlockGrid(setup.volume).blocks());
   partial_ = buffer(reduce_items_ * Reduction::kSize * sizeof(float));
   rgb_ = buffer(n0 * 3);
   partial_host_.resize(reduce_items_ * Reduction::kSize);
@@ -117,8 +123,9 @@ void OpenclBackend::finish() { cl::check(clFinish(rt_->queue()), "clFinish"); }
 
 void OpenclBackend::init_volume() {
   const cl_uint count = static_cast<cl_uint>(setup_.volume.voxels());
-  set_args(k_init_volume_, volume_, count);
-  run1d(k_init_volume_, count, 64);
+  const cl_uint blocks = static_cast<cl_uint>(BlockGrid(setup_.volume).blocks());
+  set_args(k_init_volume_, volume_, count, occupied_, blocks);
+  run1d(k_init_volume_, std::max(count, blocks), 64);
 }
 
 void OpenclBackend::warm_up() {
@@ -202,7 +209,7 @@ void OpenclBackend::integrate(const Mat4f& pose) {
                          static_cast<cl_uint>(v.res[2]), 0}};
   const cl_float4 dim = {{v.dim[0], v.dim[1], v.dim[2], 0}};
   set_args(k_integrate_, volume_, res, dim, depth_[0], u2(size_[0]), inv, f4(setup_.k[0]), setup_.mu,
-           max_depth_ + setup_.mu);
+           max_depth_ + setup_.mu, occupied_, block_counts(v));
   run2d(k_integrate_, static_cast<size_t>(v.res[0]), static_cast<size_t>(v.res[1]));
 }
 
@@ -214,7 +221,7 @@ void OpenclBackend::raycast(const Mat4f& pose) {
   const float step = std::min({v.dim[0], v.dim[1], v.dim[2]}) / static_cast<float>(std::max({v.res[0], v.res[1], v.res[2]}));
   const float largestep = 0.75f * setup_.mu;
   set_args(k_raycast_, ref_vertex_, ref_normal_, u2(size_[0]), volume_, res, dim, pose, f4(setup_.k[0]), step,
-           largestep);
+           largestep, occupied_, block_counts(v));
   run2d(k_raycast_, static_cast<size_t>(size_[0].width), static_cast<size_t>(size_[0].height));
 }
 
@@ -236,6 +243,9 @@ void OpenclBackend::write_volume(const Voxel* in) {
   cl::check(clEnqueueWriteBuffer(rt_->queue(), volume_, CL_TRUE, 0, setup_.volume.voxels() * sizeof(Voxel), in, 0,
                                  nullptr, nullptr),
             "write volume");
+  const std::vector<uint8_t> occ = block_occupancy(in, setup_.volume);
+  cl::check(clEnqueueWriteBuffer(rt_->queue(), occupied_, CL_TRUE, 0, occ.size(), occ.data(), 0, nullptr, nullptr),
+            "write block occupancy");
 }
 
 void OpenclBackend::read_map(MapKind kind, int level, float* out) {

@@ -52,6 +52,7 @@ class OpenclBackend final : public Backend {
   std::function<void(int64_t)> gpu_memory_;
   std::vector<std::pair<cl_mem, size_t>> buffers_;
   cl_mem raw_ = nullptr, metres_ = nullptr, gaussian_ = nullptr, volume_ = nullptr;
+  cl_mem occupied_ = nullptr;  // block occupancy (core/tsdf_blocks.h)
   cl_mem depth_[kPyramidLevels] = {}, vertex_[kPyramidLevels] = {}, normal_[kPyramidLevels] = {};
   cl_mem ref_vertex_ = nullptr, ref_normal_ = nullptr, partial_ = nullptr, rgb_ = nullptr;
   cl_kernel k_init_volume_ = nullptr, k_depth_to_metres_ = nullptr, k_bilateral_ = nullptr,
