@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <bit>
 #include <cmath>
 #include <cstring>
 
@@ -30,7 +31,7 @@ CpuBackend::CpuBackend(const BackendSetup& setup) : setup_(setup) {
   ref_vertex_.assign(size_[0].pixels(), Float3{0, 0, 0});
   ref_normal_.assign(size_[0].pixels(), kInvalidNormal3);
   volume_.assign(setup.volume.voxels(), Voxel{static_cast<int16_t>(kTsdfScale), 0});
-  block_occupied_.assign(BlockGrid(setup.volume).blocks(), 0);
+  block_occupied_.assign(BlockGrid(setup.volume).bytes(), 0);
   for (int i = 0; i <= 2 * kBilateralRadius; ++i) {
     const float x = static_cast<float>(i - kBilateralRadius);
     gaussian_[i] = std::exp(-(x * x) / (2 * 4.0f * 4.0f));  // SLAMBench's gaussian_delta = 4
@@ -228,13 +229,16 @@ struct RowParams {
 #define KFUSION_ROW_CLONES
 #endif
 
+static_assert(std::endian::native == std::endian::little && sizeof(Voxel) == 4,
+              "integrate_row reads a voxel as one 32-bit word: tsdf in the low half");
+
 // TSDF update of voxels [first, last] of one line of voxels along x, whose centres are
 // a + x * b in camera coordinates. Branch-free (every condition is a mask, voxels that are not
-// updated are written back unchanged) so the loop vectorises; flags[x] = 1 where a non-empty
-// value was written. Returns the number of voxels updated.
+// updated are written back unchanged) and on 32-bit lanes only (a voxel is handled as one
+// word), so the loop vectorises 4 (SSE2) or 8 (AVX2) voxels wide. Returns the number of
+// voxels updated.
 KFUSION_ROW_CLONES
-uint32_t integrate_row(Voxel* __restrict row, uint8_t* __restrict flags, int first, int last, Float3 a, Float3 b,
-                       const RowParams& P) {
+uint32_t integrate_row(Voxel* __restrict row, int first, int last, Float3 a, Float3 b, const RowParams& P) {
   uint32_t updated = 0;
   const float fx = P.fx, fy = P.fy, cx = P.cx, cy = P.cy, W = P.width, H = P.height, mu = P.mu,
               inv_mu = P.inv_mu;
@@ -262,17 +266,19 @@ uint32_t integrate_row(Voxel* __restrict row, uint8_t* __restrict flags, int fir
     // vectoriser cannot follow); same comparisons, same results.
     const float scaled = diff * inv_mu;
     const float sdf = scaled < 1.0f ? scaled : 1.0f;
-    const int16_t old_tsdf = row[x].tsdf, old_weight = row[x].weight;
+    uint32_t bits;
+    std::memcpy(&bits, row + x, sizeof bits);
+    const int32_t old_tsdf = static_cast<int32_t>(bits << 16) >> 16;  // sign-extended low half
+    const int32_t old_weight = static_cast<int32_t>(bits) >> 16;
     const float w = static_cast<float>(old_weight);
     const float mean = (w * (static_cast<float>(old_tsdf) * (1.0f / kTsdfScale)) + sdf) / (w + 1);
     const float tsdf = mean < -1.0f ? -1.0f : (1.0f < mean ? 1.0f : mean);
-    const int16_t new_tsdf = static_cast<int16_t>(update ? tsdf * kTsdfScale : static_cast<float>(old_tsdf));
-    const int next_weight = old_weight + 1;
-    const int16_t new_weight = update ? static_cast<int16_t>(kMaxWeight < next_weight ? kMaxWeight : next_weight)
-                                      : old_weight;
-    row[x].tsdf = new_tsdf;
-    row[x].weight = new_weight;
-    flags[x] = update & (new_tsdf != static_cast<int16_t>(kTsdfScale));
+    const int32_t new_tsdf = static_cast<int32_t>(tsdf * kTsdfScale);
+    const int32_t next_weight = old_weight + 1;
+    const int32_t new_weight = kMaxWeight < next_weight ? kMaxWeight : next_weight;
+    const uint32_t new_bits = (static_cast<uint32_t>(new_tsdf) & 0xffffu) | (static_cast<uint32_t>(new_weight) << 16);
+    const uint32_t out = update ? new_bits : bits;
+    std::memcpy(row + x, &out, sizeof out);
     updated += update ? 1u : 0u;
   }
   return updated;
@@ -299,23 +305,26 @@ void CpuBackend::integrate(const Mat4f& pose) {
   uint64_t updated = 0;
 #pragma omp parallel for schedule(dynamic, 2) reduction(+ : updated)
   for (int z = 0; z < Z; ++z) {
-    alignas(64) uint8_t flags[512 + kBlockSize];  // volume-resolution <= 512
     for (int y = 0; y < Y; ++y) {
       const Float3 a = transform(inv, Float3{0.5f * vx, (static_cast<float>(y) + 0.5f) * vy,
                                              (static_cast<float>(z) + 0.5f) * vz});
       int first = 0, last = -1;
       if (!frustum_range(a, step_x, k, size, zfar, X, first, last)) continue;
       Voxel* row = data + static_cast<size_t>(X) * (static_cast<size_t>(y) + static_cast<size_t>(Y) * static_cast<size_t>(z));
-      updated += integrate_row(row, flags, first, last, a, step_x, params);
-      // Occupancy of the blocks this line crosses (bytes only ever set to 1, so concurrent
-      // threads writing the same block agree).
+      updated += integrate_row(row, first, last, a, step_x, params);
+      // Occupancy of the blocks this line crosses: set where a voxel of the range is not
+      // empty (bytes only ever set to 1, so concurrent threads writing the same block agree).
       for (int b = first >> kBlockShift; b <= last >> kBlockShift; ++b) {
         const int x0 = std::max(first, b << kBlockShift), x1 = std::min(last, (b << kBlockShift) + kBlockSize - 1);
-        uint8_t any = 0;
-        for (int x = x0; x <= x1; ++x) any |= flags[x];
+        bool any = false;
+        for (int x = x0; x <= x1; ++x) any |= row[x].tsdf != static_cast<int16_t>(kTsdfScale);
         if (any) {
           std::atomic_ref<uint8_t> o(occupied[grid.index(b << kBlockShift, y, z)]);
-          if (!o.load(std::memory_order_relaxed)) o.store(1, std::memory_order_relaxed);
+          if (!o.load(std::memory_order_relaxed)) {
+            o.store(1, std::memory_order_relaxed);
+            std::atomic_ref<uint8_t>(occupied[grid.super_index(b << kBlockShift, y, z)])
+                .store(1, std::memory_order_relaxed);
+          }
         }
       }
     }

@@ -15,17 +15,23 @@ namespace slamperf::kfusion {
 struct VolumeView {
   const Voxel* data;
   const uint8_t* occupied;  // tsdf_blocks.h, or null: then every block counts as occupied
+  const uint8_t* super_occupied;
   int res[3];
   int blocks[3];
+  int supers[3];
   float dim[3];
   float scale[3];  // res / dim: voxels per metre (a multiply per sample instead of a divide)
-  VolumeView(const Voxel* d, const VolumeShape& s, const uint8_t* occ = nullptr) : data(d), occupied(occ) {
+  float voxel[3];  // dim / res
+  VolumeView(const Voxel* d, const VolumeShape& s, const uint8_t* occ = nullptr)
+      : data(d), occupied(occ), super_occupied(occ ? occ + BlockGrid(s).blocks() : nullptr) {
     const BlockGrid g(s);
     for (int a = 0; a < 3; ++a) {
       res[a] = s.res[a];
       blocks[a] = g.n[a];
+      supers[a] = g.super_n[a];
       dim[a] = s.dim[a];
       scale[a] = static_cast<float>(s.res[a]) / s.dim[a];
+      voxel[a] = s.dim[a] / static_cast<float>(s.res[a]);
     }
   }
   float vox(int x, int y, int z) const {
@@ -55,17 +61,49 @@ inline float interp(const VolumeView& v, Float3 pos) {
   return c0 * (1 - fz) + c1 * fz;
 }
 
-// True when the voxel nearest to `pos` holds the "empty" value 1 (truncated or unseen), so a
-// raycast may keep its large step without the trilinear read. A block whose occupancy byte is
-// 0 is empty throughout: answered without touching the volume.
-inline bool nearest_is_empty(const VolumeView& v, Float3 pos) {
-  const int x = std::clamp(static_cast<int>(pos.x * v.scale[0]), 0, v.res[0] - 1);
-  const int y = std::clamp(static_cast<int>(pos.y * v.scale[1]), 0, v.res[1] - 1);
-  const int z = std::clamp(static_cast<int>(pos.z * v.scale[2]), 0, v.res[2] - 1);
+// True when voxel (x, y, z) holds the "empty" value 1 (truncated or unseen), so a raycast may
+// keep its large step without the trilinear read. A block whose occupancy byte is 0 is empty
+// throughout: answered without touching the volume.
+inline bool voxel_is_empty(const VolumeView& v, int x, int y, int z) {
   if (v.occupied &&
       !v.occupied[(x >> kBlockShift) + v.blocks[0] * ((y >> kBlockShift) + v.blocks[1] * (z >> kBlockShift))])
     return true;
   return v.data[x + v.res[0] * (y + v.res[1] * z)].tsdf == static_cast<int16_t>(kTsdfScale);
+}
+
+// The voxel nearest to `pos` (clamped into the volume).
+inline void nearest_voxel(const VolumeView& v, Float3 pos, int& x, int& y, int& z) {
+  x = std::clamp(static_cast<int>(pos.x * v.scale[0]), 0, v.res[0] - 1);
+  y = std::clamp(static_cast<int>(pos.y * v.scale[1]), 0, v.res[1] - 1);
+  z = std::clamp(static_cast<int>(pos.z * v.scale[2]), 0, v.res[2] - 1);
+}
+
+inline bool nearest_is_empty(const VolumeView& v, Float3 pos) {
+  int x, y, z;
+  nearest_voxel(v, pos, x, y, z);
+  return voxel_is_empty(v, x, y, z);
+}
+
+inline bool superblock_is_empty(const VolumeView& v, int x, int y, int z) {
+  return v.super_occupied &&
+         !v.super_occupied[(x >> kSuperShift) +
+                           v.supers[0] * ((y >> kSuperShift) + v.supers[1] * (z >> kSuperShift))];
+}
+
+// Distance along the ray at which it leaves the superblock of voxel (x, y, z), less a margin of
+// 1/100 voxel: every sample before it maps to a voxel of that superblock (or, outside the
+// volume, is clamped to one).
+inline float superblock_exit(const VolumeView& v, Float3 origin, Float3 dir, int x, int y, int z) {
+  const int idx[3] = {x >> kSuperShift, y >> kSuperShift, z >> kSuperShift};
+  const float o[3] = {origin.x, origin.y, origin.z}, d[3] = {dir.x, dir.y, dir.z};
+  float t = INFINITY;
+  for (int a = 0; a < 3; ++a) {
+    const float lo = static_cast<float>(idx[a] << kSuperShift) * v.voxel[a];
+    const float hi = static_cast<float>((idx[a] + 1) << kSuperShift) * v.voxel[a];
+    if (d[a] > 0) t = std::min(t, (hi - o[a]) / d[a]);
+    else if (d[a] < 0) t = std::min(t, (lo - o[a]) / d[a]);
+  }
+  return t - 0.01f * std::min({v.voxel[0], v.voxel[1], v.voxel[2]});
 }
 
 // Gradient of the TSDF by central differences one voxel apart (the surface normal).
@@ -121,10 +159,23 @@ inline float march_ray(const VolumeView& v, Float3 origin, Float3 dir, float tne
   bool prev_exact = true;  // f_t was read at t_prev (not skipped by nearest_is_empty)
   for (t += stepsize; t < tfar; t += stepsize) {
     const Float3 pos = origin + dir * t;
-    if (stepsize == largestep && nearest_is_empty(v, pos)) {
-      t_prev = t;
-      prev_exact = false;
-      continue;
+    if (stepsize == largestep) {
+      int x, y, z;
+      nearest_voxel(v, pos, x, y, z);
+      if (superblock_is_empty(v, x, y, z)) {
+        // The samples still inside this superblock are empty too: take the same steps
+        // (same float sums) to the last of them without looking at any.
+        const float t_exit = superblock_exit(v, origin, dir, x, y, z);
+        for (float tn = t + stepsize; tn < t_exit && tn < tfar; tn += stepsize) t = tn;
+        t_prev = t;
+        prev_exact = false;
+        continue;
+      }
+      if (voxel_is_empty(v, x, y, z)) {
+        t_prev = t;
+        prev_exact = false;
+        continue;
+      }
     }
     const float f_tt = interp(v, pos);
     if (f_tt < 0) {

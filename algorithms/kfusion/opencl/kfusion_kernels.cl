@@ -38,8 +38,10 @@ inline float3 rot(const Mat4 m, const float3 p) {
 }
 
 // Block occupancy (core/tsdf_blocks.h): one byte per 8x8x8 voxels, 0 while every voxel of the
-// block holds the empty value TSDF_SCALE; integration sets it, the raycast reads it.
+// block holds the empty value TSDF_SCALE, then one byte per 32x32x32-voxel superblock (after
+// all the blocks, at `blocks.w`); integration sets them, the raycast reads them.
 #define BLOCK_SHIFT 3
+#define SUPER_SHIFT 5
 
 __kernel void init_volume(__global short2* volume, const uint count, __global uchar* occupied,
                           const uint blocks) {
@@ -196,7 +198,7 @@ inline void clip_linear(const float c0, const float c1, float* lo, float* hi) {
 __kernel void integrate(__global short2* volume, const uint4 res, const float4 dim,
                         __global const float* depth, const uint2 size, const Mat4 inv_pose,
                         const float4 k, const float mu, const float zfar,
-                        __global uchar* occupied, const uint4 blocks) {
+                        __global uchar* occupied, const uint4 blocks, const uint4 supers) {
   const uint x = get_global_id(0), y = get_global_id(1);
   if (x >= res.x || y >= res.y) return;
   const float vx = dim.x / res.x, vy = dim.y / res.y, vz = dim.z / res.z;
@@ -237,6 +239,7 @@ __kernel void integrate(__global short2* volume, const uint4 res, const float4 d
     const int bz = z >> BLOCK_SHIFT;
     if (t != (short)TSDF_SCALE && bz != marked_bz) {
       occupied[column_block + blocks.x * blocks.y * (uint)bz] = 1;  // only ever 1: racing stores agree
+      occupied[blocks.w + (x >> SUPER_SHIFT) + supers.x * ((y >> SUPER_SHIFT) + supers.y * ((uint)z >> SUPER_SHIFT))] = 1;
       marked_bz = bz;
     }
   }
@@ -266,17 +269,31 @@ inline float interp(__global const short2* v, const uint4 res, const float4 scal
 }
 
 // An unoccupied block is empty throughout: answered from the block map, not the volume.
-inline bool nearest_is_empty(__global const short2* v, const uint4 res, const float4 scale,
-                             __global const uchar* occupied, const uint4 blocks, const float3 pos) {
-  const int x = clamp((int)(pos.x * scale.x), 0, (int)res.x - 1);
-  const int y = clamp((int)(pos.y * scale.y), 0, (int)res.y - 1);
-  const int z = clamp((int)(pos.z * scale.z), 0, (int)res.z - 1);
+inline bool voxel_is_empty(__global const short2* v, const uint4 res, __global const uchar* occupied,
+                           const uint4 blocks, const int x, const int y, const int z) {
   if (!occupied[(x >> BLOCK_SHIFT) + blocks.x * ((y >> BLOCK_SHIFT) + blocks.y * (z >> BLOCK_SHIFT))]) return true;
   return v[x + res.x * (y + res.y * z)].x == (short)TSDF_SCALE;
 }
 
-inline float march_ray(__global const short2* v, const uint4 res, const float4 scale,
-                       __global const uchar* occupied, const uint4 blocks, const float3 origin,
+// Where the ray leaves the superblock of voxel (x, y, z), less 1/100 voxel (superblock_exit in
+// tsdf_sampling.h).
+inline float superblock_exit(const float4 voxel, const float3 origin, const float3 dir, const int x,
+                             const int y, const int z) {
+  const int idx[3] = {x >> SUPER_SHIFT, y >> SUPER_SHIFT, z >> SUPER_SHIFT};
+  const float o[3] = {origin.x, origin.y, origin.z}, d[3] = {dir.x, dir.y, dir.z};
+  const float vs[3] = {voxel.x, voxel.y, voxel.z};
+  float t = INFINITY;
+  for (int a = 0; a < 3; ++a) {
+    const float lo = (float)(idx[a] << SUPER_SHIFT) * vs[a];
+    const float hi = (float)((idx[a] + 1) << SUPER_SHIFT) * vs[a];
+    if (d[a] > 0) t = fmin(t, (hi - o[a]) / d[a]);
+    else if (d[a] < 0) t = fmin(t, (lo - o[a]) / d[a]);
+  }
+  return t - 0.01f * fmin(vs[0], fmin(vs[1], vs[2]));
+}
+
+inline float march_ray(__global const short2* v, const uint4 res, const float4 scale, const float4 voxel,
+                       __global const uchar* occupied, const uint4 blocks, const uint4 supers, const float3 origin,
                        const float3 dir, const float tnear, const float tfar, const float step,
                        const float largestep) {
   float t = tnear;
@@ -287,10 +304,23 @@ inline float march_ray(__global const short2* v, const uint4 res, const float4 s
   bool prev_exact = true;
   for (t += stepsize; t < tfar; t += stepsize) {
     const float3 pos = origin + dir * t;
-    if (stepsize == largestep && nearest_is_empty(v, res, scale, occupied, blocks, pos)) {
-      t_prev = t;
-      prev_exact = false;
-      continue;
+    if (stepsize == largestep) {
+      const int x = clamp((int)(pos.x * scale.x), 0, (int)res.x - 1);
+      const int y = clamp((int)(pos.y * scale.y), 0, (int)res.y - 1);
+      const int z = clamp((int)(pos.z * scale.z), 0, (int)res.z - 1);
+      if (!occupied[blocks.w + (x >> SUPER_SHIFT) + supers.x * ((y >> SUPER_SHIFT) + supers.y * (z >> SUPER_SHIFT))]) {
+        // The samples still inside this empty superblock: same steps, nothing read.
+        const float t_exit = superblock_exit(voxel, origin, dir, x, y, z);
+        for (float tn = t + stepsize; tn < t_exit && tn < tfar; tn += stepsize) t = tn;
+        t_prev = t;
+        prev_exact = false;
+        continue;
+      }
+      if (voxel_is_empty(v, res, occupied, blocks, x, y, z)) {
+        t_prev = t;
+        prev_exact = false;
+        continue;
+      }
     }
     const float f_tt = interp(v, res, scale, pos);
     if (f_tt < 0) {
@@ -315,11 +345,12 @@ inline float march_ray(__global const short2* v, const uint4 res, const float4 s
 __kernel void raycast(__global float* ref_vertex, __global float* ref_normal, const uint2 size,
                       __global const short2* volume, const uint4 res, const float4 dim,
                       const Mat4 pose, const float4 k, const float step, const float largestep,
-                      __global const uchar* occupied, const uint4 blocks) {
+                      __global const uchar* occupied, const uint4 blocks, const uint4 supers) {
   const uint x = get_global_id(0), y = get_global_id(1);
   if (x >= size.x || y >= size.y) return;
   const uint p = x + y * size.x;
   const float4 scale = (float4)((float)res.x / dim.x, (float)res.y / dim.y, (float)res.z / dim.z, 0);
+  const float4 voxel = (float4)(dim.x / (float)res.x, dim.y / (float)res.y, dim.z / (float)res.z, 0);
   float3 dir = rot(pose, (float3)(((float)x - k.z) / k.x, ((float)y - k.w) / k.y, 1));
   dir = dir * (1.0f / sqrt(dir.x * dir.x + dir.y * dir.y + dir.z * dir.z));
   const float3 origin = (float3)(pose.r[0].w, pose.r[1].w, pose.r[2].w);
@@ -333,7 +364,7 @@ __kernel void raycast(__global float* ref_vertex, __global float* ref_normal, co
     tmax = fmin(tmax, fmax(t0, t1));
   }
   float t = -1;
-  if (tmin < tmax) t = march_ray(volume, res, scale, occupied, blocks, origin, dir, tmin, tmax, step, largestep);
+  if (tmin < tmax) t = march_ray(volume, res, scale, voxel, occupied, blocks, supers, origin, dir, tmin, tmax, step, largestep);
   if (t > 0) {
     const float3 hit = origin + dir * t;
     const float hx = dim.x / res.x, hy = dim.y / res.y, hz = dim.z / res.z;

@@ -22,9 +22,15 @@ void set_args(cl_kernel k, const T&... v) {
 }
 cl_uint2 u2(ImageSize s) { return {{static_cast<cl_uint>(s.width), static_cast<cl_uint>(s.height)}}; }
 cl_float4 f4(const Intrinsics& k) { return {{k.fx, k.fy, k.cx, k.cy}}; }
+// Blocks per axis, and in .w where the superblocks' bytes start; superblocks per axis.
 cl_uint4 block_counts(const VolumeShape& v) {
   const BlockGrid g(v);
-  return {{static_cast<cl_uint>(g.n[0]), static_cast<cl_uint>(g.n[1]), static_cast<cl_uint>(g.n[2]), 0}};
+  return {{static_cast<cl_uint>(g.n[0]), static_cast<cl_uint>(g.n[1]), static_cast<cl_uint>(g.n[2]),
+           static_cast<cl_uint>(g.blocks())}};
+}
+cl_uint4 super_counts(const VolumeShape& v) {
+  const BlockGrid g(v);
+  return {{static_cast<cl_uint>(g.super_n[0]), static_cast<cl_uint>(g.super_n[1]), static_cast<cl_uint>(g.super_n[2]), 0}};
 }
 
 }  // namespace
@@ -48,7 +54,7 @@ OpenclBackend::OpenclBackend(const BackendSetup& setup, const cl::DeviceChoice& 
   ref_vertex_ = buffer(n0 * 3 * sizeof(float));
   ref_normal_ = buffer(n0 * 3 * sizeof(float));
   volume_ = buffer(setup.volume.voxels() * sizeof(Voxel));
-  occupied_ = buffer(BlockGrid(setup.volume).blocks());
+  occupied_ = buffer(BlockGrid(setup.volume).bytes());
   partial_ = buffer(reduce_items_ * Reduction::kSize * sizeof(float));
   rgb_ = buffer(n0 * 3);
   partial_host_.resize(reduce_items_ * Reduction::kSize);
@@ -123,7 +129,7 @@ void OpenclBackend::finish() { cl::check(clFinish(rt_->queue()), "clFinish"); }
 
 void OpenclBackend::init_volume() {
   const cl_uint count = static_cast<cl_uint>(setup_.volume.voxels());
-  const cl_uint blocks = static_cast<cl_uint>(BlockGrid(setup_.volume).blocks());
+  const cl_uint blocks = static_cast<cl_uint>(BlockGrid(setup_.volume).bytes());
   set_args(k_init_volume_, volume_, count, occupied_, blocks);
   run1d(k_init_volume_, std::max(count, blocks), 64);
 }
@@ -209,7 +215,7 @@ void OpenclBackend::integrate(const Mat4f& pose) {
                          static_cast<cl_uint>(v.res[2]), 0}};
   const cl_float4 dim = {{v.dim[0], v.dim[1], v.dim[2], 0}};
   set_args(k_integrate_, volume_, res, dim, depth_[0], u2(size_[0]), inv, f4(setup_.k[0]), setup_.mu,
-           max_depth_ + setup_.mu, occupied_, block_counts(v));
+           max_depth_ + setup_.mu, occupied_, block_counts(v), super_counts(v));
   run2d(k_integrate_, static_cast<size_t>(v.res[0]), static_cast<size_t>(v.res[1]));
 }
 
@@ -221,7 +227,7 @@ void OpenclBackend::raycast(const Mat4f& pose) {
   const float step = std::min({v.dim[0], v.dim[1], v.dim[2]}) / static_cast<float>(std::max({v.res[0], v.res[1], v.res[2]}));
   const float largestep = 0.75f * setup_.mu;
   set_args(k_raycast_, ref_vertex_, ref_normal_, u2(size_[0]), volume_, res, dim, pose, f4(setup_.k[0]), step,
-           largestep, occupied_, block_counts(v));
+           largestep, occupied_, block_counts(v), super_counts(v));
   run2d(k_raycast_, static_cast<size_t>(size_[0].width), static_cast<size_t>(size_[0].height));
 }
 
