@@ -71,6 +71,9 @@ class KernelAgreement : public ::testing::Test {
     return static_cast<double>(bad) / static_cast<double>(a.size());
   }
 
+  // Both back-ends integrate frame 0 from pose0_; their volumes must agree.
+  void integration_agrees(kfusion::OpenclBackend& gpu);
+
   SyntheticSequence seq_;
   BackendSetup setup_;
   std::unique_ptr<kfusion::CpuBackend> cpu_;
@@ -98,15 +101,39 @@ TEST_F(KernelAgreement, HalfSampleVertexAndNormalMaps) {
 }
 
 TEST_F(KernelAgreement, Integration) {
-  both_preprocess(0);
+  integration_agrees(*gpu_);
+}
+
+// The other integration kernel (a work-item per z column: what GPUs run; CPU devices run the
+// line-of-voxels kernel above), with the raycast reading its block occupancy.
+TEST_F(KernelAgreement, IntegrationColumnKernel) {
+  kfusion::OpenclBackend columns(setup_, kfusion::cl::DeviceChoice{}, [](int64_t) {},
+                                 kfusion::IntegrateVariant::kColumns);
+  ASSERT_FALSE(columns.integrates_rows());
+  integration_agrees(columns);
+  const kfusion::Mat4f pose = kfusion::to_mat4f(pose0_);
+  cpu_->raycast(pose);
+  columns.raycast(pose);
+  columns.finish();
+  EXPECT_LE(mismatch(map(*cpu_, MapKind::kRaycastVertex, 0, 3), map(columns, MapKind::kRaycastVertex, 0, 3), 1e-3f),
+            1e-3);
+}
+
+void KernelAgreement::integration_agrees(kfusion::OpenclBackend& gpu) {
+  for (kfusion::Backend* b : {static_cast<kfusion::Backend*>(cpu_.get()), static_cast<kfusion::Backend*>(&gpu)}) {
+    b->preprocess(seq_.depth[0].data(), static_cast<size_t>(seq_.camera.width),
+                  static_cast<float>(1.0 / seq_.camera.depth_scale));
+    b->build_pyramid();
+    b->finish();
+  }
   const kfusion::Mat4f pose = kfusion::to_mat4f(pose0_);
   cpu_->integrate(pose);
-  gpu_->integrate(pose);
-  gpu_->finish();
+  gpu.integrate(pose);
+  gpu.finish();
   const size_t n = setup_.volume.voxels();
   std::vector<kfusion::Voxel> a(n), b(n);
   cpu_->read_volume(a.data());
-  gpu_->read_volume(b.data());
+  gpu.read_volume(b.data());
   size_t touched = 0, bad = 0;
   for (size_t i = 0; i < n; ++i) {
     touched += a[i].weight > 0;

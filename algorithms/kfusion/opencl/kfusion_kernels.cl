@@ -245,6 +245,93 @@ __kernel void integrate(__global short2* volume, const uint4 res, const float4 d
   }
 }
 
+// The same update for CPU devices (PoCL): one work-item per (y, z) line of voxels marching x,
+// so a work-item walks contiguous memory, and a branch-free body (cpu/cpu_backend.cpp's
+// integrate_row) that the compiler can vectorise along the line. Same results as `integrate`.
+__kernel void integrate_rows(__global short2* volume, const uint4 res, const float4 dim,
+                             __global const float* depth, const uint2 size, const Mat4 inv_pose,
+                             const float4 k, const float mu, const float zfar,
+                             __global uchar* occupied, const uint4 blocks, const uint4 supers) {
+  const uint y = get_global_id(0), z = get_global_id(1);
+  if (y >= res.y || z >= res.z) return;
+  const float vx = dim.x / res.x, vy = dim.y / res.y, vz = dim.z / res.z;
+  const float3 a = xform(inv_pose, (float3)(0.5f * vx, ((float)y + 0.5f) * vy, ((float)z + 0.5f) * vz));
+  const float3 b = rot(inv_pose, (float3)(vx, 0, 0));
+  const float W = (float)size.x, H = (float)size.y;
+  float lo = 0, hi = (float)(res.x - 1);
+  clip_linear(a.z - 1e-4f, b.z, &lo, &hi);
+  clip_linear(zfar - a.z, -b.z, &lo, &hi);
+  clip_linear(k.x * a.x + (k.z + 0.5f) * a.z, k.x * b.x + (k.z + 0.5f) * b.z, &lo, &hi);
+  clip_linear((W - k.z - 0.5f) * a.z - k.x * a.x, (W - k.z - 0.5f) * b.z - k.x * b.x, &lo, &hi);
+  clip_linear(k.y * a.y + (k.w + 0.5f) * a.z, k.y * b.y + (k.w + 0.5f) * b.z, &lo, &hi);
+  clip_linear((H - k.w - 0.5f) * a.z - k.y * a.y, (H - k.w - 0.5f) * b.z - k.y * b.y, &lo, &hi);
+  if (!(lo <= hi)) return;
+  const int first = max(0, (int)floor(lo) - 1), last = min((int)res.x - 1, (int)ceil(hi) + 1);
+  const float inv_mu = 1.0f / mu;
+  __global short2* row = volume + res.x * (y + res.y * z);
+  __global short* row_s = (__global short*)row;
+  int x = first;
+  // Eight voxels at a time in explicit vectors (PoCL does not vectorise a work-item's loop);
+  // lane for lane the same operations as the scalar loop below.
+  for (; x + 7 <= last; x += 8) {
+    const float8 t = (float8)((float)x) + (float8)(0, 1, 2, 3, 4, 5, 6, 7);
+    const float8 px = a.x + b.x * t, py = a.y + b.y * t, pz = a.z + b.z * t;
+    const float8 iz = 1.0f / pz;
+    const float8 fu = k.x * px * iz + k.z + 0.5f, fv = k.y * py * iz + k.w + 0.5f;
+    const int8 inside = (pz >= 1e-4f) & (fu >= 0) & (fu < W) & (fv >= 0) & (fv < H);
+    const float8 cu = select((float8)0.0f, select((float8)(W - 1), fu, fu < W - 1), fu > 0.0f);
+    const float8 cv = select((float8)0.0f, select((float8)(H - 1), fv, fv < H - 1), fv > 0.0f);
+    const uint8 pix = convert_uint8(cu) + convert_uint8(cv) * size.x;
+    const float8 d = (float8)(depth[pix.s0], depth[pix.s1], depth[pix.s2], depth[pix.s3], depth[pix.s4],
+                              depth[pix.s5], depth[pix.s6], depth[pix.s7]);
+    const float8 ux = px * iz, uy = py * iz;
+    const float8 diff = (d - pz) * sqrt(1 + ux * ux + uy * uy);
+    const short8 update = convert_short8(inside & (d > 0) & (diff > -mu));
+    const float8 scaled = diff * inv_mu;
+    const float8 sdf = select((float8)1.0f, scaled, scaled < 1.0f);
+    const short16 v = vload16(0, row_s + 2 * x);
+    const float8 w = convert_float8(v.odd);
+    const float8 mean = (w * (convert_float8(v.even) * (1.0f / TSDF_SCALE)) + sdf) / (w + 1);
+    const float8 tsdf = select(select(mean, (float8)1.0f, 1.0f < mean), (float8)-1.0f, mean < -1.0f);
+    short16 out;
+    out.even = select(v.even, convert_short8(tsdf * TSDF_SCALE), update);
+    out.odd = select(v.odd, convert_short8(min(convert_int8(v.odd) + 1, MAX_WEIGHT)), update);
+    vstore16(out, 0, row_s + 2 * x);
+  }
+  for (; x <= last; ++x) {
+    const float t = (float)x;
+    const float px = a.x + b.x * t, py = a.y + b.y * t, pz = a.z + b.z * t;
+    const float iz = 1.0f / pz;
+    const float fu = k.x * px * iz + k.z + 0.5f, fv = k.y * py * iz + k.w + 0.5f;
+    const bool inside = (pz >= 1e-4f) & (fu >= 0) & (fu < W) & (fv >= 0) & (fv < H);
+    const float cu = fu > 0.0f ? (fu < W - 1 ? fu : W - 1) : 0.0f;  // NaN to 0
+    const float cv = fv > 0.0f ? (fv < H - 1 ? fv : H - 1) : 0.0f;
+    const float d = depth[(uint)cu + (uint)cv * size.x];
+    const float ux = px * iz, uy = py * iz;
+    const float diff = (d - pz) * sqrt(1 + ux * ux + uy * uy);
+    const bool update = inside & (d > 0) & (diff > -mu);
+    const float scaled = diff * inv_mu;
+    const float sdf = scaled < 1.0f ? scaled : 1.0f;
+    const short2 v = row[x];
+    const float w = (float)v.y;
+    const float mean = (w * ((float)v.x * (1.0f / TSDF_SCALE)) + sdf) / (w + 1);
+    const float tsdf = mean < -1.0f ? -1.0f : (1.0f < mean ? 1.0f : mean);
+    const short2 nv = (short2)((short)(tsdf * TSDF_SCALE), (short)min((int)v.y + 1, MAX_WEIGHT));
+    row[x] = update ? nv : v;
+  }
+  // Occupancy of the blocks this line crosses, from the values now in the line.
+  for (int bx = first >> BLOCK_SHIFT; bx <= (last >> BLOCK_SHIFT); ++bx) {
+    const int x0 = max(first, bx << BLOCK_SHIFT), x1 = min(last, (bx << BLOCK_SHIFT) + (1 << BLOCK_SHIFT) - 1);
+    int any = 0;
+    for (int x = x0; x <= x1; ++x) any |= row[x].x != (short)TSDF_SCALE;
+    if (any) {
+      occupied[bx + blocks.x * ((y >> BLOCK_SHIFT) + blocks.y * (z >> BLOCK_SHIFT))] = 1;
+      occupied[blocks.w + ((uint)bx >> (SUPER_SHIFT - BLOCK_SHIFT)) +
+               supers.x * ((y >> SUPER_SHIFT) + supers.y * (z >> SUPER_SHIFT))] = 1;
+    }
+  }
+}
+
 inline float vox(__global const short2* v, const uint4 res, const int x, const int y, const int z) {
   return (float)v[x + res.x * (y + res.y * z)].x * (1.0f / TSDF_SCALE);
 }

@@ -36,7 +36,7 @@ cl_uint4 super_counts(const VolumeShape& v) {
 }  // namespace
 
 OpenclBackend::OpenclBackend(const BackendSetup& setup, const cl::DeviceChoice& choice,
-                             std::function<void(int64_t)> gpu_memory)
+                             std::function<void(int64_t)> gpu_memory, IntegrateVariant integrate)
     : setup_(setup), device_(cl::select_device(choice)), gpu_memory_(std::move(gpu_memory)) {
   rt_ = std::make_unique<cl::Runtime>(device_, kKfusionKernelsSource);
   startup_.build_seconds = rt_->build_seconds();
@@ -66,7 +66,12 @@ OpenclBackend::OpenclBackend(const BackendSetup& setup, const cl::DeviceChoice& 
   k_depth_to_vertex_ = rt_->create_kernel("depth_to_vertex");
   k_vertex_to_normal_ = rt_->create_kernel("vertex_to_normal");
   k_track_reduce_ = rt_->create_kernel("track_reduce");
-  k_integrate_ = rt_->create_kernel("integrate");
+  // CPU devices (PoCL) walk lines of voxels along x; GPUs keep one work-item per z column.
+  cl_device_type type = 0;
+  cl::check(clGetDeviceInfo(rt_->device(), CL_DEVICE_TYPE, sizeof(type), &type, nullptr), "CL_DEVICE_TYPE");
+  integrate_rows_ = integrate == IntegrateVariant::kAuto ? (type & CL_DEVICE_TYPE_CPU) != 0
+                                                         : integrate == IntegrateVariant::kRows;
+  k_integrate_ = rt_->create_kernel(integrate_rows_ ? "integrate_rows" : "integrate");
   k_raycast_ = rt_->create_kernel("raycast");
   k_render_ = rt_->create_kernel("render_shaded");
 
@@ -216,7 +221,8 @@ void OpenclBackend::integrate(const Mat4f& pose) {
   const cl_float4 dim = {{v.dim[0], v.dim[1], v.dim[2], 0}};
   set_args(k_integrate_, volume_, res, dim, depth_[0], u2(size_[0]), inv, f4(setup_.k[0]), setup_.mu,
            max_depth_ + setup_.mu, occupied_, block_counts(v), super_counts(v));
-  run2d(k_integrate_, static_cast<size_t>(v.res[0]), static_cast<size_t>(v.res[1]));
+  if (integrate_rows_) run2d(k_integrate_, static_cast<size_t>(v.res[1]), static_cast<size_t>(v.res[2]));
+  else run2d(k_integrate_, static_cast<size_t>(v.res[0]), static_cast<size_t>(v.res[1]));
 }
 
 void OpenclBackend::raycast(const Mat4f& pose) {

@@ -16,13 +16,18 @@ struct OpenclStartup {
   double first_launch_seconds = 0;  // warm-up of every kernel (PoCL compiles per local size)
 };
 
+// Which integration kernel: `integrate_rows` (a work-item per line of voxels along x, for CPU
+// devices) or `integrate` (a work-item per z column, for GPUs); kAuto picks by device type.
+enum class IntegrateVariant { kAuto, kRows, kColumns };
+
 class OpenclBackend final : public Backend {
  public:
   // `gpu_memory` receives +bytes for every device allocation and -bytes when released.
   OpenclBackend(const BackendSetup& setup, const cl::DeviceChoice& choice,
-                std::function<void(int64_t)> gpu_memory);
+                std::function<void(int64_t)> gpu_memory, IntegrateVariant integrate = IntegrateVariant::kAuto);
   ~OpenclBackend() override;
   std::string describe() const override { return "OpenCL " + device_.description; }
+  bool integrates_rows() const { return integrate_rows_; }
   const OpenclStartup& startup() const { return startup_; }
 
   void preprocess(const uint16_t* raw, size_t stride, float metres_per_unit) override;
@@ -62,6 +67,7 @@ class OpenclBackend final : public Backend {
   size_t reduce_items_ = 1024, reduce_local_ = 64;
   std::vector<float> partial_host_;
   float max_depth_ = 0;
+  bool integrate_rows_ = false;  // integrate_rows kernel (CPU devices) instead of integrate
   OpenclStartup startup_;
 };
 
