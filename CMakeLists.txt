@@ -48,3 +48,4 @@ if(SLAMPERF_BUILD_BENCH AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists
 endif()
 
 include(SlamperfPackage)         # install rules, slamperfConfig.cmake, slamperf.pc
+include(SlamperfBundle)          # what `slamperf deploy` bundles: target bundle-contents

@@ -27,4 +27,8 @@ function(slamperf_add_plugin name)
     target_link_options(${name} PRIVATE "-Wl,-z,defs")
   endif()
   install(TARGETS ${name} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/slamperf/plugins)
+  # The algorithms (not the runner's test plugins) go into deploy bundles (cmake/SlamperfBundle.cmake).
+  if(CMAKE_CURRENT_SOURCE_DIR MATCHES "^${PROJECT_SOURCE_DIR}/algorithms/")
+    set_property(GLOBAL APPEND PROPERTY SLAMPERF_BUNDLE_PLUGINS ${name})
+  endif()
 endfunction()

@@ -15,7 +15,7 @@ HOST_PKGS=(
   clang libclang-rt-14-dev
   python3 python3-matplotlib python3-numpy python3-jinja2
   chromium
-  openssh-server openssh-client rsync
+  openssh-server openssh-client rsync patchelf
 )
 
 missing=()

@@ -100,6 +100,11 @@ BoardProfile parse_profile(const std::string& yaml_text, const std::string& orig
   try {
     p.name = need_string(root, "name", origin);
     p.description = need_string(root, "description", origin);
+    if (root["arch"]) {
+      p.arch = root["arch"].as<std::string>();
+      if (p.arch != "aarch64" && p.arch != "armhf")
+        throw UserError(origin + ": arch must be aarch64 or armhf (got '" + p.arch + "'; omit it for any host)");
+    }
     if (auto d = root["detect"]) {
       if (d["device_tree_model"])
         p.device_tree_models = d["device_tree_model"].as<std::vector<std::string>>();

@@ -29,6 +29,7 @@ struct RailSpec {
 struct BoardProfile {
   std::string name;
   std::string description;
+  std::string arch;        // userland the board runs: "aarch64", "armhf"; "" = any (linux-host)
   std::vector<std::string> device_tree_models;  // substrings, case-insensitive
   std::string without_sensors;                  // profile to use when none of ours answers
   bool fallback = false;                        // chosen when no device tree matches

@@ -4,6 +4,7 @@
 # period_s is the assumed conversion period where sysfs does not report one (ina3221x).
 name: jetson-agx-orin
 description: NVIDIA Jetson AGX Orin (T234, 12x Cortex-A78AE, INA3221 0x40/0x41, no input rail)
+arch: aarch64
 detect:
   device_tree_model: ["Jetson AGX Orin", "p3701"]
 clusters:

@@ -4,6 +4,7 @@
 # period_s is the assumed conversion period where sysfs does not report one (ina3221x).
 name: jetson-agx-xavier
 description: NVIDIA Jetson AGX Xavier (T194, 8x Carmel, INA3221 0x40/0x41, no input rail)
+arch: aarch64
 detect:
   device_tree_model: ["Jetson-AGX", "Jetson AGX Xavier", "p2972"]
 clusters:

@@ -4,6 +4,7 @@
 # period_s is the assumed conversion period where sysfs does not report one (ina3221x).
 name: jetson-nano
 description: NVIDIA Jetson Nano 4GB (T210, 4x Cortex-A57, INA3221 0x40; the 2GB has none)
+arch: aarch64
 detect:
   device_tree_model: ["Jetson Nano", "jetson-nano", "p3450"]
 clusters:

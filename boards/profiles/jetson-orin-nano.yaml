@@ -4,6 +4,7 @@
 # period_s is the assumed conversion period where sysfs does not report one (ina3221x).
 name: jetson-orin-nano
 description: NVIDIA Jetson Orin Nano (T234, 6x Cortex-A78AE, INA3221 0x40)
+arch: aarch64
 detect:
   device_tree_model: ["Jetson Orin Nano", "p3767-0003", "p3767-0004", "p3767-0005"]
 clusters:

@@ -4,6 +4,7 @@
 # period_s is the assumed conversion period where sysfs does not report one (ina3221x).
 name: jetson-orin-nx
 description: NVIDIA Jetson Orin NX (T234, 8x Cortex-A78AE, INA3221 0x40)
+arch: aarch64
 detect:
   device_tree_model: ["Jetson Orin NX", "p3767-0000", "p3767-0001"]
 clusters:

@@ -4,6 +4,7 @@
 # period_s is the assumed conversion period where sysfs does not report one (ina3221x).
 name: jetson-tx1
 description: NVIDIA Jetson TX1 (T210, 4x Cortex-A57, INA3221 0x40 module + 0x42/0x43 carrier)
+arch: aarch64
 detect:
   device_tree_model: ["Jetson TX1", "jetson_tx1", "p2371-2180"]
 clusters:

@@ -4,6 +4,7 @@
 # period_s is the assumed conversion period where sysfs does not report one (ina3221x).
 name: jetson-tx2
 description: NVIDIA Jetson TX2 (T186, 2x Denver2 + 4x Cortex-A57, INA3221 0x40/0x41)
+arch: aarch64
 detect:
   device_tree_model: ["Jetson TX2", "jetson-tx2", "p2771", "quill"]
 clusters:

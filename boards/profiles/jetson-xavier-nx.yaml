@@ -4,6 +4,7 @@
 # period_s is the assumed conversion period where sysfs does not report one (ina3221x).
 name: jetson-xavier-nx
 description: NVIDIA Jetson Xavier NX (T194, 6x Carmel, INA3221 0x40)
+arch: aarch64
 detect:
   device_tree_model: ["Jetson Xavier NX", "p3668"]
 clusters:

@@ -3,6 +3,7 @@
 # through the INA231 driver (disabled at boot, 263.8 ms per value); mainline through ina2xx hwmon.
 name: odroid-xu3
 description: Hardkernel ODROID-XU3 (Exynos5422, 4x A7 + 4x A15, 4x INA231)
+arch: armhf
 detect:
   device_tree_model: ["Odroid XU3", "ODROID-XU3"]
   # Vendor kernels boot the XU4 and the XU3-Lite with the XU3 device tree: no sensor = those.

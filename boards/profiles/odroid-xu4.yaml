@@ -3,6 +3,7 @@
 # --gpio-marker and `slamperf power import`.
 name: odroid-xu4
 description: Hardkernel ODROID-XU4 (Exynos5422, 4x A7 + 4x A15, no power sensors)
+arch: armhf
 detect:
   device_tree_model: ["Odroid XU4", "ODROID-XU4"]
 clusters:

@@ -22,9 +22,9 @@ fs::path cache_dir(const fs::path& output_dir) {
   return output_dir / "cache";
 }
 
-// Names, sizes and modification times of every file below `dir`: cheap, and changes whenever
-// a file is replaced, added or removed.
-std::string content_key(const fs::path& dir) {
+}  // namespace
+
+std::string directory_content_key(const fs::path& dir) {
   std::vector<std::string> lines;
   for (const auto& e : fs::recursive_directory_iterator(dir, fs::directory_options::follow_directory_symlink)) {
     if (!e.is_regular_file()) continue;
@@ -38,8 +38,6 @@ std::string content_key(const fs::path& dir) {
   return sha256_hex(all.data(), all.size());
 }
 
-}  // namespace
-
 fs::path resolve_input(const fs::path& input, const fs::path& output_dir, nlohmann::json& provenance) {
   if (!fs::exists(input)) throw UserError("input '" + input.string() + "' does not exist");
   if (!fs::is_directory(input)) return input;
@@ -47,7 +45,7 @@ fs::path resolve_input(const fs::path& input, const fs::path& output_dir, nlohma
   if (layout == convert::Layout::Unknown)
     throw UserError("input directory '" + input.string() +
                     "' is not a TUM, EuRoC or ICL-NUIM dataset (and not a container file)");
-  std::string key = content_key(input);
+  std::string key = directory_content_key(input);
   fs::path dir = cache_dir(output_dir);
   fs::create_directories(dir);
   fs::path cached = dir / (std::string(convert::to_string(layout)) + "-" + key.substr(0, 24) + ".spseq");

@@ -1,0 +1,64 @@
+#include "deploy/board_deploy.h"
+
+#include <cstdio>
+
+#include "common/error.h"
+#include "deploy/elf_info.h"
+#include "deploy/remote_shell.h"
+
+namespace slamperf::deploy {
+namespace {
+
+std::string first_line(const std::string& s) { return s.substr(0, s.find('\n')); }
+
+std::string remote_path(const RemoteTarget& board, const std::string& path) { return board.login() + ":" + path; }
+
+}  // namespace
+
+BoardFacts board_facts(const RemoteTarget& board) {
+  ProcessResult r = run_remote(board, "uname -m && uname -r");
+  if (r.exit_code != 0) throw UserError("cannot query " + board.display() + " (uname failed: " + last_line(r.err) + ")");
+  BoardFacts f;
+  f.machine = first_line(r.out);
+  f.kernel = first_line(r.out.substr(std::min(r.out.size(), f.machine.size() + 1)));
+  return f;
+}
+
+DeployResult deploy_bundle(const RemoteTarget& board, const Bundle& bundle, const std::string& dest) {
+  DeployResult result;
+  result.facts = board_facts(board);
+  require_remote_program(board, "rsync", "to copy the bundle");
+  const std::string qdest = shell_quote(dest);
+  auto mk = run_remote(board, "mkdir -p " + qdest + "/lib");
+  if (mk.exit_code != 0)
+    throw UserError("cannot create " + dest + " on " + board.display() + ": " + last_line(mk.err));
+
+  // The loader alone first (small): if the board cannot start it, nothing else is copied.
+  const std::string dest_slash = dest.empty() || dest.back() == '/' ? dest : dest + "/";
+  run_rsync(board, {"-a", (bundle.dir / "lib" / bundle.loader).string(), remote_path(board, dest_slash + "lib/")},
+            "copying the bundle's loader to " + board.display());
+  auto probe = run_remote(board, "cd " + qdest + " && ${SLAMPERF_BOARD_EMULATOR:-} ./lib/" + shell_quote(bundle.loader) +
+                                     " --version || exit 99");  // not 255, which means ssh failed
+  if (probe.exit_code != 0)
+    throw UserError("the board " + board.display() + " (" + result.facts.machine + ") cannot run the " +
+                    bundle.architecture + " bundle (" + last_line(probe.err + probe.out) +
+                    "); deploy a build of its architecture (--board / --build-dir)");
+  result.emulated = !machine_runs(result.facts.machine, bundle.architecture);
+  run_remote(board, "rm -f " + qdest + "/BUNDLE.json");  // incomplete until the copy has finished
+
+  run_rsync(board,
+            {"-a", "--delete", "--exclude=/BUNDLE.json", "--filter=P /cache/", "--filter=P /results/",
+             bundle.dir.string() + "/", remote_path(board, dest_slash)},
+            "copying the bundle to " + board.display() + ":" + dest);
+  run_rsync(board, {"-a", (bundle.dir / "BUNDLE.json").string(), remote_path(board, dest_slash)},
+            "copying BUNDLE.json to " + board.display());
+
+  auto version = run_remote(board, "cd " + qdest + " && ./bin/slamperf version");
+  if (version.exit_code != 0)
+    throw UserError("the bundle was copied to " + board.display() + ":" + dest + " but does not start there (" +
+                    last_line(version.err + version.out) + ")");
+  result.version_line = first_line(version.out);
+  return result;
+}
+
+}  // namespace slamperf::deploy

@@ -1,0 +1,344 @@
+#include "deploy/bundle_assembler.h"
+
+#include <sys/stat.h>
+
+#include <algorithm>
+#include <cstring>
+#include <deque>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "common/error.h"
+#include "deploy/elf_info.h"
+#include "run/file_hash.h"
+#include "run/json_file.h"
+
+namespace fs = std::filesystem;
+
+namespace slamperf::deploy {
+namespace {
+
+std::string read_all(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// A path of the target's root file system, with symlinks followed inside that root (an
+// absolute link target means root/target, not the build machine's file).
+fs::path resolve_in_root(const fs::path& root, fs::path p) {
+  for (int hop = 0; hop < 40; ++hop) {
+    std::error_code ec;
+    if (!fs::is_symlink(p, ec)) return p;
+    fs::path t = fs::read_symlink(p, ec);
+    if (ec) return p;
+    p = (t.is_absolute() ? root / t.relative_path() : p.parent_path() / t).lexically_normal();
+  }
+  return p;
+}
+
+std::vector<fs::path> library_dirs(const fs::path& root, const std::string& triplet) {
+  std::vector<fs::path> dirs;
+  for (const char* d : {"lib", "usr/lib"}) {
+    if (!triplet.empty()) dirs.push_back(root / d / triplet);
+    dirs.push_back(root / d);
+  }
+  std::error_code ec;
+  const fs::path conf = root / "etc/ld.so.conf.d";
+  if (fs::is_directory(conf, ec)) {
+    std::vector<fs::path> files;
+    for (const auto& e : fs::directory_iterator(conf, ec))
+      if (e.path().extension() == ".conf") files.push_back(e.path());
+    std::sort(files.begin(), files.end());
+    for (const auto& f : files) {
+      std::istringstream in(read_all(f));
+      for (std::string line; std::getline(in, line);)
+        if (!line.empty() && line[0] == '/') dirs.push_back(root / fs::path(line).relative_path());
+    }
+  }
+  return dirs;
+}
+
+// What the last assembly learnt of each file (<bundle>/.assembly-state.json): the source's
+// size and mtime, the needed libraries, the staged file's size, mtime and SHA-256. An
+// unchanged build is re-assembled from stat() calls alone.
+class AssemblyState {
+ public:
+  explicit AssemblyState(fs::path file) : file_(std::move(file)) {
+    try {
+      if (fs::exists(file_)) old_ = nlohmann::json::parse(read_all(file_));
+    } catch (const std::exception&) {
+      old_ = nlohmann::json::object();  // a damaged state only costs a full assembly
+    }
+    if (!old_.is_object()) old_ = nlohmann::json::object();
+  }
+  static nlohmann::json stamp(const fs::path& p) {
+    std::error_code ec;
+    auto size = fs::file_size(p, ec);
+    if (ec) return nullptr;
+    return {{"size", size}, {"mtime", static_cast<int64_t>(fs::last_write_time(p, ec).time_since_epoch().count())}};
+  }
+  std::vector<std::string> needed(const fs::path& src) {
+    const std::string key = "needed:" + src.string();
+    const nlohmann::json st = stamp(src);
+    if (old_.contains(key) && old_[key]["stamp"] == st) {
+      new_[key] = old_[key];
+      return old_[key]["names"].get<std::vector<std::string>>();
+    }
+    auto names = elf_needed(src);
+    new_[key] = {{"stamp", st}, {"names", names}};
+    return names;
+  }
+  // True when `to` is still what an earlier assembly made from the unchanged `from`.
+  bool unchanged(const fs::path& from, const fs::path& to) const {
+    const std::string key = "staged:" + to.string();
+    return old_.contains(key) && old_[key]["source"] == from.string() && old_[key]["source_stamp"] == stamp(from) &&
+           old_[key]["stamp"] == stamp(to);
+  }
+  void keep(const fs::path& from, const fs::path& to) {
+    const std::string key = "staged:" + to.string();
+    if (unchanged(from, to)) {
+      new_[key] = old_[key];
+    } else {
+      new_[key] = {{"source", from.string()}, {"source_stamp", stamp(from)}, {"stamp", stamp(to)}};
+    }
+  }
+  std::string sha256(const fs::path& staged) {
+    const std::string key = "sha256:" + staged.string();
+    const nlohmann::json st = stamp(staged);
+    if (old_.contains(key) && old_[key]["stamp"] == st) {
+      new_[key] = old_[key];
+      return old_[key]["sha256"].get<std::string>();
+    }
+    std::string h = run::sha256_file(staged);
+    new_[key] = {{"stamp", st}, {"sha256", h}};
+    return h;
+  }
+  void save() const { run::write_json_atomic(file_, new_); }
+
+ private:
+  fs::path file_;
+  nlohmann::json old_ = nlohmann::json::object(), new_ = nlohmann::json::object();
+};
+
+// Writes the file `from`, then `transform`ed, to `to` only when the result differs from what
+// is there, so unchanged files keep their modification time for rsync.
+template <typename Transform>
+void stage_file(const fs::path& from, const fs::path& to, Transform transform, fs::perms mode, AssemblyState& state) {
+  if (state.unchanged(from, to)) {
+    state.keep(from, to);
+    return;
+  }
+  const fs::path tmp = to.string() + ".staging";
+  std::error_code ec;
+  fs::remove(tmp, ec);
+  fs::copy_file(from, tmp, fs::copy_options::overwrite_existing, ec);
+  if (ec) throw UserError("cannot copy " + from.string() + " into the bundle: " + ec.message());
+  fs::permissions(tmp, mode, ec);
+  transform(tmp);
+  if (fs::exists(to) && fs::file_size(to) == fs::file_size(tmp) && read_all(to) == read_all(tmp)) {
+    fs::remove(tmp);
+  } else {
+    fs::rename(tmp, to);
+  }
+  state.keep(from, to);
+}
+
+void stage_text(const std::string& text, const fs::path& to, fs::perms mode) {
+  std::error_code ec;
+  if (fs::exists(to, ec) && read_all(to) == text) return;
+  const fs::path tmp = to.string() + ".staging";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    out << text;
+    if (!out) throw UserError("cannot write " + tmp.string());
+  }
+  fs::permissions(tmp, mode);
+  fs::rename(tmp, to);
+}
+
+std::string glibc_version(const fs::path& libc) {
+  const std::string bytes = read_all(libc);
+  const std::string key = "release version ";
+  size_t pos = bytes.find(key);
+  if (pos == std::string::npos) return "unknown";
+  pos += key.size();
+  size_t end = pos;
+  while (end < bytes.size() && (std::isdigit(static_cast<unsigned char>(bytes[end])) || bytes[end] == '.')) ++end;
+  std::string v = bytes.substr(pos, end - pos);
+  while (!v.empty() && v.back() == '.') v.pop_back();
+  return v.empty() ? "unknown" : v;
+}
+
+constexpr auto kExec = fs::perms::owner_all | fs::perms::group_read | fs::perms::group_exec |
+                       fs::perms::others_read | fs::perms::others_exec;
+constexpr auto kData = fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read | fs::perms::others_read;
+
+}  // namespace
+
+BuildOutputs read_build_outputs(const fs::path& build_dir) {
+  const fs::path list = build_dir / "slamperf-bundle.txt";
+  if (!fs::is_regular_file(list))
+    throw UserError("'" + build_dir.string() + "' is not a configured slamperf build (no slamperf-bundle.txt; "
+                    "configure it with cmake --preset <name>)");
+  BuildOutputs b;
+  b.build_dir = build_dir;
+  std::istringstream in(read_all(list));
+  for (std::string line; std::getline(in, line);) {
+    const size_t eq = line.find('=');
+    if (eq == std::string::npos) continue;
+    const std::string key = line.substr(0, eq), value = line.substr(eq + 1);
+    if (key == "triplet") b.triplet = value;
+    else if (key == "sysroot") b.sysroot = value;
+    else if (key == "runner") b.runner = value;
+    else if (key == "plugin") b.plugins.emplace_back(value);
+  }
+  if (b.sysroot.empty()) b.sysroot = "/";
+  for (const auto& f : [&] { auto v = b.plugins; v.push_back(b.runner); return v; }())
+    if (!fs::is_regular_file(f))
+      throw UserError("'" + f.string() + "' is missing: build it first (cmake --build " + build_dir.string() +
+                      " --target bundle-contents)");
+  b.architecture = elf_architecture(b.runner);
+  return b;
+}
+
+fs::path find_library(const fs::path& root, const std::string& triplet, const std::string& soname,
+                      const std::vector<fs::path>& extra_dirs) {
+  std::vector<fs::path> dirs = extra_dirs;
+  for (auto& d : library_dirs(root, triplet)) dirs.push_back(d);
+  for (const auto& d : dirs) {
+    fs::path p = resolve_in_root(root, d / soname);
+    std::error_code ec;
+    if (fs::is_regular_file(p, ec)) return p;
+  }
+  // Debian's alternatives (libblas.so.3 -> /etc/alternatives/...) are made by maintainer
+  // scripts, which an unpacked sysroot never ran: look one folder deeper (blas/, lapack/).
+  std::error_code ec;
+  for (const char* d : {"usr/lib", "lib"}) {
+    const fs::path base = root / d / triplet;
+    if (!fs::is_directory(base, ec)) continue;
+    std::vector<fs::path> subdirs;
+    for (const auto& e : fs::directory_iterator(base, ec))
+      if (e.is_directory(ec) && !e.is_symlink(ec)) subdirs.push_back(e.path());
+    std::sort(subdirs.begin(), subdirs.end());
+    for (const auto& sd : subdirs) {
+      fs::path p = resolve_in_root(root, sd / soname);
+      if (fs::is_regular_file(p, ec)) return p;
+    }
+  }
+  return {};
+}
+
+std::string launcher_script(const std::string& loader) {
+  return "#!/bin/sh\n"
+         "# slamperf bundle launcher (written by `slamperf deploy`; docs/deploy.md). It starts the\n"
+         "# bundled runner with the bundled loader and libraries, so the board's own glibc and\n"
+         "# libraries, which may be older than the build's, are never used.\n"
+         "#   SLAMPERF_BOARD_EMULATOR  command to prefix where the kernel cannot run this architecture\n"
+         "#                            and binfmt_misc is not set up (e.g. qemu-aarch64)\n"
+         "#   SLAMPERF_PIDFILE         file to write the runner's pid to (slamperf remote stops runs)\n"
+         "here=$(cd \"$(dirname \"$0\")/..\" && pwd -P) || exit 1\n"
+         "if [ -n \"${SLAMPERF_PIDFILE:-}\" ]; then echo $$ > \"$SLAMPERF_PIDFILE\"; fi\n"
+         "exec ${SLAMPERF_BOARD_EMULATOR:-} \"$here/lib/" + loader +
+         "\" --library-path \"$here/lib\" --argv0 \"$0\" \"$here/libexec/slamperf\" \"$@\"\n";
+}
+
+Bundle assemble_bundle(const BuildOutputs& build, const fs::path& out_dir, const std::string& board) {
+  for (const char* d : {"bin", "libexec", "plugins", "lib"}) fs::create_directories(out_dir / d);
+  const std::string interp = elf_interpreter(build.runner);
+  if (interp.empty()) throw UserError(build.runner.string() + " has no program interpreter (a static build?)");
+  const fs::path loader_src = resolve_in_root(build.sysroot, build.sysroot / fs::path(interp).relative_path());
+  if (!fs::is_regular_file(loader_src))
+    throw UserError("the loader " + interp + " is not in the sysroot " + build.sysroot.string());
+  const std::string loader = fs::path(interp).filename().string();
+
+  std::map<std::string, fs::path> staged;  // path in the bundle -> source
+  std::vector<std::pair<fs::path, std::string>> ours{{build.runner, "libexec/slamperf"}};
+  for (const auto& p : build.plugins) ours.emplace_back(p, "plugins/" + p.filename().string());
+  std::vector<fs::path> own_dirs{build.runner.parent_path()};
+  for (const auto& p : build.plugins) own_dirs.push_back(p.parent_path());
+
+  AssemblyState state(out_dir.parent_path() / (out_dir.filename().string() + ".assembly-state.json"));
+  std::set<std::string> seen{loader};
+  std::map<std::string, fs::path> libraries;  // soname -> source
+  std::deque<std::pair<fs::path, std::string>> queue;
+  for (const auto& [src, rel] : ours) queue.emplace_back(src, rel);
+  while (!queue.empty()) {
+    auto [file, rel] = queue.front();
+    queue.pop_front();
+    if (elf_architecture(file) != build.architecture)
+      throw UserError(file.string() + " is " + elf_architecture(file) + ", not " + build.architecture + " like the runner");
+    for (const auto& soname : state.needed(file)) {
+      if (!seen.insert(soname).second) continue;
+      fs::path src = find_library(build.sysroot, build.triplet, soname, own_dirs);
+      if (src.empty())
+        throw UserError("library " + soname + " (needed by " + file.filename().string() + ") is not in the sysroot " +
+                        build.sysroot.string() + " (install its :" + build.architecture + " package there)");
+      libraries[soname] = src;
+      queue.emplace_back(src, "lib/" + soname);
+    }
+  }
+
+  const auto own_runpath = [](const fs::path& f) { elf_set_runpath(f, "$ORIGIN/../lib"); };
+  const auto as_is = [](const fs::path&) {};
+  std::set<std::string> wanted{"bin/slamperf", "lib/" + loader, "BUNDLE.json"};
+  for (const auto& [src, rel] : ours) {
+    stage_file(src, out_dir / rel, own_runpath, kExec, state);
+    wanted.insert(rel);
+  }
+  stage_file(loader_src, out_dir / "lib" / loader, as_is, kExec, state);
+  for (const auto& [soname, src] : libraries) {
+    stage_file(src, out_dir / "lib" / soname, as_is, kData, state);
+    wanted.insert("lib/" + soname);
+  }
+  stage_text(launcher_script(loader), out_dir / "bin/slamperf", kExec);
+
+  // Files of an earlier bundle that this one no longer has.
+  std::vector<fs::path> files, stale;
+  for (const auto& e : fs::recursive_directory_iterator(out_dir)) {
+    if (!e.is_regular_file() && !e.is_symlink()) continue;
+    const std::string rel = fs::relative(e.path(), out_dir).generic_string();
+    if (!wanted.count(rel)) stale.push_back(e.path());
+    else if (rel != "BUNDLE.json") files.push_back(rel);
+  }
+  for (const auto& p : stale) fs::remove(p);
+  std::sort(files.begin(), files.end());
+
+  Bundle b;
+  b.dir = out_dir;
+  b.architecture = build.architecture;
+  b.loader = loader;
+  std::string listing;
+  for (const auto& rel : files) {
+    listing += rel.generic_string() + " " + state.sha256(out_dir / rel) + "\n";
+    b.bytes += fs::file_size(out_dir / rel);
+  }
+  b.files = files.size();
+  b.hash = run::sha256_hex(listing.data(), listing.size());
+  nlohmann::json libs = nlohmann::json::array();
+  for (const auto& [soname, src] : libraries) libs.push_back(soname);
+  nlohmann::json plugins = nlohmann::json::array();
+  for (const auto& p : build.plugins) plugins.push_back(p.filename().string());
+  const fs::path libc = out_dir / "lib/libc.so.6";
+  b.info = {{"schema_version", 1},
+            {"bundle_hash", b.hash},
+            {"architecture", build.architecture},
+            {"triplet", build.triplet},
+            {"board", board},
+            {"loader", loader},
+            {"glibc", fs::exists(libc) ? glibc_version(libc) : "unknown"},
+            {"files", b.files},
+            {"bytes", b.bytes},
+            {"plugins", plugins},
+            {"libraries", libs},
+            {"build_dir", fs::absolute(build.build_dir).string()},
+            {"sysroot", build.sysroot.string()}};
+  stage_text(b.info.dump(2) + "\n", out_dir / "BUNDLE.json", kData);
+  state.save();
+  return b;
+}
+
+}  // namespace slamperf::deploy

@@ -1,0 +1,200 @@
+#include "deploy/remote_run.h"
+
+#include <signal.h>
+#include <unistd.h>
+
+#include <nlohmann/json.hpp>
+
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <ctime>
+#include <fstream>
+
+#include "common/error.h"
+#include "deploy/board_dataset_cache.h"
+#include "deploy/board_deploy.h"
+#include "deploy/remote_run_args.h"
+#include "deploy/remote_shell.h"
+#include "run/json_file.h"
+
+namespace fs = std::filesystem;
+
+namespace slamperf::deploy {
+namespace {
+
+std::atomic<int> g_stop{0};
+void on_stop(int sig) { g_stop.store(sig); }
+
+// SIGINT/SIGTERM set a flag while the remote run streams; restored afterwards.
+class StopSignals {
+ public:
+  StopSignals() {
+    struct sigaction sa{};
+    sa.sa_handler = on_stop;
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGINT, &sa, &old_int_);
+    sigaction(SIGTERM, &sa, &old_term_);
+  }
+  ~StopSignals() {
+    sigaction(SIGINT, &old_int_, nullptr);
+    sigaction(SIGTERM, &old_term_, nullptr);
+  }
+
+ private:
+  struct sigaction old_int_{}, old_term_{};
+};
+
+std::string run_id() {
+  std::time_t t = std::time(nullptr);
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y%m%dT%H%M%SZ", &tm);
+  return std::string(buf) + "-" + std::to_string(getpid());
+}
+
+nlohmann::json read_bundle_info(const RemoteTarget& board, const std::string& dest) {
+  auto r = run_remote(board, "cat " + shell_quote(dest + "/BUNDLE.json"));
+  if (r.exit_code != 0)
+    throw UserError("no complete slamperf bundle in " + dest + " on " + board.display() +
+                    " (run `slamperf deploy --board <name> --host " + board.display() + "` first)");
+  try {
+    return nlohmann::json::parse(r.out);
+  } catch (const std::exception&) {
+    throw UserError(board.display() + ":" + dest + "/BUNDLE.json is damaged; deploy again");
+  }
+}
+
+// CPU frequency policies and their governors, as the board has them before the run.
+nlohmann::json board_governors(const RemoteTarget& board) {
+  auto r = run_remote(board,
+                      "for p in /sys/devices/system/cpu/cpufreq/policy*; do "
+                      "[ -r \"$p/scaling_governor\" ] && echo \"${p##*/} $(cat \"$p/scaling_governor\") "
+                      "$(cat \"$p/related_cpus\" 2>/dev/null)\"; done; true");
+  nlohmann::json g = nlohmann::json::object();
+  std::string line;
+  for (size_t start = 0; start < r.out.size();) {
+    size_t end = r.out.find('\n', start);
+    if (end == std::string::npos) end = r.out.size();
+    line = r.out.substr(start, end - start);
+    start = end + 1;
+    const size_t a = line.find(' ');
+    if (a == std::string::npos) continue;
+    const size_t b = line.find(' ', a + 1);
+    g[line.substr(0, a)] = {{"governor", line.substr(a + 1, b == std::string::npos ? std::string::npos : b - a - 1)},
+                            {"cpus", b == std::string::npos ? "" : line.substr(b + 1)}};
+  }
+  return g;
+}
+
+}  // namespace
+
+int remote_run(const RemoteRunRequest& request) {
+  const RemoteTarget& board = request.board;
+  const std::string& dest = request.dest;
+  if (request.command.empty()) throw UsageError("no command for the board (slamperf remote --host H -- run ...)");
+  const nlohmann::json bundle = read_bundle_info(board, dest);
+  const BoardFacts facts = board_facts(board);
+  const bool is_run = request.command.front() == "run";
+
+  RunArgs args{request.command, {}, std::nullopt};
+  nlohmann::json datasets = nlohmann::json::array();
+  if (is_run) {
+    args = split_run_args(request.command);
+    for (size_t slot : args.input_slots) {
+      const std::string local = args.args[slot];
+      CachedDataset c = ensure_on_board(board, dest, local);
+      datasets.push_back({{"local", local}, {"board", c.remote_path}, {"hash", c.hash}, {"copied", c.copied}});
+      // relative to dest: the remote command runs there
+      args.args[slot] = c.remote_path.rfind(dest + "/", 0) == 0 ? c.remote_path.substr(dest.size() + 1) : c.remote_path;
+    }
+  }
+  const std::string id = run_id();
+  const std::string remote_out = "results/" + id;
+  const std::string pidfile = "results/" + id + ".pid";
+  std::vector<std::string> words{"./bin/slamperf"};
+  words.insert(words.end(), args.args.begin(), args.args.end());
+  if (is_run) {
+    words.insert(words.end(), {"-o", remote_out});
+    if (request.progress) words.push_back("--progress");
+  }
+  const nlohmann::json governors = board_governors(board);
+  const std::string command = "cd " + shell_quote(dest) + " && mkdir -p results && SLAMPERF_PIDFILE=" +
+                              shell_quote(pidfile) + " " + shell_join(words) +
+                              "; exit $?";  // the shell waits: a runner killed by a signal exits 128+N, not ssh's 255
+
+  g_stop.store(0);
+  int stop_requests = 0;
+  int code = 0;
+  {
+    StopSignals signals;
+    code = run_process_streamed(ssh_argv(board, command), [&](pid_t ssh_pid) {
+      const int sig = g_stop.exchange(0);
+      if (sig == 0) return;
+      ++stop_requests;
+      if (stop_requests == 1) {
+        std::fprintf(stderr, "\nslamperf remote: stopping the run on %s (Ctrl-C again to stop waiting)\n",
+                     board.display().c_str());
+        run_process(ssh_argv(board, "cd " + shell_quote(dest) + " && [ -f " + shell_quote(pidfile) + " ] && kill -INT \"$(cat " +
+                                        shell_quote(pidfile) + ")\""));
+      } else {
+        kill(ssh_pid, SIGTERM);
+      }
+    });
+  }
+  run_process(ssh_argv(board, "cd " + shell_quote(dest) + " && rm -f " + shell_quote(pidfile)));
+  if (!is_run) return code == 255 ? 1 : code;
+
+  const fs::path local_out = args.output.value_or("slamperf-results");
+  std::error_code ec;
+  fs::create_directories(local_out, ec);
+  if (ec) throw UserError("cannot create output directory '" + local_out.string() + "': " + ec.message());
+  bool pulled = true;
+  try {
+    run_rsync(board, {"-a", board.login() + ":" + dest + "/" + remote_out + "/", local_out.string() + "/"},
+              "pulling the results from " + board.display());
+  } catch (const UserError& e) {
+    pulled = false;
+    std::fprintf(stderr, "slamperf remote: %s\n", e.what());
+  }
+  const fs::path manifest_path = local_out / "manifest.json";
+  if (pulled && fs::exists(manifest_path)) {
+    nlohmann::json manifest;
+    {
+      std::ifstream in(manifest_path);
+      manifest = nlohmann::json::parse(in, nullptr, false);
+    }
+    if (!manifest.is_discarded()) {
+      manifest["remote"] = {{"host", board.display()},
+                            {"board", bundle.value("board", "")},
+                            {"machine", facts.machine},
+                            {"kernel", facts.kernel},
+                            {"governors", governors},
+                            {"bundle_hash", bundle.value("bundle_hash", "")},
+                            {"bundle_architecture", bundle.value("architecture", "")},
+                            {"bundle_glibc", bundle.value("glibc", "")},
+                            {"board_results", dest + "/" + remote_out},
+                            {"datasets", datasets},
+                            {"exit_status", code}};
+      run::write_json_atomic(manifest_path, manifest);
+    }
+  }
+  if (code == 255) {
+    std::fprintf(stderr, "slamperf remote: the connection to %s failed during the run; %s\n", board.display().c_str(),
+                 pulled ? ("what was measured is in " + local_out.string()).c_str() : "nothing could be pulled");
+    return 1;
+  }
+  if (!pulled) return code == 0 ? 1 : code;
+  if (code > 128 && code != 130 && code != 143 && code != 129)
+    std::fprintf(stderr, "slamperf remote: the run on %s was killed by signal %d; what was measured is in %s\n",
+                 board.display().c_str(), code - 128, local_out.string().c_str());
+  else if (code >= 129)
+    std::fprintf(stderr, "slamperf remote: stopped; what was measured is in %s\n", local_out.string().c_str());
+  else
+    std::fprintf(stderr, "slamperf remote: results of %s in %s (also kept on the board in %s/%s)\n",
+                 board.display().c_str(), local_out.string().c_str(), dest.c_str(), remote_out.c_str());
+  return code;
+}
+
+}  // namespace slamperf::deploy

@@ -1,0 +1,57 @@
+#include "deploy/remote_run_args.h"
+
+#include "common/error.h"
+
+namespace slamperf::deploy {
+namespace {
+
+// Matches `arg` against a short/long option with a value; returns the inline value (after
+// "=" or glued to -i) or an empty optional plus `takes_next` when the value is the next word.
+bool match(const std::string& arg, const char* s, const char* l, std::optional<std::string>& inline_value) {
+  const std::string shrt = s, lng = l;
+  inline_value.reset();
+  if (arg == shrt || arg == lng) return true;
+  if (arg.rfind(lng + "=", 0) == 0) {
+    inline_value = arg.substr(lng.size() + 1);
+    return true;
+  }
+  if (arg.size() > 2 && arg.rfind(shrt, 0) == 0 && arg[1] != '-') {
+    inline_value = arg.substr(2);
+    return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+RunArgs split_run_args(const std::vector<std::string>& args) {
+  RunArgs r;
+  for (size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    if (a == "--") {  // the rest is positional: forward unchanged
+      r.args.insert(r.args.end(), args.begin() + static_cast<std::ptrdiff_t>(i), args.end());
+      break;
+    }
+    std::optional<std::string> value;
+    const bool is_input = match(a, "-i", "--input", value);
+    const bool is_output = !is_input && match(a, "-o", "--output", value);
+    if (!is_input && !is_output) {
+      r.args.push_back(a);
+      continue;
+    }
+    if (!value) {
+      if (i + 1 >= args.size()) throw UsageError("option '" + a + "' of the remote run needs a value");
+      value = args[++i];
+    }
+    if (is_output) {
+      r.output = *value;
+    } else {
+      r.args.push_back("-i");
+      r.input_slots.push_back(r.args.size());
+      r.args.push_back(*value);
+    }
+  }
+  return r;
+}
+
+}  // namespace slamperf::deploy
