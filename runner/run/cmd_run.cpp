@@ -23,7 +23,7 @@ int run_run(const slamperf::cli::Args& args) {
   std::vector<std::string> algorithms, params;
   int64_t frames = 0, start = 0;
   double timeout = 60;
-  bool realtime = false, preload = false, log_frames = false, help = false;
+  bool realtime = false, preload = false, log_frames = false, progress = false, help = false;
   desc.add_options()
       ("help,h", po::bool_switch(&help), "show this help")
       ("input,i", po::value(&input)->value_name("file|dir"),
@@ -39,6 +39,8 @@ int run_run(const slamperf::cli::Args& args) {
       ("frame-timeout", po::value(&timeout)->value_name("S"),
        "kill an algorithm that spends more than S seconds in one call (default 60, 0 = never)")
       ("log-frames", po::bool_switch(&log_frames), "print the per-frame table to stdout")
+      ("progress", po::bool_switch(&progress),
+       "show the progress line on stderr even when it is not a terminal (slamperf remote streams it)")
       ("output,o", po::value(&output)->value_name("dir"), "result directory (default: slamperf-results)");
   for (const auto& provider : run::measurement_providers()) {
     po::options_description group(std::string("measurement: ") + provider.name);
@@ -72,7 +74,7 @@ int run_run(const slamperf::cli::Args& args) {
   request.loop.preload = preload;
   request.loop.frame_timeout_s = timeout;
   request.log_frames = log_frames;
-  request.progress = !log_frames && isatty(STDERR_FILENO);
+  request.progress = !log_frames && (progress || isatty(STDERR_FILENO));
   request.output_dir = output.empty() ? "slamperf-results" : output;
   request.command_line.push_back("slamperf");
   request.command_line.insert(request.command_line.end(), args.begin(), args.end());
