@@ -8,3 +8,8 @@ slamperf_add_test(test_remote_target SOURCES test_remote_target.cpp LIBS slamper
 slamperf_add_test(test_sysroot_pull SOURCES test_sysroot_pull.cpp LIBS slamperf::deploy slamperf_sshd_fixture
                   TIMEOUT 120)
 add_dependencies(test_sysroot_pull slamperf)
+# deploy + remote end to end (a host bundle here; scripts/deploy-e2e-tests.sh runs it again
+# with the aarch64 build and an older-glibc root). Labelled so that script can pick it.
+slamperf_add_test(test_deploy_e2e SOURCES test_deploy_e2e.cpp LIBS slamperf_sshd_fixture nlohmann_json::nlohmann_json
+                  TIMEOUT 600 LABELS deploy-e2e)
+add_dependencies(test_deploy_e2e slamperf bundle-contents)

@@ -48,7 +48,7 @@ bool port_open(int port) {
 }
 }  // namespace
 
-SshdFixture::SshdFixture(const std::string& board_path) {
+SshdFixture::SshdFixture(const std::string& board_path, const std::vector<std::string>& board_env) {
   const fs::path sshd = "/usr/sbin/sshd";
   if (!fs::exists(sshd) || run_command("command -v ssh-keygen && command -v ssh && command -v rsync").exit_code != 0) {
     why_ = "sshd, ssh-keygen, ssh or rsync not installed (openssh-server, openssh-client, rsync)";
@@ -73,7 +73,13 @@ SshdFixture::SshdFixture(const std::string& board_path) {
         << "\nPidFile " << (d / "sshd.pid").string()
         << "\nPasswordAuthentication no\nKbdInteractiveAuthentication no\nUsePAM no\nStrictModes no\n"
            "PermitRootLogin prohibit-password\nSubsystem sftp internal-sftp\nLogLevel ERROR\n";
-    if (!board_path.empty()) cfg << "SetEnv PATH=" << board_path << "\n";
+    // The board's sessions get a home of their own: this machine's root ~/.bashrc (which bash
+    // reads for ssh commands) may be slow (pyenv init: 0.7 s a command) or print things.
+    fs::create_directories(d / "home");
+    std::string env = " HOME=" + (d / "home").string();
+    if (!board_path.empty()) env += " PATH=" + board_path;
+    for (const auto& e : board_env) env += " \"" + e + "\"";
+    cfg << "SetEnv" << env << "\n";
   }
   {
     std::ofstream kh(d / "known_hosts");

@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "support/test_support.h"
 
@@ -14,7 +15,9 @@ namespace slamperf::test {
 class SshdFixture {
  public:
   // board_path: the PATH of sessions on the board (a board without rsync: a PATH without it).
-  explicit SshdFixture(const std::string& board_path = "");  // available() false when sshd is missing
+  // board_env: more NAME=VALUE of the board's sessions (e.g. SLAMPERF_BOARD_EMULATOR=qemu-arm-static
+  // for a board that executes programs as another architecture).
+  explicit SshdFixture(const std::string& board_path = "", const std::vector<std::string>& board_env = {});
   ~SshdFixture();
   SshdFixture(const SshdFixture&) = delete;
   SshdFixture& operator=(const SshdFixture&) = delete;
