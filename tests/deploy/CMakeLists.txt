@@ -13,3 +13,4 @@ add_dependencies(test_sysroot_pull slamperf)
 slamperf_add_test(test_deploy_e2e SOURCES test_deploy_e2e.cpp LIBS slamperf_sshd_fixture nlohmann_json::nlohmann_json
                   TIMEOUT 600 LABELS deploy-e2e)
 add_dependencies(test_deploy_e2e slamperf bundle-contents)
+slamperf_add_test(test_bundle_parts SOURCES test_bundle_parts.cpp LIBS slamperf::deploy)
