@@ -16,8 +16,20 @@ namespace {
 constexpr Float3 kInvalidNormal3{kInvalidNormal, 0, 0};
 // Below this many pixels a loop runs on one thread: waking the team costs more than it saves
 // (and much more on a loaded machine). Level 2 of a 320x240 pyramid is 4800 pixels.
+// Parallel loops are scheduled dynamically in chunks: on a machine shared with other work, a
+// thread the OS has descheduled then does not hold up the whole loop.
 constexpr int kMinParallelPixels = 16384;
+constexpr int kTrackChunkRows = 8;  // ICP rows per parallel work item
 }
+
+// x86-64: the row kernel is also compiled for AVX2 (8 lanes; no FMA, so the results are
+// bit-identical to the baseline SSE2 clone) and picked at load time by the CPU.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__SANITIZE_ADDRESS__)
+#define KFUSION_ROW_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define KFUSION_ROW_CLONES
+#endif
+
 
 CpuBackend::CpuBackend(const BackendSetup& setup) : setup_(setup) {
   size_[0] = setup.compute;
@@ -32,6 +44,8 @@ CpuBackend::CpuBackend(const BackendSetup& setup) : setup_(setup) {
   ref_normal_.assign(size_[0].pixels(), kInvalidNormal3);
   volume_.assign(setup.volume.voxels(), Voxel{static_cast<int16_t>(kTsdfScale), 0});
   block_occupied_.assign(BlockGrid(setup.volume).bytes(), 0);
+  track_partial_.resize(static_cast<size_t>((size_[0].height + kTrackChunkRows - 1) / kTrackChunkRows) *
+                        Reduction::kSize);
   for (int i = 0; i <= 2 * kBilateralRadius; ++i) {
     const float x = static_cast<float>(i - kBilateralRadius);
     gaussian_[i] = std::exp(-(x * x) / (2 * 4.0f * 4.0f));  // SLAMBench's gaussian_delta = 4
@@ -45,7 +59,7 @@ std::string CpuBackend::describe() const {
 void CpuBackend::preprocess(const uint16_t* raw, size_t stride, float metres_per_unit) {
   const int W = size_[0].width, H = size_[0].height, r = setup_.ratio;
   float max_depth = 0;
-#pragma omp parallel for reduction(max : max_depth) schedule(static)
+#pragma omp parallel for reduction(max : max_depth) schedule(dynamic, 16)
   for (int y = 0; y < H; ++y) {
     const uint16_t* row = raw + static_cast<size_t>(y * r) * stride;
     float* out = raw_metres_.data() + static_cast<size_t>(y) * static_cast<size_t>(W);
@@ -59,7 +73,7 @@ void CpuBackend::preprocess(const uint16_t* raw, size_t stride, float metres_per
   const float inv_2ed2 = 1.0f / (2 * kBilateralDelta * kBilateralDelta);
   const float* in = raw_metres_.data();
   float* out = depth_[0].data();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic, 8)
   for (int y = 0; y < H; ++y) {
     for (int x = 0; x < W; ++x) {
       const size_t p = static_cast<size_t>(y) * static_cast<size_t>(W) + static_cast<size_t>(x);
@@ -94,7 +108,7 @@ void CpuBackend::build_pyramid() {
     const int W = size_[l].width, H = size_[l].height, inW = size_[l - 1].width;
     const float* in = depth_[l - 1].data();
     float* out = depth_[l].data();
-#pragma omp parallel for schedule(static) if (W * H >= kMinParallelPixels)
+#pragma omp parallel for schedule(dynamic, 8) if (W * H >= kMinParallelPixels)
     for (int y = 0; y < H; ++y) {
       for (int x = 0; x < W; ++x) {
         const float* b = in + static_cast<size_t>(2 * y) * static_cast<size_t>(inW) + 2 * x;
@@ -117,7 +131,7 @@ void CpuBackend::build_pyramid() {
     const float* d = depth_[l].data();
     Float3* vert = vertex_[l].data();
     Float3* norm = normal_[l].data();
-#pragma omp parallel for schedule(static) if (W * H >= kMinParallelPixels)
+#pragma omp parallel for schedule(dynamic, 8) if (W * H >= kMinParallelPixels)
     for (int y = 0; y < H; ++y) {
       for (int x = 0; x < W; ++x) {
         const size_t p = static_cast<size_t>(y) * static_cast<size_t>(W) + static_cast<size_t>(x);
@@ -127,7 +141,7 @@ void CpuBackend::build_pyramid() {
                         : Float3{0, 0, 0};
       }
     }
-#pragma omp parallel for schedule(static) if (W * H >= kMinParallelPixels)
+#pragma omp parallel for schedule(dynamic, 8) if (W * H >= kMinParallelPixels)
     for (int y = 0; y < H; ++y) {
       const size_t up = static_cast<size_t>(std::max(y - 1, 0)) * static_cast<size_t>(W);
       const size_t down = static_cast<size_t>(std::min(y + 1, H - 1)) * static_cast<size_t>(W);
@@ -150,64 +164,77 @@ void CpuBackend::build_pyramid() {
   }
 }
 
+namespace {
+
+// ICP association over one row of the level's pixels, adding to the 32 sums `s`.
+void track_row(const Float3* vert, const Float3* norm, int W, const Float3* ref_vertex, const Float3* ref_normal,
+               int refW, int refH, const Mat4f& pose, const Mat4f& view, double* s) {
+  for (int x = 0; x < W; ++x) {
+    if (norm[x].x == kInvalidNormal) {
+      s[Reduction::kOtherRejects] += 1;
+      continue;
+    }
+    const Float3 pv = transform(pose, vert[x]);
+    const Float3 pp = transform(view, pv);
+    const float u = pp.x / pp.z, v = pp.y / pp.z;
+    // Written so that NaN coordinates fail the check.
+    if (!(pp.z > 0 && u >= 0 && u <= static_cast<float>(refW - 1) && v >= 0 && v <= static_cast<float>(refH - 1))) {
+      s[Reduction::kOtherRejects] += 1;
+      continue;
+    }
+    const size_t q = static_cast<size_t>(static_cast<int>(v + 0.5f)) * static_cast<size_t>(refW) +
+                     static_cast<size_t>(static_cast<int>(u + 0.5f));
+    const Float3 rn = ref_normal[q];
+    if (rn.x == kInvalidNormal) {
+      s[Reduction::kOtherRejects] += 1;
+      continue;
+    }
+    const Float3 diff = ref_vertex[q] - pv;
+    if (!(length(diff) <= kDistThreshold)) {
+      s[Reduction::kTooFar] += 1;
+      continue;
+    }
+    if (!(dot(rotate(pose, norm[x]), rn) >= kNormalThreshold)) {
+      s[Reduction::kNormalMismatch] += 1;
+      continue;
+    }
+    const float e = dot(rn, diff);
+    const Float3 c = cross(pv, rn);
+    const double J[6] = {rn.x, rn.y, rn.z, c.x, c.y, c.z};
+    s[Reduction::kErrorSquared] += static_cast<double>(e) * e;
+    int k = Reduction::kJtJ;
+    for (int i = 0; i < 6; ++i) {
+      s[Reduction::kJte + i] += J[i] * e;
+      for (int j = i; j < 6; ++j) s[k++] += J[i] * J[j];
+    }
+    s[Reduction::kInliers] += 1;
+  }
+}
+
+}  // namespace
+
 void CpuBackend::track(int level, const Mat4f& pose, const Mat4f& view, Reduction& out) {
   const int W = size_[level].width, H = size_[level].height;
   const int refW = size_[0].width, refH = size_[0].height;
   const Float3* vert = vertex_[level].data();
   const Float3* norm = normal_[level].data();
-  double total[Reduction::kSize] = {};
-#pragma omp parallel if (W * H >= kMinParallelPixels)
-  {
-    double s[Reduction::kSize] = {};
-#pragma omp for schedule(static) nowait
-    for (int y = 0; y < H; ++y) {
-      for (int x = 0; x < W; ++x) {
-        const size_t p = static_cast<size_t>(y) * static_cast<size_t>(W) + static_cast<size_t>(x);
-        if (norm[p].x == kInvalidNormal) {
-          s[Reduction::kOtherRejects] += 1;
-          continue;
-        }
-        const Float3 pv = transform(pose, vert[p]);
-        const Float3 pp = transform(view, pv);
-        const float u = pp.x / pp.z, v = pp.y / pp.z;
-        // Written so that NaN coordinates fail the check.
-        if (!(pp.z > 0 && u >= 0 && u <= static_cast<float>(refW - 1) && v >= 0 &&
-              v <= static_cast<float>(refH - 1))) {
-          s[Reduction::kOtherRejects] += 1;
-          continue;
-        }
-        const size_t q = static_cast<size_t>(static_cast<int>(v + 0.5f)) * static_cast<size_t>(refW) +
-                         static_cast<size_t>(static_cast<int>(u + 0.5f));
-        const Float3 rn = ref_normal_[q];
-        if (rn.x == kInvalidNormal) {
-          s[Reduction::kOtherRejects] += 1;
-          continue;
-        }
-        const Float3 diff = ref_vertex_[q] - pv;
-        if (!(length(diff) <= kDistThreshold)) {
-          s[Reduction::kTooFar] += 1;
-          continue;
-        }
-        if (!(dot(rotate(pose, norm[p]), rn) >= kNormalThreshold)) {
-          s[Reduction::kNormalMismatch] += 1;
-          continue;
-        }
-        const float e = dot(rn, diff);
-        const Float3 c = cross(pv, rn);
-        const double J[6] = {rn.x, rn.y, rn.z, c.x, c.y, c.z};
-        s[Reduction::kErrorSquared] += static_cast<double>(e) * e;
-        int k = Reduction::kJtJ;
-        for (int i = 0; i < 6; ++i) {
-          s[Reduction::kJte + i] += J[i] * e;
-          for (int j = i; j < 6; ++j) s[k++] += J[i] * J[j];
-        }
-        s[Reduction::kInliers] += 1;
-      }
+  // Rows in chunks, each chunk's sums in its own slot, added in chunk order afterwards: the
+  // result does not depend on which thread ran what (dynamic scheduling, so a thread the OS
+  // has descheduled does not hold the other up).
+  const int chunks = (H + kTrackChunkRows - 1) / kTrackChunkRows;
+  double* partial = track_partial_.data();
+#pragma omp parallel for schedule(dynamic, 1) if (W * H >= kMinParallelPixels)
+  for (int c = 0; c < chunks; ++c) {
+    double acc[Reduction::kSize] = {};
+    for (int y = c * kTrackChunkRows; y < std::min(H, (c + 1) * kTrackChunkRows); ++y) {
+      const size_t p = static_cast<size_t>(y) * static_cast<size_t>(W);
+      track_row(vert + p, norm + p, W, ref_vertex_.data(), ref_normal_.data(), refW, refH, pose, view, acc);
     }
-#pragma omp critical
-    for (int i = 0; i < Reduction::kSize; ++i) total[i] += s[i];
+    for (int i = 0; i < Reduction::kSize; ++i) partial[c * Reduction::kSize + i] = acc[i];
   }
-  for (int i = 0; i < Reduction::kSize; ++i) out.sums[i] = total[i];
+  for (int i = 0; i < Reduction::kSize; ++i) out.sums[i] = 0;
+  for (int c = 0; c < chunks; ++c)
+    for (int i = 0; i < Reduction::kSize; ++i) out.sums[i] += partial[c * Reduction::kSize + i];
 }
 
 namespace {
@@ -221,13 +248,6 @@ struct RowParams {
   float mu, inv_mu;
 };
 
-// x86-64: the row kernel is also compiled for AVX2 (8 lanes; no FMA, so the results are
-// bit-identical to the baseline SSE2 clone) and picked at load time by the CPU.
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__SANITIZE_ADDRESS__)
-#define KFUSION_ROW_CLONES __attribute__((target_clones("avx2", "default")))
-#else
-#define KFUSION_ROW_CLONES
-#endif
 
 static_assert(std::endian::native == std::endian::little && sizeof(Voxel) == 4,
               "integrate_row reads a voxel as one 32-bit word: tsdf in the low half");
@@ -376,7 +396,7 @@ void CpuBackend::render(uint8_t* rgb) {
   const size_t n = size_[0].pixels();
   const Float3 light{1, 1, -1};
   const float ambient = 0.1f;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic, 4096)
   for (size_t p = 0; p < n; ++p) {
     uint8_t c = 0;
     const Float3 nrm = ref_normal_[p];

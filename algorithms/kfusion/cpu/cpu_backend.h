@@ -37,6 +37,7 @@ class CpuBackend final : public Backend {
   std::vector<Float3> ref_vertex_, ref_normal_;
   std::vector<Voxel> volume_;
   std::vector<uint8_t> block_occupied_;  // tsdf_blocks.h
+  std::vector<double> track_partial_;    // ICP sums per chunk of rows
   float gaussian_[2 * kBilateralRadius + 1];
   float max_depth_ = 0;
   uint64_t integrated_voxels_ = 0;
