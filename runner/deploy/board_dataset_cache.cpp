@@ -63,21 +63,28 @@ CachedDataset ensure_on_board(const RemoteTarget& board, const std::string& dest
   if (!fs::exists(local)) throw UserError("input '" + local.string() + "' does not exist");
   CachedDataset c;
   c.hash = dataset_content_hash(local);
-  const fs::path name = fs::absolute(local).lexically_normal().filename();
+  // The name inside the hash's folder is fixed (extension kept: the runner may go by it), so two
+  // local copies of one dataset under different names share one board copy.
+  const fs::path abs = fs::absolute(local).lexically_normal();
+  const std::string name = fs::is_directory(abs) ? "dataset" : "dataset" + abs.extension().string();
   const std::string dir = dest + "/cache/datasets/" + c.hash.substr(0, 32);
-  c.remote_path = dir + "/" + name.string();
+  c.remote_path = dir + "/" + name;
   auto exists = run_remote(board, "test -e " + shell_quote(c.remote_path));
   if (exists.exit_code == 0) return c;
 
   const std::string partial = dir + ".partial-" + std::to_string(getpid());  // concurrent runs copy apart
   auto mk = run_remote(board, "mkdir -p " + shell_quote(partial));
   if (mk.exit_code != 0) throw UserError("cannot create " + partial + " on " + board.display() + ": " + last_line(mk.err));
-  const std::string source = fs::is_directory(local) ? fs::absolute(local).lexically_normal().string() : local.string();
+  // rsync SRC/ DIR/dataset/ for a folder, SRC DIR/dataset.ext for a file: either way the copy gets the fixed name.
+  const std::string source = fs::is_directory(abs) ? abs.string() + "/" : abs.string();
   std::fprintf(stderr, "slamperf remote: copying %s to the board's dataset cache\n", local.string().c_str());
-  run_rsync(board, {"-a", "--partial", source, board.login() + ":" + partial + "/"},
+  run_rsync(board, {"-a", "--partial", source, board.login() + ":" + partial + "/" + name + (fs::is_directory(abs) ? "/" : "")},
             "copying dataset '" + local.string() + "' to " + board.display());
-  auto mv = run_remote(board, "{ [ -e " + shell_quote(dir) + " ] || mv " + shell_quote(partial) + " " + shell_quote(dir) +
-                                  "; } && rm -rf " + shell_quote(partial));
+  // Another run may have completed the same copy meanwhile; a folder without the file (an
+  // earlier layout, a damaged cache) is replaced.
+  auto mv = run_remote(board, "if [ -e " + shell_quote(c.remote_path) + " ]; then rm -rf " + shell_quote(partial) +
+                                  "; else rm -rf " + shell_quote(dir) + " && mv " + shell_quote(partial) + " " +
+                                  shell_quote(dir) + "; fi");
   if (mv.exit_code != 0) throw UserError("cannot complete the dataset copy on " + board.display() + ": " + last_line(mv.err));
   c.copied = true;
   return c;

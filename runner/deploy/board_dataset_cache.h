@@ -1,4 +1,4 @@
-// Datasets on the board, kept in <dest>/cache/datasets/<content hash>/<name> so a dataset is
+// Datasets on the board, kept in <dest>/cache/datasets/<content hash>/dataset[.ext] so a dataset is
 // copied once per content, whatever its local name or path. A copy goes to <hash>.partial and
 // is renamed when complete, so an interrupted copy is never used.
 #pragma once

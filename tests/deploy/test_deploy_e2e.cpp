@@ -201,6 +201,19 @@ TEST_F(DeployE2E, DatasetIsCopiedOnceAndRedeployCopiesOnlyWhatChanged) {
   EXPECT_EQ(b.err.find("copying"), std::string::npos) << b.err;
   EXPECT_EQ(read_json(out2 / "manifest.json")["remote"]["datasets"][0]["copied"], false);
 
+  // A file name that a shell would run: it reaches the board's shell only single-quoted.
+  TempDir evil_dir, out3;
+  const fs::path evil = evil_dir / "room $(touch INJECTED) ';touch INJECTED'.spseq";
+  fs::copy_file(dataset(), evil);
+  std::string quoted_evil = "'";
+  for (char c : evil.string()) quoted_evil += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  quoted_evil += "'";
+  auto c = run_slamperf(remote_args("run -i " + quoted_evil + " -a opencv-rgbd --frames 3 -o " + q(out3.path())));
+  EXPECT_EQ(c.exit_code, 0) << c.err;
+  for (const fs::path& where : {fs::path(dest_), fs::current_path(), evil_dir.path(), fs::path(std::getenv("HOME"))})
+    EXPECT_FALSE(fs::exists(where / "INJECTED")) << "a file name ran as a command (" << where << ")";
+  EXPECT_EQ(csv_rows(out3 / "frames.csv"), 3u);
+
   struct stat before{}, after{};
   ASSERT_EQ(stat((fs::path(dest_) / "libexec/slamperf").c_str(), &before), 0);
   auto again = deploy(dest_);
