@@ -33,7 +33,8 @@ if(TARGET kfusion-opencl)
   # End to end through the CLI: `slamperf generate` sequences, one `slamperf run` of both
   # back-ends, accuracy and agreement from summary.json and the .tum files.
   if(NOT SLAMPERF_SANITIZE)
-    slamperf_add_test(test_kfusion_run SOURCES test_kfusion_run.cpp LIBS nlohmann_json::nlohmann_json Eigen3::Eigen
+    slamperf_add_test(test_kfusion_run SOURCES test_kfusion_run.cpp
+                      LIBS kfusion_test_harness nlohmann_json::nlohmann_json Eigen3::Eigen
                       LABELS slow TIMEOUT 1800)
     add_dependencies(test_kfusion_run slamperf kfusion-cpp kfusion-opencl)
   endif()

@@ -1,5 +1,6 @@
 // 300-frame accuracy of both KinectFusion back-ends on the synthetic room sweep, at default
 // parameters: ATE RMSE, lost frames, back-end agreement and the reconstructed surface.
+#include "opencl_under_emulation.h"
 #include "sequence_run.h"
 
 #include <gtest/gtest.h>
@@ -21,7 +22,8 @@ void check_sequence(bool noise, double ate_limit_m) {
   opt.kinect_noise = noise;
   const SyntheticSequence seq = make_room_sequence(opt);
   std::vector<std::string> plugins = {"kfusion-cpp"};
-  if (have_plugin("kfusion-opencl")) plugins.push_back("kfusion-opencl");
+  const std::string no_opencl = have_plugin("kfusion-opencl") ? opencl_missing_under_emulation() : "";
+  if (have_plugin("kfusion-opencl") && no_opencl.empty()) plugins.push_back("kfusion-opencl");
   std::vector<SequenceRun> runs;
   for (const std::string& p : plugins) {
     runs.push_back(run_sequence(p, seq, {}, true));
@@ -44,6 +46,8 @@ void check_sequence(bool noise, double ate_limit_m) {
               << d.max_rotation_deg << " deg\n";
     EXPECT_LE(d.max_translation_m, 0.001);
     EXPECT_LE(d.max_rotation_deg, 0.1);
+  } else if (!no_opencl.empty()) {
+    GTEST_SKIP() << "kfusion-cpp checked; kfusion-opencl and the back-ends' agreement not: " << no_opencl;
   } else {
     std::cout << "kfusion-opencl not built: back-end agreement not checked\n";
   }

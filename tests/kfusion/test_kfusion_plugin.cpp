@@ -1,5 +1,6 @@
 // kfusion-cpp / kfusion-opencl through the C ABI: descriptor, parameters, bad input,
 // phases, status, a short sequence and the PLY surface.
+#include "opencl_under_emulation.h"
 #include "sequence_run.h"
 
 #include "support/test_support.h"
@@ -70,6 +71,7 @@ TEST_P(KFusionPlugin, InitRejectsMissingDepthAndIndivisibleSizes) {
 }
 
 TEST_P(KFusionPlugin, RejectsAFrameOfTheWrongSize) {
+  SLAMPERF_SKIP_OPENCL_UNDER_EMULATION(GetParam());
   SequenceOptions opt;
   opt.frames = 1;
   const SyntheticSequence seq = make_room_sequence(opt);
@@ -84,6 +86,7 @@ TEST_P(KFusionPlugin, RejectsAFrameOfTheWrongSize) {
 
 // Quick tier: 40 frames at 320x240, 128^3, must track every frame and write a PLY.
 TEST_P(KFusionPlugin, TracksAShortSweepAndWritesTheSurface) {
+  SLAMPERF_SKIP_OPENCL_UNDER_EMULATION(GetParam());
   SequenceOptions opt;
   opt.frames = 40;
   const SyntheticSequence seq = make_room_sequence(opt);
@@ -114,6 +117,7 @@ TEST_P(KFusionPlugin, TracksAShortSweepAndWritesTheSurface) {
 }
 
 TEST_P(KFusionPlugin, ReportsLostWhenTheDepthStopsMatchingTheModel) {
+  SLAMPERF_SKIP_OPENCL_UNDER_EMULATION(GetParam());
   SequenceOptions opt;
   opt.frames = 8;
   opt.sweep_fraction = 8.0 / 300;  // the long sweep's speed
@@ -129,6 +133,7 @@ TEST_P(KFusionPlugin, ReportsLostWhenTheDepthStopsMatchingTheModel) {
 }
 
 TEST_P(KFusionPlugin, RendersEveryNthFrameWhenAsked) {
+  SLAMPERF_SKIP_OPENCL_UNDER_EMULATION(GetParam());
   SequenceOptions opt;
   opt.frames = 5;
   opt.sweep_fraction = 5.0 / 300;

@@ -12,6 +12,7 @@
 #include <sstream>
 #include <vector>
 
+#include "opencl_under_emulation.h"
 #include "support/test_support.h"
 
 namespace fs = std::filesystem;
@@ -62,14 +63,19 @@ void run_both_backends(const std::string& noise, double ate_limit_m) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
 
   const fs::path out = dir / "results";
+  // Under qemu-user there is no OpenCL driver: kfusion-cpp alone is run and checked.
+  const std::string no_opencl = slamperf::test::opencl_missing_under_emulation();
+  std::vector<std::string> aliases = {"kfusion-cpp"};
+  if (no_opencl.empty()) aliases.push_back("kfusion-opencl");
   // A generous per-call timeout: the machine may be loaded, and PoCL compiles kernels at init.
-  r = run_slamperf("run -i " + q(seq) + " -a kfusion-cpp -a kfusion-opencl --frame-timeout 600 -o " +
-                   q(out));
+  std::string algos;
+  for (const std::string& alias : aliases) algos += " -a " + alias;
+  r = run_slamperf("run -i " + q(seq) + algos + " --frame-timeout 600 -o " + q(out));
   ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
   std::ifstream in(out / "summary.json");
   const auto summary = nlohmann::json::parse(in);
   EXPECT_EQ(summary["status"], "ok");
-  for (const std::string alias : {"kfusion-cpp", "kfusion-opencl"}) {
+  for (const std::string& alias : aliases) {
     const auto* a = algorithm(summary, alias);
     ASSERT_NE(a, nullptr) << alias;
     EXPECT_EQ((*a)["status"], "ok") << alias << ": " << (*a)["error"];
@@ -84,6 +90,9 @@ void run_both_backends(const std::string& noise, double ate_limit_m) {
     std::printf("[ kfusion ] %s noise=%s: ATE RMSE %.3f mm, fps %.2f\n", alias.c_str(),
                 noise.c_str(), ate * 1e3, (*a)["fps"].get<double>());
   }
+
+  if (!no_opencl.empty())
+    GTEST_SKIP() << "kfusion-cpp checked; kfusion-opencl and the back-ends' agreement not: " << no_opencl;
 
   // Per-frame agreement of the two back-ends over the whole sequence.
   const auto cpp = read_tum(out / "kfusion-cpp.tum");

@@ -1,6 +1,7 @@
 // kfusion on a real TUM RGB-D depth image (../shared/data/tum_single_frame, 5000 units/m):
 // the dataset's depth scale is honoured, a static camera stays put, and a 4-pixel image shift
 // is recovered as the matching rotation.
+#include "opencl_under_emulation.h"
 #include "plugin_harness.h"
 #include "synthetic_scene.h"
 
@@ -28,6 +29,7 @@ TEST_P(KFusionTum, StaticCameraAndAShiftedImage) {
   const char* dir = std::getenv("SLAMPERF_PLUGIN_PATH");
   if (!dir || !std::filesystem::exists(std::filesystem::path(dir) / ("lib" + GetParam() + ".so")))
     GTEST_SKIP() << GetParam() << " not built";
+  SLAMPERF_SKIP_OPENCL_UNDER_EMULATION(GetParam());
   const cv::Mat depth = cv::imread((shared_data() / kDepth).string(), cv::IMREAD_ANYDEPTH);
   ASSERT_EQ(depth.type(), CV_16UC1);
   ASSERT_EQ(depth.cols, 640);

@@ -74,4 +74,12 @@ CommandResult run_slamperf(const std::string& args) {
   return run_command(emulator + "'" + slamperf_exe().string() + "' " + args);
 }
 
+bool running_under_emulation() {
+#ifdef SLAMPERF_DEFAULT_EMULATOR
+  return true;
+#else
+  return false;
+#endif
+}
+
 }  // namespace slamperf::test

@@ -47,6 +47,10 @@ CommandResult run_command(const std::string& command_line);
 // Runs `slamperf <args>`.
 CommandResult run_slamperf(const std::string& args);
 
+// True in a cross build, whose tests run under qemu-user (CMAKE_CROSSCOMPILING_EMULATOR). For
+// skipping what cannot work there (an OpenCL driver, hardware counters), never for loosening a check.
+bool running_under_emulation();
+
 std::string read_file(const std::filesystem::path& p);
 
 }  // namespace slamperf::test
