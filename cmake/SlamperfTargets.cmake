@@ -21,6 +21,8 @@ endif()
 # the build tree. SLAMPERF_SHARED_DATA, SLAMPERF_BINARY_DIR, SLAMPERF_SOURCE_DIR,
 # SLAMPERF_PLUGIN_PATH and POCL_CACHE_DIR are set in the environment of every test unless the
 # caller set them (tests/support/test_main.cpp).
+set(SLAMPERF_EMULATED_SLOW_TIMEOUT_FACTOR 4 CACHE STRING
+    "Cross builds: TIMEOUT of `slow`-labelled tests is multiplied by this under qemu-user")
 function(slamperf_add_test name)
   cmake_parse_arguments(T "" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
@@ -29,6 +31,18 @@ function(slamperf_add_test name)
   target_link_libraries(${name} PRIVATE ${T_LIBS} slamperf_test_support GTest::gtest GTest::gmock)
   if(NOT T_TIMEOUT)
     set(T_TIMEOUT 300)
+  endif()
+  # `tests-not-slow` builds every test executable without the `slow` label (and through their
+  # dependencies the runner and plugins they start): what `ctest -LE slow` needs, which is what
+  # the emulated CI stages run (scripts/run-cross-tests.sh).
+  if(NOT TARGET tests-not-slow)
+    add_custom_target(tests-not-slow)
+  endif()
+  if(NOT "slow" IN_LIST T_LABELS)
+    add_dependencies(tests-not-slow ${name})
+  elseif(CMAKE_CROSSCOMPILING_EMULATOR)
+    # Under qemu-user optimised numeric code runs several times slower than natively.
+    math(EXPR T_TIMEOUT "${T_TIMEOUT} * ${SLAMPERF_EMULATED_SLOW_TIMEOUT_FACTOR}")
   endif()
   gtest_discover_tests(${name}
     DISCOVERY_TIMEOUT 120
