@@ -11,6 +11,7 @@
 #include "deploy/board_deploy.h"
 #include "deploy/bundle_assembler.h"
 #include "deploy/process.h"
+#include "deploy/remote_shell.h"
 
 namespace po = boost::program_options;
 namespace fs = std::filesystem;
@@ -65,6 +66,7 @@ int run_deploy(const slamperf::cli::Args& args) {
   std::fprintf(stderr, "slamperf deploy: bundle %s: %zu files, %.1f MB, %s, glibc %s (%s)\n", bundle.hash.substr(0, 12).c_str(),
                bundle.files, static_cast<double>(bundle.bytes) / 1e6, bundle.architecture.c_str(),
                bundle.info["glibc"].get<std::string>().c_str(), staging.c_str());
+  slamperf::deploy::SharedConnection connection(target);
   auto result = slamperf::deploy::deploy_bundle(target, bundle, dest);
   std::printf("deployed bundle %s to %s:%s (%s, Linux %s%s)\n", bundle.hash.substr(0, 12).c_str(), target.display().c_str(),
               dest.c_str(), result.facts.machine.c_str(), result.facts.kernel.c_str(),

@@ -10,6 +10,7 @@
 #include "cli/command_registry.h"
 #include "common/error.h"
 #include "deploy/remote_run.h"
+#include "deploy/remote_shell.h"
 
 namespace po = boost::program_options;
 
@@ -33,6 +34,7 @@ int run_remote_command(const slamperf::cli::Args& args) {
   request.dest = dest;
   request.command.assign(sep + 1, args.end());
   request.progress = isatty(STDERR_FILENO);
+  slamperf::deploy::SharedConnection connection(request.board);
   return slamperf::deploy::remote_run(request);
 }
 

@@ -1,5 +1,10 @@
 #include "deploy/remote_shell.h"
 
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+
 #include "common/error.h"
 
 namespace slamperf::deploy {
@@ -52,6 +57,27 @@ void run_rsync(const RemoteTarget& target, const std::vector<std::string>& args,
   if (contains(r.err, "No space left on device"))
     throw UserError(what + ": the disk is full (" + last_line(r.err) + ")");
   throw UserError(what + " failed (rsync exit " + std::to_string(r.exit_code) + ": " + last_line(r.err) + ")");
+}
+
+SharedConnection::SharedConnection(RemoteTarget& target) : target_(target) {
+  if (const char* off = std::getenv("SLAMPERF_SSH_SHARE"); off && std::string(off) == "0") return;
+  const char* runtime = std::getenv("XDG_RUNTIME_DIR");
+  std::string tmpl = std::string(runtime && *runtime ? runtime : "/tmp") + "/slamperf-ssh-XXXXXX";
+  if (!mkdtemp(tmpl.data())) return;  // no sharing: every call connects on its own
+  dir_ = tmpl;
+  target_.control_path = dir_ + "/%C";  // a socket path must stay under ~100 characters
+}
+
+SharedConnection::~SharedConnection() {
+  if (dir_.empty()) return;
+  // `ssh -O exit` with the same options (the socket name %C hashes user, host and port).
+  std::vector<std::string> argv = ssh_argv(target_, "");
+  argv.pop_back();
+  argv.insert(argv.end() - 2, {"-O", "exit"});
+  run_process(argv);
+  target_.control_path.clear();
+  std::error_code ec;
+  std::filesystem::remove_all(dir_, ec);
 }
 
 }  // namespace slamperf::deploy

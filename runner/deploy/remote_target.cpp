@@ -23,6 +23,8 @@ std::vector<std::string> common_options(const RemoteTarget& t) {
   o.insert(o.end(), {"-o", "BatchMode=yes", "-o", "ConnectTimeout=10"});
   if (t.port) o.insert(o.end(), {"-p", std::to_string(*t.port)});
   if (!t.identity.empty()) o.insert(o.end(), {"-i", t.identity, "-o", "IdentitiesOnly=yes"});
+  if (!t.control_path.empty())
+    o.insert(o.end(), {"-o", "ControlMaster=auto", "-o", "ControlPath=" + t.control_path, "-o", "ControlPersist=60"});
   return o;
 }
 

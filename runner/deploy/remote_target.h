@@ -14,6 +14,7 @@ struct RemoteTarget {
   std::string host;                    // name, IPv4 or [IPv6]
   std::optional<int> port;             // empty: ssh's default (config or 22)
   std::string identity;                // -i KEY, empty for the agent/config default
+  std::string control_path;            // ssh ControlPath of a shared connection (SharedConnection)
 
   std::string login() const;           // user@host (or host)
   std::string display() const;         // user@host:port, for messages
