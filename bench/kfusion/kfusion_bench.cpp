@@ -56,7 +56,8 @@ double memcpy_bandwidth() {
 }
 
 struct IntegrationBandwidth {
-  double touched_bytes_per_s = 0;  // voxels actually read and written
+  double touched_bytes_per_s = 0;  // voxels updated (read and written with a new value)
+  double visited_bytes_per_s = 0;  // voxels read and written back (frustum-clipped line ranges)
   double dense_bytes_per_s = 0;    // whole volume per integration (what a dense sweep moves)
   double ms_per_integration = 0;
 };
@@ -75,7 +76,7 @@ IntegrationBandwidth integration_bandwidth(const test::SyntheticSequence& seq, c
   Eigen::Matrix4d T_volume_world = Eigen::Matrix4d::Identity();
   T_volume_world.topRightCorner<3, 1>() = start;
   double seconds = 0;
-  uint64_t voxels = 0;
+  uint64_t voxels = 0, visited = 0;
   size_t count = 0;
   for (size_t i = 0; i < seq.depth.size(); i += 3) {
     cpu.preprocess(seq.depth[i].data(), static_cast<size_t>(seq.camera.width),
@@ -84,10 +85,12 @@ IntegrationBandwidth integration_bandwidth(const test::SyntheticSequence& seq, c
     cpu.integrate(kfusion::to_mat4f(T_volume_world * seq.poses[i]));
     seconds += seconds_since(t0);
     voxels += cpu.last_integrated_voxels();
+    visited += cpu.last_visited_voxels();
     ++count;
   }
   IntegrationBandwidth b;
   b.touched_bytes_per_s = static_cast<double>(voxels) * 2 * sizeof(kfusion::Voxel) / seconds;
+  b.visited_bytes_per_s = static_cast<double>(visited) * 2 * sizeof(kfusion::Voxel) / seconds;
   b.dense_bytes_per_s = static_cast<double>(count) * static_cast<double>(vol.voxels()) * 2 * sizeof(kfusion::Voxel) / seconds;
   b.ms_per_integration = seconds * 1e3 / static_cast<double>(count);
   return b;
@@ -222,10 +225,11 @@ int main(int argc, char** argv) {
   const double memcpy_bw = memcpy_bandwidth();
   const kfusion::VolumeShape vol{{256, 256, 256}, {4.8f, 4.8f, 4.8f}};
   const IntegrationBandwidth ib = integration_bandwidth(seq, vol, {2.4, 2.4, 1.2});
-  std::printf("memcpy %.2f GB/s (read+write); integration %.2f ms: touched voxels %.2f GB/s = %.0f%% of memcpy, "
-              "dense-volume equivalent %.2f GB/s = %.0f%%\n",
+  std::printf("memcpy %.2f GB/s (read+write); integration %.2f ms: updated voxels %.2f GB/s = %.0f%% of memcpy, "
+              "voxels read+written (clipped line ranges) %.2f GB/s = %.0f%%, dense-volume equivalent %.2f GB/s = %.0f%%\n",
               memcpy_bw / 1e9, ib.ms_per_integration, ib.touched_bytes_per_s / 1e9,
-              100 * ib.touched_bytes_per_s / memcpy_bw, ib.dense_bytes_per_s / 1e9, 100 * ib.dense_bytes_per_s / memcpy_bw);
+              100 * ib.touched_bytes_per_s / memcpy_bw, ib.visited_bytes_per_s / 1e9, 100 * ib.visited_bytes_per_s / memcpy_bw,
+              ib.dense_bytes_per_s / 1e9, 100 * ib.dense_bytes_per_s / memcpy_bw);
 
   auto find = [&](const std::string& n) -> const Result* {
     for (const Result& r : results)
@@ -240,7 +244,8 @@ int main(int argc, char** argv) {
   if (cpp && ocl) std::printf("  kfusion-opencl / kfusion-cpp fps        %.2f  (goal >= 0.67)\n", ocl->fps / cpp->fps);
   if (cpp) std::printf("  kfusion-cpp / SLAMBench OpenMP 13.5 fps %.2f  (goal >= 2)\n", cpp->fps / 13.5);
   if (ocl) std::printf("  kfusion-opencl / SLAMBench OpenCL 9.6   %.2f  (goal >= 2)\n", ocl->fps / 9.6);
-  std::printf("  integration / memcpy bandwidth          %.2f  (goal >= 0.30; dense-equivalent %.2f)\n",
-              ib.touched_bytes_per_s / memcpy_bw, ib.dense_bytes_per_s / memcpy_bw);
+  std::printf("  integration / memcpy bandwidth          %.2f  (goal >= 0.30; updated voxels; read+written %.2f, "
+              "dense-equivalent %.2f)\n",
+              ib.touched_bytes_per_s / memcpy_bw, ib.visited_bytes_per_s / memcpy_bw, ib.dense_bytes_per_s / memcpy_bw);
   return 0;
 }

@@ -322,8 +322,8 @@ void CpuBackend::integrate(const Mat4f& pose) {
   // One step along x in camera coordinates; rows of voxels are clipped to the frustum
   // analytically so voxels that cannot project into the image are never touched.
   const Float3 step_x = rotate(inv, Float3{vx, 0, 0});
-  uint64_t updated = 0;
-#pragma omp parallel for schedule(dynamic, 2) reduction(+ : updated)
+  uint64_t updated = 0, visited = 0;
+#pragma omp parallel for schedule(dynamic, 2) reduction(+ : updated, visited)
   for (int z = 0; z < Z; ++z) {
     for (int y = 0; y < Y; ++y) {
       const Float3 a = transform(inv, Float3{0.5f * vx, (static_cast<float>(y) + 0.5f) * vy,
@@ -332,6 +332,7 @@ void CpuBackend::integrate(const Mat4f& pose) {
       if (!frustum_range(a, step_x, k, size, zfar, X, first, last)) continue;
       Voxel* row = data + static_cast<size_t>(X) * (static_cast<size_t>(y) + static_cast<size_t>(Y) * static_cast<size_t>(z));
       updated += integrate_row(row, first, last, a, step_x, params);
+      visited += static_cast<uint64_t>(last - first + 1);
       // Occupancy of the blocks this line crosses: set where a voxel of the range is not
       // empty (bytes only ever set to 1, so concurrent threads writing the same block agree).
       for (int b = first >> kBlockShift; b <= last >> kBlockShift; ++b) {
@@ -350,6 +351,7 @@ void CpuBackend::integrate(const Mat4f& pose) {
     }
   }
   integrated_voxels_ = updated;
+  visited_voxels_ = visited;
 }
 
 void CpuBackend::raycast(const Mat4f& pose) {

@@ -21,6 +21,9 @@ class CpuBackend final : public Backend {
   void raycast(const Mat4f& pose) override;
   void render(uint8_t* rgb) override;
   uint64_t last_integrated_voxels() const override { return integrated_voxels_; }
+  // Voxels the last integrate() read and wrote back (the frustum-clipped line ranges; those not
+  // updated are written back unchanged).
+  uint64_t last_visited_voxels() const { return visited_voxels_; }
 
   void read_volume(Voxel* out) override;
   void write_volume(const Voxel* in) override;
@@ -41,6 +44,7 @@ class CpuBackend final : public Backend {
   float gaussian_[2 * kBilateralRadius + 1];
   float max_depth_ = 0;
   uint64_t integrated_voxels_ = 0;
+  uint64_t visited_voxels_ = 0;
 };
 
 }  // namespace slamperf::kfusion
