@@ -1,16 +1,37 @@
 #!/usr/bin/env bash
-# The `cross` stage of scripts/run-tests.sh: builds the aarch64 and armhf presets and runs both
-# test suites under qemu-user, printing the time of each part.
+# The `cross` stage of scripts/run-tests.sh: builds the aarch64 and armhf presets and runs their
+# test suites under qemu-user, printing the time of each part and which tests skipped and why.
 # Usage: scripts/run-cross-tests.sh [aarch64] [armhf]     (default: both)
+#
+# What runs (SLAMPERF_CROSS_SUITE):
+#   ci    (default) the whole suite except the tests labelled `slow`, for both architectures:
+#         `cmake --build --target tests-not-slow`, `ctest -LE slow`. The `slow` tests are the
+#         300-frame KinectFusion accuracy runs (test_kfusion_accuracy, test_kfusion_run): under
+#         qemu-user they take far longer than CI's 40-minute budget for the whole of .ci/run
+#         (measured times in docs/boards-and-cross.md, "CI"); the host stage runs them natively with
+#         both back-ends, and the emulated suites still track 40-frame sweeps with kfusion-cpp.
+#   full  everything, `slow` included (what `ctest --preset aarch64` runs; for a nightly job or by
+#         hand: several hours on 2 cores). SLAMPERF_FULL_STAGES=1 means the same.
+#   core  the core subset of scripts/core-tests.sh only (the old default, about 3 minutes each).
+# Tests that cannot work under qemu-user skip with a message, which is printed after each suite:
+# kfusion-opencl (the target sysroots have the OpenCL ICD loader but no driver) and whatever else
+# scripts/ctest-skips.sh finds in the log.
+#
+# Hook: after the aarch64 build, scripts/deploy-e2e-tests.sh (when present and executable) runs as
+# the timed part `aarch64-deploy` with the aarch64 build directory as its argument.
+#
 # Environment: JOBS (default nproc), SLAMPERF_SYSROOT_CACHE (sysroots, kept between runs),
-#   SLAMPERF_FULL_STAGES=1 to build everything and run the whole suite emulated (slow: the
-#   default is the core subset of scripts/core-tests.sh, which keeps CI inside its time budget
-#   on 2 cores).
+#   SLAMPERF_CROSS_SUITE (above). Build directories (build/<preset>), ccache and the sysroots are
+#   kept between runs on the same machine; ctest's cost data in the build directory makes the
+#   next run start the longest tests first.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 presets=("$@"); [ ${#presets[@]} -gt 0 ] || presets=(aarch64 armhf)
 JOBS=${JOBS:-$(nproc)}
 export CCACHE_BASEDIR=${CCACHE_BASEDIR:-$PWD} CCACHE_NOHASHDIR=1
+suite=${SLAMPERF_CROSS_SUITE:-ci}
+[ "${SLAMPERF_FULL_STAGES:-0}" != 1 ] || suite=full
+case $suite in ci|full|core) ;; *) echo "run-cross-tests: SLAMPERF_CROSS_SUITE must be ci, full or core (got '$suite')" >&2; exit 2 ;; esac
 
 source scripts/core-tests.sh
 declare -a timings
@@ -21,7 +42,16 @@ part() {  # part <name> <command...>: runs and times one part, stops on failure
   "$@"
   timings+=("$name: $((SECONDS - t0)) s")
 }
+# emulated_tests <preset> <build dir> <ctest args...>: ctest, then the skipped tests and why
+# (also when some failed).
+emulated_tests() {
+  local preset=$1 dir=$2 rc=0; shift 2
+  ctest --preset "$preset" -j "$JOBS" "$@" || rc=$?
+  scripts/ctest-skips.sh "$dir" "$preset: skipped under emulation" || true
+  return $rc
+}
 
+echo "run-cross-tests: suite '$suite' for ${presets[*]}"
 qemu/setup-binfmt.sh || echo "note: binfmt_misc unavailable; ARM programs started by tests go through qemu/emulator.sh"
 for preset in "${presets[@]}"; do
   case $preset in
@@ -29,16 +59,27 @@ for preset in "${presets[@]}"; do
     armhf|odroid-*) arch=armhf ;;
     *) echo "run-cross-tests: unknown preset '$preset'" >&2; exit 2 ;;
   esac
+  dir=build/$preset
   part "$preset-sysroot" qemu/make-sysroot.sh "$arch"
   part "$preset-configure" cmake --preset "$preset"
-  if [ "${SLAMPERF_FULL_STAGES:-0}" = 1 ]; then
-    part "$preset-build" cmake --build --preset "$preset" -j "$JOBS"
-    echo "note: OpenCL tests skip under emulation: the $arch sysroot has the ICD loader but no OpenCL driver (pocl:$arch cannot be installed next to the rest)"
-    part "$preset-test" ctest --preset "$preset" -j "$JOBS"
-  else
-    part "$preset-build" cmake --build --preset "$preset" -j "$JOBS" --target "${CORE_TESTS[@]}"
-    part "$preset-test" ctest --preset "$preset" -j "$JOBS" -R "$(core_tests_regex)"
+  case $suite in
+    full) part "$preset-build" cmake --build --preset "$preset" -j "$JOBS" ;;
+    ci)   part "$preset-build" cmake --build --preset "$preset" -j "$JOBS" --target tests-not-slow ;;
+    core) part "$preset-build" cmake --build --preset "$preset" -j "$JOBS" --target "${CORE_TESTS[@]}" ;;
+  esac
+  if [ "$preset" = aarch64 ] && [ -x scripts/deploy-e2e-tests.sh ]; then
+    part aarch64-deploy scripts/deploy-e2e-tests.sh "$dir"
   fi
+  echo "note: OpenCL tests skip under emulation: the $arch sysroot has the ICD loader but no OpenCL driver (pocl:$arch cannot be installed next to the rest)"
+  case $suite in
+    full) part "$preset-test" emulated_tests "$preset" "$dir" ;;
+    ci)
+      echo "note: tests labelled 'slow' (300-frame kfusion accuracy runs: test_kfusion_accuracy, test_kfusion_run) are not run under emulation in CI (too slow for its budget; the host stage runs them; SLAMPERF_CROSS_SUITE=full runs them here)"
+      # Their executables are not built (target tests-not-slow), so their placeholder tests
+      # <exe>_NOT_BUILT are excluded too; every other executable was built by the part above.
+      part "$preset-test" emulated_tests "$preset" "$dir" -LE slow -E '_NOT_BUILT$' ;;
+    core) part "$preset-test" emulated_tests "$preset" "$dir" -R "$(core_tests_regex)" ;;
+  esac
 done
 
 echo "=== cross: time per part"

@@ -2,8 +2,10 @@
 # Installs dependencies, builds and runs every test suite: host, sanitizers (ASan+UBSan),
 # fuzzers and — when their toolchains are set up — the aarch64/armhf builds under QEMU.
 # Usage: scripts/run-tests.sh [stage ...]   (stages: host asan fuzz cross; default: all)
-# The host stage builds and runs everything; asan and cross run the core subset of
-# scripts/core-tests.sh unless SLAMPERF_FULL_STAGES=1.
+# The host stage builds and runs everything; asan runs the core subset of scripts/core-tests.sh
+# unless SLAMPERF_FULL_STAGES=1; cross runs the whole aarch64 and armhf suites emulated except the
+# tests labelled `slow` (scripts/run-cross-tests.sh says why; SLAMPERF_CROSS_SUITE=full|core).
+# Budget: the whole run under 40 minutes on 2 cores (measured times: docs/boards-and-cross.md, "CI").
 set -euo pipefail
 cd "$(dirname "$0")/.."
 stages=("$@"); [ ${#stages[@]} -gt 0 ] || stages=(host asan fuzz cross)
