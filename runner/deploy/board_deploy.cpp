@@ -44,14 +44,30 @@ DeployResult deploy_bundle(const RemoteTarget& board, const Bundle& bundle, cons
                     bundle.architecture + " bundle (" + last_line(probe.err + probe.out) +
                     "); deploy a build of its architecture (--board / --build-dir)");
   result.emulated = !machine_runs(result.facts.machine, bundle.architecture);
-  run_remote(board, "rm -f " + qdest + "/BUNDLE.json");  // incomplete until the copy has finished
 
-  run_rsync(board,
-            {"-a", "--delete", "--exclude=/BUNDLE.json", "--filter=P /cache/", "--filter=P /results/",
-             bundle.dir.string() + "/", remote_path(board, dest_slash)},
-            "copying the bundle to " + board.display() + ":" + dest);
-  run_rsync(board, {"-a", (bundle.dir / "BUNDLE.json").string(), remote_path(board, dest_slash)},
-            "copying BUNDLE.json to " + board.display());
+  const std::vector<std::string> sync{"-a", "--delete", "--exclude=/BUNDLE.json", "--filter=P /cache/",
+                                      "--filter=P /results/", bundle.dir.string() + "/", remote_path(board, dest_slash)};
+  // The same bundle already there, unmodified: leave it alone (a run on the board keeps going).
+  auto board_info = run_remote(board, "cat " + qdest + "/BUNDLE.json");
+  if (board_info.exit_code == 0 && board_info.out.find(bundle.hash) != std::string::npos) {
+    std::vector<std::string> dry = sync;
+    dry.insert(dry.begin(), {"--dry-run", "--itemize-changes"});
+    const std::string changes = run_rsync(board, dry, "comparing the bundle on " + board.display());
+    // Only folder times differ (".d..t......"): assembling touches them; nothing to copy.
+    result.up_to_date = true;
+    for (size_t start = 0; start < changes.size();) {
+      size_t end = changes.find('\n', start);
+      if (end == std::string::npos) end = changes.size();
+      if (end > start && changes.compare(start, 2, ".d") != 0) result.up_to_date = false;
+      start = end + 1;
+    }
+  }
+  if (!result.up_to_date) {
+    run_remote(board, "rm -f " + qdest + "/BUNDLE.json");  // incomplete until the copy has finished
+    run_rsync(board, sync, "copying the bundle to " + board.display() + ":" + dest);
+    run_rsync(board, {"-a", (bundle.dir / "BUNDLE.json").string(), remote_path(board, dest_slash)},
+              "copying BUNDLE.json to " + board.display());
+  }
 
   auto version = run_remote(board, "cd " + qdest + " && ./bin/slamperf version");
   if (version.exit_code != 0)

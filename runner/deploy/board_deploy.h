@@ -20,6 +20,7 @@ struct DeployResult {
   BoardFacts facts;
   std::string version_line;  // first line of `bin/slamperf version` run on the board
   bool emulated = false;     // the board's kernel is another architecture (binfmt / emulator)
+  bool up_to_date = false;   // the board had exactly this bundle: nothing was copied
 };
 
 // dest: folder on the board, relative to the login's home unless absolute. Its cache/ and

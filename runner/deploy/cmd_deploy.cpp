@@ -68,7 +68,8 @@ int run_deploy(const slamperf::cli::Args& args) {
                bundle.info["glibc"].get<std::string>().c_str(), staging.c_str());
   slamperf::deploy::SharedConnection connection(target);
   auto result = slamperf::deploy::deploy_bundle(target, bundle, dest);
-  std::printf("deployed bundle %s to %s:%s (%s, Linux %s%s)\n", bundle.hash.substr(0, 12).c_str(), target.display().c_str(),
+  std::printf("%s bundle %s to %s:%s (%s, Linux %s%s)\n", result.up_to_date ? "already up to date:" : "deployed",
+              bundle.hash.substr(0, 12).c_str(), target.display().c_str(),
               dest.c_str(), result.facts.machine.c_str(), result.facts.kernel.c_str(),
               result.emulated ? ", running the bundle under emulation" : "");
   std::printf("on the board: %s\n", result.version_line.c_str());

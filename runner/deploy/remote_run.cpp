@@ -94,14 +94,17 @@ int remote_run(const RemoteRunRequest& request) {
   const RemoteTarget& board = request.board;
   const std::string& dest = request.dest;
   if (request.command.empty()) throw UsageError("no command for the board (slamperf remote --host H -- run ...)");
-  const nlohmann::json bundle = read_bundle_info(board, dest);
-  const BoardFacts facts = board_facts(board);
   const bool is_run = request.command.front() == "run";
-
   RunArgs args{request.command, {}, std::nullopt};
-  nlohmann::json datasets = nlohmann::json::array();
   if (is_run) {
     args = split_run_args(request.command);
+    for (size_t slot : args.input_slots)  // local mistakes first, before any connection
+      if (!fs::exists(args.args[slot])) throw UserError("input '" + args.args[slot] + "' does not exist");
+  }
+  const nlohmann::json bundle = read_bundle_info(board, dest);
+  const BoardFacts facts = board_facts(board);
+  nlohmann::json datasets = nlohmann::json::array();
+  if (is_run) {
     for (size_t slot : args.input_slots) {
       const std::string local = args.args[slot];
       CachedDataset c = ensure_on_board(board, dest, local);

@@ -43,11 +43,11 @@ void require_remote_program(const RemoteTarget& target, const std::string& progr
                     "; install it there, e.g. `sudo apt install " + program + "`)");
 }
 
-void run_rsync(const RemoteTarget& target, const std::vector<std::string>& args, const std::string& what) {
+std::string run_rsync(const RemoteTarget& target, const std::vector<std::string>& args, const std::string& what) {
   std::vector<std::string> argv{"rsync", "-e", rsync_shell(target)};
   argv.insert(argv.end(), args.begin(), args.end());
   ProcessResult r = run_process(argv);
-  if (r.exit_code == 0) return;
+  if (r.exit_code == 0) return r.out;
   if (r.exit_code == 127 && contains(r.err, "rsync: "))
     throw UserError("rsync not found on this machine (install rsync)");
   if (contains(r.err, "rsync: not found") || contains(r.err, "rsync: command not found"))

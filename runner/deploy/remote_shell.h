@@ -15,8 +15,9 @@ ProcessResult run_remote(const RemoteTarget& target, const std::string& command,
 // Throws UserError with the fix when `program` is not on the board's PATH.
 void require_remote_program(const RemoteTarget& target, const std::string& program, const std::string& why);
 
-// Runs rsync with the target's ssh options; rsync's own failures become one line.
-void run_rsync(const RemoteTarget& target, const std::vector<std::string>& args, const std::string& what);
+// Runs rsync with the target's ssh options; rsync's own failures become one line. Returns
+// what rsync printed on stdout (e.g. --itemize-changes).
+std::string run_rsync(const RemoteTarget& target, const std::vector<std::string>& args, const std::string& what);
 
 // One ssh connection for all the ssh/rsync calls of a command (deploy makes about ten): the
 // first call becomes the master (ControlMaster=auto, ControlPersist=60), the others reuse it,

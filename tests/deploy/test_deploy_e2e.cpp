@@ -37,6 +37,9 @@ std::string env_or(const char* name, const std::string& fallback) {
 std::string build_dir() { return env_or("SLAMPERF_DEPLOY_BUILD_DIR", env_or("SLAMPERF_BINARY_DIR", ".")); }
 std::string board_profile() { return env_or("SLAMPERF_DEPLOY_BOARD", "linux-host"); }
 std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
+// An algorithm every build has (the ARM sysroots lack OpenCV's contrib module, so no
+// opencv-rgbd there), with a volume small enough to be quick under qemu-user.
+const std::string kAlgo = " -a kfusion-cpp -p kfusion-cpp.volume-resolution=64,64,64 ";
 
 std::string bundle_architecture() {
   std::ifstream in(fs::path(build_dir()) / "bin/slamperf", std::ios::binary);
@@ -159,19 +162,21 @@ slamperf::test::CommandResult DeployE2E::deploy_;
 TEST_F(DeployE2E, DeployedBundleRunsABenchmarkAndTheResultsComeBack) {
   REQUIRE_SSHD(*board_);
   ASSERT_EQ(deploy_.exit_code, 0) << deploy_.err << deploy_.out;
-  EXPECT_NE(deploy_.out.find("deployed bundle"), std::string::npos) << deploy_.out;
+  EXPECT_TRUE(deploy_.out.find("deployed bundle") != std::string::npos ||
+              deploy_.out.find("already up to date: bundle") != std::string::npos)
+      << deploy_.out;
   EXPECT_NE(deploy_.out.find("on the board: slamperf"), std::string::npos) << deploy_.out;
   auto info = read_json(fs::path(dest_) / "BUNDLE.json");
   EXPECT_EQ(info["architecture"], bundle_architecture());
   EXPECT_EQ(info["board"], board_profile());
-  for (const char* f : {"bin/slamperf", "libexec/slamperf", "plugins/libopencv-rgbd.so", "lib/libc.so.6", "lib/libstdc++.so.6"})
+  for (const char* f : {"bin/slamperf", "libexec/slamperf", "plugins/libkfusion-cpp.so", "lib/libc.so.6", "lib/libstdc++.so.6"})
     EXPECT_TRUE(fs::exists(fs::path(dest_) / f)) << f;
   // The runner and plugins find their libraries relative to themselves.
   auto rpath = run_command("patchelf --print-rpath " + q(fs::path(dest_) / "libexec/slamperf"));
   EXPECT_EQ(rpath.out, "$ORIGIN/../lib\n");
 
   TempDir out;
-  auto r = run_slamperf(remote_args("run -i " + q(dataset()) + " -a opencv-rgbd --frames 30 -o " + q(out.path())));
+  auto r = run_slamperf(remote_args("run -i " + q(dataset()) + kAlgo + "--frames 30 -o " + q(out.path())));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   auto summary = read_json(out / "summary.json");
   EXPECT_EQ(summary["status"], "ok");
@@ -194,9 +199,9 @@ TEST_F(DeployE2E, DatasetIsCopiedOnceAndRedeployCopiesOnlyWhatChanged) {
   REQUIRE_SSHD(*board_);
   ASSERT_EQ(deploy_.exit_code, 0) << deploy_.err;
   TempDir out1, out2;
-  auto a = run_slamperf(remote_args("run -i " + q(dataset()) + " -a opencv-rgbd --frames 5 -o " + q(out1.path())));
+  auto a = run_slamperf(remote_args("run -i " + q(dataset()) + kAlgo + "--frames 5 -o " + q(out1.path())));
   ASSERT_EQ(a.exit_code, 0) << a.err;
-  auto b = run_slamperf(remote_args("run -i " + q(dataset()) + " -a opencv-rgbd --frames 5 -o " + q(out2.path())));
+  auto b = run_slamperf(remote_args("run -i " + q(dataset()) + kAlgo + "--frames 5 -o " + q(out2.path())));
   ASSERT_EQ(b.exit_code, 0) << b.err;
   EXPECT_EQ(b.err.find("copying"), std::string::npos) << b.err;
   EXPECT_EQ(read_json(out2 / "manifest.json")["remote"]["datasets"][0]["copied"], false);
@@ -208,16 +213,18 @@ TEST_F(DeployE2E, DatasetIsCopiedOnceAndRedeployCopiesOnlyWhatChanged) {
   std::string quoted_evil = "'";
   for (char c : evil.string()) quoted_evil += c == '\'' ? std::string("'\\''") : std::string(1, c);
   quoted_evil += "'";
-  auto c = run_slamperf(remote_args("run -i " + quoted_evil + " -a opencv-rgbd --frames 3 -o " + q(out3.path())));
+  auto c = run_slamperf(remote_args("run -i " + quoted_evil + kAlgo + "--frames 3 -o " + q(out3.path())));
   EXPECT_EQ(c.exit_code, 0) << c.err;
   for (const fs::path& where : {fs::path(dest_), fs::current_path(), evil_dir.path(), fs::path(std::getenv("HOME"))})
     EXPECT_FALSE(fs::exists(where / "INJECTED")) << "a file name ran as a command (" << where << ")";
   EXPECT_EQ(csv_rows(out3 / "frames.csv"), 3u);
 
+  // A redeploy of the same build copies nothing and keeps the board's dataset cache.
   struct stat before{}, after{};
   ASSERT_EQ(stat((fs::path(dest_) / "libexec/slamperf").c_str(), &before), 0);
   auto again = deploy(dest_);
   ASSERT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_NE(again.out.find("already up to date"), std::string::npos) << again.out;
   ASSERT_EQ(stat((fs::path(dest_) / "libexec/slamperf").c_str(), &after), 0);
   EXPECT_EQ(before.st_ino, after.st_ino) << "an unchanged runner was copied again";
   EXPECT_TRUE(fs::exists(fs::path(dest_) / "cache/datasets")) << "redeploy removed the dataset cache";
@@ -228,7 +235,7 @@ TEST_F(DeployE2E, CtrlCStopsTheBoardRunAndPullsWhatWasMeasured) {
   ASSERT_EQ(deploy_.exit_code, 0) << deploy_.err;
   TempDir tmp, out;
   // --realtime paces 300 frames at 30 Hz: 10 s, long enough to stop it in the middle.
-  auto bg = start_background(tmp, remote_args("run -i " + q(dataset()) + " -a opencv-rgbd --realtime -o " + q(out.path())));
+  auto bg = start_background(tmp, remote_args("run -i " + q(dataset()) + kAlgo + "--realtime -o " + q(out.path())));
   ASSERT_GT(bg.pid, 0);
   fs::path board_frames;
   for (int i = 0; i < 1200 && csv_rows(board_frames) < 5; ++i) {
@@ -252,7 +259,7 @@ TEST_F(DeployE2E, RunKilledOnTheBoardStillPullsTheFramesMeasured) {
   REQUIRE_SSHD(*board_);
   ASSERT_EQ(deploy_.exit_code, 0) << deploy_.err;
   TempDir tmp, out;
-  auto bg = start_background(tmp, remote_args("run -i " + q(dataset()) + " -a opencv-rgbd --realtime -o " + q(out.path())));
+  auto bg = start_background(tmp, remote_args("run -i " + q(dataset()) + kAlgo + "--realtime -o " + q(out.path())));
   ASSERT_GT(bg.pid, 0);
   fs::path pid_file;
   fs::path board_frames;
@@ -278,7 +285,7 @@ TEST_F(DeployE2E, FailuresAreOneClearLineAndNonZero) {
   // Unreachable board, rejected key.
   SshdFixture* b = board_;
   std::string host_down = "root@127.0.0.1:" + std::to_string(slamperf::test::unused_local_port());
-  auto r = run_slamperf("remote --host " + host_down + " -- run -i x -a y");
+  auto r = run_slamperf("remote --host " + host_down + " -- version");
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("cannot reach"), std::string::npos) << r.err;
   r = run_slamperf("remote --host " + b->host() + " --identity " + q(b->wrong_identity()) + " --dest " + q(dest_) + " -- version");
@@ -362,12 +369,15 @@ TEST_F(DeployE2E, BundleRunsOnABoardWithAnOlderGlibc) {
   };
   auto libc = in_root("/lib/aarch64-linux-gnu/libc.so.6");
   ASSERT_NE(libc.out.find("release version 2.31"), std::string::npos) << libc.out << libc.err;
+  // The runner needs symbols of glibc 2.34 (__libc_start_main@GLIBC_2.34 and others), which
+  // the root's 2.31 lacks: started by the root's own loader it cannot run.
+  auto needs = run_command("readelf -V " + q(root / "opt/slamperf/libexec/slamperf"));
+  EXPECT_NE(needs.out.find("GLIBC_2.34"), std::string::npos) << needs.out.substr(0, 2000);
   auto bare = in_root("/opt/slamperf/libexec/slamperf version");
-  EXPECT_NE(bare.exit_code, 0);
-  EXPECT_NE(bare.err.find("GLIBC_2.3"), std::string::npos) << bare.err;  // "version `GLIBC_2.34' not found"
+  EXPECT_NE(bare.exit_code, 0) << bare.out;
   auto version = in_root("/opt/slamperf/bin/slamperf version");
   EXPECT_EQ(version.exit_code, 0) << version.err;
-  auto run = in_root("/opt/slamperf/bin/slamperf run -i /tmp/room.spseq -a opencv-rgbd --frames 10 -o /tmp/out");
+  auto run = in_root("/opt/slamperf/bin/slamperf run -i /tmp/room.spseq" + kAlgo + "--frames 10 -o /tmp/out");
   ASSERT_EQ(run.exit_code, 0) << run.err;
   EXPECT_EQ(read_json(root / "tmp/out/summary.json")["status"], "ok");
   EXPECT_EQ(csv_rows(root / "tmp/out/frames.csv"), 10u);
