@@ -103,6 +103,17 @@ Background start_background(const TempDir& tmp, const std::string& slamperf_args
   return b;
 }
 
+// Waits (up to 60 s) until the board's copy of the run that `remote_pid` started has `rows`
+// frames; returns the board's result folder (empty on timeout).
+fs::path wait_for_board_rows(const fs::path& results, pid_t remote_pid, size_t rows) {
+  for (int i = 0; i < 1200; ++i) {
+    fs::path run_dir = find_in(results, "-" + std::to_string(remote_pid));
+    if (!run_dir.empty() && csv_rows(run_dir / "frames.csv") >= rows) return run_dir;
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  return {};
+}
+
 #define REQUIRE_SSHD(f) \
   if (!(f).available()) GTEST_SKIP() << "no throwaway sshd: " << (f).why_unavailable()
 
@@ -237,13 +248,7 @@ TEST_F(DeployE2E, CtrlCStopsTheBoardRunAndPullsWhatWasMeasured) {
   // --realtime paces 300 frames at 30 Hz: 10 s, long enough to stop it in the middle.
   auto bg = start_background(tmp, remote_args("run -i " + q(dataset()) + kAlgo + "--realtime -o " + q(out.path())));
   ASSERT_GT(bg.pid, 0);
-  fs::path board_frames;
-  for (int i = 0; i < 1200 && csv_rows(board_frames) < 5; ++i) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    fs::path run_dir = find_in(fs::path(dest_) / "results", "-" + std::to_string(bg.pid));
-    if (!run_dir.empty()) board_frames = run_dir / "frames.csv";
-  }
-  ASSERT_GE(csv_rows(board_frames), 5u) << read_file(bg.err_file);
+  ASSERT_FALSE(wait_for_board_rows(fs::path(dest_) / "results", bg.pid, 5).empty()) << read_file(bg.err_file);
   kill(bg.pid, SIGINT);
   EXPECT_EQ(bg.wait_rc(60), 130) << read_file(bg.err_file);
   EXPECT_NE(read_file(bg.err_file).find("stopping the run"), std::string::npos) << read_file(bg.err_file);
@@ -261,14 +266,9 @@ TEST_F(DeployE2E, RunKilledOnTheBoardStillPullsTheFramesMeasured) {
   TempDir tmp, out;
   auto bg = start_background(tmp, remote_args("run -i " + q(dataset()) + kAlgo + "--realtime -o " + q(out.path())));
   ASSERT_GT(bg.pid, 0);
-  fs::path pid_file;
-  fs::path board_frames;
-  for (int i = 0; i < 1200 && csv_rows(board_frames) < 5; ++i) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    pid_file = find_in(fs::path(dest_) / "results", "-" + std::to_string(bg.pid) + ".pid");
-    if (!pid_file.empty()) board_frames = pid_file.parent_path() / (pid_file.stem().string() + "/frames.csv");
-  }
-  ASSERT_GE(csv_rows(board_frames), 5u) << read_file(bg.err_file);
+  const fs::path run_dir = wait_for_board_rows(fs::path(dest_) / "results", bg.pid, 5);
+  ASSERT_FALSE(run_dir.empty()) << read_file(bg.err_file);
+  const fs::path pid_file = run_dir.string() + ".pid";
   pid_t runner = 0;
   std::ifstream(pid_file) >> runner;
   ASSERT_GT(runner, 0);

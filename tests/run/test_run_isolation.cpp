@@ -20,6 +20,30 @@ std::string run_args(const TempDir& out, const std::string& algos) {
   return "run -i '" + rgbd_sequence().string() + "' " + algos + " -o '" + out.path().string() + "'";
 }
 
+// Starts `slamperf <args>` in the background (its exit status lands in <out>/rc) and waits
+// until its frames.csv has `rows` rows. Returns the runner's pid (0 on failure).
+pid_t start_and_wait_for_rows(const TempDir& out, const std::string& args, size_t rows) {
+  const fs::path pid_file = out / "pid";
+  std::string cmd = "( '" + slamperf_exe().string() + "' " + args + " >/dev/null 2>'" + (out / "err").string() +
+                    "' & echo $! > '" + pid_file.string() + "'; wait $!; echo $? > '" + (out / "rc").string() + "' ) &";
+  if (std::system(cmd.c_str()) != 0) return 0;
+  pid_t runner = 0;
+  for (int i = 0; i < 200 && runner == 0; ++i) {
+    std::ifstream(pid_file) >> runner;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  size_t have = 0;
+  for (int i = 0; i < 1000 && have < rows; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    if (fs::exists(out / "frames.csv")) {
+      std::string csv = read_file(out / "frames.csv");
+      have = static_cast<size_t>(std::count(csv.begin(), csv.end(), '\n'));
+      have = have > 0 ? have - 1 : 0;
+    }
+  }
+  return have == rows ? runner : 0;
+}
+
 }  // namespace
 
 TEST(RunIsolation, CrashIsRecordedAndTheNextAlgorithmRuns) {
@@ -77,28 +101,9 @@ TEST(RunIsolation, FalseReturnIsAFailureWithTheFrameAndMessage) {
 
 TEST(RunIsolation, KillNineKeepsEveryMeasuredRow) {
   TempDir out;
-  fs::path pid_file = out / "pid";
   // The plugin hangs at frame 6 and no timeout is set: the runner waits until we kill it.
-  std::string cmd = "'" + slamperf_exe().string() + "' " +
-                    run_args(out, "-a test-misbehave=h -p h.mode=hang -p h.at-frame=6 --frame-timeout 0") +
-                    " >/dev/null 2>&1 & echo $! > '" + pid_file.string() + "'";
-  ASSERT_EQ(std::system(cmd.c_str()), 0);
-  pid_t runner = 0;
-  for (int i = 0; i < 200 && runner == 0; ++i) {
-    std::ifstream(pid_file) >> runner;
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
+  pid_t runner = start_and_wait_for_rows(out, run_args(out, "-a test-misbehave=h -p h.mode=hang -p h.at-frame=6 --frame-timeout 0"), 6);
   ASSERT_GT(runner, 0);
-  size_t rows = 0;
-  for (int i = 0; i < 1000 && rows < 6; ++i) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    if (fs::exists(out / "frames.csv")) {
-      std::string csv = read_file(out / "frames.csv");
-      rows = static_cast<size_t>(std::count(csv.begin(), csv.end(), '\n'));
-      rows = rows > 0 ? rows - 1 : 0;
-    }
-  }
-  ASSERT_EQ(rows, 6u);
   std::string children = read_file("/proc/" + std::to_string(runner) + "/task/" + std::to_string(runner) + "/children");
   kill(runner, SIGKILL);
   for (std::istringstream in(children); in;) {
@@ -115,30 +120,12 @@ TEST(RunIsolation, KillNineKeepsEveryMeasuredRow) {
 
 TEST(RunIsolation, InterruptStopsTheRunAndCompletesTheResultFiles) {
   TempDir out;
-  const fs::path pid_file = out / "pid", rc_file = out / "rc";
   // The first algorithm hangs at frame 6 with no timeout; SIGINT (Ctrl-C, or `slamperf remote`
   // stopping a run on the board) must end the run with its 6 rows kept and the files complete.
-  std::string cmd = "( '" + slamperf_exe().string() + "' " +
-                    run_args(out, "-a test-misbehave=h -p h.mode=hang -p h.at-frame=6 --frame-timeout 0 -a test-noop") +
-                    " >/dev/null 2>'" + (out / "err").string() + "' & echo $! > '" + pid_file.string() +
-                    "'; wait $!; echo $? > '" + rc_file.string() + "' ) &";
-  ASSERT_EQ(std::system(cmd.c_str()), 0);
-  pid_t runner = 0;
-  for (int i = 0; i < 200 && runner == 0; ++i) {
-    std::ifstream(pid_file) >> runner;
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
+  pid_t runner = start_and_wait_for_rows(
+      out, run_args(out, "-a test-misbehave=h -p h.mode=hang -p h.at-frame=6 --frame-timeout 0 -a test-noop"), 6);
   ASSERT_GT(runner, 0);
-  size_t rows = 0;
-  for (int i = 0; i < 1000 && rows < 6; ++i) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    if (fs::exists(out / "frames.csv")) {
-      std::string csv = read_file(out / "frames.csv");
-      rows = static_cast<size_t>(std::count(csv.begin(), csv.end(), '\n'));
-      rows = rows > 0 ? rows - 1 : 0;
-    }
-  }
-  ASSERT_EQ(rows, 6u);
+  const fs::path rc_file = out / "rc";
   kill(runner, SIGINT);
   int rc = -1;
   for (int i = 0; i < 1000 && rc < 0; ++i) {
