@@ -114,3 +114,13 @@ TEST(RunOptions, RealtimeFollowsTheDatasetClock) {
   EXPECT_LT(wall, data + 100000000);
   EXPECT_EQ(read_json(out / "manifest.json")["options"]["realtime"], true);
 }
+
+TEST(RunOptions, ProgressLineOnlyOnATerminalUnlessAskedFor) {
+  TempDir out1, out2;
+  auto quiet = run_in(out1, "-a test-noop");  // stderr is a pipe here
+  ASSERT_EQ(quiet.exit_code, 0) << quiet.err;
+  EXPECT_EQ(quiet.err.find("frame 12/12"), std::string::npos) << quiet.err;
+  auto shown = run_in(out2, "-a test-noop --progress");  // what `slamperf remote` asks the board for
+  ASSERT_EQ(shown.exit_code, 0) << shown.err;
+  EXPECT_NE(shown.err.find("frame 12/12"), std::string::npos) << shown.err;
+}
