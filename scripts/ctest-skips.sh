@@ -1,18 +1,30 @@
 #!/usr/bin/env bash
-# Prints which tests of the last ctest run in a build directory were skipped and why (the
-# GTEST_SKIP message), grouped by reason. Used by scripts/run-cross-tests.sh after each emulated
-# suite, so the CI log says what did not run under qemu-user.
-# Usage: scripts/ctest-skips.sh BUILD_DIR [TITLE]
+# Prints which tests of a ctest run were skipped and why (the GTEST_SKIP message), grouped by
+# reason, from the JUnit file that run wrote (ctest --output-junit FILE). Used by
+# scripts/run-cross-tests.sh after each emulated suite, so the CI log says what did not run under
+# qemu-user. (The JUnit file belongs to that one run; Testing/Temporary/LastTest.log is rewritten
+# by any later ctest in the same build directory.)
+# Usage: scripts/ctest-skips.sh JUNIT_XML [TITLE]
 set -euo pipefail
-log="${1:?usage: $0 BUILD_DIR [TITLE]}/Testing/Temporary/LastTest.log"
-title=${2:-$1}
-if [ ! -f "$log" ]; then echo "ctest-skips: no $log" >&2; exit 1; fi
-awk -v title="$title" '
-  /^[0-9]+\/[0-9]+ Testing: / { name = $0; sub(/^[0-9]+\/[0-9]+ Testing: /, "", name); sub(/  # GetParam.*/, "", name); grab = 0; next }
-  /: Skipped$/ { grab = 1; msg = ""; next }
-  grab && /^\[  SKIPPED \]/ { grab = 0; if (msg == "") msg = "(no message)"; if (!(msg in n)) order[++k] = msg; n[msg]++; tests[msg] = tests[msg] "\n      " name; total++; next }
-  grab { if (msg == "") msg = $0; else if (length(msg) < 400) msg = msg " " $0; next }
-  END {
-    printf "=== [%s] %d test(s) skipped\n", title, total
-    for (i = 1; i <= k; i++) printf "  %d skipped: %s%s\n", n[order[i]], order[i], tests[order[i]]
-  }' "$log"
+junit=${1:?usage: $0 JUNIT_XML [TITLE]}
+title=${2:-$junit}
+if [ ! -f "$junit" ]; then echo "ctest-skips: no $junit" >&2; exit 1; fi
+exec python3 - "$junit" "$title" <<'EOF'
+import re, sys, xml.etree.ElementTree as ET
+junit, title = sys.argv[1], sys.argv[2]
+groups = {}
+for case in ET.parse(junit).getroot().iter("testcase"):
+    if case.find("skipped") is None:
+        continue
+    out = case.findtext("system-out") or ""
+    m = re.search(r": Skipped\n(.*?)\n?\[  SKIPPED \]", out, re.S)
+    reason = " ".join(m.group(1).split()) if m and m.group(1).strip() else "(no message)"
+    name = re.sub(r"  # GetParam.*", "", case.get("name", "?"))
+    groups.setdefault(reason, []).append(name)
+total = sum(len(v) for v in groups.values())
+print(f"=== [{title}] {total} test(s) skipped")
+for reason, names in groups.items():
+    print(f"  {len(names)} skipped: {reason}")
+    for n in names:
+        print(f"      {n}")
+EOF

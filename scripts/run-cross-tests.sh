@@ -7,12 +7,21 @@
 #   ci    (default) the whole suite except the tests labelled `slow`, for both architectures:
 #         `cmake --build --target tests-not-slow`, `ctest -LE slow`. The `slow` tests are the
 #         300-frame KinectFusion accuracy runs (test_kfusion_accuracy, test_kfusion_run): under
-#         qemu-user they take far longer than CI's 40-minute budget for the whole of .ci/run
-#         (measured times in docs/boards-and-cross.md, "CI"); the host stage runs them natively with
-#         both back-ends, and the emulated suites still track 40-frame sweeps with kfusion-cpp.
+#         qemu-user one of them took 508 s (501 s CPU; 45 s CPU natively), the four about
+#         17 minutes on 2 cores per architecture, which does not fit CI's 40 minutes for the whole
+#         of .ci/run next to host (~7 min), asan (~3), fuzz (1) and the two emulated suites. The
+#         host stage runs them natively with both back-ends; the emulated suites still track
+#         40-frame sweeps with kfusion-cpp.
+#         Measured (shared 2 cores, load 3-5, warm ccache, after new commits): aarch64 build 97 s
+#         + suite 351 s (335 tests); armhf build 143 s + suite 191 s. docs/boards-and-cross.md, "CI".
 #   full  everything, `slow` included (what `ctest --preset aarch64` runs; for a nightly job or by
 #         hand: several hours on 2 cores). SLAMPERF_FULL_STAGES=1 means the same.
 #   core  the core subset of scripts/core-tests.sh only (the old default, about 3 minutes each).
+# In every suite the tests labelled `deploy-e2e` (tests/deploy/test_deploy_e2e) are left out of
+# the emulated ctest: they play the board with an sshd on this machine and deploy a bundle to it,
+# so they run from the host build (scripts/deploy-e2e-tests.sh, the `aarch64-deploy` part below,
+# deploys the aarch64 bundle); run emulated they failed (no opencv-rgbd plugin in cross builds)
+# and took 160 s each.
 # Tests that cannot work under qemu-user skip with a message, which is printed after each suite:
 # kfusion-opencl (the target sysroots have the OpenCL ICD loader but no driver) and whatever else
 # scripts/ctest-skips.sh finds in the log.
@@ -45,9 +54,10 @@ part() {  # part <name> <command...>: runs and times one part, stops on failure
 # emulated_tests <preset> <build dir> <ctest args...>: ctest, then the skipped tests and why
 # (also when some failed).
 emulated_tests() {
-  local preset=$1 dir=$2 rc=0; shift 2
-  ctest --preset "$preset" -j "$JOBS" "$@" || rc=$?
-  scripts/ctest-skips.sh "$dir" "$preset: skipped under emulation" || true
+  local preset=$1 junit=$PWD/$2/Testing/emulated-tests.xml rc=0; shift 2
+  rm -f "$junit"
+  ctest --preset "$preset" -j "$JOBS" --output-junit "$junit" "$@" || rc=$?
+  scripts/ctest-skips.sh "$junit" "$preset: skipped under emulation" || true
   return $rc
 }
 
@@ -70,14 +80,15 @@ for preset in "${presets[@]}"; do
   if [ "$preset" = aarch64 ] && [ -x scripts/deploy-e2e-tests.sh ]; then
     part aarch64-deploy scripts/deploy-e2e-tests.sh "$dir"
   fi
+  echo "note: tests labelled 'deploy-e2e' are not run emulated: they run from the host build against the aarch64 bundle (part aarch64-deploy)"
   echo "note: OpenCL tests skip under emulation: the $arch sysroot has the ICD loader but no OpenCL driver (pocl:$arch cannot be installed next to the rest)"
   case $suite in
-    full) part "$preset-test" emulated_tests "$preset" "$dir" ;;
+    full) part "$preset-test" emulated_tests "$preset" "$dir" -LE '^deploy-e2e$' ;;
     ci)
       echo "note: tests labelled 'slow' (300-frame kfusion accuracy runs: test_kfusion_accuracy, test_kfusion_run) are not run under emulation in CI (too slow for its budget; the host stage runs them; SLAMPERF_CROSS_SUITE=full runs them here)"
       # Their executables are not built (target tests-not-slow), so their placeholder tests
       # <exe>_NOT_BUILT are excluded too; every other executable was built by the part above.
-      part "$preset-test" emulated_tests "$preset" "$dir" -LE slow -E '_NOT_BUILT$' ;;
+      part "$preset-test" emulated_tests "$preset" "$dir" -LE '^(slow|deploy-e2e)$' -E '_NOT_BUILT$' ;;
     core) part "$preset-test" emulated_tests "$preset" "$dir" -R "$(core_tests_regex)" ;;
   esac
 done
