@@ -20,8 +20,7 @@
 # In every suite the tests labelled `deploy-e2e` (tests/deploy/test_deploy_e2e) are left out of
 # the emulated ctest: they play the board with an sshd on this machine and deploy a bundle to it,
 # so they run from the host build (scripts/deploy-e2e-tests.sh, the `aarch64-deploy` part below,
-# deploys the aarch64 bundle); run emulated they failed (no opencv-rgbd plugin in cross builds)
-# and took 160 s each.
+# deploys the aarch64 bundle); run emulated they took 120-165 s each (and failed as of fe251a3).
 # Tests that cannot work under qemu-user skip with a message, which is printed after each suite:
 # kfusion-opencl (the target sysroots have the OpenCL ICD loader but no driver) and whatever else
 # scripts/ctest-skips.sh finds in the log.
