@@ -10,7 +10,11 @@ slamperf_add_test(test_sysroot_pull SOURCES test_sysroot_pull.cpp LIBS slamperf:
 add_dependencies(test_sysroot_pull slamperf)
 # deploy + remote end to end (a host bundle here; scripts/deploy-e2e-tests.sh runs it again
 # with the aarch64 build and an older-glibc root). Labelled so that script can pick it.
-slamperf_add_test(test_deploy_e2e SOURCES test_deploy_e2e.cpp LIBS slamperf_sshd_fixture nlohmann_json::nlohmann_json
-                  TIMEOUT 600 LABELS deploy-e2e)
-add_dependencies(test_deploy_e2e slamperf bundle-contents)
+# The board is played by this machine, so the test belongs to the host build (a cross build's
+# bundle is deployed by the host build's runner: SLAMPERF_DEPLOY_BUILD_DIR).
+if(NOT CMAKE_CROSSCOMPILING)
+  slamperf_add_test(test_deploy_e2e SOURCES test_deploy_e2e.cpp LIBS slamperf_sshd_fixture nlohmann_json::nlohmann_json
+                    TIMEOUT 600 LABELS deploy-e2e)
+  add_dependencies(test_deploy_e2e slamperf bundle-contents)
+endif()
 slamperf_add_test(test_bundle_parts SOURCES test_bundle_parts.cpp LIBS slamperf::deploy)
