@@ -13,6 +13,7 @@ add_library(slamperf_deploy STATIC
   elf_info.cpp
   bundle_assembler.cpp
   board_deploy.cpp
+  stamped_memo.cpp
   board_dataset_cache.cpp
   remote_run_args.cpp
   remote_run.cpp)

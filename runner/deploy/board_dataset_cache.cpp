@@ -5,57 +5,25 @@
 #include <nlohmann/json.hpp>
 
 #include <cstdio>
-#include <cstdlib>
-#include <fstream>
 
 #include "common/error.h"
 #include "deploy/remote_shell.h"
+#include "deploy/stamped_memo.h"
 #include "run/file_hash.h"
-#include "run/json_file.h"
 #include "run/run_session.h"
 
 namespace fs = std::filesystem;
 
 namespace slamperf::deploy {
-namespace {
-
-fs::path hash_memo_file() {
-  if (const char* xdg = std::getenv("XDG_CACHE_HOME"); xdg && *xdg) return fs::path(xdg) / "slamperf/remote-hashes.json";
-  if (const char* home = std::getenv("HOME"); home && *home) return fs::path(home) / ".cache/slamperf/remote-hashes.json";
-  return {};
-}
-
-}  // namespace
 
 std::string dataset_content_hash(const fs::path& local) {
   if (fs::is_directory(local)) return "dir-" + run::directory_content_key(local);
   const fs::path abs = fs::absolute(local).lexically_normal();
-  const auto size = fs::file_size(abs);
-  const auto mtime = fs::last_write_time(abs).time_since_epoch().count();
-  const fs::path memo_path = hash_memo_file();
-  nlohmann::json memo = nlohmann::json::object();
-  if (!memo_path.empty() && fs::exists(memo_path)) {
-    try {
-      std::ifstream in(memo_path);
-      memo = nlohmann::json::parse(in);
-    } catch (const std::exception&) {
-      memo = nlohmann::json::object();  // a damaged memo is only a lost shortcut
-    }
-  }
-  const std::string key = abs.string();
-  if (memo.contains(key) && memo[key].value("size", uint64_t{0}) == size &&
-      memo[key].value("mtime", int64_t{0}) == static_cast<int64_t>(mtime))
-    return memo[key]["sha256"].get<std::string>();
-  const std::string hash = run::sha256_file(abs);
-  if (!memo_path.empty()) {
-    memo[key] = {{"size", size}, {"mtime", static_cast<int64_t>(mtime)}, {"sha256", hash}};
-    std::error_code ec;
-    fs::create_directories(memo_path.parent_path(), ec);
-    try {
-      run::write_json_atomic(memo_path, memo);
-    } catch (const std::exception&) {
-    }
-  }
+  const fs::path cache = run::user_cache_dir();
+  StampedMemo memo(cache.empty() ? fs::path{} : cache / "remote-hashes.json", true);
+  const std::string hash =
+      memo.get(abs.string(), abs, [&] { return nlohmann::json(run::sha256_file(abs)); }).get<std::string>();
+  memo.save();
   return hash;
 }
 

@@ -1,9 +1,7 @@
 #include "deploy/bundle_assembler.h"
 
-#include <sys/stat.h>
-
 #include <algorithm>
-#include <cstring>
+#include <cctype>
 #include <deque>
 #include <fstream>
 #include <map>
@@ -12,8 +10,8 @@
 
 #include "common/error.h"
 #include "deploy/elf_info.h"
+#include "deploy/stamped_memo.h"
 #include "run/file_hash.h"
-#include "run/json_file.h"
 
 namespace fs = std::filesystem;
 
@@ -62,76 +60,15 @@ std::vector<fs::path> library_dirs(const fs::path& root, const std::string& trip
   return dirs;
 }
 
-// What the last assembly learnt of each file (<bundle>/.assembly-state.json): the source's
-// size and mtime, the needed libraries, the staged file's size, mtime and SHA-256. An
-// unchanged build is re-assembled from stat() calls alone.
-class AssemblyState {
- public:
-  explicit AssemblyState(fs::path file) : file_(std::move(file)) {
-    try {
-      if (fs::exists(file_)) old_ = nlohmann::json::parse(read_all(file_));
-    } catch (const std::exception&) {
-      old_ = nlohmann::json::object();  // a damaged state only costs a full assembly
-    }
-    if (!old_.is_object()) old_ = nlohmann::json::object();
-  }
-  static nlohmann::json stamp(const fs::path& p) {
-    std::error_code ec;
-    auto size = fs::file_size(p, ec);
-    if (ec) return nullptr;
-    return {{"size", size}, {"mtime", static_cast<int64_t>(fs::last_write_time(p, ec).time_since_epoch().count())}};
-  }
-  std::vector<std::string> needed(const fs::path& src) {
-    const std::string key = "needed:" + src.string();
-    const nlohmann::json st = stamp(src);
-    if (old_.contains(key) && old_[key]["stamp"] == st) {
-      new_[key] = old_[key];
-      return old_[key]["names"].get<std::vector<std::string>>();
-    }
-    auto names = elf_needed(src);
-    new_[key] = {{"stamp", st}, {"names", names}};
-    return names;
-  }
-  // True when `to` is still what an earlier assembly made from the unchanged `from`.
-  bool unchanged(const fs::path& from, const fs::path& to) const {
-    const std::string key = "staged:" + to.string();
-    return old_.contains(key) && old_[key]["source"] == from.string() && old_[key]["source_stamp"] == stamp(from) &&
-           old_[key]["stamp"] == stamp(to);
-  }
-  void keep(const fs::path& from, const fs::path& to) {
-    const std::string key = "staged:" + to.string();
-    if (unchanged(from, to)) {
-      new_[key] = old_[key];
-    } else {
-      new_[key] = {{"source", from.string()}, {"source_stamp", stamp(from)}, {"stamp", stamp(to)}};
-    }
-  }
-  std::string sha256(const fs::path& staged) {
-    const std::string key = "sha256:" + staged.string();
-    const nlohmann::json st = stamp(staged);
-    if (old_.contains(key) && old_[key]["stamp"] == st) {
-      new_[key] = old_[key];
-      return old_[key]["sha256"].get<std::string>();
-    }
-    std::string h = run::sha256_file(staged);
-    new_[key] = {{"stamp", st}, {"sha256", h}};
-    return h;
-  }
-  void save() const { run::write_json_atomic(file_, new_); }
-
- private:
-  fs::path file_;
-  nlohmann::json old_ = nlohmann::json::object(), new_ = nlohmann::json::object();
-};
-
 // Writes the file `from`, then `transform`ed, to `to` only when the result differs from what
 // is there, so unchanged files keep their modification time for rsync.
+// The memo (keyed by the staged path, stamped by the source) remembers the staged file's own
+// stamp: an unchanged source whose staged copy is untouched is not copied or compared again.
 template <typename Transform>
-void stage_file(const fs::path& from, const fs::path& to, Transform transform, fs::perms mode, AssemblyState& state) {
-  if (state.unchanged(from, to)) {
-    state.keep(from, to);
+void stage_file(const fs::path& from, const fs::path& to, Transform transform, fs::perms mode, StampedMemo& memo) {
+  const std::string key = "staged:" + to.string();
+  if (auto staged = memo.find(key, from); staged && *staged == nlohmann::json{{"source", from.string()}, {"stamp", StampedMemo::stamp(to)}})
     return;
-  }
   const fs::path tmp = to.string() + ".staging";
   std::error_code ec;
   fs::remove(tmp, ec);
@@ -144,7 +81,7 @@ void stage_file(const fs::path& from, const fs::path& to, Transform transform, f
   } else {
     fs::rename(tmp, to);
   }
-  state.keep(from, to);
+  memo.put(key, from, {{"source", from.string()}, {"stamp", StampedMemo::stamp(to)}});
 }
 
 void stage_text(const std::string& text, const fs::path& to, fs::perms mode) {
@@ -255,30 +192,31 @@ Bundle assemble_bundle(const BuildOutputs& build, const fs::path& out_dir, const
     throw UserError("the loader " + interp + " is not in the sysroot " + build.sysroot.string());
   const std::string loader = fs::path(interp).filename().string();
 
-  std::map<std::string, fs::path> staged;  // path in the bundle -> source
   std::vector<std::pair<fs::path, std::string>> ours{{build.runner, "libexec/slamperf"}};
   for (const auto& p : build.plugins) ours.emplace_back(p, "plugins/" + p.filename().string());
   std::vector<fs::path> own_dirs{build.runner.parent_path()};
   for (const auto& p : build.plugins) own_dirs.push_back(p.parent_path());
 
-  AssemblyState state(out_dir.parent_path() / (out_dir.filename().string() + ".assembly-state.json"));
+  // What the last assembly learnt of each file, next to the bundle (not copied to the board).
+  StampedMemo memo(out_dir.parent_path() / (out_dir.filename().string() + ".assembly-state.json"), false);
   std::set<std::string> seen{loader};
   std::map<std::string, fs::path> libraries;  // soname -> source
-  std::deque<std::pair<fs::path, std::string>> queue;
-  for (const auto& [src, rel] : ours) queue.emplace_back(src, rel);
+  std::deque<fs::path> queue;
+  for (const auto& [src, rel] : ours) queue.push_back(src);
   while (!queue.empty()) {
-    auto [file, rel] = queue.front();
+    const fs::path file = queue.front();
     queue.pop_front();
-    if (elf_architecture(file) != build.architecture)
-      throw UserError(file.string() + " is " + elf_architecture(file) + ", not " + build.architecture + " like the runner");
-    for (const auto& soname : state.needed(file)) {
+    if (const std::string arch = elf_architecture(file); arch != build.architecture)
+      throw UserError(file.string() + " is " + arch + ", not " + build.architecture + " like the runner");
+    const auto needed = memo.get("needed:" + file.string(), file, [&] { return nlohmann::json(elf_needed(file)); });
+    for (const auto& soname : needed.get<std::vector<std::string>>()) {
       if (!seen.insert(soname).second) continue;
       fs::path src = find_library(build.sysroot, build.triplet, soname, own_dirs);
       if (src.empty())
         throw UserError("library " + soname + " (needed by " + file.filename().string() + ") is not in the sysroot " +
                         build.sysroot.string() + " (install its :" + build.architecture + " package there)");
       libraries[soname] = src;
-      queue.emplace_back(src, "lib/" + soname);
+      queue.push_back(src);
     }
   }
 
@@ -286,12 +224,12 @@ Bundle assemble_bundle(const BuildOutputs& build, const fs::path& out_dir, const
   const auto as_is = [](const fs::path&) {};
   std::set<std::string> wanted{"bin/slamperf", "lib/" + loader, "BUNDLE.json"};
   for (const auto& [src, rel] : ours) {
-    stage_file(src, out_dir / rel, own_runpath, kExec, state);
+    stage_file(src, out_dir / rel, own_runpath, kExec, memo);
     wanted.insert(rel);
   }
-  stage_file(loader_src, out_dir / "lib" / loader, as_is, kExec, state);
+  stage_file(loader_src, out_dir / "lib" / loader, as_is, kExec, memo);
   for (const auto& [soname, src] : libraries) {
-    stage_file(src, out_dir / "lib" / soname, as_is, kData, state);
+    stage_file(src, out_dir / "lib" / soname, as_is, kData, memo);
     wanted.insert("lib/" + soname);
   }
   stage_text(launcher_script(loader), out_dir / "bin/slamperf", kExec);
@@ -313,7 +251,10 @@ Bundle assemble_bundle(const BuildOutputs& build, const fs::path& out_dir, const
   b.loader = loader;
   std::string listing;
   for (const auto& rel : files) {
-    listing += rel.generic_string() + " " + state.sha256(out_dir / rel) + "\n";
+    const fs::path f = out_dir / rel;
+    listing += rel.generic_string() + " " +
+               memo.get("sha256:" + f.string(), f, [&] { return nlohmann::json(run::sha256_file(f)); }).get<std::string>() +
+               "\n";
     b.bytes += fs::file_size(out_dir / rel);
   }
   b.files = files.size();
@@ -329,7 +270,8 @@ Bundle assemble_bundle(const BuildOutputs& build, const fs::path& out_dir, const
             {"triplet", build.triplet},
             {"board", board},
             {"loader", loader},
-            {"glibc", fs::exists(libc) ? glibc_version(libc) : "unknown"},
+            {"glibc", fs::exists(libc) ? memo.get("glibc:" + libc.string(), libc, [&] { return nlohmann::json(glibc_version(libc)); })
+                                           : nlohmann::json("unknown")},
             {"files", b.files},
             {"bytes", b.bytes},
             {"plugins", plugins},
@@ -337,7 +279,7 @@ Bundle assemble_bundle(const BuildOutputs& build, const fs::path& out_dir, const
             {"build_dir", fs::absolute(build.build_dir).string()},
             {"sysroot", build.sysroot.string()}};
   stage_text(b.info.dump(2) + "\n", out_dir / "BUNDLE.json", kData);
-  state.save();
+  memo.save();
   return b;
 }
 

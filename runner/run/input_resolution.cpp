@@ -17,12 +17,17 @@ namespace slamperf::run {
 namespace {
 
 fs::path cache_dir(const fs::path& output_dir) {
-  if (const char* xdg = std::getenv("XDG_CACHE_HOME"); xdg && *xdg) return fs::path(xdg) / "slamperf";
-  if (const char* home = std::getenv("HOME"); home && *home) return fs::path(home) / ".cache" / "slamperf";
-  return output_dir / "cache";
+  fs::path user = user_cache_dir();
+  return user.empty() ? output_dir / "cache" : user;
 }
 
 }  // namespace
+
+fs::path user_cache_dir() {
+  if (const char* xdg = std::getenv("XDG_CACHE_HOME"); xdg && *xdg) return fs::path(xdg) / "slamperf";
+  if (const char* home = std::getenv("HOME"); home && *home) return fs::path(home) / ".cache" / "slamperf";
+  return {};
+}
 
 std::string directory_content_key(const fs::path& dir) {
   std::vector<std::string> lines;

@@ -34,6 +34,10 @@ int execute_run(const RunRequest& request, std::vector<std::unique_ptr<Measureme
 // The container to run from: `input` itself, or for a dataset directory a converted copy in
 // the cache ($XDG_CACHE_HOME/slamperf, ~/.cache/slamperf, else <output_dir>/cache), keyed by
 // the directory's content (names, sizes, modification times).
+// slamperf's folder in the user's cache: $XDG_CACHE_HOME/slamperf or ~/.cache/slamperf;
+// empty when neither variable is set.
+std::filesystem::path user_cache_dir();
+
 // Names, sizes and modification times of every file below `dir`, hashed: cheap, and changes
 // whenever a file is replaced, added or removed (the cache key of a dataset directory).
 std::string directory_content_key(const std::filesystem::path& dir);
