@@ -1,5 +1,6 @@
 #include "deploy/board_deploy.h"
 
+#include <algorithm>
 #include <cstdio>
 
 #include "common/error.h"
@@ -18,9 +19,10 @@ std::string remote_path(const RemoteTarget& board, const std::string& path) { re
 BoardFacts board_facts(const RemoteTarget& board) {
   ProcessResult r = run_remote(board, "uname -m && uname -r");
   if (r.exit_code != 0) throw UserError("cannot query " + board.display() + " (uname failed: " + last_line(r.err) + ")");
+  const auto lines = split_lines(r.out);
   BoardFacts f;
-  f.machine = first_line(r.out);
-  f.kernel = first_line(r.out.substr(std::min(r.out.size(), f.machine.size() + 1)));
+  f.machine = lines.empty() ? "" : lines[0];
+  f.kernel = lines.size() < 2 ? "" : lines[1];
   return f;
 }
 
@@ -54,13 +56,8 @@ DeployResult deploy_bundle(const RemoteTarget& board, const Bundle& bundle, cons
     dry.insert(dry.begin(), {"--dry-run", "--itemize-changes"});
     const std::string changes = run_rsync(board, dry, "comparing the bundle on " + board.display());
     // Only folder times differ (".d..t......"): assembling touches them; nothing to copy.
-    result.up_to_date = true;
-    for (size_t start = 0; start < changes.size();) {
-      size_t end = changes.find('\n', start);
-      if (end == std::string::npos) end = changes.size();
-      if (end > start && changes.compare(start, 2, ".d") != 0) result.up_to_date = false;
-      start = end + 1;
-    }
+    const auto lines = split_lines(changes);
+    result.up_to_date = std::all_of(lines.begin(), lines.end(), [](const std::string& l) { return l.rfind(".d", 0) == 0; });
   }
   if (!result.up_to_date) {
     run_remote(board, "rm -f " + qdest + "/BUNDLE.json");  // incomplete until the copy has finished

@@ -18,12 +18,11 @@ namespace fs = std::filesystem;
 
 namespace {
 
-int build_step(const std::vector<std::string>& argv, const std::string& what) {
+void build_step(const std::vector<std::string>& argv, const std::string& what) {
   std::fprintf(stderr, "slamperf deploy: %s\n", what.c_str());
   int code = slamperf::deploy::run_process_streamed(argv, [](pid_t) {});
   if (code == 127) throw slamperf::UserError("cmake not found (scripts/install-deps.sh installs it)");
   if (code != 0) throw slamperf::UserError(what + " failed (exit " + std::to_string(code) + "); see the output above");
-  return code;
 }
 
 int run_deploy(const slamperf::cli::Args& args) {

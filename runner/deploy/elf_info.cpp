@@ -40,16 +40,7 @@ std::string elf_architecture(const fs::path& file) {
 }
 
 std::vector<std::string> elf_needed(const fs::path& file) {
-  std::vector<std::string> names;
-  std::string out = patchelf({"--print-needed"}, file);
-  size_t start = 0;
-  while (start < out.size()) {
-    size_t end = out.find('\n', start);
-    if (end == std::string::npos) end = out.size();
-    if (end > start) names.push_back(out.substr(start, end - start));
-    start = end + 1;
-  }
-  return names;
+  return split_lines(patchelf({"--print-needed"}, file));
 }
 
 std::string elf_interpreter(const fs::path& file) {

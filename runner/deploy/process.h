@@ -23,6 +23,9 @@ ProcessResult run_process(const std::vector<std::string>& argv, bool pass_stdout
 // `tick` is called about every 50 ms while it runs. Returns the exit code as above.
 int run_process_streamed(const std::vector<std::string>& argv, const std::function<void(pid_t)>& tick);
 
+// The non-empty lines of a program's output, without their line ends.
+std::vector<std::string> split_lines(const std::string& text);
+
 // The last non-empty line of a program's stderr (ssh/rsync put the reason there).
 std::string last_line(const std::string& text);
 

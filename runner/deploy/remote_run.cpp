@@ -5,10 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include <atomic>
-#include <chrono>
 #include <cstdio>
-#include <ctime>
 #include <fstream>
 
 #include "common/error.h"
@@ -17,41 +14,18 @@
 #include "deploy/remote_run_args.h"
 #include "deploy/remote_shell.h"
 #include "run/json_file.h"
+#include "run/run_interrupt.h"
 
 namespace fs = std::filesystem;
 
 namespace slamperf::deploy {
 namespace {
 
-std::atomic<int> g_stop{0};
-void on_stop(int sig) { g_stop.store(sig); }
-
-// SIGINT/SIGTERM set a flag while the remote run streams; restored afterwards.
-class StopSignals {
- public:
-  StopSignals() {
-    struct sigaction sa{};
-    sa.sa_handler = on_stop;
-    sigemptyset(&sa.sa_mask);
-    sigaction(SIGINT, &sa, &old_int_);
-    sigaction(SIGTERM, &sa, &old_term_);
-  }
-  ~StopSignals() {
-    sigaction(SIGINT, &old_int_, nullptr);
-    sigaction(SIGTERM, &old_term_, nullptr);
-  }
-
- private:
-  struct sigaction old_int_{}, old_term_{};
-};
-
+// "20261213T120000Z-4242": the UTC time in ISO 8601's basic format, and our pid.
 std::string run_id() {
-  std::time_t t = std::time(nullptr);
-  std::tm tm{};
-  gmtime_r(&t, &tm);
-  char buf[32];
-  std::strftime(buf, sizeof buf, "%Y%m%dT%H%M%SZ", &tm);
-  return std::string(buf) + "-" + std::to_string(getpid());
+  std::string t = run::utc_now_iso8601();
+  std::erase_if(t, [](char c) { return c == '-' || c == ':'; });
+  return t + "-" + std::to_string(getpid());
 }
 
 nlohmann::json read_bundle_info(const RemoteTarget& board, const std::string& dest) {
@@ -73,12 +47,7 @@ nlohmann::json board_governors(const RemoteTarget& board) {
                       "[ -r \"$p/scaling_governor\" ] && echo \"${p##*/} $(cat \"$p/scaling_governor\") "
                       "$(cat \"$p/related_cpus\" 2>/dev/null)\"; done; true");
   nlohmann::json g = nlohmann::json::object();
-  std::string line;
-  for (size_t start = 0; start < r.out.size();) {
-    size_t end = r.out.find('\n', start);
-    if (end == std::string::npos) end = r.out.size();
-    line = r.out.substr(start, end - start);
-    start = end + 1;
+  for (const std::string& line : split_lines(r.out)) {
     const size_t a = line.find(' ');
     if (a == std::string::npos) continue;
     const size_t b = line.find(' ', a + 1);
@@ -127,23 +96,21 @@ int remote_run(const RemoteRunRequest& request) {
                               shell_quote(pidfile) + " " + shell_join(words) +
                               "; exit $?";  // the shell waits: a runner killed by a signal exits 128+N, not ssh's 255
 
-  g_stop.store(0);
-  int stop_requests = 0;
   int code = 0;
   {
-    StopSignals signals;
+    run::InterruptGuard interrupt_guard;
+    int handled = 0;
     code = run_process_streamed(ssh_argv(board, command), [&](pid_t ssh_pid) {
-      const int sig = g_stop.exchange(0);
-      if (sig == 0) return;
-      ++stop_requests;
-      if (stop_requests == 1) {
+      const int requests = run::interrupt_count();
+      if (requests == handled) return;
+      if (handled == 0) {
         std::fprintf(stderr, "\nslamperf remote: stopping the run on %s (Ctrl-C again to stop waiting)\n",
                      board.display().c_str());
         run_process(ssh_argv(board, "cd " + shell_quote(dest) + " && [ -f " + shell_quote(pidfile) + " ] && kill -INT \"$(cat " +
                                         shell_quote(pidfile) + ")\""));
-      } else {
-        kill(ssh_pid, SIGTERM);
       }
+      if (requests >= 2) kill(ssh_pid, SIGTERM);
+      handled = requests;
     });
   }
   run_process(ssh_argv(board, "cd " + shell_quote(dest) + " && rm -f " + shell_quote(pidfile)));

@@ -8,11 +8,13 @@ namespace slamperf::run {
 namespace {
 
 std::atomic<int> g_signal{0};
+std::atomic<int> g_count{0};
 constexpr int kStopSignals[] = {SIGINT, SIGTERM, SIGHUP};
 struct sigaction g_previous[3];
 struct sigaction g_previous_pipe;
 
 void on_stop_signal(int sig) {
+  g_count.fetch_add(1);
   int expected = 0;
   g_signal.compare_exchange_strong(expected, sig);
 }
@@ -21,6 +23,7 @@ void on_stop_signal(int sig) {
 
 InterruptGuard::InterruptGuard() {
   g_signal.store(0);
+  g_count.store(0);
   struct sigaction sa{};
   sa.sa_handler = on_stop_signal;
   sigemptyset(&sa.sa_mask);
@@ -38,6 +41,7 @@ InterruptGuard::~InterruptGuard() {
 }
 
 int interrupt_signal() { return g_signal.load(); }
+int interrupt_count() { return g_count.load(); }
 
 void reset_interrupt_handlers_in_child() {
   struct sigaction sa{};

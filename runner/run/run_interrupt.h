@@ -1,8 +1,9 @@
-// Stopping a `slamperf run` early (Ctrl-C, `kill`, a dropped ssh session, `slamperf remote`'s
-// stop): SIGINT/SIGTERM/SIGHUP only set a flag; the supervisor then stops the running child,
-// keeps every frame it measured, marks the algorithm "interrupted", skips the rest and the
-// result files are completed as usual. SIGPIPE is ignored so that a vanished terminal or ssh
-// channel cannot kill the runner while it writes progress.
+// Stopping a long command early (Ctrl-C, `kill`, a dropped ssh session): SIGINT/SIGTERM/SIGHUP
+// only set a flag that the command polls. `slamperf run`'s supervisor then stops the running
+// child, keeps every frame it measured, marks the algorithm "interrupted", skips the rest and
+// completes the result files; `slamperf remote` stops the run on the board and pulls what was
+// measured. SIGPIPE is ignored so that a vanished terminal or ssh channel cannot kill the
+// command while it writes progress.
 #pragma once
 
 namespace slamperf::run {
@@ -17,6 +18,8 @@ class InterruptGuard {
 
 // The signal that asked the run to stop, or 0.
 int interrupt_signal();
+// How many stop signals arrived since the guard was installed (a second Ctrl-C insists).
+int interrupt_count();
 
 // In a forked algorithm child: default dispositions again, so the parent's stop (SIGTERM) and a
 // terminal's Ctrl-C end it at once.
