@@ -163,7 +163,7 @@ AlgorithmResult run_isolated(const AlgorithmSpec& spec, const dataset::Container
   const auto& end = collector.end();
   if (stop_signal != 0 && end.is_null()) {
     result.status = "interrupted";
-    result.error = std::string("stopped by SIG") + sigabbrev_np(stop_signal) + " " + stop_where +
+    result.error = "stopped by " + signal_name(stop_signal) + " " + stop_where +
                    " (the frames measured before are kept)";
     if (status->frame.load() >= 0) result.failure_frame = status->frame.load();
   } else if (timed_out) {

@@ -1,6 +1,7 @@
 #include "run/run_interrupt.h"
 
 #include <signal.h>
+#include <string.h>
 
 #include <atomic>
 
@@ -42,6 +43,11 @@ InterruptGuard::~InterruptGuard() {
 
 int interrupt_signal() { return g_signal.load(); }
 int interrupt_count() { return g_count.load(); }
+
+std::string signal_name(int sig) {
+  const char* abbrev = sigabbrev_np(sig);
+  return abbrev ? std::string("SIG") + abbrev : "signal " + std::to_string(sig);
+}
 
 void reset_interrupt_handlers_in_child() {
   struct sigaction sa{};

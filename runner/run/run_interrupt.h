@@ -6,6 +6,8 @@
 // command while it writes progress.
 #pragma once
 
+#include <string>
+
 namespace slamperf::run {
 
 class InterruptGuard {
@@ -20,6 +22,9 @@ class InterruptGuard {
 int interrupt_signal();
 // How many stop signals arrived since the guard was installed (a second Ctrl-C insists).
 int interrupt_count();
+
+// "SIGINT" for SIGINT.
+std::string signal_name(int sig);
 
 // In a forked algorithm child: default dispositions again, so the parent's stop (SIGTERM) and a
 // terminal's Ctrl-C end it at once.

@@ -1,7 +1,6 @@
 #include "run/run_session.h"
 
 #include <cstdio>
-#include <cstring>
 
 #include "common/build_info.h"
 #include "common/error.h"
@@ -174,8 +173,8 @@ int execute_run(const RunRequest& request, std::vector<std::unique_ptr<Measureme
   style.color = summary::supports_color(stderr);
   std::fputs(summary::render_table(summary, style).c_str(), stderr);
   if (stop_signal != 0) {
-    std::fprintf(stderr, "slamperf run: stopped by SIG%s; results of the frames measured are in %s\n",
-                 sigabbrev_np(stop_signal), request.output_dir.string().c_str());
+    std::fprintf(stderr, "slamperf run: stopped by %s; results of the frames measured are in %s\n",
+                 signal_name(stop_signal).c_str(), request.output_dir.string().c_str());
     return 128 + stop_signal;
   }
   return all_ok ? 0 : 3;
