@@ -42,14 +42,7 @@ suite=${SLAMPERF_CROSS_SUITE:-ci}
 case $suite in ci|full|core) ;; *) echo "run-cross-tests: SLAMPERF_CROSS_SUITE must be ci, full or core (got '$suite')" >&2; exit 2 ;; esac
 
 source scripts/core-tests.sh
-declare -a timings
-part() {  # part <name> <command...>: runs and times one part, stops on failure
-  local name=$1; shift
-  local t0=$SECONDS
-  echo "=== [$name] $*"
-  "$@"
-  timings+=("$name: $((SECONDS - t0)) s")
-}
+source scripts/timed-parts.sh
 # emulated_tests <preset> <build dir> <ctest args...>: ctest, then the skipped tests and why
 # (also when some failed).
 emulated_tests() {
@@ -92,5 +85,4 @@ for preset in "${presets[@]}"; do
   esac
 done
 
-echo "=== cross: time per part"
-printf '  %s\n' "${timings[@]}"
+print_timings "cross: time per part"

@@ -14,38 +14,30 @@ JOBS=${JOBS:-$(nproc)}
 
 scripts/install-deps.sh
 
-declare -a timings
-stage() {  # stage <name> <command...>: runs and times one part, stops on failure
-  local name=$1; shift
-  local t0=$SECONDS
-  echo "=== [$name] $*"
-  "$@"
-  timings+=("$name: $((SECONDS - t0)) s")
-}
+source scripts/timed-parts.sh
 want() { [[ " ${stages[*]} " == *" $1 "* ]]; }
 
 if want host; then
-  stage host-configure cmake --preset host
-  stage host-build cmake --build --preset host -j "$JOBS"
-  stage host-test ctest --preset host -j "$JOBS"
+  part host-configure cmake --preset host
+  part host-build cmake --build --preset host -j "$JOBS"
+  part host-test ctest --preset host -j "$JOBS"
 fi
 source scripts/core-tests.sh
 if want asan; then
-  stage asan-configure cmake --preset asan
+  part asan-configure cmake --preset asan
   if [ "${SLAMPERF_FULL_STAGES:-0}" = 1 ]; then
-    stage asan-build cmake --build --preset asan -j "$JOBS"
-    stage asan-test ctest --preset asan -j "$JOBS"
+    part asan-build cmake --build --preset asan -j "$JOBS"
+    part asan-test ctest --preset asan -j "$JOBS"
   else
-    stage asan-build cmake --build --preset asan -j "$JOBS" --target "${CORE_TESTS[@]}"
-    stage asan-test ctest --preset asan -j "$JOBS" -R "$(core_tests_regex)"
+    part asan-build cmake --build --preset asan -j "$JOBS" --target "${CORE_TESTS[@]}"
+    part asan-test ctest --preset asan -j "$JOBS" -R "$(core_tests_regex)"
   fi
 fi
 if want fuzz && [ -x scripts/run-fuzzers.sh ]; then
-  stage fuzz scripts/run-fuzzers.sh
+  part fuzz scripts/run-fuzzers.sh
 fi
 if want cross && [ -x scripts/run-cross-tests.sh ]; then
-  stage cross scripts/run-cross-tests.sh
+  part cross scripts/run-cross-tests.sh
 fi
 
-echo "=== time per part"
-printf '  %s\n' "${timings[@]}"
+print_timings "time per part"
