@@ -1,5 +1,6 @@
 #include "cpu_backend.h"
 
+#include "tsdf_integration.h"
 #include "tsdf_sampling.h"
 
 #include <omp.h>
@@ -20,18 +21,12 @@ constexpr Float3 kInvalidNormal3{kInvalidNormal, 0, 0};
 // thread the OS has descheduled then does not hold up the whole loop.
 constexpr int kMinParallelPixels = 16384;
 constexpr int kTrackChunkRows = 8;  // ICP rows per parallel work item
+constexpr int kMaxResolution = 512;  // voxels per volume axis (kfusion_config.cpp)
+constexpr int kPrefetchLines = 4;    // integration: lines of voxels requested ahead
 }
 
-// x86-64: the row kernel is also compiled for AVX2 (8 lanes; no FMA, so the results are
-// bit-identical to the baseline SSE2 clone) and picked at load time by the CPU.
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__SANITIZE_ADDRESS__)
-#define KFUSION_ROW_CLONES __attribute__((target_clones("avx2", "default")))
-#else
-#define KFUSION_ROW_CLONES
-#endif
-
-
 CpuBackend::CpuBackend(const BackendSetup& setup) : setup_(setup) {
+  set_integration_isa(best_integration_isa());
   size_[0] = setup.compute;
   for (int l = 1; l < kPyramidLevels; ++l) size_[l] = size_[l - 1].half();
   raw_metres_.resize(size_[0].pixels());
@@ -53,7 +48,16 @@ CpuBackend::CpuBackend(const BackendSetup& setup) : setup_(setup) {
 }
 
 std::string CpuBackend::describe() const {
-  return "C++/OpenMP, " + std::to_string(omp_get_max_threads()) + " threads";
+  return "C++/OpenMP, " + std::to_string(omp_get_max_threads()) + " threads, " +
+         integration_isa_name(integration_isa_) + " integration";
+}
+
+bool CpuBackend::set_integration_isa(IntegrationIsa isa) {
+  const RowKernel kernel = row_kernel(isa);
+  if (!kernel) return false;
+  integration_isa_ = isa;
+  row_kernel_ = kernel;
+  return true;
 }
 
 void CpuBackend::preprocess(const uint16_t* raw, size_t stride, float metres_per_unit) {
@@ -237,75 +241,6 @@ void CpuBackend::track(int level, const Mat4f& pose, const Mat4f& view, Reductio
     for (int i = 0; i < Reduction::kSize; ++i) out.sums[i] += partial[c * Reduction::kSize + i];
 }
 
-namespace {
-
-// What integrate_row needs besides the row itself.
-struct RowParams {
-  float fx, fy, cx, cy;  // level-0 intrinsics
-  float width, height;   // image size as float (bounds)
-  int stride;            // image width in pixels
-  const float* depth;
-  float mu, inv_mu;
-};
-
-
-static_assert(std::endian::native == std::endian::little && sizeof(Voxel) == 4,
-              "integrate_row reads a voxel as one 32-bit word: tsdf in the low half");
-
-// TSDF update of voxels [first, last] of one line of voxels along x, whose centres are
-// a + x * b in camera coordinates. Branch-free (every condition is a mask, voxels that are not
-// updated are written back unchanged) and on 32-bit lanes only (a voxel is handled as one
-// word), so the loop vectorises 4 (SSE2) or 8 (AVX2) voxels wide. Returns the number of
-// voxels updated.
-KFUSION_ROW_CLONES
-uint32_t integrate_row(Voxel* __restrict row, int first, int last, Float3 a, Float3 b, const RowParams& P) {
-  uint32_t updated = 0;
-  const float fx = P.fx, fy = P.fy, cx = P.cx, cy = P.cy, W = P.width, H = P.height, mu = P.mu,
-              inv_mu = P.inv_mu;
-  const int stride = P.stride;
-  const float* __restrict depth = P.depth;
-#pragma omp simd reduction(+ : updated)
-  for (int x = first; x <= last; ++x) {
-    const float t = static_cast<float>(x);
-    const float px = a.x + b.x * t, py = a.y + b.y * t, pz = a.z + b.z * t;
-    const float iz = 1.0f / pz;
-    const float fu = fx * px * iz + cx + 0.5f;
-    const float fv = fy * py * iz + cy + 0.5f;
-    // Written so that NaN coordinates fail the check; `&`, not `&&`: every condition is
-    // evaluated (no branches), which is what lets the loop vectorise.
-    const bool inside = (pz >= 1e-4f) & (fu >= 0) & (fu < W) & (fv >= 0) & (fv < H);
-    // The pixel read is clamped into the image (NaN to 0) and so always valid; `inside`
-    // decides whether it counts. Inside the image it is the pixel (int)fu, (int)fv.
-    const float cu = fu > 0.0f ? (fu < W - 1 ? fu : W - 1) : 0.0f;
-    const float cv = fv > 0.0f ? (fv < H - 1 ? fv : H - 1) : 0.0f;
-    const float d = depth[static_cast<int>(cv) * stride + static_cast<int>(cu)];
-    const float ux = px * iz, uy = py * iz;
-    const float diff = (d - pz) * std::sqrt(1 + ux * ux + uy * uy);
-    const bool update = inside & (d > 0) & (diff > -mu);
-    // std::min / std::clamp spelt out on values (they return references, which the
-    // vectoriser cannot follow); same comparisons, same results.
-    const float scaled = diff * inv_mu;
-    const float sdf = scaled < 1.0f ? scaled : 1.0f;
-    uint32_t bits;
-    std::memcpy(&bits, row + x, sizeof bits);
-    const int32_t old_tsdf = static_cast<int32_t>(bits << 16) >> 16;  // sign-extended low half
-    const int32_t old_weight = static_cast<int32_t>(bits) >> 16;
-    const float w = static_cast<float>(old_weight);
-    const float mean = (w * (static_cast<float>(old_tsdf) * (1.0f / kTsdfScale)) + sdf) / (w + 1);
-    const float tsdf = mean < -1.0f ? -1.0f : (1.0f < mean ? 1.0f : mean);
-    const int32_t new_tsdf = static_cast<int32_t>(tsdf * kTsdfScale);
-    const int32_t next_weight = old_weight + 1;
-    const int32_t new_weight = kMaxWeight < next_weight ? kMaxWeight : next_weight;
-    const uint32_t new_bits = (static_cast<uint32_t>(new_tsdf) & 0xffffu) | (static_cast<uint32_t>(new_weight) << 16);
-    const uint32_t out = update ? new_bits : bits;
-    std::memcpy(row + x, &out, sizeof out);
-    updated += update ? 1u : 0u;
-  }
-  return updated;
-}
-
-}  // namespace
-
 void CpuBackend::integrate(const Mat4f& pose) {
   const Mat4f inv = rigid_inverse(pose);  // volume to camera
   const VolumeShape& vol = setup_.volume;
@@ -320,32 +255,53 @@ void CpuBackend::integrate(const Mat4f& pose) {
   uint8_t* occupied = block_occupied_.data();
   const BlockGrid grid(vol);
   // One step along x in camera coordinates; rows of voxels are clipped to the frustum
-  // analytically so voxels that cannot project into the image are never touched.
+  // analytically so voxels that cannot project into the image are never touched, and only the
+  // lines of a slice that cross the frustum's bounding pyramid are clipped at all (a quarter
+  // of them, typically).
   const Float3 step_x = rotate(inv, Float3{vx, 0, 0});
+  const FrustumPyramid frustum(pose, k, size, zfar);
   uint64_t updated = 0, visited = 0;
 #pragma omp parallel for schedule(dynamic, 2) reduction(+ : updated, visited)
   for (int z = 0; z < Z; ++z) {
-    for (int y = 0; y < Y; ++y) {
-      const Float3 a = transform(inv, Float3{0.5f * vx, (static_cast<float>(y) + 0.5f) * vy,
-                                             (static_cast<float>(z) + 0.5f) * vz});
-      int first = 0, last = -1;
-      if (!frustum_range(a, step_x, k, size, zfar, X, first, last)) continue;
-      Voxel* row = data + static_cast<size_t>(X) * (static_cast<size_t>(y) + static_cast<size_t>(Y) * static_cast<size_t>(z));
-      updated += integrate_row(row, first, last, a, step_x, params);
-      visited += static_cast<uint64_t>(last - first + 1);
-      // Occupancy of the blocks this line crosses: set where a voxel of the range is not
-      // empty (bytes only ever set to 1, so concurrent threads writing the same block agree).
-      for (int b = first >> kBlockShift; b <= last >> kBlockShift; ++b) {
-        const int x0 = std::max(first, b << kBlockShift), x1 = std::min(last, (b << kBlockShift) + kBlockSize - 1);
-        bool any = false;
-        for (int x = x0; x <= x1; ++x) any |= row[x].tsdf != static_cast<int16_t>(kTsdfScale);
-        if (any) {
-          std::atomic_ref<uint8_t> o(occupied[grid.index(b << kBlockShift, y, z)]);
-          if (!o.load(std::memory_order_relaxed)) {
-            o.store(1, std::memory_order_relaxed);
-            std::atomic_ref<uint8_t>(occupied[grid.super_index(b << kBlockShift, y, z)])
-                .store(1, std::memory_order_relaxed);
-          }
+    float ylo, yhi;
+    if (!frustum.y_range_at((static_cast<float>(z) + 0.5f) * vz, ylo, yhi)) continue;
+    // Two lines of margin for rounding; frustum_range and the per-voxel tests still decide.
+    const int y0 = std::max(0, static_cast<int>(std::floor(ylo / vy - 0.5f)) - 2);
+    const int y1 = std::min(Y - 1, static_cast<int>(std::ceil(yhi / vy - 0.5f)) + 2);
+    if (y0 > y1) continue;
+    // The slice's line ranges first, so the voxels of the line kPrefetchLines ahead can be
+    // requested while this one is computed: each range (about 150 voxels at 256^3) is a volume
+    // row (1 KiB) from the next, a stride the hardware prefetchers do not pick up in time, and
+    // the kernel otherwise starts every line on a cache miss.
+    int first[kMaxResolution], last[kMaxResolution];
+    Float3 start[kMaxResolution];
+    for (int y = y0; y <= y1; ++y) {
+      start[y] = transform(inv, Float3{0.5f * vx, (static_cast<float>(y) + 0.5f) * vy, (static_cast<float>(z) + 0.5f) * vz});
+      if (!frustum_range(start[y], step_x, k, size, zfar, X, first[y], last[y])) {
+        first[y] = 0;
+        last[y] = -1;
+      }
+    }
+    Voxel* slice = data + static_cast<size_t>(X) * static_cast<size_t>(Y) * static_cast<size_t>(z);
+    for (int y = y0; y <= y1; ++y) {
+      if (const int ahead = y + kPrefetchLines; ahead <= y1) {
+        const char* line = reinterpret_cast<const char*>(slice + static_cast<size_t>(X) * static_cast<size_t>(ahead));
+        for (int x = first[ahead] & ~15; x <= last[ahead]; x += 16)  // 16 voxels = one 64-byte cache line
+          __builtin_prefetch(line + static_cast<size_t>(x) * sizeof(Voxel), 1);
+      }
+      if (first[y] > last[y]) continue;
+      Voxel* row = slice + static_cast<size_t>(X) * static_cast<size_t>(y);
+      const RowResult r = row_kernel_(row, first[y], last[y], start[y], step_x, params);
+      updated += r.updated;
+      visited += static_cast<uint64_t>(last[y] - first[y] + 1);
+      // Occupancy of the blocks where this line now holds a non-empty voxel (bytes only ever
+      // set to 1, so concurrent threads writing the same block agree).
+      for (uint64_t bits = r.nonempty_blocks; bits; bits &= bits - 1) {
+        const int bx = std::countr_zero(bits) << kBlockShift;
+        std::atomic_ref<uint8_t> o(occupied[grid.index(bx, y, z)]);
+        if (!o.load(std::memory_order_relaxed)) {
+          o.store(1, std::memory_order_relaxed);
+          std::atomic_ref<uint8_t>(occupied[grid.super_index(bx, y, z)]).store(1, std::memory_order_relaxed);
         }
       }
     }

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "backend.h"
+#include "tsdf_integration.h"
 #include "vec3.h"
 
 #include <vector>
@@ -24,6 +25,10 @@ class CpuBackend final : public Backend {
   // Voxels the last integrate() read and wrote back (the frustum-clipped line ranges; those not
   // updated are written back unchanged).
   uint64_t last_visited_voxels() const { return visited_voxels_; }
+  // The integration kernel (default: the fastest this CPU runs; the benchmark compares them).
+  // False, and nothing changed, where this build or CPU cannot run `isa`.
+  bool set_integration_isa(IntegrationIsa isa);
+  IntegrationIsa integration_isa() const { return integration_isa_; }
 
   void read_volume(Voxel* out) override;
   void write_volume(const Voxel* in) override;
@@ -45,6 +50,8 @@ class CpuBackend final : public Backend {
   float max_depth_ = 0;
   uint64_t integrated_voxels_ = 0;
   uint64_t visited_voxels_ = 0;
+  IntegrationIsa integration_isa_ = IntegrationIsa::portable;
+  RowKernel row_kernel_ = nullptr;
 };
 
 }  // namespace slamperf::kfusion

@@ -1,0 +1,114 @@
+#include "tsdf_integration.h"
+
+#include "tsdf_blocks.h"
+
+#include <bit>
+#include <cmath>
+#include <cstring>
+
+namespace slamperf::kfusion {
+
+// x86-64: the portable loop is also compiled for AVX2 (8 lanes; no FMA, so the results are
+// bit-identical to the baseline SSE2 clone) and picked at load time by the CPU.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__SANITIZE_ADDRESS__)
+#define KFUSION_ROW_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define KFUSION_ROW_CLONES
+#endif
+
+#if defined(__x86_64__)
+RowResult integrate_row_avx512(Voxel* row, int first, int last, Float3 a, Float3 b, const RowParams& p);
+#endif
+
+static_assert(std::endian::native == std::endian::little && sizeof(Voxel) == 4,
+              "the row kernels read a voxel as one 32-bit word: tsdf in the low half");
+
+namespace {
+
+// Branch-free (every condition is a mask, voxels that are not updated are written back
+// unchanged) and on 32-bit lanes only (a voxel is handled as one word), so the loop vectorises.
+KFUSION_ROW_CLONES
+uint32_t update_row(Voxel* __restrict row, int first, int last, Float3 a, Float3 b, const RowParams& P) {
+  uint32_t updated = 0;
+  const float fx = P.fx, fy = P.fy, cx = P.cx, cy = P.cy, W = P.width, H = P.height, mu = P.mu,
+              inv_mu = P.inv_mu;
+  const int stride = P.stride;
+  const float* __restrict depth = P.depth;
+#pragma omp simd reduction(+ : updated)
+  for (int x = first; x <= last; ++x) {
+    const float t = static_cast<float>(x);
+    const float px = a.x + b.x * t, py = a.y + b.y * t, pz = a.z + b.z * t;
+    const float iz = 1.0f / pz;
+    const float fu = fx * px * iz + cx + 0.5f;
+    const float fv = fy * py * iz + cy + 0.5f;
+    // Written so that NaN coordinates fail the check; `&`, not `&&`: every condition is
+    // evaluated (no branches), which is what lets the loop vectorise.
+    const bool inside = (pz >= 1e-4f) & (fu >= 0) & (fu < W) & (fv >= 0) & (fv < H);
+    // The pixel read is clamped into the image (NaN to 0) and so always valid; `inside`
+    // decides whether it counts. Inside the image it is the pixel (int)fu, (int)fv.
+    const float cu = fu > 0.0f ? (fu < W - 1 ? fu : W - 1) : 0.0f;
+    const float cv = fv > 0.0f ? (fv < H - 1 ? fv : H - 1) : 0.0f;
+    const float d = depth[static_cast<int>(cv) * stride + static_cast<int>(cu)];
+    const float ux = px * iz, uy = py * iz;
+    const float diff = (d - pz) * std::sqrt(1 + ux * ux + uy * uy);
+    const bool update = inside & (d > 0) & (diff > -mu);
+    // std::min / std::clamp spelt out on values (they return references, which the
+    // vectoriser cannot follow); same comparisons, same results.
+    const float scaled = diff * inv_mu;
+    const float sdf = scaled < 1.0f ? scaled : 1.0f;
+    uint32_t bits;
+    std::memcpy(&bits, row + x, sizeof bits);
+    const int32_t old_tsdf = static_cast<int32_t>(bits << 16) >> 16;  // sign-extended low half
+    const int32_t old_weight = static_cast<int32_t>(bits) >> 16;
+    const float w = static_cast<float>(old_weight);
+    const float mean = (w * (static_cast<float>(old_tsdf) * (1.0f / kTsdfScale)) + sdf) / (w + 1);
+    const float tsdf = mean < -1.0f ? -1.0f : (1.0f < mean ? 1.0f : mean);
+    const int32_t new_tsdf = static_cast<int32_t>(tsdf * kTsdfScale);
+    const int32_t next_weight = old_weight + 1;
+    const int32_t new_weight = kMaxWeight < next_weight ? kMaxWeight : next_weight;
+    const uint32_t new_bits = (static_cast<uint32_t>(new_tsdf) & 0xffffu) | (static_cast<uint32_t>(new_weight) << 16);
+    const uint32_t out = update ? new_bits : bits;
+    std::memcpy(row + x, &out, sizeof out);
+    updated += update ? 1u : 0u;
+  }
+  return updated;
+}
+
+RowResult integrate_row_portable(Voxel* row, int first, int last, Float3 a, Float3 b, const RowParams& p) {
+  RowResult r;
+  r.updated = update_row(row, first, last, a, b, p);
+  const int16_t empty = static_cast<int16_t>(kTsdfScale);
+  for (int blk = first >> kBlockShift; blk <= last >> kBlockShift; ++blk) {
+    const int x0 = blk << kBlockShift > first ? blk << kBlockShift : first;
+    const int x1 = (blk << kBlockShift) + kBlockSize - 1 < last ? (blk << kBlockShift) + kBlockSize - 1 : last;
+    bool any = false;
+    for (int x = x0; x <= x1; ++x) any |= row[x].tsdf != empty;
+    if (any) r.nonempty_blocks |= uint64_t{1} << blk;
+  }
+  return r;
+}
+
+}  // namespace
+
+RowKernel row_kernel(IntegrationIsa isa) {
+  switch (isa) {
+    case IntegrationIsa::portable:
+      return integrate_row_portable;
+    case IntegrationIsa::avx512:
+#if defined(__x86_64__)
+      if (__builtin_cpu_supports("avx512f")) return integrate_row_avx512;
+#endif
+      return nullptr;
+  }
+  return nullptr;
+}
+
+IntegrationIsa best_integration_isa() {
+  return row_kernel(IntegrationIsa::avx512) ? IntegrationIsa::avx512 : IntegrationIsa::portable;
+}
+
+const char* integration_isa_name(IntegrationIsa isa) {
+  return isa == IntegrationIsa::avx512 ? "avx512" : "portable";
+}
+
+}  // namespace slamperf::kfusion
