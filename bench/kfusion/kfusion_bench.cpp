@@ -2,9 +2,10 @@
 // baseline on the same generated sequence in one run, plus TSDF integration bandwidth against
 // a memcpy measured in the same run. Prints fps, per-stage ms, ATE and the ratios.
 //
-//   kfusion_bench [--frames N] [--noise] [--threads-note]
+//   kfusion_bench [--frames N] [--noise-free] [--only PLUGIN]
 #include "cpu_backend.h"
 #include "pose_math.h"
+#include "scene_backend_setup.h"
 #include "sequence_run.h"
 
 #include <algorithm>
@@ -56,23 +57,19 @@ double memcpy_bandwidth() {
 }
 
 struct IntegrationBandwidth {
-  double touched_bytes_per_s = 0;  // voxels updated (read and written with a new value)
-  double visited_bytes_per_s = 0;  // voxels read and written back (frustum-clipped line ranges)
+  double touched_bytes_per_s = 0;  // voxels updated (each read and written with a new value)
+  double moved_bytes_per_s = 0;    // voxel bytes the kernel reads and writes (see below)
   double dense_bytes_per_s = 0;    // whole volume per integration (what a dense sweep moves)
   double ms_per_integration = 0;
 };
 
-// The CPU integration kernel on its own, along the ground-truth poses.
+// The CPU integration kernel on its own, along the ground-truth poses, with the row kernel
+// `isa`. Both kernels read every voxel of the frustum-clipped line ranges; the portable one
+// writes them all back (branch-free), the AVX-512 one writes the updated ones only.
 IntegrationBandwidth integration_bandwidth(const test::SyntheticSequence& seq, const kfusion::VolumeShape& vol,
-                                           const Eigen::Vector3d& start) {
-  kfusion::BackendSetup setup;
-  setup.input = {seq.camera.width, seq.camera.height};
-  setup.compute = setup.input;
-  setup.k[0] = {static_cast<float>(seq.camera.fx), static_cast<float>(seq.camera.fy),
-                static_cast<float>(seq.camera.cx), static_cast<float>(seq.camera.cy)};
-  for (int l = 1; l < kfusion::kPyramidLevels; ++l) setup.k[l] = setup.k[l - 1].half();
-  setup.volume = vol;
-  kfusion::CpuBackend cpu(setup);
+                                           const Eigen::Vector3d& start, kfusion::IntegrationIsa isa) {
+  kfusion::CpuBackend cpu(test::backend_setup_for(seq.camera, vol));
+  cpu.set_integration_isa(isa);
   Eigen::Matrix4d T_volume_world = Eigen::Matrix4d::Identity();
   T_volume_world.topRightCorner<3, 1>() = start;
   double seconds = 0;
@@ -88,12 +85,22 @@ IntegrationBandwidth integration_bandwidth(const test::SyntheticSequence& seq, c
     visited += cpu.last_visited_voxels();
     ++count;
   }
+  const double voxel = sizeof(kfusion::Voxel);
+  const double written = static_cast<double>(isa == kfusion::IntegrationIsa::portable ? visited : voxels);
   IntegrationBandwidth b;
-  b.touched_bytes_per_s = static_cast<double>(voxels) * 2 * sizeof(kfusion::Voxel) / seconds;
-  b.visited_bytes_per_s = static_cast<double>(visited) * 2 * sizeof(kfusion::Voxel) / seconds;
-  b.dense_bytes_per_s = static_cast<double>(count) * static_cast<double>(vol.voxels()) * 2 * sizeof(kfusion::Voxel) / seconds;
+  b.touched_bytes_per_s = static_cast<double>(voxels) * 2 * voxel / seconds;
+  b.moved_bytes_per_s = (static_cast<double>(visited) + written) * voxel / seconds;
+  b.dense_bytes_per_s = static_cast<double>(count) * static_cast<double>(vol.voxels()) * 2 * voxel / seconds;
   b.ms_per_integration = seconds * 1e3 / static_cast<double>(count);
   return b;
+}
+
+void print(const char* isa, const IntegrationBandwidth& ib, double memcpy_bw) {
+  std::printf("  integration (%s kernel) %.2f ms: updated voxels %.2f GB/s = %.0f%% of memcpy, voxel bytes read+written "
+              "%.2f GB/s = %.0f%%, dense-volume equivalent %.2f GB/s = %.0f%%\n",
+              isa, ib.ms_per_integration, ib.touched_bytes_per_s / 1e9, 100 * ib.touched_bytes_per_s / memcpy_bw,
+              ib.moved_bytes_per_s / 1e9, 100 * ib.moved_bytes_per_s / memcpy_bw, ib.dense_bytes_per_s / 1e9,
+              100 * ib.dense_bytes_per_s / memcpy_bw);
 }
 
 struct Result {
@@ -222,14 +229,19 @@ int main(int argc, char** argv) {
   for (const Result& r : results)
     if (r.ran) print(r);
 
-  const double memcpy_bw = memcpy_bandwidth();
+  // memcpy before and after the integration runs, the better of the two: the VM's memory
+  // bandwidth drifts with its neighbours, and the higher reference gives the lower ratio.
   const kfusion::VolumeShape vol{{256, 256, 256}, {4.8f, 4.8f, 4.8f}};
-  const IntegrationBandwidth ib = integration_bandwidth(seq, vol, {2.4, 2.4, 1.2});
-  std::printf("memcpy %.2f GB/s (read+write); integration %.2f ms: updated voxels %.2f GB/s = %.0f%% of memcpy, "
-              "voxels read+written (clipped line ranges) %.2f GB/s = %.0f%%, dense-volume equivalent %.2f GB/s = %.0f%%\n",
-              memcpy_bw / 1e9, ib.ms_per_integration, ib.touched_bytes_per_s / 1e9,
-              100 * ib.touched_bytes_per_s / memcpy_bw, ib.visited_bytes_per_s / 1e9, 100 * ib.visited_bytes_per_s / memcpy_bw,
-              ib.dense_bytes_per_s / 1e9, 100 * ib.dense_bytes_per_s / memcpy_bw);
+  const Eigen::Vector3d start{2.4, 2.4, 1.2};
+  double memcpy_bw = memcpy_bandwidth();
+  const IntegrationBandwidth portable = integration_bandwidth(seq, vol, start, kfusion::IntegrationIsa::portable);
+  const kfusion::IntegrationIsa best_isa = kfusion::best_integration_isa();
+  const IntegrationBandwidth ib =
+      best_isa == kfusion::IntegrationIsa::portable ? portable : integration_bandwidth(seq, vol, start, best_isa);
+  memcpy_bw = std::max(memcpy_bw, memcpy_bandwidth());
+  std::printf("memcpy %.2f GB/s (read+write, one thread, best of 16 x 64 MiB)\n", memcpy_bw / 1e9);
+  print("portable", portable, memcpy_bw);
+  if (best_isa != kfusion::IntegrationIsa::portable) print(kfusion::integration_isa_name(best_isa), ib, memcpy_bw);
 
   auto find = [&](const std::string& n) -> const Result* {
     for (const Result& r : results)
@@ -244,8 +256,11 @@ int main(int argc, char** argv) {
   if (cpp && ocl) std::printf("  kfusion-opencl / kfusion-cpp fps        %.2f  (goal >= 0.67)\n", ocl->fps / cpp->fps);
   if (cpp) std::printf("  kfusion-cpp / SLAMBench OpenMP 13.5 fps %.2f  (goal >= 2)\n", cpp->fps / 13.5);
   if (ocl) std::printf("  kfusion-opencl / SLAMBench OpenCL 9.6   %.2f  (goal >= 2)\n", ocl->fps / 9.6);
-  std::printf("  integration / memcpy bandwidth          %.2f  (goal >= 0.30; updated voxels; read+written %.2f, "
+  if (best_isa != kfusion::IntegrationIsa::portable)
+    std::printf("  integration speed, %-6s / portable    %.2f\n", kfusion::integration_isa_name(best_isa),
+                portable.ms_per_integration / ib.ms_per_integration);
+  std::printf("  integration / memcpy bandwidth          %.2f  (goal >= 0.30; updated voxels; bytes read+written %.2f, "
               "dense-equivalent %.2f)\n",
-              ib.touched_bytes_per_s / memcpy_bw, ib.visited_bytes_per_s / memcpy_bw, ib.dense_bytes_per_s / memcpy_bw);
+              ib.touched_bytes_per_s / memcpy_bw, ib.moved_bytes_per_s / memcpy_bw, ib.dense_bytes_per_s / memcpy_bw);
   return 0;
 }

@@ -4,6 +4,7 @@
 // then whole volumes and raycasts of a real frame with either kernel.
 #include "cpu_backend.h"
 #include "pose_math.h"
+#include "scene_backend_setup.h"
 #include "synthetic_scene.h"
 #include "tsdf_blocks.h"
 #include "tsdf_integration.h"
@@ -130,26 +131,27 @@ TEST(TsdfRowKernel, Avx512IsBitIdenticalToPortable) {
     // Every start offset within a block and every tail length occur.
     const int first = in.integer(0, kLine - 1), last = in.integer(first, std::min(kLine - 1, first + in.integer(0, 70)));
     std::vector<Voxel> expected = in.voxels(), got = expected;
+    const std::vector<Voxel> before = expected;
     const RowResult want = portable(expected.data(), first, last, a, b, in.params);
     const RowResult r = fast(got.data(), first, last, a, b, in.params);
     ASSERT_TRUE(same_voxels(expected, got)) << "line " << i << " [" << first << ", " << last << "]";
     ASSERT_EQ(r.updated, want.updated) << "line " << i;
-    ASSERT_EQ(r.nonempty_blocks, want.nonempty_blocks) << "line " << i;
+    // The blocks reported: at least those given a new non-empty value, at most those holding
+    // a non-empty voxel (which the portable kernel reports).
+    uint64_t changed = 0;
+    for (int x = first; x <= last; ++x)
+      if ((got[x].tsdf != before[x].tsdf || got[x].weight != before[x].weight) &&
+          got[x].tsdf != static_cast<int16_t>(kfusion::kTsdfScale))
+        changed |= uint64_t{1} << (x >> 3);
+    ASSERT_EQ(r.nonempty_blocks & changed, changed) << "line " << i;
+    ASSERT_EQ(r.nonempty_blocks & ~want.nonempty_blocks, 0u) << "line " << i;
     updated += r.updated;
   }
   EXPECT_GT(updated, 10000u);
 }
 
 kfusion::BackendSetup room_setup(const SyntheticSequence& seq) {
-  kfusion::BackendSetup setup;
-  setup.input = {seq.camera.width, seq.camera.height};
-  setup.compute = setup.input;
-  setup.k[0] = {static_cast<float>(seq.camera.fx), static_cast<float>(seq.camera.fy),
-                static_cast<float>(seq.camera.cx), static_cast<float>(seq.camera.cy)};
-  for (int l = 1; l < kfusion::kPyramidLevels; ++l) setup.k[l] = setup.k[l - 1].half();
-  setup.volume = {{128, 128, 128}, {8, 8, 8}};
-  setup.mu = 0.1f;
-  return setup;
+  return backend_setup_for(seq.camera, {{128, 128, 128}, {8, 8, 8}});
 }
 
 // The back-end's integration (frustum bounding per slice, clipping per line, prefetching,

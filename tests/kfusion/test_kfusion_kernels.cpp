@@ -4,6 +4,7 @@
 #include "cpu_backend.h"
 #include "opencl_backend.h"
 #include "pose_math.h"
+#include "scene_backend_setup.h"
 #include "synthetic_scene.h"
 
 #include <gtest/gtest.h>
@@ -27,15 +28,7 @@ class KernelAgreement : public ::testing::Test {
     opt.sweep_fraction = 1.0 / 299;  // two consecutive frames of the 300-frame sweep
     opt.kinect_noise = true;  // exercise the bilateral filter's range term
     seq_ = make_room_sequence(opt);
-    const SceneCamera& c = seq_.camera;
-    setup_.input = {c.width, c.height};
-    setup_.ratio = 1;
-    setup_.compute = setup_.input;
-    setup_.k[0] = {static_cast<float>(c.fx), static_cast<float>(c.fy), static_cast<float>(c.cx),
-                   static_cast<float>(c.cy)};
-    for (int l = 1; l < kfusion::kPyramidLevels; ++l) setup_.k[l] = setup_.k[l - 1].half();
-    setup_.volume = {{128, 128, 128}, {8, 8, 8}};
-    setup_.mu = 0.1f;
+    setup_ = backend_setup_for(seq_.camera, {{128, 128, 128}, {8, 8, 8}});
     cpu_ = std::make_unique<kfusion::CpuBackend>(setup_);
     try {
       gpu_ = std::make_unique<kfusion::OpenclBackend>(setup_, kfusion::cl::DeviceChoice{}, [](int64_t) {});

@@ -260,12 +260,13 @@ void CpuBackend::integrate(const Mat4f& pose) {
   // of them, typically).
   const Float3 step_x = rotate(inv, Float3{vx, 0, 0});
   const FrustumPyramid frustum(pose, k, size, zfar);
+  const LineClipper clipper(step_x, k, size, zfar);
   uint64_t updated = 0, visited = 0;
 #pragma omp parallel for schedule(dynamic, 2) reduction(+ : updated, visited)
   for (int z = 0; z < Z; ++z) {
     float ylo, yhi;
     if (!frustum.y_range_at((static_cast<float>(z) + 0.5f) * vz, ylo, yhi)) continue;
-    // Two lines of margin for rounding; frustum_range and the per-voxel tests still decide.
+    // Two lines of margin for rounding; the line clipping and the per-voxel tests still decide.
     const int y0 = std::max(0, static_cast<int>(std::floor(ylo / vy - 0.5f)) - 2);
     const int y1 = std::min(Y - 1, static_cast<int>(std::ceil(yhi / vy - 0.5f)) + 2);
     if (y0 > y1) continue;
@@ -277,7 +278,7 @@ void CpuBackend::integrate(const Mat4f& pose) {
     Float3 start[kMaxResolution];
     for (int y = y0; y <= y1; ++y) {
       start[y] = transform(inv, Float3{0.5f * vx, (static_cast<float>(y) + 0.5f) * vy, (static_cast<float>(z) + 0.5f) * vz});
-      if (!frustum_range(start[y], step_x, k, size, zfar, X, first[y], last[y])) {
+      if (!clipper.range(start[y], X, first[y], last[y])) {
         first[y] = 0;
         last[y] = -1;
       }

@@ -21,9 +21,12 @@ struct RowParams {
 };
 
 struct RowResult {
-  uint32_t updated = 0;          // voxels given a new value
-  uint64_t nonempty_blocks = 0;  // bit b: the 8-voxel block b of the line (x >> 3) holds, in
-                                 // [first, last], a voxel that is not empty after the update
+  uint32_t updated = 0;  // voxels given a new value
+  // Bit b: the 8-voxel block b of the line (x >> 3) must be marked occupied (tsdf_blocks.h).
+  // At least the blocks this call wrote a non-empty value into, at most those holding a
+  // non-empty voxel in [first, last] afterwards (the portable kernel reports all of these,
+  // the AVX-512 one the first set: a block with an older non-empty voxel is marked already).
+  uint64_t nonempty_blocks = 0;
 };
 
 // TSDF update of voxels [first, last] of one line of at most 512 voxels along x, whose

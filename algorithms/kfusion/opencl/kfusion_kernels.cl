@@ -186,7 +186,7 @@ __kernel void track_reduce(__global float* partial, const uint2 size, __global c
   for (int i = 0; i < REDUCTION_SIZE; ++i) partial[gid * REDUCTION_SIZE + i] = s[i];
 }
 
-// Narrows [lo, hi] to the t where c0 + c1 t >= 0 (see frustum_range in tsdf_sampling.h).
+// Narrows [lo, hi] to the t where c0 + c1 t >= 0 (the CPU's LineClipper in tsdf_sampling.h, which divides once per integration).
 inline void clip_linear(const float c0, const float c1, float* lo, float* hi) {
   if (c1 > 0) *lo = fmax(*lo, -c0 / c1);
   else if (c1 < 0) *hi = fmin(*hi, -c0 / c1);
