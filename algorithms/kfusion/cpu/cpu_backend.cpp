@@ -1,5 +1,6 @@
 #include "cpu_backend.h"
 
+#include "frustum_pyramid.h"
 #include "tsdf_integration.h"
 #include "tsdf_sampling.h"
 

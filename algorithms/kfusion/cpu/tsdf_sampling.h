@@ -167,39 +167,6 @@ class LineClipper {
   float neg_inv_[kPlanes];
 };
 
-// The view frustum (depth up to zfar) as a pyramid in volume coordinates: the camera centre
-// and the four image corners at depth zfar. Every voxel integration can update lies inside it.
-struct FrustumPyramid {
-  Float3 apex, corner[4];
-  FrustumPyramid(const Mat4f& camera_to_volume, const Intrinsics& k, ImageSize size, float zfar) {
-    apex = translation(camera_to_volume);
-    // The pixel bounds of the per-voxel test: fu = fx x/z + cx + 0.5 in [0, W).
-    const float u0 = (-k.cx - 0.5f) / k.fx, u1 = (static_cast<float>(size.width) - k.cx - 0.5f) / k.fx;
-    const float v0 = (-k.cy - 0.5f) / k.fy, v1 = (static_cast<float>(size.height) - k.cy - 0.5f) / k.fy;
-    const float u[4] = {u0, u1, u1, u0}, v[4] = {v0, v0, v1, v1};
-    for (int i = 0; i < 4; ++i) corner[i] = transform(camera_to_volume, Float3{u[i] * zfar, v[i] * zfar, zfar});
-  }
-  // The y extent of the pyramid's cross-section with the plane z = zc (volume coordinates): the
-  // section of a convex solid is spanned by the points where its edges cross the plane.
-  // False when the plane misses the pyramid.
-  bool y_range_at(float zc, float& ylo, float& yhi) const {
-    ylo = INFINITY;
-    yhi = -INFINITY;
-    auto edge = [&](Float3 p, Float3 q) {
-      if ((p.z - zc) * (q.z - zc) > 0) return;  // both on one side
-      const float dz = q.z - p.z;
-      const float y = dz != 0 ? p.y + (q.y - p.y) * ((zc - p.z) / dz) : p.y;
-      ylo = std::min({ylo, y, dz != 0 ? y : q.y});
-      yhi = std::max({yhi, y, dz != 0 ? y : q.y});
-    };
-    for (int i = 0; i < 4; ++i) {
-      edge(apex, corner[i]);
-      edge(corner[i], corner[(i + 1) % 4]);
-    }
-    return ylo <= yhi;
-  }
-};
-
 // Distance along the unit ray where it first crosses the surface, or -1 (SLAMBench's march:
 // large steps while far from the surface, one voxel near it, then linear interpolation).
 inline float march_ray(const VolumeView& v, Float3 origin, Float3 dir, float tnear, float tfar,

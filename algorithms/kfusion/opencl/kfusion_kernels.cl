@@ -245,9 +245,17 @@ __kernel void integrate(__global short2* volume, const uint4 res, const float4 d
   }
 }
 
+// Marks block bx of voxel line (y, z) and its superblock occupied (bytes only ever set to 1,
+// so racing work-items agree).
+inline void mark_block(__global uchar* occupied, const uint4 blocks, const uint4 supers, const int bx, const uint y,
+                       const uint z) {
+  occupied[bx + blocks.x * ((y >> BLOCK_SHIFT) + blocks.y * (z >> BLOCK_SHIFT))] = 1;
+  occupied[blocks.w + ((uint)bx >> (SUPER_SHIFT - BLOCK_SHIFT)) + supers.x * ((y >> SUPER_SHIFT) + supers.y * (z >> SUPER_SHIFT))] = 1;
+}
+
 // The same update for CPU devices (PoCL): one work-item per (y, z) line of voxels marching x,
-// so a work-item walks contiguous memory, and a branch-free body (cpu/cpu_backend.cpp's
-// integrate_row) that the compiler can vectorise along the line. Same results as `integrate`.
+// so a work-item walks contiguous memory, in explicit vectors (cpu/tsdf_integration.cpp's
+// update, lane for lane, with the AVX-512 kernel's shortcuts). Same results as `integrate`.
 __kernel void integrate_rows(__global short2* volume, const uint4 res, const float4 dim,
                              __global const float* depth, const uint2 size, const Mat4 inv_pose,
                              const float4 k, const float mu, const float zfar,
@@ -269,34 +277,56 @@ __kernel void integrate_rows(__global short2* volume, const uint4 res, const flo
   const int first = max(0, (int)floor(lo) - 1), last = min((int)res.x - 1, (int)ceil(hi) + 1);
   const float inv_mu = 1.0f / mu;
   __global short2* row = volume + res.x * (y + res.y * z);
-  __global short* row_s = (__global short*)row;
+  __global uint* words = (__global uint*)row;  // a voxel as one word: tsdf in the low half
   int x = first;
-  // Eight voxels at a time in explicit vectors (PoCL does not vectorise a work-item's loop);
-  // lane for lane the same operations as the scalar loop below.
-  for (; x + 7 <= last; x += 8) {
-    const float8 t = (float8)((float)x) + (float8)(0, 1, 2, 3, 4, 5, 6, 7);
-    const float8 px = a.x + b.x * t, py = a.y + b.y * t, pz = a.z + b.z * t;
-    const float8 iz = 1.0f / pz;
-    const float8 fu = k.x * px * iz + k.z + 0.5f, fv = k.y * py * iz + k.w + 0.5f;
-    const int8 inside = (pz >= 1e-4f) & (fu >= 0) & (fu < W) & (fv >= 0) & (fv < H);
-    const float8 cu = select((float8)0.0f, select((float8)(W - 1), fu, fu < W - 1), fu > 0.0f);
-    const float8 cv = select((float8)0.0f, select((float8)(H - 1), fv, fv < H - 1), fv > 0.0f);
-    const uint8 pix = convert_uint8(cu) + convert_uint8(cv) * size.x;
-    const float8 d = (float8)(depth[pix.s0], depth[pix.s1], depth[pix.s2], depth[pix.s3], depth[pix.s4],
-                              depth[pix.s5], depth[pix.s6], depth[pix.s7]);
-    const float8 ux = px * iz, uy = py * iz;
-    const float8 diff = (d - pz) * sqrt(1 + ux * ux + uy * uy);
-    const short8 update = convert_short8(inside & (d > 0) & (diff > -mu));
-    const float8 scaled = diff * inv_mu;
-    const float8 sdf = select((float8)1.0f, scaled, scaled < 1.0f);
-    const short16 v = vload16(0, row_s + 2 * x);
-    const float8 w = convert_float8(v.odd);
-    const float8 mean = (w * (convert_float8(v.even) * (1.0f / TSDF_SCALE)) + sdf) / (w + 1);
-    const float8 tsdf = select(select(mean, (float8)1.0f, 1.0f < mean), (float8)-1.0f, mean < -1.0f);
-    short16 out;
-    out.even = select(v.even, convert_short8(tsdf * TSDF_SCALE), update);
-    out.odd = select(v.odd, convert_short8(min(convert_int8(v.odd) + 1, MAX_WEIGHT)), update);
-    vstore16(out, 0, row_s + 2 * x);
+  // Sixteen voxels at a time in explicit vectors (PoCL does not vectorise a work-item's loop;
+  // 16 float lanes fill an AVX-512 register); lane for lane the same operations as the scalar
+  // loop below.
+  const int16 lanes = (int16)(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
+  for (; x + 15 <= last; x += 16) {
+    const float16 t = (float16)((float)x) + convert_float16(lanes);
+    const float16 px = a.x + b.x * t, py = a.y + b.y * t, pz = a.z + b.z * t;
+    const float16 iz = 1.0f / pz;
+    const float16 fu = k.x * px * iz + k.z + 0.5f, fv = k.y * py * iz + k.w + 0.5f;
+    const int16 inside = (pz >= 1e-4f) & (fu >= 0) & (fu < W) & (fv >= 0) & (fv < H);
+    if (!any(inside)) continue;
+    const float16 cu = select((float16)0.0f, select((float16)(W - 1), fu, fu < W - 1), fu > 0.0f);
+    const float16 cv = select((float16)0.0f, select((float16)(H - 1), fv, fv < H - 1), fv > 0.0f);
+    const uint16 pix = convert_uint16(cu) + convert_uint16(cv) * size.x;
+    const float16 d = (float16)(depth[pix.s0], depth[pix.s1], depth[pix.s2], depth[pix.s3], depth[pix.s4],
+                                depth[pix.s5], depth[pix.s6], depth[pix.s7], depth[pix.s8], depth[pix.s9],
+                                depth[pix.sa], depth[pix.sb], depth[pix.sc], depth[pix.sd], depth[pix.se],
+                                depth[pix.sf]);
+    const float16 ux = px * iz, uy = py * iz;
+    const float16 diff = (d - pz) * sqrt(1 + ux * ux + uy * uy);
+    const int16 update = inside & (d > 0) & (diff > -mu);
+    if (!any(update)) continue;  // behind the surface, or no depth: nothing to write
+    const float16 scaled = diff * inv_mu;
+    const float16 sdf = select((float16)1.0f, scaled, scaled < 1.0f);
+    const uint16 v = vload16(0, words + x);
+    const int16 old_tsdf = as_int16(v << 16) >> 16, old_weight = as_int16(v) >> 16;
+    const uint16 next_weight = as_uint16(min(old_weight + 1, MAX_WEIGHT)) << 16;
+    // Free space seen again (sdf 1 onto an empty voxel): the mean is exactly 1, the voxel
+    // stays empty and only its weight moves (as in cpu/tsdf_integration_avx512.cpp).
+    const int16 free_space = (sdf == 1.0f) & (old_tsdf == (int)TSDF_SCALE);
+    uint16 out;
+    if (all(free_space | ~update)) {
+      out = select(v, (v & 0xffffu) | next_weight, update);
+    } else {
+      const float16 w = convert_float16(old_weight);
+      const float16 mean = (w * (convert_float16(old_tsdf) * (1.0f / TSDF_SCALE)) + sdf) / (w + 1);
+      const float16 tsdf = select(select(mean, (float16)1.0f, 1.0f < mean), (float16)-1.0f, mean < -1.0f);
+      out = select(v, (as_uint16(convert_int16(tsdf * TSDF_SCALE)) & 0xffffu) | next_weight, update);
+    }
+    vstore16(out, 0, words + x);
+    // Blocks given a non-empty value (a block with an older one is marked already): the 16
+    // lanes span blocks x >> 3 and the next one or two.
+    const int16 nonempty = update & ((out & 0xffffu) != (uint)TSDF_SCALE);
+    if (any(nonempty)) {
+      const int16 block = ((x + lanes) >> BLOCK_SHIFT) - (x >> BLOCK_SHIFT);
+      for (int i = 0; i < 3; ++i)
+        if (any(nonempty & (block == i))) mark_block(occupied, blocks, supers, (x >> BLOCK_SHIFT) + i, y, z);
+    }
   }
   for (; x <= last; ++x) {
     const float t = (float)x;
@@ -318,17 +348,7 @@ __kernel void integrate_rows(__global short2* volume, const uint4 res, const flo
     const float tsdf = mean < -1.0f ? -1.0f : (1.0f < mean ? 1.0f : mean);
     const short2 nv = (short2)((short)(tsdf * TSDF_SCALE), (short)min((int)v.y + 1, MAX_WEIGHT));
     row[x] = update ? nv : v;
-  }
-  // Occupancy of the blocks this line crosses, from the values now in the line.
-  for (int bx = first >> BLOCK_SHIFT; bx <= (last >> BLOCK_SHIFT); ++bx) {
-    const int x0 = max(first, bx << BLOCK_SHIFT), x1 = min(last, (bx << BLOCK_SHIFT) + (1 << BLOCK_SHIFT) - 1);
-    int any = 0;
-    for (int x = x0; x <= x1; ++x) any |= row[x].x != (short)TSDF_SCALE;
-    if (any) {
-      occupied[bx + blocks.x * ((y >> BLOCK_SHIFT) + blocks.y * (z >> BLOCK_SHIFT))] = 1;
-      occupied[blocks.w + ((uint)bx >> (SUPER_SHIFT - BLOCK_SHIFT)) +
-               supers.x * ((y >> SUPER_SHIFT) + supers.y * (z >> SUPER_SHIFT))] = 1;
-    }
+    if (update && nv.x != (short)TSDF_SCALE) mark_block(occupied, blocks, supers, x >> BLOCK_SHIFT, y, z);
   }
 }
 

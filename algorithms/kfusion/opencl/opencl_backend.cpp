@@ -1,7 +1,9 @@
 #include "opencl_backend.h"
 
 #include "kfusion_kernels_source.h"  // generated: kKfusionKernelsSource
+#include "frustum_pyramid.h"
 #include "tsdf_blocks.h"
+#include "vec3.h"
 
 #include <algorithm>
 #include <chrono>
@@ -124,6 +126,13 @@ void OpenclBackend::run2d(cl_kernel k, size_t w, size_t h) {
             "clEnqueueNDRangeKernel");
 }
 
+void OpenclBackend::run2d_at(cl_kernel k, size_t x0, size_t y0, size_t w, size_t h) {
+  const size_t offset[2] = {x0, y0};
+  const size_t global[2] = {cl::padded(w, local2d_[0]), cl::padded(h, local2d_[1])};
+  cl::check(clEnqueueNDRangeKernel(rt_->queue(), k, 2, offset, global, local2d_, 0, nullptr, nullptr),
+            "clEnqueueNDRangeKernel");
+}
+
 void OpenclBackend::run1d(cl_kernel k, size_t n, size_t local) {
   const size_t global = cl::padded(n, local);
   cl::check(clEnqueueNDRangeKernel(rt_->queue(), k, 1, nullptr, &global, &local, 0, nullptr, nullptr),
@@ -205,24 +214,22 @@ void OpenclBackend::track(int level, const Mat4f& pose, const Mat4f& view, Reduc
 }
 
 void OpenclBackend::integrate(const Mat4f& pose) {
-  const Mat4f inv = [&] {  // rigid inverse, as in cpu/vec3.h
-    const float* r = pose.m;
-    Mat4f o{};
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) o.m[i * 4 + j] = r[j * 4 + i];
-    for (int i = 0; i < 3; ++i)
-      o.m[i * 4 + 3] = -(o.m[i * 4 + 0] * r[3] + o.m[i * 4 + 1] * r[7] + o.m[i * 4 + 2] * r[11]);
-    o.m[15] = 1;
-    return o;
-  }();
+  const Mat4f inv = rigid_inverse(pose);
   const VolumeShape& v = setup_.volume;
   const cl_uint4 res = {{static_cast<cl_uint>(v.res[0]), static_cast<cl_uint>(v.res[1]),
                          static_cast<cl_uint>(v.res[2]), 0}};
   const cl_float4 dim = {{v.dim[0], v.dim[1], v.dim[2], 0}};
-  set_args(k_integrate_, volume_, res, dim, depth_[0], u2(size_[0]), inv, f4(setup_.k[0]), setup_.mu,
-           max_depth_ + setup_.mu, occupied_, block_counts(v), super_counts(v));
-  if (integrate_rows_) run2d(k_integrate_, static_cast<size_t>(v.res[1]), static_cast<size_t>(v.res[2]));
-  else run2d(k_integrate_, static_cast<size_t>(v.res[0]), static_cast<size_t>(v.res[1]));
+  const float zfar = max_depth_ + setup_.mu;
+  // Work-items only for the lines that cross the frustum's bounding box: at 256^3 typically
+  // under half of the volume's 65536 lines, each of which would otherwise clip itself away.
+  int lo[3], hi[3];
+  if (!FrustumPyramid(pose, setup_.k[0], size_[0], zfar).voxel_bounds(v, lo, hi)) return;
+  set_args(k_integrate_, volume_, res, dim, depth_[0], u2(size_[0]), inv, f4(setup_.k[0]), setup_.mu, zfar,
+           occupied_, block_counts(v), super_counts(v));
+  // Rows kernel: a work-item per (y, z) line along x; columns kernel: per (x, y) column along z.
+  const int a0 = integrate_rows_ ? 1 : 0, a1 = integrate_rows_ ? 2 : 1;
+  run2d_at(k_integrate_, static_cast<size_t>(lo[a0]), static_cast<size_t>(lo[a1]),
+           static_cast<size_t>(hi[a0] - lo[a0] + 1), static_cast<size_t>(hi[a1] - lo[a1] + 1));
 }
 
 void OpenclBackend::raycast(const Mat4f& pose) {

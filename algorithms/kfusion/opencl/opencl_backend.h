@@ -46,6 +46,8 @@ class OpenclBackend final : public Backend {
  private:
   cl_mem buffer(size_t bytes);
   void run2d(cl_kernel k, size_t w, size_t h);
+  // A w x h grid of work-items whose global ids start at (x0, y0) (padded to the group size).
+  void run2d_at(cl_kernel k, size_t x0, size_t y0, size_t w, size_t h);
   void run1d(cl_kernel k, size_t n, size_t local);
   void init_volume();
   void warm_up();

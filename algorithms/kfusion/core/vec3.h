@@ -1,4 +1,5 @@
-// Minimal float3 arithmetic for the CPU kernels (mirrors OpenCL C's float3 built-ins).
+// Minimal float3 arithmetic for the CPU kernels and the host side of both back-ends (mirrors
+// OpenCL C's float3 built-ins).
 #pragma once
 
 #include "kfusion_types.h"
