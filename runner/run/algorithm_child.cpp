@@ -226,7 +226,7 @@ class ChildRun {
         int64_t ns = host_.phase_ns(p);
         std::memcpy(tail + 8 * p, &ns, 8);
       }
-      std::memcpy(tail + 8 * phases, counter_values.data(), 8 * counters);
+      if (counters) std::memcpy(tail + 8 * phases, counter_values.data(), 8 * counters);  // data() may be null
       write_message(fd_, MessageType::Frame, record);
       // Steady state starts once the prefetch ring's buffers have been sized.
       if (++processed == kWarmupFrames) runner_allocs_after_first = hc.runner_allocations.load(std::memory_order_relaxed);
