@@ -193,6 +193,25 @@ inline void clip_linear(const float c0, const float c1, float* lo, float* hi) {
   else if (!(c0 >= 0)) { *hi = -1; *lo = 1; }
 }
 
+// The voxels [first, last] of the line a + t b (camera frame, t in [0, count)) that can
+// project into the image at a depth in [1e-4, zfar], with one voxel of margin (the per-voxel
+// tests decide); false when none.
+inline bool line_range(const float3 a, const float3 b, const float4 k, const uint2 size, const float zfar,
+                       const int count, int* first, int* last) {
+  const float W = (float)size.x, H = (float)size.y;
+  float lo = 0, hi = (float)(count - 1);
+  clip_linear(a.z - 1e-4f, b.z, &lo, &hi);
+  clip_linear(zfar - a.z, -b.z, &lo, &hi);
+  clip_linear(k.x * a.x + (k.z + 0.5f) * a.z, k.x * b.x + (k.z + 0.5f) * b.z, &lo, &hi);
+  clip_linear((W - k.z - 0.5f) * a.z - k.x * a.x, (W - k.z - 0.5f) * b.z - k.x * b.x, &lo, &hi);
+  clip_linear(k.y * a.y + (k.w + 0.5f) * a.z, k.y * b.y + (k.w + 0.5f) * b.z, &lo, &hi);
+  clip_linear((H - k.w - 0.5f) * a.z - k.y * a.y, (H - k.w - 0.5f) * b.z - k.y * b.y, &lo, &hi);
+  if (!(lo <= hi)) return false;
+  *first = max(0, (int)floor(lo) - 1);
+  *last = min(count - 1, (int)ceil(hi) + 1);
+  return *first <= *last;
+}
+
 // One work-item per (x, y) column of voxels, marching z; the column is clipped to the camera
 // frustum analytically so voxels that cannot project into the image are never read.
 __kernel void integrate(__global short2* volume, const uint4 res, const float4 dim,
@@ -205,15 +224,8 @@ __kernel void integrate(__global short2* volume, const uint4 res, const float4 d
   const float3 a = xform(inv_pose, (float3)(((float)x + 0.5f) * vx, ((float)y + 0.5f) * vy, 0.5f * vz));
   const float3 b = rot(inv_pose, (float3)(0, 0, vz));
   const float W = (float)size.x, H = (float)size.y;
-  float lo = 0, hi = (float)(res.z - 1);
-  clip_linear(a.z - 1e-4f, b.z, &lo, &hi);
-  clip_linear(zfar - a.z, -b.z, &lo, &hi);
-  clip_linear(k.x * a.x + (k.z + 0.5f) * a.z, k.x * b.x + (k.z + 0.5f) * b.z, &lo, &hi);
-  clip_linear((W - k.z - 0.5f) * a.z - k.x * a.x, (W - k.z - 0.5f) * b.z - k.x * b.x, &lo, &hi);
-  clip_linear(k.y * a.y + (k.w + 0.5f) * a.z, k.y * b.y + (k.w + 0.5f) * b.z, &lo, &hi);
-  clip_linear((H - k.w - 0.5f) * a.z - k.y * a.y, (H - k.w - 0.5f) * b.z - k.y * b.y, &lo, &hi);
-  if (!(lo <= hi)) return;
-  const int first = max(0, (int)floor(lo) - 1), last = min((int)res.z - 1, (int)ceil(hi) + 1);
+  int first, last;
+  if (!line_range(a, b, k, size, zfar, (int)res.z, &first, &last)) return;
   const float inv_mu = 1.0f / mu;
   // This column's blocks: (x >> 3, y >> 3, z >> 3); the byte is written once per block.
   const uint column_block = (x >> BLOCK_SHIFT) + blocks.x * (y >> BLOCK_SHIFT);
@@ -266,15 +278,8 @@ __kernel void integrate_rows(__global short2* volume, const uint4 res, const flo
   const float3 a = xform(inv_pose, (float3)(0.5f * vx, ((float)y + 0.5f) * vy, ((float)z + 0.5f) * vz));
   const float3 b = rot(inv_pose, (float3)(vx, 0, 0));
   const float W = (float)size.x, H = (float)size.y;
-  float lo = 0, hi = (float)(res.x - 1);
-  clip_linear(a.z - 1e-4f, b.z, &lo, &hi);
-  clip_linear(zfar - a.z, -b.z, &lo, &hi);
-  clip_linear(k.x * a.x + (k.z + 0.5f) * a.z, k.x * b.x + (k.z + 0.5f) * b.z, &lo, &hi);
-  clip_linear((W - k.z - 0.5f) * a.z - k.x * a.x, (W - k.z - 0.5f) * b.z - k.x * b.x, &lo, &hi);
-  clip_linear(k.y * a.y + (k.w + 0.5f) * a.z, k.y * b.y + (k.w + 0.5f) * b.z, &lo, &hi);
-  clip_linear((H - k.w - 0.5f) * a.z - k.y * a.y, (H - k.w - 0.5f) * b.z - k.y * b.y, &lo, &hi);
-  if (!(lo <= hi)) return;
-  const int first = max(0, (int)floor(lo) - 1), last = min((int)res.x - 1, (int)ceil(hi) + 1);
+  int first, last;
+  if (!line_range(a, b, k, size, zfar, (int)res.x, &first, &last)) return;
   const float inv_mu = 1.0f / mu;
   __global short2* row = volume + res.x * (y + res.y * z);
   __global uint* words = (__global uint*)row;  // a voxel as one word: tsdf in the low half
