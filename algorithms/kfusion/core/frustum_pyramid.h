@@ -51,16 +51,27 @@ struct FrustumPyramid {
         mn = std::min(mn, component(c, a));
         mx = std::max(mx, component(c, a));
       }
-      const float scale = static_cast<float>(v.res[a]) / v.dim[a];  // centre of voxel i: (i + 0.5) / scale
-      lo[a] = std::max(0, static_cast<int>(std::floor(mn * scale - 0.5f)) - 2);
-      hi[a] = std::min(v.res[a] - 1, static_cast<int>(std::ceil(mx * scale - 0.5f)) + 2);
-      if (!(mn <= mx) || lo[a] > hi[a]) return false;  // also NaN
+      if (!index_range(v, a, mn, mx, lo[a], hi[a])) return false;
     }
     return true;
+  }
+  // The lines y0..y1 of voxel slice z whose centres can lie inside (the slice's cross-section,
+  // with the same margin). False when the slice misses the pyramid.
+  bool slice_lines(const VolumeShape& v, int z, int& y0, int& y1) const {
+    float ylo, yhi;
+    return y_range_at((static_cast<float>(z) + 0.5f) * v.voxel_size(2), ylo, yhi) && index_range(v, 1, ylo, yhi, y0, y1);
   }
 
  private:
   static float component(Float3 p, int a) { return a == 0 ? p.x : a == 1 ? p.y : p.z; }
+  // Voxel indices along axis a whose centres ((i + 0.5) voxel sizes) lie in [mn, mx] metres,
+  // widened by two voxels for rounding and clamped to the volume; false when empty (or NaN).
+  static bool index_range(const VolumeShape& v, int a, float mn, float mx, int& lo, int& hi) {
+    const float scale = static_cast<float>(v.res[a]) / v.dim[a];
+    lo = std::max(0, static_cast<int>(std::floor(mn * scale - 0.5f)) - 2);
+    hi = std::min(v.res[a] - 1, static_cast<int>(std::ceil(mx * scale - 0.5f)) + 2);
+    return mn <= mx && lo <= hi;
+  }
 };
 
 }  // namespace slamperf::kfusion

@@ -265,12 +265,10 @@ void CpuBackend::integrate(const Mat4f& pose) {
   uint64_t updated = 0, visited = 0;
 #pragma omp parallel for schedule(dynamic, 2) reduction(+ : updated, visited)
   for (int z = 0; z < Z; ++z) {
-    float ylo, yhi;
-    if (!frustum.y_range_at((static_cast<float>(z) + 0.5f) * vz, ylo, yhi)) continue;
-    // Two lines of margin for rounding; the line clipping and the per-voxel tests still decide.
-    const int y0 = std::max(0, static_cast<int>(std::floor(ylo / vy - 0.5f)) - 2);
-    const int y1 = std::min(Y - 1, static_cast<int>(std::ceil(yhi / vy - 0.5f)) + 2);
-    if (y0 > y1) continue;
+    // The lines that can cross the frustum (with a margin: the line clipping and the per-voxel
+    // tests still decide).
+    int y0, y1;
+    if (!frustum.slice_lines(vol, z, y0, y1)) continue;
     // The slice's line ranges first, so the voxels of the line kPrefetchLines ahead can be
     // requested while this one is computed: each range (about 150 voxels at 256^3) is a volume
     // row (1 KiB) from the next, a stride the hardware prefetchers do not pick up in time, and
