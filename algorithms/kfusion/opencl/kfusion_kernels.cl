@@ -212,6 +212,14 @@ inline bool line_range(const float3 a, const float3 b, const float4 k, const uin
   return *first <= *last;
 }
 
+// Marks block bx of the voxel lines (y, z) and its superblock occupied (bytes only ever set to 1,
+// so racing work-items agree).
+inline void mark_block(__global uchar* occupied, const uint4 blocks, const uint4 supers, const int bx, const uint y,
+                       const uint z) {
+  occupied[bx + blocks.x * ((y >> BLOCK_SHIFT) + blocks.y * (z >> BLOCK_SHIFT))] = 1;
+  occupied[blocks.w + ((uint)bx >> (SUPER_SHIFT - BLOCK_SHIFT)) + supers.x * ((y >> SUPER_SHIFT) + supers.y * (z >> SUPER_SHIFT))] = 1;
+}
+
 // One work-item per (x, y) column of voxels, marching z; the column is clipped to the camera
 // frustum analytically so voxels that cannot project into the image are never read.
 __kernel void integrate(__global short2* volume, const uint4 res, const float4 dim,
@@ -228,7 +236,6 @@ __kernel void integrate(__global short2* volume, const uint4 res, const float4 d
   if (!line_range(a, b, k, size, zfar, (int)res.z, &first, &last)) return;
   const float inv_mu = 1.0f / mu;
   // This column's blocks: (x >> 3, y >> 3, z >> 3); the byte is written once per block.
-  const uint column_block = (x >> BLOCK_SHIFT) + blocks.x * (y >> BLOCK_SHIFT);
   int marked_bz = -1;
   for (int z = first; z <= last; ++z) {
     const float3 p = a + b * (float)z;
@@ -250,19 +257,10 @@ __kernel void integrate(__global short2* volume, const uint4 res, const float4 d
     volume[idx] = (short2)(t, (short)min((int)v.y + 1, MAX_WEIGHT));
     const int bz = z >> BLOCK_SHIFT;
     if (t != (short)TSDF_SCALE && bz != marked_bz) {
-      occupied[column_block + blocks.x * blocks.y * (uint)bz] = 1;  // only ever 1: racing stores agree
-      occupied[blocks.w + (x >> SUPER_SHIFT) + supers.x * ((y >> SUPER_SHIFT) + supers.y * ((uint)z >> SUPER_SHIFT))] = 1;
+      mark_block(occupied, blocks, supers, x >> BLOCK_SHIFT, y, (uint)z);
       marked_bz = bz;
     }
   }
-}
-
-// Marks block bx of voxel line (y, z) and its superblock occupied (bytes only ever set to 1,
-// so racing work-items agree).
-inline void mark_block(__global uchar* occupied, const uint4 blocks, const uint4 supers, const int bx, const uint y,
-                       const uint z) {
-  occupied[bx + blocks.x * ((y >> BLOCK_SHIFT) + blocks.y * (z >> BLOCK_SHIFT))] = 1;
-  occupied[blocks.w + ((uint)bx >> (SUPER_SHIFT - BLOCK_SHIFT)) + supers.x * ((y >> SUPER_SHIFT) + supers.y * (z >> SUPER_SHIFT))] = 1;
 }
 
 // The same update for CPU devices (PoCL): one work-item per (y, z) line of voxels marching x,

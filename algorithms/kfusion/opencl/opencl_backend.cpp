@@ -120,11 +120,7 @@ cl_mem OpenclBackend::buffer(size_t bytes) {
   return m;
 }
 
-void OpenclBackend::run2d(cl_kernel k, size_t w, size_t h) {
-  const size_t global[2] = {cl::padded(w, local2d_[0]), cl::padded(h, local2d_[1])};
-  cl::check(clEnqueueNDRangeKernel(rt_->queue(), k, 2, nullptr, global, local2d_, 0, nullptr, nullptr),
-            "clEnqueueNDRangeKernel");
-}
+void OpenclBackend::run2d(cl_kernel k, size_t w, size_t h) { run2d_at(k, 0, 0, w, h); }
 
 void OpenclBackend::run2d_at(cl_kernel k, size_t x0, size_t y0, size_t w, size_t h) {
   const size_t offset[2] = {x0, y0};
