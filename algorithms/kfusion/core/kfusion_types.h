@@ -61,6 +61,9 @@ inline constexpr int16_t kMaxWeight = 100;
 inline constexpr float kNearPlane = 0.4f;
 inline constexpr float kFarPlane = 4.0f;
 inline constexpr float kInvalidNormal = -2.0f;    // x of a normal that does not exist
+// The largest volume-resolution per axis kfusion_config.cpp accepts (SLAMBench's 64...512);
+// kfusion-cpp's integration sizes its per-slice line tables and per-line block masks by it.
+inline constexpr int kMaxVolumeResolution = 512;
 
 // Pinhole intrinsics at one image size.
 struct Intrinsics {

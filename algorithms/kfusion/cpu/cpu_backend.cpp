@@ -22,8 +22,7 @@ constexpr Float3 kInvalidNormal3{kInvalidNormal, 0, 0};
 // thread the OS has descheduled then does not hold up the whole loop.
 constexpr int kMinParallelPixels = 16384;
 constexpr int kTrackChunkRows = 8;  // ICP rows per parallel work item
-constexpr int kMaxResolution = 512;  // voxels per volume axis (kfusion_config.cpp)
-constexpr int kPrefetchLines = 4;    // integration: lines of voxels requested ahead
+constexpr int kPrefetchLines = 4;  // integration: lines of voxels requested ahead
 }
 
 CpuBackend::CpuBackend(const BackendSetup& setup) : setup_(setup) {
@@ -273,8 +272,8 @@ void CpuBackend::integrate(const Mat4f& pose) {
     // requested while this one is computed: each range (about 150 voxels at 256^3) is a volume
     // row (1 KiB) from the next, a stride the hardware prefetchers do not pick up in time, and
     // the kernel otherwise starts every line on a cache miss.
-    int first[kMaxResolution], last[kMaxResolution];
-    Float3 start[kMaxResolution];
+    int first[kMaxVolumeResolution], last[kMaxVolumeResolution];
+    Float3 start[kMaxVolumeResolution];
     for (int y = y0; y <= y1; ++y) {
       start[y] = transform(inv, Float3{0.5f * vx, (static_cast<float>(y) + 0.5f) * vy, (static_cast<float>(z) + 0.5f) * vz});
       if (!clipper.range(start[y], X, first[y], last[y])) {

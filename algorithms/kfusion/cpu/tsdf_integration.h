@@ -29,7 +29,9 @@ struct RowResult {
   uint64_t nonempty_blocks = 0;
 };
 
-// TSDF update of voxels [first, last] of one line of at most 512 voxels along x, whose
+static_assert(kMaxVolumeResolution / 8 <= 64, "RowResult::nonempty_blocks has a bit per 8-voxel block of a line");
+
+// TSDF update of voxels [first, last] of one line of at most kMaxVolumeResolution voxels along x, whose
 // centres are a + x * b in camera coordinates. Voxels that are not updated keep their value.
 using RowKernel = RowResult (*)(Voxel* row, int first, int last, Float3 a, Float3 b, const RowParams& p);
 
