@@ -71,6 +71,12 @@ struct RandomRows {
     params.depth = depth.data();
   }
   float uniform(float lo, float hi) { return std::uniform_real_distribution<float>(lo, hi)(rng); }
+  // A range [first, last] of the line, at any start, at most max_extra + 1 voxels long.
+  void span(int max_extra, int& first, int& last) {
+    first = integer(0, kLine - 1);
+    const int extra = integer(0, max_extra);
+    last = integer(first, std::min(kLine - 1, first + extra));
+  }
   int integer(int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(rng); }
 
   // A line that starts near the camera axis and crosses the frustum at some angle, sometimes
@@ -107,7 +113,8 @@ TEST(TsdfRowKernel, PortableMatchesThePlainUpdateRule) {
   for (int i = 0; i < 10000; ++i) {
     Float3 a, b;
     in.line(a, b);
-    const int first = in.integer(0, kLine - 1), last = in.integer(first, std::min(kLine - 1, first + in.integer(0, 200)));
+    int first, last;
+    in.span(200, first, last);
     std::vector<Voxel> expected = in.voxels(), got = expected;
     const RowResult want = reference_row(expected.data(), first, last, a, b, in.params);
     const RowResult r = kernel(got.data(), first, last, a, b, in.params);
@@ -129,7 +136,8 @@ TEST(TsdfRowKernel, Avx512IsBitIdenticalToPortable) {
     Float3 a, b;
     in.line(a, b);
     // Every start offset within a block and every tail length occur.
-    const int first = in.integer(0, kLine - 1), last = in.integer(first, std::min(kLine - 1, first + in.integer(0, 70)));
+    int first, last;
+    in.span(70, first, last);
     std::vector<Voxel> expected = in.voxels(), got = expected;
     const std::vector<Voxel> before = expected;
     const RowResult want = portable(expected.data(), first, last, a, b, in.params);
