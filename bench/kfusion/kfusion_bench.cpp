@@ -1,14 +1,17 @@
 // One-command KinectFusion benchmark: kfusion-cpp, kfusion-opencl and the opencv-rgbd ICP
 // baseline on the same generated sequence in one run, plus TSDF integration bandwidth against
-// a memcpy measured in the same run. Prints fps, per-stage ms, ATE and the ratios.
+// a memcpy measured in the same run. Prints fps, per-stage ms, ATE and the ratios, and
+// kfusion-cpp's kernels timed one by one on the ground-truth poses with a checksum of the
+// raycast's maps (equal checksums from two builds: bit-identical raycasts).
 //
-//   kfusion_bench [--frames N] [--noise-free] [--only PLUGIN]
+//   kfusion_bench [--frames N] [--noise-free] [--only PLUGIN]   (--only kernels: no plugin runs)
 #include "cpu_backend.h"
 #include "pose_math.h"
 #include "scene_backend_setup.h"
 #include "sequence_run.h"
 
 #include <algorithm>
+#include <bit>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -93,6 +96,51 @@ IntegrationBandwidth integration_bandwidth(const test::SyntheticSequence& seq, c
   b.dense_bytes_per_s = static_cast<double>(count) * static_cast<double>(vol.voxels()) * 2 * voxel / seconds;
   b.ms_per_integration = seconds * 1e3 / static_cast<double>(count);
   return b;
+}
+
+// kfusion-cpp's kernels one by one along the ground-truth poses (no tracking: each stage sees
+// the same inputs whatever the others do), ms per call: where a frame's time goes.
+struct StageTimes {
+  double preprocess_ms = 0, pyramid_ms = 0, integrate_ms = 0, raycast_ms = 0;
+  uint64_t raycast_checksum = 0;
+};
+
+StageTimes cpu_stage_times(const test::SyntheticSequence& seq, const kfusion::VolumeShape& vol,
+                           const Eigen::Vector3d& start) {
+  kfusion::CpuBackend cpu(test::backend_setup_for(seq.camera, vol));
+  Eigen::Matrix4d T_volume_world = Eigen::Matrix4d::Identity();
+  T_volume_world.topRightCorner<3, 1>() = start;
+  double t[4] = {};
+  size_t count = 0;
+  StageTimes st;
+  std::vector<float> map(static_cast<size_t>(seq.camera.width * seq.camera.height) * 3);
+  for (size_t i = 0; i < seq.depth.size(); i += 3) {
+    const kfusion::Mat4f pose = kfusion::to_mat4f(T_volume_world * seq.poses[i]);
+    auto t0 = Clock::now();
+    cpu.preprocess(seq.depth[i].data(), static_cast<size_t>(seq.camera.width),
+                   static_cast<float>(1.0 / seq.camera.depth_scale));
+    t[0] += seconds_since(t0);
+    t0 = Clock::now();
+    cpu.build_pyramid();
+    t[1] += seconds_since(t0);
+    t0 = Clock::now();
+    cpu.integrate(pose);
+    t[2] += seconds_since(t0);
+    t0 = Clock::now();
+    cpu.raycast(pose);
+    t[3] += seconds_since(t0);
+    ++count;
+    for (kfusion::MapKind kind : {kfusion::MapKind::kRaycastVertex, kfusion::MapKind::kRaycastNormal}) {
+      cpu.read_map(kind, 0, map.data());
+      for (float f : map) st.raycast_checksum = st.raycast_checksum * 1000003u + std::bit_cast<uint32_t>(f);
+    }
+  }
+  const double n = static_cast<double>(count) / 1e3;
+  st.preprocess_ms = t[0] / n;
+  st.pyramid_ms = t[1] / n;
+  st.integrate_ms = t[2] / n;
+  st.raycast_ms = t[3] / n;
+  return st;
 }
 
 void print(const char* isa, const IntegrationBandwidth& ib, double memcpy_bw) {
@@ -242,6 +290,12 @@ int main(int argc, char** argv) {
   std::printf("memcpy %.2f GB/s (read+write, one thread, best of 16 x 64 MiB)\n", memcpy_bw / 1e9);
   print("portable", portable, memcpy_bw);
   if (best_isa != kfusion::IntegrationIsa::portable) print(kfusion::integration_isa_name(best_isa), ib, memcpy_bw);
+
+  const StageTimes st = cpu_stage_times(seq, vol, start);
+  std::printf("kfusion-cpp kernels on the ground-truth poses, ms per call: preprocessing %.2f, pyramid+maps %.2f, "
+              "integration %.2f, raycast %.2f (checksum %016llx)\n",
+              st.preprocess_ms, st.pyramid_ms, st.integrate_ms, st.raycast_ms,
+              static_cast<unsigned long long>(st.raycast_checksum));
 
   auto find = [&](const std::string& n) -> const Result* {
     for (const Result& r : results)
