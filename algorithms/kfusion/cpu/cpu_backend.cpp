@@ -25,11 +25,10 @@ constexpr int kTrackChunkRows = 8;  // ICP rows per parallel work item
 constexpr int kPrefetchLines = 4;  // integration: lines of voxels requested ahead
 }
 
-CpuBackend::CpuBackend(const BackendSetup& setup) : setup_(setup) {
+CpuBackend::CpuBackend(const BackendSetup& setup) : setup_(setup), depth_filter_(setup.compute) {
   set_integration_isa(best_integration_isa());
   size_[0] = setup.compute;
   for (int l = 1; l < kPyramidLevels; ++l) size_[l] = size_[l - 1].half();
-  raw_metres_.resize(size_[0].pixels());
   for (int l = 0; l < kPyramidLevels; ++l) {
     depth_[l].resize(size_[l].pixels());
     vertex_[l].resize(size_[l].pixels());
@@ -41,10 +40,6 @@ CpuBackend::CpuBackend(const BackendSetup& setup) : setup_(setup) {
   block_occupied_.assign(BlockGrid(setup.volume).bytes(), 0);
   track_partial_.resize(static_cast<size_t>((size_[0].height + kTrackChunkRows - 1) / kTrackChunkRows) *
                         Reduction::kSize);
-  for (int i = 0; i <= 2 * kBilateralRadius; ++i) {
-    const float x = static_cast<float>(i - kBilateralRadius);
-    gaussian_[i] = std::exp(-(x * x) / (2 * 4.0f * 4.0f));  // SLAMBench's gaussian_delta = 4
-  }
 }
 
 std::string CpuBackend::describe() const {
@@ -61,49 +56,7 @@ bool CpuBackend::set_integration_isa(IntegrationIsa isa) {
 }
 
 void CpuBackend::preprocess(const uint16_t* raw, size_t stride, float metres_per_unit) {
-  const int W = size_[0].width, H = size_[0].height, r = setup_.ratio;
-  float max_depth = 0;
-#pragma omp parallel for reduction(max : max_depth) schedule(dynamic, 16)
-  for (int y = 0; y < H; ++y) {
-    const uint16_t* row = raw + static_cast<size_t>(y * r) * stride;
-    float* out = raw_metres_.data() + static_cast<size_t>(y) * static_cast<size_t>(W);
-    for (int x = 0; x < W; ++x) {
-      out[x] = static_cast<float>(row[x * r]) * metres_per_unit;
-      max_depth = std::max(max_depth, out[x]);
-    }
-  }
-  max_depth_ = max_depth;
-  // Bilateral filter, 5x5, range term exp(-d^2 / (2 e_d^2)); zero (missing) depth is skipped.
-  const float inv_2ed2 = 1.0f / (2 * kBilateralDelta * kBilateralDelta);
-  const float* in = raw_metres_.data();
-  float* out = depth_[0].data();
-#pragma omp parallel for schedule(dynamic, 8)
-  for (int y = 0; y < H; ++y) {
-    for (int x = 0; x < W; ++x) {
-      const size_t p = static_cast<size_t>(y) * static_cast<size_t>(W) + static_cast<size_t>(x);
-      const float c = in[p];
-      if (!(c > 0)) {
-        out[p] = 0;
-        continue;
-      }
-      float sum = 0, t = 0;
-      for (int dy = -kBilateralRadius; dy <= kBilateralRadius; ++dy) {
-        const int yy = std::clamp(y + dy, 0, H - 1);
-        const float gy = gaussian_[dy + kBilateralRadius];
-        const float* row = in + static_cast<size_t>(yy) * static_cast<size_t>(W);
-        for (int dx = -kBilateralRadius; dx <= kBilateralRadius; ++dx) {
-          const float v = row[std::clamp(x + dx, 0, W - 1)];
-          if (v > 0) {
-            const float d = v - c;
-            const float w = gy * gaussian_[dx + kBilateralRadius] * std::exp(-d * d * inv_2ed2);
-            sum += w * v;
-            t += w;
-          }
-        }
-      }
-      out[p] = sum / t;
-    }
-  }
+  max_depth_ = depth_filter_.run(raw, stride, setup_.ratio, metres_per_unit, depth_[0].data());
 }
 
 void CpuBackend::build_pyramid() {

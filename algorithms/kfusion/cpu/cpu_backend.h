@@ -3,6 +3,7 @@
 #pragma once
 
 #include "backend.h"
+#include "depth_filter.h"
 #include "tsdf_integration.h"
 #include "vec3.h"
 
@@ -38,7 +39,7 @@ class CpuBackend final : public Backend {
  private:
   BackendSetup setup_;
   ImageSize size_[kPyramidLevels];
-  std::vector<float> raw_metres_;  // level-0 depth before the bilateral filter
+  DepthFilter depth_filter_;  // depth to metres and the bilateral filter
   std::vector<float> depth_[kPyramidLevels];  // level 0 = filtered depth
   std::vector<Float3> vertex_[kPyramidLevels];
   std::vector<Float3> normal_[kPyramidLevels];
@@ -46,7 +47,6 @@ class CpuBackend final : public Backend {
   std::vector<Voxel> volume_;
   std::vector<uint8_t> block_occupied_;  // tsdf_blocks.h
   std::vector<double> track_partial_;    // ICP sums per chunk of rows
-  float gaussian_[2 * kBilateralRadius + 1];
   float max_depth_ = 0;
   uint64_t integrated_voxels_ = 0;
   uint64_t visited_voxels_ = 0;

@@ -1,0 +1,111 @@
+// kfusion-cpp's preprocessing (cpu/depth_filter.h): the vectorised filter over its padded image
+// against SLAMBench's bilateral filter written plainly (clamped reads at the border, libm's
+// expf, taps without depth skipped), and exp_negative (core/exp_negative.h) against expf.
+#include "depth_filter.h"
+#include "exp_negative.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <vector>
+
+namespace slamperf::test {
+namespace {
+
+using kfusion::kBilateralDelta;
+using kfusion::kBilateralRadius;
+
+// Distance between two finite floats in units in the last place.
+double ulps(float a, float b) {
+  return std::fabs(static_cast<double>(a) - static_cast<double>(b)) /
+         static_cast<double>(std::nextafter(std::fabs(b), INFINITY) - std::fabs(b));
+}
+
+TEST(ExpNegative, WithinOneUlpOfExpfDownToMinus86) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<float> wide(-86.0f, 0.0f), narrow(-1.0f, 0.0f);
+  double worst = 0;
+  for (int i = 0; i < 1'000'000; ++i) {
+    const float x = i % 2 ? wide(rng) : narrow(rng);  // narrow: the filter's usual range
+    worst = std::max(worst, ulps(kfusion::exp_negative(x), std::exp(x)));
+  }
+  EXPECT_LE(worst, 1.0);
+  EXPECT_EQ(kfusion::exp_negative(0.0f), 1.0f);
+  // Below -86 the argument is taken as -86: a tiny normal weight, never 0, NaN or subnormal.
+  for (float x : {-86.5f, -100.0f, -1e30f, -INFINITY}) {
+    EXPECT_EQ(kfusion::exp_negative(x), kfusion::exp_negative(-86.0f)) << x;
+    EXPECT_TRUE(std::isnormal(kfusion::exp_negative(x))) << x;
+  }
+}
+
+// SLAMBench's bilateral filter, pixel by pixel.
+std::vector<float> reference_filter(const std::vector<float>& metres, int W, int H) {
+  float g[2 * kBilateralRadius + 1];
+  for (int i = 0; i <= 2 * kBilateralRadius; ++i) {
+    const float x = static_cast<float>(i - kBilateralRadius);
+    g[i] = std::exp(-(x * x) / (2 * 4.0f * 4.0f));
+  }
+  std::vector<float> out(metres.size());
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x) {
+      const float c = metres[static_cast<size_t>(y * W + x)];
+      if (!(c > 0)) continue;  // out stays 0
+      float sum = 0, t = 0;
+      for (int dy = -kBilateralRadius; dy <= kBilateralRadius; ++dy)
+        for (int dx = -kBilateralRadius; dx <= kBilateralRadius; ++dx) {
+          const float v = metres[static_cast<size_t>(std::clamp(y + dy, 0, H - 1) * W + std::clamp(x + dx, 0, W - 1))];
+          if (!(v > 0)) continue;
+          const float d = v - c;
+          const float w = g[dy + kBilateralRadius] * g[dx + kBilateralRadius] *
+                          std::exp(-d * d / (2 * kBilateralDelta * kBilateralDelta));
+          sum += w * v;
+          t += w;
+        }
+      out[static_cast<size_t>(y * W + x)] = sum / t;
+    }
+  return out;
+}
+
+// A noisy slanted surface with an edge (a 0.5 m step), holes and an isolated pixel, read from a
+// raw image twice as large (ratio 2) with a row stride wider than the image.
+TEST(DepthFilter, MatchesSlamBenchFilterIncludingBordersHolesAndEdges) {
+  for (const auto& [W, H] : {std::pair{37, 23}, std::pair{320, 240}, std::pair{5, 3}}) {
+    const int ratio = 2;
+    const size_t stride = static_cast<size_t>(W * ratio + 3);
+    std::vector<uint16_t> raw(stride * static_cast<size_t>(H * ratio), 0);
+    std::mt19937 rng(static_cast<unsigned>(W));
+    std::normal_distribution<float> noise(0.0f, 0.01f);
+    std::uniform_int_distribution<int> hole(0, 9);
+    std::vector<float> metres(static_cast<size_t>(W * H));
+    const float scale = 1.0f / 5000;  // TUM's 5000 units per metre
+    for (int y = 0; y < H; ++y)
+      for (int x = 0; x < W; ++x) {
+        float z = 1.5f + 0.01f * static_cast<float>(x) + (x > W / 2 ? 0.5f : 0.0f) + noise(rng);
+        if (hole(rng) == 0 || (x == 2 && y == 1)) z = 0;
+        const uint16_t units = static_cast<uint16_t>(std::lround(z * 5000));
+        raw[static_cast<size_t>(y * ratio) * stride + static_cast<size_t>(x * ratio)] = units;
+        metres[static_cast<size_t>(y * W + x)] = static_cast<float>(units) * scale;
+      }
+    kfusion::DepthFilter filter({W, H});
+    std::vector<float> out(metres.size(), -1.0f);
+    const float max_depth = filter.run(raw.data(), stride, ratio, scale, out.data());
+    EXPECT_EQ(max_depth, *std::max_element(metres.begin(), metres.end()));
+    const std::vector<float> want = reference_filter(metres, W, H);
+    int holes = 0;
+    for (size_t p = 0; p < want.size(); ++p) {
+      if (metres[p] == 0) {
+        ++holes;
+        EXPECT_EQ(out[p], 0.0f) << p;
+        continue;
+      }
+      // expf and exp_negative differ by at most an ulp per tap: a few ulps of the mean.
+      EXPECT_NEAR(out[p], want[p], 4e-6f * want[p]) << W << "x" << H << " pixel " << p % W << "," << p / W;
+    }
+    EXPECT_GT(holes, 0);
+  }
+}
+
+}  // namespace
+}  // namespace slamperf::test
