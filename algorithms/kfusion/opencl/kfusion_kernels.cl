@@ -50,40 +50,62 @@ __kernel void init_volume(__global short2* volume, const uint count, __global uc
   if (i < blocks) occupied[i] = 0;
 }
 
-// Depth to metres (every ratio-th raw pixel) with the sensor's scale.
+// Depth to metres (every ratio-th raw pixel) with the sensor's scale, into an image with a
+// border of BILATERAL_RADIUS pixels that repeats the edge pixels (clamped reads): `size` is the
+// image's, the work-items cover the padded image.
 __kernel void depth_to_metres(__global float* out, const uint2 size, __global const ushort* raw,
                               const uint raw_stride, const int ratio, const float metres_per_unit) {
-  const uint x = get_global_id(0), y = get_global_id(1);
-  if (x >= size.x || y >= size.y) return;
-  out[x + y * size.x] = (float)raw[x * ratio + y * ratio * raw_stride] * metres_per_unit;
+  const int px = get_global_id(0), py = get_global_id(1);
+  const int PW = size.x + 2 * BILATERAL_RADIUS, PH = size.y + 2 * BILATERAL_RADIUS;
+  if (px >= PW || py >= PH) return;
+  const int x = clamp(px - BILATERAL_RADIUS, 0, (int)size.x - 1), y = clamp(py - BILATERAL_RADIUS, 0, (int)size.y - 1);
+  out[px + py * PW] = (float)raw[x * ratio + y * ratio * raw_stride] * metres_per_unit;
 }
 
+// e^x for x <= 0 (x below -86 taken as -86): core/exp_negative.h, the same steps, 16 lanes.
+inline float16 exp_negative16(const float16 x) {
+  const float16 xc = fmax(x, -86.0f);
+  const float16 k = convert_float16(convert_int16_rtz(xc * 1.44269504088896341f - 0.5f));
+  const float16 r = (xc - k * 0.693359375f) - k * -2.12194440e-4f;
+  const float16 r2 = r * r;
+  const float16 p = ((((((1.9875691500e-4f * r + 1.3981999507e-3f) * r + 8.3334519073e-3f) * r + 4.1665795894e-2f) * r +
+                       1.6666665459e-1f) * r + 5.0000001201e-1f) * r2 + r) + 1.0f;
+  return p * as_float16((convert_int16(k) + 127) << 23);
+}
+
+// The bilateral filter, 16 consecutive pixels of a row per work-item (PoCL does not vectorise
+// across work-items here; explicit vectors it does), over the padded image of
+// depth_to_metres so every window is a plain 5x5 read. A tap without depth weighs 0 (a factor,
+// as on the CPU: adding 0 is skipping it). The buffer `in` has 16 floats of slack at its end
+// for the last row's reads past the image.
 __kernel void bilateral_filter(__global float* out, __global const float* in, const uint2 size,
                                __constant float* gaussian) {
-  const int x = get_global_id(0), y = get_global_id(1);
-  const int W = size.x, H = size.y;
-  if (x >= W || y >= H) return;
-  const float c = in[x + y * W];
-  if (!(c > 0)) {
-    out[x + y * W] = 0;
-    return;
-  }
+  const int x0 = get_global_id(0) * 16, y = get_global_id(1);
+  const int W = size.x, H = size.y, PW = W + 2 * BILATERAL_RADIUS;
+  if (x0 >= W || y >= H) return;
+  __global const float* centre = in + (x0 + BILATERAL_RADIUS) + (y + BILATERAL_RADIUS) * PW;
+  const float16 c = vload16(0, centre);
   const float inv_2ed2 = 1.0f / (2 * BILATERAL_DELTA * BILATERAL_DELTA);
-  float sum = 0, t = 0;
+  float16 sum = 0, t = 0;
   for (int dy = -BILATERAL_RADIUS; dy <= BILATERAL_RADIUS; ++dy) {
-    const int yy = clamp(y + dy, 0, H - 1);
     const float gy = gaussian[dy + BILATERAL_RADIUS];
     for (int dx = -BILATERAL_RADIUS; dx <= BILATERAL_RADIUS; ++dx) {
-      const float v = in[clamp(x + dx, 0, W - 1) + yy * W];
-      if (v > 0) {
-        const float d = v - c;
-        const float w = gy * gaussian[dx + BILATERAL_RADIUS] * exp(-d * d * inv_2ed2);
-        sum += w * v;
-        t += w;
-      }
+      const float16 v = vload16(0, centre + dx + dy * PW);
+      const float16 d = v - c;
+      const float16 w = (gy * gaussian[dx + BILATERAL_RADIUS]) * exp_negative16(-d * d * inv_2ed2) *
+                        select((float16)0.0f, (float16)1.0f, v > 0);
+      sum += w * v;
+      t += w;
     }
   }
-  out[x + y * W] = sum / t;
+  const float16 q = select((float16)0.0f, sum / t, c > 0);
+  if (x0 + 16 <= W) {
+    vstore16(q, 0, out + x0 + y * W);
+  } else {
+    const float lanes[16] = {q.s0, q.s1, q.s2, q.s3, q.s4, q.s5, q.s6, q.s7,
+                             q.s8, q.s9, q.sa, q.sb, q.sc, q.sd, q.se, q.sf};
+    for (int i = 0; x0 + i < W; ++i) out[x0 + i + y * W] = lanes[i];
+  }
 }
 
 __kernel void half_sample(__global float* out, const uint2 size, __global const float* in) {
