@@ -39,26 +39,35 @@ struct VolumeView {
   }
 };
 
-// Trilinear TSDF at `pos` (metres, volume frame); voxel centres at (i + 0.5) * voxel size.
+// One axis of a trilinear read: the two voxel indices (clamped into the volume) around
+// coordinate `pos` (metres) and the weight of the upper one; voxel centres at (i + 0.5) * size.
+struct Axis {
+  int i0, i1;
+  float f;
+  Axis(float pos, float scale, int res) {
+    const float s = pos * scale - 0.5f;
+    const float b = std::floor(s);
+    f = s - b;
+    i0 = std::clamp(static_cast<int>(b), 0, res - 1);
+    i1 = std::clamp(static_cast<int>(b) + 1, 0, res - 1);
+  }
+};
+
+// The trilinear TSDF from its three axes (x first, then y, then z).
+inline float trilinear(const VolumeView& v, const Axis& x, const Axis& y, const Axis& z) {
+  const float c00 = v.vox(x.i0, y.i0, z.i0) * (1 - x.f) + v.vox(x.i1, y.i0, z.i0) * x.f;
+  const float c10 = v.vox(x.i0, y.i1, z.i0) * (1 - x.f) + v.vox(x.i1, y.i1, z.i0) * x.f;
+  const float c01 = v.vox(x.i0, y.i0, z.i1) * (1 - x.f) + v.vox(x.i1, y.i0, z.i1) * x.f;
+  const float c11 = v.vox(x.i0, y.i1, z.i1) * (1 - x.f) + v.vox(x.i1, y.i1, z.i1) * x.f;
+  const float c0 = c00 * (1 - y.f) + c10 * y.f;
+  const float c1 = c01 * (1 - y.f) + c11 * y.f;
+  return c0 * (1 - z.f) + c1 * z.f;
+}
+
+// Trilinear TSDF at `pos` (metres, volume frame).
 inline float interp(const VolumeView& v, Float3 pos) {
-  const float sx = pos.x * v.scale[0] - 0.5f;
-  const float sy = pos.y * v.scale[1] - 0.5f;
-  const float sz = pos.z * v.scale[2] - 0.5f;
-  const float bx = std::floor(sx), by = std::floor(sy), bz = std::floor(sz);
-  const float fx = sx - bx, fy = sy - by, fz = sz - bz;
-  const int x0 = std::clamp(static_cast<int>(bx), 0, v.res[0] - 1);
-  const int y0 = std::clamp(static_cast<int>(by), 0, v.res[1] - 1);
-  const int z0 = std::clamp(static_cast<int>(bz), 0, v.res[2] - 1);
-  const int x1 = std::clamp(static_cast<int>(bx) + 1, 0, v.res[0] - 1);
-  const int y1 = std::clamp(static_cast<int>(by) + 1, 0, v.res[1] - 1);
-  const int z1 = std::clamp(static_cast<int>(bz) + 1, 0, v.res[2] - 1);
-  const float c00 = v.vox(x0, y0, z0) * (1 - fx) + v.vox(x1, y0, z0) * fx;
-  const float c10 = v.vox(x0, y1, z0) * (1 - fx) + v.vox(x1, y1, z0) * fx;
-  const float c01 = v.vox(x0, y0, z1) * (1 - fx) + v.vox(x1, y0, z1) * fx;
-  const float c11 = v.vox(x0, y1, z1) * (1 - fx) + v.vox(x1, y1, z1) * fx;
-  const float c0 = c00 * (1 - fy) + c10 * fy;
-  const float c1 = c01 * (1 - fy) + c11 * fy;
-  return c0 * (1 - fz) + c1 * fz;
+  return trilinear(v, Axis(pos.x, v.scale[0], v.res[0]), Axis(pos.y, v.scale[1], v.res[1]),
+                   Axis(pos.z, v.scale[2], v.res[2]));
 }
 
 // True when voxel (x, y, z) holds the "empty" value 1 (truncated or unseen), so a raycast may
@@ -106,14 +115,21 @@ inline float superblock_exit(const VolumeView& v, Float3 origin, Float3 dir, int
   return t - 0.01f * std::min({v.voxel[0], v.voxel[1], v.voxel[2]});
 }
 
-// Gradient of the TSDF by central differences one voxel apart (the surface normal).
+// Gradient of the TSDF by central differences one voxel apart (the surface normal): the six
+// samples interp(pos +- one voxel along an axis), each with exactly interp()'s arithmetic, but
+// a sample moved along one axis has pos's indices and weights on the other two, so those are
+// worked out once instead of six times.
 inline Float3 gradient(const VolumeView& v, Float3 pos) {
   const float hx = v.dim[0] / static_cast<float>(v.res[0]);
   const float hy = v.dim[1] / static_cast<float>(v.res[1]);
   const float hz = v.dim[2] / static_cast<float>(v.res[2]);
-  return {interp(v, {pos.x + hx, pos.y, pos.z}) - interp(v, {pos.x - hx, pos.y, pos.z}),
-          interp(v, {pos.x, pos.y + hy, pos.z}) - interp(v, {pos.x, pos.y - hy, pos.z}),
-          interp(v, {pos.x, pos.y, pos.z + hz}) - interp(v, {pos.x, pos.y, pos.z - hz})};
+  const Axis x(pos.x, v.scale[0], v.res[0]), y(pos.y, v.scale[1], v.res[1]), z(pos.z, v.scale[2], v.res[2]);
+  return {trilinear(v, Axis(pos.x + hx, v.scale[0], v.res[0]), y, z) -
+              trilinear(v, Axis(pos.x - hx, v.scale[0], v.res[0]), y, z),
+          trilinear(v, x, Axis(pos.y + hy, v.scale[1], v.res[1]), z) -
+              trilinear(v, x, Axis(pos.y - hy, v.scale[1], v.res[1]), z),
+          trilinear(v, x, y, Axis(pos.z + hz, v.scale[2], v.res[2])) -
+              trilinear(v, x, y, Axis(pos.z - hz, v.scale[2], v.res[2]))};
 }
 
 // Clips lines of voxels p(t) = a + t * b (camera frame; one b for all lines of an
