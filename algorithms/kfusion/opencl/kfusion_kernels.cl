@@ -381,23 +381,47 @@ inline float vox(__global const short2* v, const uint4 res, const int x, const i
   return (float)v[x + res.x * (y + res.y * z)].x * (1.0f / TSDF_SCALE);
 }
 
+// One axis of a trilinear read (Axis in tsdf_sampling.h): the two clamped voxel indices around
+// `pos` (metres; `scale` = voxels per metre) and the weight of the upper one.
+typedef struct { int i0, i1; float f; } Axis;
+inline Axis make_axis(const float pos, const float scale, const int res) {
+  const float s = pos * scale - 0.5f;
+  const float b = floor(s);
+  Axis a;
+  a.f = s - b;
+  a.i0 = clamp((int)b, 0, res - 1);
+  a.i1 = clamp((int)b + 1, 0, res - 1);
+  return a;
+}
+
+inline float trilinear(__global const short2* v, const uint4 res, const Axis x, const Axis y, const Axis z) {
+  const float c00 = vox(v, res, x.i0, y.i0, z.i0) * (1 - x.f) + vox(v, res, x.i1, y.i0, z.i0) * x.f;
+  const float c10 = vox(v, res, x.i0, y.i1, z.i0) * (1 - x.f) + vox(v, res, x.i1, y.i1, z.i0) * x.f;
+  const float c01 = vox(v, res, x.i0, y.i0, z.i1) * (1 - x.f) + vox(v, res, x.i1, y.i0, z.i1) * x.f;
+  const float c11 = vox(v, res, x.i0, y.i1, z.i1) * (1 - x.f) + vox(v, res, x.i1, y.i1, z.i1) * x.f;
+  const float c0 = c00 * (1 - y.f) + c10 * y.f;
+  const float c1 = c01 * (1 - y.f) + c11 * y.f;
+  return c0 * (1 - z.f) + c1 * z.f;
+}
+
 // `scale` = res / dim (voxels per metre), computed once per work-item.
 inline float interp(__global const short2* v, const uint4 res, const float4 scale, const float3 pos) {
-  const float sx = pos.x * scale.x - 0.5f;
-  const float sy = pos.y * scale.y - 0.5f;
-  const float sz = pos.z * scale.z - 0.5f;
-  const float bx = floor(sx), by = floor(sy), bz = floor(sz);
-  const float fx = sx - bx, fy = sy - by, fz = sz - bz;
-  const int X = res.x - 1, Y = res.y - 1, Z = res.z - 1;
-  const int x0 = clamp((int)bx, 0, X), y0 = clamp((int)by, 0, Y), z0 = clamp((int)bz, 0, Z);
-  const int x1 = clamp((int)bx + 1, 0, X), y1 = clamp((int)by + 1, 0, Y), z1 = clamp((int)bz + 1, 0, Z);
-  const float c00 = vox(v, res, x0, y0, z0) * (1 - fx) + vox(v, res, x1, y0, z0) * fx;
-  const float c10 = vox(v, res, x0, y1, z0) * (1 - fx) + vox(v, res, x1, y1, z0) * fx;
-  const float c01 = vox(v, res, x0, y0, z1) * (1 - fx) + vox(v, res, x1, y0, z1) * fx;
-  const float c11 = vox(v, res, x0, y1, z1) * (1 - fx) + vox(v, res, x1, y1, z1) * fx;
-  const float c0 = c00 * (1 - fy) + c10 * fy;
-  const float c1 = c01 * (1 - fy) + c11 * fy;
-  return c0 * (1 - fz) + c1 * fz;
+  return trilinear(v, res, make_axis(pos.x, scale.x, res.x), make_axis(pos.y, scale.y, res.y),
+                   make_axis(pos.z, scale.z, res.z));
+}
+
+// The six samples interp(pos +- one voxel along an axis), sharing the other two axes
+// (gradient() in tsdf_sampling.h).
+inline float3 gradient(__global const short2* v, const uint4 res, const float4 scale, const float4 dim, const float3 pos) {
+  const float hx = dim.x / res.x, hy = dim.y / res.y, hz = dim.z / res.z;
+  const Axis x = make_axis(pos.x, scale.x, res.x), y = make_axis(pos.y, scale.y, res.y),
+             z = make_axis(pos.z, scale.z, res.z);
+  return (float3)(trilinear(v, res, make_axis(pos.x + hx, scale.x, res.x), y, z) -
+                      trilinear(v, res, make_axis(pos.x - hx, scale.x, res.x), y, z),
+                  trilinear(v, res, x, make_axis(pos.y + hy, scale.y, res.y), z) -
+                      trilinear(v, res, x, make_axis(pos.y - hy, scale.y, res.y), z),
+                  trilinear(v, res, x, y, make_axis(pos.z + hz, scale.z, res.z)) -
+                      trilinear(v, res, x, y, make_axis(pos.z - hz, scale.z, res.z)));
 }
 
 // An unoccupied block is empty throughout: answered from the block map, not the volume.
@@ -499,11 +523,7 @@ __kernel void raycast(__global float* ref_vertex, __global float* ref_normal, co
   if (tmin < tmax) t = march_ray(volume, res, scale, voxel, occupied, blocks, supers, origin, dir, tmin, tmax, step, largestep);
   if (t > 0) {
     const float3 hit = origin + dir * t;
-    const float hx = dim.x / res.x, hy = dim.y / res.y, hz = dim.z / res.z;
-    const float3 g = (float3)(
-        interp(volume, res, scale, hit + (float3)(hx, 0, 0)) - interp(volume, res, scale, hit - (float3)(hx, 0, 0)),
-        interp(volume, res, scale, hit + (float3)(0, hy, 0)) - interp(volume, res, scale, hit - (float3)(0, hy, 0)),
-        interp(volume, res, scale, hit + (float3)(0, 0, hz)) - interp(volume, res, scale, hit - (float3)(0, 0, hz)));
+    const float3 g = gradient(volume, res, scale, dim, hit);
     const float len = sqrt(g.x * g.x + g.y * g.y + g.z * g.z);
     vstore3(hit, p, ref_vertex);
     vstore3(len > 0 ? g * (1.0f / len) : (float3)(INVALID_NORMAL, 0, 0), p, ref_normal);
