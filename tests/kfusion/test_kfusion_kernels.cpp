@@ -13,6 +13,7 @@
 #include <iostream>
 #include <memory>
 #include <stdexcept>
+#include <string>
 
 namespace slamperf::test {
 namespace {
@@ -20,10 +21,22 @@ namespace {
 using kfusion::BackendSetup;
 using kfusion::MapKind;
 
-class KernelAgreement : public ::testing::Test {
+// The image sizes: the bench's 320x240, and 108x84, whose rows and pyramid levels are no
+// multiple of 16 (the tails of the kernels that handle 16 pixels per work-item).
+struct ImageSizeParam {
+  int width, height;
+};
+
+class KernelAgreement : public ::testing::TestWithParam<ImageSizeParam> {
  protected:
   void SetUp() override {
     SequenceOptions opt;
+    const double s = GetParam().width / 320.0;
+    opt.camera.width = GetParam().width;
+    opt.camera.height = GetParam().height;
+    opt.camera.fx = opt.camera.fy = 262.5 * s;
+    opt.camera.cx = (GetParam().width - 1) / 2.0;
+    opt.camera.cy = (GetParam().height - 1) / 2.0;
     opt.frames = 2;
     opt.sweep_fraction = 1.0 / 299;  // two consecutive frames of the 300-frame sweep
     opt.kinect_noise = true;  // exercise the bilateral filter's range term
@@ -74,7 +87,7 @@ class KernelAgreement : public ::testing::Test {
   Eigen::Matrix4d pose0_;
 };
 
-TEST_F(KernelAgreement, DepthToMetresAndBilateralFilter) {
+TEST_P(KernelAgreement, DepthToMetresAndBilateralFilter) {
   both_preprocess(0);
   const auto a = map(*cpu_, MapKind::kFilteredDepth, 0, 1), b = map(*gpu_, MapKind::kFilteredDepth, 0, 1);
   EXPECT_EQ(mismatch(a, b, 1e-5f), 0.0);
@@ -83,7 +96,7 @@ TEST_F(KernelAgreement, DepthToMetresAndBilateralFilter) {
   EXPECT_GT(valid, a.size() * 9 / 10);  // the room fills the view
 }
 
-TEST_F(KernelAgreement, HalfSampleVertexAndNormalMaps) {
+TEST_P(KernelAgreement, HalfSampleVertexAndNormalMaps) {
   both_preprocess(0);
   for (int l = 0; l < kfusion::kPyramidLevels; ++l) {
     EXPECT_EQ(mismatch(map(*cpu_, MapKind::kDepth, l, 1), map(*gpu_, MapKind::kDepth, l, 1), 1e-5f), 0.0) << l;
@@ -93,13 +106,13 @@ TEST_F(KernelAgreement, HalfSampleVertexAndNormalMaps) {
   }
 }
 
-TEST_F(KernelAgreement, Integration) {
+TEST_P(KernelAgreement, Integration) {
   integration_agrees(*gpu_);
 }
 
 // The other integration kernel (a work-item per z column: what GPUs run; CPU devices run the
 // line-of-voxels kernel above), with the raycast reading its block occupancy.
-TEST_F(KernelAgreement, IntegrationColumnKernel) {
+TEST_P(KernelAgreement, IntegrationColumnKernel) {
   kfusion::OpenclBackend columns(setup_, kfusion::cl::DeviceChoice{}, [](int64_t) {},
                                  kfusion::IntegrateVariant::kColumns);
   ASSERT_FALSE(columns.integrates_rows());
@@ -138,7 +151,7 @@ void KernelAgreement::integration_agrees(kfusion::OpenclBackend& gpu) {
   EXPECT_LE(static_cast<double>(bad), 1e-4 * static_cast<double>(touched)) << bad << " of " << touched;
 }
 
-TEST_F(KernelAgreement, RaycastAndRender) {
+TEST_P(KernelAgreement, RaycastAndRender) {
   both_preprocess(0);
   const kfusion::Mat4f pose = kfusion::to_mat4f(pose0_);
   cpu_->integrate(pose);
@@ -163,7 +176,7 @@ TEST_F(KernelAgreement, RaycastAndRender) {
   EXPECT_LE(static_cast<double>(bad), 1e-3 * static_cast<double>(ra.size()));
 }
 
-TEST_F(KernelAgreement, TrackAndReduceEveryLevel) {
+TEST_P(KernelAgreement, TrackAndReduceEveryLevel) {
   both_preprocess(0);
   const kfusion::Mat4f pose = kfusion::to_mat4f(pose0_);
   cpu_->integrate(pose);
@@ -193,6 +206,11 @@ TEST_F(KernelAgreement, TrackAndReduceEveryLevel) {
                                                           << " vs " << xb.transpose();
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(Sizes, KernelAgreement, ::testing::Values(ImageSizeParam{320, 240}, ImageSizeParam{108, 84}),
+                         [](const ::testing::TestParamInfo<ImageSizeParam>& p) {
+                           return std::to_string(p.param.width) + "x" + std::to_string(p.param.height);
+                         });
 
 }  // namespace
 }  // namespace slamperf::test

@@ -154,58 +154,92 @@ __kernel void vertex_to_normal(__global float* normal, const uint2 size, __globa
   vstore3(len > 0 ? n * (1.0f / len) : (float3)(INVALID_NORMAL, 0, 0), x + y * W, normal);
 }
 
+// 16 float3 of a packed float3 array at per-lane indices, as three float16 (x, y, z).
+inline void load3_lanes(__global const float* a, const int16 index, float16* x, float16* y, float16* z) {
+  int q[16];
+  float xs[16], ys[16], zs[16];
+  vstore16(index, 0, q);
+  for (int i = 0; i < 16; ++i) {
+    const float3 v = vload3(q[i], a);
+    xs[i] = v.x;
+    ys[i] = v.y;
+    zs[i] = v.z;
+  }
+  *x = vload16(0, xs);
+  *y = vload16(0, ys);
+  *z = vload16(0, zs);
+}
+
 // ICP association and its reduction in one pass: each work-item sums the 32 values over a
-// strided set of pixels into private registers (no local memory, no barriers, so PoCL keeps
-// its fast work-group method); the host adds the per-item partial sums in double.
+// strided set of pixels (no local memory, no barriers, so PoCL keeps its fast work-group
+// method); the host adds the per-item partial sums in double. 16 consecutive pixels per step of
+// a work-item (PoCL does not vectorise across work-items here). Every pixel runs every test (masks, no early
+// exit); a rejected pixel's error and Jacobian are selected to 0, so it adds exactly 0 to the
+// sums, whose 16 lanes are added at the end. Outside the image the reference pixel 0 is read
+// (and does not count).
 __kernel void track_reduce(__global float* partial, const uint2 size, __global const float* in_vertex,
                            __global const float* in_normal, const uint2 ref_size,
                            __global const float* ref_vertex, __global const float* ref_normal,
                            const Mat4 pose, const Mat4 view) {
-  const uint gid = get_global_id(0), items = get_global_size(0);
-  const uint n = size.x * size.y;
-  float s[REDUCTION_SIZE];
+  const int gid = get_global_id(0), items = get_global_size(0);
+  const int n = size.x * size.y;
+  const int16 lane = (int16)(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
+  const float max_u = (float)(ref_size.x - 1), max_v = (float)(ref_size.y - 1);
+  float16 s[REDUCTION_SIZE];
   for (int i = 0; i < REDUCTION_SIZE; ++i) s[i] = 0;
-  for (uint p = gid; p < n; p += items) {
-    const float3 nin = vload3(p, in_normal);
-    if (nin.x == INVALID_NORMAL) {
-      s[31] += 1;
-      continue;
-    }
-    const float3 pv = xform(pose, vload3(p, in_vertex));
-    const float3 pp = xform(view, pv);
-    const float u = pp.x / pp.z, v = pp.y / pp.z;
-    if (!(pp.z > 0 && u >= 0 && u <= (float)(ref_size.x - 1) && v >= 0 && v <= (float)(ref_size.y - 1))) {
-      s[31] += 1;
-      continue;
-    }
-    const uint q = (uint)(u + 0.5f) + (uint)(v + 0.5f) * ref_size.x;
-    const float3 rn = vload3(q, ref_normal);
-    if (rn.x == INVALID_NORMAL) {
-      s[31] += 1;
-      continue;
-    }
-    const float3 diff = vload3(q, ref_vertex) - pv;
-    if (!(sqrt(diff.x * diff.x + diff.y * diff.y + diff.z * diff.z) <= DIST_THRESHOLD)) {
-      s[29] += 1;
-      continue;
-    }
-    const float3 pn = rot(pose, nin);
-    if (!(pn.x * rn.x + pn.y * rn.y + pn.z * rn.z >= NORMAL_THRESHOLD)) {
-      s[30] += 1;
-      continue;
-    }
-    const float e = rn.x * diff.x + rn.y * diff.y + rn.z * diff.z;
-    const float J[6] = {rn.x, rn.y, rn.z, pv.y * rn.z - pv.z * rn.y, pv.z * rn.x - pv.x * rn.z,
-                        pv.x * rn.y - pv.y * rn.x};
+  for (int p0 = gid * 16; p0 < n; p0 += items * 16) {
+    const int16 p = p0 + lane;
+    const int16 valid = p < n;
+    const int16 pc = select((int16)(n - 1), p, valid);  // lanes past the end read the last pixel
+    float16 nx, ny, nz, vx, vy, vz;
+    load3_lanes(in_normal, pc, &nx, &ny, &nz);
+    load3_lanes(in_vertex, pc, &vx, &vy, &vz);
+    // pv = pose * v, pp = view * pv (xform's arithmetic)
+    const float16 pvx = pose.r[0].x * vx + pose.r[0].y * vy + pose.r[0].z * vz + pose.r[0].w;
+    const float16 pvy = pose.r[1].x * vx + pose.r[1].y * vy + pose.r[1].z * vz + pose.r[1].w;
+    const float16 pvz = pose.r[2].x * vx + pose.r[2].y * vy + pose.r[2].z * vz + pose.r[2].w;
+    const float16 ppx = view.r[0].x * pvx + view.r[0].y * pvy + view.r[0].z * pvz + view.r[0].w;
+    const float16 ppy = view.r[1].x * pvx + view.r[1].y * pvy + view.r[1].z * pvz + view.r[1].w;
+    const float16 ppz = view.r[2].x * pvx + view.r[2].y * pvy + view.r[2].z * pvz + view.r[2].w;
+    const float16 u = ppx / ppz, v = ppy / ppz;
+    const int16 has_normal = valid & (nx != INVALID_NORMAL);
+    // Written so that NaN coordinates fail the check.
+    const int16 in_image = has_normal & (ppz > 0) & (u >= 0) & (u <= max_u) & (v >= 0) & (v <= max_v);
+    const float16 cu = select((float16)0.0f, u, in_image), cv = select((float16)0.0f, v, in_image);
+    const int16 q = convert_int16(cu + 0.5f) + convert_int16(cv + 0.5f) * (int)ref_size.x;
+    float16 rnx, rny, rnz, rvx, rvy, rvz;
+    load3_lanes(ref_normal, q, &rnx, &rny, &rnz);
+    load3_lanes(ref_vertex, q, &rvx, &rvy, &rvz);
+    const float16 dx = rvx - pvx, dy = rvy - pvy, dz = rvz - pvz;
+    const int16 associated = in_image & (rnx != INVALID_NORMAL);
+    const int16 near = associated & (sqrt(dx * dx + dy * dy + dz * dz) <= DIST_THRESHOLD);
+    const float16 pnx = pose.r[0].x * nx + pose.r[0].y * ny + pose.r[0].z * nz;
+    const float16 pny = pose.r[1].x * nx + pose.r[1].y * ny + pose.r[1].z * nz;
+    const float16 pnz = pose.r[2].x * nx + pose.r[2].y * ny + pose.r[2].z * nz;
+    const int16 inlier = near & (pnx * rnx + pny * rny + pnz * rnz >= NORMAL_THRESHOLD);
+    const float16 zero = 0.0f, one = 1.0f;
+    const float16 e = select(zero, rnx * dx + rny * dy + rnz * dz, inlier);
+    const float16 J[6] = {select(zero, rnx, inlier), select(zero, rny, inlier), select(zero, rnz, inlier),
+                          select(zero, pvy * rnz - pvz * rny, inlier), select(zero, pvz * rnx - pvx * rnz, inlier),
+                          select(zero, pvx * rny - pvy * rnx, inlier)};
     s[0] += e * e;
     int k = 7;
     for (int i = 0; i < 6; ++i) {
       s[1 + i] += J[i] * e;
       for (int j = i; j < 6; ++j) s[k++] += J[i] * J[j];
     }
-    s[28] += 1;
+    s[28] += select(zero, one, inlier);
+    s[29] += select(zero, one, associated & ~near);
+    s[30] += select(zero, one, near & ~inlier);
+    s[31] += select(zero, one, valid & ~associated);
   }
-  for (int i = 0; i < REDUCTION_SIZE; ++i) partial[gid * REDUCTION_SIZE + i] = s[i];
+  for (int i = 0; i < REDUCTION_SIZE; ++i) {
+    const float16 a = s[i];
+    const float8 b = a.lo + a.hi;
+    const float4 c = b.lo + b.hi;
+    const float2 d = c.lo + c.hi;
+    partial[gid * REDUCTION_SIZE + i] = d.lo + d.hi;
+  }
 }
 
 // Narrows [lo, hi] to the t where c0 + c1 t >= 0 (the CPU's LineClipper in tsdf_sampling.h, which divides once per integration).
