@@ -26,6 +26,8 @@ add_dependencies(test_kfusion_tum kfusion-cpp)
 slamperf_add_test(test_kfusion_integration SOURCES test_kfusion_integration.cpp LIBS kfusion_test_harness kfusion_cpu)
 # kfusion-cpp's depth filter (vectorised, padded) against SLAMBench's bilateral filter.
 slamperf_add_test(test_kfusion_depth_filter SOURCES test_kfusion_depth_filter.cpp LIBS kfusion_cpu)
+# kfusion-cpp's ICP rows (vectorised) against SLAMBench's track-and-reduce.
+slamperf_add_test(test_kfusion_icp SOURCES test_kfusion_icp.cpp LIBS kfusion_cpu)
 if(TARGET kfusion-opencl)
   add_dependencies(test_kfusion_plugin kfusion-opencl)
   if(TARGET test_kfusion_accuracy)

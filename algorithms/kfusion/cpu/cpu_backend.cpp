@@ -1,6 +1,7 @@
 #include "cpu_backend.h"
 
 #include "frustum_pyramid.h"
+#include "icp_reduction.h"
 #include "tsdf_integration.h"
 #include "tsdf_sampling.h"
 
@@ -120,55 +121,6 @@ void CpuBackend::build_pyramid() {
     }
   }
 }
-
-namespace {
-
-// ICP association over one row of the level's pixels, adding to the 32 sums `s`.
-void track_row(const Float3* vert, const Float3* norm, int W, const Float3* ref_vertex, const Float3* ref_normal,
-               int refW, int refH, const Mat4f& pose, const Mat4f& view, double* s) {
-  for (int x = 0; x < W; ++x) {
-    if (norm[x].x == kInvalidNormal) {
-      s[Reduction::kOtherRejects] += 1;
-      continue;
-    }
-    const Float3 pv = transform(pose, vert[x]);
-    const Float3 pp = transform(view, pv);
-    const float u = pp.x / pp.z, v = pp.y / pp.z;
-    // Written so that NaN coordinates fail the check.
-    if (!(pp.z > 0 && u >= 0 && u <= static_cast<float>(refW - 1) && v >= 0 && v <= static_cast<float>(refH - 1))) {
-      s[Reduction::kOtherRejects] += 1;
-      continue;
-    }
-    const size_t q = static_cast<size_t>(static_cast<int>(v + 0.5f)) * static_cast<size_t>(refW) +
-                     static_cast<size_t>(static_cast<int>(u + 0.5f));
-    const Float3 rn = ref_normal[q];
-    if (rn.x == kInvalidNormal) {
-      s[Reduction::kOtherRejects] += 1;
-      continue;
-    }
-    const Float3 diff = ref_vertex[q] - pv;
-    if (!(length(diff) <= kDistThreshold)) {
-      s[Reduction::kTooFar] += 1;
-      continue;
-    }
-    if (!(dot(rotate(pose, norm[x]), rn) >= kNormalThreshold)) {
-      s[Reduction::kNormalMismatch] += 1;
-      continue;
-    }
-    const float e = dot(rn, diff);
-    const Float3 c = cross(pv, rn);
-    const double J[6] = {rn.x, rn.y, rn.z, c.x, c.y, c.z};
-    s[Reduction::kErrorSquared] += static_cast<double>(e) * e;
-    int k = Reduction::kJtJ;
-    for (int i = 0; i < 6; ++i) {
-      s[Reduction::kJte + i] += J[i] * e;
-      for (int j = i; j < 6; ++j) s[k++] += J[i] * J[j];
-    }
-    s[Reduction::kInliers] += 1;
-  }
-}
-
-}  // namespace
 
 void CpuBackend::track(int level, const Mat4f& pose, const Mat4f& view, Reduction& out) {
   const int W = size_[level].width, H = size_[level].height;
