@@ -102,15 +102,17 @@ IntegrationBandwidth integration_bandwidth(const test::SyntheticSequence& seq, c
 // the same inputs whatever the others do), ms per call: where a frame's time goes.
 struct StageTimes {
   double preprocess_ms = 0, pyramid_ms = 0, integrate_ms = 0, raycast_ms = 0;
+  double icp_ms[kfusion::kPyramidLevels] = {};  // one ICP iteration per level
   uint64_t raycast_checksum = 0;
 };
 
 StageTimes cpu_stage_times(const test::SyntheticSequence& seq, const kfusion::VolumeShape& vol,
                            const Eigen::Vector3d& start) {
-  kfusion::CpuBackend cpu(test::backend_setup_for(seq.camera, vol));
+  const kfusion::BackendSetup setup = test::backend_setup_for(seq.camera, vol);
+  kfusion::CpuBackend cpu(setup);
   Eigen::Matrix4d T_volume_world = Eigen::Matrix4d::Identity();
   T_volume_world.topRightCorner<3, 1>() = start;
-  double t[4] = {};
+  double t[4] = {}, icp[kfusion::kPyramidLevels] = {};
   size_t count = 0;
   StageTimes st;
   std::vector<float> map(static_cast<size_t>(seq.camera.width * seq.camera.height) * 3);
@@ -123,6 +125,16 @@ StageTimes cpu_stage_times(const test::SyntheticSequence& seq, const kfusion::Vo
     t0 = Clock::now();
     cpu.build_pyramid();
     t[1] += seconds_since(t0);
+    if (count > 0) {  // an ICP iteration per level against the previous raycast, at the true pose
+      const kfusion::Mat4f view = kfusion::to_mat4f(
+          kfusion::camera_matrix(setup.k[0]) * kfusion::rigid_inverse(T_volume_world * seq.poses[i - 3]));
+      for (int l = 0; l < kfusion::kPyramidLevels; ++l) {
+        kfusion::Reduction r{};
+        t0 = Clock::now();
+        cpu.track(l, pose, view, r);
+        icp[l] += seconds_since(t0);
+      }
+    }
     t0 = Clock::now();
     cpu.integrate(pose);
     t[2] += seconds_since(t0);
@@ -140,6 +152,7 @@ StageTimes cpu_stage_times(const test::SyntheticSequence& seq, const kfusion::Vo
   st.pyramid_ms = t[1] / n;
   st.integrate_ms = t[2] / n;
   st.raycast_ms = t[3] / n;
+  for (int l = 0; l < kfusion::kPyramidLevels; ++l) st.icp_ms[l] = icp[l] * 1e3 / static_cast<double>(count - 1);
   return st;
 }
 
@@ -293,9 +306,9 @@ int main(int argc, char** argv) {
 
   const StageTimes st = cpu_stage_times(seq, vol, start);
   std::printf("kfusion-cpp kernels on the ground-truth poses, ms per call: preprocessing %.2f, pyramid+maps %.2f, "
-              "integration %.2f, raycast %.2f (checksum %016llx)\n",
+              "integration %.2f, raycast %.2f (checksum %016llx); one ICP iteration at level 0/1/2 %.3f/%.3f/%.3f\n",
               st.preprocess_ms, st.pyramid_ms, st.integrate_ms, st.raycast_ms,
-              static_cast<unsigned long long>(st.raycast_checksum));
+              static_cast<unsigned long long>(st.raycast_checksum), st.icp_ms[0], st.icp_ms[1], st.icp_ms[2]);
 
   auto find = [&](const std::string& n) -> const Result* {
     for (const Result& r : results)
