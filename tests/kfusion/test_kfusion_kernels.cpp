@@ -165,6 +165,13 @@ TEST_P(KernelAgreement, RaycastAndRender) {
   const auto na = map(*cpu_, MapKind::kRaycastNormal, 0, 3), nb = map(*gpu_, MapKind::kRaycastNormal, 0, 3);
   EXPECT_LE(mismatch(va, vb, 1e-3f), 1e-3);
   EXPECT_LE(mismatch(na, nb, 1e-2f), 1e-3);
+  if (gpu_->cpu_device()) {
+    // PoCL: IEEE operations in kfusion-cpp's order, and the 16-ray march takes each ray's own
+    // steps, so the maps are the same bit for bit (GPU drivers may round divisions and square
+    // roots differently, so only the tolerances above hold there).
+    EXPECT_EQ(mismatch(va, vb, 0.0f), 0.0) << "vertex map";
+    EXPECT_EQ(mismatch(na, nb, 0.0f), 0.0) << "normal map";
+  }
   size_t hits = 0;
   for (size_t p = 0; p < na.size(); p += 3) hits += na[p] != kfusion::kInvalidNormal;
   EXPECT_GT(hits, na.size() / 3 * 8 / 10);

@@ -411,159 +411,216 @@ __kernel void integrate_rows(__global short2* volume, const uint4 res, const flo
   }
 }
 
-inline float vox(__global const short2* v, const uint4 res, const int x, const int y, const int z) {
-  return (float)v[x + res.x * (y + res.y * z)].x * (1.0f / TSDF_SCALE);
+// ---- The raycast, 16 rays (consecutive pixels of a row) per work-item in vector lanes. PoCL
+// runs one work-item's march at a time, a chain of dependent reads and branches; in lanes, 16
+// of those chains advance together. Each lane takes exactly the steps of march_ray() in
+// cpu/tsdf_sampling.h (large steps while the nearest voxel is empty, through an empty superblock
+// without reads, one voxel near the surface, a step back after an overshoot; the same float sums
+// for t), and the samples are trilinear() and gradient() of that file, lane by lane.
+
+// Per-lane reads (OpenCL C has no gather): 16 loads at computed indices.
+inline float16 tsdf_lanes(__global const short2* v, const int16 index) {
+  int q[16];
+  float out[16];
+  vstore16(index, 0, q);
+  for (int i = 0; i < 16; ++i) out[i] = (float)v[q[i]].x;
+  return vload16(0, out);
+}
+inline int16 byte_lanes(__global const uchar* a, const int16 index) {
+  int q[16], out[16];
+  vstore16(index, 0, q);
+  for (int i = 0; i < 16; ++i) out[i] = a[q[i]];
+  return vload16(0, out);
 }
 
-// One axis of a trilinear read (Axis in tsdf_sampling.h): the two clamped voxel indices around
-// `pos` (metres; `scale` = voxels per metre) and the weight of the upper one.
-typedef struct { int i0, i1; float f; } Axis;
-inline Axis make_axis(const float pos, const float scale, const int res) {
-  const float s = pos * scale - 0.5f;
-  const float b = floor(s);
-  Axis a;
+// Axis of tsdf_sampling.h, 16 lanes: the two clamped voxel indices around `pos` (metres;
+// `scale` = voxels per metre) and the weight of the upper one.
+typedef struct { int16 i0, i1; float16 f; } Axis16;
+inline Axis16 make_axis16(const float16 pos, const float scale, const int res) {
+  const float16 s = pos * scale - 0.5f;
+  const float16 b = floor(s);
+  Axis16 a;
   a.f = s - b;
-  a.i0 = clamp((int)b, 0, res - 1);
-  a.i1 = clamp((int)b + 1, 0, res - 1);
+  a.i0 = clamp(convert_int16(b), 0, res - 1);
+  a.i1 = clamp(convert_int16(b) + 1, 0, res - 1);
   return a;
 }
-
-inline float trilinear(__global const short2* v, const uint4 res, const Axis x, const Axis y, const Axis z) {
-  const float c00 = vox(v, res, x.i0, y.i0, z.i0) * (1 - x.f) + vox(v, res, x.i1, y.i0, z.i0) * x.f;
-  const float c10 = vox(v, res, x.i0, y.i1, z.i0) * (1 - x.f) + vox(v, res, x.i1, y.i1, z.i0) * x.f;
-  const float c01 = vox(v, res, x.i0, y.i0, z.i1) * (1 - x.f) + vox(v, res, x.i1, y.i0, z.i1) * x.f;
-  const float c11 = vox(v, res, x.i0, y.i1, z.i1) * (1 - x.f) + vox(v, res, x.i1, y.i1, z.i1) * x.f;
-  const float c0 = c00 * (1 - y.f) + c10 * y.f;
-  const float c1 = c01 * (1 - y.f) + c11 * y.f;
+inline float16 vox16(__global const short2* v, const uint4 res, const int16 x, const int16 y, const int16 z) {
+  return tsdf_lanes(v, x + (int)res.x * (y + (int)res.y * z)) * (1.0f / TSDF_SCALE);
+}
+inline float16 trilinear16(__global const short2* v, const uint4 res, const Axis16 x, const Axis16 y, const Axis16 z) {
+  const float16 c00 = vox16(v, res, x.i0, y.i0, z.i0) * (1 - x.f) + vox16(v, res, x.i1, y.i0, z.i0) * x.f;
+  const float16 c10 = vox16(v, res, x.i0, y.i1, z.i0) * (1 - x.f) + vox16(v, res, x.i1, y.i1, z.i0) * x.f;
+  const float16 c01 = vox16(v, res, x.i0, y.i0, z.i1) * (1 - x.f) + vox16(v, res, x.i1, y.i0, z.i1) * x.f;
+  const float16 c11 = vox16(v, res, x.i0, y.i1, z.i1) * (1 - x.f) + vox16(v, res, x.i1, y.i1, z.i1) * x.f;
+  const float16 c0 = c00 * (1 - y.f) + c10 * y.f;
+  const float16 c1 = c01 * (1 - y.f) + c11 * y.f;
   return c0 * (1 - z.f) + c1 * z.f;
 }
-
-// `scale` = res / dim (voxels per metre), computed once per work-item.
-inline float interp(__global const short2* v, const uint4 res, const float4 scale, const float3 pos) {
-  return trilinear(v, res, make_axis(pos.x, scale.x, res.x), make_axis(pos.y, scale.y, res.y),
-                   make_axis(pos.z, scale.z, res.z));
+inline float16 interp16(__global const short2* v, const uint4 res, const float4 scale, const float16 px,
+                        const float16 py, const float16 pz) {
+  return trilinear16(v, res, make_axis16(px, scale.x, res.x), make_axis16(py, scale.y, res.y),
+                     make_axis16(pz, scale.z, res.z));
 }
 
-// The six samples interp(pos +- one voxel along an axis), sharing the other two axes
-// (gradient() in tsdf_sampling.h).
-inline float3 gradient(__global const short2* v, const uint4 res, const float4 scale, const float4 dim, const float3 pos) {
-  const float hx = dim.x / res.x, hy = dim.y / res.y, hz = dim.z / res.z;
-  const Axis x = make_axis(pos.x, scale.x, res.x), y = make_axis(pos.y, scale.y, res.y),
-             z = make_axis(pos.z, scale.z, res.z);
-  return (float3)(trilinear(v, res, make_axis(pos.x + hx, scale.x, res.x), y, z) -
-                      trilinear(v, res, make_axis(pos.x - hx, scale.x, res.x), y, z),
-                  trilinear(v, res, x, make_axis(pos.y + hy, scale.y, res.y), z) -
-                      trilinear(v, res, x, make_axis(pos.y - hy, scale.y, res.y), z),
-                  trilinear(v, res, x, y, make_axis(pos.z + hz, scale.z, res.z)) -
-                      trilinear(v, res, x, y, make_axis(pos.z - hz, scale.z, res.z)));
-}
-
-// An unoccupied block is empty throughout: answered from the block map, not the volume.
-inline bool voxel_is_empty(__global const short2* v, const uint4 res, __global const uchar* occupied,
-                           const uint4 blocks, const int x, const int y, const int z) {
-  if (!occupied[(x >> BLOCK_SHIFT) + blocks.x * ((y >> BLOCK_SHIFT) + blocks.y * (z >> BLOCK_SHIFT))]) return true;
-  return v[x + res.x * (y + res.y * z)].x == (short)TSDF_SCALE;
-}
-
-// Where the ray leaves the superblock of voxel (x, y, z), less 1/100 voxel (superblock_exit in
-// tsdf_sampling.h).
-inline float superblock_exit(const float4 voxel, const float3 origin, const float3 dir, const int x,
-                             const int y, const int z) {
-  const int idx[3] = {x >> SUPER_SHIFT, y >> SUPER_SHIFT, z >> SUPER_SHIFT};
-  const float o[3] = {origin.x, origin.y, origin.z}, d[3] = {dir.x, dir.y, dir.z};
-  const float vs[3] = {voxel.x, voxel.y, voxel.z};
-  float t = INFINITY;
+// superblock_exit of tsdf_sampling.h, 16 lanes: where each ray leaves the superblock of its
+// voxel, less 1/100 voxel.
+inline float16 superblock_exit16(const float4 voxel, const float3 o, const float16 dx, const float16 dy,
+                                 const float16 dz, const int16 x, const int16 y, const int16 z) {
+  float16 t = INFINITY;
+  const int16 idx[3] = {x >> SUPER_SHIFT, y >> SUPER_SHIFT, z >> SUPER_SHIFT};
+  const float16 d[3] = {dx, dy, dz};
+  const float oo[3] = {o.x, o.y, o.z}, vs[3] = {voxel.x, voxel.y, voxel.z};
   for (int a = 0; a < 3; ++a) {
-    const float lo = (float)(idx[a] << SUPER_SHIFT) * vs[a];
-    const float hi = (float)((idx[a] + 1) << SUPER_SHIFT) * vs[a];
-    if (d[a] > 0) t = fmin(t, (hi - o[a]) / d[a]);
-    else if (d[a] < 0) t = fmin(t, (lo - o[a]) / d[a]);
+    const float16 lo = convert_float16(idx[a] << SUPER_SHIFT) * vs[a];
+    const float16 hi = convert_float16((idx[a] + 1) << SUPER_SHIFT) * vs[a];
+    const float16 up = (hi - oo[a]) / d[a], down = (lo - oo[a]) / d[a];
+    const float16 c = select(down, up, d[a] > 0);
+    t = select(t, fmin(t, c), d[a] != 0);
   }
   return t - 0.01f * fmin(vs[0], fmin(vs[1], vs[2]));
-}
-
-inline float march_ray(__global const short2* v, const uint4 res, const float4 scale, const float4 voxel,
-                       __global const uchar* occupied, const uint4 blocks, const uint4 supers, const float3 origin,
-                       const float3 dir, const float tnear, const float tfar, const float step,
-                       const float largestep) {
-  float t = tnear;
-  float f_t = interp(v, res, scale, origin + dir * t);
-  if (!(f_t > 0)) return -1;
-  float stepsize = largestep;
-  float t_prev = t;
-  bool prev_exact = true;
-  for (t += stepsize; t < tfar; t += stepsize) {
-    const float3 pos = origin + dir * t;
-    if (stepsize == largestep) {
-      const int x = clamp((int)(pos.x * scale.x), 0, (int)res.x - 1);
-      const int y = clamp((int)(pos.y * scale.y), 0, (int)res.y - 1);
-      const int z = clamp((int)(pos.z * scale.z), 0, (int)res.z - 1);
-      if (!occupied[blocks.w + (x >> SUPER_SHIFT) + supers.x * ((y >> SUPER_SHIFT) + supers.y * (z >> SUPER_SHIFT))]) {
-        // The samples still inside this empty superblock: same steps, nothing read.
-        const float t_exit = superblock_exit(voxel, origin, dir, x, y, z);
-        for (float tn = t + stepsize; tn < t_exit && tn < tfar; tn += stepsize) t = tn;
-        t_prev = t;
-        prev_exact = false;
-        continue;
-      }
-      if (voxel_is_empty(v, res, occupied, blocks, x, y, z)) {
-        t_prev = t;
-        prev_exact = false;
-        continue;
-      }
-    }
-    const float f_tt = interp(v, res, scale, pos);
-    if (f_tt < 0) {
-      if (!prev_exact) {
-        t = t_prev;
-        f_t = interp(v, res, scale, origin + dir * t);
-        if (!(f_t > 0)) return t;
-        prev_exact = true;
-        stepsize = step;
-        continue;
-      }
-      return t + stepsize * f_tt / (f_t - f_tt);
-    }
-    stepsize = f_tt < 0.8f ? step : largestep;
-    f_t = f_tt;
-    t_prev = t;
-    prev_exact = true;
-  }
-  return -1;
 }
 
 __kernel void raycast(__global float* ref_vertex, __global float* ref_normal, const uint2 size,
                       __global const short2* volume, const uint4 res, const float4 dim,
                       const Mat4 pose, const float4 k, const float step, const float largestep,
                       __global const uchar* occupied, const uint4 blocks, const uint4 supers) {
-  const uint x = get_global_id(0), y = get_global_id(1);
-  if (x >= size.x || y >= size.y) return;
-  const uint p = x + y * size.x;
+  const int x0 = get_global_id(0) * 16, y = get_global_id(1);
+  const int W = size.x, H = size.y;
+  if (x0 >= W || y >= H) return;
   const float4 scale = (float4)((float)res.x / dim.x, (float)res.y / dim.y, (float)res.z / dim.z, 0);
   const float4 voxel = (float4)(dim.x / (float)res.x, dim.y / (float)res.y, dim.z / (float)res.z, 0);
-  float3 dir = rot(pose, (float3)(((float)x - k.z) / k.x, ((float)y - k.w) / k.y, 1));
-  dir = dir * (1.0f / sqrt(dir.x * dir.x + dir.y * dir.y + dir.z * dir.z));
-  const float3 origin = (float3)(pose.r[0].w, pose.r[1].w, pose.r[2].w);
-  float tmin = NEAR_PLANE, tmax = FAR_PLANE;
-  const float o[3] = {origin.x, origin.y, origin.z}, d[3] = {dir.x, dir.y, dir.z};
-  const float D[3] = {dim.x, dim.y, dim.z};
-  for (int a = 0; a < 3; ++a) {
-    const float inv = 1.0f / d[a];
-    const float t0 = (0 - o[a]) * inv, t1 = (D[a] - o[a]) * inv;
-    tmin = fmax(tmin, fmin(t0, t1));
-    tmax = fmin(tmax, fmax(t0, t1));
+  const int16 lane = (int16)(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
+  const int16 px = x0 + lane;
+  const int16 valid = px < W;
+  // dir = normalize(rot(pose, ((x - cx) / fx, (y - cy) / fy, 1))), as in the scalar kernel.
+  const float16 rx = (convert_float16(px) - k.z) / k.x;
+  const float ry = ((float)y - k.w) / k.y;
+  float16 dx = pose.r[0].x * rx + pose.r[0].y * ry + pose.r[0].z * 1.0f;
+  float16 dy = pose.r[1].x * rx + pose.r[1].y * ry + pose.r[1].z * 1.0f;
+  float16 dz = pose.r[2].x * rx + pose.r[2].y * ry + pose.r[2].z * 1.0f;
+  const float16 inv_len = 1.0f / sqrt(dx * dx + dy * dy + dz * dz);
+  dx = dx * inv_len;
+  dy = dy * inv_len;
+  dz = dz * inv_len;
+  const float3 o = (float3)(pose.r[0].w, pose.r[1].w, pose.r[2].w);
+  // Ray-box intersection, clipped to the near and far planes.
+  float16 tmin = NEAR_PLANE, tmax = FAR_PLANE;
+  {
+    const float16 d[3] = {dx, dy, dz};
+    const float oo[3] = {o.x, o.y, o.z}, D[3] = {dim.x, dim.y, dim.z};
+    for (int a = 0; a < 3; ++a) {
+      const float16 inv = 1.0f / d[a];
+      const float16 t0 = (0 - oo[a]) * inv, t1 = (D[a] - oo[a]) * inv;
+      tmin = fmax(tmin, fmin(t0, t1));
+      tmax = fmin(tmax, fmax(t0, t1));
+    }
   }
-  float t = -1;
-  if (tmin < tmax) t = march_ray(volume, res, scale, voxel, occupied, blocks, supers, origin, dir, tmin, tmax, step, largestep);
-  if (t > 0) {
-    const float3 hit = origin + dir * t;
-    const float3 g = gradient(volume, res, scale, dim, hit);
-    const float len = sqrt(g.x * g.x + g.y * g.y + g.z * g.z);
-    vstore3(hit, p, ref_vertex);
-    vstore3(len > 0 ? g * (1.0f / len) : (float3)(INVALID_NORMAL, 0, 0), p, ref_normal);
-  } else {
-    vstore3((float3)(0, 0, 0), p, ref_vertex);
-    vstore3((float3)(INVALID_NORMAL, 0, 0), p, ref_normal);
+  const int R0 = res.x - 1, R1 = res.y - 1, R2 = res.z - 1;
+  float16 result = -1.0f;
+  int16 active = valid & (tmin < tmax);
+  float16 t = tmin;
+  float16 f_t = interp16(volume, res, scale, o.x + dx * t, o.y + dy * t, o.z + dz * t);
+  active &= f_t > 0;
+  float16 stepsize = largestep, t_prev = t;
+  int16 prev_exact = -1;
+  t = select(t, t + stepsize, active);
+  active &= t < tmax;
+  while (any(active)) {
+    const float16 qx = o.x + dx * t, qy = o.y + dy * t, qz = o.z + dz * t;
+    const int16 large = active & (stepsize == largestep);
+    const int16 ix = clamp(convert_int16(qx * scale.x), 0, R0);
+    const int16 iy = clamp(convert_int16(qy * scale.y), 0, R1);
+    const int16 iz = clamp(convert_int16(qz * scale.z), 0, R2);
+    int16 empty = 0;
+    if (any(large)) {
+      const int16 super = byte_lanes(occupied, select((int16)0, (int)blocks.w + (ix >> SUPER_SHIFT) +
+                                                                  (int)supers.x * ((iy >> SUPER_SHIFT) + (int)supers.y * (iz >> SUPER_SHIFT)),
+                                                      large));
+      const int16 in_empty_super = large & (super == 0);
+      if (any(in_empty_super)) {
+        // The samples still inside the empty superblock: the same steps, nothing read.
+        const float16 t_exit = superblock_exit16(voxel, o, dx, dy, dz, ix, iy, iz);
+        int16 m = in_empty_super;
+        for (;;) {
+          const float16 tn = t + stepsize;
+          m &= (tn < t_exit) & (tn < tmax);
+          if (!any(m)) break;
+          t = select(t, tn, m);
+        }
+      }
+      const int16 rest = large & ~in_empty_super;
+      int16 empty_voxel = 0;
+      if (any(rest)) {
+        const int16 block = byte_lanes(occupied, select((int16)0, (ix >> BLOCK_SHIFT) +
+                                                                    (int)blocks.x * ((iy >> BLOCK_SHIFT) + (int)blocks.y * (iz >> BLOCK_SHIFT)),
+                                                        rest));
+        const int16 in_empty_block = rest & (block == 0);
+        const int16 read = rest & ~in_empty_block;
+        const float16 value = tsdf_lanes(volume, select((int16)0, ix + (int)res.x * (iy + (int)res.y * iz), read));
+        empty_voxel = in_empty_block | (read & (value == TSDF_SCALE));
+      }
+      empty = in_empty_super | empty_voxel;
+      t_prev = select(t_prev, t, empty);
+      prev_exact &= ~empty;
+    }
+    const int16 need = active & ~empty;
+    if (any(need)) {
+      const float16 f_tt = interp16(volume, res, scale, qx, qy, qz);
+      const int16 crossed = need & (f_tt < 0);
+      const int16 hit = crossed & prev_exact;
+      result = select(result, t + stepsize * f_tt / (f_t - f_tt), hit);
+      active &= ~hit;
+      const int16 backup = crossed & ~prev_exact;  // overshot past skipped samples: resume finely
+      if (any(backup)) {
+        t = select(t, t_prev, backup);
+        const float16 fb = interp16(volume, res, scale, o.x + dx * t, o.y + dy * t, o.z + dz * t);
+        const int16 stop = backup & ~(fb > 0);
+        result = select(result, t, stop);
+        active &= ~stop;
+        const int16 resume = backup & (fb > 0);
+        f_t = select(f_t, fb, resume);
+        prev_exact |= resume;
+        stepsize = select(stepsize, (float16)step, resume);
+      }
+      const int16 ahead = need & ~crossed;
+      stepsize = select(stepsize, select((float16)largestep, (float16)step, f_tt < 0.8f), ahead);
+      f_t = select(f_t, f_tt, ahead);
+      t_prev = select(t_prev, t, ahead);
+      prev_exact |= ahead;
+    }
+    t = select(t, t + stepsize, active);
+    active &= t < tmax;
+  }
+  // Hit points and normals (gradient() of tsdf_sampling.h, 16 lanes).
+  const int16 found = valid & (result > 0);
+  const float16 hx = o.x + dx * result, hy = o.y + dy * result, hz = o.z + dz * result;
+  float16 gx = 0, gy = 0, gz = 0;
+  if (any(found)) {
+    const float sx = dim.x / res.x, sy = dim.y / res.y, sz = dim.z / res.z;
+    const Axis16 ax = make_axis16(hx, scale.x, res.x), ay = make_axis16(hy, scale.y, res.y),
+                 az = make_axis16(hz, scale.z, res.z);
+    gx = trilinear16(volume, res, make_axis16(hx + sx, scale.x, res.x), ay, az) -
+         trilinear16(volume, res, make_axis16(hx - sx, scale.x, res.x), ay, az);
+    gy = trilinear16(volume, res, ax, make_axis16(hy + sy, scale.y, res.y), az) -
+         trilinear16(volume, res, ax, make_axis16(hy - sy, scale.y, res.y), az);
+    gz = trilinear16(volume, res, ax, ay, make_axis16(hz + sz, scale.z, res.z)) -
+         trilinear16(volume, res, ax, ay, make_axis16(hz - sz, scale.z, res.z));
+  }
+  const float16 len = sqrt(gx * gx + gy * gy + gz * gz);
+  const int16 has_normal = found & (len > 0);
+  const float16 inv = 1.0f / len;
+  float vx[16], vy[16], vz[16], nx[16], ny[16], nz[16];
+  vstore16(select((float16)0.0f, hx, found), 0, vx);
+  vstore16(select((float16)0.0f, hy, found), 0, vy);
+  vstore16(select((float16)0.0f, hz, found), 0, vz);
+  vstore16(select((float16)INVALID_NORMAL, gx * inv, has_normal), 0, nx);
+  vstore16(select((float16)0.0f, gy * inv, has_normal), 0, ny);
+  vstore16(select((float16)0.0f, gz * inv, has_normal), 0, nz);
+  for (int i = 0; i < 16 && x0 + i < W; ++i) {
+    const uint p = x0 + i + y * W;
+    vstore3((float3)(vx[i], vy[i], vz[i]), p, ref_vertex);
+    vstore3((float3)(nx[i], ny[i], nz[i]), p, ref_normal);
   }
 }
 

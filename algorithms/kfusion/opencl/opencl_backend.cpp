@@ -74,8 +74,8 @@ OpenclBackend::OpenclBackend(const BackendSetup& setup, const cl::DeviceChoice& 
   // CPU devices (PoCL) walk lines of voxels along x; GPUs keep one work-item per z column.
   cl_device_type type = 0;
   cl::check(clGetDeviceInfo(rt_->device(), CL_DEVICE_TYPE, sizeof(type), &type, nullptr), "CL_DEVICE_TYPE");
-  integrate_rows_ = integrate == IntegrateVariant::kAuto ? (type & CL_DEVICE_TYPE_CPU) != 0
-                                                         : integrate == IntegrateVariant::kRows;
+  cpu_device_ = (type & CL_DEVICE_TYPE_CPU) != 0;
+  integrate_rows_ = integrate == IntegrateVariant::kAuto ? cpu_device_ : integrate == IntegrateVariant::kRows;
   k_integrate_ = rt_->create_kernel(integrate_rows_ ? "integrate_rows" : "integrate");
   k_raycast_ = rt_->create_kernel("raycast");
   k_render_ = rt_->create_kernel("render_shaded");
@@ -241,7 +241,7 @@ void OpenclBackend::raycast(const Mat4f& pose) {
   const float largestep = 0.75f * setup_.mu;
   set_args(k_raycast_, ref_vertex_, ref_normal_, u2(size_[0]), volume_, res, dim, pose, f4(setup_.k[0]), step,
            largestep, occupied_, block_counts(v), super_counts(v));
-  run2d(k_raycast_, static_cast<size_t>(size_[0].width), static_cast<size_t>(size_[0].height));
+  run2d(k_raycast_, static_cast<size_t>((size_[0].width + 15) / 16), static_cast<size_t>(size_[0].height));  // 16 rays per work-item
 }
 
 void OpenclBackend::render(uint8_t* rgb) {

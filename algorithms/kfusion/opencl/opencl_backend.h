@@ -28,6 +28,9 @@ class OpenclBackend final : public Backend {
   ~OpenclBackend() override;
   std::string describe() const override { return "OpenCL " + device_.description; }
   bool integrates_rows() const { return integrate_rows_; }
+  // A CPU device (PoCL): IEEE float operations throughout, so the kernels that keep
+  // kfusion-cpp's order of operations give its results bit for bit (the raycast does).
+  bool cpu_device() const { return cpu_device_; }
   const OpenclStartup& startup() const { return startup_; }
 
   void preprocess(const uint16_t* raw, size_t stride, float metres_per_unit) override;
@@ -70,6 +73,7 @@ class OpenclBackend final : public Backend {
   std::vector<float> partial_host_;
   float max_depth_ = 0;
   bool integrate_rows_ = false;  // integrate_rows kernel (CPU devices) instead of integrate
+  bool cpu_device_ = false;
   OpenclStartup startup_;
 };
 
