@@ -154,7 +154,8 @@ __kernel void vertex_to_normal(__global float* normal, const uint2 size, __globa
   vstore3(len > 0 ? n * (1.0f / len) : (float3)(INVALID_NORMAL, 0, 0), x + y * W, normal);
 }
 
-// 16 float3 of a packed float3 array at per-lane indices, as three float16 (x, y, z).
+// 16 float3 of a packed float3 array at per-lane indices, as three float16 (x, y, z). (Built
+// lane by lane, as the raycast's reads below are, this was slower here: 3.9 -> 4.5 ms.)
 inline void load3_lanes(__global const float* a, const int16 index, float16* x, float16* y, float16* z) {
   int q[16];
   float xs[16], ys[16], zs[16];
@@ -418,19 +419,19 @@ __kernel void integrate_rows(__global short2* volume, const uint4 res, const flo
 // without reads, one voxel near the surface, a step back after an overshoot; the same float sums
 // for t), and the samples are trilinear() and gradient() of that file, lane by lane.
 
-// Per-lane reads (OpenCL C has no gather): 16 loads at computed indices.
-inline float16 tsdf_lanes(__global const short2* v, const int16 index) {
-  int q[16];
-  float out[16];
-  vstore16(index, 0, q);
-  for (int i = 0; i < 16; ++i) out[i] = (float)v[q[i]].x;
-  return vload16(0, out);
+// Per-lane reads (OpenCL C has no gather): 16 loads at computed indices, built into the vector
+// lane by lane (through a private array, as load3_lanes does, each read paid a failed
+// store-to-load forward: the raycast took 12.1 ms instead of 7.2).
+#define LANES16(E) (E(0), E(1), E(2), E(3), E(4), E(5), E(6), E(7), E(8), E(9), E(a), E(b), E(c), E(d), E(e), E(f))
+inline float16 tsdf_lanes(__global const short2* v, const int16 q) {
+#define TSDF_LANE(i) (float)v[q.s##i].x
+  return (float16)LANES16(TSDF_LANE);
+#undef TSDF_LANE
 }
-inline int16 byte_lanes(__global const uchar* a, const int16 index) {
-  int q[16], out[16];
-  vstore16(index, 0, q);
-  for (int i = 0; i < 16; ++i) out[i] = a[q[i]];
-  return vload16(0, out);
+inline int16 byte_lanes(__global const uchar* a, const int16 q) {
+#define BYTE_LANE(i) (int)a[q.s##i]
+  return (int16)LANES16(BYTE_LANE);
+#undef BYTE_LANE
 }
 
 // Axis of tsdf_sampling.h, 16 lanes: the two clamped voxel indices around `pos` (metres;
