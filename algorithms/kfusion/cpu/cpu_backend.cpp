@@ -2,6 +2,7 @@
 
 #include "frustum_pyramid.h"
 #include "icp_reduction.h"
+#include "raycast_packets.h"
 #include "tsdf_integration.h"
 #include "tsdf_sampling.h"
 
@@ -24,6 +25,8 @@ constexpr Float3 kInvalidNormal3{kInvalidNormal, 0, 0};
 constexpr int kMinParallelPixels = 16384;
 constexpr int kTrackChunkRows = 8;  // ICP rows per parallel work item
 constexpr int kPrefetchLines = 4;  // integration: lines of voxels requested ahead
+// Bytes after the occupancy map: the 16-ray march reads it with 32-bit gathers at byte offsets.
+constexpr size_t kOccupancySlack = 3;
 }
 
 CpuBackend::CpuBackend(const BackendSetup& setup) : setup_(setup), depth_filter_(setup.compute) {
@@ -38,14 +41,23 @@ CpuBackend::CpuBackend(const BackendSetup& setup) : setup_(setup), depth_filter_
   ref_vertex_.assign(size_[0].pixels(), Float3{0, 0, 0});
   ref_normal_.assign(size_[0].pixels(), kInvalidNormal3);
   volume_.assign(setup.volume.voxels(), Voxel{static_cast<int16_t>(kTsdfScale), 0});
-  block_occupied_.assign(BlockGrid(setup.volume).bytes(), 0);
+  block_occupied_.assign(BlockGrid(setup.volume).bytes() + kOccupancySlack, 0);
+  packet_march_ = packet_march();
   track_partial_.resize(static_cast<size_t>((size_[0].height + kTrackChunkRows - 1) / kTrackChunkRows) *
                         Reduction::kSize);
 }
 
 std::string CpuBackend::describe() const {
   return "C++/OpenMP, " + std::to_string(omp_get_max_threads()) + " threads, " +
-         integration_isa_name(integration_isa_) + " integration";
+         integration_isa_name(integration_isa_) + " integration, " +
+         (packet_march_ ? "16-ray avx512" : "one-ray") + " raycast";
+}
+
+bool CpuBackend::set_raycast_packets(bool on) {
+  const PacketMarch march = packet_march();
+  if (on && !march) return false;
+  packet_march_ = on ? march : nullptr;
+  return true;
 }
 
 bool CpuBackend::set_integration_isa(IntegrationIsa isa) {
@@ -223,33 +235,66 @@ void CpuBackend::raycast(const Mat4f& pose) {
                      static_cast<float>(std::max({vol.res[0], vol.res[1], vol.res[2]}));
   const float largestep = 0.75f * setup_.mu;
   const Float3 origin = translation(pose);
+  // The ray through pixel (x, y): unit direction and its [tmin, tmax) inside the volume, clipped
+  // to the near and far planes.
+  auto ray = [&](int x, int y, Float3& dir, float& tmin, float& tmax) {
+    dir = normalize(
+        rotate(pose, Float3{(static_cast<float>(x) - k.cx) / k.fx, (static_cast<float>(y) - k.cy) / k.fy, 1}));
+    tmin = kNearPlane;
+    tmax = kFarPlane;
+    const float o[3] = {origin.x, origin.y, origin.z}, d[3] = {dir.x, dir.y, dir.z};
+    for (int a = 0; a < 3; ++a) {
+      const float inv = 1.0f / d[a];
+      const float t0 = (0 - o[a]) * inv, t1 = (vol.dim[a] - o[a]) * inv;
+      tmin = std::fmax(tmin, std::fmin(t0, t1));
+      tmax = std::fmin(tmax, std::fmax(t0, t1));
+    }
+  };
+  // The reference vertex and normal of pixel p from its ray's distance t (or none, t <= 0).
+  auto finish = [&](size_t p, Float3 dir, float t) {
+    if (t > 0) {
+      const Float3 hit = origin + dir * t;
+      const Float3 g = gradient(view, hit);
+      const float len = length(g);
+      ref_vertex_[p] = hit;
+      ref_normal_[p] = len > 0 ? g * (1.0f / len) : kInvalidNormal3;
+    } else {
+      ref_vertex_[p] = Float3{0, 0, 0};
+      ref_normal_[p] = kInvalidNormal3;
+    }
+  };
+  const PacketMarch march = packet_march_;
 #pragma omp parallel for schedule(dynamic, 4)
   for (int y = 0; y < H; ++y) {
+    const size_t row = static_cast<size_t>(y) * static_cast<size_t>(W);
+    if (march) {
+      // 16 rays at a time (raycast_packets.h): the same distances as march_ray().
+      RayPacket rays;
+      rays.origin = origin;
+      alignas(64) float t[16];
+      for (int x0 = 0; x0 < W; x0 += 16) {
+        for (int i = 0; i < 16; ++i) {
+          Float3 dir{0, 0, 1};
+          float tmin = 1, tmax = 0;  // past the row's end: no ray
+          if (x0 + i < W) ray(x0 + i, y, dir, tmin, tmax);
+          rays.dx[i] = dir.x;
+          rays.dy[i] = dir.y;
+          rays.dz[i] = dir.z;
+          rays.tnear[i] = tmin;
+          rays.tfar[i] = tmax;
+        }
+        march(view, rays, step, largestep, t);
+        for (int i = 0; i < 16 && x0 + i < W; ++i)
+          finish(row + static_cast<size_t>(x0 + i), {rays.dx[i], rays.dy[i], rays.dz[i]}, t[i]);
+      }
+      continue;
+    }
     for (int x = 0; x < W; ++x) {
-      const size_t p = static_cast<size_t>(y) * static_cast<size_t>(W) + static_cast<size_t>(x);
-      const Float3 dir = normalize(
-          rotate(pose, Float3{(static_cast<float>(x) - k.cx) / k.fx, (static_cast<float>(y) - k.cy) / k.fy, 1}));
-      // Ray-box intersection, clipped to the near and far planes.
-      float tmin = kNearPlane, tmax = kFarPlane;
-      const float o[3] = {origin.x, origin.y, origin.z}, d[3] = {dir.x, dir.y, dir.z};
-      for (int a = 0; a < 3; ++a) {
-        const float inv = 1.0f / d[a];
-        const float t0 = (0 - o[a]) * inv, t1 = (vol.dim[a] - o[a]) * inv;
-        tmin = std::fmax(tmin, std::fmin(t0, t1));
-        tmax = std::fmin(tmax, std::fmax(t0, t1));
-      }
-      float t = -1;
-      if (tmin < tmax) t = march_ray(view, origin, dir, tmin, tmax, step, largestep);
-      if (t > 0) {
-        const Float3 hit = origin + dir * t;
-        const Float3 g = gradient(view, hit);
-        const float len = length(g);
-        ref_vertex_[p] = hit;
-        ref_normal_[p] = len > 0 ? g * (1.0f / len) : kInvalidNormal3;
-      } else {
-        ref_vertex_[p] = Float3{0, 0, 0};
-        ref_normal_[p] = kInvalidNormal3;
-      }
+      Float3 dir;
+      float tmin, tmax;
+      ray(x, y, dir, tmin, tmax);
+      const float t = tmin < tmax ? march_ray(view, origin, dir, tmin, tmax, step, largestep) : -1;
+      finish(row + static_cast<size_t>(x), dir, t);
     }
   }
 }
@@ -276,6 +321,7 @@ void CpuBackend::read_volume(Voxel* out) {
 void CpuBackend::write_volume(const Voxel* in) {
   std::memcpy(volume_.data(), in, volume_.size() * sizeof(Voxel));
   block_occupied_ = block_occupancy(volume_.data(), setup_.volume);
+  block_occupied_.resize(block_occupied_.size() + kOccupancySlack, 0);
 }
 
 void CpuBackend::read_map(MapKind kind, int level, float* out) {

@@ -4,6 +4,7 @@
 
 #include "backend.h"
 #include "depth_filter.h"
+#include "raycast_packets.h"
 #include "tsdf_integration.h"
 #include "vec3.h"
 
@@ -30,6 +31,9 @@ class CpuBackend final : public Backend {
   // False, and nothing changed, where this build or CPU cannot run `isa`.
   bool set_integration_isa(IntegrationIsa isa);
   IntegrationIsa integration_isa() const { return integration_isa_; }
+  // The raycast's march 16 rays at a time in AVX-512 lanes (default where the CPU has them) or
+  // one ray at a time; both give the same maps. False, and nothing changed, where `on` cannot be.
+  bool set_raycast_packets(bool on);
 
   void read_volume(Voxel* out) override;
   void write_volume(const Voxel* in) override;
@@ -52,6 +56,7 @@ class CpuBackend final : public Backend {
   uint64_t visited_voxels_ = 0;
   IntegrationIsa integration_isa_ = IntegrationIsa::portable;
   RowKernel row_kernel_ = nullptr;
+  PacketMarch packet_march_ = nullptr;
 };
 
 }  // namespace slamperf::kfusion

@@ -1,0 +1,222 @@
+// march_ray() of tsdf_sampling.h for 16 rays in AVX-512 lanes: operation for operation the
+// scalar march, with masks where it branches. Built without fused multiply-adds (like the
+// scalar code), with the target attribute on the functions only, so nothing else here can pick
+// up AVX-512 instructions; called only where the CPU has them.
+#include "raycast_packets.h"
+
+#if defined(__x86_64__)
+#include <immintrin.h>
+#endif
+
+namespace slamperf::kfusion {
+
+#if defined(__x86_64__)
+
+// GCC 12's own avx512fintrin.h initialises its "undefined" vectors from themselves, which
+// -W(maybe-)uninitialized reports once the intrinsics are inlined here (a header false positive).
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wuninitialized"
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+
+namespace {
+
+#define KFUSION_AVX512 __attribute__((target("avx512f"), always_inline)) inline
+
+struct Axis16 {
+  __m512i i0, i1;
+  __m512 f;
+};
+
+// Axis of tsdf_sampling.h: s = pos * scale - 0.5, b = floor(s), f = s - b, clamped indices.
+KFUSION_AVX512 Axis16 axis16(__m512 pos, float scale, int res) {
+  const __m512 s = _mm512_sub_ps(_mm512_mul_ps(pos, _mm512_set1_ps(scale)), _mm512_set1_ps(0.5f));
+  const __m512 b = _mm512_roundscale_ps(s, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC);
+  const __m512i bi = _mm512_cvttps_epi32(b);
+  const __m512i lo = _mm512_setzero_si512(), hi = _mm512_set1_epi32(res - 1);
+  return {_mm512_min_epi32(_mm512_max_epi32(bi, lo), hi),
+          _mm512_min_epi32(_mm512_max_epi32(_mm512_add_epi32(bi, _mm512_set1_epi32(1)), lo), hi), _mm512_sub_ps(s, b)};
+}
+
+// vox(): the tsdf (low half of the voxel's 32-bit word) of the lanes in `m`, as a float.
+KFUSION_AVX512 __m512 vox16(const VolumeView& v, __mmask16 m, __m512i x, __m512i y, __m512i z) {
+  const __m512i idx = _mm512_add_epi32(
+      x, _mm512_mullo_epi32(_mm512_set1_epi32(v.res[0]),
+                            _mm512_add_epi32(y, _mm512_mullo_epi32(_mm512_set1_epi32(v.res[1]), z))));
+  const __m512i w = _mm512_mask_i32gather_epi32(_mm512_setzero_si512(), m, idx, v.data, 4);
+  const __m512 tsdf = _mm512_cvtepi32_ps(_mm512_srai_epi32(_mm512_slli_epi32(w, 16), 16));
+  return _mm512_mul_ps(tsdf, _mm512_set1_ps(1.0f / kTsdfScale));
+}
+
+// origin + dir * t
+KFUSION_AVX512 void position(__m512 ox, __m512 oy, __m512 oz, __m512 dx, __m512 dy, __m512 dz, __m512 t, __m512& px,
+                             __m512& py, __m512& pz) {
+  px = _mm512_add_ps(ox, _mm512_mul_ps(dx, t));
+  py = _mm512_add_ps(oy, _mm512_mul_ps(dy, t));
+  pz = _mm512_add_ps(oz, _mm512_mul_ps(dz, t));
+}
+
+KFUSION_AVX512 __m512 lerp(__m512 a, __m512 b, __m512 f) {  // a * (1 - f) + b * f
+  return _mm512_add_ps(_mm512_mul_ps(a, _mm512_sub_ps(_mm512_set1_ps(1.0f), f)), _mm512_mul_ps(b, f));
+}
+
+// interp(): trilinear() of tsdf_sampling.h, same order of operations.
+KFUSION_AVX512 __m512 interp16(const VolumeView& v, __mmask16 m, __m512 px, __m512 py, __m512 pz) {
+  const Axis16 x = axis16(px, v.scale[0], v.res[0]), y = axis16(py, v.scale[1], v.res[1]),
+               z = axis16(pz, v.scale[2], v.res[2]);
+  const __m512 c00 = lerp(vox16(v, m, x.i0, y.i0, z.i0), vox16(v, m, x.i1, y.i0, z.i0), x.f);
+  const __m512 c10 = lerp(vox16(v, m, x.i0, y.i1, z.i0), vox16(v, m, x.i1, y.i1, z.i0), x.f);
+  const __m512 c01 = lerp(vox16(v, m, x.i0, y.i0, z.i1), vox16(v, m, x.i1, y.i0, z.i1), x.f);
+  const __m512 c11 = lerp(vox16(v, m, x.i0, y.i1, z.i1), vox16(v, m, x.i1, y.i1, z.i1), x.f);
+  return lerp(lerp(c00, c10, y.f), lerp(c01, c11, y.f), z.f);
+}
+
+// A byte of the occupancy map per lane in `m` (0 elsewhere): a 32-bit gather at byte offsets,
+// masked to its low byte (the map has 3 bytes of slack at its end for that).
+KFUSION_AVX512 __m512i bytes16(const uint8_t* base, __mmask16 m, __m512i idx) {
+  const __m512i w = _mm512_mask_i32gather_epi32(_mm512_setzero_si512(), m, idx, base, 1);
+  return _mm512_and_si512(w, _mm512_set1_epi32(0xff));
+}
+
+__attribute__((target("avx512f"))) void march_avx512(const VolumeView& v, const RayPacket& r, float step,
+                                                     float largestep, float* out) {
+  const __m512 ox = _mm512_set1_ps(r.origin.x), oy = _mm512_set1_ps(r.origin.y), oz = _mm512_set1_ps(r.origin.z);
+  const __m512 dx = _mm512_load_ps(r.dx), dy = _mm512_load_ps(r.dy), dz = _mm512_load_ps(r.dz);
+  const __m512 tfar = _mm512_load_ps(r.tfar);
+  const __m512 zero = _mm512_setzero_ps(), large = _mm512_set1_ps(largestep), fine = _mm512_set1_ps(step);
+  const __m512i lo = _mm512_setzero_si512();
+  const __m512i rx = _mm512_set1_epi32(v.res[0] - 1), ry = _mm512_set1_epi32(v.res[1] - 1),
+                rz = _mm512_set1_epi32(v.res[2] - 1);
+  const __m512 sx = _mm512_set1_ps(v.scale[0]), sy = _mm512_set1_ps(v.scale[1]), sz = _mm512_set1_ps(v.scale[2]);
+  const float margin = 0.01f * std::min({v.voxel[0], v.voxel[1], v.voxel[2]});
+  const bool blocks = v.occupied != nullptr;  // without a map every block counts as occupied
+
+  __m512 t = _mm512_load_ps(r.tnear);
+  __m512 result = _mm512_set1_ps(-1.0f);
+  __mmask16 active = _mm512_cmp_ps_mask(t, tfar, _CMP_LT_OQ);
+  __m512 px, py, pz;
+  position(ox, oy, oz, dx, dy, dz, t, px, py, pz);
+  __m512 f_t = interp16(v, active, px, py, pz);
+  active &= _mm512_cmp_ps_mask(f_t, zero, _CMP_GT_OQ);  // !(f_t > 0): -1
+  __m512 stepsize = large, t_prev = t;
+  __mmask16 exact = 0xffff;  // f_t was read at t_prev
+  t = _mm512_mask_add_ps(t, active, t, stepsize);
+  active &= _mm512_cmp_ps_mask(t, tfar, _CMP_LT_OQ);
+  while (active) {
+    position(ox, oy, oz, dx, dy, dz, t, px, py, pz);
+    const __mmask16 coarse = active & _mm512_cmp_ps_mask(stepsize, large, _CMP_EQ_OQ);
+    __mmask16 empty = 0;
+    if (coarse) {
+      // nearest_voxel()
+      const __m512i ix = _mm512_min_epi32(_mm512_max_epi32(_mm512_cvttps_epi32(_mm512_mul_ps(px, sx)), lo), rx);
+      const __m512i iy = _mm512_min_epi32(_mm512_max_epi32(_mm512_cvttps_epi32(_mm512_mul_ps(py, sy)), lo), ry);
+      const __m512i iz = _mm512_min_epi32(_mm512_max_epi32(_mm512_cvttps_epi32(_mm512_mul_ps(pz, sz)), lo), rz);
+      const __m512i bx = _mm512_srai_epi32(ix, kSuperShift), by = _mm512_srai_epi32(iy, kSuperShift),
+                    bz = _mm512_srai_epi32(iz, kSuperShift);
+      const __m512i super = _mm512_add_epi32(
+          bx, _mm512_mullo_epi32(_mm512_set1_epi32(v.supers[0]),
+                                 _mm512_add_epi32(by, _mm512_mullo_epi32(_mm512_set1_epi32(v.supers[1]), bz))));
+      const __mmask16 in_empty_super =
+          blocks ? _mm512_mask_cmpeq_epi32_mask(coarse, bytes16(v.super_occupied, coarse, super), lo) : __mmask16(0);
+      if (in_empty_super) {
+        // superblock_exit(), then the samples still inside: the same steps, nothing read.
+        __m512 t_exit = _mm512_set1_ps(INFINITY);
+        const __m512i ib[3] = {bx, by, bz};
+        const __m512 d[3] = {dx, dy, dz};
+        const float o[3] = {r.origin.x, r.origin.y, r.origin.z};
+        for (int a = 0; a < 3; ++a) {
+          const __m512 vs = _mm512_set1_ps(v.voxel[a]);
+          const __m512 lo_f = _mm512_mul_ps(_mm512_cvtepi32_ps(_mm512_slli_epi32(ib[a], kSuperShift)), vs);
+          const __m512 hi_f = _mm512_mul_ps(
+              _mm512_cvtepi32_ps(_mm512_slli_epi32(_mm512_add_epi32(ib[a], _mm512_set1_epi32(1)), kSuperShift)), vs);
+          const __mmask16 pos_d = _mm512_cmp_ps_mask(d[a], zero, _CMP_GT_OQ), neg_d = _mm512_cmp_ps_mask(d[a], zero, _CMP_LT_OQ);
+          const __m512 oa = _mm512_set1_ps(o[a]);
+          const __m512 c = _mm512_mask_div_ps(_mm512_div_ps(_mm512_sub_ps(lo_f, oa), d[a]), pos_d,
+                                              _mm512_sub_ps(hi_f, oa), d[a]);
+          // std::min(t, c): c where c < t
+          t_exit = _mm512_mask_mov_ps(t_exit, (pos_d | neg_d) & _mm512_cmp_ps_mask(c, t_exit, _CMP_LT_OQ), c);
+        }
+        t_exit = _mm512_sub_ps(t_exit, _mm512_set1_ps(margin));
+        for (__mmask16 m = in_empty_super;;) {
+          const __m512 tn = _mm512_add_ps(t, stepsize);
+          m &= _mm512_cmp_ps_mask(tn, t_exit, _CMP_LT_OQ) & _mm512_cmp_ps_mask(tn, tfar, _CMP_LT_OQ);
+          if (!m) break;
+          t = _mm512_mask_mov_ps(t, m, tn);
+        }
+      }
+      // voxel_is_empty() for the others: the block's byte, then the voxel where it is set.
+      const __mmask16 rest = coarse & ~in_empty_super;
+      __mmask16 empty_voxel = 0;
+      if (rest) {
+        const __m512i block = _mm512_add_epi32(
+            _mm512_srai_epi32(ix, kBlockShift),
+            _mm512_mullo_epi32(_mm512_set1_epi32(v.blocks[0]),
+                               _mm512_add_epi32(_mm512_srai_epi32(iy, kBlockShift),
+                                                _mm512_mullo_epi32(_mm512_set1_epi32(v.blocks[1]),
+                                                                   _mm512_srai_epi32(iz, kBlockShift)))));
+        const __mmask16 in_empty_block =
+            blocks ? _mm512_mask_cmpeq_epi32_mask(rest, bytes16(v.occupied, rest, block), lo) : __mmask16(0);
+        const __mmask16 read = rest & ~in_empty_block;
+        __mmask16 empty_value = 0;
+        if (read) {
+          const __m512i idx = _mm512_add_epi32(
+              ix, _mm512_mullo_epi32(_mm512_set1_epi32(v.res[0]),
+                                     _mm512_add_epi32(iy, _mm512_mullo_epi32(_mm512_set1_epi32(v.res[1]), iz))));
+          const __m512i w = _mm512_mask_i32gather_epi32(lo, read, idx, v.data, 4);
+          empty_value = _mm512_mask_cmpeq_epi32_mask(read, _mm512_and_si512(w, _mm512_set1_epi32(0xffff)),
+                                                     _mm512_set1_epi32(static_cast<int>(kTsdfScale)));
+        }
+        empty_voxel = in_empty_block | empty_value;
+      }
+      empty = in_empty_super | empty_voxel;
+      t_prev = _mm512_mask_mov_ps(t_prev, empty, t);
+      exact &= ~empty;
+    }
+    const __mmask16 need = active & ~empty;
+    if (need) {
+      const __m512 f_tt = interp16(v, need, px, py, pz);
+      const __mmask16 crossed = need & _mm512_cmp_ps_mask(f_tt, zero, _CMP_LT_OQ);
+      const __mmask16 hit = crossed & exact;
+      // t + stepsize * f_tt / (f_t - f_tt)
+      result = _mm512_mask_mov_ps(
+          result, hit, _mm512_add_ps(t, _mm512_div_ps(_mm512_mul_ps(stepsize, f_tt), _mm512_sub_ps(f_t, f_tt))));
+      active &= ~hit;
+      const __mmask16 backup = crossed & ~exact;  // overshot past skipped samples: resume finely
+      if (backup) {
+        t = _mm512_mask_mov_ps(t, backup, t_prev);
+        __m512 qx, qy, qz;
+        position(ox, oy, oz, dx, dy, dz, t, qx, qy, qz);
+        const __m512 fb = interp16(v, backup, qx, qy, qz);
+        const __mmask16 resume = backup & _mm512_cmp_ps_mask(fb, zero, _CMP_GT_OQ);
+        const __mmask16 stop = backup & ~resume;  // !(f_t > 0): the distance is t
+        result = _mm512_mask_mov_ps(result, stop, t);
+        active &= ~stop;
+        f_t = _mm512_mask_mov_ps(f_t, resume, fb);
+        exact |= resume;
+        stepsize = _mm512_mask_mov_ps(stepsize, resume, fine);
+      }
+      const __mmask16 ahead = need & ~crossed;
+      const __mmask16 near = _mm512_cmp_ps_mask(f_tt, _mm512_set1_ps(0.8f), _CMP_LT_OQ);
+      stepsize = _mm512_mask_mov_ps(stepsize, ahead, _mm512_mask_mov_ps(large, near, fine));
+      f_t = _mm512_mask_mov_ps(f_t, ahead, f_tt);
+      t_prev = _mm512_mask_mov_ps(t_prev, ahead, t);
+      exact |= ahead;
+    }
+    t = _mm512_mask_add_ps(t, active, t, stepsize);
+    active &= _mm512_cmp_ps_mask(t, tfar, _CMP_LT_OQ);
+  }
+  _mm512_storeu_ps(out, result);
+}
+
+}  // namespace
+
+#pragma GCC diagnostic pop
+
+PacketMarch packet_march() { return __builtin_cpu_supports("avx512f") ? march_avx512 : nullptr; }
+
+#else
+
+PacketMarch packet_march() { return nullptr; }
+
+#endif
+
+}  // namespace slamperf::kfusion

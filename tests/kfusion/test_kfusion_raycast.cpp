@@ -1,0 +1,74 @@
+// kfusion-cpp's raycast: the 16-ray AVX-512 march (cpu/raycast_packets.h) against the one-ray
+// march_ray() on whole raycasts of a real volume, bit for bit, from the poses it was integrated
+// from and from poses where rays leave, miss or enter the volume. Skips, saying so, where the CPU
+// (or build) has no AVX-512.
+#include "cpu_backend.h"
+#include "pose_math.h"
+#include "scene_backend_setup.h"
+#include "synthetic_scene.h"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+
+#include <cstring>
+#include <vector>
+
+namespace slamperf::test {
+namespace {
+
+TEST(PacketRaycast, SameMapsAsTheOneRayMarch) {
+  SequenceOptions opt;
+  opt.frames = 6;
+  opt.sweep_fraction = 0.2;
+  opt.kinect_noise = true;
+  const SyntheticSequence seq = make_room_sequence(opt);
+  const kfusion::BackendSetup setup = backend_setup_for(seq.camera, {{128, 128, 128}, {4.8f, 4.8f, 4.8f}});
+  kfusion::CpuBackend one(setup), packets(setup);
+  ASSERT_TRUE(one.set_raycast_packets(false));
+  if (!packets.set_raycast_packets(true)) GTEST_SKIP() << "this CPU (or build) has no AVX-512: no 16-ray march to compare";
+  const Eigen::Vector3d start(2.4, 2.4, 1.2);
+  std::vector<Eigen::Matrix4d> poses;
+  for (size_t f = 0; f < seq.depth.size(); ++f) {
+    Eigen::Matrix4d pose = seq.poses[f];
+    pose.topRightCorner<3, 1>() += start;
+    one.preprocess(seq.depth[f].data(), static_cast<size_t>(seq.camera.width),
+                   static_cast<float>(1.0 / seq.camera.depth_scale));
+    one.integrate(kfusion::to_mat4f(pose));
+    poses.push_back(pose);
+  }
+  std::vector<kfusion::Voxel> volume(setup.volume.voxels());
+  one.read_volume(volume.data());
+  packets.write_volume(volume.data());  // the same volume and occupancy
+  // Also: turned towards a corner, outside the volume looking in, and at its edge looking out.
+  const Eigen::Vector3d centres[3] = {{2.4, 2.4, 1.2}, {2.4, 2.4, -1.0}, {0.05, 4.7, 2.4}};
+  const Eigen::Vector3d axes[3] = {{1, 1, 0}, {0, 1, 0}, {0, 1, 0}};
+  const double angles[3] = {2.3, 0.0, 1.6};
+  for (int c = 0; c < 3; ++c) {
+    Eigen::Matrix4d pose = Eigen::Matrix4d::Identity();
+    pose.topLeftCorner<3, 3>() = Eigen::AngleAxisd(angles[c], axes[c].normalized()).toRotationMatrix();
+    pose.topRightCorner<3, 1>() = centres[c];
+    poses.push_back(pose);
+  }
+  const size_t n = setup.compute.pixels() * 3;
+  size_t hits = 0, misses = 0;
+  for (size_t i = 0; i < poses.size(); ++i) {
+    std::vector<float> v[2] = {std::vector<float>(n), std::vector<float>(n)};
+    std::vector<float> nrm[2] = {std::vector<float>(n), std::vector<float>(n)};
+    kfusion::CpuBackend* b[2] = {&one, &packets};
+    for (int k = 0; k < 2; ++k) {
+      b[k]->raycast(kfusion::to_mat4f(poses[i]));
+      b[k]->read_map(kfusion::MapKind::kRaycastVertex, 0, v[k].data());
+      b[k]->read_map(kfusion::MapKind::kRaycastNormal, 0, nrm[k].data());
+    }
+    EXPECT_EQ(std::memcmp(v[0].data(), v[1].data(), n * sizeof(float)), 0) << "vertex map, pose " << i;
+    EXPECT_EQ(std::memcmp(nrm[0].data(), nrm[1].data(), n * sizeof(float)), 0) << "normal map, pose " << i;
+    for (size_t p = 0; p < n; p += 3) (nrm[0][p] == kfusion::kInvalidNormal ? misses : hits) += 1;
+  }
+  // Both outcomes occur, plenty of each.
+  EXPECT_GT(hits, setup.compute.pixels() * 3);
+  EXPECT_GT(misses, setup.compute.pixels() / 2);
+}
+
+}  // namespace
+}  // namespace slamperf::test
