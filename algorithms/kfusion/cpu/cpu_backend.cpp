@@ -250,11 +250,12 @@ void CpuBackend::raycast(const Mat4f& pose) {
       tmax = std::fmin(tmax, std::fmax(t0, t1));
     }
   };
-  // The reference vertex and normal of pixel p from its ray's distance t (or none, t <= 0).
-  auto finish = [&](size_t p, Float3 dir, float t) {
+  // The reference vertex and normal of pixel p from its ray's distance t (or none, t <= 0) and,
+  // where it hit, the gradient there.
+  auto finish = [&](size_t p, Float3 dir, float t, auto gradient_at) {
     if (t > 0) {
       const Float3 hit = origin + dir * t;
-      const Float3 g = gradient(view, hit);
+      const Float3 g = gradient_at(hit);
       const float len = length(g);
       ref_vertex_[p] = hit;
       ref_normal_[p] = len > 0 ? g * (1.0f / len) : kInvalidNormal3;
@@ -271,7 +272,7 @@ void CpuBackend::raycast(const Mat4f& pose) {
       // 16 rays at a time (raycast_packets.h): the same distances as march_ray().
       RayPacket rays;
       rays.origin = origin;
-      alignas(64) float t[16];
+      PacketHits hits;
       for (int x0 = 0; x0 < W; x0 += 16) {
         for (int i = 0; i < 16; ++i) {
           Float3 dir{0, 0, 1};
@@ -283,9 +284,10 @@ void CpuBackend::raycast(const Mat4f& pose) {
           rays.tnear[i] = tmin;
           rays.tfar[i] = tmax;
         }
-        march(view, rays, step, largestep, t);
+        march(view, rays, step, largestep, hits);
         for (int i = 0; i < 16 && x0 + i < W; ++i)
-          finish(row + static_cast<size_t>(x0 + i), {rays.dx[i], rays.dy[i], rays.dz[i]}, t[i]);
+          finish(row + static_cast<size_t>(x0 + i), {rays.dx[i], rays.dy[i], rays.dz[i]}, hits.t[i],
+                 [&](Float3) { return Float3{hits.gx[i], hits.gy[i], hits.gz[i]}; });
       }
       continue;
     }
@@ -294,7 +296,7 @@ void CpuBackend::raycast(const Mat4f& pose) {
       float tmin, tmax;
       ray(x, y, dir, tmin, tmax);
       const float t = tmin < tmax ? march_ray(view, origin, dir, tmin, tmax, step, largestep) : -1;
-      finish(row + static_cast<size_t>(x), dir, t);
+      finish(row + static_cast<size_t>(x), dir, t, [&](Float3 hit) { return gradient(view, hit); });
     }
   }
 }

@@ -2,7 +2,8 @@
 // One ray's march (march_ray() in tsdf_sampling.h) is a chain of dependent reads and
 // branches; in lanes, 16 of those chains advance together, each lane taking exactly its ray's
 // steps (the same float sums for t, the same samples), so the distances are bit-identical to
-// march_ray()'s. test_kfusion_integration checks that on whole raycasts.
+// march_ray()'s, and the gradients at the hits to gradient()'s. test_kfusion_raycast checks that
+// on whole raycasts.
 #pragma once
 
 #include "tsdf_sampling.h"
@@ -17,9 +18,16 @@ struct RayPacket {
   alignas(64) float tnear[16], tfar[16];
 };
 
-// Marches the packet's rays and writes each lane's distance to the surface, or -1, into `t`.
-// nullptr where this build or CPU has no AVX-512F.
-using PacketMarch = void (*)(const VolumeView& v, const RayPacket& rays, float step, float largestep, float* t);
+// Per lane: the distance to the surface, or -1; where it hit, gradient() at the hit point
+// origin + dir * t (the normal before normalising), elsewhere nothing is written.
+struct PacketHits {
+  alignas(64) float t[16];
+  alignas(64) float gx[16], gy[16], gz[16];
+};
+
+// Marches the packet's rays (and takes the gradients at their hits). nullptr where this build or
+// CPU has no AVX-512F.
+using PacketMarch = void (*)(const VolumeView& v, const RayPacket& rays, float step, float largestep, PacketHits& out);
 PacketMarch packet_march();
 
 }  // namespace slamperf::kfusion

@@ -59,15 +59,35 @@ KFUSION_AVX512 __m512 lerp(__m512 a, __m512 b, __m512 f) {  // a * (1 - f) + b *
   return _mm512_add_ps(_mm512_mul_ps(a, _mm512_sub_ps(_mm512_set1_ps(1.0f), f)), _mm512_mul_ps(b, f));
 }
 
-// interp(): trilinear() of tsdf_sampling.h, same order of operations.
-KFUSION_AVX512 __m512 interp16(const VolumeView& v, __mmask16 m, __m512 px, __m512 py, __m512 pz) {
-  const Axis16 x = axis16(px, v.scale[0], v.res[0]), y = axis16(py, v.scale[1], v.res[1]),
-               z = axis16(pz, v.scale[2], v.res[2]);
+// trilinear() of tsdf_sampling.h, same order of operations.
+KFUSION_AVX512 __m512 trilinear16(const VolumeView& v, __mmask16 m, const Axis16& x, const Axis16& y, const Axis16& z) {
   const __m512 c00 = lerp(vox16(v, m, x.i0, y.i0, z.i0), vox16(v, m, x.i1, y.i0, z.i0), x.f);
   const __m512 c10 = lerp(vox16(v, m, x.i0, y.i1, z.i0), vox16(v, m, x.i1, y.i1, z.i0), x.f);
   const __m512 c01 = lerp(vox16(v, m, x.i0, y.i0, z.i1), vox16(v, m, x.i1, y.i0, z.i1), x.f);
   const __m512 c11 = lerp(vox16(v, m, x.i0, y.i1, z.i1), vox16(v, m, x.i1, y.i1, z.i1), x.f);
   return lerp(lerp(c00, c10, y.f), lerp(c01, c11, y.f), z.f);
+}
+
+// interp()
+KFUSION_AVX512 __m512 interp16(const VolumeView& v, __mmask16 m, __m512 px, __m512 py, __m512 pz) {
+  return trilinear16(v, m, axis16(px, v.scale[0], v.res[0]), axis16(py, v.scale[1], v.res[1]),
+                     axis16(pz, v.scale[2], v.res[2]));
+}
+
+// gradient(): the six samples one voxel apart, sharing the other two axes.
+KFUSION_AVX512 void gradient16(const VolumeView& v, __mmask16 m, __m512 px, __m512 py, __m512 pz, float* gx,
+                               float* gy, float* gz) {
+  const __m512 hx = _mm512_set1_ps(v.dim[0] / static_cast<float>(v.res[0]));
+  const __m512 hy = _mm512_set1_ps(v.dim[1] / static_cast<float>(v.res[1]));
+  const __m512 hz = _mm512_set1_ps(v.dim[2] / static_cast<float>(v.res[2]));
+  const Axis16 x = axis16(px, v.scale[0], v.res[0]), y = axis16(py, v.scale[1], v.res[1]),
+               z = axis16(pz, v.scale[2], v.res[2]);
+  _mm512_storeu_ps(gx, _mm512_sub_ps(trilinear16(v, m, axis16(_mm512_add_ps(px, hx), v.scale[0], v.res[0]), y, z),
+                                     trilinear16(v, m, axis16(_mm512_sub_ps(px, hx), v.scale[0], v.res[0]), y, z)));
+  _mm512_storeu_ps(gy, _mm512_sub_ps(trilinear16(v, m, x, axis16(_mm512_add_ps(py, hy), v.scale[1], v.res[1]), z),
+                                     trilinear16(v, m, x, axis16(_mm512_sub_ps(py, hy), v.scale[1], v.res[1]), z)));
+  _mm512_storeu_ps(gz, _mm512_sub_ps(trilinear16(v, m, x, y, axis16(_mm512_add_ps(pz, hz), v.scale[2], v.res[2])),
+                                     trilinear16(v, m, x, y, axis16(_mm512_sub_ps(pz, hz), v.scale[2], v.res[2]))));
 }
 
 // A byte of the occupancy map per lane in `m` (0 elsewhere): a 32-bit gather at byte offsets,
@@ -78,7 +98,7 @@ KFUSION_AVX512 __m512i bytes16(const uint8_t* base, __mmask16 m, __m512i idx) {
 }
 
 __attribute__((target("avx512f"))) void march_avx512(const VolumeView& v, const RayPacket& r, float step,
-                                                     float largestep, float* out) {
+                                                     float largestep, PacketHits& out) {
   const __m512 ox = _mm512_set1_ps(r.origin.x), oy = _mm512_set1_ps(r.origin.y), oz = _mm512_set1_ps(r.origin.z);
   const __m512 dx = _mm512_load_ps(r.dx), dy = _mm512_load_ps(r.dy), dz = _mm512_load_ps(r.dz);
   const __m512 tfar = _mm512_load_ps(r.tfar);
@@ -204,7 +224,13 @@ __attribute__((target("avx512f"))) void march_avx512(const VolumeView& v, const 
     t = _mm512_mask_add_ps(t, active, t, stepsize);
     active &= _mm512_cmp_ps_mask(t, tfar, _CMP_LT_OQ);
   }
-  _mm512_storeu_ps(out, result);
+  _mm512_storeu_ps(out.t, result);
+  // The normals' gradients at the hits (origin + dir * t, as the scalar code computes the hit).
+  const __mmask16 found = _mm512_cmp_ps_mask(result, zero, _CMP_GT_OQ);
+  if (found) {
+    position(ox, oy, oz, dx, dy, dz, result, px, py, pz);
+    gradient16(v, found, px, py, pz, out.gx, out.gy, out.gz);
+  }
 }
 
 }  // namespace
