@@ -336,19 +336,23 @@ __kernel void integrate_rows(__global short2* volume, const uint4 res, const flo
   int first, last;
   if (!line_range(a, b, k, size, zfar, (int)res.x, &first, &last)) return;
   const float inv_mu = 1.0f / mu;
-  __global short2* row = volume + res.x * (y + res.y * z);
-  __global uint* words = (__global uint*)row;  // a voxel as one word: tsdf in the low half
-  int x = first;
+  // A voxel as one word: tsdf in the low half.
+  __global uint* words = (__global uint*)(volume + res.x * (y + res.y * z));
   // Sixteen voxels at a time in explicit vectors (PoCL does not vectorise a work-item's loop;
-  // 16 float lanes fill an AVX-512 register); lane for lane the same operations as the scalar
-  // loop below.
+  // 16 float lanes fill an AVX-512 register), the line's last ones too: the window x0 .. x0 + 15
+  // stays inside the row (res.x >= 16), and lanes outside [x, last] are not updated (they are
+  // written back as read: this work-item owns the line). Lane for lane the operations of
+  // integrate() above.
   const int16 lanes = (int16)(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
-  for (; x + 15 <= last; x += 16) {
-    const float16 t = (float16)((float)x) + convert_float16(lanes);
+  for (int x = first; x <= last; x += 16) {
+    const int x0 = min(x, (int)res.x - 16);
+    const int16 xi = x0 + lanes;
+    const int16 live = (xi >= x) & (xi <= last);
+    const float16 t = convert_float16(xi);
     const float16 px = a.x + b.x * t, py = a.y + b.y * t, pz = a.z + b.z * t;
     const float16 iz = 1.0f / pz;
     const float16 fu = k.x * px * iz + k.z + 0.5f, fv = k.y * py * iz + k.w + 0.5f;
-    const int16 inside = (pz >= 1e-4f) & (fu >= 0) & (fu < W) & (fv >= 0) & (fv < H);
+    const int16 inside = live & (pz >= 1e-4f) & (fu >= 0) & (fu < W) & (fv >= 0) & (fv < H);
     if (!any(inside)) continue;
     const float16 cu = select((float16)0.0f, select((float16)(W - 1), fu, fu < W - 1), fu > 0.0f);
     const float16 cv = select((float16)0.0f, select((float16)(H - 1), fv, fv < H - 1), fv > 0.0f);
@@ -363,7 +367,7 @@ __kernel void integrate_rows(__global short2* volume, const uint4 res, const flo
     if (!any(update)) continue;  // behind the surface, or no depth: nothing to write
     const float16 scaled = diff * inv_mu;
     const float16 sdf = select((float16)1.0f, scaled, scaled < 1.0f);
-    const uint16 v = vload16(0, words + x);
+    const uint16 v = vload16(0, words + x0);
     const int16 old_tsdf = as_int16(v << 16) >> 16, old_weight = as_int16(v) >> 16;
     const uint16 next_weight = as_uint16(min(old_weight + 1, MAX_WEIGHT)) << 16;
     // Free space seen again (sdf 1 onto an empty voxel): the mean is exactly 1, the voxel
@@ -378,37 +382,15 @@ __kernel void integrate_rows(__global short2* volume, const uint4 res, const flo
       const float16 tsdf = select(select(mean, (float16)1.0f, 1.0f < mean), (float16)-1.0f, mean < -1.0f);
       out = select(v, (as_uint16(convert_int16(tsdf * TSDF_SCALE)) & 0xffffu) | next_weight, update);
     }
-    vstore16(out, 0, words + x);
+    vstore16(out, 0, words + x0);
     // Blocks given a non-empty value (a block with an older one is marked already): the 16
-    // lanes span blocks x >> 3 and the next one or two.
+    // lanes span blocks x0 >> 3 and the next one or two.
     const int16 nonempty = update & ((out & 0xffffu) != (uint)TSDF_SCALE);
     if (any(nonempty)) {
-      const int16 block = ((x + lanes) >> BLOCK_SHIFT) - (x >> BLOCK_SHIFT);
+      const int16 block = (xi >> BLOCK_SHIFT) - (x0 >> BLOCK_SHIFT);
       for (int i = 0; i < 3; ++i)
-        if (any(nonempty & (block == i))) mark_block(occupied, blocks, supers, (x >> BLOCK_SHIFT) + i, y, z);
+        if (any(nonempty & (block == i))) mark_block(occupied, blocks, supers, (x0 >> BLOCK_SHIFT) + i, y, z);
     }
-  }
-  for (; x <= last; ++x) {
-    const float t = (float)x;
-    const float px = a.x + b.x * t, py = a.y + b.y * t, pz = a.z + b.z * t;
-    const float iz = 1.0f / pz;
-    const float fu = k.x * px * iz + k.z + 0.5f, fv = k.y * py * iz + k.w + 0.5f;
-    const bool inside = (pz >= 1e-4f) & (fu >= 0) & (fu < W) & (fv >= 0) & (fv < H);
-    const float cu = fu > 0.0f ? (fu < W - 1 ? fu : W - 1) : 0.0f;  // NaN to 0
-    const float cv = fv > 0.0f ? (fv < H - 1 ? fv : H - 1) : 0.0f;
-    const float d = depth[(uint)cu + (uint)cv * size.x];
-    const float ux = px * iz, uy = py * iz;
-    const float diff = (d - pz) * sqrt(1 + ux * ux + uy * uy);
-    const bool update = inside & (d > 0) & (diff > -mu);
-    const float scaled = diff * inv_mu;
-    const float sdf = scaled < 1.0f ? scaled : 1.0f;
-    const short2 v = row[x];
-    const float w = (float)v.y;
-    const float mean = (w * ((float)v.x * (1.0f / TSDF_SCALE)) + sdf) / (w + 1);
-    const float tsdf = mean < -1.0f ? -1.0f : (1.0f < mean ? 1.0f : mean);
-    const short2 nv = (short2)((short)(tsdf * TSDF_SCALE), (short)min((int)v.y + 1, MAX_WEIGHT));
-    row[x] = update ? nv : v;
-    if (update && nv.x != (short)TSDF_SCALE) mark_block(occupied, blocks, supers, x >> BLOCK_SHIFT, y, z);
   }
 }
 
