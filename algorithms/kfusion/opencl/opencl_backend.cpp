@@ -201,14 +201,18 @@ void OpenclBackend::build_pyramid() {
 }
 
 void OpenclBackend::track(int level, const Mat4f& pose, const Mat4f& view, Reduction& out) {
+  // Work-items for about 4 steps of 16 pixels each (at most reduce_items_): the coarse levels
+  // then launch, write back and sum a few hundred partial sums instead of all of them.
+  const size_t steps = (size_[level].pixels() + 15) / 16;
+  const size_t items = std::min(reduce_items_, cl::padded(std::max<size_t>(steps / 4, 1), reduce_local_));
   set_args(k_track_reduce_, partial_, u2(size_[level]), vertex_[level], normal_[level], u2(size_[0]),
            ref_vertex_, ref_normal_, pose, view);
-  run1d(k_track_reduce_, reduce_items_, reduce_local_);
-  cl::check(clEnqueueReadBuffer(rt_->queue(), partial_, CL_TRUE, 0, partial_host_.size() * sizeof(float),
+  run1d(k_track_reduce_, items, reduce_local_);
+  cl::check(clEnqueueReadBuffer(rt_->queue(), partial_, CL_TRUE, 0, items * Reduction::kSize * sizeof(float),
                                 partial_host_.data(), 0, nullptr, nullptr),
             "read reduction");
   for (double& s : out.sums) s = 0;
-  for (size_t i = 0; i < reduce_items_; ++i)
+  for (size_t i = 0; i < items; ++i)
     for (int j = 0; j < Reduction::kSize; ++j)
       out.sums[j] += partial_host_[i * Reduction::kSize + static_cast<size_t>(j)];
 }
