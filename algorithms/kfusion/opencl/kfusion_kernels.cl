@@ -5,6 +5,10 @@
 // No fused multiply-add: keeps results within rounding of the CPU back-end (same association).
 #pragma OPENCL FP_CONTRACT OFF
 
+// Helpers taking or returning 16-lane vectors are inlined by force: PoCL otherwise called
+// trilinear16 out of line, passing its vectors through memory (a quarter of the raycast's time).
+#define INLINE inline __attribute__((always_inline))
+
 typedef struct { float4 r[4]; } Mat4;  // row-major rigid or projective transform
 
 #define TSDF_SCALE 32766.0f
@@ -63,7 +67,7 @@ __kernel void depth_to_metres(__global float* out, const uint2 size, __global co
 }
 
 // e^x for x <= 0 (x below -86 taken as -86): core/exp_negative.h, the same steps, 16 lanes.
-inline float16 exp_negative16(const float16 x) {
+INLINE float16 exp_negative16(const float16 x) {
   const float16 xc = fmax(x, -86.0f);
   const float16 k = convert_float16(convert_int16_rtz(xc * 1.44269504088896341f - 0.5f));
   const float16 r = (xc - k * 0.693359375f) - k * -2.12194440e-4f;
@@ -156,7 +160,7 @@ __kernel void vertex_to_normal(__global float* normal, const uint2 size, __globa
 
 // 16 float3 of a packed float3 array at per-lane indices, as three float16 (x, y, z). (Built
 // lane by lane, as the raycast's reads below are, this was slower here: 3.9 -> 4.5 ms.)
-inline void load3_lanes(__global const float* a, const int16 index, float16* x, float16* y, float16* z) {
+INLINE void load3_lanes(__global const float* a, const int16 index, float16* x, float16* y, float16* z) {
   int q[16];
   float xs[16], ys[16], zs[16];
   vstore16(index, 0, q);
@@ -405,12 +409,12 @@ __kernel void integrate_rows(__global short2* volume, const uint4 res, const flo
 // lane by lane (through a private array, as load3_lanes does, each read paid a failed
 // store-to-load forward: the raycast took 12.1 ms instead of 7.2).
 #define LANES16(E) (E(0), E(1), E(2), E(3), E(4), E(5), E(6), E(7), E(8), E(9), E(a), E(b), E(c), E(d), E(e), E(f))
-inline float16 tsdf_lanes(__global const short2* v, const int16 q) {
+INLINE float16 tsdf_lanes(__global const short2* v, const int16 q) {
 #define TSDF_LANE(i) (float)v[q.s##i].x
   return (float16)LANES16(TSDF_LANE);
 #undef TSDF_LANE
 }
-inline int16 byte_lanes(__global const uchar* a, const int16 q) {
+INLINE int16 byte_lanes(__global const uchar* a, const int16 q) {
 #define BYTE_LANE(i) (int)a[q.s##i]
   return (int16)LANES16(BYTE_LANE);
 #undef BYTE_LANE
@@ -419,7 +423,7 @@ inline int16 byte_lanes(__global const uchar* a, const int16 q) {
 // Axis of tsdf_sampling.h, 16 lanes: the two clamped voxel indices around `pos` (metres;
 // `scale` = voxels per metre) and the weight of the upper one.
 typedef struct { int16 i0, i1; float16 f; } Axis16;
-inline Axis16 make_axis16(const float16 pos, const float scale, const int res) {
+INLINE Axis16 make_axis16(const float16 pos, const float scale, const int res) {
   const float16 s = pos * scale - 0.5f;
   const float16 b = floor(s);
   Axis16 a;
@@ -428,10 +432,10 @@ inline Axis16 make_axis16(const float16 pos, const float scale, const int res) {
   a.i1 = clamp(convert_int16(b) + 1, 0, res - 1);
   return a;
 }
-inline float16 vox16(__global const short2* v, const uint4 res, const int16 x, const int16 y, const int16 z) {
+INLINE float16 vox16(__global const short2* v, const uint4 res, const int16 x, const int16 y, const int16 z) {
   return tsdf_lanes(v, x + (int)res.x * (y + (int)res.y * z)) * (1.0f / TSDF_SCALE);
 }
-inline float16 trilinear16(__global const short2* v, const uint4 res, const Axis16 x, const Axis16 y, const Axis16 z) {
+INLINE float16 trilinear16(__global const short2* v, const uint4 res, const Axis16 x, const Axis16 y, const Axis16 z) {
   const float16 c00 = vox16(v, res, x.i0, y.i0, z.i0) * (1 - x.f) + vox16(v, res, x.i1, y.i0, z.i0) * x.f;
   const float16 c10 = vox16(v, res, x.i0, y.i1, z.i0) * (1 - x.f) + vox16(v, res, x.i1, y.i1, z.i0) * x.f;
   const float16 c01 = vox16(v, res, x.i0, y.i0, z.i1) * (1 - x.f) + vox16(v, res, x.i1, y.i0, z.i1) * x.f;
@@ -440,7 +444,7 @@ inline float16 trilinear16(__global const short2* v, const uint4 res, const Axis
   const float16 c1 = c01 * (1 - y.f) + c11 * y.f;
   return c0 * (1 - z.f) + c1 * z.f;
 }
-inline float16 interp16(__global const short2* v, const uint4 res, const float4 scale, const float16 px,
+INLINE float16 interp16(__global const short2* v, const uint4 res, const float4 scale, const float16 px,
                         const float16 py, const float16 pz) {
   return trilinear16(v, res, make_axis16(px, scale.x, res.x), make_axis16(py, scale.y, res.y),
                      make_axis16(pz, scale.z, res.z));
@@ -448,7 +452,7 @@ inline float16 interp16(__global const short2* v, const uint4 res, const float4 
 
 // superblock_exit of tsdf_sampling.h, 16 lanes: where each ray leaves the superblock of its
 // voxel, less 1/100 voxel.
-inline float16 superblock_exit16(const float4 voxel, const float3 o, const float16 dx, const float16 dy,
+INLINE float16 superblock_exit16(const float4 voxel, const float3 o, const float16 dx, const float16 dy,
                                  const float16 dz, const int16 x, const int16 y, const int16 z) {
   float16 t = INFINITY;
   const int16 idx[3] = {x >> SUPER_SHIFT, y >> SUPER_SHIFT, z >> SUPER_SHIFT};
