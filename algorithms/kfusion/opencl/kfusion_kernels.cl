@@ -175,6 +175,15 @@ INLINE void load3_lanes(__global const float* a, const int16 index, float16* x, 
   *z = vload16(0, zs);
 }
 
+// 16 consecutive float3 starting at element p0, as three float16: three vector loads, then
+// shuffles (load3_lanes' 48 scalar loads were half of track_reduce's time on PoCL).
+INLINE void load3_run(__global const float* a, const int p0, float16* x, float16* y, float16* z) {
+  const float16 c0 = vload16(0, a + 3 * p0), c1 = vload16(1, a + 3 * p0), c2 = vload16(2, a + 3 * p0);
+  *x = (float16)(c0.s0, c0.s3, c0.s6, c0.s9, c0.sc, c0.sf, c1.s2, c1.s5, c1.s8, c1.sb, c1.se, c2.s1, c2.s4, c2.s7, c2.sa, c2.sd);
+  *y = (float16)(c0.s1, c0.s4, c0.s7, c0.sa, c0.sd, c1.s0, c1.s3, c1.s6, c1.s9, c1.sc, c1.sf, c2.s2, c2.s5, c2.s8, c2.sb, c2.se);
+  *z = (float16)(c0.s2, c0.s5, c0.s8, c0.sb, c0.se, c1.s1, c1.s4, c1.s7, c1.sa, c1.sd, c2.s0, c2.s3, c2.s6, c2.s9, c2.sc, c2.sf);
+}
+
 // ICP association and its reduction in one pass: each work-item sums the 32 values over a
 // strided set of pixels (no local memory, no barriers, so PoCL keeps its fast work-group
 // method); the host adds the per-item partial sums in double. 16 consecutive pixels per step of
@@ -197,8 +206,13 @@ __kernel void track_reduce(__global float* partial, const uint2 size, __global c
     const int16 valid = p < n;
     const int16 pc = select((int16)(n - 1), p, valid);  // lanes past the end read the last pixel
     float16 nx, ny, nz, vx, vy, vz;
-    load3_lanes(in_normal, pc, &nx, &ny, &nz);
-    load3_lanes(in_vertex, pc, &vx, &vy, &vz);
+    if (p0 + 16 <= n) {
+      load3_run(in_normal, p0, &nx, &ny, &nz);
+      load3_run(in_vertex, p0, &vx, &vy, &vz);
+    } else {
+      load3_lanes(in_normal, pc, &nx, &ny, &nz);
+      load3_lanes(in_vertex, pc, &vx, &vy, &vz);
+    }
     // pv = pose * v, pp = view * pv (xform's arithmetic)
     const float16 pvx = pose.r[0].x * vx + pose.r[0].y * vy + pose.r[0].z * vz + pose.r[0].w;
     const float16 pvy = pose.r[1].x * vx + pose.r[1].y * vy + pose.r[1].z * vz + pose.r[1].w;
@@ -213,8 +227,13 @@ __kernel void track_reduce(__global float* partial, const uint2 size, __global c
     const float16 cu = select((float16)0.0f, u, in_image), cv = select((float16)0.0f, v, in_image);
     const int16 q = convert_int16(cu + 0.5f) + convert_int16(cv + 0.5f) * (int)ref_size.x;
     float16 rnx, rny, rnz, rvx, rvy, rvz;
-    load3_lanes(ref_normal, q, &rnx, &rny, &rnz);
-    load3_lanes(ref_vertex, q, &rvx, &rvy, &rvz);
+    if (all(q == q.s0 + lane)) {  // small motion: often a run of consecutive reference pixels
+      load3_run(ref_normal, q.s0, &rnx, &rny, &rnz);
+      load3_run(ref_vertex, q.s0, &rvx, &rvy, &rvz);
+    } else {
+      load3_lanes(ref_normal, q, &rnx, &rny, &rnz);
+      load3_lanes(ref_vertex, q, &rvx, &rvy, &rvz);
+    }
     const float16 dx = rvx - pvx, dy = rvy - pvy, dz = rvz - pvz;
     const int16 associated = in_image & (rnx != INVALID_NORMAL);
     const int16 near = associated & (sqrt(dx * dx + dy * dy + dz * dz) <= DIST_THRESHOLD);
