@@ -4,7 +4,8 @@
 // kfusion-cpp's kernels timed one by one on the ground-truth poses with a checksum of the
 // raycast's maps (equal checksums from two builds: bit-identical raycasts).
 //
-//   kfusion_bench [--frames N] [--noise-free] [--only PLUGIN]   (--only kernels: no plugin runs)
+//   kfusion_bench [--frames N] [--noise-free] [--only PLUGIN] [--rounds N]
+//   (--only kernels: no plugin runs; --rounds: runs per plugin, taking turns, median shown; 3)
 #include "cpu_backend.h"
 #include "pose_math.h"
 #include "scene_backend_setup.h"
@@ -180,7 +181,7 @@ void print(const Result& r) {
 }
 
 Result run_kfusion(const std::string& plugin, const test::SyntheticSequence& seq,
-                   const std::map<std::string, std::string>& params) {
+                   const std::map<std::string, std::string>& params, bool show_logs) {
   Result r;
   r.name = plugin;
   const double cpu0 = process_cpu_seconds();
@@ -193,7 +194,7 @@ Result run_kfusion(const std::string& plugin, const test::SyntheticSequence& seq
   r.lost = test::lost_frames(run);
   for (const auto& p : run.phases) r.phase_ms.emplace_back(p.name, static_cast<double>(p.total_ns) / 1e6 / frames);
   for (const auto& l : run.logs)
-    if (l.find("first launch") != std::string::npos || l.find("back-end") != std::string::npos)
+    if (show_logs && (l.find("first launch") != std::string::npos || l.find("back-end") != std::string::npos))
       std::printf("  %s: %s\n", plugin.c_str(), l.c_str());
   r.ran = true;
   return r;
@@ -249,15 +250,23 @@ int main(int argc, char** argv) {
   int frames = 300;
   bool noise = true;
   std::string only;
+  int rounds = 3;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--frames" && i + 1 < argc) frames = std::atoi(argv[++i]);
     else if (a == "--noise-free") noise = false;
     else if (a == "--only" && i + 1 < argc) only = argv[++i];
+    else if (a == "--rounds" && i + 1 < argc) rounds = std::atoi(argv[++i]);
     else {
-      std::fprintf(stderr, "kfusion_bench: unknown option '%s' (use --frames N, --noise-free, --only PLUGIN)\n", a.c_str());
+      std::fprintf(stderr,
+                   "kfusion_bench: unknown option '%s' (use --frames N, --noise-free, --only PLUGIN, --rounds N)\n",
+                   a.c_str());
       return 2;
     }
+  }
+  if (rounds < 1) {
+    std::fprintf(stderr, "kfusion_bench: --rounds must be >= 1\n");
+    return 2;
   }
   if (frames < 10) {
     std::fprintf(stderr, "kfusion_bench: --frames must be >= 10\n");
@@ -278,15 +287,29 @@ int main(int argc, char** argv) {
                                                      {"volume-resolution", "256,256,256"},
                                                      {"volume-direction", "2.4,2.4,1.2"},
                                                      {"integration-rate", "1"}};
-  std::vector<Result> results;
-  for (const char* p : {"kfusion-cpp", "kfusion-opencl"}) {
+  // Each plugin `rounds` times, the plugins taking turns, and per plugin the run with the median
+  // fps: the VM's speed drifts by tens of percent within a minute, and one run each, one after
+  // the other, would put that drift into the ratios.
+  std::vector<std::string> plugins;
+  for (const char* p : {"kfusion-cpp", "kfusion-opencl", "opencv-rgbd"}) {
     if (!only.empty() && only != p) continue;
-    if (have_plugin(p)) results.push_back(run_kfusion(p, seq, params));
+    if (have_plugin(p)) plugins.emplace_back(p);
     else std::printf("  %s not built: skipped\n", p);
   }
-  if (!only.empty() && only != "opencv-rgbd") {
-  } else if (have_plugin("opencv-rgbd")) results.push_back(run_opencv_icp(seq));
-  else std::printf("  opencv-rgbd not built: baseline skipped\n");
+  std::vector<std::vector<Result>> runs(plugins.size());
+  for (int round = 0; round < rounds; ++round)
+    for (size_t i = 0; i < plugins.size(); ++i)
+      runs[i].push_back(plugins[i] == "opencv-rgbd" ? run_opencv_icp(seq) : run_kfusion(plugins[i], seq, params, round == 0));
+  std::vector<Result> results;
+  for (std::vector<Result>& r : runs) {
+    std::sort(r.begin(), r.end(), [](const Result& a, const Result& b) { return a.fps < b.fps; });
+    results.push_back(r[r.size() / 2]);
+    if (r.size() > 1) {
+      std::printf("  %s fps over %d rounds:", r[0].name.c_str(), rounds);
+      for (const Result& x : r) std::printf(" %.1f", x.fps);
+      std::printf(" (median run below)\n");
+    }
+  }
   for (const Result& r : results)
     if (r.ran) print(r);
 
