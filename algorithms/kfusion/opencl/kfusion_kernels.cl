@@ -379,7 +379,8 @@ __kernel void integrate_rows(__global short2* volume, const uint4 res, const flo
     if (!any(inside)) continue;
     const float16 cu = select((float16)0.0f, select((float16)(W - 1), fu, fu < W - 1), fu > 0.0f);
     const float16 cv = select((float16)0.0f, select((float16)(H - 1), fv, fv < H - 1), fv > 0.0f);
-    const uint16 pix = convert_uint16(cu) + convert_uint16(cv) * size.x;
+    // Signed 32-bit indices: LLVM then reads with one 16-lane gather, not two 8-lane ones.
+    const int16 pix = convert_int16(cu) + convert_int16(cv) * (int)size.x;
     const float16 d = (float16)(depth[pix.s0], depth[pix.s1], depth[pix.s2], depth[pix.s3], depth[pix.s4],
                                 depth[pix.s5], depth[pix.s6], depth[pix.s7], depth[pix.s8], depth[pix.s9],
                                 depth[pix.sa], depth[pix.sb], depth[pix.sc], depth[pix.sd], depth[pix.se],
