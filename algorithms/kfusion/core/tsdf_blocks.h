@@ -7,7 +7,9 @@
 // volume, and strides through an empty superblock without looking at anything, with exactly
 // the same answers and samples, so the ray march's result is unchanged.
 //
-// Layout (one buffer): the blocks' bytes, x fastest, then the superblocks' bytes.
+// Layout (one buffer): the blocks' bytes, x fastest, then the superblocks' bytes, then
+// kTailBytes of zeros, so a 32-bit read at any byte's offset stays inside the buffer (the
+// 16-ray raycast reads the bytes with 32-bit gathers).
 #pragma once
 
 #include "kfusion_types.h"
@@ -20,6 +22,7 @@ namespace slamperf::kfusion {
 inline constexpr int kBlockShift = 3;  // 8 voxels per block edge
 inline constexpr int kBlockSize = 1 << kBlockShift;
 inline constexpr int kSuperShift = 5;  // 32 voxels per superblock edge
+inline constexpr size_t kTailBytes = 3;
 
 struct BlockGrid {
   int n[3];        // blocks per axis (rounded up)
@@ -34,7 +37,7 @@ struct BlockGrid {
   size_t superblocks() const {
     return static_cast<size_t>(super_n[0]) * static_cast<size_t>(super_n[1]) * static_cast<size_t>(super_n[2]);
   }
-  size_t bytes() const { return blocks() + superblocks(); }
+  size_t bytes() const { return blocks() + superblocks() + kTailBytes; }
   // Byte of the block of voxel (x, y, z).
   size_t index(int x, int y, int z) const {
     return static_cast<size_t>(x >> kBlockShift) +

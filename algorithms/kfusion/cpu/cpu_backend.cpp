@@ -25,8 +25,6 @@ constexpr Float3 kInvalidNormal3{kInvalidNormal, 0, 0};
 constexpr int kMinParallelPixels = 16384;
 constexpr int kTrackChunkRows = 8;  // ICP rows per parallel work item
 constexpr int kPrefetchLines = 4;  // integration: lines of voxels requested ahead
-// Bytes after the occupancy map: the 16-ray march reads it with 32-bit gathers at byte offsets.
-constexpr size_t kOccupancySlack = 3;
 }
 
 CpuBackend::CpuBackend(const BackendSetup& setup) : setup_(setup), depth_filter_(setup.compute) {
@@ -41,7 +39,7 @@ CpuBackend::CpuBackend(const BackendSetup& setup) : setup_(setup), depth_filter_
   ref_vertex_.assign(size_[0].pixels(), Float3{0, 0, 0});
   ref_normal_.assign(size_[0].pixels(), kInvalidNormal3);
   volume_.assign(setup.volume.voxels(), Voxel{static_cast<int16_t>(kTsdfScale), 0});
-  block_occupied_.assign(BlockGrid(setup.volume).bytes() + kOccupancySlack, 0);
+  block_occupied_.assign(BlockGrid(setup.volume).bytes(), 0);
   packet_march_ = packet_march();
   track_partial_.resize(static_cast<size_t>((size_[0].height + kTrackChunkRows - 1) / kTrackChunkRows) *
                         Reduction::kSize);
@@ -323,7 +321,6 @@ void CpuBackend::read_volume(Voxel* out) {
 void CpuBackend::write_volume(const Voxel* in) {
   std::memcpy(volume_.data(), in, volume_.size() * sizeof(Voxel));
   block_occupied_ = block_occupancy(volume_.data(), setup_.volume);
-  block_occupied_.resize(block_occupied_.size() + kOccupancySlack, 0);
 }
 
 void CpuBackend::read_map(MapKind kind, int level, float* out) {
