@@ -37,12 +37,21 @@ KFUSION_AVX512 Axis16 axis16(__m512 pos, float scale, int res) {
           _mm512_min_epi32(_mm512_max_epi32(_mm512_add_epi32(bi, _mm512_set1_epi32(1)), lo), hi), _mm512_sub_ps(s, b)};
 }
 
-// vox(): the tsdf (low half of the voxel's 32-bit word) of the lanes in `m`, as a float.
+// x + nx * (y + ny * z): the index of (x, y, z) in a grid with nx by ny cells per slice (the
+// volume, the blocks, the superblocks).
+KFUSION_AVX512 __m512i linear16(__m512i x, __m512i y, __m512i z, int nx, int ny) {
+  return _mm512_add_epi32(
+      x, _mm512_mullo_epi32(_mm512_set1_epi32(nx), _mm512_add_epi32(y, _mm512_mullo_epi32(_mm512_set1_epi32(ny), z))));
+}
+
+// The 32-bit words (tsdf in the low half) of voxels (x, y, z) for the lanes in `m`, 0 elsewhere.
+KFUSION_AVX512 __m512i voxel_words16(const VolumeView& v, __mmask16 m, __m512i x, __m512i y, __m512i z) {
+  return _mm512_mask_i32gather_epi32(_mm512_setzero_si512(), m, linear16(x, y, z, v.res[0], v.res[1]), v.data, 4);
+}
+
+// vox(): the tsdf of the lanes in `m`, as a float.
 KFUSION_AVX512 __m512 vox16(const VolumeView& v, __mmask16 m, __m512i x, __m512i y, __m512i z) {
-  const __m512i idx = _mm512_add_epi32(
-      x, _mm512_mullo_epi32(_mm512_set1_epi32(v.res[0]),
-                            _mm512_add_epi32(y, _mm512_mullo_epi32(_mm512_set1_epi32(v.res[1]), z))));
-  const __m512i w = _mm512_mask_i32gather_epi32(_mm512_setzero_si512(), m, idx, v.data, 4);
+  const __m512i w = voxel_words16(v, m, x, y, z);
   const __m512 tsdf = _mm512_cvtepi32_ps(_mm512_srai_epi32(_mm512_slli_epi32(w, 16), 16));
   return _mm512_mul_ps(tsdf, _mm512_set1_ps(1.0f / kTsdfScale));
 }
@@ -91,7 +100,7 @@ KFUSION_AVX512 void gradient16(const VolumeView& v, __mmask16 m, __m512 px, __m5
 }
 
 // A byte of the occupancy map per lane in `m` (0 elsewhere): a 32-bit gather at byte offsets,
-// masked to its low byte (the map has 3 bytes of slack at its end for that).
+// masked to its low byte (the map ends in kTailBytes for that, tsdf_blocks.h).
 KFUSION_AVX512 __m512i bytes16(const uint8_t* base, __mmask16 m, __m512i idx) {
   const __m512i w = _mm512_mask_i32gather_epi32(_mm512_setzero_si512(), m, idx, base, 1);
   return _mm512_and_si512(w, _mm512_set1_epi32(0xff));
@@ -132,9 +141,7 @@ __attribute__((target("avx512f"))) void march_avx512(const VolumeView& v, const 
       const __m512i iz = _mm512_min_epi32(_mm512_max_epi32(_mm512_cvttps_epi32(_mm512_mul_ps(pz, sz)), lo), rz);
       const __m512i bx = _mm512_srai_epi32(ix, kSuperShift), by = _mm512_srai_epi32(iy, kSuperShift),
                     bz = _mm512_srai_epi32(iz, kSuperShift);
-      const __m512i super = _mm512_add_epi32(
-          bx, _mm512_mullo_epi32(_mm512_set1_epi32(v.supers[0]),
-                                 _mm512_add_epi32(by, _mm512_mullo_epi32(_mm512_set1_epi32(v.supers[1]), bz))));
+      const __m512i super = linear16(bx, by, bz, v.supers[0], v.supers[1]);
       const __mmask16 in_empty_super =
           blocks ? _mm512_mask_cmpeq_epi32_mask(coarse, bytes16(v.super_occupied, coarse, super), lo) : __mmask16(0);
       if (in_empty_super) {
@@ -167,21 +174,14 @@ __attribute__((target("avx512f"))) void march_avx512(const VolumeView& v, const 
       const __mmask16 rest = coarse & ~in_empty_super;
       __mmask16 empty_voxel = 0;
       if (rest) {
-        const __m512i block = _mm512_add_epi32(
-            _mm512_srai_epi32(ix, kBlockShift),
-            _mm512_mullo_epi32(_mm512_set1_epi32(v.blocks[0]),
-                               _mm512_add_epi32(_mm512_srai_epi32(iy, kBlockShift),
-                                                _mm512_mullo_epi32(_mm512_set1_epi32(v.blocks[1]),
-                                                                   _mm512_srai_epi32(iz, kBlockShift)))));
+        const __m512i block = linear16(_mm512_srai_epi32(ix, kBlockShift), _mm512_srai_epi32(iy, kBlockShift),
+                                       _mm512_srai_epi32(iz, kBlockShift), v.blocks[0], v.blocks[1]);
         const __mmask16 in_empty_block =
             blocks ? _mm512_mask_cmpeq_epi32_mask(rest, bytes16(v.occupied, rest, block), lo) : __mmask16(0);
         const __mmask16 read = rest & ~in_empty_block;
         __mmask16 empty_value = 0;
         if (read) {
-          const __m512i idx = _mm512_add_epi32(
-              ix, _mm512_mullo_epi32(_mm512_set1_epi32(v.res[0]),
-                                     _mm512_add_epi32(iy, _mm512_mullo_epi32(_mm512_set1_epi32(v.res[1]), iz))));
-          const __m512i w = _mm512_mask_i32gather_epi32(lo, read, idx, v.data, 4);
+          const __m512i w = voxel_words16(v, read, ix, iy, iz);
           empty_value = _mm512_mask_cmpeq_epi32_mask(read, _mm512_and_si512(w, _mm512_set1_epi32(0xffff)),
                                                      _mm512_set1_epi32(static_cast<int>(kTsdfScale)));
         }
