@@ -76,6 +76,8 @@ struct ImageSize {
   int height = 0;
   size_t pixels() const { return static_cast<size_t>(width) * static_cast<size_t>(height); }
   ImageSize half() const { return {width / 2, height / 2}; }
+  // The image with a border of `b` pixels on every side.
+  ImageSize padded(int b) const { return {width + 2 * b, height + 2 * b}; }
 };
 
 // The TSDF volume's shape: resolution in voxels, extent in metres.

@@ -55,9 +55,7 @@ void filter_row(const float* __restrict centre, int padded_width, int width, con
 }  // namespace
 
 DepthFilter::DepthFilter(ImageSize size)
-    : size_(size),
-      padded_width_(size.width + 2 * kR),
-      padded_(static_cast<size_t>(size.width + 2 * kR) * static_cast<size_t>(size.height + 2 * kR)) {
+    : size_(size), padded_width_(size.padded(kR).width), padded_(size.padded(kR).pixels()) {
   for (int i = 0; i < kTaps; ++i) {
     const float x = static_cast<float>(i - kR);
     gaussian_[i] = std::exp(-(x * x) / (2 * 4.0f * 4.0f));  // SLAMBench's gaussian_delta = 4

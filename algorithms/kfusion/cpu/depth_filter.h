@@ -23,7 +23,7 @@ class DepthFilter {
   static constexpr int kR = kBilateralRadius;
   ImageSize size_;
   int padded_width_;
-  std::vector<float> padded_;  // (width + 2R) x (height + 2R) metres, border replicated
+  std::vector<float> padded_;  // size_.padded(kR) metres, border replicated
   float gaussian_[2 * kR + 1];
 };
 

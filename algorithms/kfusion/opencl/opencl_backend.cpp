@@ -48,8 +48,7 @@ OpenclBackend::OpenclBackend(const BackendSetup& setup, const cl::DeviceChoice& 
   raw_ = buffer(setup.input.pixels() * sizeof(uint16_t));
   // Metres with a replicated border for the bilateral filter (depth_to_metres), and 16 floats
   // of slack for the filter's 16-pixel reads.
-  metres_ = buffer((static_cast<size_t>(size_[0].width + 2 * kBilateralRadius) *
-                        static_cast<size_t>(size_[0].height + 2 * kBilateralRadius) + 16) * sizeof(float));
+  metres_ = buffer((size_[0].padded(kBilateralRadius).pixels() + 16) * sizeof(float));
   gaussian_ = buffer((2 * kBilateralRadius + 1) * sizeof(float));
   for (int l = 0; l < kPyramidLevels; ++l) {
     depth_[l] = buffer(size_[l].pixels() * sizeof(float));
@@ -180,8 +179,8 @@ void OpenclBackend::preprocess(const uint16_t* raw, size_t stride, float metres_
   cl::check(clEnqueueWriteBuffer(rt_->queue(), raw_, CL_TRUE, 0, bytes, raw, 0, nullptr, nullptr), "write depth");
   set_args(k_depth_to_metres_, metres_, u2(size_[0]), raw_, static_cast<cl_uint>(stride), static_cast<cl_int>(r),
            metres_per_unit);
-  run2d(k_depth_to_metres_, static_cast<size_t>(size_[0].width + 2 * kBilateralRadius),
-        static_cast<size_t>(size_[0].height + 2 * kBilateralRadius));
+  const ImageSize padded = size_[0].padded(kBilateralRadius);
+  run2d(k_depth_to_metres_, static_cast<size_t>(padded.width), static_cast<size_t>(padded.height));
   set_args(k_bilateral_, depth_[0], metres_, u2(size_[0]), gaussian_);
   run2d(k_bilateral_, static_cast<size_t>((size_[0].width + 15) / 16), static_cast<size_t>(size_[0].height));
 }
