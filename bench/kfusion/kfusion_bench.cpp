@@ -60,6 +60,21 @@ double memcpy_bandwidth() {
   return best;
 }
 
+// The kernel-level measurements below walk every third frame of the sequence along its
+// ground-truth poses, the camera started at `start` in the volume.
+constexpr size_t kKernelFrameStep = 3;
+
+Eigen::Matrix4d volume_pose(const test::SyntheticSequence& seq, const Eigen::Vector3d& start, size_t frame) {
+  Eigen::Matrix4d T_volume_world = Eigen::Matrix4d::Identity();
+  T_volume_world.topRightCorner<3, 1>() = start;
+  return T_volume_world * seq.poses[frame];
+}
+
+void preprocess_frame(kfusion::CpuBackend& cpu, const test::SyntheticSequence& seq, size_t frame) {
+  cpu.preprocess(seq.depth[frame].data(), static_cast<size_t>(seq.camera.width),
+                 static_cast<float>(1.0 / seq.camera.depth_scale));
+}
+
 struct IntegrationBandwidth {
   double touched_bytes_per_s = 0;  // voxels updated (each read and written with a new value)
   double moved_bytes_per_s = 0;    // voxel bytes the kernel reads and writes (see below)
@@ -74,16 +89,13 @@ IntegrationBandwidth integration_bandwidth(const test::SyntheticSequence& seq, c
                                            const Eigen::Vector3d& start, kfusion::IntegrationIsa isa) {
   kfusion::CpuBackend cpu(test::backend_setup_for(seq.camera, vol));
   cpu.set_integration_isa(isa);
-  Eigen::Matrix4d T_volume_world = Eigen::Matrix4d::Identity();
-  T_volume_world.topRightCorner<3, 1>() = start;
   double seconds = 0;
   uint64_t voxels = 0, visited = 0;
   size_t count = 0;
-  for (size_t i = 0; i < seq.depth.size(); i += 3) {
-    cpu.preprocess(seq.depth[i].data(), static_cast<size_t>(seq.camera.width),
-                   static_cast<float>(1.0 / seq.camera.depth_scale));
+  for (size_t i = 0; i < seq.depth.size(); i += kKernelFrameStep) {
+    preprocess_frame(cpu, seq, i);
     const auto t0 = Clock::now();
-    cpu.integrate(kfusion::to_mat4f(T_volume_world * seq.poses[i]));
+    cpu.integrate(kfusion::to_mat4f(volume_pose(seq, start, i)));
     seconds += seconds_since(t0);
     voxels += cpu.last_integrated_voxels();
     visited += cpu.last_visited_voxels();
@@ -111,24 +123,21 @@ StageTimes cpu_stage_times(const test::SyntheticSequence& seq, const kfusion::Vo
                            const Eigen::Vector3d& start) {
   const kfusion::BackendSetup setup = test::backend_setup_for(seq.camera, vol);
   kfusion::CpuBackend cpu(setup);
-  Eigen::Matrix4d T_volume_world = Eigen::Matrix4d::Identity();
-  T_volume_world.topRightCorner<3, 1>() = start;
   double t[4] = {}, icp[kfusion::kPyramidLevels] = {};
   size_t count = 0;
   StageTimes st;
   std::vector<float> map(static_cast<size_t>(seq.camera.width * seq.camera.height) * 3);
-  for (size_t i = 0; i < seq.depth.size(); i += 3) {
-    const kfusion::Mat4f pose = kfusion::to_mat4f(T_volume_world * seq.poses[i]);
+  for (size_t i = 0; i < seq.depth.size(); i += kKernelFrameStep) {
+    const kfusion::Mat4f pose = kfusion::to_mat4f(volume_pose(seq, start, i));
     auto t0 = Clock::now();
-    cpu.preprocess(seq.depth[i].data(), static_cast<size_t>(seq.camera.width),
-                   static_cast<float>(1.0 / seq.camera.depth_scale));
+    preprocess_frame(cpu, seq, i);
     t[0] += seconds_since(t0);
     t0 = Clock::now();
     cpu.build_pyramid();
     t[1] += seconds_since(t0);
     if (count > 0) {  // an ICP iteration per level against the previous raycast, at the true pose
-      const kfusion::Mat4f view = kfusion::to_mat4f(
-          kfusion::camera_matrix(setup.k[0]) * kfusion::rigid_inverse(T_volume_world * seq.poses[i - 3]));
+      const kfusion::Mat4f view = kfusion::to_mat4f(kfusion::camera_matrix(setup.k[0]) *
+                                                    kfusion::rigid_inverse(volume_pose(seq, start, i - kKernelFrameStep)));
       for (int l = 0; l < kfusion::kPyramidLevels; ++l) {
         kfusion::Reduction r{};
         t0 = Clock::now();
