@@ -452,8 +452,13 @@ INLINE Axis16 make_axis16(const float16 pos, const float scale, const int res) {
   a.i1 = clamp(convert_int16(b) + 1, 0, res - 1);
   return a;
 }
+// x + nx * (y + ny * z): the index of (x, y, z) in a grid of nx by ny cells per slice (the
+// volume, the blocks, the superblocks).
+INLINE int16 linear16(const int16 x, const int16 y, const int16 z, const uint nx, const uint ny) {
+  return x + (int)nx * (y + (int)ny * z);
+}
 INLINE float16 vox16(__global const short2* v, const uint4 res, const int16 x, const int16 y, const int16 z) {
-  return tsdf_lanes(v, x + (int)res.x * (y + (int)res.y * z)) * (1.0f / TSDF_SCALE);
+  return tsdf_lanes(v, linear16(x, y, z, res.x, res.y)) * (1.0f / TSDF_SCALE);
 }
 INLINE float16 trilinear16(__global const short2* v, const uint4 res, const Axis16 x, const Axis16 y, const Axis16 z) {
   const float16 c00 = vox16(v, res, x.i0, y.i0, z.i0) * (1 - x.f) + vox16(v, res, x.i1, y.i0, z.i0) * x.f;
@@ -541,9 +546,10 @@ __kernel void raycast(__global float* ref_vertex, __global float* ref_normal, co
     const int16 iz = clamp(convert_int16(qz * scale.z), 0, R2);
     int16 empty = 0;
     if (any(large)) {
-      const int16 super = byte_lanes(occupied, select((int16)0, (int)blocks.w + (ix >> SUPER_SHIFT) +
-                                                                  (int)supers.x * ((iy >> SUPER_SHIFT) + (int)supers.y * (iz >> SUPER_SHIFT)),
-                                                      large));
+      const int16 super = byte_lanes(
+          occupied, select((int16)0,
+                           (int)blocks.w + linear16(ix >> SUPER_SHIFT, iy >> SUPER_SHIFT, iz >> SUPER_SHIFT, supers.x, supers.y),
+                           large));
       const int16 in_empty_super = large & (super == 0);
       if (any(in_empty_super)) {
         // The samples still inside the empty superblock: the same steps, nothing read.
@@ -559,12 +565,12 @@ __kernel void raycast(__global float* ref_vertex, __global float* ref_normal, co
       const int16 rest = large & ~in_empty_super;
       int16 empty_voxel = 0;
       if (any(rest)) {
-        const int16 block = byte_lanes(occupied, select((int16)0, (ix >> BLOCK_SHIFT) +
-                                                                    (int)blocks.x * ((iy >> BLOCK_SHIFT) + (int)blocks.y * (iz >> BLOCK_SHIFT)),
-                                                        rest));
+        const int16 block = byte_lanes(
+            occupied, select((int16)0, linear16(ix >> BLOCK_SHIFT, iy >> BLOCK_SHIFT, iz >> BLOCK_SHIFT, blocks.x, blocks.y),
+                             rest));
         const int16 in_empty_block = rest & (block == 0);
         const int16 read = rest & ~in_empty_block;
-        const float16 value = tsdf_lanes(volume, select((int16)0, ix + (int)res.x * (iy + (int)res.y * iz), read));
+        const float16 value = tsdf_lanes(volume, select((int16)0, linear16(ix, iy, iz, res.x, res.y), read));
         empty_voxel = in_empty_block | (read & (value == TSDF_SCALE));
       }
       empty = in_empty_super | empty_voxel;
