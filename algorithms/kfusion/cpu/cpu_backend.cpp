@@ -40,7 +40,7 @@ CpuBackend::CpuBackend(const BackendSetup& setup) : setup_(setup), depth_filter_
   ref_normal_.assign(size_[0].pixels(), kInvalidNormal3);
   volume_.assign(setup.volume.voxels(), Voxel{static_cast<int16_t>(kTsdfScale), 0});
   block_occupied_.assign(BlockGrid(setup.volume).bytes(), 0);
-  packet_march_ = packet_march();
+  packet_march_ = packet_march(setup.volume);
   track_partial_.resize(static_cast<size_t>((size_[0].height + kTrackChunkRows - 1) / kTrackChunkRows) *
                         Reduction::kSize);
 }
@@ -52,7 +52,7 @@ std::string CpuBackend::describe() const {
 }
 
 bool CpuBackend::set_raycast_packets(bool on) {
-  const PacketMarch march = packet_march();
+  const PacketMarch march = packet_march(setup_.volume);
   if (on && !march) return false;
   packet_march_ = on ? march : nullptr;
   return true;

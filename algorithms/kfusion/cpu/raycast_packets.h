@@ -26,8 +26,9 @@ struct PacketHits {
 };
 
 // Marches the packet's rays (and takes the gradients at their hits). nullptr where this build or
-// CPU has no AVX-512F.
+// CPU has no AVX-512F, or the volume is less than 2 voxels wide along x (the march reads the
+// voxels along x in pairs).
 using PacketMarch = void (*)(const VolumeView& v, const RayPacket& rays, float step, float largestep, PacketHits& out);
-PacketMarch packet_march();
+PacketMarch packet_march(const VolumeShape& volume);
 
 }  // namespace slamperf::kfusion

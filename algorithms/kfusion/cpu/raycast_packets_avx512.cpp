@@ -25,6 +25,11 @@ namespace {
 struct Axis16 {
   __m512i i0, i1;
   __m512 f;
+  // For the x axis, read in pairs: the voxel pair (pair, pair + 1) holds i0 and i1 (they are
+  // either consecutive, or equal where clamped at a face), and `odd0`/`odd1` say which of the
+  // pair's two each is.
+  __m512i pair;
+  __mmask16 odd0, odd1;
 };
 
 // Axis of tsdf_sampling.h: s = pos * scale - 0.5, b = floor(s), f = s - b, clamped indices.
@@ -33,8 +38,10 @@ KFUSION_AVX512 Axis16 axis16(__m512 pos, float scale, int res) {
   const __m512 b = _mm512_roundscale_ps(s, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC);
   const __m512i bi = _mm512_cvttps_epi32(b);
   const __m512i lo = _mm512_setzero_si512(), hi = _mm512_set1_epi32(res - 1);
-  return {_mm512_min_epi32(_mm512_max_epi32(bi, lo), hi),
-          _mm512_min_epi32(_mm512_max_epi32(_mm512_add_epi32(bi, _mm512_set1_epi32(1)), lo), hi), _mm512_sub_ps(s, b)};
+  const __m512i i0 = _mm512_min_epi32(_mm512_max_epi32(bi, lo), hi);
+  const __m512i i1 = _mm512_min_epi32(_mm512_max_epi32(_mm512_add_epi32(bi, _mm512_set1_epi32(1)), lo), hi);
+  const __m512i pair = _mm512_min_epi32(i0, _mm512_set1_epi32(res - 2));
+  return {i0, i1, _mm512_sub_ps(s, b), pair, _mm512_cmpneq_epi32_mask(i0, pair), _mm512_cmpneq_epi32_mask(i1, pair)};
 }
 
 // x + nx * (y + ny * z): the index of (x, y, z) in a grid with nx by ny cells per slice (the
@@ -49,11 +56,28 @@ KFUSION_AVX512 __m512i voxel_words16(const VolumeView& v, __mmask16 m, __m512i x
   return _mm512_mask_i32gather_epi32(_mm512_setzero_si512(), m, linear16(x, y, z, v.res[0], v.res[1]), v.data, 4);
 }
 
-// vox(): the tsdf of the lanes in `m`, as a float.
-KFUSION_AVX512 __m512 vox16(const VolumeView& v, __mmask16 m, __m512i x, __m512i y, __m512i z) {
-  const __m512i w = voxel_words16(v, m, x, y, z);
+// vox(): the tsdf in a voxel word, as a float.
+KFUSION_AVX512 __m512 tsdf16(__m512i w) {
   const __m512 tsdf = _mm512_cvtepi32_ps(_mm512_srai_epi32(_mm512_slli_epi32(w, 16), 16));
   return _mm512_mul_ps(tsdf, _mm512_set1_ps(1.0f / kTsdfScale));
+}
+
+// vox() at (x.i0, y, z) and (x.i1, y, z) for the lanes in `m` (0 elsewhere): one 64-bit read
+// of the pair per lane, two 8-lane gathers, half the loads of reading the two voxels apart.
+KFUSION_AVX512 void vox_pair16(const VolumeView& v, __mmask16 m, const Axis16& x, __m512i y, __m512i z, __m512& c0,
+                               __m512& c1) {
+  const __m512i idx = linear16(x.pair, y, z, v.res[0], v.res[1]);
+  const __m512i zero = _mm512_setzero_si512();
+  const __m512i g0 = _mm512_mask_i32gather_epi64(zero, static_cast<__mmask8>(m), _mm512_castsi512_si256(idx), v.data, 4);
+  const __m512i g1 =
+      _mm512_mask_i32gather_epi64(zero, static_cast<__mmask8>(m >> 8), _mm512_extracti64x4_epi64(idx, 1), v.data, 4);
+  // The pairs' first and second words, lanes in order.
+  const __m512i first = _mm512_permutex2var_epi32(
+      g0, _mm512_setr_epi32(0, 2, 4, 6, 8, 10, 12, 14, 16, 18, 20, 22, 24, 26, 28, 30), g1);
+  const __m512i second = _mm512_permutex2var_epi32(
+      g0, _mm512_setr_epi32(1, 3, 5, 7, 9, 11, 13, 15, 17, 19, 21, 23, 25, 27, 29, 31), g1);
+  c0 = tsdf16(_mm512_mask_mov_epi32(first, x.odd0, second));
+  c1 = tsdf16(_mm512_mask_mov_epi32(first, x.odd1, second));
 }
 
 // origin + dir * t
@@ -70,10 +94,15 @@ KFUSION_AVX512 __m512 lerp(__m512 a, __m512 b, __m512 f) {  // a * (1 - f) + b *
 
 // trilinear() of tsdf_sampling.h, same order of operations.
 KFUSION_AVX512 __m512 trilinear16(const VolumeView& v, __mmask16 m, const Axis16& x, const Axis16& y, const Axis16& z) {
-  const __m512 c00 = lerp(vox16(v, m, x.i0, y.i0, z.i0), vox16(v, m, x.i1, y.i0, z.i0), x.f);
-  const __m512 c10 = lerp(vox16(v, m, x.i0, y.i1, z.i0), vox16(v, m, x.i1, y.i1, z.i0), x.f);
-  const __m512 c01 = lerp(vox16(v, m, x.i0, y.i0, z.i1), vox16(v, m, x.i1, y.i0, z.i1), x.f);
-  const __m512 c11 = lerp(vox16(v, m, x.i0, y.i1, z.i1), vox16(v, m, x.i1, y.i1, z.i1), x.f);
+  __m512 a, b;
+  vox_pair16(v, m, x, y.i0, z.i0, a, b);
+  const __m512 c00 = lerp(a, b, x.f);
+  vox_pair16(v, m, x, y.i1, z.i0, a, b);
+  const __m512 c10 = lerp(a, b, x.f);
+  vox_pair16(v, m, x, y.i0, z.i1, a, b);
+  const __m512 c01 = lerp(a, b, x.f);
+  vox_pair16(v, m, x, y.i1, z.i1, a, b);
+  const __m512 c11 = lerp(a, b, x.f);
   return lerp(lerp(c00, c10, y.f), lerp(c01, c11, y.f), z.f);
 }
 
@@ -237,11 +266,13 @@ __attribute__((target("avx512f"))) void march_avx512(const VolumeView& v, const 
 
 #pragma GCC diagnostic pop
 
-PacketMarch packet_march() { return __builtin_cpu_supports("avx512f") ? march_avx512 : nullptr; }
+PacketMarch packet_march(const VolumeShape& volume) {
+  return __builtin_cpu_supports("avx512f") && volume.res[0] >= 2 ? march_avx512 : nullptr;
+}
 
 #else
 
-PacketMarch packet_march() { return nullptr; }
+PacketMarch packet_march(const VolumeShape&) { return nullptr; }
 
 #endif
 
