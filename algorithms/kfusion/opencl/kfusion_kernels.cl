@@ -349,9 +349,13 @@ __kernel void integrate(__global short2* volume, const uint4 res, const float4 d
 __kernel void integrate_rows(__global short2* volume, const uint4 res, const float4 dim,
                              __global const float* depth, const uint2 size, const Mat4 inv_pose,
                              const float4 k, const float mu, const float zfar,
-                             __global uchar* occupied, const uint4 blocks, const uint4 supers) {
+                             __global uchar* occupied, const uint4 blocks, const uint4 supers,
+                             __global const int2* slice_lines) {
   const uint y = get_global_id(0), z = get_global_id(1);
   if (y >= res.y || z >= res.z) return;
+  // Only the lines of this slice that can cross the frustum's pyramid (host-computed).
+  const int2 lines = slice_lines[z];
+  if ((int)y < lines.x || (int)y > lines.y) return;
   const float vx = dim.x / res.x, vy = dim.y / res.y, vz = dim.z / res.z;
   const float3 a = xform(inv_pose, (float3)(0.5f * vx, ((float)y + 0.5f) * vy, ((float)z + 0.5f) * vz));
   const float3 b = rot(inv_pose, (float3)(vx, 0, 0));

@@ -76,6 +76,10 @@ OpenclBackend::OpenclBackend(const BackendSetup& setup, const cl::DeviceChoice& 
   cpu_device_ = (type & CL_DEVICE_TYPE_CPU) != 0;
   integrate_rows_ = integrate == IntegrateVariant::kAuto ? cpu_device_ : integrate == IntegrateVariant::kRows;
   k_integrate_ = rt_->create_kernel(integrate_rows_ ? "integrate_rows" : "integrate");
+  if (integrate_rows_) {
+    slice_lines_host_.resize(static_cast<size_t>(setup.volume.res[2]));
+    slice_lines_ = buffer(slice_lines_host_.size() * sizeof(cl_int2));
+  }
   k_raycast_ = rt_->create_kernel("raycast");
   k_render_ = rt_->create_kernel("render_shaded");
 
@@ -226,9 +230,24 @@ void OpenclBackend::integrate(const Mat4f& pose) {
   // Work-items only for the lines that cross the frustum's bounding box: at 256^3 typically
   // under half of the volume's 65536 lines, each of which would otherwise clip itself away.
   int lo[3], hi[3];
-  if (!FrustumPyramid(pose, setup_.k[0], size_[0], zfar).voxel_bounds(v, lo, hi)) return;
+  const FrustumPyramid frustum(pose, setup_.k[0], size_[0], zfar);
+  if (!frustum.voxel_bounds(v, lo, hi)) return;
   set_args(k_integrate_, volume_, res, dim, depth_[0], u2(size_[0]), inv, f4(setup_.k[0]), setup_.mu, zfar,
            occupied_, block_counts(v), super_counts(v));
+  if (integrate_rows_) {
+    // Within the box, a slice's lines that miss the pyramid (three quarters of them, typically)
+    // leave at once instead of each clipping itself away, as kfusion-cpp's slices do.
+    for (int z = lo[2]; z <= hi[2]; ++z) {
+      cl_int2& lines = slice_lines_host_[static_cast<size_t>(z)];
+      if (!frustum.slice_lines(v, z, lines.s[0], lines.s[1])) lines = {{1, 0}};
+    }
+    const size_t first = static_cast<size_t>(lo[2]) * sizeof(cl_int2);
+    cl::check(clEnqueueWriteBuffer(rt_->queue(), slice_lines_, CL_TRUE, first,
+                                   static_cast<size_t>(hi[2] - lo[2] + 1) * sizeof(cl_int2),
+                                   slice_lines_host_.data() + lo[2], 0, nullptr, nullptr),
+              "clEnqueueWriteBuffer(slice lines)");
+    cl::check(clSetKernelArg(k_integrate_, 12, sizeof(cl_mem), &slice_lines_), "clSetKernelArg(slice lines)");
+  }
   // Rows kernel: a work-item per (y, z) line along x; columns kernel: per (x, y) column along z.
   const int a0 = integrate_rows_ ? 1 : 0, a1 = integrate_rows_ ? 2 : 1;
   run2d_at(k_integrate_, static_cast<size_t>(lo[a0]), static_cast<size_t>(lo[a1]),

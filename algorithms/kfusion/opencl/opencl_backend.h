@@ -63,6 +63,10 @@ class OpenclBackend final : public Backend {
   std::vector<std::pair<cl_mem, size_t>> buffers_;
   cl_mem raw_ = nullptr, metres_ = nullptr, gaussian_ = nullptr, volume_ = nullptr;
   cl_mem occupied_ = nullptr;  // block occupancy (core/tsdf_blocks.h)
+  // integrate_rows: per voxel slice z, the lines y0..y1 that can cross the frustum's pyramid
+  // (FrustumPyramid::slice_lines; y0 > y1 for none), written before each integration.
+  cl_mem slice_lines_ = nullptr;
+  std::vector<cl_int2> slice_lines_host_;
   cl_mem depth_[kPyramidLevels] = {}, vertex_[kPyramidLevels] = {}, normal_[kPyramidLevels] = {};
   cl_mem ref_vertex_ = nullptr, ref_normal_ = nullptr, partial_ = nullptr, rgb_ = nullptr;
   cl_kernel k_init_volume_ = nullptr, k_depth_to_metres_ = nullptr, k_bilateral_ = nullptr,
