@@ -11,6 +11,17 @@
 
 typedef struct { float4 r[4]; } Mat4;  // row-major rigid or projective transform
 
+// any() / all() of a 16-lane comparison, as an OR tree without branches: PoCL's built-ins test
+// the lanes one pair at a time, each test a branch (mispredicted often, as a mask's first set
+// lane moves from vector to vector).
+INLINE bool any16(const int16 m) {
+  const int8 a = m.lo | m.hi;
+  const int4 b = a.lo | a.hi;
+  const int2 c = b.lo | b.hi;
+  return (c.x | c.y) < 0;
+}
+INLINE bool all16(const int16 m) { return !any16(~m); }
+
 #define TSDF_SCALE 32766.0f
 #define INVALID_NORMAL -2.0f
 #define BILATERAL_DELTA 0.1f
@@ -227,7 +238,7 @@ __kernel void track_reduce(__global float* partial, const uint2 size, __global c
     const float16 cu = select((float16)0.0f, u, in_image), cv = select((float16)0.0f, v, in_image);
     const int16 q = convert_int16(cu + 0.5f) + convert_int16(cv + 0.5f) * (int)ref_size.x;
     float16 rnx, rny, rnz, rvx, rvy, rvz;
-    if (all(q == q.s0 + lane)) {  // small motion: often a run of consecutive reference pixels
+    if (all16(q == q.s0 + lane)) {  // small motion: often a run of consecutive reference pixels
       load3_run(ref_normal, q.s0, &rnx, &rny, &rnz);
       load3_run(ref_vertex, q.s0, &rvx, &rvy, &rvz);
     } else {
@@ -380,7 +391,7 @@ __kernel void integrate_rows(__global short2* volume, const uint4 res, const flo
     const float16 iz = 1.0f / pz;
     const float16 fu = k.x * px * iz + k.z + 0.5f, fv = k.y * py * iz + k.w + 0.5f;
     const int16 inside = live & (pz >= 1e-4f) & (fu >= 0) & (fu < W) & (fv >= 0) & (fv < H);
-    if (!any(inside)) continue;
+    if (!any16(inside)) continue;
     const float16 cu = select((float16)0.0f, select((float16)(W - 1), fu, fu < W - 1), fu > 0.0f);
     const float16 cv = select((float16)0.0f, select((float16)(H - 1), fv, fv < H - 1), fv > 0.0f);
     // Signed 32-bit indices: LLVM then reads with one 16-lane gather, not two 8-lane ones.
@@ -392,7 +403,7 @@ __kernel void integrate_rows(__global short2* volume, const uint4 res, const flo
     const float16 ux = px * iz, uy = py * iz;
     const float16 diff = (d - pz) * sqrt(1 + ux * ux + uy * uy);
     const int16 update = inside & (d > 0) & (diff > -mu);
-    if (!any(update)) continue;  // behind the surface, or no depth: nothing to write
+    if (!any16(update)) continue;  // behind the surface, or no depth: nothing to write
     const float16 scaled = diff * inv_mu;
     const float16 sdf = select((float16)1.0f, scaled, scaled < 1.0f);
     const uint16 v = vload16(0, words + x0);
@@ -402,7 +413,7 @@ __kernel void integrate_rows(__global short2* volume, const uint4 res, const flo
     // stays empty and only its weight moves (as in cpu/tsdf_integration_avx512.cpp).
     const int16 free_space = (sdf == 1.0f) & (old_tsdf == (int)TSDF_SCALE);
     uint16 out;
-    if (all(free_space | ~update)) {
+    if (all16(free_space | ~update)) {
       out = select(v, (v & 0xffffu) | next_weight, update);
     } else {
       const float16 w = convert_float16(old_weight);
@@ -414,10 +425,10 @@ __kernel void integrate_rows(__global short2* volume, const uint4 res, const flo
     // Blocks given a non-empty value (a block with an older one is marked already): the 16
     // lanes span blocks x0 >> 3 and the next one or two.
     const int16 nonempty = update & ((out & 0xffffu) != (uint)TSDF_SCALE);
-    if (any(nonempty)) {
+    if (any16(nonempty)) {
       const int16 block = (xi >> BLOCK_SHIFT) - (x0 >> BLOCK_SHIFT);
       for (int i = 0; i < 3; ++i)
-        if (any(nonempty & (block == i))) mark_block(occupied, blocks, supers, (x0 >> BLOCK_SHIFT) + i, y, z);
+        if (any16(nonempty & (block == i))) mark_block(occupied, blocks, supers, (x0 >> BLOCK_SHIFT) + i, y, z);
     }
   }
 }
@@ -542,33 +553,33 @@ __kernel void raycast(__global float* ref_vertex, __global float* ref_normal, co
   int16 prev_exact = -1;
   t = select(t, t + stepsize, active);
   active &= t < tmax;
-  while (any(active)) {
+  while (any16(active)) {
     const float16 qx = o.x + dx * t, qy = o.y + dy * t, qz = o.z + dz * t;
     const int16 large = active & (stepsize == largestep);
     const int16 ix = clamp(convert_int16(qx * scale.x), 0, R0);
     const int16 iy = clamp(convert_int16(qy * scale.y), 0, R1);
     const int16 iz = clamp(convert_int16(qz * scale.z), 0, R2);
     int16 empty = 0;
-    if (any(large)) {
+    if (any16(large)) {
       const int16 super = byte_lanes(
           occupied, select((int16)0,
                            (int)blocks.w + linear16(ix >> SUPER_SHIFT, iy >> SUPER_SHIFT, iz >> SUPER_SHIFT, supers.x, supers.y),
                            large));
       const int16 in_empty_super = large & (super == 0);
-      if (any(in_empty_super)) {
+      if (any16(in_empty_super)) {
         // The samples still inside the empty superblock: the same steps, nothing read.
         const float16 t_exit = superblock_exit16(voxel, o, dx, dy, dz, ix, iy, iz);
         int16 m = in_empty_super;
         for (;;) {
           const float16 tn = t + stepsize;
           m &= (tn < t_exit) & (tn < tmax);
-          if (!any(m)) break;
+          if (!any16(m)) break;
           t = select(t, tn, m);
         }
       }
       const int16 rest = large & ~in_empty_super;
       int16 empty_voxel = 0;
-      if (any(rest)) {
+      if (any16(rest)) {
         const int16 block = byte_lanes(
             occupied, select((int16)0, linear16(ix >> BLOCK_SHIFT, iy >> BLOCK_SHIFT, iz >> BLOCK_SHIFT, blocks.x, blocks.y),
                              rest));
@@ -582,14 +593,14 @@ __kernel void raycast(__global float* ref_vertex, __global float* ref_normal, co
       prev_exact &= ~empty;
     }
     const int16 need = active & ~empty;
-    if (any(need)) {
+    if (any16(need)) {
       const float16 f_tt = interp16(volume, res, scale, qx, qy, qz);
       const int16 crossed = need & (f_tt < 0);
       const int16 hit = crossed & prev_exact;
       result = select(result, t + stepsize * f_tt / (f_t - f_tt), hit);
       active &= ~hit;
       const int16 backup = crossed & ~prev_exact;  // overshot past skipped samples: resume finely
-      if (any(backup)) {
+      if (any16(backup)) {
         t = select(t, t_prev, backup);
         const float16 fb = interp16(volume, res, scale, o.x + dx * t, o.y + dy * t, o.z + dz * t);
         const int16 stop = backup & ~(fb > 0);
@@ -613,7 +624,7 @@ __kernel void raycast(__global float* ref_vertex, __global float* ref_normal, co
   const int16 found = valid & (result > 0);
   const float16 hx = o.x + dx * result, hy = o.y + dy * result, hz = o.z + dz * result;
   float16 gx = 0, gy = 0, gz = 0;
-  if (any(found)) {
+  if (any16(found)) {
     const float sx = dim.x / res.x, sy = dim.y / res.y, sz = dim.z / res.z;
     const Axis16 ax = make_axis16(hx, scale.x, res.x), ay = make_axis16(hy, scale.y, res.y),
                  az = make_axis16(hz, scale.z, res.z);
