@@ -5,6 +5,7 @@ add_library(slamperf_power STATIC
   sysfs/sysfs_file.cpp
   sensor/rail_sensor.cpp
   sensor/discovery.cpp
+  ina231/ina231_sensor.cpp
   ina231/ina231_vendor.cpp
   hwmon/ina231_hwmon.cpp
   hwmon/generic_hwmon.cpp

@@ -1,10 +1,9 @@
 // ODROID-XU3 INA231 through the Hardkernel vendor driver (3.4/3.10 kernels):
 // /sys/bus/i2c/drivers/INA231/<bus>-00<addr>/{sensor_W,enable,update_period,sensor_name}.
 // The sensors boot disabled (enable = 0): we write 1 before sampling (facts §1.2).
-#include <cstdio>
 #include <fstream>
 
-#include "sensor/discovery.h"
+#include "ina231/ina231_sensor.h"
 
 namespace slamperf::power {
 
@@ -33,31 +32,18 @@ int find_ina231_vendor(const fs::path& root, const SensorRule& rule, bool open,
   for (const auto& dir : sorted_entries(drivers)) {
     if (i2c_address_of(dir.filename().string()) != rule.address) continue;
     if (!fs::exists(dir / "sensor_W")) continue;
-    RailSensor s;
-    s.rail = rule.rail;
-    s.driver = "ina231-vendor";
-    s.location = relative_to_root(root, dir);
-    s.parent = rule.parent;
-    s.kind = ReadingKind::power_w;
-    s.reconstruction = Reconstruction::held_backward;
+    if (open && !enable_sensor(dir)) {
+      why = relative_to_root(root, dir) + "/enable is 0 and cannot be written (run as root)";
+      return 0;
+    }
     // "263808 usec": the hrtimer period at which the driver refreshes its cached value.
     auto period_us = read_number(dir / "update_period");
-    s.period_s = period_us ? *period_us * 1e-6 : rule.period_s;
-    if (open) {
-      if (!enable_sensor(dir)) {
-        why = s.location + "/enable is 0 and cannot be written (run as root)";
-        return 0;
-      }
-      std::vector<HeldFile> files;
-      files.emplace_back(dir / "sensor_W");
-      s.reader = std::make_unique<SysfsRailReader>(std::move(files), 1.0);
-    }
-    out.push_back(std::move(s));
+    out.push_back(ina231_power_sensor(root, rule, "ina231-vendor", dir,
+                                      period_us ? std::optional(*period_us * 1e-6) : std::nullopt, open,
+                                      dir / "sensor_W", 1.0));
     return 1;
   }
-  char addr[8];
-  std::snprintf(addr, sizeof addr, "%04x", rule.address);
-  why = std::string("no INA231/*-") + addr + " with sensor_W";
+  why = "no INA231/*-" + i2c_address_digits(rule.address) + " with sensor_W";
   return 0;
 }
 
