@@ -3,8 +3,8 @@
 // vectorises; opencl/kfusion_kernels.cl computes the same steps in OpenCL C.
 //
 // Method (Cody-Waite range reduction, as in Cephes' expf): x = k ln2 + r with |r| <= ln2 / 2,
-// e^r by a degree-7 polynomial, then 2^k put into the exponent bits. Within 2 ulp of expf
-// over [-86, 0]; below that (where e^x nears the subnormal floats, slow on many CPUs) x is
+// e^r by a degree-7 polynomial, then 2^k put into the exponent bits. Within 1 ulp of expf
+// on every float of [-86, 0]; below that (where e^x nears the subnormal floats, slow on many CPUs) x is
 // taken as -86: a neighbour 1.3 m or more off the centre depth weighs about 4e-38 instead of
 // less (against the centre pixel's weight of 1). No select on x after the polynomial: GCC
 // would turn it into a branch and not vectorise the caller's loop.
