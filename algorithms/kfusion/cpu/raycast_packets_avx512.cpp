@@ -115,9 +115,7 @@ KFUSION_AVX512 __m512 interp16(const VolumeView& v, __mmask16 m, __m512 px, __m5
 // gradient(): the six samples one voxel apart, sharing the other two axes.
 KFUSION_AVX512 void gradient16(const VolumeView& v, __mmask16 m, __m512 px, __m512 py, __m512 pz, float* gx,
                                float* gy, float* gz) {
-  const __m512 hx = _mm512_set1_ps(v.dim[0] / static_cast<float>(v.res[0]));
-  const __m512 hy = _mm512_set1_ps(v.dim[1] / static_cast<float>(v.res[1]));
-  const __m512 hz = _mm512_set1_ps(v.dim[2] / static_cast<float>(v.res[2]));
+  const __m512 hx = _mm512_set1_ps(v.voxel[0]), hy = _mm512_set1_ps(v.voxel[1]), hz = _mm512_set1_ps(v.voxel[2]);
   const Axis16 x = axis16(px, v.scale[0], v.res[0]), y = axis16(py, v.scale[1], v.res[1]),
                z = axis16(pz, v.scale[2], v.res[2]);
   _mm512_storeu_ps(gx, _mm512_sub_ps(trilinear16(v, m, axis16(_mm512_add_ps(px, hx), v.scale[0], v.res[0]), y, z),

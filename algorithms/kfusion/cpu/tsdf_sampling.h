@@ -120,9 +120,7 @@ inline float superblock_exit(const VolumeView& v, Float3 origin, Float3 dir, int
 // a sample moved along one axis has pos's indices and weights on the other two, so those are
 // worked out once instead of six times.
 inline Float3 gradient(const VolumeView& v, Float3 pos) {
-  const float hx = v.dim[0] / static_cast<float>(v.res[0]);
-  const float hy = v.dim[1] / static_cast<float>(v.res[1]);
-  const float hz = v.dim[2] / static_cast<float>(v.res[2]);
+  const float hx = v.voxel[0], hy = v.voxel[1], hz = v.voxel[2];
   const Axis x(pos.x, v.scale[0], v.res[0]), y(pos.y, v.scale[1], v.res[1]), z(pos.z, v.scale[2], v.res[2]);
   return {trilinear(v, Axis(pos.x + hx, v.scale[0], v.res[0]), y, z) -
               trilinear(v, Axis(pos.x - hx, v.scale[0], v.res[0]), y, z),

@@ -625,7 +625,7 @@ __kernel void raycast(__global float* ref_vertex, __global float* ref_normal, co
   const float16 hx = o.x + dx * result, hy = o.y + dy * result, hz = o.z + dz * result;
   float16 gx = 0, gy = 0, gz = 0;
   if (any16(found)) {
-    const float sx = dim.x / res.x, sy = dim.y / res.y, sz = dim.z / res.z;
+    const float sx = voxel.x, sy = voxel.y, sz = voxel.z;
     const Axis16 ax = make_axis16(hx, scale.x, res.x), ay = make_axis16(hy, scale.y, res.y),
                  az = make_axis16(hz, scale.z, res.z);
     gx = trilinear16(volume, res, make_axis16(hx + sx, scale.x, res.x), ay, az) -
