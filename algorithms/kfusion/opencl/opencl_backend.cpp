@@ -79,6 +79,9 @@ OpenclBackend::OpenclBackend(const BackendSetup& setup, const cl::DeviceChoice& 
   if (integrate_rows_) {
     slice_lines_host_.resize(static_cast<size_t>(setup.volume.res[2]));
     slice_lines_ = buffer(slice_lines_host_.size() * sizeof(cl_int2));
+    // Set once: integrate()'s set_args sets arguments 0-11 only, and a kernel keeps an
+    // argument until it is set again.
+    cl::check(clSetKernelArg(k_integrate_, 12, sizeof(cl_mem), &slice_lines_), "clSetKernelArg(slice lines)");
   }
   k_raycast_ = rt_->create_kernel("raycast");
   k_render_ = rt_->create_kernel("render_shaded");
@@ -246,7 +249,6 @@ void OpenclBackend::integrate(const Mat4f& pose) {
                                    static_cast<size_t>(hi[2] - lo[2] + 1) * sizeof(cl_int2),
                                    slice_lines_host_.data() + lo[2], 0, nullptr, nullptr),
               "clEnqueueWriteBuffer(slice lines)");
-    cl::check(clSetKernelArg(k_integrate_, 12, sizeof(cl_mem), &slice_lines_), "clSetKernelArg(slice lines)");
   }
   // Rows kernel: a work-item per (y, z) line along x; columns kernel: per (x, y) column along z.
   const int a0 = integrate_rows_ ? 1 : 0, a1 = integrate_rows_ ? 2 : 1;
