@@ -40,7 +40,7 @@ CpuBackend::CpuBackend(const BackendSetup& setup) : setup_(setup), depth_filter_
   ref_normal_.assign(size_[0].pixels(), kInvalidNormal3);
   volume_.assign(setup.volume.voxels(), Voxel{static_cast<int16_t>(kTsdfScale), 0});
   block_occupied_.assign(BlockGrid(setup.volume).bytes(), 0);
-  packet_march_ = packet_march(setup.volume);
+  packet_row_ = packet_row(setup.volume);
   track_partial_.resize(static_cast<size_t>((size_[0].height + kTrackChunkRows - 1) / kTrackChunkRows) *
                         Reduction::kSize);
 }
@@ -48,13 +48,13 @@ CpuBackend::CpuBackend(const BackendSetup& setup) : setup_(setup), depth_filter_
 std::string CpuBackend::describe() const {
   return "C++/OpenMP, " + std::to_string(omp_get_max_threads()) + " threads, " +
          integration_isa_name(integration_isa_) + " integration, " +
-         (packet_march_ ? "16-ray avx512" : "one-ray") + " raycast";
+         (packet_row_ ? "16-ray avx512" : "one-ray") + " raycast";
 }
 
 bool CpuBackend::set_raycast_packets(bool on) {
-  const PacketMarch march = packet_march(setup_.volume);
-  if (on && !march) return false;
-  packet_march_ = on ? march : nullptr;
+  const PacketRow row = packet_row(setup_.volume);
+  if (on && !row) return false;
+  packet_row_ = on ? row : nullptr;
   return true;
 }
 
@@ -250,10 +250,10 @@ void CpuBackend::raycast(const Mat4f& pose) {
   };
   // The reference vertex and normal of pixel p from its ray's distance t (or none, t <= 0) and,
   // where it hit, the gradient there.
-  auto finish = [&](size_t p, Float3 dir, float t, auto gradient_at) {
+  auto finish = [&](size_t p, Float3 dir, float t) {
     if (t > 0) {
       const Float3 hit = origin + dir * t;
-      const Float3 g = gradient_at(hit);
+      const Float3 g = gradient(view, hit);
       const float len = length(g);
       ref_vertex_[p] = hit;
       ref_normal_[p] = len > 0 ? g * (1.0f / len) : kInvalidNormal3;
@@ -262,34 +262,16 @@ void CpuBackend::raycast(const Mat4f& pose) {
       ref_normal_[p] = kInvalidNormal3;
     }
   };
-  const PacketMarch march = packet_march_;
+  const PacketRow packets = packet_row_;
+  const RaycastCamera camera{pose, k, W, step, largestep};
   // Bands of 16 rows per thread: a row's rays sample the voxels next to those of the row above,
   // which the same core then still holds in its L2 (3-5 % faster than bands of 4; 16x16-ray
   // tiles gained nothing more).
 #pragma omp parallel for schedule(dynamic, 16)
   for (int y = 0; y < H; ++y) {
     const size_t row = static_cast<size_t>(y) * static_cast<size_t>(W);
-    if (march) {
-      // 16 rays at a time (raycast_packets.h): the same distances as march_ray().
-      RayPacket rays;
-      rays.origin = origin;
-      PacketHits hits;
-      for (int x0 = 0; x0 < W; x0 += 16) {
-        for (int i = 0; i < 16; ++i) {
-          Float3 dir{0, 0, 1};
-          float tmin = 1, tmax = 0;  // past the row's end: no ray
-          if (x0 + i < W) ray(x0 + i, y, dir, tmin, tmax);
-          rays.dx[i] = dir.x;
-          rays.dy[i] = dir.y;
-          rays.dz[i] = dir.z;
-          rays.tnear[i] = tmin;
-          rays.tfar[i] = tmax;
-        }
-        march(view, rays, step, largestep, hits);
-        for (int i = 0; i < 16 && x0 + i < W; ++i)
-          finish(row + static_cast<size_t>(x0 + i), {rays.dx[i], rays.dy[i], rays.dz[i]}, hits.t[i],
-                 [&](Float3) { return Float3{hits.gx[i], hits.gy[i], hits.gz[i]}; });
-      }
+    if (packets) {  // 16 rays at a time (raycast_packets.h): the same maps as the loop below
+      packets(view, camera, y, ref_vertex_.data() + row, ref_normal_.data() + row);
       continue;
     }
     for (int x = 0; x < W; ++x) {
@@ -297,7 +279,7 @@ void CpuBackend::raycast(const Mat4f& pose) {
       float tmin, tmax;
       ray(x, y, dir, tmin, tmax);
       const float t = tmin < tmax ? march_ray(view, origin, dir, tmin, tmax, step, largestep) : -1;
-      finish(row + static_cast<size_t>(x), dir, t, [&](Float3 hit) { return gradient(view, hit); });
+      finish(row + static_cast<size_t>(x), dir, t);
     }
   }
 }

@@ -56,7 +56,7 @@ class CpuBackend final : public Backend {
   uint64_t visited_voxels_ = 0;
   IntegrationIsa integration_isa_ = IntegrationIsa::portable;
   RowKernel row_kernel_ = nullptr;
-  PacketMarch packet_march_ = nullptr;
+  PacketRow packet_row_ = nullptr;
 };
 
 }  // namespace slamperf::kfusion

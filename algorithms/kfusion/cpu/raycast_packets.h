@@ -10,25 +10,21 @@
 
 namespace slamperf::kfusion {
 
-// The rays of a packet: origin (shared), unit directions and [tnear, tfar) per lane; a lane with
-// tnear >= tfar (no intersection with the volume) gives -1 without marching.
-struct RayPacket {
-  Float3 origin;
-  alignas(64) float dx[16], dy[16], dz[16];
-  alignas(64) float tnear[16], tfar[16];
+// What the rays of one raycast share: the camera's pose in the volume and intrinsics, the image
+// width, and the march's two step lengths.
+struct RaycastCamera {
+  Mat4f pose;
+  Intrinsics k;
+  int width;
+  float step, largestep;
 };
 
-// Per lane: the distance to the surface, or -1; where it hit, gradient() at the hit point
-// origin + dir * t (the normal before normalising), elsewhere nothing is written.
-struct PacketHits {
-  alignas(64) float t[16];
-  alignas(64) float gx[16], gy[16], gz[16];
-};
-
-// Marches the packet's rays (and takes the gradients at their hits). nullptr where this build or
-// CPU has no AVX-512F, or the volume is less than 2 voxels wide along x (the march reads the
-// voxels along x in pairs).
-using PacketMarch = void (*)(const VolumeView& v, const RayPacket& rays, float step, float largestep, PacketHits& out);
-PacketMarch packet_march(const VolumeShape& volume);
+// Raycasts image row y, 16 pixels at a time, rays set up and results finished in the lanes too:
+// per pixel the reference vertex and normal exactly as CpuBackend::raycast's one-ray loop
+// writes them (the hit origin + dir * t and its normalised gradient, or (0, 0, 0) and the
+// invalid normal). nullptr where this build or CPU has no AVX-512F, or the volume is less than 2
+// voxels wide along x (the march reads the voxels along x in pairs).
+using PacketRow = void (*)(const VolumeView& v, const RaycastCamera& camera, int y, Float3* vertex, Float3* normal);
+PacketRow packet_row(const VolumeShape& volume);
 
 }  // namespace slamperf::kfusion

@@ -1,5 +1,7 @@
-// march_ray() of tsdf_sampling.h for 16 rays in AVX-512 lanes: operation for operation the
-// scalar march, with masks where it branches. Built without fused multiply-adds (like the
+// kfusion-cpp's raycast for 16 pixels in AVX-512 lanes: the rays' set-up, march_ray() of
+// tsdf_sampling.h and the vertex/normal written out, operation for operation the one-ray code
+// of CpuBackend::raycast, with masks where it branches. (Set-up and write-out in scalar code
+// were a quarter of the raycast: three divisions and two square roots per pixel.) Built without fused multiply-adds (like the
 // scalar code), with the target attribute on the functions only, so nothing else here can pick
 // up AVX-512 instructions; called only where the CPU has them.
 #include "raycast_packets.h"
@@ -19,6 +21,21 @@ namespace slamperf::kfusion {
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 
 namespace {
+
+// The rays of a packet: origin (shared), unit directions and [tnear, tfar) per lane; a lane with
+// tnear >= tfar (no intersection with the volume, or past the row's end) gives -1 unmarched.
+struct RayPacket {
+  Float3 origin;
+  alignas(64) float dx[16], dy[16], dz[16];
+  alignas(64) float tnear[16], tfar[16];
+};
+
+// Per lane: the distance to the surface, or -1; where it hit, gradient() at the hit point
+// origin + dir * t (the normal before normalising), elsewhere nothing is written.
+struct PacketHits {
+  alignas(64) float t[16];
+  alignas(64) float gx[16], gy[16], gz[16];
+};
 
 #define KFUSION_AVX512 __attribute__((target("avx512f"), always_inline)) inline
 
@@ -133,8 +150,7 @@ KFUSION_AVX512 __m512i bytes16(const uint8_t* base, __mmask16 m, __m512i idx) {
   return _mm512_and_si512(w, _mm512_set1_epi32(0xff));
 }
 
-__attribute__((target("avx512f"))) void march_avx512(const VolumeView& v, const RayPacket& r, float step,
-                                                     float largestep, PacketHits& out) {
+KFUSION_AVX512 void march16(const VolumeView& v, const RayPacket& r, float step, float largestep, PacketHits& out) {
   const __m512 ox = _mm512_set1_ps(r.origin.x), oy = _mm512_set1_ps(r.origin.y), oz = _mm512_set1_ps(r.origin.z);
   const __m512 dx = _mm512_load_ps(r.dx), dy = _mm512_load_ps(r.dy), dz = _mm512_load_ps(r.dz);
   const __m512 tfar = _mm512_load_ps(r.tfar);
@@ -260,17 +276,97 @@ __attribute__((target("avx512f"))) void march_avx512(const VolumeView& v, const 
   }
 }
 
+// std::fmin / std::fmax (glibc's, as the one-ray set-up calls them): vminps / vmaxps give their
+// second operand where either is NaN, fmin / fmax the other operand where one is NaN.
+KFUSION_AVX512 __m512 fmin16(__m512 a, __m512 b) {
+  return _mm512_mask_mov_ps(_mm512_min_ps(a, b), _mm512_cmp_ps_mask(b, b, _CMP_UNORD_Q), a);
+}
+KFUSION_AVX512 __m512 fmax16(__m512 a, __m512 b) {
+  return _mm512_mask_mov_ps(_mm512_max_ps(a, b), _mm512_cmp_ps_mask(b, b, _CMP_UNORD_Q), a);
+}
+
+// CpuBackend::raycast's ray() for pixels (x0 + lane, y), operation for operation: the unit
+// direction through the pixel and its [tnear, tfar) inside the volume and the near/far planes.
+// Lanes at x >= width get no ray.
+KFUSION_AVX512 void rays16(const VolumeView& v, const RaycastCamera& c, int x0, int y, RayPacket& r) {
+  const float* m = c.pose.m;
+  const __m512 lane = _mm512_setr_ps(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
+  const __m512 px = _mm512_add_ps(_mm512_set1_ps(static_cast<float>(x0)), lane);  // exact: x < 2^24
+  const __m512 ux = _mm512_div_ps(_mm512_sub_ps(px, _mm512_set1_ps(c.k.cx)), _mm512_set1_ps(c.k.fx));
+  const __m512 uy = _mm512_set1_ps((static_cast<float>(y) - c.k.cy) / c.k.fy);
+  // rotate(pose, (ux, uy, 1)): the third products are m[2] * 1 etc., exactly m[2].
+  __m512 d[3];
+  for (int a = 0; a < 3; ++a)
+    d[a] = _mm512_add_ps(_mm512_add_ps(_mm512_mul_ps(_mm512_set1_ps(m[4 * a]), ux), _mm512_mul_ps(_mm512_set1_ps(m[4 * a + 1]), uy)),
+                         _mm512_set1_ps(m[4 * a + 2]));
+  // normalize(): a * (1 / length(a))
+  const __m512 len = _mm512_sqrt_ps(
+      _mm512_add_ps(_mm512_add_ps(_mm512_mul_ps(d[0], d[0]), _mm512_mul_ps(d[1], d[1])), _mm512_mul_ps(d[2], d[2])));
+  const __m512 one = _mm512_set1_ps(1.0f), inv_len = _mm512_div_ps(one, len);
+  __m512 tmin = _mm512_set1_ps(kNearPlane), tmax = _mm512_set1_ps(kFarPlane);
+  for (int a = 0; a < 3; ++a) {
+    d[a] = _mm512_mul_ps(d[a], inv_len);
+    const __m512 o = _mm512_set1_ps(m[4 * a + 3]);
+    const __m512 inv = _mm512_div_ps(one, d[a]);
+    const __m512 t0 = _mm512_mul_ps(_mm512_sub_ps(_mm512_setzero_ps(), o), inv);
+    const __m512 t1 = _mm512_mul_ps(_mm512_sub_ps(_mm512_set1_ps(v.dim[a]), o), inv);
+    tmin = fmax16(tmin, fmin16(t0, t1));
+    tmax = fmin16(tmax, fmax16(t0, t1));
+  }
+  const __mmask16 past_end = _mm512_cmp_ps_mask(px, _mm512_set1_ps(static_cast<float>(c.width)), _CMP_GE_OQ);
+  r.origin = {m[3], m[7], m[11]};
+  _mm512_store_ps(r.dx, d[0]);
+  _mm512_store_ps(r.dy, d[1]);
+  _mm512_store_ps(r.dz, d[2]);
+  _mm512_store_ps(r.tnear, _mm512_mask_mov_ps(tmin, past_end, one));
+  _mm512_store_ps(r.tfar, _mm512_mask_mov_ps(tmax, past_end, _mm512_setzero_ps()));
+}
+
+__attribute__((target("avx512f"))) void raycast_row_avx512(const VolumeView& v, const RaycastCamera& c, int y,
+                                                           Float3* vertex, Float3* normal) {
+  RayPacket rays;
+  PacketHits hits;
+  alignas(64) float out[6][16];
+  for (int x0 = 0; x0 < c.width; x0 += 16) {
+    rays16(v, c, x0, y, rays);
+    march16(v, rays, c.step, c.largestep, hits);
+    // The one-ray loop's finish(): the hit origin + dir * t and the gradient normalised
+    // (g * (1 / length(g)), invalid where that length is not > 0); no hit: (0, 0, 0), invalid.
+    const __m512 t = _mm512_load_ps(hits.t), zero = _mm512_setzero_ps();
+    const __mmask16 found = _mm512_cmp_ps_mask(t, zero, _CMP_GT_OQ);
+    const __m512 gx = _mm512_maskz_mov_ps(found, _mm512_load_ps(hits.gx));
+    const __m512 gy = _mm512_maskz_mov_ps(found, _mm512_load_ps(hits.gy));
+    const __m512 gz = _mm512_maskz_mov_ps(found, _mm512_load_ps(hits.gz));
+    const __m512 len = _mm512_sqrt_ps(_mm512_add_ps(_mm512_add_ps(_mm512_mul_ps(gx, gx), _mm512_mul_ps(gy, gy)), _mm512_mul_ps(gz, gz)));
+    const __mmask16 valid = found & _mm512_cmp_ps_mask(len, zero, _CMP_GT_OQ);
+    const __m512 inv_len = _mm512_div_ps(_mm512_set1_ps(1.0f), len);
+    __m512 px, py, pz;
+    position(_mm512_set1_ps(rays.origin.x), _mm512_set1_ps(rays.origin.y), _mm512_set1_ps(rays.origin.z),
+             _mm512_load_ps(rays.dx), _mm512_load_ps(rays.dy), _mm512_load_ps(rays.dz), t, px, py, pz);
+    _mm512_store_ps(out[0], _mm512_maskz_mov_ps(found, px));
+    _mm512_store_ps(out[1], _mm512_maskz_mov_ps(found, py));
+    _mm512_store_ps(out[2], _mm512_maskz_mov_ps(found, pz));
+    _mm512_store_ps(out[3], _mm512_mask_mov_ps(_mm512_set1_ps(kInvalidNormal), valid, _mm512_mul_ps(gx, inv_len)));
+    _mm512_store_ps(out[4], _mm512_maskz_mov_ps(valid, _mm512_mul_ps(gy, inv_len)));
+    _mm512_store_ps(out[5], _mm512_maskz_mov_ps(valid, _mm512_mul_ps(gz, inv_len)));
+    for (int i = 0; i < 16 && x0 + i < c.width; ++i) {
+      vertex[x0 + i] = {out[0][i], out[1][i], out[2][i]};
+      normal[x0 + i] = {out[3][i], out[4][i], out[5][i]};
+    }
+  }
+}
+
 }  // namespace
 
 #pragma GCC diagnostic pop
 
-PacketMarch packet_march(const VolumeShape& volume) {
-  return __builtin_cpu_supports("avx512f") && volume.res[0] >= 2 ? march_avx512 : nullptr;
+PacketRow packet_row(const VolumeShape& volume) {
+  return __builtin_cpu_supports("avx512f") && volume.res[0] >= 2 ? raycast_row_avx512 : nullptr;
 }
 
 #else
 
-PacketMarch packet_march(const VolumeShape&) { return nullptr; }
+PacketRow packet_row(const VolumeShape&) { return nullptr; }
 
 #endif
 
