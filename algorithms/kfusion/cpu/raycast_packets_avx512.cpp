@@ -160,6 +160,19 @@ KFUSION_AVX512 void march16(const VolumeView& v, const RayPacket& r, float step,
                 rz = _mm512_set1_epi32(v.res[2] - 1);
   const __m512 sx = _mm512_set1_ps(v.scale[0]), sy = _mm512_set1_ps(v.scale[1]), sz = _mm512_set1_ps(v.scale[2]);
   const float margin = 0.01f * std::min({v.voxel[0], v.voxel[1], v.voxel[2]});
+  // For superblock_exit(), per axis: 1 / d, whether the ray moves along the axis at all, and
+  // whether up it.
+  const __m512 d3[3] = {dx, dy, dz};
+  const float o3[3] = {r.origin.x, r.origin.y, r.origin.z};
+  __m512 inv_d[3], vs[3], oa[3];
+  __mmask16 moves[3], up[3];
+  for (int a = 0; a < 3; ++a) {
+    inv_d[a] = _mm512_div_ps(_mm512_set1_ps(1.0f), d3[a]);
+    vs[a] = _mm512_set1_ps(v.voxel[a]);
+    oa[a] = _mm512_set1_ps(o3[a]);
+    up[a] = _mm512_cmp_ps_mask(d3[a], zero, _CMP_GT_OQ);
+    moves[a] = up[a] | _mm512_cmp_ps_mask(d3[a], zero, _CMP_LT_OQ);
+  }
   const bool blocks = v.occupied != nullptr;  // without a map every block counts as occupied
 
   __m512 t = _mm512_load_ps(r.tnear);
@@ -188,27 +201,24 @@ KFUSION_AVX512 void march16(const VolumeView& v, const RayPacket& r, float step,
       const __mmask16 in_empty_super =
           blocks ? _mm512_mask_cmpeq_epi32_mask(coarse, bytes16(v.super_occupied, coarse, super), lo) : __mmask16(0);
       if (in_empty_super) {
-        // superblock_exit(), then the samples still inside: the same steps, nothing read.
+        // superblock_exit(), then the samples still inside: the same steps, nothing read. The exit
+        // is taken with 1 / d (once per packet) instead of six divisions per step: it then
+        // differs from superblock_exit()'s by an ulp or so, far inside its margin, and where
+        // within the margin the skip stops does not change the march (the samples it skips
+        // are empty either way, and the next one is checked).
         __m512 t_exit = _mm512_set1_ps(INFINITY);
         const __m512i ib[3] = {bx, by, bz};
-        const __m512 d[3] = {dx, dy, dz};
-        const float o[3] = {r.origin.x, r.origin.y, r.origin.z};
         for (int a = 0; a < 3; ++a) {
-          const __m512 vs = _mm512_set1_ps(v.voxel[a]);
-          const __m512 lo_f = _mm512_mul_ps(_mm512_cvtepi32_ps(_mm512_slli_epi32(ib[a], kSuperShift)), vs);
-          const __m512 hi_f = _mm512_mul_ps(
-              _mm512_cvtepi32_ps(_mm512_slli_epi32(_mm512_add_epi32(ib[a], _mm512_set1_epi32(1)), kSuperShift)), vs);
-          const __mmask16 pos_d = _mm512_cmp_ps_mask(d[a], zero, _CMP_GT_OQ), neg_d = _mm512_cmp_ps_mask(d[a], zero, _CMP_LT_OQ);
-          const __m512 oa = _mm512_set1_ps(o[a]);
-          const __m512 c = _mm512_mask_div_ps(_mm512_div_ps(_mm512_sub_ps(lo_f, oa), d[a]), pos_d,
-                                              _mm512_sub_ps(hi_f, oa), d[a]);
-          // std::min(t, c): c where c < t
-          t_exit = _mm512_mask_mov_ps(t_exit, (pos_d | neg_d) & _mm512_cmp_ps_mask(c, t_exit, _CMP_LT_OQ), c);
+          // The face the ray leaves by: the upper one where it goes up the axis.
+          const __m512i face = _mm512_mask_add_epi32(ib[a], up[a], ib[a], _mm512_set1_epi32(1));
+          const __m512 c = _mm512_mul_ps(
+              _mm512_sub_ps(_mm512_mul_ps(_mm512_cvtepi32_ps(_mm512_slli_epi32(face, kSuperShift)), vs[a]), oa[a]), inv_d[a]);
+          t_exit = _mm512_mask_min_ps(t_exit, moves[a], c, t_exit);  // std::min(t, c)
         }
-        t_exit = _mm512_sub_ps(t_exit, _mm512_set1_ps(margin));
+        const __m512 limit = _mm512_min_ps(_mm512_sub_ps(t_exit, _mm512_set1_ps(margin)), tfar);
         for (__mmask16 m = in_empty_super;;) {
           const __m512 tn = _mm512_add_ps(t, stepsize);
-          m &= _mm512_cmp_ps_mask(tn, t_exit, _CMP_LT_OQ) & _mm512_cmp_ps_mask(tn, tfar, _CMP_LT_OQ);
+          m &= _mm512_cmp_ps_mask(tn, limit, _CMP_LT_OQ);
           if (!m) break;
           t = _mm512_mask_mov_ps(t, m, tn);
         }
