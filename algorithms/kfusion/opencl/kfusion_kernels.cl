@@ -491,18 +491,19 @@ INLINE float16 interp16(__global const short2* v, const uint4 res, const float4 
 }
 
 // superblock_exit of tsdf_sampling.h, 16 lanes: where each ray leaves the superblock of its
-// voxel, less 1/100 voxel.
-INLINE float16 superblock_exit16(const float4 voxel, const float3 o, const float16 dx, const float16 dy,
-                                 const float16 dz, const int16 x, const int16 y, const int16 z) {
+// voxel, less 1/100 voxel. With 1 / d (inv_d, taken once per ray) instead of a division per axis
+// and step: the exit then differs from superblock_exit's by an ulp or so, far inside the margin,
+// and where within the margin the skip stops does not change the march (the samples it skips are
+// empty either way, and the next one is checked).
+INLINE float16 superblock_exit16(const float4 voxel, const float3 o, const float16* d, const float16* inv_d,
+                                 const int16 x, const int16 y, const int16 z) {
   float16 t = INFINITY;
   const int16 idx[3] = {x >> SUPER_SHIFT, y >> SUPER_SHIFT, z >> SUPER_SHIFT};
-  const float16 d[3] = {dx, dy, dz};
   const float oo[3] = {o.x, o.y, o.z}, vs[3] = {voxel.x, voxel.y, voxel.z};
   for (int a = 0; a < 3; ++a) {
-    const float16 lo = convert_float16(idx[a] << SUPER_SHIFT) * vs[a];
-    const float16 hi = convert_float16((idx[a] + 1) << SUPER_SHIFT) * vs[a];
-    const float16 up = (hi - oo[a]) / d[a], down = (lo - oo[a]) / d[a];
-    const float16 c = select(down, up, d[a] > 0);
+    // The face the ray leaves by: the upper one where it goes up the axis.
+    const int16 face = idx[a] + select((int16)0, (int16)1, d[a] > 0);
+    const float16 c = (convert_float16(face << SUPER_SHIFT) * vs[a] - oo[a]) * inv_d[a];
     t = select(t, fmin(t, c), d[a] != 0);
   }
   return t - 0.01f * fmin(vs[0], fmin(vs[1], vs[2]));
@@ -533,11 +534,12 @@ __kernel void raycast(__global float* ref_vertex, __global float* ref_normal, co
   const float3 o = (float3)(pose.r[0].w, pose.r[1].w, pose.r[2].w);
   // Ray-box intersection, clipped to the near and far planes.
   float16 tmin = NEAR_PLANE, tmax = FAR_PLANE;
+  const float16 d[3] = {dx, dy, dz};
+  float16 inv_d[3];
   {
-    const float16 d[3] = {dx, dy, dz};
     const float oo[3] = {o.x, o.y, o.z}, D[3] = {dim.x, dim.y, dim.z};
     for (int a = 0; a < 3; ++a) {
-      const float16 inv = 1.0f / d[a];
+      const float16 inv = inv_d[a] = 1.0f / d[a];
       const float16 t0 = (0 - oo[a]) * inv, t1 = (D[a] - oo[a]) * inv;
       tmin = fmax(tmin, fmin(t0, t1));
       tmax = fmin(tmax, fmax(t0, t1));
@@ -568,11 +570,11 @@ __kernel void raycast(__global float* ref_vertex, __global float* ref_normal, co
       const int16 in_empty_super = large & (super == 0);
       if (any16(in_empty_super)) {
         // The samples still inside the empty superblock: the same steps, nothing read.
-        const float16 t_exit = superblock_exit16(voxel, o, dx, dy, dz, ix, iy, iz);
+        const float16 limit = fmin(superblock_exit16(voxel, o, d, inv_d, ix, iy, iz), tmax);
         int16 m = in_empty_super;
         for (;;) {
           const float16 tn = t + stepsize;
-          m &= (tn < t_exit) & (tn < tmax);
+          m &= tn < limit;
           if (!any16(m)) break;
           t = select(t, tn, m);
         }
