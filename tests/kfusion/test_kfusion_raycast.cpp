@@ -1,6 +1,6 @@
 // kfusion-cpp's raycast: the 16-ray AVX-512 march (cpu/raycast_packets.h) against the one-ray
 // march_ray() on whole raycasts of a real volume, bit for bit, from the poses it was integrated
-// from and from poses where rays leave, miss or enter the volume. Skips, saying so, where the CPU
+// from and from poses where rays leave, miss or enter the volume, and along its faces. Skips, saying so, where the CPU
 // (or build) has no AVX-512.
 #include "cpu_backend.h"
 #include "pose_math.h"
@@ -11,6 +11,7 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <cstring>
 #include <vector>
 
@@ -68,6 +69,48 @@ TEST(PacketRaycast, SameMapsAsTheOneRayMarch) {
   // Both outcomes occur, plenty of each.
   EXPECT_GT(hits, setup.compute.pixels() * 3);
   EXPECT_GT(misses, setup.compute.pixels() / 2);
+
+  // Rays along a volume face: with the principal point on a pixel, the centre column's and row's
+  // directions have an exact 0 along x and y, and from a camera on the faces x = 0 and y = dim
+  // the ray-box test takes 0 * inf = NaN there, which std::fmin / std::fmax skip: those rays
+  // get no interval and miss. In a volume holding a plane across the whole box (at z = 3.5 m,
+  // up to its faces), every other ray that enters hits it, so a set-up that let a NaN through
+  // would show as hits on the centre row or column.
+  kfusion::BackendSetup on_pixel = setup;
+  on_pixel.k[0].cx = 160;
+  on_pixel.k[0].cy = 120;
+  kfusion::CpuBackend one_face(on_pixel), packets_face(on_pixel);
+  ASSERT_TRUE(one_face.set_raycast_packets(false));
+  ASSERT_TRUE(packets_face.set_raycast_packets(true));
+  const kfusion::VolumeShape& vs = setup.volume;
+  std::vector<kfusion::Voxel> plane(vs.voxels());
+  for (int z = 0; z < vs.res[2]; ++z) {
+    const float zc = (static_cast<float>(z) + 0.5f) * vs.voxel_size(2);
+    const float sdf = std::clamp((3.5f - zc) / setup.mu, -1.0f, 1.0f);
+    const kfusion::Voxel v{static_cast<int16_t>(sdf * kfusion::kTsdfScale), 1};
+    std::fill_n(plane.begin() + static_cast<ptrdiff_t>(vs.res[0]) * vs.res[1] * z, vs.res[0] * vs.res[1], v);
+  }
+  one_face.write_volume(plane.data());
+  packets_face.write_volume(plane.data());
+  Eigen::Matrix4d face_pose = Eigen::Matrix4d::Identity();  // looking along +z
+  face_pose.topRightCorner<3, 1>() = Eigen::Vector3d(0.0, 4.8, 2.0);
+  std::vector<float> v[2] = {std::vector<float>(n), std::vector<float>(n)};
+  std::vector<float> nrm[2] = {std::vector<float>(n), std::vector<float>(n)};
+  kfusion::CpuBackend* b[2] = {&one_face, &packets_face};
+  for (int k = 0; k < 2; ++k) {
+    b[k]->raycast(kfusion::to_mat4f(face_pose));
+    b[k]->read_map(kfusion::MapKind::kRaycastVertex, 0, v[k].data());
+    b[k]->read_map(kfusion::MapKind::kRaycastNormal, 0, nrm[k].data());
+  }
+  EXPECT_EQ(std::memcmp(v[0].data(), v[1].data(), n * sizeof(float)), 0) << "vertex map, rays along the faces";
+  EXPECT_EQ(std::memcmp(nrm[0].data(), nrm[1].data(), n * sizeof(float)), 0) << "normal map, rays along the faces";
+  const int W = on_pixel.compute.width;
+  size_t face_hits = 0;
+  for (size_t p = 0; p < n / 3; ++p) face_hits += nrm[0][3 * p] != kfusion::kInvalidNormal;
+  EXPECT_GT(face_hits, setup.compute.pixels() / 5);  // the quarter of the rays that enter
+  EXPECT_EQ(nrm[0][3 * (120 * static_cast<size_t>(W) + 200)], kfusion::kInvalidNormal);  // along y = dim
+  EXPECT_EQ(nrm[0][3 * (60 * static_cast<size_t>(W) + 160)], kfusion::kInvalidNormal);   // along x = 0
+  EXPECT_NE(nrm[0][3 * (60 * static_cast<size_t>(W) + 200)], kfusion::kInvalidNormal);   // inside: hits
 }
 
 }  // namespace
