@@ -1,7 +1,7 @@
 // kfusion-cpp's raycast: the 16-ray AVX-512 march (cpu/raycast_packets.h) against the one-ray
 // march_ray() on whole raycasts of a real volume, bit for bit, from the poses it was integrated
-// from and from poses where rays leave, miss or enter the volume, and along its faces. Skips, saying so, where the CPU
-// (or build) has no AVX-512.
+// from and from poses where rays leave, miss or enter the volume, and along its faces. Skips,
+// saying so, where the CPU (or build) has no AVX-512.
 #include "cpu_backend.h"
 #include "pose_math.h"
 #include "scene_backend_setup.h"
