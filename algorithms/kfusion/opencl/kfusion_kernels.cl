@@ -123,50 +123,130 @@ __kernel void bilateral_filter(__global float* out, __global const float* in, co
   }
 }
 
-__kernel void half_sample(__global float* out, const uint2 size, __global const float* in) {
-  const uint x = get_global_id(0), y = get_global_id(1);
-  if (x >= size.x || y >= size.y) return;
-  const uint inW = 2 * size.x;
-  const uint b = 2 * x + 2 * y * inW;
-  const float c = in[b];
-  const float v[4] = {in[b], in[b + 1], in[b + inW], in[b + inW + 1]};
+// Half-size depth: the mean of the 2x2 block's depths within 3 * BILATERAL_DELTA of its first.
+// 16 output pixels of a row per work-item in float16 (as depth_to_vertex below), the row's last
+// ones past its last multiple of 16 one at a time, with the same operations.
+INLINE float half_sample_pixel(const float v0, const float v1, const float v2, const float v3) {
+  const float v[4] = {v0, v1, v2, v3};
   float sum = 0, n = 0;
   for (int i = 0; i < 4; ++i)
-    if (v[i] > 0 && fabs(v[i] - c) < 3 * BILATERAL_DELTA) {
+    if (v[i] > 0 && fabs(v[i] - v0) < 3 * BILATERAL_DELTA) {
       sum += v[i];
       n += 1;
     }
-  out[x + y * size.x] = c > 0 ? sum / n : 0.0f;
+  return v0 > 0 ? sum / n : 0.0f;
+}
+__kernel void half_sample(__global float* out, const uint2 size, __global const float* in) {
+  const int x0 = get_global_id(0) * 16, y = get_global_id(1);
+  const int W = size.x, H = size.y;
+  if (x0 >= W || y >= H) return;
+  const int inW = 2 * W;
+  __global const float* top = in + 2 * x0 + 2 * y * inW;
+  __global const float* bottom = top + inW;
+  if (x0 + 16 > W) {
+    for (int x = x0; x < W; ++x) {
+      const int i = 2 * (x - x0);
+      out[x + y * W] = half_sample_pixel(top[i], top[i + 1], bottom[i], bottom[i + 1]);
+    }
+    return;
+  }
+  const uint16 even = (uint16)(0, 2, 4, 6, 8, 10, 12, 14, 16, 18, 20, 22, 24, 26, 28, 30), odd = even + 1;
+  const float16 t0 = vload16(0, top), t1 = vload16(1, top), b0 = vload16(0, bottom), b1 = vload16(1, bottom);
+  const float16 v[4] = {shuffle2(t0, t1, even), shuffle2(t0, t1, odd), shuffle2(b0, b1, even), shuffle2(b0, b1, odd)};
+  float16 sum = 0, n = 0;
+  for (int i = 0; i < 4; ++i) {
+    const int16 in_range = (v[i] > 0) & (fabs(v[i] - v[0]) < 3 * BILATERAL_DELTA);
+    sum += select((float16)0.0f, v[i], in_range);
+    n += select((float16)0.0f, (float16)1.0f, in_range);
+  }
+  vstore16(select((float16)0.0f, sum / n, v[0] > 0), 0, out + x0 + y * W);
+}
+
+// depth_to_vertex and vertex_to_normal take 16 pixels of a row per work-item in float16 (PoCL
+// runs a work-item's code as written, one pixel's few operations each otherwise); a row's last
+// pixels, past its last multiple of 16, one at a time with the same operations.
+INLINE float3 pixel_vertex(const float z, const int x, const int y, const float4 k) {
+  return z > 0 ? (float3)(z * ((float)x - k.z) / k.x, z * ((float)y - k.w) / k.y, z) : (float3)(0, 0, 0);
+}
+// 16 consecutive float3 (48 floats) as their x, y and z lanes, and back.
+INLINE void load_xyz16(__global const float* p, float16* x, float16* y, float16* z) {
+  const float16 a = vload16(0, p), b = vload16(1, p), c = vload16(2, p);
+  // Element 3i + k of a|b|c: i <= 10 (x, y) or 9 (z) from a|b, the rest from c.
+  const float16 tx = shuffle2(a, b, (uint16)(0, 3, 6, 9, 12, 15, 18, 21, 24, 27, 30, 0, 0, 0, 0, 0));
+  const float16 ty = shuffle2(a, b, (uint16)(1, 4, 7, 10, 13, 16, 19, 22, 25, 28, 31, 0, 0, 0, 0, 0));
+  const float16 tz = shuffle2(a, b, (uint16)(2, 5, 8, 11, 14, 17, 20, 23, 26, 29, 0, 0, 0, 0, 0, 0));
+  *x = shuffle2(tx, c, (uint16)(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 17, 20, 23, 26, 29));
+  *y = shuffle2(ty, c, (uint16)(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 18, 21, 24, 27, 30));
+  *z = shuffle2(tz, c, (uint16)(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 16, 19, 22, 25, 28, 31));
+}
+INLINE void store_xyz16(__global float* p, const float16 x, const float16 y, const float16 z) {
+  // Output element j of part q is component (16q + j) % 3 of pixel (16q + j) / 3: first from
+  // x|y (indices 0-31), then z's (16 + pixel) where the component is 2.
+  const float16 a = shuffle2(shuffle2(x, y, (uint16)(0, 16, 0, 1, 17, 0, 2, 18, 0, 3, 19, 0, 4, 20, 0, 5)), z,
+                             (uint16)(0, 1, 16, 3, 4, 17, 6, 7, 18, 9, 10, 19, 12, 13, 20, 15));
+  const float16 b = shuffle2(shuffle2(x, y, (uint16)(21, 0, 6, 22, 0, 7, 23, 0, 8, 24, 0, 9, 25, 0, 10, 26)), z,
+                             (uint16)(0, 21, 2, 3, 22, 5, 6, 23, 8, 9, 24, 11, 12, 25, 14, 15));
+  const float16 c = shuffle2(shuffle2(x, y, (uint16)(0, 11, 27, 0, 12, 28, 0, 13, 29, 0, 14, 30, 0, 15, 31, 0)), z,
+                             (uint16)(26, 1, 2, 27, 4, 5, 28, 7, 8, 29, 10, 11, 30, 13, 14, 31));
+  vstore16(a, 0, p);
+  vstore16(b, 1, p);
+  vstore16(c, 2, p);
 }
 
 __kernel void depth_to_vertex(__global float* vertex, const uint2 size, __global const float* depth,
                               const float4 k /* fx fy cx cy */) {
-  const uint x = get_global_id(0), y = get_global_id(1);
-  if (x >= size.x || y >= size.y) return;
-  const float z = depth[x + y * size.x];
-  const float3 v = z > 0 ? (float3)(z * ((float)x - k.z) / k.x, z * ((float)y - k.w) / k.y, z)
-                         : (float3)(0, 0, 0);
-  vstore3(v, x + y * size.x, vertex);
-}
-
-__kernel void vertex_to_normal(__global float* normal, const uint2 size, __global const float* vertex) {
-  const int x = get_global_id(0), y = get_global_id(1);
+  const int x0 = get_global_id(0) * 16, y = get_global_id(1);
   const int W = size.x, H = size.y;
-  if (x >= W || y >= H) return;
-  const float3 c = vload3(x + y * W, vertex);
-  const float3 l = vload3(max(x - 1, 0) + y * W, vertex);
-  const float3 r = vload3(min(x + 1, W - 1) + y * W, vertex);
-  const float3 u = vload3(x + max(y - 1, 0) * W, vertex);
-  const float3 d = vload3(x + min(y + 1, H - 1) * W, vertex);
-  if (!(c.z > 0 && l.z > 0 && r.z > 0 && u.z > 0 && d.z > 0)) {
-    vstore3((float3)(INVALID_NORMAL, 0, 0), x + y * W, normal);
+  if (x0 >= W || y >= H) return;
+  const int row = y * W;
+  if (x0 + 16 > W) {
+    for (int x = x0; x < W; ++x) vstore3(pixel_vertex(depth[x + row], x, y, k), x + row, vertex);
     return;
   }
+  const float16 z = vload16(0, depth + x0 + row);
+  const float16 xf = convert_float16(x0 + (int16)(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15));
+  const int16 valid = z > 0;
+  store_xyz16(vertex + 3 * (x0 + row), select((float16)0.0f, z * (xf - k.z) / k.x, valid),
+              select((float16)0.0f, z * ((float)y - k.w) / k.y, valid), select((float16)0.0f, z, valid));
+}
+
+// The normal from the vertices left/right and above/below (clamped at the image's edges).
+INLINE float3 pixel_normal(const float3 c, const float3 l, const float3 r, const float3 u, const float3 d) {
+  if (!(c.z > 0 && l.z > 0 && r.z > 0 && u.z > 0 && d.z > 0)) return (float3)(INVALID_NORMAL, 0, 0);
   const float3 dyv = d - u, dxv = r - l;
   const float3 n = (float3)(dyv.y * dxv.z - dyv.z * dxv.y, dyv.z * dxv.x - dyv.x * dxv.z,
                             dyv.x * dxv.y - dyv.y * dxv.x);
   const float len = sqrt(n.x * n.x + n.y * n.y + n.z * n.z);
-  vstore3(len > 0 ? n * (1.0f / len) : (float3)(INVALID_NORMAL, 0, 0), x + y * W, normal);
+  return len > 0 ? n * (1.0f / len) : (float3)(INVALID_NORMAL, 0, 0);
+}
+
+__kernel void vertex_to_normal(__global float* normal, const uint2 size, __global const float* vertex) {
+  const int x0 = get_global_id(0) * 16, y = get_global_id(1);
+  const int W = size.x, H = size.y;
+  if (x0 >= W || y >= H) return;
+  const int row = y * W, up = max(y - 1, 0) * W, down = min(y + 1, H - 1) * W;
+  if (x0 == 0 || x0 + 17 > W) {  // the row's first and last pixels: clamped neighbours
+    for (int x = x0; x < min(x0 + 16, W); ++x)
+      vstore3(pixel_normal(vload3(x + row, vertex), vload3(max(x - 1, 0) + row, vertex),
+                           vload3(min(x + 1, W - 1) + row, vertex), vload3(x + up, vertex), vload3(x + down, vertex)),
+              x + row, normal);
+    return;
+  }
+  float16 cx, cy, cz, lx, ly, lz, rx, ry, rz, ux, uy, uz, dx, dy, dz;
+  load_xyz16(vertex + 3 * (x0 + row), &cx, &cy, &cz);
+  load_xyz16(vertex + 3 * (x0 - 1 + row), &lx, &ly, &lz);
+  load_xyz16(vertex + 3 * (x0 + 1 + row), &rx, &ry, &rz);
+  load_xyz16(vertex + 3 * (x0 + up), &ux, &uy, &uz);
+  load_xyz16(vertex + 3 * (x0 + down), &dx, &dy, &dz);
+  const int16 valid = (cz > 0) & (lz > 0) & (rz > 0) & (uz > 0) & (dz > 0);
+  const float16 ax = dx - ux, ay = dy - uy, az = dz - uz;  // dyv
+  const float16 bx = rx - lx, by = ry - ly, bz = rz - lz;  // dxv
+  const float16 nx = ay * bz - az * by, ny = az * bx - ax * bz, nz = ax * by - ay * bx;
+  const float16 len = sqrt(nx * nx + ny * ny + nz * nz);
+  const int16 ok = valid & (len > 0);
+  const float16 inv = 1.0f / len;
+  store_xyz16(normal + 3 * (x0 + row), select((float16)INVALID_NORMAL, nx * inv, ok), select((float16)0.0f, ny * inv, ok),
+              select((float16)0.0f, nz * inv, ok));
 }
 
 // 16 float3 of a packed float3 array at per-lane indices, as three float16 (x, y, z). (Built

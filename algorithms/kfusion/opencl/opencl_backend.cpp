@@ -195,14 +195,14 @@ void OpenclBackend::preprocess(const uint16_t* raw, size_t stride, float metres_
 void OpenclBackend::build_pyramid() {
   for (int l = 1; l < kPyramidLevels; ++l) {
     set_args(k_half_sample_, depth_[l], u2(size_[l]), depth_[l - 1]);
-    run2d(k_half_sample_, static_cast<size_t>(size_[l].width), static_cast<size_t>(size_[l].height));
+    run2d(k_half_sample_, static_cast<size_t>((size_[l].width + 15) / 16), static_cast<size_t>(size_[l].height));
   }
   for (int l = 0; l < kPyramidLevels; ++l) {
     const size_t w = static_cast<size_t>(size_[l].width), h = static_cast<size_t>(size_[l].height);
     set_args(k_depth_to_vertex_, vertex_[l], u2(size_[l]), depth_[l], f4(setup_.k[l]));
-    run2d(k_depth_to_vertex_, w, h);
+    run2d(k_depth_to_vertex_, (w + 15) / 16, h);  // 16 pixels per work-item
     set_args(k_vertex_to_normal_, normal_[l], u2(size_[l]), vertex_[l]);
-    run2d(k_vertex_to_normal_, w, h);
+    run2d(k_vertex_to_normal_, (w + 15) / 16, h);
   }
 }
 
