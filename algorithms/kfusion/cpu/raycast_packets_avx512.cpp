@@ -335,7 +335,7 @@ KFUSION_AVX512 void rays16(const VolumeView& v, const RaycastCamera& c, int x0, 
 __attribute__((target("avx512f"))) void raycast_row_avx512(const VolumeView& v, const RaycastCamera& c, int y,
                                                            Float3* vertex, Float3* normal) {
   RayPacket rays;
-  PacketHits hits;
+  PacketHits hits{};  // gradients are written only where some lane hit: zeros, not garbage, elsewhere
   alignas(64) float out[6][16];
   for (int x0 = 0; x0 < c.width; x0 += 16) {
     rays16(v, c, x0, y, rays);
