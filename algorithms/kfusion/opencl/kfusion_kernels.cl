@@ -168,29 +168,27 @@ __kernel void half_sample(__global float* out, const uint2 size, __global const 
 INLINE float3 pixel_vertex(const float z, const int x, const int y, const float4 k) {
   return z > 0 ? (float3)(z * ((float)x - k.z) / k.x, z * ((float)y - k.w) / k.y, z) : (float3)(0, 0, 0);
 }
-// 16 consecutive float3 (48 floats) as their x, y and z lanes, and back.
-INLINE void load_xyz16(__global const float* p, float16* x, float16* y, float16* z) {
-  const float16 a = vload16(0, p), b = vload16(1, p), c = vload16(2, p);
-  // Element 3i + k of a|b|c: i <= 10 (x, y) or 9 (z) from a|b, the rest from c.
-  const float16 tx = shuffle2(a, b, (uint16)(0, 3, 6, 9, 12, 15, 18, 21, 24, 27, 30, 0, 0, 0, 0, 0));
-  const float16 ty = shuffle2(a, b, (uint16)(1, 4, 7, 10, 13, 16, 19, 22, 25, 28, 31, 0, 0, 0, 0, 0));
-  const float16 tz = shuffle2(a, b, (uint16)(2, 5, 8, 11, 14, 17, 20, 23, 26, 29, 0, 0, 0, 0, 0, 0));
-  *x = shuffle2(tx, c, (uint16)(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 17, 20, 23, 26, 29));
-  *y = shuffle2(ty, c, (uint16)(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 18, 21, 24, 27, 30));
-  *z = shuffle2(tz, c, (uint16)(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 16, 19, 22, 25, 28, 31));
+// 16 consecutive float3 starting at element p0, as three float16: three vector loads, then
+// shuffles (load3_lanes' 48 scalar loads were half of track_reduce's time on PoCL).
+INLINE void load3_run(__global const float* a, const int p0, float16* x, float16* y, float16* z) {
+  const float16 c0 = vload16(0, a + 3 * p0), c1 = vload16(1, a + 3 * p0), c2 = vload16(2, a + 3 * p0);
+  *x = (float16)(c0.s0, c0.s3, c0.s6, c0.s9, c0.sc, c0.sf, c1.s2, c1.s5, c1.s8, c1.sb, c1.se, c2.s1, c2.s4, c2.s7, c2.sa, c2.sd);
+  *y = (float16)(c0.s1, c0.s4, c0.s7, c0.sa, c0.sd, c1.s0, c1.s3, c1.s6, c1.s9, c1.sc, c1.sf, c2.s2, c2.s5, c2.s8, c2.sb, c2.se);
+  *z = (float16)(c0.s2, c0.s5, c0.s8, c0.sb, c0.se, c1.s1, c1.s4, c1.s7, c1.sa, c1.sd, c2.s0, c2.s3, c2.s6, c2.s9, c2.sc, c2.sf);
 }
-INLINE void store_xyz16(__global float* p, const float16 x, const float16 y, const float16 z) {
+// And back: 16 float3 from their x, y and z lanes to consecutive elements from p0 on.
+INLINE void store3_run(__global float* a, const int p0, const float16 x, const float16 y, const float16 z) {
   // Output element j of part q is component (16q + j) % 3 of pixel (16q + j) / 3: first from
   // x|y (indices 0-31), then z's (16 + pixel) where the component is 2.
-  const float16 a = shuffle2(shuffle2(x, y, (uint16)(0, 16, 0, 1, 17, 0, 2, 18, 0, 3, 19, 0, 4, 20, 0, 5)), z,
-                             (uint16)(0, 1, 16, 3, 4, 17, 6, 7, 18, 9, 10, 19, 12, 13, 20, 15));
-  const float16 b = shuffle2(shuffle2(x, y, (uint16)(21, 0, 6, 22, 0, 7, 23, 0, 8, 24, 0, 9, 25, 0, 10, 26)), z,
-                             (uint16)(0, 21, 2, 3, 22, 5, 6, 23, 8, 9, 24, 11, 12, 25, 14, 15));
-  const float16 c = shuffle2(shuffle2(x, y, (uint16)(0, 11, 27, 0, 12, 28, 0, 13, 29, 0, 14, 30, 0, 15, 31, 0)), z,
-                             (uint16)(26, 1, 2, 27, 4, 5, 28, 7, 8, 29, 10, 11, 30, 13, 14, 31));
-  vstore16(a, 0, p);
-  vstore16(b, 1, p);
-  vstore16(c, 2, p);
+  const float16 o0 = shuffle2(shuffle2(x, y, (uint16)(0, 16, 0, 1, 17, 0, 2, 18, 0, 3, 19, 0, 4, 20, 0, 5)), z,
+                              (uint16)(0, 1, 16, 3, 4, 17, 6, 7, 18, 9, 10, 19, 12, 13, 20, 15));
+  const float16 o1 = shuffle2(shuffle2(x, y, (uint16)(21, 0, 6, 22, 0, 7, 23, 0, 8, 24, 0, 9, 25, 0, 10, 26)), z,
+                              (uint16)(0, 21, 2, 3, 22, 5, 6, 23, 8, 9, 24, 11, 12, 25, 14, 15));
+  const float16 o2 = shuffle2(shuffle2(x, y, (uint16)(0, 11, 27, 0, 12, 28, 0, 13, 29, 0, 14, 30, 0, 15, 31, 0)), z,
+                              (uint16)(26, 1, 2, 27, 4, 5, 28, 7, 8, 29, 10, 11, 30, 13, 14, 31));
+  vstore16(o0, 0, a + 3 * p0);
+  vstore16(o1, 1, a + 3 * p0);
+  vstore16(o2, 2, a + 3 * p0);
 }
 
 __kernel void depth_to_vertex(__global float* vertex, const uint2 size, __global const float* depth,
@@ -206,7 +204,7 @@ __kernel void depth_to_vertex(__global float* vertex, const uint2 size, __global
   const float16 z = vload16(0, depth + x0 + row);
   const float16 xf = convert_float16(x0 + (int16)(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15));
   const int16 valid = z > 0;
-  store_xyz16(vertex + 3 * (x0 + row), select((float16)0.0f, z * (xf - k.z) / k.x, valid),
+  store3_run(vertex, x0 + row, select((float16)0.0f, z * (xf - k.z) / k.x, valid),
               select((float16)0.0f, z * ((float)y - k.w) / k.y, valid), select((float16)0.0f, z, valid));
 }
 
@@ -233,11 +231,11 @@ __kernel void vertex_to_normal(__global float* normal, const uint2 size, __globa
     return;
   }
   float16 cx, cy, cz, lx, ly, lz, rx, ry, rz, ux, uy, uz, dx, dy, dz;
-  load_xyz16(vertex + 3 * (x0 + row), &cx, &cy, &cz);
-  load_xyz16(vertex + 3 * (x0 - 1 + row), &lx, &ly, &lz);
-  load_xyz16(vertex + 3 * (x0 + 1 + row), &rx, &ry, &rz);
-  load_xyz16(vertex + 3 * (x0 + up), &ux, &uy, &uz);
-  load_xyz16(vertex + 3 * (x0 + down), &dx, &dy, &dz);
+  load3_run(vertex, x0 + row, &cx, &cy, &cz);
+  load3_run(vertex, x0 - 1 + row, &lx, &ly, &lz);
+  load3_run(vertex, x0 + 1 + row, &rx, &ry, &rz);
+  load3_run(vertex, x0 + up, &ux, &uy, &uz);
+  load3_run(vertex, x0 + down, &dx, &dy, &dz);
   const int16 valid = (cz > 0) & (lz > 0) & (rz > 0) & (uz > 0) & (dz > 0);
   const float16 ax = dx - ux, ay = dy - uy, az = dz - uz;  // dyv
   const float16 bx = rx - lx, by = ry - ly, bz = rz - lz;  // dxv
@@ -245,7 +243,7 @@ __kernel void vertex_to_normal(__global float* normal, const uint2 size, __globa
   const float16 len = sqrt(nx * nx + ny * ny + nz * nz);
   const int16 ok = valid & (len > 0);
   const float16 inv = 1.0f / len;
-  store_xyz16(normal + 3 * (x0 + row), select((float16)INVALID_NORMAL, nx * inv, ok), select((float16)0.0f, ny * inv, ok),
+  store3_run(normal, x0 + row, select((float16)INVALID_NORMAL, nx * inv, ok), select((float16)0.0f, ny * inv, ok),
               select((float16)0.0f, nz * inv, ok));
 }
 
@@ -264,15 +262,6 @@ INLINE void load3_lanes(__global const float* a, const int16 index, float16* x, 
   *x = vload16(0, xs);
   *y = vload16(0, ys);
   *z = vload16(0, zs);
-}
-
-// 16 consecutive float3 starting at element p0, as three float16: three vector loads, then
-// shuffles (load3_lanes' 48 scalar loads were half of track_reduce's time on PoCL).
-INLINE void load3_run(__global const float* a, const int p0, float16* x, float16* y, float16* z) {
-  const float16 c0 = vload16(0, a + 3 * p0), c1 = vload16(1, a + 3 * p0), c2 = vload16(2, a + 3 * p0);
-  *x = (float16)(c0.s0, c0.s3, c0.s6, c0.s9, c0.sc, c0.sf, c1.s2, c1.s5, c1.s8, c1.sb, c1.se, c2.s1, c2.s4, c2.s7, c2.sa, c2.sd);
-  *y = (float16)(c0.s1, c0.s4, c0.s7, c0.sa, c0.sd, c1.s0, c1.s3, c1.s6, c1.s9, c1.sc, c1.sf, c2.s2, c2.s5, c2.s8, c2.sb, c2.se);
-  *z = (float16)(c0.s2, c0.s5, c0.s8, c0.sb, c0.se, c1.s1, c1.s4, c1.s7, c1.sa, c1.sd, c2.s0, c2.s3, c2.s6, c2.s9, c2.sc, c2.sf);
 }
 
 // ICP association and its reduction in one pass: each work-item sums the 32 values over a
