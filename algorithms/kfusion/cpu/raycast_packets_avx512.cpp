@@ -1,9 +1,9 @@
 // kfusion-cpp's raycast for 16 pixels in AVX-512 lanes: the rays' set-up, march_ray() of
 // tsdf_sampling.h and the vertex/normal written out, operation for operation the one-ray code
 // of CpuBackend::raycast, with masks where it branches. (Set-up and write-out in scalar code
-// were a quarter of the raycast: three divisions and two square roots per pixel.) Built without fused multiply-adds (like the
-// scalar code), with the target attribute on the functions only, so nothing else here can pick
-// up AVX-512 instructions; called only where the CPU has them.
+// were a quarter of the raycast: three divisions and two square roots per pixel.) Built without
+// fused multiply-adds (like the scalar code), with the target attribute on the functions only,
+// so nothing else here can pick up AVX-512 instructions; called only where the CPU has them.
 #include "raycast_packets.h"
 
 #if defined(__x86_64__)
