@@ -22,11 +22,13 @@ namespace slamperf::kfusion {
 
 namespace {
 
-// The rays of a packet: origin (shared), unit directions and [tnear, tfar) per lane; a lane with
-// tnear >= tfar (no intersection with the volume, or past the row's end) gives -1 unmarched.
+// The rays of a packet: origin (shared), unit directions, their reciprocals (the ray-box test's,
+// which the superblock exits use again) and [tnear, tfar) per lane; a lane with tnear >= tfar
+// (no intersection with the volume, or past the row's end) gives -1 unmarched.
 struct RayPacket {
   Float3 origin;
   alignas(64) float dx[16], dy[16], dz[16];
+  alignas(64) float inv_d[3][16];
   alignas(64) float tnear[16], tfar[16];
 };
 
@@ -167,7 +169,7 @@ KFUSION_AVX512 void march16(const VolumeView& v, const RayPacket& r, float step,
   __m512 inv_d[3], vs[3], oa[3];
   __mmask16 moves[3], up[3];
   for (int a = 0; a < 3; ++a) {
-    inv_d[a] = _mm512_div_ps(_mm512_set1_ps(1.0f), d3[a]);
+    inv_d[a] = _mm512_load_ps(r.inv_d[a]);
     vs[a] = _mm512_set1_ps(v.voxel[a]);
     oa[a] = _mm512_set1_ps(o3[a]);
     up[a] = _mm512_cmp_ps_mask(d3[a], zero, _CMP_GT_OQ);
@@ -318,6 +320,7 @@ KFUSION_AVX512 void rays16(const VolumeView& v, const RaycastCamera& c, int x0, 
     d[a] = _mm512_mul_ps(d[a], inv_len);
     const __m512 o = _mm512_set1_ps(m[4 * a + 3]);
     const __m512 inv = _mm512_div_ps(one, d[a]);
+    _mm512_store_ps(r.inv_d[a], inv);
     const __m512 t0 = _mm512_mul_ps(_mm512_sub_ps(_mm512_setzero_ps(), o), inv);
     const __m512 t1 = _mm512_mul_ps(_mm512_sub_ps(_mm512_set1_ps(v.dim[a]), o), inv);
     tmin = fmax16(tmin, fmin16(t0, t1));
