@@ -11,14 +11,25 @@
 
 typedef struct { float4 r[4]; } Mat4;  // row-major rigid or projective transform
 
-// any() / all() of a 16-lane comparison, as an OR tree without branches: PoCL's built-ins test
-// the lanes one pair at a time, each test a branch (mispredicted often, as a mask's first set
-// lane moves from vector to vector).
+// any() / all() of a 16-lane comparison, without branches: PoCL's built-ins test the lanes one
+// pair at a time, each test a branch (mispredicted often, as a mask's first set lane moves from
+// vector to vector). Clang's vector reduction lets LLVM test the comparison's mask register
+// directly (one kortestw on AVX-512); an OR tree of the lanes, for compilers without it, is
+// turned back into a vector and reduced by shuffles (about ten instructions per test).
+#if defined(__has_builtin)
+#if __has_builtin(__builtin_reduce_or)
+#define KFUSION_REDUCE_OR(m) __builtin_reduce_or(m)
+#endif
+#endif
 INLINE bool any16(const int16 m) {
+#ifdef KFUSION_REDUCE_OR
+  return KFUSION_REDUCE_OR(m) < 0;
+#else
   const int8 a = m.lo | m.hi;
   const int4 b = a.lo | a.hi;
   const int2 c = b.lo | b.hi;
   return (c.x | c.y) < 0;
+#endif
 }
 INLINE bool all16(const int16 m) { return !any16(~m); }
 
