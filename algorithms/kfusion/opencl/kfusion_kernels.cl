@@ -20,6 +20,13 @@ typedef struct { float4 r[4]; } Mat4;  // row-major rigid or projective transfor
 #if __has_builtin(__builtin_reduce_or)
 #define KFUSION_REDUCE_OR(m) __builtin_reduce_or(m)
 #endif
+#if __has_builtin(__builtin_prefetch)
+// A cache line requested for writing (OpenCL's prefetch() is a no-op on PoCL).
+#define KFUSION_PREFETCH_WRITE(p) __builtin_prefetch((p), 1)
+#endif
+#endif
+#ifndef KFUSION_PREFETCH_WRITE
+#define KFUSION_PREFETCH_WRITE(p) ((void)(p))
 #endif
 INLINE bool any16(const int16 m) {
 #ifdef KFUSION_REDUCE_OR
@@ -462,8 +469,13 @@ __kernel void integrate_rows(__global short2* volume, const uint4 res, const flo
   // written back as read: this work-item owns the line). Lane for lane the operations of
   // integrate() above.
   const int16 lanes = (int16)(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
+  // The same window of the line 4 ahead in the slice, requested while this one is computed:
+  // PoCL runs a group's work-items line after line, each range a volume row (1 KiB) from the
+  // last, a stride the hardware prefetchers do not pick up in time (as kfusion-cpp's slices).
+  __global const uint* ahead = y + 4 < res.y ? words + 4 * res.x : words;
   for (int x = first; x <= last; x += 16) {
     const int x0 = min(x, (int)res.x - 16);
+    KFUSION_PREFETCH_WRITE(ahead + x0);
     const int16 xi = x0 + lanes;
     const int16 live = (xi >= x) & (xi <= last);
     const float16 t = convert_float16(xi);
