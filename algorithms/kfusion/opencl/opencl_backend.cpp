@@ -99,6 +99,14 @@ OpenclBackend::OpenclBackend(const BackendSetup& setup, const cl::DeviceChoice& 
   while (local2d_[0] * local2d_[1] > max_wg && local2d_[1] > 1) local2d_[1] /= 2;
   while (local2d_[0] * local2d_[1] > max_wg && local2d_[0] > 1) local2d_[0] /= 2;
   reduce_local_ = std::min(reduce_local_, max_wg);
+  if (cpu_device_) {
+    // A CPU device has a few threads, not thousands of lanes: a few dozen work-items, each
+    // summing long runs, cost less than a thousand (each item's 32 horizontal sums and the
+    // host's additions of its partial sums are then a fifth of a level-0 iteration). Two
+    // groups at least, so both of a two-core device's threads work on the coarse levels.
+    reduce_steps_per_item_ = 128;
+    reduce_local_ = std::min<size_t>(8, max_wg);
+  }
 
   float g[2 * kBilateralRadius + 1];
   for (int i = 0; i <= 2 * kBilateralRadius; ++i) {
@@ -207,10 +215,11 @@ void OpenclBackend::build_pyramid() {
 }
 
 void OpenclBackend::track(int level, const Mat4f& pose, const Mat4f& view, Reduction& out) {
-  // Work-items for about 4 steps of 16 pixels each (at most reduce_items_): the coarse levels
-  // then launch, write back and sum a few hundred partial sums instead of all of them.
+  // Work-items for about reduce_steps_per_item_ steps of 16 pixels each (at most
+  // reduce_items_): the coarse levels then launch, write back and sum fewer partial sums.
   const size_t steps = (size_[level].pixels() + 15) / 16;
-  const size_t items = std::min(reduce_items_, cl::padded(std::max<size_t>(steps / 4, 1), reduce_local_));
+  const size_t items = std::min(
+      reduce_items_, cl::padded(std::max<size_t>(steps / reduce_steps_per_item_, 2 * reduce_local_), reduce_local_));
   set_args(k_track_reduce_, partial_, u2(size_[level]), vertex_[level], normal_[level], u2(size_[0]),
            ref_vertex_, ref_normal_, pose, view);
   run1d(k_track_reduce_, items, reduce_local_);

@@ -73,7 +73,7 @@ class OpenclBackend final : public Backend {
             k_half_sample_ = nullptr, k_depth_to_vertex_ = nullptr, k_vertex_to_normal_ = nullptr,
             k_track_reduce_ = nullptr, k_integrate_ = nullptr, k_raycast_ = nullptr, k_render_ = nullptr;
   size_t local2d_[2] = {16, 8};
-  size_t reduce_items_ = 1024, reduce_local_ = 64;
+  size_t reduce_items_ = 1024, reduce_local_ = 64, reduce_steps_per_item_ = 4;  // track_reduce's work-items
   std::vector<float> partial_host_;
   float max_depth_ = 0;
   bool integrate_rows_ = false;  // integrate_rows kernel (CPU devices) instead of integrate
