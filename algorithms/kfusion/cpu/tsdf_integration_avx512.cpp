@@ -8,6 +8,7 @@
 
 #include "tsdf_integration.h"
 
+#include "kfusion_types.h"
 #include "tsdf_blocks.h"
 
 #include <immintrin.h>
@@ -36,9 +37,18 @@ __attribute__((target("avx512f"))) RowResult integrate_row_avx512(Voxel* row, in
   const __m512i low16 = _mm512_set1_epi32(0xffff), empty = _mm512_set1_epi32(static_cast<int>(kTsdfScale));
   int32_t* words = reinterpret_cast<int32_t*>(row);
 
+  // Two passes over the line. The first has no branch but its loop's: every vector's projection,
+  // depth and update mask, so the depth gathers of successive vectors overlap (a branch on each
+  // gather's result, mispredicted where the line enters or leaves the surface's band, made each
+  // wait for the last: 6-7 % of the integration). The second updates the voxels, branching on
+  // masks already known.
+  constexpr int kVectors = kMaxVolumeResolution / 16 + 1;
+  __m512 sdf_of[kVectors];
+  __mmask16 update_of[kVectors];
+  int vectors = 0;
   __m512 t = _mm512_add_ps(_mm512_set1_ps(static_cast<float>(first)), lane);  // exact: x < 2^24
   const __m512 sixteen = _mm512_set1_ps(16.0f);
-  for (int x0 = first; x0 <= last; x0 += 16, t = _mm512_add_ps(t, sixteen)) {
+  for (int x0 = first; x0 <= last; x0 += 16, t = _mm512_add_ps(t, sixteen), ++vectors) {
     const int n = last - x0 + 1;
     const __mmask16 live = n >= 16 ? __mmask16(0xffff) : __mmask16((1u << n) - 1);
     const __m512 px = _mm512_add_ps(ax, _mm512_mul_ps(bx, t));
@@ -51,7 +61,6 @@ __attribute__((target("avx512f"))) RowResult integrate_row_avx512(Voxel* row, in
     const __mmask16 inside = live & _mm512_cmp_ps_mask(pz, znear, _CMP_GE_OQ) & _mm512_cmp_ps_mask(fu, zero, _CMP_GE_OQ) &
                              _mm512_cmp_ps_mask(fu, W, _CMP_LT_OQ) & _mm512_cmp_ps_mask(fv, zero, _CMP_GE_OQ) &
                              _mm512_cmp_ps_mask(fv, H, _CMP_LT_OQ);
-    if (!inside) continue;
     // Only the lanes inside the image read a pixel: (int)fu, (int)fv, the pixel the portable
     // loop's clamped read gives them.
     const __m512i pixel = _mm512_add_epi32(_mm512_mullo_epi32(_mm512_cvttps_epi32(fv), stride), _mm512_cvttps_epi32(fu));
@@ -59,11 +68,16 @@ __attribute__((target("avx512f"))) RowResult integrate_row_avx512(Voxel* row, in
     const __m512 ux = _mm512_mul_ps(px, iz), uy = _mm512_mul_ps(py, iz);
     const __m512 norm = _mm512_add_ps(_mm512_add_ps(one, _mm512_mul_ps(ux, ux)), _mm512_mul_ps(uy, uy));
     const __m512 diff = _mm512_mul_ps(_mm512_sub_ps(d, pz), _mm512_sqrt_ps(norm));
-    const __mmask16 update =
+    update_of[vectors] =
         inside & _mm512_cmp_ps_mask(d, zero, _CMP_GT_OQ) & _mm512_cmp_ps_mask(diff, neg_mu, _CMP_GT_OQ);
-    if (!update) continue;  // behind the surface, or no depth: nothing to read or write
     // min(a, b) is a < b ? a : b: the portable loop's `scaled < 1 ? scaled : 1`.
-    const __m512 sdf = _mm512_min_ps(_mm512_mul_ps(diff, inv_mu), one);
+    sdf_of[vectors] = _mm512_min_ps(_mm512_mul_ps(diff, inv_mu), one);
+  }
+  for (int i = 0; i < vectors; ++i) {
+    const __mmask16 update = update_of[i];
+    if (!update) continue;  // behind the surface, or no depth: nothing to read or write
+    const int x0 = first + 16 * i;
+    const __m512 sdf = sdf_of[i];
     const __m512i bits = _mm512_maskz_loadu_epi32(update, words + x0);
     const __m512i old_weight = _mm512_srai_epi32(bits, 16);
     const __m512i new_weight = _mm512_slli_epi32(_mm512_min_epi32(_mm512_add_epi32(old_weight, one_i), max_weight), 16);
