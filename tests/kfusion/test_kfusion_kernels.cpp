@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <iostream>
 #include <memory>
 #include <stdexcept>
@@ -211,6 +212,56 @@ TEST_P(KernelAgreement, TrackAndReduceEveryLevel) {
     ASSERT_TRUE(kfusion::solve_icp_step(b.sums, xb)) << l;
     EXPECT_LE((xa - xb).norm(), 1e-4 + 0.02 * xa.norm()) << "level " << l << ": " << xa.transpose()
                                                           << " vs " << xb.transpose();
+  }
+}
+
+// The kernels' portable code (no compiler built-ins: what Mali's and NVIDIA's compilers build)
+// against the code PoCL takes (Clang's vector reductions and prefetching): the same maps,
+// volume and sums, bit for bit, through every stage of two frames.
+TEST_P(KernelAgreement, PortableKernelCodeGivesTheSameResults) {
+  kfusion::OpenclBackend portable(setup_, kfusion::cl::DeviceChoice{}, [](int64_t) {}, kfusion::IntegrateVariant::kAuto,
+                                  kfusion::KernelCode::kPortable);
+  kfusion::OpenclBackend& native = *gpu_;
+  const auto same = [&](MapKind kind, int level, size_t per_pixel, const char* what) {
+    const auto a = map(native, kind, level, per_pixel), b = map(portable, kind, level, per_pixel);
+    EXPECT_EQ(a.size(), b.size());
+    EXPECT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(float)), 0) << what << " level " << level;
+  };
+  const kfusion::Mat4f pose = kfusion::to_mat4f(pose0_);
+  for (int frame = 0; frame < 2; ++frame) {
+    for (kfusion::OpenclBackend* b : {&native, &portable}) {
+      b->preprocess(seq_.depth[static_cast<size_t>(frame)].data(), static_cast<size_t>(seq_.camera.width),
+                    static_cast<float>(1.0 / seq_.camera.depth_scale));
+      b->build_pyramid();
+      b->finish();
+    }
+    for (int l = 0; l < kfusion::kPyramidLevels; ++l) {
+      same(MapKind::kDepth, l, 1, "depth");
+      same(MapKind::kVertex, l, 3, "vertex");
+      same(MapKind::kNormal, l, 3, "normal");
+    }
+    if (frame == 1) {  // ICP of frame 1 against frame 0's raycast
+      const kfusion::Mat4f view =
+          kfusion::to_mat4f(kfusion::camera_matrix(setup_.k[0]) * kfusion::rigid_inverse(pose0_));
+      for (int l = 0; l < kfusion::kPyramidLevels; ++l) {
+        kfusion::Reduction a{}, b{};
+        native.track(l, pose, view, a);
+        portable.track(l, pose, view, b);
+        EXPECT_GT(a.sums[kfusion::Reduction::kInliers], 0) << l;
+        for (int i = 0; i < kfusion::Reduction::kSize; ++i) EXPECT_EQ(a.sums[i], b.sums[i]) << "level " << l << " sum " << i;
+      }
+    }
+    native.integrate(pose);
+    portable.integrate(pose);
+    const size_t n = setup_.volume.voxels();
+    std::vector<kfusion::Voxel> va(n), vb(n);
+    native.read_volume(va.data());
+    portable.read_volume(vb.data());
+    EXPECT_EQ(std::memcmp(va.data(), vb.data(), n * sizeof(kfusion::Voxel)), 0) << "volume after frame " << frame;
+    native.raycast(pose);
+    portable.raycast(pose);
+    same(MapKind::kRaycastVertex, 0, 3, "raycast vertex");
+    same(MapKind::kRaycastNormal, 0, 3, "raycast normal");
   }
 }
 

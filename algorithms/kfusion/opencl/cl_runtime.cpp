@@ -96,7 +96,8 @@ SelectedDevice select_device(const DeviceChoice& choice) {
                            choice.device + "' (available: " + (seen.empty() ? "none" : seen) + ")");
 }
 
-Runtime::Runtime(const SelectedDevice& device, const std::string& source) : device_(device.device) {
+Runtime::Runtime(const SelectedDevice& device, const std::string& source, const std::string& options)
+    : device_(device.device) {
   cl_int err = CL_SUCCESS;
   context_ = clCreateContext(nullptr, 1, &device_, nullptr, nullptr, &err);
   check(err, "clCreateContext");
@@ -107,7 +108,8 @@ Runtime::Runtime(const SelectedDevice& device, const std::string& source) : devi
   program_ = clCreateProgramWithSource(context_, 1, &src, &len, &err);
   check(err, "clCreateProgramWithSource");
   const auto t0 = std::chrono::steady_clock::now();
-  err = clBuildProgram(program_, 1, &device_, "-cl-std=CL1.2", nullptr, nullptr);
+  const std::string build_options = "-cl-std=CL1.2" + (options.empty() ? "" : " " + options);
+  err = clBuildProgram(program_, 1, &device_, build_options.c_str(), nullptr, nullptr);
   build_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (err != CL_SUCCESS) {
     size_t n = 0;

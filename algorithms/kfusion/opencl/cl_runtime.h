@@ -37,7 +37,8 @@ SelectedDevice select_device(const DeviceChoice& choice);
 // Owns a context, queue and program; kernels are built once here.
 class Runtime {
  public:
-  Runtime(const SelectedDevice& device, const std::string& source);
+  // `options`: added to the build options (-cl-std=CL1.2).
+  Runtime(const SelectedDevice& device, const std::string& source, const std::string& options = "");
   ~Runtime();
   Runtime(const Runtime&) = delete;
   Runtime& operator=(const Runtime&) = delete;

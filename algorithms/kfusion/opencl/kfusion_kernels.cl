@@ -16,7 +16,8 @@ typedef struct { float4 r[4]; } Mat4;  // row-major rigid or projective transfor
 // vector to vector). Clang's vector reduction lets LLVM test the comparison's mask register
 // directly (one kortestw on AVX-512); an OR tree of the lanes, for compilers without it, is
 // turned back into a vector and reduced by shuffles (about ten instructions per test).
-#if defined(__has_builtin)
+// KFUSION_PORTABLE_KERNELS (the back-end's KernelCode::kPortable) takes the portable code.
+#if defined(__has_builtin) && !defined(KFUSION_PORTABLE_KERNELS)
 #if __has_builtin(__builtin_reduce_or)
 #define KFUSION_REDUCE_OR(m) __builtin_reduce_or(m)
 #endif

@@ -38,9 +38,11 @@ cl_uint4 super_counts(const VolumeShape& v) {
 }  // namespace
 
 OpenclBackend::OpenclBackend(const BackendSetup& setup, const cl::DeviceChoice& choice,
-                             std::function<void(int64_t)> gpu_memory, IntegrateVariant integrate)
+                             std::function<void(int64_t)> gpu_memory, IntegrateVariant integrate,
+                             KernelCode code)
     : setup_(setup), device_(cl::select_device(choice)), gpu_memory_(std::move(gpu_memory)) {
-  rt_ = std::make_unique<cl::Runtime>(device_, kKfusionKernelsSource);
+  rt_ = std::make_unique<cl::Runtime>(device_, kKfusionKernelsSource,
+                                      code == KernelCode::kPortable ? "-DKFUSION_PORTABLE_KERNELS" : "");
   startup_.build_seconds = rt_->build_seconds();
   size_[0] = setup.compute;
   for (int l = 1; l < kPyramidLevels; ++l) size_[l] = size_[l - 1].half();

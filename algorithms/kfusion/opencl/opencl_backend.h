@@ -20,11 +20,18 @@ struct OpenclStartup {
 // devices) or `integrate` (a work-item per z column, for GPUs); kAuto picks by device type.
 enum class IntegrateVariant { kAuto, kRows, kColumns };
 
+// Which code the kernels take where they have two: kNative uses the compiler's built-ins where
+// it has them (Clang's, as in PoCL: vector reductions for any16/all16, prefetching in
+// integrate_rows); kPortable plain OpenCL C only, the code compilers without them (Mali's,
+// NVIDIA's) build. Both give the same results; kPortable lets a test check that here.
+enum class KernelCode { kNative, kPortable };
+
 class OpenclBackend final : public Backend {
  public:
   // `gpu_memory` receives +bytes for every device allocation and -bytes when released.
   OpenclBackend(const BackendSetup& setup, const cl::DeviceChoice& choice,
-                std::function<void(int64_t)> gpu_memory, IntegrateVariant integrate = IntegrateVariant::kAuto);
+                std::function<void(int64_t)> gpu_memory, IntegrateVariant integrate = IntegrateVariant::kAuto,
+                KernelCode code = KernelCode::kNative);
   ~OpenclBackend() override;
   std::string describe() const override { return "OpenCL " + device_.description; }
   bool integrates_rows() const { return integrate_rows_; }
