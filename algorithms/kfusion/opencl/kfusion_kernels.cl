@@ -29,9 +29,12 @@ typedef struct { float4 r[4]; } Mat4;  // row-major rigid or projective transfor
 #ifndef KFUSION_PREFETCH_WRITE
 #define KFUSION_PREFETCH_WRITE(p) ((void)(p))
 #endif
+// `m` is a lane mask (each lane 0 or -1, as comparisons and their &, |, ~ give): the
+// reduction is then tested against 0, which LLVM does with vptest also for the masks that a
+// loop carries as vectors (testing the sign bit took the shuffle tree again there: raycast 3 %).
 INLINE bool any16(const int16 m) {
 #ifdef KFUSION_REDUCE_OR
-  return KFUSION_REDUCE_OR(m) < 0;
+  return KFUSION_REDUCE_OR(m) != 0;
 #else
   const int8 a = m.lo | m.hi;
   const int4 b = a.lo | a.hi;
