@@ -15,7 +15,10 @@ namespace slamperf::kfusion {
 
 namespace {
 
-constexpr int kChunk = 64;  // pixels per pass: the chunk's values stay in L1
+// Pixels per pass: a whole row at 320x240 and its coarser levels. The chunk's values (27 KiB)
+// stay in L1, and each of the 28 sums' calls and horizontal additions is paid once per row
+// (64 pixels per pass: level-0 iterations 1.15x, level 2 1.35x the time).
+constexpr int kChunk = 320;
 
 // A chunk's per-pixel values: the moved point and normal, the reference pixel read, then the
 // error and Jacobian of each pixel (0 for a rejected one).
