@@ -448,6 +448,36 @@ __kernel void integrate(__global short2* volume, const uint4 res, const float4 d
 // The same update for CPU devices (PoCL): one work-item per (y, z) line of voxels marching x,
 // so a work-item walks contiguous memory, in explicit vectors (cpu/tsdf_integration.cpp's
 // update, lane for lane, with the AVX-512 kernel's shortcuts). Same results as `integrate`.
+// integrate_rows' projection of the 16 voxels of the window at x (x0 = min(x, res.x - 16): the
+// window stays inside the row; lanes outside [x, last] are not updated): which lanes are updated,
+// and their sdf. Lane for lane the operations of integrate() above.
+INLINE void project16(const int x, const int last, const int resx, const int16 lanes, const float3 a, const float3 b,
+                      const float4 k, const uint2 size, __global const float* depth, const float mu, int16* update,
+                      float16* sdf) {
+  const float W = (float)size.x, H = (float)size.y;
+  const int x0 = min(x, resx - 16);
+  const int16 xi = x0 + lanes;
+  const int16 live = (xi >= x) & (xi <= last);
+  const float16 t = convert_float16(xi);
+  const float16 px = a.x + b.x * t, py = a.y + b.y * t, pz = a.z + b.z * t;
+  const float16 iz = 1.0f / pz;
+  const float16 fu = k.x * px * iz + k.z + 0.5f, fv = k.y * py * iz + k.w + 0.5f;
+  const int16 inside = live & (pz >= 1e-4f) & (fu >= 0) & (fu < W) & (fv >= 0) & (fv < H);
+  const float16 cu = select((float16)0.0f, select((float16)(W - 1), fu, fu < W - 1), fu > 0.0f);
+  const float16 cv = select((float16)0.0f, select((float16)(H - 1), fv, fv < H - 1), fv > 0.0f);
+  // Signed 32-bit indices: LLVM then reads with one 16-lane gather, not two 8-lane ones.
+  const int16 pix = convert_int16(cu) + convert_int16(cv) * (int)size.x;
+  const float16 d = (float16)(depth[pix.s0], depth[pix.s1], depth[pix.s2], depth[pix.s3], depth[pix.s4],
+                              depth[pix.s5], depth[pix.s6], depth[pix.s7], depth[pix.s8], depth[pix.s9],
+                              depth[pix.sa], depth[pix.sb], depth[pix.sc], depth[pix.sd], depth[pix.se],
+                              depth[pix.sf]);
+  const float16 ux = px * iz, uy = py * iz;
+  const float16 diff = (d - pz) * sqrt(1 + ux * ux + uy * uy);
+  *update = inside & (d > 0) & (diff > -mu);
+  const float16 scaled = diff * (1.0f / mu);
+  *sdf = select((float16)1.0f, scaled, scaled < 1.0f);
+}
+
 __kernel void integrate_rows(__global short2* volume, const uint4 res, const float4 dim,
                              __global const float* depth, const uint2 size, const Mat4 inv_pose,
                              const float4 k, const float mu, const float zfar,
@@ -461,10 +491,8 @@ __kernel void integrate_rows(__global short2* volume, const uint4 res, const flo
   const float vx = dim.x / res.x, vy = dim.y / res.y, vz = dim.z / res.z;
   const float3 a = xform(inv_pose, (float3)(0.5f * vx, ((float)y + 0.5f) * vy, ((float)z + 0.5f) * vz));
   const float3 b = rot(inv_pose, (float3)(vx, 0, 0));
-  const float W = (float)size.x, H = (float)size.y;
   int first, last;
   if (!line_range(a, b, k, size, zfar, (int)res.x, &first, &last)) return;
-  const float inv_mu = 1.0f / mu;
   // A voxel as one word: tsdf in the low half.
   __global uint* words = (__global uint*)(volume + res.x * (y + res.y * z));
   // Sixteen voxels at a time in explicit vectors (PoCL does not vectorise a work-item's loop;
@@ -477,31 +505,21 @@ __kernel void integrate_rows(__global short2* volume, const uint4 res, const flo
   // PoCL runs a group's work-items line after line, each range a volume row (1 KiB) from the
   // last, a stride the hardware prefetchers do not pick up in time (as kfusion-cpp's slices).
   __global const uint* ahead = y + 4 < res.y ? words + 4 * res.x : words;
+  // Each vector's depths are gathered one step ahead, so the branch on a vector's update mask
+  // does not wait for its own gather (a mispredicted branch there made every vector wait:
+  // integration -7 %; kfusion-cpp's kernel computes a line's masks in a first pass instead,
+  // which on PoCL was slower).
+  int16 next_update;
+  float16 next_sdf;
+  project16(first, last, (int)res.x, lanes, a, b, k, size, depth, mu, &next_update, &next_sdf);
   for (int x = first; x <= last; x += 16) {
+    const int16 update = next_update;
+    const float16 sdf = next_sdf;
+    if (x + 16 <= last) project16(x + 16, last, (int)res.x, lanes, a, b, k, size, depth, mu, &next_update, &next_sdf);
     const int x0 = min(x, (int)res.x - 16);
     KFUSION_PREFETCH_WRITE(ahead + x0);
+    if (!any16(update)) continue;  // outside the image, behind the surface, or no depth
     const int16 xi = x0 + lanes;
-    const int16 live = (xi >= x) & (xi <= last);
-    const float16 t = convert_float16(xi);
-    const float16 px = a.x + b.x * t, py = a.y + b.y * t, pz = a.z + b.z * t;
-    const float16 iz = 1.0f / pz;
-    const float16 fu = k.x * px * iz + k.z + 0.5f, fv = k.y * py * iz + k.w + 0.5f;
-    const int16 inside = live & (pz >= 1e-4f) & (fu >= 0) & (fu < W) & (fv >= 0) & (fv < H);
-    if (!any16(inside)) continue;
-    const float16 cu = select((float16)0.0f, select((float16)(W - 1), fu, fu < W - 1), fu > 0.0f);
-    const float16 cv = select((float16)0.0f, select((float16)(H - 1), fv, fv < H - 1), fv > 0.0f);
-    // Signed 32-bit indices: LLVM then reads with one 16-lane gather, not two 8-lane ones.
-    const int16 pix = convert_int16(cu) + convert_int16(cv) * (int)size.x;
-    const float16 d = (float16)(depth[pix.s0], depth[pix.s1], depth[pix.s2], depth[pix.s3], depth[pix.s4],
-                                depth[pix.s5], depth[pix.s6], depth[pix.s7], depth[pix.s8], depth[pix.s9],
-                                depth[pix.sa], depth[pix.sb], depth[pix.sc], depth[pix.sd], depth[pix.se],
-                                depth[pix.sf]);
-    const float16 ux = px * iz, uy = py * iz;
-    const float16 diff = (d - pz) * sqrt(1 + ux * ux + uy * uy);
-    const int16 update = inside & (d > 0) & (diff > -mu);
-    if (!any16(update)) continue;  // behind the surface, or no depth: nothing to write
-    const float16 scaled = diff * inv_mu;
-    const float16 sdf = select((float16)1.0f, scaled, scaled < 1.0f);
     const uint16 v = vload16(0, words + x0);
     const int16 old_tsdf = as_int16(v << 16) >> 16, old_weight = as_int16(v) >> 16;
     const uint16 next_weight = as_uint16(min(old_weight + 1, MAX_WEIGHT)) << 16;
