@@ -119,7 +119,7 @@ double dot_double(const float* __restrict a, const float* __restrict b, int n) {
 
 }  // namespace
 
-// In chunks: the association pass, then each of the 27 sums of products over the chunk
+// In chunks: the association pass, then each of the 28 sums of products over the chunk
 // (pass 2). A rejected pixel's terms are 0, so it adds exactly 0; an inlier's products are the
 // same as summed pixel by pixel, only the order of the additions differs (deterministic: it
 // depends on the image size only).
