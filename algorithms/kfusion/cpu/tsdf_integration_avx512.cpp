@@ -40,7 +40,7 @@ __attribute__((target("avx512f"))) RowResult integrate_row_avx512(Voxel* row, in
   // Two passes over the line. The first has no branch but its loop's: every vector's projection,
   // depth and update mask, so the depth gathers of successive vectors overlap (a branch on each
   // gather's result, mispredicted where the line enters or leaves the surface's band, made each
-  // wait for the last: 6-7 % of the integration). The second updates the voxels, branching on
+  // wait for the last: 6-10 % of the integration). The second updates the voxels, branching on
   // masks already known.
   constexpr int kVectors = kMaxVolumeResolution / 16 + 1;
   __m512 sdf_of[kVectors];

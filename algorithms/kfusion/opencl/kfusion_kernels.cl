@@ -445,9 +445,6 @@ __kernel void integrate(__global short2* volume, const uint4 res, const float4 d
   }
 }
 
-// The same update for CPU devices (PoCL): one work-item per (y, z) line of voxels marching x,
-// so a work-item walks contiguous memory, in explicit vectors (cpu/tsdf_integration.cpp's
-// update, lane for lane, with the AVX-512 kernel's shortcuts). Same results as `integrate`.
 // integrate_rows' projection of the 16 voxels of the window at x (x0 = min(x, res.x - 16): the
 // window stays inside the row; lanes outside [x, last] are not updated): which lanes are updated,
 // and their sdf. Lane for lane the operations of integrate() above.
@@ -478,6 +475,9 @@ INLINE void project16(const int x, const int last, const int resx, const int16 l
   *sdf = select((float16)1.0f, scaled, scaled < 1.0f);
 }
 
+// The same update for CPU devices (PoCL): one work-item per (y, z) line of voxels marching x,
+// so a work-item walks contiguous memory, in explicit vectors (cpu/tsdf_integration.cpp's
+// update, lane for lane, with the AVX-512 kernel's shortcuts). Same results as `integrate`.
 __kernel void integrate_rows(__global short2* volume, const uint4 res, const float4 dim,
                              __global const float* depth, const uint2 size, const Mat4 inv_pose,
                              const float4 k, const float mu, const float zfar,
