@@ -103,9 +103,9 @@ OpenclBackend::OpenclBackend(const BackendSetup& setup, const cl::DeviceChoice& 
   reduce_local_ = std::min(reduce_local_, max_wg);
   if (cpu_device_) {
     // A CPU device has a few threads, not thousands of lanes: a few dozen work-items, each
-    // summing long runs, cost less than a thousand (each item's 32 horizontal sums and the
-    // host's additions of its partial sums are then a fifth of a level-0 iteration). Two
-    // groups at least, so both of a two-core device's threads work on the coarse levels.
+    // summing long runs (with a thousand, each item's 32 horizontal sums and the host's
+    // additions of its partial sums were a fifth of a level-0 iteration). Two groups at
+    // least, so both of a two-core device's threads work on the coarse levels.
     reduce_steps_per_item_ = 128;
     reduce_local_ = std::min<size_t>(8, max_wg);
   }
