@@ -2,6 +2,7 @@
 
 #include "frustum_pyramid.h"
 #include "icp_reduction.h"
+#include "pyramid_maps.h"
 #include "raycast_packets.h"
 #include "tsdf_integration.h"
 #include "tsdf_sampling.h"
@@ -77,58 +78,23 @@ void CpuBackend::build_pyramid() {
     const float* in = depth_[l - 1].data();
     float* out = depth_[l].data();
 #pragma omp parallel for schedule(dynamic, 8) if (W * H >= kMinParallelPixels)
-    for (int y = 0; y < H; ++y) {
-      for (int x = 0; x < W; ++x) {
-        const float* b = in + static_cast<size_t>(2 * y) * static_cast<size_t>(inW) + 2 * x;
-        const float c = b[0];
-        float sum = 0, n = 0;
-        const float v[4] = {b[0], b[1], b[inW], b[inW + 1]};
-        for (float s : v)
-          if (s > 0 && std::fabs(s - c) < 3 * kBilateralDelta) {
-            sum += s;
-            n += 1;
-          }
-        out[static_cast<size_t>(y) * static_cast<size_t>(W) + static_cast<size_t>(x)] =
-            c > 0 ? sum / n : 0.0f;
-      }
-    }
+    for (int y = 0; y < H; ++y)
+      half_sample_row(in + static_cast<size_t>(2 * y) * static_cast<size_t>(inW), inW, W,
+                      out + static_cast<size_t>(y) * static_cast<size_t>(W));
   }
   for (int l = 0; l < kPyramidLevels; ++l) {
     const int W = size_[l].width, H = size_[l].height;
+    const size_t w = static_cast<size_t>(W);
     const Intrinsics k = setup_.k[l];
     const float* d = depth_[l].data();
     Float3* vert = vertex_[l].data();
     Float3* norm = normal_[l].data();
 #pragma omp parallel for schedule(dynamic, 8) if (W * H >= kMinParallelPixels)
-    for (int y = 0; y < H; ++y) {
-      for (int x = 0; x < W; ++x) {
-        const size_t p = static_cast<size_t>(y) * static_cast<size_t>(W) + static_cast<size_t>(x);
-        const float z = d[p];
-        vert[p] = z > 0 ? Float3{z * (static_cast<float>(x) - k.cx) / k.fx,
-                                 z * (static_cast<float>(y) - k.cy) / k.fy, z}
-                        : Float3{0, 0, 0};
-      }
-    }
+    for (int y = 0; y < H; ++y) vertex_row(d + static_cast<size_t>(y) * w, W, y, k, vert + static_cast<size_t>(y) * w);
 #pragma omp parallel for schedule(dynamic, 8) if (W * H >= kMinParallelPixels)
-    for (int y = 0; y < H; ++y) {
-      const size_t up = static_cast<size_t>(std::max(y - 1, 0)) * static_cast<size_t>(W);
-      const size_t down = static_cast<size_t>(std::min(y + 1, H - 1)) * static_cast<size_t>(W);
-      const size_t row = static_cast<size_t>(y) * static_cast<size_t>(W);
-      for (int x = 0; x < W; ++x) {
-        const size_t left = static_cast<size_t>(std::max(x - 1, 0));
-        const size_t right = static_cast<size_t>(std::min(x + 1, W - 1));
-        const size_t xs = static_cast<size_t>(x);
-        const Float3 lv = vert[row + left], rv = vert[row + right];
-        const Float3 u = vert[up + xs], dn = vert[down + xs];
-        if (!(vert[row + xs].z > 0 && lv.z > 0 && rv.z > 0 && u.z > 0 && dn.z > 0)) {
-          norm[row + xs] = kInvalidNormal3;
-          continue;
-        }
-        const Float3 n = cross(dn - u, rv - lv);
-        const float len = length(n);
-        norm[row + xs] = len > 0 ? n * (1.0f / len) : kInvalidNormal3;
-      }
-    }
+    for (int y = 0; y < H; ++y)
+      normal_row(vert + static_cast<size_t>(std::max(y - 1, 0)) * w, vert + static_cast<size_t>(y) * w,
+                 vert + static_cast<size_t>(std::min(y + 1, H - 1)) * w, W, norm + static_cast<size_t>(y) * w);
   }
 }
 
