@@ -1,20 +1,13 @@
 #include "depth_filter.h"
 
 #include "exp_negative.h"
+#include "simd_clones.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstring>
 
 namespace slamperf::kfusion {
-
-// x86-64: the row filter is also compiled for AVX-512 and AVX2 and picked at load time by the
-// CPU. The file is built without fused multiply-adds, so every clone gives the same bits.
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__SANITIZE_ADDRESS__)
-#define KFUSION_FILTER_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
-#else
-#define KFUSION_FILTER_CLONES
-#endif
 
 namespace {
 
@@ -24,7 +17,7 @@ constexpr int kTaps = 2 * kR + 1;
 // One row of the filter. `centre` is the row's first pixel in the padded image. A tap without
 // depth gets weight 0 (adding 0 leaves the sums exactly as skipping it would), and the taps
 // are added in the same order for every pixel.
-KFUSION_FILTER_CLONES
+KFUSION_SIMD_CLONES
 void filter_row(const float* __restrict centre, int padded_width, int width, const float* __restrict gaussian,
                 float* __restrict out) {
   const float inv_2ed2 = 1.0f / (2 * kBilateralDelta * kBilateralDelta);

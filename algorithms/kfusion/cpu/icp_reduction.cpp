@@ -1,17 +1,11 @@
 #include "icp_reduction.h"
 
+#include "simd_clones.h"
+
 #include <algorithm>
 #include <cmath>
 
 namespace slamperf::kfusion {
-
-// x86-64: also compiled for AVX-512 and AVX2, picked at load time by the CPU; the file is built
-// without fused multiply-adds, so every clone gives the same sums.
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__SANITIZE_ADDRESS__)
-#define KFUSION_TRACK_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
-#else
-#define KFUSION_TRACK_CLONES
-#endif
 
 namespace {
 
@@ -41,7 +35,7 @@ struct Counts {
 // not vectorised at all), then the checks and terms (vectorised). Branch-free: every pixel runs
 // every test, a rejected pixel's terms are selected to 0. The arithmetic is vec3.h's transform,
 // rotate, dot, cross and length, component by component (GCC vectorises no Float3 copies).
-KFUSION_TRACK_CLONES
+KFUSION_SIMD_CLONES
 Counts associate(const Float3* __restrict vert, const Float3* __restrict norm, int n,
                  const Float3* __restrict ref_vertex, const Float3* __restrict ref_normal, int refW, int refH,
                  const Mat4f& pose_in, const Mat4f& view_in, Terms& t) {
@@ -109,7 +103,7 @@ Counts associate(const Float3* __restrict vert, const Float3* __restrict norm, i
 }
 
 // sum over the chunk of a[i] * b[i], each product in double (exact: two floats' product fits).
-KFUSION_TRACK_CLONES
+KFUSION_SIMD_CLONES
 double dot_double(const float* __restrict a, const float* __restrict b, int n) {
   double acc = 0;
 #pragma omp simd reduction(+ : acc)

@@ -1,20 +1,14 @@
 #include "pyramid_maps.h"
 
+#include "simd_clones.h"
+
 #include <cmath>
 
 namespace slamperf::kfusion {
 
-// x86-64: also compiled for AVX-512 and AVX2, picked at load time by the CPU; the file is built
-// without fused multiply-adds, so every clone gives the same maps.
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__SANITIZE_ADDRESS__)
-#define KFUSION_PYRAMID_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
-#else
-#define KFUSION_PYRAMID_CLONES
-#endif
-
 static_assert(sizeof(Float3) == 3 * sizeof(float), "the maps are read and written as packed floats");
 
-KFUSION_PYRAMID_CLONES
+KFUSION_SIMD_CLONES
 void half_sample_row(const float* __restrict in, int in_width, int W, float* __restrict out) {
   const float* __restrict below = in + in_width;
   for (int x = 0; x < W; ++x) {
@@ -31,7 +25,7 @@ void half_sample_row(const float* __restrict in, int in_width, int W, float* __r
   }
 }
 
-KFUSION_PYRAMID_CLONES
+KFUSION_SIMD_CLONES
 void vertex_row(const float* __restrict depth, int W, int y, const Intrinsics& k, Float3* out_vertices) {
   float* __restrict out = &out_vertices[0].x;
   const float fx = k.fx, fy = k.fy, cx = k.cx;
@@ -64,7 +58,7 @@ inline void normal_at(const float* c, const float* l, const float* r, const floa
 
 }  // namespace
 
-KFUSION_PYRAMID_CLONES
+KFUSION_SIMD_CLONES
 void normal_row(const Float3* up_row, const Float3* row_in, const Float3* down_row, int W, Float3* out_normals) {
   const float* __restrict up = &up_row[0].x;
   const float* __restrict row = &row_in[0].x;

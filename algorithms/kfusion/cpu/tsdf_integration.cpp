@@ -1,5 +1,6 @@
 #include "tsdf_integration.h"
 
+#include "simd_clones.h"
 #include "tsdf_blocks.h"
 
 #include <bit>
@@ -7,14 +8,6 @@
 #include <cstring>
 
 namespace slamperf::kfusion {
-
-// x86-64: the portable loop is also compiled for AVX2 (8 lanes; no FMA, so the results are
-// bit-identical to the baseline SSE2 clone) and picked at load time by the CPU.
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__SANITIZE_ADDRESS__)
-#define KFUSION_ROW_CLONES __attribute__((target_clones("avx2", "default")))
-#else
-#define KFUSION_ROW_CLONES
-#endif
 
 #if defined(__x86_64__)
 RowResult integrate_row_avx512(Voxel* row, int first, int last, Float3 a, Float3 b, const RowParams& p);
@@ -26,8 +19,9 @@ static_assert(std::endian::native == std::endian::little && sizeof(Voxel) == 4,
 namespace {
 
 // Branch-free (every condition is a mask, voxels that are not updated are written back
-// unchanged) and on 32-bit lanes only (a voxel is handled as one word), so the loop vectorises.
-KFUSION_ROW_CLONES
+// unchanged) and on 32-bit lanes only (a voxel is handled as one word), so the loop vectorises:
+// 4 lanes with SSE2, 8 in the AVX2 clone (its AVX-512 form is tsdf_integration_avx512.cpp).
+KFUSION_AVX2_CLONES
 uint32_t update_row(Voxel* __restrict row, int first, int last, Float3 a, Float3 b, const RowParams& P) {
   uint32_t updated = 0;
   const float fx = P.fx, fy = P.fy, cx = P.cx, cy = P.cy, W = P.width, H = P.height, mu = P.mu,
