@@ -449,8 +449,8 @@ __kernel void integrate(__global short2* volume, const uint4 res, const float4 d
 // window stays inside the row; lanes outside [x, last] are not updated): which lanes are updated,
 // and their sdf. Lane for lane the operations of integrate() above.
 INLINE void project16(const int x, const int last, const int resx, const int16 lanes, const float3 a, const float3 b,
-                      const float4 k, const uint2 size, __global const float* depth, const float mu, int16* update,
-                      float16* sdf) {
+                      const float4 k, const uint2 size, __global const float* depth, const float mu,
+                      const float inv_mu, int16* update, float16* sdf) {
   const float W = (float)size.x, H = (float)size.y;
   const int x0 = min(x, resx - 16);
   const int16 xi = x0 + lanes;
@@ -471,7 +471,7 @@ INLINE void project16(const int x, const int last, const int resx, const int16 l
   const float16 ux = px * iz, uy = py * iz;
   const float16 diff = (d - pz) * sqrt(1 + ux * ux + uy * uy);
   *update = inside & (d > 0) & (diff > -mu);
-  const float16 scaled = diff * (1.0f / mu);
+  const float16 scaled = diff * inv_mu;
   *sdf = select((float16)1.0f, scaled, scaled < 1.0f);
 }
 
@@ -493,6 +493,7 @@ __kernel void integrate_rows(__global short2* volume, const uint4 res, const flo
   const float3 b = rot(inv_pose, (float3)(vx, 0, 0));
   int first, last;
   if (!line_range(a, b, k, size, zfar, (int)res.x, &first, &last)) return;
+  const float inv_mu = 1.0f / mu;
   // A voxel as one word: tsdf in the low half.
   __global uint* words = (__global uint*)(volume + res.x * (y + res.y * z));
   // Sixteen voxels at a time in explicit vectors (PoCL does not vectorise a work-item's loop;
@@ -511,11 +512,12 @@ __kernel void integrate_rows(__global short2* volume, const uint4 res, const flo
   // which on PoCL was slower).
   int16 next_update;
   float16 next_sdf;
-  project16(first, last, (int)res.x, lanes, a, b, k, size, depth, mu, &next_update, &next_sdf);
+  project16(first, last, (int)res.x, lanes, a, b, k, size, depth, mu, inv_mu, &next_update, &next_sdf);
   for (int x = first; x <= last; x += 16) {
     const int16 update = next_update;
     const float16 sdf = next_sdf;
-    if (x + 16 <= last) project16(x + 16, last, (int)res.x, lanes, a, b, k, size, depth, mu, &next_update, &next_sdf);
+    if (x + 16 <= last)
+      project16(x + 16, last, (int)res.x, lanes, a, b, k, size, depth, mu, inv_mu, &next_update, &next_sdf);
     const int x0 = min(x, (int)res.x - 16);
     KFUSION_PREFETCH_WRITE(ahead + x0);
     if (!any16(update)) continue;  // outside the image, behind the surface, or no depth
