@@ -14,7 +14,7 @@ set_target_properties(kfusion_core PROPERTIES CXX_VISIBILITY_PRESET hidden VISIB
 if(NOT OpenMP_CXX_FOUND)
   message(STATUS "slamperf: kfusion-cpp skipped (OpenMP not found: install libomp-dev or use GCC)")
 else()
-  add_library(kfusion_cpu STATIC cpu/cpu_backend.cpp cpu/depth_filter.cpp cpu/icp_reduction.cpp cpu/pyramid_maps.cpp
+  add_library(kfusion_cpu STATIC cpu/block_reach.cpp cpu/cpu_backend.cpp cpu/depth_filter.cpp cpu/icp_reduction.cpp cpu/pyramid_maps.cpp
               cpu/raycast_packets_avx512.cpp cpu/tsdf_integration.cpp cpu/tsdf_integration_avx512.cpp)
   target_include_directories(kfusion_cpu PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cpu)
   target_link_libraries(kfusion_cpu PUBLIC kfusion_core OpenMP::OpenMP_CXX)

@@ -1,7 +1,9 @@
 // kfusion-cpp's raycast: the 16-ray AVX-512 march (cpu/raycast_packets.h) against the one-ray
 // march_ray() on whole raycasts of a real volume, bit for bit, from the poses it was integrated
 // from and from poses where rays leave, miss or enter the volume, and along its faces. Skips,
-// saying so, where the CPU (or build) has no AVX-512.
+// saying so, where the CPU (or build) has no AVX-512. And the empty-space reach the 16-ray
+// march skips by (cpu/block_reach.h) against distances counted one block pair at a time.
+#include "block_reach.h"
 #include "cpu_backend.h"
 #include "pose_math.h"
 #include "scene_backend_setup.h"
@@ -12,7 +14,9 @@
 #include <Eigen/Geometry>
 
 #include <algorithm>
+#include <cstdlib>
 #include <cstring>
+#include <random>
 #include <vector>
 
 namespace slamperf::test {
@@ -111,6 +115,40 @@ TEST(PacketRaycast, SameMapsAsTheOneRayMarch) {
   EXPECT_EQ(nrm[0][3 * (120 * static_cast<size_t>(W) + 200)], kfusion::kInvalidNormal);  // along y = dim
   EXPECT_EQ(nrm[0][3 * (60 * static_cast<size_t>(W) + 160)], kfusion::kInvalidNormal);   // along x = 0
   EXPECT_NE(nrm[0][3 * (60 * static_cast<size_t>(W) + 200)], kfusion::kInvalidNormal);   // inside: hits
+}
+
+// Every block's reach is its Chebyshev distance (in blocks) to the nearest occupied block,
+// capped at kMaxBlockReach: on a grid with different sizes along each axis (lines and slices of
+// different lengths, so a pass that wrapped from one line or slice into the next would show),
+// with sparse occupancy, none, and one occupied corner block.
+TEST(BlockReach, IsTheCappedChebyshevDistanceToAnOccupiedBlock) {
+  const kfusion::VolumeShape vol{{96, 72, 40}, {1.2f, 0.9f, 0.5f}};  // 12 x 9 x 5 blocks
+  const kfusion::BlockGrid g(vol);
+  ASSERT_EQ(g.n[0], 12);
+  ASSERT_EQ(g.n[2], 5);
+  std::mt19937 rng(7);
+  for (int variant = 0; variant < 3; ++variant) {
+    std::vector<uint8_t> occupied(g.bytes(), 0);
+    if (variant == 0)
+      for (size_t b = 0; b < g.blocks(); ++b) occupied[b] = rng() % 40 == 0;
+    if (variant == 2) occupied[g.blocks() - 1] = 1;  // the far corner block only
+    kfusion::BlockReach reach;
+    reach.compute(occupied.data(), g);
+    ASSERT_EQ(reach.reach.size(), g.blocks() + kfusion::kTailBytes);
+    for (int z = 0; z < g.n[2]; ++z)
+      for (int y = 0; y < g.n[1]; ++y)
+        for (int x = 0; x < g.n[0]; ++x) {
+          int want = kfusion::kMaxBlockReach;
+          for (int qz = 0; qz < g.n[2]; ++qz)
+            for (int qy = 0; qy < g.n[1]; ++qy)
+              for (int qx = 0; qx < g.n[0]; ++qx)
+                if (occupied[static_cast<size_t>(qx + g.n[0] * (qy + g.n[1] * qz))])
+                  want = std::min(want, std::max({std::abs(x - qx), std::abs(y - qy), std::abs(z - qz)}));
+          const size_t b = static_cast<size_t>(x + g.n[0] * (y + g.n[1] * z));
+          ASSERT_EQ(reach.reach[b], want) << "variant " << variant << ", block " << x << " " << y << " " << z;
+        }
+    for (size_t i = g.blocks(); i < reach.reach.size(); ++i) EXPECT_EQ(reach.reach[i], 0);
+  }
 }
 
 }  // namespace

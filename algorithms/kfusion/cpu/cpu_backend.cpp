@@ -1,5 +1,6 @@
 #include "cpu_backend.h"
 
+#include "block_reach.h"
 #include "frustum_pyramid.h"
 #include "icp_reduction.h"
 #include "pyramid_maps.h"
@@ -194,7 +195,7 @@ void CpuBackend::raycast(const Mat4f& pose) {
   const int W = size_[0].width, H = size_[0].height;
   const Intrinsics k = setup_.k[0];
   const VolumeShape& vol = setup_.volume;
-  const VolumeView view(volume_.data(), vol, block_occupied_.data());
+  VolumeView view(volume_.data(), vol, block_occupied_.data());
   const float step = std::min({vol.dim[0], vol.dim[1], vol.dim[2]}) /
                      static_cast<float>(std::max({vol.res[0], vol.res[1], vol.res[2]}));
   const float largestep = 0.75f * setup_.mu;
@@ -229,6 +230,10 @@ void CpuBackend::raycast(const Mat4f& pose) {
     }
   };
   const PacketRow packets = packet_row_;
+  if (packets) {
+    block_reach_.compute(block_occupied_.data(), BlockGrid(vol));
+    view.reach = block_reach_.reach.data();
+  }
   const RaycastCamera camera{pose, k, W, step, largestep};
   // Bands of 16 rows per thread: a row's rays sample the voxels next to those of the row above,
   // which the same core then still holds in its L2 (3-5 % faster than bands of 4; 16x16-ray

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "backend.h"
+#include "block_reach.h"
 #include "depth_filter.h"
 #include "raycast_packets.h"
 #include "tsdf_integration.h"
@@ -50,6 +51,7 @@ class CpuBackend final : public Backend {
   std::vector<Float3> ref_vertex_, ref_normal_;
   std::vector<Voxel> volume_;
   std::vector<uint8_t> block_occupied_;  // tsdf_blocks.h
+  BlockReach block_reach_;               // of block_occupied_, per raycast (16-ray march)
   std::vector<double> track_partial_;    // ICP sums per chunk of rows
   float max_depth_ = 0;
   uint64_t integrated_voxels_ = 0;

@@ -3,7 +3,9 @@
 // branches; in lanes, 16 of those chains advance together, each lane taking exactly its ray's
 // steps (the same float sums for t, the same samples), so the distances are bit-identical to
 // march_ray()'s, and the gradients at the hits to gradient()'s. test_kfusion_raycast checks that
-// on whole raycasts.
+// on whole raycasts. Through empty space it strides by the blocks' reach (block_reach.h, in
+// VolumeView::reach) where march_ray() checks one block or superblock per step: the samples
+// it passes over are the ones march_ray() finds empty one by one.
 #pragma once
 
 #include "tsdf_sampling.h"

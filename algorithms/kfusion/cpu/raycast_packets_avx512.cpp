@@ -162,8 +162,8 @@ KFUSION_AVX512 void march16(const VolumeView& v, const RayPacket& r, float step,
                 rz = _mm512_set1_epi32(v.res[2] - 1);
   const __m512 sx = _mm512_set1_ps(v.scale[0]), sy = _mm512_set1_ps(v.scale[1]), sz = _mm512_set1_ps(v.scale[2]);
   const float margin = 0.01f * std::min({v.voxel[0], v.voxel[1], v.voxel[2]});
-  // For superblock_exit(), per axis: 1 / d, whether the ray moves along the axis at all, and
-  // whether up it.
+  // For the exits from empty space, per axis: 1 / d, whether the ray moves along the axis at all,
+  // and whether up it.
   const __m512 d3[3] = {dx, dy, dz};
   const float o3[3] = {r.origin.x, r.origin.y, r.origin.z};
   __m512 inv_d[3], vs[3], oa[3];
@@ -175,7 +175,7 @@ KFUSION_AVX512 void march16(const VolumeView& v, const RayPacket& r, float step,
     up[a] = _mm512_cmp_ps_mask(d3[a], zero, _CMP_GT_OQ);
     moves[a] = up[a] | _mm512_cmp_ps_mask(d3[a], zero, _CMP_LT_OQ);
   }
-  const bool blocks = v.occupied != nullptr;  // without a map every block counts as occupied
+  const uint8_t* reach = v.reach;  // without it every block counts as occupied
 
   __m512 t = _mm512_load_ps(r.tnear);
   __m512 result = _mm512_set1_ps(-1.0f);
@@ -197,52 +197,49 @@ KFUSION_AVX512 void march16(const VolumeView& v, const RayPacket& r, float step,
       const __m512i ix = _mm512_min_epi32(_mm512_max_epi32(_mm512_cvttps_epi32(_mm512_mul_ps(px, sx)), lo), rx);
       const __m512i iy = _mm512_min_epi32(_mm512_max_epi32(_mm512_cvttps_epi32(_mm512_mul_ps(py, sy)), lo), ry);
       const __m512i iz = _mm512_min_epi32(_mm512_max_epi32(_mm512_cvttps_epi32(_mm512_mul_ps(pz, sz)), lo), rz);
-      const __m512i bx = _mm512_srai_epi32(ix, kSuperShift), by = _mm512_srai_epi32(iy, kSuperShift),
-                    bz = _mm512_srai_epi32(iz, kSuperShift);
-      const __m512i super = linear16(bx, by, bz, v.supers[0], v.supers[1]);
-      const __mmask16 in_empty_super =
-          blocks ? _mm512_mask_cmpeq_epi32_mask(coarse, bytes16(v.super_occupied, coarse, super), lo) : __mmask16(0);
-      if (in_empty_super) {
-        // superblock_exit(), then the samples still inside: the same steps, nothing read. The exit
-        // is taken with 1 / d (once per packet) instead of six divisions per step: it then
-        // differs from superblock_exit()'s by an ulp or so, far inside its margin, and where
-        // within the margin the skip stops does not change the march (the samples it skips
-        // are empty either way, and the next one is checked).
-        __m512 t_exit = _mm512_set1_ps(INFINITY);
-        const __m512i ib[3] = {bx, by, bz};
-        for (int a = 0; a < 3; ++a) {
-          // The face the ray leaves by: the upper one where it goes up the axis.
-          const __m512i face = _mm512_mask_add_epi32(ib[a], up[a], ib[a], _mm512_set1_epi32(1));
-          const __m512 c = _mm512_mul_ps(
-              _mm512_sub_ps(_mm512_mul_ps(_mm512_cvtepi32_ps(_mm512_slli_epi32(face, kSuperShift)), vs[a]), oa[a]), inv_d[a]);
-          t_exit = _mm512_mask_min_ps(t_exit, moves[a], c, t_exit);  // std::min(t, c)
-        }
-        const __m512 limit = _mm512_min_ps(_mm512_sub_ps(t_exit, _mm512_set1_ps(margin)), tfar);
-        for (__mmask16 m = in_empty_super;;) {
-          const __m512 tn = _mm512_add_ps(t, stepsize);
-          m &= _mm512_cmp_ps_mask(tn, limit, _CMP_LT_OQ);
-          if (!m) break;
-          t = _mm512_mask_mov_ps(t, m, tn);
+      // In an empty block (reach r >= 1, block_reach.h): the sample is empty, and so are the
+      // following ones up to the far face of the empty cube of blocks b - (r - 1) .. b + (r - 1)
+      // around it: the same steps, nothing read.
+      __mmask16 in_empty = 0;
+      if (reach) {
+        const __m512i ib[3] = {_mm512_srai_epi32(ix, kBlockShift), _mm512_srai_epi32(iy, kBlockShift),
+                               _mm512_srai_epi32(iz, kBlockShift)};
+        const __m512i rb = bytes16(reach, coarse, linear16(ib[0], ib[1], ib[2], v.blocks[0], v.blocks[1]));
+        in_empty = _mm512_mask_cmpneq_epi32_mask(coarse, rb, lo);
+        if (in_empty) {
+          // The exit is taken with 1 / d (once per packet) instead of divisions per step: it may
+          // differ from the exact one by an ulp or so, far inside its margin, and where within
+          // the margin the skip stops does not change the march (the samples it skips are
+          // empty either way, and the next one is checked).
+          __m512 t_exit = _mm512_set1_ps(INFINITY);
+          const __m512i r1 = _mm512_sub_epi32(rb, _mm512_set1_epi32(1));
+          for (int a = 0; a < 3; ++a) {
+            // The face the ray leaves by: block b + r's lower face going up the axis, block
+            // b - (r - 1)'s lower face going down.
+            const __m512i face = _mm512_mask_blend_epi32(up[a], _mm512_sub_epi32(ib[a], r1), _mm512_add_epi32(ib[a], rb));
+            const __m512 c = _mm512_mul_ps(
+                _mm512_sub_ps(_mm512_mul_ps(_mm512_cvtepi32_ps(_mm512_slli_epi32(face, kBlockShift)), vs[a]), oa[a]),
+                inv_d[a]);
+            t_exit = _mm512_mask_min_ps(t_exit, moves[a], c, t_exit);  // std::min(t, c)
+          }
+          const __m512 limit = _mm512_min_ps(_mm512_sub_ps(t_exit, _mm512_set1_ps(margin)), tfar);
+          for (__mmask16 m = in_empty;;) {
+            const __m512 tn = _mm512_add_ps(t, stepsize);
+            m &= _mm512_cmp_ps_mask(tn, limit, _CMP_LT_OQ);
+            if (!m) break;
+            t = _mm512_mask_mov_ps(t, m, tn);
+          }
         }
       }
-      // voxel_is_empty() for the others: the block's byte, then the voxel where it is set.
-      const __mmask16 rest = coarse & ~in_empty_super;
-      __mmask16 empty_voxel = 0;
-      if (rest) {
-        const __m512i block = linear16(_mm512_srai_epi32(ix, kBlockShift), _mm512_srai_epi32(iy, kBlockShift),
-                                       _mm512_srai_epi32(iz, kBlockShift), v.blocks[0], v.blocks[1]);
-        const __mmask16 in_empty_block =
-            blocks ? _mm512_mask_cmpeq_epi32_mask(rest, bytes16(v.occupied, rest, block), lo) : __mmask16(0);
-        const __mmask16 read = rest & ~in_empty_block;
-        __mmask16 empty_value = 0;
-        if (read) {
-          const __m512i w = voxel_words16(v, read, ix, iy, iz);
-          empty_value = _mm512_mask_cmpeq_epi32_mask(read, _mm512_and_si512(w, _mm512_set1_epi32(0xffff)),
-                                                     _mm512_set1_epi32(static_cast<int>(kTsdfScale)));
-        }
-        empty_voxel = in_empty_block | empty_value;
+      // voxel_is_empty() for the others (in occupied blocks): the voxel's value.
+      const __mmask16 read = coarse & ~in_empty;
+      __mmask16 empty_value = 0;
+      if (read) {
+        const __m512i w = voxel_words16(v, read, ix, iy, iz);
+        empty_value = _mm512_mask_cmpeq_epi32_mask(read, _mm512_and_si512(w, _mm512_set1_epi32(0xffff)),
+                                                   _mm512_set1_epi32(static_cast<int>(kTsdfScale)));
       }
-      empty = in_empty_super | empty_voxel;
+      empty = in_empty | empty_value;
       t_prev = _mm512_mask_mov_ps(t_prev, empty, t);
       exact &= ~empty;
     }

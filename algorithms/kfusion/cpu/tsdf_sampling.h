@@ -16,6 +16,9 @@ struct VolumeView {
   const Voxel* data;
   const uint8_t* occupied;  // tsdf_blocks.h, or null: then every block counts as occupied
   const uint8_t* super_occupied;
+  // block_reach.h's map, for the 16-ray march (raycast_packets.h), or null: then it counts
+  // every block as occupied.
+  const uint8_t* reach = nullptr;
   int res[3];
   int blocks[3];
   int supers[3];
