@@ -1,6 +1,7 @@
 # KinectFusion, one algorithm description (core/) and two back-ends, each its own plugin:
 # kfusion-cpp (C++ with OpenMP, cpu/) and kfusion-opencl (OpenCL 1.2 kernels, opencl/).
 add_library(kfusion_core STATIC
+  core/block_reach.cpp
   core/kfusion_config.cpp
   core/pose_math.cpp
   core/pipeline.cpp
@@ -9,12 +10,14 @@ add_library(kfusion_core STATIC
 target_include_directories(kfusion_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/core)
 target_link_libraries(kfusion_core PUBLIC slamperf::sdk Eigen3::Eigen)
 slamperf_target_defaults(kfusion_core)
+# block_reach.cpp's byte loops, vectorised (cloned for AVX-512 and AVX2, core/simd_clones.h).
+set_source_files_properties(core/block_reach.cpp PROPERTIES COMPILE_OPTIONS -O3)
 set_target_properties(kfusion_core PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 
 if(NOT OpenMP_CXX_FOUND)
   message(STATUS "slamperf: kfusion-cpp skipped (OpenMP not found: install libomp-dev or use GCC)")
 else()
-  add_library(kfusion_cpu STATIC cpu/block_reach.cpp cpu/cpu_backend.cpp cpu/depth_filter.cpp cpu/icp_reduction.cpp cpu/pyramid_maps.cpp
+  add_library(kfusion_cpu STATIC cpu/cpu_backend.cpp cpu/depth_filter.cpp cpu/icp_reduction.cpp cpu/pyramid_maps.cpp
               cpu/raycast_packets_avx512.cpp cpu/tsdf_integration.cpp cpu/tsdf_integration_avx512.cpp)
   target_include_directories(kfusion_cpu PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cpu)
   target_link_libraries(kfusion_cpu PUBLIC kfusion_core OpenMP::OpenMP_CXX)

@@ -172,6 +172,13 @@ TEST_P(KernelAgreement, RaycastAndRender) {
     // roots differently, so only the tolerances above hold there).
     EXPECT_EQ(mismatch(va, vb, 0.0f), 0.0) << "vertex map";
     EXPECT_EQ(mismatch(na, nb, 0.0f), 0.0) << "normal map";
+    // The blocks' reach from the block_reach kernel (what GPUs run) instead of the host.
+    gpu_->set_reach_on_host(false);
+    gpu_->raycast(pose);
+    gpu_->finish();
+    EXPECT_EQ(mismatch(va, map(*gpu_, MapKind::kRaycastVertex, 0, 3), 0.0f), 0.0) << "vertex map, reach kernel";
+    EXPECT_EQ(mismatch(na, map(*gpu_, MapKind::kRaycastNormal, 0, 3), 0.0f), 0.0) << "normal map, reach kernel";
+    gpu_->set_reach_on_host(true);
   }
   size_t hits = 0;
   for (size_t p = 0; p < na.size(); p += 3) hits += na[p] != kfusion::kInvalidNormal;

@@ -76,7 +76,8 @@ inline float3 rot(const Mat4 m, const float3 p) {
 
 // Block occupancy (core/tsdf_blocks.h): one byte per 8x8x8 voxels, 0 while every voxel of the
 // block holds the empty value TSDF_SCALE, then one byte per 32x32x32-voxel superblock (after
-// all the blocks, at `blocks.w`); integration sets them, the raycast reads them.
+// all the blocks, at `blocks.w`); integration sets them, and the raycast reads the blocks' reach
+// derived from them (block_reach below, or the host: core/block_reach.h).
 #define BLOCK_SHIFT 3
 #define SUPER_SHIFT 5
 
@@ -606,29 +607,56 @@ INLINE float16 interp16(__global const short2* v, const uint4 res, const float4 
                      make_axis16(pz, scale.z, res.z));
 }
 
-// superblock_exit of tsdf_sampling.h, 16 lanes: where each ray leaves the superblock of its
-// voxel, less 1/100 voxel. With 1 / d (inv_d, taken once per ray) instead of a division per axis
-// and step: the exit then differs from superblock_exit's by an ulp or so, far inside the margin,
-// and where within the margin the skip stops does not change the march (the samples it skips are
-// empty either way, and the next one is checked).
-INLINE float16 superblock_exit16(const float4 voxel, const float3 o, const float16* d, const float16* inv_d,
-                                 const int16 x, const int16 y, const int16 z) {
+// Where each ray leaves the cube of blocks b - (r - 1) .. b + (r - 1) around its block b (r its
+// block's reach), less 1/100 voxel. With 1 / d (inv_d, taken once per ray) instead of a
+// division per axis and step: the exit may differ from the exact one by an ulp or so, far
+// inside the margin, and where within the margin the skip stops does not change the march (the
+// samples it skips are empty either way, and the next one is checked).
+INLINE float16 cube_exit16(const float4 voxel, const float3 o, const float16* d, const float16* inv_d,
+                           const int16 bx, const int16 by, const int16 bz, const int16 r) {
   float16 t = INFINITY;
-  const int16 idx[3] = {x >> SUPER_SHIFT, y >> SUPER_SHIFT, z >> SUPER_SHIFT};
+  const int16 idx[3] = {bx, by, bz};
   const float oo[3] = {o.x, o.y, o.z}, vs[3] = {voxel.x, voxel.y, voxel.z};
   for (int a = 0; a < 3; ++a) {
-    // The face the ray leaves by: the upper one where it goes up the axis.
-    const int16 face = idx[a] + select((int16)0, (int16)1, d[a] > 0);
-    const float16 c = (convert_float16(face << SUPER_SHIFT) * vs[a] - oo[a]) * inv_d[a];
+    // The face the ray leaves by: block b + r's lower face going up the axis, block
+    // b - (r - 1)'s going down.
+    const int16 face = select(idx[a] - (r - 1), idx[a] + r, d[a] > 0);
+    const float16 c = (convert_float16(face << BLOCK_SHIFT) * vs[a] - oo[a]) * inv_d[a];
     t = select(t, fmin(t, c), d[a] != 0);
   }
   return t - 0.01f * fmin(vs[0], fmin(vs[1], vs[2]));
 }
 
+// The reach of the empty space around each block (cpu/block_reach.h): the Chebyshev distance
+// in blocks to the nearest occupied block, capped at MAX_BLOCK_REACH; one axis per launch, the
+// distance being separable: along x, the distance to the nearest occupied block of the line
+// (`in` = the occupancy bytes); then along y and along z, the least max(|i|, in[block + i steps])
+// over the line (`in` = the previous axis's result). A work-item per line along `axis`; its
+// neighbours in dimension 0 hold the neighbouring lines along x (y for the x axis), so that
+// their reads are side by side.
+#define MAX_BLOCK_REACH 8
+__kernel void block_reach(__global uchar* out, __global const uchar* in, const uint4 blocks, const int axis) {
+  const int nx = blocks.x, ny = blocks.y, nz = blocks.z;
+  const int x = get_global_id(0), yz = get_global_id(1);  // a work-item per block
+  if (x >= nx || yz >= ny * nz) return;
+  const int y = yz % ny, z = yz / ny;
+  const int n = axis == 0 ? nx : axis == 1 ? ny : nz;
+  const int c = axis == 0 ? x : axis == 1 ? y : z;
+  const int stride = axis == 0 ? 1 : axis == 1 ? nx : nx * ny;
+  const int b = x + nx * yz;
+  int best = MAX_BLOCK_REACH;
+  for (int i = 1 - MAX_BLOCK_REACH; i < MAX_BLOCK_REACH; ++i) {
+    const int q = clamp(c + i, 0, n - 1);  // past the grid's edge: the edge block again (no nearer)
+    const int v = in[b + (q - c) * stride], di = i < 0 ? -i : i;
+    best = min(best, axis == 0 ? (v ? di : MAX_BLOCK_REACH) : max(di, v));
+  }
+  out[b] = (uchar)best;
+}
+
 __kernel void raycast(__global float* ref_vertex, __global float* ref_normal, const uint2 size,
                       __global const short2* volume, const uint4 res, const float4 dim,
                       const Mat4 pose, const float4 k, const float step, const float largestep,
-                      __global const uchar* occupied, const uint4 blocks, const uint4 supers) {
+                      __global const uchar* reach, const uint4 blocks) {
   const int x0 = get_global_id(0) * 16, y = get_global_id(1);
   const int W = size.x, H = size.y;
   if (x0 >= W || y >= H) return;
@@ -679,15 +707,15 @@ __kernel void raycast(__global float* ref_vertex, __global float* ref_normal, co
     const int16 iz = clamp(convert_int16(qz * scale.z), 0, R2);
     int16 empty = 0;
     if (any16(large)) {
-      const int16 super = byte_lanes(
-          occupied, select((int16)0,
-                           (int)blocks.w + linear16(ix >> SUPER_SHIFT, iy >> SUPER_SHIFT, iz >> SUPER_SHIFT, supers.x, supers.y),
-                           large));
-      const int16 in_empty_super = large & (super == 0);
-      if (any16(in_empty_super)) {
-        // The samples still inside the empty superblock: the same steps, nothing read.
-        const float16 limit = fmin(superblock_exit16(voxel, o, d, inv_d, ix, iy, iz), tmax);
-        int16 m = in_empty_super;
+      // In an empty block (reach r >= 1): the sample is empty, and so are the following ones
+      // up to the far face of the empty cube of blocks b - (r - 1) .. b + (r - 1) around it:
+      // the same steps, nothing read (what march_ray() finds one block or superblock at a time).
+      const int16 bx = ix >> BLOCK_SHIFT, by = iy >> BLOCK_SHIFT, bz = iz >> BLOCK_SHIFT;
+      const int16 r = byte_lanes(reach, select((int16)0, linear16(bx, by, bz, blocks.x, blocks.y), large));
+      const int16 in_empty = large & (r != 0);
+      if (any16(in_empty)) {
+        const float16 limit = fmin(cube_exit16(voxel, o, d, inv_d, bx, by, bz, r), tmax);
+        int16 m = in_empty;
         for (;;) {
           const float16 tn = t + stepsize;
           m &= tn < limit;
@@ -695,18 +723,10 @@ __kernel void raycast(__global float* ref_vertex, __global float* ref_normal, co
           t = select(t, tn, m);
         }
       }
-      const int16 rest = large & ~in_empty_super;
-      int16 empty_voxel = 0;
-      if (any16(rest)) {
-        const int16 block = byte_lanes(
-            occupied, select((int16)0, linear16(ix >> BLOCK_SHIFT, iy >> BLOCK_SHIFT, iz >> BLOCK_SHIFT, blocks.x, blocks.y),
-                             rest));
-        const int16 in_empty_block = rest & (block == 0);
-        const int16 read = rest & ~in_empty_block;
-        const float16 value = tsdf_lanes(volume, select((int16)0, linear16(ix, iy, iz, res.x, res.y), read));
-        empty_voxel = in_empty_block | (read & (value == TSDF_SCALE));
-      }
-      empty = in_empty_super | empty_voxel;
+      // The others are in occupied blocks: the voxel's value.
+      const int16 read = large & ~in_empty;
+      const float16 value = tsdf_lanes(volume, select((int16)0, linear16(ix, iy, iz, res.x, res.y), read));
+      empty = in_empty | (read & (value == TSDF_SCALE));
       t_prev = select(t_prev, t, empty);
       prev_exact &= ~empty;
     }

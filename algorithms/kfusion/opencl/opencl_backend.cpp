@@ -61,6 +61,8 @@ OpenclBackend::OpenclBackend(const BackendSetup& setup, const cl::DeviceChoice& 
   ref_normal_ = buffer(n0 * 3 * sizeof(float));
   volume_ = buffer(setup.volume.voxels() * sizeof(Voxel));
   occupied_ = buffer(BlockGrid(setup.volume).bytes());
+  // The blocks' reach for the raycast (kernel block_reach), and its first two axes' results.
+  for (cl_mem& m : reach_) m = buffer(BlockGrid(setup.volume).blocks());
   partial_ = buffer(reduce_items_ * Reduction::kSize * sizeof(float));
   rgb_ = buffer(n0 * 3);
   partial_host_.resize(reduce_items_ * Reduction::kSize);
@@ -86,6 +88,9 @@ OpenclBackend::OpenclBackend(const BackendSetup& setup, const cl::DeviceChoice& 
     cl::check(clSetKernelArg(k_integrate_, 12, sizeof(cl_mem), &slice_lines_), "clSetKernelArg(slice lines)");
   }
   k_raycast_ = rt_->create_kernel("raycast");
+  k_block_reach_ = rt_->create_kernel("block_reach");
+  reach_on_host_ = cpu_device_;
+  occupied_host_.resize(BlockGrid(setup.volume).blocks());
   k_render_ = rt_->create_kernel("render_shaded");
 
   // Work-group sizes within what the device (and each kernel) allows, e.g. 256 on Mali.
@@ -124,7 +129,7 @@ OpenclBackend::OpenclBackend(const BackendSetup& setup, const cl::DeviceChoice& 
 
 OpenclBackend::~OpenclBackend() {
   for (cl_kernel k : {k_init_volume_, k_depth_to_metres_, k_bilateral_, k_half_sample_, k_depth_to_vertex_,
-                      k_vertex_to_normal_, k_track_reduce_, k_integrate_, k_raycast_, k_render_})
+                      k_vertex_to_normal_, k_track_reduce_, k_integrate_, k_raycast_, k_block_reach_, k_render_})
     if (k) clReleaseKernel(k);
   for (auto& [m, bytes] : buffers_) {
     clReleaseMemObject(m);
@@ -274,8 +279,29 @@ void OpenclBackend::raycast(const Mat4f& pose) {
   const cl_float4 dim = {{v.dim[0], v.dim[1], v.dim[2], 0}};
   const float step = std::min({v.dim[0], v.dim[1], v.dim[2]}) / static_cast<float>(std::max({v.res[0], v.res[1], v.res[2]}));
   const float largestep = 0.75f * setup_.mu;
+  const cl_uint4 blocks = block_counts(v);
+  if (reach_on_host_) {
+    // The occupancy read back, the reach computed here (core/block_reach.h) and written to the
+    // device: on a CPU device the same memory, 0.1 ms, where the kernel took 1-1.5 ms on PoCL.
+    const BlockGrid grid(v);
+    cl::check(clEnqueueReadBuffer(rt_->queue(), occupied_, CL_TRUE, 0, grid.blocks(), occupied_host_.data(), 0,
+                                  nullptr, nullptr),
+              "read block occupancy");
+    block_reach_.compute(occupied_host_.data(), grid);
+    // Not blocking: the next compute() follows the next frame's read, which waits for this write.
+    cl::check(clEnqueueWriteBuffer(rt_->queue(), reach_[0], CL_FALSE, 0, grid.blocks(), block_reach_.reach.data(), 0,
+                                   nullptr, nullptr),
+              "write block reach");
+  } else {
+    // The blocks' reach, an axis at a time: occupancy -> reach_[1] -> reach_[2] -> reach_[0].
+    const cl_mem from[3] = {occupied_, reach_[1], reach_[2]}, to[3] = {reach_[1], reach_[2], reach_[0]};
+    for (cl_int axis = 0; axis < 3; ++axis) {
+      set_args(k_block_reach_, to[axis], from[axis], blocks, axis);
+      run2d(k_block_reach_, blocks.s[0], static_cast<size_t>(blocks.s[1]) * blocks.s[2]);
+    }
+  }
   set_args(k_raycast_, ref_vertex_, ref_normal_, u2(size_[0]), volume_, res, dim, pose, f4(setup_.k[0]), step,
-           largestep, occupied_, block_counts(v), super_counts(v));
+           largestep, reach_[0], blocks);
   run2d(k_raycast_, static_cast<size_t>((size_[0].width + 15) / 16), static_cast<size_t>(size_[0].height));  // 16 rays per work-item
 }
 

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "backend.h"
+#include "block_reach.h"
 #include "cl_runtime.h"
 
 #include <functional>
@@ -39,6 +40,10 @@ class OpenclBackend final : public Backend {
   // kfusion-cpp's order of operations give its results bit for bit (the raycast does).
   bool cpu_device() const { return cpu_device_; }
   const OpenclStartup& startup() const { return startup_; }
+  // Where the raycast's block reach (core/block_reach.h) is computed: on the host from the
+  // occupancy read back (the default on CPU devices, whose memory the host shares), or by the
+  // block_reach kernel (the default on GPUs). The same bytes either way; a test hook.
+  void set_reach_on_host(bool on) { reach_on_host_ = on; }
 
   void preprocess(const uint16_t* raw, size_t stride, float metres_per_unit) override;
   void build_pyramid() override;
@@ -70,6 +75,10 @@ class OpenclBackend final : public Backend {
   std::vector<std::pair<cl_mem, size_t>> buffers_;
   cl_mem raw_ = nullptr, metres_ = nullptr, gaussian_ = nullptr, volume_ = nullptr;
   cl_mem occupied_ = nullptr;  // block occupancy (core/tsdf_blocks.h)
+  cl_mem reach_[3] = {};       // the blocks' reach (core/block_reach.h), and scratch
+  bool reach_on_host_ = false;
+  std::vector<uint8_t> occupied_host_;
+  BlockReach block_reach_;
   // integrate_rows: per voxel slice z, the lines y0..y1 that can cross the frustum's pyramid
   // (FrustumPyramid::slice_lines; y0 > y1 for none), written before each integration.
   cl_mem slice_lines_ = nullptr;
@@ -78,7 +87,8 @@ class OpenclBackend final : public Backend {
   cl_mem ref_vertex_ = nullptr, ref_normal_ = nullptr, partial_ = nullptr, rgb_ = nullptr;
   cl_kernel k_init_volume_ = nullptr, k_depth_to_metres_ = nullptr, k_bilateral_ = nullptr,
             k_half_sample_ = nullptr, k_depth_to_vertex_ = nullptr, k_vertex_to_normal_ = nullptr,
-            k_track_reduce_ = nullptr, k_integrate_ = nullptr, k_raycast_ = nullptr, k_render_ = nullptr;
+            k_track_reduce_ = nullptr, k_integrate_ = nullptr, k_raycast_ = nullptr, k_block_reach_ = nullptr,
+            k_render_ = nullptr;
   size_t local2d_[2] = {16, 8};
   size_t reduce_items_ = 1024, reduce_local_ = 64, reduce_steps_per_item_ = 4;  // track_reduce's work-items
   std::vector<float> partial_host_;

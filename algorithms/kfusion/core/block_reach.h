@@ -3,9 +3,9 @@
 // at kMaxBlockReach (0: the block itself is occupied). A ray sample whose nearest voxel lies in
 // a block of reach r >= 1 is empty, and so is every sample whose nearest voxel lies within the
 // cube of blocks up to r - 1 from it: the 16-ray march skips to that cube's far face in one
-// step (raycast_packets_avx512.cpp), where the occupancy map alone lets it skip one 8^3 block
-// or one 32^3 superblock at a time. The samples it skips are the ones march_ray() skips one by
-// one, so the raycast is unchanged.
+// step (kfusion-cpp's raycast_packets_avx512.cpp, kfusion-opencl's raycast kernel), where the
+// occupancy map alone lets it skip one 8^3 block or one 32^3 superblock at a time. The samples
+// it skips are the ones march_ray() skips one by one, so the raycast is unchanged.
 #pragma once
 
 #include "tsdf_blocks.h"
