@@ -282,14 +282,16 @@ void OpenclBackend::raycast(const Mat4f& pose) {
   const cl_uint4 blocks = block_counts(v);
   if (reach_on_host_) {
     // The occupancy read back, the reach computed here (core/block_reach.h) and written to the
-    // device: on a CPU device the same memory, 0.1 ms, where the kernel took 1-1.5 ms on PoCL.
+    // device: on a CPU device the same memory, 60 us and two 32 KiB copies at 256^3, where the
+    // block_reach kernel took 0.75-1.6 ms on PoCL.
     const BlockGrid grid(v);
     cl::check(clEnqueueReadBuffer(rt_->queue(), occupied_, CL_TRUE, 0, grid.blocks(), occupied_host_.data(), 0,
                                   nullptr, nullptr),
               "read block occupancy");
     block_reach_.compute(occupied_host_.data(), grid);
-    // Not blocking: the next compute() follows the next frame's read, which waits for this write.
-    cl::check(clEnqueueWriteBuffer(rt_->queue(), reach_[0], CL_FALSE, 0, grid.blocks(), block_reach_.reach.data(), 0,
+    // Blocking, so the host's bytes may change or go as soon as this returns (the queue is
+    // empty after the read: this waits for the copy only).
+    cl::check(clEnqueueWriteBuffer(rt_->queue(), reach_[0], CL_TRUE, 0, grid.blocks(), block_reach_.reach.data(), 0,
                                    nullptr, nullptr),
               "write block reach");
   } else {
