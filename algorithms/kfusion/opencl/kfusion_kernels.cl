@@ -287,6 +287,34 @@ INLINE void load3_lanes(__global const float* a, const int16 index, float16* x, 
   *z = vload16(0, zs);
 }
 
+// The 28 sums of products of the ICP terms J (6) and e of TRACK_CHUNK steps, one sum at a time:
+// s[0] += e e, s[1..6] += J_i e, s[7..27] += J_i J_j (i <= j), each over the steps in order, so
+// every sum adds the same products in the same order whatever TRACK_CHUNK is. On CPU devices
+// the host sets TRACK_CHUNK to 16, so the accumulators are loaded and stored once per 16 steps
+// instead of being live across every step (32 float16 of them fill AVX-512's 32 registers):
+// a level-0 iteration 0.93-0.97 on PoCL, the coarse levels within the noise (chunks of 8: no
+// better; of 2: 1.08, slower). GPUs keep 1 (a step at a time, no private array).
+#ifndef TRACK_CHUNK
+#define TRACK_CHUNK 1
+#endif
+INLINE void add_products(float16* s, float16 (*terms)[TRACK_CHUNK]) {
+  float16 a = s[0];
+  for (int t = 0; t < TRACK_CHUNK; ++t) a += terms[6][t] * terms[6][t];
+  s[0] = a;
+  for (int i = 0; i < 6; ++i) {
+    a = s[1 + i];
+    for (int t = 0; t < TRACK_CHUNK; ++t) a += terms[i][t] * terms[6][t];
+    s[1 + i] = a;
+  }
+  int k = 7;
+  for (int i = 0; i < 6; ++i)
+    for (int j = i; j < 6; ++j, ++k) {
+      a = s[k];
+      for (int t = 0; t < TRACK_CHUNK; ++t) a += terms[i][t] * terms[j][t];
+      s[k] = a;
+    }
+}
+
 // ICP association and its reduction in one pass: each work-item sums the 32 values over a
 // strided set of pixels (no local memory, no barriers, so PoCL keeps its fast work-group
 // method); the host adds the per-item partial sums in double. 16 consecutive pixels per step of
@@ -304,6 +332,8 @@ __kernel void track_reduce(__global float* partial, const uint2 size, __global c
   const float max_u = (float)(ref_size.x - 1), max_v = (float)(ref_size.y - 1);
   float16 s[REDUCTION_SIZE];
   for (int i = 0; i < REDUCTION_SIZE; ++i) s[i] = 0;
+  float16 terms[7][TRACK_CHUNK];  // J and e of the chunk's steps
+  int t = 0;
   for (int p0 = gid * 16; p0 < n; p0 += items * 16) {
     const int16 p = p0 + lane;
     const int16 valid = p < n;
@@ -349,16 +379,21 @@ __kernel void track_reduce(__global float* partial, const uint2 size, __global c
     const float16 J[6] = {select(zero, rnx, inlier), select(zero, rny, inlier), select(zero, rnz, inlier),
                           select(zero, pvy * rnz - pvz * rny, inlier), select(zero, pvz * rnx - pvx * rnz, inlier),
                           select(zero, pvx * rny - pvy * rnx, inlier)};
-    s[0] += e * e;
-    int k = 7;
-    for (int i = 0; i < 6; ++i) {
-      s[1 + i] += J[i] * e;
-      for (int j = i; j < 6; ++j) s[k++] += J[i] * J[j];
+    for (int i = 0; i < 6; ++i) terms[i][t] = J[i];
+    terms[6][t] = e;
+    if (++t == TRACK_CHUNK) {
+      add_products(s, terms);
+      t = 0;
     }
     s[28] += select(zero, one, inlier);
     s[29] += select(zero, one, associated & ~near);
     s[30] += select(zero, one, near & ~inlier);
     s[31] += select(zero, one, valid & ~associated);
+  }
+  if (t > 0) {  // the last chunk, its unused steps made to add 0
+    for (; t < TRACK_CHUNK; ++t)
+      for (int i = 0; i < 7; ++i) terms[i][t] = 0;
+    add_products(s, terms);
   }
   for (int i = 0; i < REDUCTION_SIZE; ++i) {
     const float16 a = s[i];

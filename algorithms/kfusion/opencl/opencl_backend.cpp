@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <string>
 
 namespace slamperf::kfusion {
 
@@ -41,8 +42,14 @@ OpenclBackend::OpenclBackend(const BackendSetup& setup, const cl::DeviceChoice& 
                              std::function<void(int64_t)> gpu_memory, IntegrateVariant integrate,
                              KernelCode code)
     : setup_(setup), device_(cl::select_device(choice)), gpu_memory_(std::move(gpu_memory)) {
-  rt_ = std::make_unique<cl::Runtime>(device_, kKfusionKernelsSource,
-                                      code == KernelCode::kPortable ? "-DKFUSION_PORTABLE_KERNELS" : "");
+  // CPU devices (PoCL) and GPUs differ in some kernels' shape: integration below, and
+  // track_reduce's TRACK_CHUNK (kfusion_kernels.cl).
+  cl_device_type type = 0;
+  cl::check(clGetDeviceInfo(device_.device, CL_DEVICE_TYPE, sizeof(type), &type, nullptr), "CL_DEVICE_TYPE");
+  cpu_device_ = (type & CL_DEVICE_TYPE_CPU) != 0;
+  std::string options = cpu_device_ ? "-DTRACK_CHUNK=16" : "";
+  if (code == KernelCode::kPortable) options += " -DKFUSION_PORTABLE_KERNELS";
+  rt_ = std::make_unique<cl::Runtime>(device_, kKfusionKernelsSource, options);
   startup_.build_seconds = rt_->build_seconds();
   size_[0] = setup.compute;
   for (int l = 1; l < kPyramidLevels; ++l) size_[l] = size_[l - 1].half();
@@ -75,9 +82,6 @@ OpenclBackend::OpenclBackend(const BackendSetup& setup, const cl::DeviceChoice& 
   k_vertex_to_normal_ = rt_->create_kernel("vertex_to_normal");
   k_track_reduce_ = rt_->create_kernel("track_reduce");
   // CPU devices (PoCL) walk lines of voxels along x; GPUs keep one work-item per z column.
-  cl_device_type type = 0;
-  cl::check(clGetDeviceInfo(rt_->device(), CL_DEVICE_TYPE, sizeof(type), &type, nullptr), "CL_DEVICE_TYPE");
-  cpu_device_ = (type & CL_DEVICE_TYPE_CPU) != 0;
   integrate_rows_ = integrate == IntegrateVariant::kAuto ? cpu_device_ : integrate == IntegrateVariant::kRows;
   k_integrate_ = rt_->create_kernel(integrate_rows_ ? "integrate_rows" : "integrate");
   if (integrate_rows_) {
