@@ -662,14 +662,15 @@ INLINE float16 cube_exit16(const float4 voxel, const float3 o, const float16* d,
   return t - 0.01f * fmin(vs[0], fmin(vs[1], vs[2]));
 }
 
-// The reach of the empty space around each block (cpu/block_reach.h): the Chebyshev distance
-// in blocks to the nearest occupied block, capped at MAX_BLOCK_REACH; one axis per launch, the
-// distance being separable: along x, the distance to the nearest occupied block of the line
-// (`in` = the occupancy bytes); then along y and along z, the least max(|i|, in[block + i steps])
-// over the line (`in` = the previous axis's result). A work-item per line along `axis`; its
-// neighbours in dimension 0 hold the neighbouring lines along x (y for the x axis), so that
-// their reads are side by side.
-#define MAX_BLOCK_REACH 8
+// The reach of the empty space around each block (core/block_reach.h): the Chebyshev distance
+// in blocks to the nearest occupied block, capped at MAX_BLOCK_REACH (the host passes
+// kMaxBlockReach); one axis per launch, the distance being separable: along x, the distance to
+// the nearest occupied block of the line (`in` = the occupancy bytes); then along y and along z,
+// the least max(|i|, in[block + i steps]) over the line (`in` = the previous axis's result). A
+// work-item per block.
+#ifndef MAX_BLOCK_REACH
+#error "MAX_BLOCK_REACH: set by the host (OpenclBackend, from core/block_reach.h)"
+#endif
 __kernel void block_reach(__global uchar* out, __global const uchar* in, const uint4 blocks, const int axis) {
   const int nx = blocks.x, ny = blocks.y, nz = blocks.z;
   const int x = get_global_id(0), yz = get_global_id(1);  // a work-item per block
