@@ -2,7 +2,7 @@
 // march_ray() on whole raycasts of a real volume, bit for bit, from the poses it was integrated
 // from and from poses where rays leave, miss or enter the volume, and along its faces. Skips,
 // saying so, where the CPU (or build) has no AVX-512. And the empty-space reach the 16-ray
-// march skips by (cpu/block_reach.h) against distances counted one block pair at a time.
+// march skips by (core/block_reach.h) against distances counted one block pair at a time.
 #include "block_reach.h"
 #include "cpu_backend.h"
 #include "pose_math.h"
