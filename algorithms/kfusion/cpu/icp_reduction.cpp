@@ -102,33 +102,79 @@ Counts associate(const Float3* __restrict vert, const Float3* __restrict norm, i
   return {inliers, too_far, mismatch, other};
 }
 
-// sum over the chunk of a[i] * b[i], each product in double (exact: two floats' product fits).
+// The 28 sums of products over the chunk, each product in double (exact: two floats' product
+// fits), in two passes that each keep their sums in registers: e^2, J^T e and the first two rows
+// of J^T J (18 sums of 7 terms), then the other four rows (10 sums of 4 terms). A sum per call
+// read two arrays, converted both and added one product per element: 28 passes over the chunk.
+// Each sum adds the same products in the same lanes and the same order as such a call did.
 KFUSION_SIMD_CLONES
-double dot_double(const float* __restrict a, const float* __restrict b, int n) {
-  double acc = 0;
-#pragma omp simd reduction(+ : acc)
-  for (int i = 0; i < n; ++i) acc += static_cast<double>(a[i]) * static_cast<double>(b[i]);
-  return acc;
+void add_products_rows01(const Terms& t, int n, double* s) {
+  const float *__restrict e = t.e, *__restrict j0 = t.J[0], *__restrict j1 = t.J[1], *__restrict j2 = t.J[2],
+              *__restrict j3 = t.J[3], *__restrict j4 = t.J[4], *__restrict j5 = t.J[5];
+  double ee = 0, e0 = 0, e1 = 0, e2 = 0, e3 = 0, e4 = 0, e5 = 0;
+  double a00 = 0, a01 = 0, a02 = 0, a03 = 0, a04 = 0, a05 = 0, a11 = 0, a12 = 0, a13 = 0, a14 = 0, a15 = 0;
+#pragma omp simd reduction(+ : ee, e0, e1, e2, e3, e4, e5, a00, a01, a02, a03, a04, a05, a11, a12, a13, a14, a15)
+  for (int i = 0; i < n; ++i) {
+    const double de = e[i], d0 = j0[i], d1 = j1[i], d2 = j2[i], d3 = j3[i], d4 = j4[i], d5 = j5[i];
+    ee += de * de;
+    e0 += d0 * de;
+    e1 += d1 * de;
+    e2 += d2 * de;
+    e3 += d3 * de;
+    e4 += d4 * de;
+    e5 += d5 * de;
+    a00 += d0 * d0;
+    a01 += d0 * d1;
+    a02 += d0 * d2;
+    a03 += d0 * d3;
+    a04 += d0 * d4;
+    a05 += d0 * d5;
+    a11 += d1 * d1;
+    a12 += d1 * d2;
+    a13 += d1 * d3;
+    a14 += d1 * d4;
+    a15 += d1 * d5;
+  }
+  const double v[18] = {ee, e0, e1, e2, e3, e4, e5, a00, a01, a02, a03, a04, a05, a11, a12, a13, a14, a15};
+  for (int i = 0; i < 18; ++i) s[i] += v[i];  // Reduction's layout: e^2, J^T e, then J^T J row by row
+}
+
+KFUSION_SIMD_CLONES
+void add_products_rows2345(const Terms& t, int n, double* s) {
+  const float *__restrict j2 = t.J[2], *__restrict j3 = t.J[3], *__restrict j4 = t.J[4], *__restrict j5 = t.J[5];
+  double a22 = 0, a23 = 0, a24 = 0, a25 = 0, a33 = 0, a34 = 0, a35 = 0, a44 = 0, a45 = 0, a55 = 0;
+#pragma omp simd reduction(+ : a22, a23, a24, a25, a33, a34, a35, a44, a45, a55)
+  for (int i = 0; i < n; ++i) {
+    const double d2 = j2[i], d3 = j3[i], d4 = j4[i], d5 = j5[i];
+    a22 += d2 * d2;
+    a23 += d2 * d3;
+    a24 += d2 * d4;
+    a25 += d2 * d5;
+    a33 += d3 * d3;
+    a34 += d3 * d4;
+    a35 += d3 * d5;
+    a44 += d4 * d4;
+    a45 += d4 * d5;
+    a55 += d5 * d5;
+  }
+  const double v[10] = {a22, a23, a24, a25, a33, a34, a35, a44, a45, a55};
+  for (int i = 0; i < 10; ++i) s[i] += v[i];
 }
 
 }  // namespace
 
-// In chunks: the association pass, then each of the 28 sums of products over the chunk
-// (pass 2). A rejected pixel's terms are 0, so it adds exactly 0; an inlier's products are the
-// same as summed pixel by pixel, only the order of the additions differs (deterministic: it
-// depends on the image size only).
+// In chunks: the association pass, then the 28 sums of products over the chunk. A rejected
+// pixel's terms are 0, so it adds exactly 0; an inlier's products are the same as summed pixel
+// by pixel, only the order of the additions differs (deterministic: it depends on the image
+// size only).
 void track_row(const Float3* vert, const Float3* norm, int W, const Float3* ref_vertex, const Float3* ref_normal,
                int refW, int refH, const Mat4f& pose, const Mat4f& view, double* s) {
   Terms t;
   for (int x0 = 0; x0 < W; x0 += kChunk) {
     const int n = std::min(kChunk, W - x0);
     const Counts c = associate(vert + x0, norm + x0, n, ref_vertex, ref_normal, refW, refH, pose, view, t);
-    s[Reduction::kErrorSquared] += dot_double(t.e, t.e, n);
-    int k = Reduction::kJtJ;
-    for (int i = 0; i < 6; ++i) {
-      s[Reduction::kJte + i] += dot_double(t.J[i], t.e, n);
-      for (int j = i; j < 6; ++j) s[k++] += dot_double(t.J[i], t.J[j], n);
-    }
+    add_products_rows01(t, n, s);                        // sums 0..17
+    add_products_rows2345(t, n, s + Reduction::kJtJ + 11);  // sums 18..27: J^T J rows 2..5
     s[Reduction::kInliers] += c.inliers;
     s[Reduction::kTooFar] += c.too_far;
     s[Reduction::kNormalMismatch] += c.normal_mismatch;
