@@ -105,6 +105,21 @@ struct RandomRows {
   return ::testing::AssertionSuccess();
 }
 
+// The line's tsdf plane (tsdf_plane.h) as the back-end keeps it: each voxel's tsdf.
+std::vector<int16_t> plane_of(const std::vector<Voxel>& row) {
+  std::vector<int16_t> plane(row.size());
+  for (size_t i = 0; i < row.size(); ++i) plane[i] = row[i].tsdf;
+  return plane;
+}
+
+::testing::AssertionResult plane_mirrors(const std::vector<int16_t>& plane, const std::vector<Voxel>& row) {
+  for (size_t i = 0; i < row.size(); ++i)
+    if (plane[i] != row[i].tsdf)
+      return ::testing::AssertionFailure() << "plane entry " << i << " is " << plane[i] << ", the voxel's tsdf "
+                                           << row[i].tsdf;
+  return ::testing::AssertionSuccess();
+}
+
 TEST(TsdfRowKernel, PortableMatchesThePlainUpdateRule) {
   RandomRows in;
   const kfusion::RowKernel kernel = kfusion::row_kernel(IntegrationIsa::portable);
@@ -116,9 +131,14 @@ TEST(TsdfRowKernel, PortableMatchesThePlainUpdateRule) {
     int first, last;
     in.span(200, first, last);
     std::vector<Voxel> expected = in.voxels(), got = expected;
+    std::vector<int16_t> plane = plane_of(got);
     const RowResult want = reference_row(expected.data(), first, last, a, b, in.params);
-    const RowResult r = kernel(got.data(), first, last, a, b, in.params);
+    // Every other line without a plane (the back-end has none where the 16-ray raycast cannot run).
+    const RowResult r = kernel(got.data(), i % 2 ? plane.data() : nullptr, first, last, a, b, in.params);
     ASSERT_TRUE(same_voxels(expected, got)) << "line " << i << " [" << first << ", " << last << "]";
+    if (i % 2) {
+      ASSERT_TRUE(plane_mirrors(plane, got)) << "line " << i << " [" << first << ", " << last << "]";
+    }
     ASSERT_EQ(r.updated, want.updated) << "line " << i;
     ASSERT_EQ(r.nonempty_blocks, want.nonempty_blocks) << "line " << i;
     updated += r.updated;
@@ -140,9 +160,13 @@ TEST(TsdfRowKernel, Avx512IsBitIdenticalToPortable) {
     in.span(70, first, last);
     std::vector<Voxel> expected = in.voxels(), got = expected;
     const std::vector<Voxel> before = expected;
-    const RowResult want = portable(expected.data(), first, last, a, b, in.params);
-    const RowResult r = fast(got.data(), first, last, a, b, in.params);
+    std::vector<int16_t> plane = plane_of(got);
+    const RowResult want = portable(expected.data(), nullptr, first, last, a, b, in.params);
+    const RowResult r = fast(got.data(), i % 2 ? plane.data() : nullptr, first, last, a, b, in.params);
     ASSERT_TRUE(same_voxels(expected, got)) << "line " << i << " [" << first << ", " << last << "]";
+    if (i % 2) {
+      ASSERT_TRUE(plane_mirrors(plane, got)) << "line " << i << " [" << first << ", " << last << "]";
+    }
     ASSERT_EQ(r.updated, want.updated) << "line " << i;
     // The blocks reported: at least those given a new non-empty value, at most those holding
     // a non-empty voxel (which the portable kernel reports).

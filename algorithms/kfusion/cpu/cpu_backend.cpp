@@ -6,6 +6,7 @@
 #include "pyramid_maps.h"
 #include "raycast_packets.h"
 #include "tsdf_integration.h"
+#include "tsdf_plane.h"
 #include "tsdf_sampling.h"
 
 #include <omp.h>
@@ -43,6 +44,7 @@ CpuBackend::CpuBackend(const BackendSetup& setup) : setup_(setup), depth_filter_
   volume_.assign(setup.volume.voxels(), Voxel{static_cast<int16_t>(kTsdfScale), 0});
   block_occupied_.assign(BlockGrid(setup.volume).bytes(), 0);
   packet_row_ = packet_row(setup.volume);
+  if (packet_row_) tsdf_plane_ = empty_tsdf_plane(setup.volume.voxels());
   track_partial_.resize(static_cast<size_t>((size_[0].height + kTrackChunkRows - 1) / kTrackChunkRows) *
                         Reduction::kSize);
 }
@@ -56,7 +58,7 @@ std::string CpuBackend::describe() const {
 bool CpuBackend::set_raycast_packets(bool on) {
   const PacketRow row = packet_row(setup_.volume);
   if (on && !row) return false;
-  packet_row_ = on ? row : nullptr;
+  packet_row_ = on ? row : nullptr;  // the tsdf plane it reads exists where `row` does (the constructor's test)
   return true;
 }
 
@@ -134,6 +136,7 @@ void CpuBackend::integrate(const Mat4f& pose) {
   const RowParams params{k.fx, k.fy, k.cx, k.cy, static_cast<float>(size.width), static_cast<float>(size.height),
                          size.width, depth_[0].data(), setup_.mu, 1.0f / setup_.mu};
   Voxel* data = volume_.data();
+  int16_t* plane = tsdf_plane_.empty() ? nullptr : tsdf_plane_.data();
   uint8_t* occupied = block_occupied_.data();
   const BlockGrid grid(vol);
   // One step along x in camera coordinates; rows of voxels are clipped to the frustum
@@ -163,7 +166,8 @@ void CpuBackend::integrate(const Mat4f& pose) {
         last[y] = -1;
       }
     }
-    Voxel* slice = data + static_cast<size_t>(X) * static_cast<size_t>(Y) * static_cast<size_t>(z);
+    const size_t slice_start = static_cast<size_t>(X) * static_cast<size_t>(Y) * static_cast<size_t>(z);
+    Voxel* slice = data + slice_start;
     for (int y = y0; y <= y1; ++y) {
       if (const int ahead = y + kPrefetchLines; ahead <= y1) {
         const char* line = reinterpret_cast<const char*>(slice + static_cast<size_t>(X) * static_cast<size_t>(ahead));
@@ -171,8 +175,9 @@ void CpuBackend::integrate(const Mat4f& pose) {
           __builtin_prefetch(line + static_cast<size_t>(x) * sizeof(Voxel), 1);
       }
       if (first[y] > last[y]) continue;
-      Voxel* row = slice + static_cast<size_t>(X) * static_cast<size_t>(y);
-      const RowResult r = row_kernel_(row, first[y], last[y], start[y], step_x, params);
+      const size_t line = static_cast<size_t>(X) * static_cast<size_t>(y);
+      const RowResult r = row_kernel_(slice + line, plane ? plane + slice_start + line : nullptr, first[y], last[y],
+                                      start[y], step_x, params);
       updated += r.updated;
       visited += static_cast<uint64_t>(last[y] - first[y] + 1);
       // Occupancy of the blocks where this line now holds a non-empty voxel (bytes only ever
@@ -233,6 +238,7 @@ void CpuBackend::raycast(const Mat4f& pose) {
   if (packets) {
     block_reach_.compute(block_occupied_.data(), BlockGrid(vol));
     view.reach = block_reach_.reach.data();
+    view.tsdf = tsdf_plane_.data();  // there where packet_row() gives a kernel
   }
   const RaycastCamera camera{pose, k, W, step, largestep};
   // Bands of 16 rows per thread: a row's rays sample the voxels next to those of the row above,
@@ -277,6 +283,7 @@ void CpuBackend::read_volume(Voxel* out) {
 void CpuBackend::write_volume(const Voxel* in) {
   std::memcpy(volume_.data(), in, volume_.size() * sizeof(Voxel));
   block_occupied_ = block_occupancy(volume_.data(), setup_.volume);
+  if (!tsdf_plane_.empty()) fill_tsdf_plane(volume_.data(), tsdf_plane_);
 }
 
 void CpuBackend::read_map(MapKind kind, int level, float* out) {

@@ -50,6 +50,7 @@ class CpuBackend final : public Backend {
   std::vector<Float3> normal_[kPyramidLevels];
   std::vector<Float3> ref_vertex_, ref_normal_;
   std::vector<Voxel> volume_;
+  std::vector<int16_t> tsdf_plane_;      // tsdf_plane.h; empty where the 16-ray raycast cannot run
   std::vector<uint8_t> block_occupied_;  // tsdf_blocks.h
   BlockReach block_reach_;               // of block_occupied_, per raycast (16-ray march)
   std::vector<double> track_partial_;    // ICP sums per chunk of rows

@@ -24,8 +24,9 @@ struct RaycastCamera {
 // Raycasts image row y, 16 pixels at a time, rays set up and results finished in the lanes too:
 // per pixel the reference vertex and normal exactly as CpuBackend::raycast's one-ray loop
 // writes them (the hit origin + dir * t and its normalised gradient, or (0, 0, 0) and the
-// invalid normal). nullptr where this build or CPU has no AVX-512F, or the volume is less than 2
-// voxels wide along x (the march reads the voxels along x in pairs).
+// invalid normal). It reads the tsdf from `v.tsdf` (tsdf_plane.h), which must be set. nullptr
+// where this build or CPU has no AVX-512F, or the volume is less than 2 voxels wide along x (the
+// march reads the voxels along x in pairs).
 using PacketRow = void (*)(const VolumeView& v, const RaycastCamera& camera, int y, Float3* vertex, Float3* normal);
 PacketRow packet_row(const VolumeShape& volume);
 

@@ -70,31 +70,23 @@ KFUSION_AVX512 __m512i linear16(__m512i x, __m512i y, __m512i z, int nx, int ny)
       x, _mm512_mullo_epi32(_mm512_set1_epi32(nx), _mm512_add_epi32(y, _mm512_mullo_epi32(_mm512_set1_epi32(ny), z))));
 }
 
-// The 32-bit words (tsdf in the low half) of voxels (x, y, z) for the lanes in `m`, 0 elsewhere.
-KFUSION_AVX512 __m512i voxel_words16(const VolumeView& v, __mmask16 m, __m512i x, __m512i y, __m512i z) {
-  return _mm512_mask_i32gather_epi32(_mm512_setzero_si512(), m, linear16(x, y, z, v.res[0], v.res[1]), v.data, 4);
+// The tsdf plane's entries (tsdf_plane.h) of voxels (x, y, z) for the lanes in `m`, in the low
+// halves of 32-bit reads at their offsets (the high halves: the next voxels'), 0 elsewhere.
+KFUSION_AVX512 __m512i tsdf_words16(const VolumeView& v, __mmask16 m, __m512i x, __m512i y, __m512i z) {
+  return _mm512_mask_i32gather_epi32(_mm512_setzero_si512(), m, linear16(x, y, z, v.res[0], v.res[1]), v.tsdf, 2);
 }
 
-// vox(): the tsdf in a voxel word, as a float.
-KFUSION_AVX512 __m512 tsdf16(__m512i w) {
-  const __m512 tsdf = _mm512_cvtepi32_ps(_mm512_srai_epi32(_mm512_slli_epi32(w, 16), 16));
-  return _mm512_mul_ps(tsdf, _mm512_set1_ps(1.0f / kTsdfScale));
+// vox(): a tsdf (sign-extended into a 32-bit lane) as a float.
+KFUSION_AVX512 __m512 tsdf16(__m512i tsdf) {
+  return _mm512_mul_ps(_mm512_cvtepi32_ps(tsdf), _mm512_set1_ps(1.0f / kTsdfScale));
 }
 
-// vox() at (x.i0, y, z) and (x.i1, y, z) for the lanes in `m` (0 elsewhere): one 64-bit read
-// of the pair per lane, two 8-lane gathers, half the loads of reading the two voxels apart.
+// vox() at (x.i0, y, z) and (x.i1, y, z) for the lanes in `m` (0 elsewhere): the pair
+// (x.pair, x.pair + 1) as one 32-bit element of the tsdf plane per lane.
 KFUSION_AVX512 void vox_pair16(const VolumeView& v, __mmask16 m, const Axis16& x, __m512i y, __m512i z, __m512& c0,
                                __m512& c1) {
-  const __m512i idx = linear16(x.pair, y, z, v.res[0], v.res[1]);
-  const __m512i zero = _mm512_setzero_si512();
-  const __m512i g0 = _mm512_mask_i32gather_epi64(zero, static_cast<__mmask8>(m), _mm512_castsi512_si256(idx), v.data, 4);
-  const __m512i g1 =
-      _mm512_mask_i32gather_epi64(zero, static_cast<__mmask8>(m >> 8), _mm512_extracti64x4_epi64(idx, 1), v.data, 4);
-  // The pairs' first and second words, lanes in order.
-  const __m512i first = _mm512_permutex2var_epi32(
-      g0, _mm512_setr_epi32(0, 2, 4, 6, 8, 10, 12, 14, 16, 18, 20, 22, 24, 26, 28, 30), g1);
-  const __m512i second = _mm512_permutex2var_epi32(
-      g0, _mm512_setr_epi32(1, 3, 5, 7, 9, 11, 13, 15, 17, 19, 21, 23, 25, 27, 29, 31), g1);
+  const __m512i w = tsdf_words16(v, m, x.pair, y, z);
+  const __m512i first = _mm512_srai_epi32(_mm512_slli_epi32(w, 16), 16), second = _mm512_srai_epi32(w, 16);
   c0 = tsdf16(_mm512_mask_mov_epi32(first, x.odd0, second));
   c1 = tsdf16(_mm512_mask_mov_epi32(first, x.odd1, second));
 }
@@ -235,7 +227,7 @@ KFUSION_AVX512 void march16(const VolumeView& v, const RayPacket& r, float step,
       const __mmask16 read = coarse & ~in_empty;
       __mmask16 empty_value = 0;
       if (read) {
-        const __m512i w = voxel_words16(v, read, ix, iy, iz);
+        const __m512i w = tsdf_words16(v, read, ix, iy, iz);
         empty_value = _mm512_mask_cmpeq_epi32_mask(read, _mm512_and_si512(w, _mm512_set1_epi32(0xffff)),
                                                    _mm512_set1_epi32(static_cast<int>(kTsdfScale)));
       }

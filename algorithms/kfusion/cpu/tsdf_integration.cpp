@@ -10,7 +10,8 @@
 namespace slamperf::kfusion {
 
 #if defined(__x86_64__)
-RowResult integrate_row_avx512(Voxel* row, int first, int last, Float3 a, Float3 b, const RowParams& p);
+RowResult integrate_row_avx512(Voxel* row, int16_t* tsdf_row, int first, int last, Float3 a, Float3 b,
+                               const RowParams& p);
 #endif
 
 static_assert(std::endian::native == std::endian::little && sizeof(Voxel) == 4,
@@ -68,9 +69,12 @@ uint32_t update_row(Voxel* __restrict row, int first, int last, Float3 a, Float3
   return updated;
 }
 
-RowResult integrate_row_portable(Voxel* row, int first, int last, Float3 a, Float3 b, const RowParams& p) {
+RowResult integrate_row_portable(Voxel* row, int16_t* tsdf_row, int first, int last, Float3 a, Float3 b,
+                                 const RowParams& p) {
   RowResult r;
   r.updated = update_row(row, first, last, a, b, p);
+  if (tsdf_row)  // every voxel of the range was written (most with its old value): copy them all
+    for (int x = first; x <= last; ++x) tsdf_row[x] = row[x].tsdf;
   const int16_t empty = static_cast<int16_t>(kTsdfScale);
   for (int blk = first >> kBlockShift; blk <= last >> kBlockShift; ++blk) {
     const int x0 = blk << kBlockShift > first ? blk << kBlockShift : first;

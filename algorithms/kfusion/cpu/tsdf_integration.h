@@ -33,7 +33,10 @@ static_assert(kMaxVolumeResolution / 8 <= 64, "RowResult::nonempty_blocks has a 
 
 // TSDF update of voxels [first, last] of one line of at most kMaxVolumeResolution voxels along x, whose
 // centres are a + x * b in camera coordinates. Voxels that are not updated keep their value.
-using RowKernel = RowResult (*)(Voxel* row, int first, int last, Float3 a, Float3 b, const RowParams& p);
+// `tsdf_row`, where not null, is the line's tsdf plane (TsdfPlane): the kernel keeps each
+// voxel's entry equal to its tsdf.
+using RowKernel = RowResult (*)(Voxel* row, int16_t* tsdf_row, int first, int last, Float3 a, Float3 b,
+                                const RowParams& p);
 
 enum class IntegrationIsa { portable, avx512 };
 

@@ -19,8 +19,8 @@ namespace slamperf::kfusion {
 // -Wmaybe-uninitialized reports once the intrinsics are inlined here (a header false positive).
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-__attribute__((target("avx512f"))) RowResult integrate_row_avx512(Voxel* row, int first, int last, Float3 a,
-                                                                  Float3 b, const RowParams& p) {
+__attribute__((target("avx512f"))) RowResult integrate_row_avx512(Voxel* row, int16_t* tsdf_row, int first, int last,
+                                                                  Float3 a, Float3 b, const RowParams& p) {
   RowResult r;
   const __m512 lane = _mm512_setr_ps(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
   const __m512 ax = _mm512_set1_ps(a.x), ay = _mm512_set1_ps(a.y), az = _mm512_set1_ps(a.z);
@@ -84,8 +84,8 @@ __attribute__((target("avx512f"))) RowResult integrate_row_avx512(Voxel* row, in
     const __m512i old_tsdf16 = _mm512_and_si512(bits, low16);
     // Free space seen again (sdf 1 onto an empty voxel): the weighted mean is exactly 1
     // ((w * 1 + 1) / (w + 1); 32766 * (1 / 32766.f) is exactly 1), so the voxel stays empty
-    // and only its weight moves. Most updated voxels are such; the mean is computed only where
-    // some lane differs.
+    // and only its weight moves (so the tsdf plane, empty too, stays). Most updated voxels are
+    // such; the mean is computed only where some lane differs.
     const __mmask16 free_space =
         _mm512_mask_cmpeq_epi32_mask(_mm512_cmp_ps_mask(sdf, one, _CMP_EQ_OQ), old_tsdf16, empty);
     if (free_space == update) {
@@ -103,6 +103,7 @@ __attribute__((target("avx512f"))) RowResult integrate_row_avx512(Voxel* row, in
     const __m512 tsdf = _mm512_max_ps(_mm512_min_ps(mean, one), minus_one);
     const __m512i new_tsdf16 = _mm512_and_si512(_mm512_cvttps_epi32(_mm512_mul_ps(tsdf, scale)), low16);
     _mm512_mask_storeu_epi32(words + x0, update, _mm512_or_si512(new_tsdf16, new_weight));
+    if (tsdf_row) _mm512_mask_cvtepi32_storeu_epi16(tsdf_row + x0, update, new_tsdf16);  // the low halves
     r.updated += static_cast<uint32_t>(__builtin_popcount(update));
 
     // Blocks this call writes a non-empty value into: lane i is voxel x0 + i, in block

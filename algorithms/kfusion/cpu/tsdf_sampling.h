@@ -19,6 +19,8 @@ struct VolumeView {
   // block_reach.h's map, for the 16-ray march (raycast_packets.h), or null: then it counts
   // every block as occupied.
   const uint8_t* reach = nullptr;
+  // The voxels' tsdf as a plane (tsdf_plane.h): what the 16-ray march reads (it needs one).
+  const int16_t* tsdf = nullptr;
   int res[3];
   int blocks[3];
   int supers[3];
