@@ -103,7 +103,7 @@ TEST(IcpRows, MatchPlainTrackAndReduce) {
   view.m[15] = 1;
   const Mat4f pose = rigid(0.02f, {0.01f, -0.005f, 0.02f});
   int checked = 0;
-  for (int W : {1, 15, 16, 17, 63, 64, 65, 101, 200}) {
+  for (int W : {1, 15, 16, 17, 63, 64, 65, 101, 200, 700}) {  // 700: three passes of 320 at most
     std::vector<Float3> vert(W), norm(W);
     for (int x = 0; x < W; ++x) {
       // Points near the wall, some off it (too far), some outside the view, some behind.
@@ -118,7 +118,7 @@ TEST(IcpRows, MatchPlainTrackAndReduce) {
     }
     double a[Reduction::kSize] = {}, b[Reduction::kSize] = {};
     reference_row(vert.data(), norm.data(), W, ref_vertex.data(), ref_normal.data(), refW, refH, pose, view, a);
-    kfusion::track_row(vert.data(), norm.data(), W, ref_vertex.data(), ref_normal.data(), refW, refH, pose, view, b);
+    kfusion::track_pixels(vert.data(), norm.data(), W, ref_vertex.data(), ref_normal.data(), refW, refH, pose, view, b);
     for (int i = Reduction::kInliers; i < Reduction::kSize; ++i) EXPECT_EQ(a[i], b[i]) << "W " << W << " count " << i;
     // The same products, added in another order: equal to rounding in double.
     for (int i = 0; i < Reduction::kInliers; ++i) {
@@ -130,7 +130,7 @@ TEST(IcpRows, MatchPlainTrackAndReduce) {
       for (int i = Reduction::kInliers; i < Reduction::kSize; ++i) EXPECT_GT(a[i], 0) << "count " << i;
     }
   }
-  EXPECT_EQ(checked, 542);
+  EXPECT_EQ(checked, 1242);
 }
 
 }  // namespace

@@ -114,10 +114,13 @@ void CpuBackend::track(int level, const Mat4f& pose, const Mat4f& view, Reductio
 #pragma omp parallel for schedule(dynamic, 1) if (W * H >= kMinParallelPixels)
   for (int c = 0; c < chunks; ++c) {
     double acc[Reduction::kSize] = {};
-    for (int y = c * kTrackChunkRows; y < std::min(H, (c + 1) * kTrackChunkRows); ++y) {
-      const size_t p = static_cast<size_t>(y) * static_cast<size_t>(W);
-      track_row(vert + p, norm + p, W, ref_vertex_.data(), ref_normal_.data(), refW, refH, pose, view, acc);
-    }
+    // The chunk's rows as one run of pixels (the maps are row-major and a pixel's terms do not
+    // depend on its row): at the coarse levels, rows of 160 and 80 pixels, each pass over the
+    // terms and its horizontal additions are paid per 320 pixels instead of per row.
+    const int y0 = c * kTrackChunkRows, y1 = std::min(H, y0 + kTrackChunkRows);
+    const size_t p = static_cast<size_t>(y0) * static_cast<size_t>(W);
+    track_pixels(vert + p, norm + p, (y1 - y0) * W, ref_vertex_.data(), ref_normal_.data(), refW, refH, pose, view,
+                 acc);
     for (int i = 0; i < Reduction::kSize; ++i) partial[c * Reduction::kSize + i] = acc[i];
   }
   for (int i = 0; i < Reduction::kSize; ++i) out.sums[i] = 0;

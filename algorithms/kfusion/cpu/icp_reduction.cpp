@@ -9,9 +9,9 @@ namespace slamperf::kfusion {
 
 namespace {
 
-// Pixels per pass: a whole row at 320x240 and its coarser levels. The chunk's values (27 KiB)
-// stay in L1, and each of the 28 sums' calls and horizontal additions is paid once per row
-// (64 pixels per pass: level-0 iterations 1.15x, level 2 1.35x the time).
+// Pixels per pass: a row at 320x240, two or four rows of its coarser levels. The chunk's values
+// (27 KiB) stay in L1, and each pass's call and horizontal additions are paid once per 320
+// pixels (64 pixels per pass: level-0 iterations 1.15x, level 2 1.35x the time).
 constexpr int kChunk = 320;
 
 // A chunk's per-pixel values: the moved point and normal, the reference pixel read, then the
@@ -165,16 +165,15 @@ void add_products_rows2345(const Terms& t, int n, double* s) {
 
 // In chunks: the association pass, then the 28 sums of products over the chunk. A rejected
 // pixel's terms are 0, so it adds exactly 0; an inlier's products are the same as summed pixel
-// by pixel, only the order of the additions differs (deterministic: it depends on the image
-// size only).
-void track_row(const Float3* vert, const Float3* norm, int W, const Float3* ref_vertex, const Float3* ref_normal,
-               int refW, int refH, const Mat4f& pose, const Mat4f& view, double* s) {
+// by pixel, only the order of the additions differs (deterministic: it depends on n only).
+void track_pixels(const Float3* vert, const Float3* norm, int n, const Float3* ref_vertex, const Float3* ref_normal,
+                  int refW, int refH, const Mat4f& pose, const Mat4f& view, double* s) {
   Terms t;
-  for (int x0 = 0; x0 < W; x0 += kChunk) {
-    const int n = std::min(kChunk, W - x0);
-    const Counts c = associate(vert + x0, norm + x0, n, ref_vertex, ref_normal, refW, refH, pose, view, t);
-    add_products_rows01(t, n, s);                        // sums 0..17
-    add_products_rows2345(t, n, s + Reduction::kJtJ + 11);  // sums 18..27: J^T J rows 2..5
+  for (int x0 = 0; x0 < n; x0 += kChunk) {
+    const int m = std::min(kChunk, n - x0);
+    const Counts c = associate(vert + x0, norm + x0, m, ref_vertex, ref_normal, refW, refH, pose, view, t);
+    add_products_rows01(t, m, s);                        // sums 0..17
+    add_products_rows2345(t, m, s + Reduction::kJtJ + 11);  // sums 18..27: J^T J rows 2..5
     s[Reduction::kInliers] += c.inliers;
     s[Reduction::kTooFar] += c.too_far;
     s[Reduction::kNormalMismatch] += c.normal_mismatch;

@@ -1,6 +1,6 @@
-// kfusion-cpp's ICP step over one row of a pyramid level: projective association with the
-// raycast reference, SLAMBench's distance and normal checks, and the point-to-plane sums
-// (Reduction) of the inliers.
+// kfusion-cpp's ICP step over a run of pixels of a pyramid level (a row, or consecutive rows):
+// projective association with the raycast reference, SLAMBench's distance and normal checks,
+// and the point-to-plane sums (Reduction) of the inliers.
 #pragma once
 
 #include "kfusion_types.h"
@@ -8,10 +8,10 @@
 
 namespace slamperf::kfusion {
 
-// Adds the row's contribution to the 32 sums `s` (Reduction's layout): `vert` and `norm` are the
-// row's W pixels, `pose` moves them into the volume, `view` (K * reference pose^-1) projects
-// them into the refW x refH reference maps.
-void track_row(const Float3* vert, const Float3* norm, int W, const Float3* ref_vertex, const Float3* ref_normal,
-               int refW, int refH, const Mat4f& pose, const Mat4f& view, double* s);
+// Adds the run's contribution to the 32 sums `s` (Reduction's layout): `vert` and `norm` are its
+// n pixels (a pixel's terms do not depend on where it lies in the map), `pose` moves them into
+// the volume, `view` (K * reference pose^-1) projects them into the refW x refH reference maps.
+void track_pixels(const Float3* vert, const Float3* norm, int n, const Float3* ref_vertex, const Float3* ref_normal,
+                  int refW, int refH, const Mat4f& pose, const Mat4f& view, double* s);
 
 }  // namespace slamperf::kfusion
