@@ -1,7 +1,8 @@
 // kfusion-cpp's raycast for 16 pixels in AVX-512 lanes: the rays' set-up, march_ray() of
 // tsdf_sampling.h and the vertex/normal written out, operation for operation the one-ray code
-// of CpuBackend::raycast, with masks where it branches. (Set-up and write-out in scalar code
-// were a quarter of the raycast: three divisions and two square roots per pixel.) Built without
+// of CpuBackend::raycast, with masks where it branches; four packets of a row march together, a
+// step of each in turn. (Set-up and write-out in scalar code were a quarter of the raycast:
+// three divisions and two square roots per pixel.) Built without
 // fused multiply-adds (like the scalar code), with the target attribute on the functions only,
 // so nothing else here can pick up AVX-512 instructions; called only where the CPU has them.
 #include "raycast_packets.h"
@@ -144,43 +145,84 @@ KFUSION_AVX512 __m512i bytes16(const uint8_t* base, __mmask16 m, __m512i idx) {
   return _mm512_and_si512(w, _mm512_set1_epi32(0xff));
 }
 
-KFUSION_AVX512 void march16(const VolumeView& v, const RayPacket& r, float step, float largestep, PacketHits& out) {
-  const __m512 ox = _mm512_set1_ps(r.origin.x), oy = _mm512_set1_ps(r.origin.y), oz = _mm512_set1_ps(r.origin.z);
-  const __m512 dx = _mm512_load_ps(r.dx), dy = _mm512_load_ps(r.dy), dz = _mm512_load_ps(r.dz);
-  const __m512 tfar = _mm512_load_ps(r.tfar);
-  const __m512 zero = _mm512_setzero_ps(), large = _mm512_set1_ps(largestep), fine = _mm512_set1_ps(step);
-  const __m512i lo = _mm512_setzero_si512();
-  const __m512i rx = _mm512_set1_epi32(v.res[0] - 1), ry = _mm512_set1_epi32(v.res[1] - 1),
-                rz = _mm512_set1_epi32(v.res[2] - 1);
-  const __m512 sx = _mm512_set1_ps(v.scale[0]), sy = _mm512_set1_ps(v.scale[1]), sz = _mm512_set1_ps(v.scale[2]);
-  const float margin = 0.01f * std::min({v.voxel[0], v.voxel[1], v.voxel[2]});
-  // For the exits from empty space, per axis: 1 / d, whether the ray moves along the axis at all,
-  // and whether up it.
-  const __m512 d3[3] = {dx, dy, dz};
-  const float o3[3] = {r.origin.x, r.origin.y, r.origin.z};
-  __m512 inv_d[3], vs[3], oa[3];
-  __mmask16 moves[3], up[3];
-  for (int a = 0; a < 3; ++a) {
-    inv_d[a] = _mm512_load_ps(r.inv_d[a]);
-    vs[a] = _mm512_set1_ps(v.voxel[a]);
-    oa[a] = _mm512_set1_ps(o3[a]);
-    up[a] = _mm512_cmp_ps_mask(d3[a], zero, _CMP_GT_OQ);
-    moves[a] = up[a] | _mm512_cmp_ps_mask(d3[a], zero, _CMP_LT_OQ);
+// What every packet of a row shares in the march: the rays' origin, the two step lengths and
+// the volume's bounds and scales, as vectors.
+struct MarchShared {
+  __m512 ox, oy, oz, large, fine, sx, sy, sz, vs[3], oa[3];
+  __m512i rx, ry, rz;
+  float margin;
+  const uint8_t* reach;  // without it every block counts as occupied
+  KFUSION_AVX512 MarchShared(const VolumeView& v, Float3 origin, float step, float largestep) {
+    ox = _mm512_set1_ps(origin.x);
+    oy = _mm512_set1_ps(origin.y);
+    oz = _mm512_set1_ps(origin.z);
+    large = _mm512_set1_ps(largestep);
+    fine = _mm512_set1_ps(step);
+    sx = _mm512_set1_ps(v.scale[0]);
+    sy = _mm512_set1_ps(v.scale[1]);
+    sz = _mm512_set1_ps(v.scale[2]);
+    const float o3[3] = {origin.x, origin.y, origin.z};
+    for (int a = 0; a < 3; ++a) {
+      vs[a] = _mm512_set1_ps(v.voxel[a]);
+      oa[a] = _mm512_set1_ps(o3[a]);
+    }
+    rx = _mm512_set1_epi32(v.res[0] - 1);
+    ry = _mm512_set1_epi32(v.res[1] - 1);
+    rz = _mm512_set1_epi32(v.res[2] - 1);
+    margin = 0.01f * std::min({v.voxel[0], v.voxel[1], v.voxel[2]});
+    reach = v.reach;
   }
-  const uint8_t* reach = v.reach;  // without it every block counts as occupied
+};
 
-  __m512 t = _mm512_load_ps(r.tnear);
-  __m512 result = _mm512_set1_ps(-1.0f);
-  __mmask16 active = _mm512_cmp_ps_mask(t, tfar, _CMP_LT_OQ);
-  __m512 px, py, pz;
-  position(ox, oy, oz, dx, dy, dz, t, px, py, pz);
-  __m512 f_t = interp16(v, active, px, py, pz);
-  active &= _mm512_cmp_ps_mask(f_t, zero, _CMP_GT_OQ);  // !(f_t > 0): -1
-  __m512 stepsize = large, t_prev = t;
-  __mmask16 exact = 0xffff;  // f_t was read at t_prev
-  t = _mm512_mask_add_ps(t, active, t, stepsize);
-  active &= _mm512_cmp_ps_mask(t, tfar, _CMP_LT_OQ);
-  while (active) {
+// One packet's march (march_ray() in lanes) as a state that advance() moves one step: the
+// march is a chain of dependent reads (each step's position comes from the last step's
+// samples), so one packet at a time leaves the core waiting on each gather; march_packets()
+// advances several packets in turn, whose chains are independent.
+struct PacketMarch {
+  __m512 dx, dy, dz, tfar;
+  // For the exits from empty space, per axis: 1 / d, whether the ray moves along the axis at
+  // all, and whether up it.
+  __m512 inv_d[3];
+  __mmask16 moves[3], up[3];
+  __m512 t, result, f_t, stepsize, t_prev;
+  __mmask16 active;
+  __mmask16 exact;  // f_t was read at t_prev
+
+  KFUSION_AVX512 void start(const VolumeView& v, const MarchShared& s, const RayPacket& r) {
+    const __m512 zero = _mm512_setzero_ps();
+    dx = _mm512_load_ps(r.dx);
+    dy = _mm512_load_ps(r.dy);
+    dz = _mm512_load_ps(r.dz);
+    tfar = _mm512_load_ps(r.tfar);
+    const __m512 d3[3] = {dx, dy, dz};
+    for (int a = 0; a < 3; ++a) {
+      inv_d[a] = _mm512_load_ps(r.inv_d[a]);
+      up[a] = _mm512_cmp_ps_mask(d3[a], zero, _CMP_GT_OQ);
+      moves[a] = up[a] | _mm512_cmp_ps_mask(d3[a], zero, _CMP_LT_OQ);
+    }
+    t = _mm512_load_ps(r.tnear);
+    result = _mm512_set1_ps(-1.0f);
+    active = _mm512_cmp_ps_mask(t, tfar, _CMP_LT_OQ);
+    __m512 px, py, pz;
+    position(s.ox, s.oy, s.oz, dx, dy, dz, t, px, py, pz);
+    f_t = interp16(v, active, px, py, pz);
+    active &= _mm512_cmp_ps_mask(f_t, zero, _CMP_GT_OQ);  // !(f_t > 0): -1
+    stepsize = s.large;
+    t_prev = t;
+    exact = 0xffff;
+    t = _mm512_mask_add_ps(t, active, t, stepsize);
+    active &= _mm512_cmp_ps_mask(t, tfar, _CMP_LT_OQ);
+  }
+
+  // One step of the lanes still marching (active, which must not be 0).
+  KFUSION_AVX512 void advance(const VolumeView& v, const MarchShared& s) {
+    const __m512 ox = s.ox, oy = s.oy, oz = s.oz, large = s.large, fine = s.fine, sx = s.sx, sy = s.sy, sz = s.sz;
+    const __m512 zero = _mm512_setzero_ps();
+    const __m512i lo = _mm512_setzero_si512(), rx = s.rx, ry = s.ry, rz = s.rz;
+    const __m512 *vs = s.vs, *oa = s.oa;
+    const float margin = s.margin;
+    const uint8_t* reach = s.reach;
+    __m512 px, py, pz;
     position(ox, oy, oz, dx, dy, dz, t, px, py, pz);
     const __mmask16 coarse = active & _mm512_cmp_ps_mask(stepsize, large, _CMP_EQ_OQ);
     __mmask16 empty = 0;
@@ -268,13 +310,35 @@ KFUSION_AVX512 void march16(const VolumeView& v, const RayPacket& r, float step,
     t = _mm512_mask_add_ps(t, active, t, stepsize);
     active &= _mm512_cmp_ps_mask(t, tfar, _CMP_LT_OQ);
   }
-  _mm512_storeu_ps(out.t, result);
-  // The normals' gradients at the hits (origin + dir * t, as the scalar code computes the hit).
-  const __mmask16 found = _mm512_cmp_ps_mask(result, zero, _CMP_GT_OQ);
-  if (found) {
-    position(ox, oy, oz, dx, dy, dz, result, px, py, pz);
-    gradient16(v, found, px, py, pz, out.gx, out.gy, out.gz);
+
+  // The distances (-1: no hit) into out.t, and the normals' gradients at the hits (origin +
+  // dir * t, as the scalar code computes the hit).
+  KFUSION_AVX512 void finish(const VolumeView& v, const MarchShared& s, PacketHits& out) const {
+    _mm512_storeu_ps(out.t, result);
+    const __mmask16 found = _mm512_cmp_ps_mask(result, _mm512_setzero_ps(), _CMP_GT_OQ);
+    if (found) {
+      __m512 px, py, pz;
+      position(s.ox, s.oy, s.oz, dx, dy, dz, result, px, py, pz);
+      gradient16(v, found, px, py, pz, out.gx, out.gy, out.gz);
+    }
   }
+};
+
+// The marches of N packets, a step of each in turn while any lane of any is marching (a
+// finished packet's turn is skipped): each packet takes exactly its own steps, so the results
+// are those of marching the packets one after another.
+template <int N>
+KFUSION_AVX512 void march_packets(const VolumeView& v, const MarchShared& s, const RayPacket* rays, PacketHits* out) {
+  PacketMarch m[N];
+  for (int i = 0; i < N; ++i) m[i].start(v, s, rays[i]);
+  for (;;) {
+    __mmask16 any = 0;
+    for (int i = 0; i < N; ++i) any |= m[i].active;
+    if (!any) break;
+    for (int i = 0; i < N; ++i)
+      if (m[i].active) m[i].advance(v, s);
+  }
+  for (int i = 0; i < N; ++i) m[i].finish(v, s, out[i]);
 }
 
 // std::fmin / std::fmax (glibc's, as the one-ray set-up calls them): vminps / vmaxps give their
@@ -324,37 +388,49 @@ KFUSION_AVX512 void rays16(const VolumeView& v, const RaycastCamera& c, int x0, 
   _mm512_store_ps(r.tfar, _mm512_mask_mov_ps(tmax, past_end, _mm512_setzero_ps()));
 }
 
+// The one-ray loop's finish() for pixels (x0 + lane, y) of a marched packet: the hit origin +
+// dir * t and the gradient normalised (g * (1 / length(g)), invalid where that length is not
+// > 0); no hit: (0, 0, 0), invalid. Lanes at x >= width write nothing.
+KFUSION_AVX512 void write_packet(const RayPacket& rays, const PacketHits& hits, int x0, int width, Float3* vertex,
+                                 Float3* normal) {
+  alignas(64) float out[6][16];
+  const __m512 t = _mm512_load_ps(hits.t), zero = _mm512_setzero_ps();
+  const __mmask16 found = _mm512_cmp_ps_mask(t, zero, _CMP_GT_OQ);
+  const __m512 gx = _mm512_maskz_mov_ps(found, _mm512_load_ps(hits.gx));
+  const __m512 gy = _mm512_maskz_mov_ps(found, _mm512_load_ps(hits.gy));
+  const __m512 gz = _mm512_maskz_mov_ps(found, _mm512_load_ps(hits.gz));
+  const __m512 len = _mm512_sqrt_ps(_mm512_add_ps(_mm512_add_ps(_mm512_mul_ps(gx, gx), _mm512_mul_ps(gy, gy)), _mm512_mul_ps(gz, gz)));
+  const __mmask16 valid = found & _mm512_cmp_ps_mask(len, zero, _CMP_GT_OQ);
+  const __m512 inv_len = _mm512_div_ps(_mm512_set1_ps(1.0f), len);
+  __m512 px, py, pz;
+  position(_mm512_set1_ps(rays.origin.x), _mm512_set1_ps(rays.origin.y), _mm512_set1_ps(rays.origin.z),
+           _mm512_load_ps(rays.dx), _mm512_load_ps(rays.dy), _mm512_load_ps(rays.dz), t, px, py, pz);
+  _mm512_store_ps(out[0], _mm512_maskz_mov_ps(found, px));
+  _mm512_store_ps(out[1], _mm512_maskz_mov_ps(found, py));
+  _mm512_store_ps(out[2], _mm512_maskz_mov_ps(found, pz));
+  _mm512_store_ps(out[3], _mm512_mask_mov_ps(_mm512_set1_ps(kInvalidNormal), valid, _mm512_mul_ps(gx, inv_len)));
+  _mm512_store_ps(out[4], _mm512_maskz_mov_ps(valid, _mm512_mul_ps(gy, inv_len)));
+  _mm512_store_ps(out[5], _mm512_maskz_mov_ps(valid, _mm512_mul_ps(gz, inv_len)));
+  for (int i = 0; i < 16 && x0 + i < width; ++i) {
+    vertex[x0 + i] = {out[0][i], out[1][i], out[2][i]};
+    normal[x0 + i] = {out[3][i], out[4][i], out[5][i]};
+  }
+}
+
+// Packets marched together (march_packets()): 64 pixels of a row. Against one packet at a time,
+// in the one-thread A/B harness: 2 packets 0.89-0.94 of the time, 3 to 5 packets 0.86-0.93.
+constexpr int kPacketsPerGroup = 4;
+
 __attribute__((target("avx512f"))) void raycast_row_avx512(const VolumeView& v, const RaycastCamera& c, int y,
                                                            Float3* vertex, Float3* normal) {
-  RayPacket rays;
-  PacketHits hits{};  // gradients are written only where some lane hit: zeros, not garbage, elsewhere
-  alignas(64) float out[6][16];
-  for (int x0 = 0; x0 < c.width; x0 += 16) {
-    rays16(v, c, x0, y, rays);
-    march16(v, rays, c.step, c.largestep, hits);
-    // The one-ray loop's finish(): the hit origin + dir * t and the gradient normalised
-    // (g * (1 / length(g)), invalid where that length is not > 0); no hit: (0, 0, 0), invalid.
-    const __m512 t = _mm512_load_ps(hits.t), zero = _mm512_setzero_ps();
-    const __mmask16 found = _mm512_cmp_ps_mask(t, zero, _CMP_GT_OQ);
-    const __m512 gx = _mm512_maskz_mov_ps(found, _mm512_load_ps(hits.gx));
-    const __m512 gy = _mm512_maskz_mov_ps(found, _mm512_load_ps(hits.gy));
-    const __m512 gz = _mm512_maskz_mov_ps(found, _mm512_load_ps(hits.gz));
-    const __m512 len = _mm512_sqrt_ps(_mm512_add_ps(_mm512_add_ps(_mm512_mul_ps(gx, gx), _mm512_mul_ps(gy, gy)), _mm512_mul_ps(gz, gz)));
-    const __mmask16 valid = found & _mm512_cmp_ps_mask(len, zero, _CMP_GT_OQ);
-    const __m512 inv_len = _mm512_div_ps(_mm512_set1_ps(1.0f), len);
-    __m512 px, py, pz;
-    position(_mm512_set1_ps(rays.origin.x), _mm512_set1_ps(rays.origin.y), _mm512_set1_ps(rays.origin.z),
-             _mm512_load_ps(rays.dx), _mm512_load_ps(rays.dy), _mm512_load_ps(rays.dz), t, px, py, pz);
-    _mm512_store_ps(out[0], _mm512_maskz_mov_ps(found, px));
-    _mm512_store_ps(out[1], _mm512_maskz_mov_ps(found, py));
-    _mm512_store_ps(out[2], _mm512_maskz_mov_ps(found, pz));
-    _mm512_store_ps(out[3], _mm512_mask_mov_ps(_mm512_set1_ps(kInvalidNormal), valid, _mm512_mul_ps(gx, inv_len)));
-    _mm512_store_ps(out[4], _mm512_maskz_mov_ps(valid, _mm512_mul_ps(gy, inv_len)));
-    _mm512_store_ps(out[5], _mm512_maskz_mov_ps(valid, _mm512_mul_ps(gz, inv_len)));
-    for (int i = 0; i < 16 && x0 + i < c.width; ++i) {
-      vertex[x0 + i] = {out[0][i], out[1][i], out[2][i]};
-      normal[x0 + i] = {out[3][i], out[4][i], out[5][i]};
-    }
+  RayPacket rays[kPacketsPerGroup];
+  PacketHits hits[kPacketsPerGroup]{};  // gradients are written only where some lane hit: zeros elsewhere
+  const MarchShared shared(v, Float3{c.pose.m[3], c.pose.m[7], c.pose.m[11]}, c.step, c.largestep);
+  for (int x0 = 0; x0 < c.width; x0 += 16 * kPacketsPerGroup) {
+    for (int i = 0; i < kPacketsPerGroup; ++i) rays16(v, c, x0 + 16 * i, y, rays[i]);  // past the row's end: no rays
+    march_packets<kPacketsPerGroup>(v, shared, rays, hits);
+    for (int i = 0; i < kPacketsPerGroup && x0 + 16 * i < c.width; ++i)
+      write_packet(rays[i], hits[i], x0 + 16 * i, c.width, vertex, normal);
   }
 }
 
