@@ -2,9 +2,9 @@
 // tsdf_sampling.h and the vertex/normal written out, operation for operation the one-ray code
 // of CpuBackend::raycast, with masks where it branches; four packets of a row march together, a
 // step of each in turn. (Set-up and write-out in scalar code were a quarter of the raycast:
-// three divisions and two square roots per pixel.) Built without
-// fused multiply-adds (like the scalar code), with the target attribute on the functions only,
-// so nothing else here can pick up AVX-512 instructions; called only where the CPU has them.
+// three divisions and two square roots per pixel.) Built without fused multiply-adds (like the
+// scalar code), with the target attribute on the functions only, so nothing else here can pick
+// up AVX-512 instructions; called only where the CPU has them.
 #include "raycast_packets.h"
 
 #if defined(__x86_64__)
