@@ -334,7 +334,20 @@ __kernel void track_reduce(__global float* partial, const uint2 size, __global c
   for (int i = 0; i < REDUCTION_SIZE; ++i) s[i] = 0;
   float16 terms[7][TRACK_CHUNK];  // J and e of the chunk's steps
   int t = 0;
-  for (int p0 = gid * 16; p0 < n; p0 += items * 16) {
+  // Which steps of 16 pixels the work-item takes: on GPUs every items-th (neighbouring
+  // work-items read neighbouring pixels at once); with TRACK_CONTIGUOUS (the host's choice on
+  // CPU devices, which run a work-item's steps one after another on one core) a run of
+  // consecutive steps, so the maps are read in order (the strided form jumped items * 192
+  // bytes per step, past what the hardware prefetchers follow).
+  const int steps = (n + 15) / 16;
+#ifdef TRACK_CONTIGUOUS
+  const int per_item = (steps + items - 1) / items;
+  const int first_step = gid * per_item, end_step = min(steps, first_step + per_item), step_stride = 1;
+#else
+  const int first_step = gid, end_step = steps, step_stride = items;
+#endif
+  for (int st = first_step; st < end_step; st += step_stride) {
+    const int p0 = st * 16;
     const int16 p = p0 + lane;
     const int16 valid = p < n;
     const int16 pc = select((int16)(n - 1), p, valid);  // lanes past the end read the last pixel

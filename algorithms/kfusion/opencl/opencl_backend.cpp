@@ -44,12 +44,12 @@ OpenclBackend::OpenclBackend(const BackendSetup& setup, const cl::DeviceChoice& 
     : setup_(setup), device_(cl::select_device(choice)), gpu_memory_(std::move(gpu_memory)) {
   // The kernels' build options: the block reach's cap, shared with the host's computation;
   // and where CPU devices (PoCL) and GPUs differ in a kernel's shape, track_reduce's
-  // TRACK_CHUNK (kfusion_kernels.cl; integration's kernel is picked below).
+  // TRACK_CHUNK and TRACK_CONTIGUOUS (kfusion_kernels.cl; integration's kernel is picked below).
   cl_device_type type = 0;
   cl::check(clGetDeviceInfo(device_.device, CL_DEVICE_TYPE, sizeof(type), &type, nullptr), "CL_DEVICE_TYPE");
   cpu_device_ = (type & CL_DEVICE_TYPE_CPU) != 0;
   std::string options = "-DMAX_BLOCK_REACH=" + std::to_string(kMaxBlockReach);
-  if (cpu_device_) options += " -DTRACK_CHUNK=16";
+  if (cpu_device_) options += " -DTRACK_CHUNK=16 -DTRACK_CONTIGUOUS";
   if (code == KernelCode::kPortable) options += " -DKFUSION_PORTABLE_KERNELS";
   rt_ = std::make_unique<cl::Runtime>(device_, kKfusionKernelsSource, options);
   startup_.build_seconds = rt_->build_seconds();
