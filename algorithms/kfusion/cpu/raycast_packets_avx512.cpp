@@ -257,11 +257,16 @@ struct PacketMarch {
             t_exit = _mm512_mask_min_ps(t_exit, moves[a], c, t_exit);  // std::min(t, c)
           }
           const __m512 limit = _mm512_min_ps(_mm512_sub_ps(t_exit, _mm512_set1_ps(margin)), tfar);
-          for (__mmask16 m = in_empty;;) {
-            const __m512 tn = _mm512_add_ps(t, stepsize);
-            m &= _mm512_cmp_ps_mask(tn, limit, _CMP_LT_OQ);
-            if (!m) break;
-            t = _mm512_mask_mov_ps(t, m, tn);
+          // The same steps, eight to a test of the mask: a lane whose next step would pass
+          // the limit stays where it is (t only grows, so it would pass at every later one).
+          for (__mmask16 m = in_empty; m;) {
+            __m512 tn = t;
+#pragma GCC unroll 8
+            for (int k = 0; k < 8; ++k) {
+              tn = _mm512_add_ps(tn, stepsize);
+              m &= _mm512_cmp_ps_mask(tn, limit, _CMP_LT_OQ);
+              t = _mm512_mask_mov_ps(t, m, tn);
+            }
           }
         }
       }
