@@ -764,12 +764,16 @@ __kernel void raycast(__global float* ref_vertex, __global float* ref_normal, co
       const int16 in_empty = large & (r != 0);
       if (any16(in_empty)) {
         const float16 limit = fmin(cube_exit16(voxel, o, d, inv_d, bx, by, bz, r), tmax);
-        int16 m = in_empty;
-        for (;;) {
-          const float16 tn = t + stepsize;
-          m &= tn < limit;
-          if (!any16(m)) break;
-          t = select(t, tn, m);
+        // The same steps, eight to a test of the mask: a lane whose next step would pass the
+        // limit stays where it is (t only grows, so it would pass at every later one).
+        for (int16 m = in_empty; any16(m);) {
+          float16 tn = t;
+#pragma unroll
+          for (int s = 0; s < 8; ++s) {
+            tn = tn + stepsize;
+            m &= tn < limit;
+            t = select(t, tn, m);
+          }
         }
       }
       // The others are in occupied blocks: the voxel's value.
