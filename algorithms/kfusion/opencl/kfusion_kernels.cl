@@ -88,6 +88,16 @@ __kernel void init_volume(__global short2* volume, const uint count, __global uc
   if (i < blocks) occupied[i] = 0;
 }
 
+// The tsdf plane (TSDF_PLANE, set by the host on CPU devices): the voxels' tsdf alone, one short
+// each (x fastest, then one more entry), which the integration kernels keep equal to the voxels'
+// and the raycast reads: a trilinear pair along x is one 32-bit read per lane instead of two
+// 16-bit ones, each converted to float on its own (cpu/tsdf_plane.h is kfusion-cpp's). Without
+// it (GPUs) the kernels take a placeholder buffer and do not touch it.
+__kernel void fill_plane(__global short* plane, __global const short2* volume, const uint count) {
+  const uint i = get_global_id(0);
+  if (i < count) plane[i] = volume[i].x;
+}
+
 // Depth to metres (every ratio-th raw pixel) with the sensor's scale, into an image with a
 // border of BILATERAL_RADIUS pixels that repeats the edge pixels (clamped reads): `size` is the
 // image's, the work-items cover the padded image.
@@ -456,7 +466,7 @@ inline void mark_block(__global uchar* occupied, const uint4 blocks, const uint4
 __kernel void integrate(__global short2* volume, const uint4 res, const float4 dim,
                         __global const float* depth, const uint2 size, const Mat4 inv_pose,
                         const float4 k, const float mu, const float zfar,
-                        __global uchar* occupied, const uint4 blocks, const uint4 supers) {
+                        __global uchar* occupied, const uint4 blocks, const uint4 supers, __global short* plane) {
   const uint x = get_global_id(0), y = get_global_id(1);
   if (x >= res.x || y >= res.y) return;
   const float vx = dim.x / res.x, vy = dim.y / res.y, vz = dim.z / res.z;
@@ -486,6 +496,9 @@ __kernel void integrate(__global short2* volume, const uint4 res, const float4 d
     const float tsdf = clamp((w * ((float)v.x * (1.0f / TSDF_SCALE)) + sdf) / (w + 1), -1.0f, 1.0f);
     const short t = (short)(tsdf * TSDF_SCALE);
     volume[idx] = (short2)(t, (short)min((int)v.y + 1, MAX_WEIGHT));
+#ifdef TSDF_PLANE
+    plane[idx] = t;
+#endif
     const int bz = z >> BLOCK_SHIFT;
     if (t != (short)TSDF_SCALE && bz != marked_bz) {
       mark_block(occupied, blocks, supers, x >> BLOCK_SHIFT, y, (uint)z);
@@ -531,7 +544,7 @@ __kernel void integrate_rows(__global short2* volume, const uint4 res, const flo
                              __global const float* depth, const uint2 size, const Mat4 inv_pose,
                              const float4 k, const float mu, const float zfar,
                              __global uchar* occupied, const uint4 blocks, const uint4 supers,
-                             __global const int2* slice_lines) {
+                             __global const int2* slice_lines, __global short* plane) {
   const uint y = get_global_id(0), z = get_global_id(1);
   if (y >= res.y || z >= res.z) return;
   // Only the lines of this slice that can cross the frustum's pyramid (host-computed).
@@ -585,6 +598,10 @@ __kernel void integrate_rows(__global short2* volume, const uint4 res, const flo
       const float16 mean = (w * (convert_float16(old_tsdf) * (1.0f / TSDF_SCALE)) + sdf) / (w + 1);
       const float16 tsdf = select(select(mean, (float16)1.0f, 1.0f < mean), (float16)-1.0f, mean < -1.0f);
       out = select(v, (as_uint16(convert_int16(tsdf * TSDF_SCALE)) & 0xffffu) | next_weight, update);
+#ifdef TSDF_PLANE
+      // The window's tsdf (lanes not updated: as read), where free space seen again left them.
+      vstore16(convert_short16(as_int16(out << 16) >> 16), 0, plane + res.x * (y + res.y * z) + x0);
+#endif
     }
     vstore16(out, 0, words + x0);
     // Blocks given a non-empty value (a block with an older one is marked already): the 16
@@ -609,8 +626,16 @@ __kernel void integrate_rows(__global short2* volume, const uint4 res, const flo
 // lane by lane (through a private array, as load3_lanes does, each read paid a failed
 // store-to-load forward: the raycast took 12.1 ms instead of 7.2).
 #define LANES16(E) (E(0), E(1), E(2), E(3), E(4), E(5), E(6), E(7), E(8), E(9), E(a), E(b), E(c), E(d), E(e), E(f))
-INLINE float16 tsdf_lanes(__global const short2* v, const int16 q) {
-#define TSDF_LANE(i) (float)v[q.s##i].x
+// What the raycast reads the tsdf from: the plane where the host keeps one, else the voxels.
+#ifdef TSDF_PLANE
+typedef __global const short* TsdfSource;
+#define TSDF_OF(cell) (cell)
+#else
+typedef __global const short2* TsdfSource;
+#define TSDF_OF(cell) (cell).x
+#endif
+INLINE float16 tsdf_lanes(TsdfSource v, const int16 q) {
+#define TSDF_LANE(i) (float)TSDF_OF(v[q.s##i])
   return (float16)LANES16(TSDF_LANE);
 #undef TSDF_LANE
 }
@@ -637,10 +662,40 @@ INLINE Axis16 make_axis16(const float16 pos, const float scale, const int res) {
 INLINE int16 linear16(const int16 x, const int16 y, const int16 z, const uint nx, const uint ny) {
   return x + (int)nx * (y + (int)ny * z);
 }
-INLINE float16 vox16(__global const short2* v, const uint4 res, const int16 x, const int16 y, const int16 z) {
+INLINE float16 vox16(TsdfSource v, const uint4 res, const int16 x, const int16 y, const int16 z) {
   return tsdf_lanes(v, linear16(x, y, z, res.x, res.y)) * (1.0f / TSDF_SCALE);
 }
-INLINE float16 trilinear16(__global const short2* v, const uint4 res, const Axis16 x, const Axis16 y, const Axis16 z) {
+#ifdef TSDF_PLANE
+// vox16() at (x.i0, y, z) and (x.i1, y, z): the plane's pair (p, p + 1), p = min(x.i0, res.x - 2),
+// as one 32-bit read per lane (i0 and i1 are consecutive, or equal where clamped at a face).
+INLINE void vox_pair16(TsdfSource v, const uint4 res, const Axis16 x, const int16 y, const int16 z, float16* c0,
+                       float16* c1) {
+  const int16 pair = min(x.i0, (int)res.x - 2);
+  const int16 q = linear16(pair, y, z, res.x, res.y);
+#define PAIR_LANE(i) as_uint(vload2(0, v + q.s##i))
+  const uint16 w = (uint16)LANES16(PAIR_LANE);
+#undef PAIR_LANE
+  const float16 first = convert_float16(as_int16(w << 16) >> 16) * (1.0f / TSDF_SCALE);
+  const float16 second = convert_float16(as_int16(w) >> 16) * (1.0f / TSDF_SCALE);
+  *c0 = select(first, second, x.i0 != pair);
+  *c1 = select(first, second, x.i1 != pair);
+}
+INLINE float16 trilinear16(TsdfSource v, const uint4 res, const Axis16 x, const Axis16 y, const Axis16 z) {
+  float16 a, b;
+  vox_pair16(v, res, x, y.i0, z.i0, &a, &b);
+  const float16 c00 = a * (1 - x.f) + b * x.f;
+  vox_pair16(v, res, x, y.i1, z.i0, &a, &b);
+  const float16 c10 = a * (1 - x.f) + b * x.f;
+  vox_pair16(v, res, x, y.i0, z.i1, &a, &b);
+  const float16 c01 = a * (1 - x.f) + b * x.f;
+  vox_pair16(v, res, x, y.i1, z.i1, &a, &b);
+  const float16 c11 = a * (1 - x.f) + b * x.f;
+  const float16 c0 = c00 * (1 - y.f) + c10 * y.f;
+  const float16 c1 = c01 * (1 - y.f) + c11 * y.f;
+  return c0 * (1 - z.f) + c1 * z.f;
+}
+#else
+INLINE float16 trilinear16(TsdfSource v, const uint4 res, const Axis16 x, const Axis16 y, const Axis16 z) {
   const float16 c00 = vox16(v, res, x.i0, y.i0, z.i0) * (1 - x.f) + vox16(v, res, x.i1, y.i0, z.i0) * x.f;
   const float16 c10 = vox16(v, res, x.i0, y.i1, z.i0) * (1 - x.f) + vox16(v, res, x.i1, y.i1, z.i0) * x.f;
   const float16 c01 = vox16(v, res, x.i0, y.i0, z.i1) * (1 - x.f) + vox16(v, res, x.i1, y.i0, z.i1) * x.f;
@@ -649,7 +704,8 @@ INLINE float16 trilinear16(__global const short2* v, const uint4 res, const Axis
   const float16 c1 = c01 * (1 - y.f) + c11 * y.f;
   return c0 * (1 - z.f) + c1 * z.f;
 }
-INLINE float16 interp16(__global const short2* v, const uint4 res, const float4 scale, const float16 px,
+#endif
+INLINE float16 interp16(TsdfSource v, const uint4 res, const float4 scale, const float16 px,
                         const float16 py, const float16 pz) {
   return trilinear16(v, res, make_axis16(px, scale.x, res.x), make_axis16(py, scale.y, res.y),
                      make_axis16(pz, scale.z, res.z));
@@ -705,7 +761,12 @@ __kernel void block_reach(__global uchar* out, __global const uchar* in, const u
 __kernel void raycast(__global float* ref_vertex, __global float* ref_normal, const uint2 size,
                       __global const short2* volume, const uint4 res, const float4 dim,
                       const Mat4 pose, const float4 k, const float step, const float largestep,
-                      __global const uchar* reach, const uint4 blocks) {
+                      __global const uchar* reach, const uint4 blocks, __global const short* plane) {
+#ifdef TSDF_PLANE
+  const TsdfSource tsdf = plane;
+#else
+  const TsdfSource tsdf = volume;
+#endif
   const int x0 = get_global_id(0) * 16, y = get_global_id(1);
   const int W = size.x, H = size.y;
   if (x0 >= W || y >= H) return;
@@ -742,7 +803,7 @@ __kernel void raycast(__global float* ref_vertex, __global float* ref_normal, co
   float16 result = -1.0f;
   int16 active = valid & (tmin < tmax);
   float16 t = tmin;
-  float16 f_t = interp16(volume, res, scale, o.x + dx * t, o.y + dy * t, o.z + dz * t);
+  float16 f_t = interp16(tsdf, res, scale, o.x + dx * t, o.y + dy * t, o.z + dz * t);
   active &= f_t > 0;
   float16 stepsize = largestep, t_prev = t;
   int16 prev_exact = -1;
@@ -778,14 +839,14 @@ __kernel void raycast(__global float* ref_vertex, __global float* ref_normal, co
       }
       // The others are in occupied blocks: the voxel's value.
       const int16 read = large & ~in_empty;
-      const float16 value = tsdf_lanes(volume, select((int16)0, linear16(ix, iy, iz, res.x, res.y), read));
+      const float16 value = tsdf_lanes(tsdf, select((int16)0, linear16(ix, iy, iz, res.x, res.y), read));
       empty = in_empty | (read & (value == TSDF_SCALE));
       t_prev = select(t_prev, t, empty);
       prev_exact &= ~empty;
     }
     const int16 need = active & ~empty;
     if (any16(need)) {
-      const float16 f_tt = interp16(volume, res, scale, qx, qy, qz);
+      const float16 f_tt = interp16(tsdf, res, scale, qx, qy, qz);
       const int16 crossed = need & (f_tt < 0);
       const int16 hit = crossed & prev_exact;
       result = select(result, t + stepsize * f_tt / (f_t - f_tt), hit);
@@ -793,7 +854,7 @@ __kernel void raycast(__global float* ref_vertex, __global float* ref_normal, co
       const int16 backup = crossed & ~prev_exact;  // overshot past skipped samples: resume finely
       if (any16(backup)) {
         t = select(t, t_prev, backup);
-        const float16 fb = interp16(volume, res, scale, o.x + dx * t, o.y + dy * t, o.z + dz * t);
+        const float16 fb = interp16(tsdf, res, scale, o.x + dx * t, o.y + dy * t, o.z + dz * t);
         const int16 stop = backup & ~(fb > 0);
         result = select(result, t, stop);
         active &= ~stop;
@@ -819,12 +880,12 @@ __kernel void raycast(__global float* ref_vertex, __global float* ref_normal, co
     const float sx = voxel.x, sy = voxel.y, sz = voxel.z;
     const Axis16 ax = make_axis16(hx, scale.x, res.x), ay = make_axis16(hy, scale.y, res.y),
                  az = make_axis16(hz, scale.z, res.z);
-    gx = trilinear16(volume, res, make_axis16(hx + sx, scale.x, res.x), ay, az) -
-         trilinear16(volume, res, make_axis16(hx - sx, scale.x, res.x), ay, az);
-    gy = trilinear16(volume, res, ax, make_axis16(hy + sy, scale.y, res.y), az) -
-         trilinear16(volume, res, ax, make_axis16(hy - sy, scale.y, res.y), az);
-    gz = trilinear16(volume, res, ax, ay, make_axis16(hz + sz, scale.z, res.z)) -
-         trilinear16(volume, res, ax, ay, make_axis16(hz - sz, scale.z, res.z));
+    gx = trilinear16(tsdf, res, make_axis16(hx + sx, scale.x, res.x), ay, az) -
+         trilinear16(tsdf, res, make_axis16(hx - sx, scale.x, res.x), ay, az);
+    gy = trilinear16(tsdf, res, ax, make_axis16(hy + sy, scale.y, res.y), az) -
+         trilinear16(tsdf, res, ax, make_axis16(hy - sy, scale.y, res.y), az);
+    gz = trilinear16(tsdf, res, ax, ay, make_axis16(hz + sz, scale.z, res.z)) -
+         trilinear16(tsdf, res, ax, ay, make_axis16(hz - sz, scale.z, res.z));
   }
   const float16 len = sqrt(gx * gx + gy * gy + gz * gz);
   const int16 has_normal = found & (len > 0);

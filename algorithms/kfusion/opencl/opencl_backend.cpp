@@ -49,7 +49,8 @@ OpenclBackend::OpenclBackend(const BackendSetup& setup, const cl::DeviceChoice& 
   cl::check(clGetDeviceInfo(device_.device, CL_DEVICE_TYPE, sizeof(type), &type, nullptr), "CL_DEVICE_TYPE");
   cpu_device_ = (type & CL_DEVICE_TYPE_CPU) != 0;
   std::string options = "-DMAX_BLOCK_REACH=" + std::to_string(kMaxBlockReach);
-  if (cpu_device_) options += " -DTRACK_CHUNK=16 -DTRACK_CONTIGUOUS";
+  tsdf_plane_on_ = cpu_device_;
+  if (cpu_device_) options += " -DTRACK_CHUNK=16 -DTRACK_CONTIGUOUS -DTSDF_PLANE";
   if (code == KernelCode::kPortable) options += " -DKFUSION_PORTABLE_KERNELS";
   rt_ = std::make_unique<cl::Runtime>(device_, kKfusionKernelsSource, options);
   startup_.build_seconds = rt_->build_seconds();
@@ -69,6 +70,8 @@ OpenclBackend::OpenclBackend(const BackendSetup& setup, const cl::DeviceChoice& 
   ref_vertex_ = buffer(n0 * 3 * sizeof(float));
   ref_normal_ = buffer(n0 * 3 * sizeof(float));
   volume_ = buffer(setup.volume.voxels() * sizeof(Voxel));
+  // Entries for the voxels and one more, so a pair read at the last voxel stays inside.
+  tsdf_plane_ = buffer(tsdf_plane_on_ ? (setup.volume.voxels() + 1) * sizeof(int16_t) : sizeof(int16_t) * 2);
   occupied_ = buffer(BlockGrid(setup.volume).bytes());
   // The blocks' reach for the raycast (kernel block_reach), and its first two axes' results.
   for (cl_mem& m : reach_) m = buffer(BlockGrid(setup.volume).blocks());
@@ -77,6 +80,7 @@ OpenclBackend::OpenclBackend(const BackendSetup& setup, const cl::DeviceChoice& 
   partial_host_.resize(reduce_items_ * Reduction::kSize);
 
   k_init_volume_ = rt_->create_kernel("init_volume");
+  k_fill_plane_ = rt_->create_kernel("fill_plane");
   k_depth_to_metres_ = rt_->create_kernel("depth_to_metres");
   k_bilateral_ = rt_->create_kernel("bilateral_filter");
   k_half_sample_ = rt_->create_kernel("half_sample");
@@ -93,6 +97,9 @@ OpenclBackend::OpenclBackend(const BackendSetup& setup, const cl::DeviceChoice& 
     // argument until it is set again.
     cl::check(clSetKernelArg(k_integrate_, 12, sizeof(cl_mem), &slice_lines_), "clSetKernelArg(slice lines)");
   }
+  // The tsdf plane, the kernel's last argument (also set once).
+  cl::check(clSetKernelArg(k_integrate_, integrate_rows_ ? 13 : 12, sizeof(cl_mem), &tsdf_plane_),
+            "clSetKernelArg(tsdf plane)");
   k_raycast_ = rt_->create_kernel("raycast");
   k_block_reach_ = rt_->create_kernel("block_reach");
   reach_on_host_ = cpu_device_;
@@ -135,7 +142,8 @@ OpenclBackend::OpenclBackend(const BackendSetup& setup, const cl::DeviceChoice& 
 
 OpenclBackend::~OpenclBackend() {
   for (cl_kernel k : {k_init_volume_, k_depth_to_metres_, k_bilateral_, k_half_sample_, k_depth_to_vertex_,
-                      k_vertex_to_normal_, k_track_reduce_, k_integrate_, k_raycast_, k_block_reach_, k_render_})
+                      k_vertex_to_normal_, k_track_reduce_, k_integrate_, k_raycast_, k_block_reach_, k_render_,
+                      k_fill_plane_})
     if (k) clReleaseKernel(k);
   for (auto& [m, bytes] : buffers_) {
     clReleaseMemObject(m);
@@ -172,6 +180,14 @@ void OpenclBackend::init_volume() {
   const cl_uint blocks = static_cast<cl_uint>(BlockGrid(setup_.volume).bytes());
   set_args(k_init_volume_, volume_, count, occupied_, blocks);
   run1d(k_init_volume_, std::max(count, blocks), 64);
+  fill_plane();
+}
+
+void OpenclBackend::fill_plane() {
+  if (!tsdf_plane_on_) return;
+  const cl_uint count = static_cast<cl_uint>(setup_.volume.voxels());
+  set_args(k_fill_plane_, tsdf_plane_, volume_, count);
+  run1d(k_fill_plane_, count, 64);
 }
 
 void OpenclBackend::warm_up() {
@@ -309,7 +325,7 @@ void OpenclBackend::raycast(const Mat4f& pose) {
     }
   }
   set_args(k_raycast_, ref_vertex_, ref_normal_, u2(size_[0]), volume_, res, dim, pose, f4(setup_.k[0]), step,
-           largestep, reach_[0], blocks);
+           largestep, reach_[0], blocks, tsdf_plane_);
   run2d(k_raycast_, static_cast<size_t>((size_[0].width + 15) / 16), static_cast<size_t>(size_[0].height));  // 16 rays per work-item
 }
 
@@ -331,6 +347,7 @@ void OpenclBackend::write_volume(const Voxel* in) {
   cl::check(clEnqueueWriteBuffer(rt_->queue(), volume_, CL_TRUE, 0, setup_.volume.voxels() * sizeof(Voxel), in, 0,
                                  nullptr, nullptr),
             "write volume");
+  fill_plane();
   const std::vector<uint8_t> occ = block_occupancy(in, setup_.volume);
   cl::check(clEnqueueWriteBuffer(rt_->queue(), occupied_, CL_TRUE, 0, occ.size(), occ.data(), 0, nullptr, nullptr),
             "write block occupancy");

@@ -65,6 +65,7 @@ class OpenclBackend final : public Backend {
   void run2d_at(cl_kernel k, size_t x0, size_t y0, size_t w, size_t h);
   void run1d(cl_kernel k, size_t n, size_t local);
   void init_volume();
+  void fill_plane();  // the tsdf plane from the voxels (where there is one)
   void warm_up();
 
   BackendSetup setup_;
@@ -88,13 +89,17 @@ class OpenclBackend final : public Backend {
   cl_kernel k_init_volume_ = nullptr, k_depth_to_metres_ = nullptr, k_bilateral_ = nullptr,
             k_half_sample_ = nullptr, k_depth_to_vertex_ = nullptr, k_vertex_to_normal_ = nullptr,
             k_track_reduce_ = nullptr, k_integrate_ = nullptr, k_raycast_ = nullptr, k_block_reach_ = nullptr,
-            k_render_ = nullptr;
+            k_render_ = nullptr, k_fill_plane_ = nullptr;
   size_t local2d_[2] = {16, 8};
   size_t reduce_items_ = 1024, reduce_local_ = 64, reduce_steps_per_item_ = 4;  // track_reduce's work-items
   std::vector<float> partial_host_;
   float max_depth_ = 0;
   bool integrate_rows_ = false;  // integrate_rows kernel (CPU devices) instead of integrate
   bool cpu_device_ = false;
+  // The tsdf plane (kernels' TSDF_PLANE, CPU devices: the raycast reads it, integration keeps
+  // it), or a placeholder the kernels do not touch.
+  cl_mem tsdf_plane_ = nullptr;
+  bool tsdf_plane_on_ = false;
   OpenclStartup startup_;
 };
 
