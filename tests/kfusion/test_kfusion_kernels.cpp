@@ -272,6 +272,59 @@ TEST_P(KernelAgreement, PortableKernelCodeGivesTheSameResults) {
   }
 }
 
+// The GPUs' kernel shapes on this device (KernelShapes::kGpu): track_reduce's strided steps one
+// at a time, the raycast reading the voxels (no tsdf plane) with the block reach from the
+// block_reach kernel, the column integration kernel. The boards' GPUs run this code; here it
+// must give what the CPU-device shapes give: the same maps, ICP sums equal to rounding (other
+// groupings of the same float additions), and the same raycast from the same volume.
+TEST_P(KernelAgreement, GpuShapesGiveTheSameResults) {
+  kfusion::OpenclBackend& native = *gpu_;
+  if (!native.cpu_device()) GTEST_SKIP() << "a GPU: its shapes are the ones the other tests run";
+  kfusion::OpenclBackend shaped(setup_, kfusion::cl::DeviceChoice{}, [](int64_t) {}, kfusion::IntegrateVariant::kAuto,
+                                kfusion::KernelCode::kNative, kfusion::KernelShapes::kGpu);
+  ASSERT_FALSE(shaped.integrates_rows());
+  const kfusion::Mat4f pose = kfusion::to_mat4f(pose0_);
+  const size_t n = setup_.volume.voxels();
+  std::vector<kfusion::Voxel> volume(n);
+  for (int frame = 0; frame < 2; ++frame) {
+    for (kfusion::OpenclBackend* b : {&native, &shaped}) {
+      b->preprocess(seq_.depth[static_cast<size_t>(frame)].data(), static_cast<size_t>(seq_.camera.width),
+                    static_cast<float>(1.0 / seq_.camera.depth_scale));
+      b->build_pyramid();
+      b->finish();
+    }
+    if (frame == 1) {  // ICP of frame 1 against frame 0's raycast
+      const kfusion::Mat4f view =
+          kfusion::to_mat4f(kfusion::camera_matrix(setup_.k[0]) * kfusion::rigid_inverse(pose0_));
+      for (int l = 0; l < kfusion::kPyramidLevels; ++l) {
+        kfusion::Reduction a{}, b{};
+        native.track(l, pose, view, a);
+        shaped.track(l, pose, view, b);
+        EXPECT_GT(a.sums[kfusion::Reduction::kInliers], 0) << l;
+        for (int i = kfusion::Reduction::kInliers; i < kfusion::Reduction::kSize; ++i)
+          EXPECT_EQ(a.sums[i], b.sums[i]) << "level " << l << " count " << i;
+        kfusion::Vector6d xa, xb;
+        ASSERT_TRUE(kfusion::solve_icp_step(a.sums, xa)) << l;
+        ASSERT_TRUE(kfusion::solve_icp_step(b.sums, xb)) << l;
+        EXPECT_LE((xa - xb).norm(), 1e-7 + 1e-4 * xa.norm()) << "level " << l;
+      }
+    }
+    // Each integrates; then both raycast native's volume (the two integration kernels are
+    // compared in IntegrationColumnKernel): plane or voxels, reach from the host or the kernel,
+    // bit for bit the same maps.
+    native.integrate(pose);
+    shaped.integrate(pose);
+    native.read_volume(volume.data());
+    shaped.write_volume(volume.data());
+    native.raycast(pose);
+    shaped.raycast(pose);
+    for (MapKind kind : {MapKind::kRaycastVertex, MapKind::kRaycastNormal}) {
+      const auto a = map(native, kind, 0, 3), b = map(shaped, kind, 0, 3);
+      EXPECT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(float)), 0) << "raycast after frame " << frame;
+    }
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Sizes, KernelAgreement, ::testing::Values(ImageSizeParam{320, 240}, ImageSizeParam{108, 84}),
                          [](const ::testing::TestParamInfo<ImageSizeParam>& p) {
                            return std::to_string(p.param.width) + "x" + std::to_string(p.param.height);

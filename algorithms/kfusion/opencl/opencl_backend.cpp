@@ -40,7 +40,7 @@ cl_uint4 super_counts(const VolumeShape& v) {
 
 OpenclBackend::OpenclBackend(const BackendSetup& setup, const cl::DeviceChoice& choice,
                              std::function<void(int64_t)> gpu_memory, IntegrateVariant integrate,
-                             KernelCode code)
+                             KernelCode code, KernelShapes shapes)
     : setup_(setup), device_(cl::select_device(choice)), gpu_memory_(std::move(gpu_memory)) {
   // The kernels' build options: the block reach's cap, shared with the host's computation;
   // and where CPU devices (PoCL) and GPUs differ in a kernel's shape, track_reduce's
@@ -48,9 +48,10 @@ OpenclBackend::OpenclBackend(const BackendSetup& setup, const cl::DeviceChoice& 
   cl_device_type type = 0;
   cl::check(clGetDeviceInfo(device_.device, CL_DEVICE_TYPE, sizeof(type), &type, nullptr), "CL_DEVICE_TYPE");
   cpu_device_ = (type & CL_DEVICE_TYPE_CPU) != 0;
+  cpu_shapes_ = cpu_device_ && shapes == KernelShapes::kDevice;
   std::string options = "-DMAX_BLOCK_REACH=" + std::to_string(kMaxBlockReach);
-  tsdf_plane_on_ = cpu_device_;
-  if (cpu_device_) options += " -DTRACK_CHUNK=16 -DTRACK_CONTIGUOUS -DTSDF_PLANE";
+  tsdf_plane_on_ = cpu_shapes_;
+  if (cpu_shapes_) options += " -DTRACK_CHUNK=16 -DTRACK_CONTIGUOUS -DTSDF_PLANE";
   if (code == KernelCode::kPortable) options += " -DKFUSION_PORTABLE_KERNELS";
   rt_ = std::make_unique<cl::Runtime>(device_, kKfusionKernelsSource, options);
   startup_.build_seconds = rt_->build_seconds();
@@ -88,7 +89,7 @@ OpenclBackend::OpenclBackend(const BackendSetup& setup, const cl::DeviceChoice& 
   k_vertex_to_normal_ = rt_->create_kernel("vertex_to_normal");
   k_track_reduce_ = rt_->create_kernel("track_reduce");
   // CPU devices (PoCL) walk lines of voxels along x; GPUs keep one work-item per z column.
-  integrate_rows_ = integrate == IntegrateVariant::kAuto ? cpu_device_ : integrate == IntegrateVariant::kRows;
+  integrate_rows_ = integrate == IntegrateVariant::kAuto ? cpu_shapes_ : integrate == IntegrateVariant::kRows;
   k_integrate_ = rt_->create_kernel(integrate_rows_ ? "integrate_rows" : "integrate");
   if (integrate_rows_) {
     slice_lines_host_.resize(static_cast<size_t>(setup.volume.res[2]));
@@ -102,7 +103,7 @@ OpenclBackend::OpenclBackend(const BackendSetup& setup, const cl::DeviceChoice& 
             "clSetKernelArg(tsdf plane)");
   k_raycast_ = rt_->create_kernel("raycast");
   k_block_reach_ = rt_->create_kernel("block_reach");
-  reach_on_host_ = cpu_device_;
+  reach_on_host_ = cpu_shapes_;
   occupied_host_.resize(BlockGrid(setup.volume).blocks());
   k_render_ = rt_->create_kernel("render_shaded");
 
@@ -119,7 +120,7 @@ OpenclBackend::OpenclBackend(const BackendSetup& setup, const cl::DeviceChoice& 
   while (local2d_[0] * local2d_[1] > max_wg && local2d_[1] > 1) local2d_[1] /= 2;
   while (local2d_[0] * local2d_[1] > max_wg && local2d_[0] > 1) local2d_[0] /= 2;
   reduce_local_ = std::min(reduce_local_, max_wg);
-  if (cpu_device_) {
+  if (cpu_shapes_) {
     // A CPU device has a few threads, not thousands of lanes: a few dozen work-items, each
     // summing long runs (with a thousand, each item's 32 horizontal sums and the host's
     // additions of its partial sums were a fifth of a level-0 iteration). Two groups at

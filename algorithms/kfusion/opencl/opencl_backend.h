@@ -27,12 +27,18 @@ enum class IntegrateVariant { kAuto, kRows, kColumns };
 // NVIDIA's) build. Both give the same results; kPortable lets a test check that here.
 enum class KernelCode { kNative, kPortable };
 
+// Which shapes the kernels and their launches take where CPU devices and GPUs differ (track_reduce's
+// chunks, runs and work-item counts, the tsdf plane, the integration kernel, where the block reach
+// is computed): kDevice those the device's type calls for; kGpu the GPUs' on any device, so a test
+// on PoCL runs the code GPUs run. Both give the same maps and volumes, and ICP sums equal to rounding.
+enum class KernelShapes { kDevice, kGpu };
+
 class OpenclBackend final : public Backend {
  public:
   // `gpu_memory` receives +bytes for every device allocation and -bytes when released.
   OpenclBackend(const BackendSetup& setup, const cl::DeviceChoice& choice,
                 std::function<void(int64_t)> gpu_memory, IntegrateVariant integrate = IntegrateVariant::kAuto,
-                KernelCode code = KernelCode::kNative);
+                KernelCode code = KernelCode::kNative, KernelShapes shapes = KernelShapes::kDevice);
   ~OpenclBackend() override;
   std::string describe() const override { return "OpenCL " + device_.description; }
   bool integrates_rows() const { return integrate_rows_; }
@@ -96,6 +102,7 @@ class OpenclBackend final : public Backend {
   float max_depth_ = 0;
   bool integrate_rows_ = false;  // integrate_rows kernel (CPU devices) instead of integrate
   bool cpu_device_ = false;
+  bool cpu_shapes_ = false;  // the kernels take CPU devices' shapes (KernelShapes)
   // The tsdf plane (kernels' TSDF_PLANE, CPU devices: the raycast reads it, integration keeps
   // it), or a placeholder the kernels do not touch.
   cl_mem tsdf_plane_ = nullptr;
