@@ -26,15 +26,46 @@ struct Terms {
   alignas(64) float J[6][kChunk];
 };
 
+// The reference pixels t.q[x] of the chunk's pixels [x0, x1) into t.r, one at a time.
+inline void read_pixels(const Float3* __restrict ref_vertex, const Float3* __restrict ref_normal, int x0, int x1,
+                        Terms& t) {
+  for (int x = x0; x < x1; ++x) {
+    const Float3 rn = ref_normal[t.q[x]], rv = ref_vertex[t.q[x]];
+    t.r[0][x] = rn.x;
+    t.r[1][x] = rn.y;
+    t.r[2][x] = rn.z;
+    t.r[3][x] = rv.x;
+    t.r[4][x] = rv.y;
+    t.r[5][x] = rv.z;
+  }
+}
+
+constexpr int kRun = 16;  // pixels per test for a run of reference pixels
+
+// The same for pixels [x, x + kRun) whose reference pixels are t.q[x], t.q[x] + 1, ...
+inline void read_run(const Float3* __restrict ref_vertex, const Float3* __restrict ref_normal, int x, Terms& t) {
+  const float* __restrict rn = &ref_normal[t.q[x]].x;
+  const float* __restrict rv = &ref_vertex[t.q[x]].x;
+  for (int i = 0; i < kRun; ++i) {
+    t.r[0][x + i] = rn[3 * i];
+    t.r[1][x + i] = rn[3 * i + 1];
+    t.r[2][x + i] = rn[3 * i + 2];
+    t.r[3][x + i] = rv[3 * i];
+    t.r[4][x + i] = rv[3 * i + 1];
+    t.r[5][x + i] = rv[3 * i + 2];
+  }
+}
+
 struct Counts {
   int inliers = 0, too_far = 0, normal_mismatch = 0, other = 0;
 };
 
 // Pixels [0, n) of the chunk in three loops: the projection (vectorised), the reads of the
-// reference pixels (scalar: GCC's generic tuning vectorises no gather, and a loop with one is
-// not vectorised at all), then the checks and terms (vectorised). Branch-free: every pixel runs
-// every test, a rejected pixel's terms are selected to 0. The arithmetic is vec3.h's transform,
-// rotate, dot, cross and length, component by component (GCC vectorises no Float3 copies).
+// reference pixels (runs, or scalar: GCC's generic tuning vectorises no gather, and a loop with
+// one is not vectorised at all), then the checks and terms (vectorised). Branch-free: every
+// pixel runs every test, a rejected pixel's terms are selected to 0. The arithmetic is vec3.h's
+// transform, rotate, dot, cross and length, component by component (GCC vectorises no Float3
+// copies).
 KFUSION_SIMD_CLONES
 Counts associate(const Float3* __restrict vert, const Float3* __restrict norm, int n,
                  const Float3* __restrict ref_vertex, const Float3* __restrict ref_normal, int refW, int refH,
@@ -69,15 +100,18 @@ Counts associate(const Float3* __restrict vert, const Float3* __restrict norm, i
     t.m[1][x] = m[4] * nx + m[5] * ny + m[6] * nz;
     t.m[2][x] = m[8] * nx + m[9] * ny + m[10] * nz;
   }
-  for (int x = 0; x < n; ++x) {
-    const Float3 rn = ref_normal[t.q[x]], rv = ref_vertex[t.q[x]];
-    t.r[0][x] = rn.x;
-    t.r[1][x] = rn.y;
-    t.r[2][x] = rn.z;
-    t.r[3][x] = rv.x;
-    t.r[4][x] = rv.y;
-    t.r[5][x] = rv.z;
+  // Under small motion 16 consecutive pixels mostly read 16 consecutive reference pixels
+  // (at level 0; the coarse levels' step by 2 or 4, where runs of those gained nothing): their
+  // float3 are then contiguous, read at fixed offsets (vector loads and shuffles) instead of
+  // one pixel at a time (a level-0 iteration 0.88-0.92).
+  int x0 = 0;
+  for (; x0 + kRun <= n; x0 += kRun) {
+    bool run = true;
+    for (int i = 1; i < kRun; ++i) run &= t.q[x0 + i] == t.q[x0] + i;
+    if (run) read_run(ref_vertex, ref_normal, x0, t);
+    else read_pixels(ref_vertex, ref_normal, x0, x0 + kRun, t);
   }
+  read_pixels(ref_vertex, ref_normal, x0, n, t);
   int inliers = 0, too_far = 0, mismatch = 0, other = 0;
 #pragma omp simd reduction(+ : inliers, too_far, mismatch, other)
   for (int x = 0; x < n; ++x) {
