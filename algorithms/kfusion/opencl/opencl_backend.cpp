@@ -50,7 +50,6 @@ OpenclBackend::OpenclBackend(const BackendSetup& setup, const cl::DeviceChoice& 
   cpu_device_ = (type & CL_DEVICE_TYPE_CPU) != 0;
   cpu_shapes_ = cpu_device_ && shapes == KernelShapes::kDevice;
   std::string options = "-DMAX_BLOCK_REACH=" + std::to_string(kMaxBlockReach);
-  tsdf_plane_on_ = cpu_shapes_;
   if (cpu_shapes_) options += " -DTRACK_CHUNK=16 -DTRACK_CONTIGUOUS -DTSDF_PLANE";
   if (code == KernelCode::kPortable) options += " -DKFUSION_PORTABLE_KERNELS";
   rt_ = std::make_unique<cl::Runtime>(device_, kKfusionKernelsSource, options);
@@ -72,7 +71,7 @@ OpenclBackend::OpenclBackend(const BackendSetup& setup, const cl::DeviceChoice& 
   ref_normal_ = buffer(n0 * 3 * sizeof(float));
   volume_ = buffer(setup.volume.voxels() * sizeof(Voxel));
   // Entries for the voxels and one more, so a pair read at the last voxel stays inside.
-  tsdf_plane_ = buffer(tsdf_plane_on_ ? (setup.volume.voxels() + 1) * sizeof(int16_t) : sizeof(int16_t) * 2);
+  tsdf_plane_ = buffer(cpu_shapes_ ? (setup.volume.voxels() + 1) * sizeof(int16_t) : sizeof(int16_t) * 2);
   occupied_ = buffer(BlockGrid(setup.volume).bytes());
   // The blocks' reach for the raycast (kernel block_reach), and its first two axes' results.
   for (cl_mem& m : reach_) m = buffer(BlockGrid(setup.volume).blocks());
@@ -185,7 +184,7 @@ void OpenclBackend::init_volume() {
 }
 
 void OpenclBackend::fill_plane() {
-  if (!tsdf_plane_on_) return;
+  if (!cpu_shapes_) return;
   const cl_uint count = static_cast<cl_uint>(setup_.volume.voxels());
   set_args(k_fill_plane_, tsdf_plane_, volume_, count);
   run1d(k_fill_plane_, count, 64);

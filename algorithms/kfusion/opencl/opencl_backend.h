@@ -103,10 +103,9 @@ class OpenclBackend final : public Backend {
   bool integrate_rows_ = false;  // integrate_rows kernel (CPU devices) instead of integrate
   bool cpu_device_ = false;
   bool cpu_shapes_ = false;  // the kernels take CPU devices' shapes (KernelShapes)
-  // The tsdf plane (kernels' TSDF_PLANE, CPU devices: the raycast reads it, integration keeps
-  // it), or a placeholder the kernels do not touch.
+  // With CPU devices' shapes the tsdf plane (kernels' TSDF_PLANE: the raycast reads it,
+  // integration keeps it), else a placeholder the kernels do not touch.
   cl_mem tsdf_plane_ = nullptr;
-  bool tsdf_plane_on_ = false;
   OpenclStartup startup_;
 };
 
