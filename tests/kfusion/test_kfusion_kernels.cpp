@@ -11,6 +11,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <initializer_list>
 #include <iostream>
 #include <memory>
 #include <stdexcept>
@@ -53,13 +54,19 @@ class KernelAgreement : public ::testing::TestWithParam<ImageSizeParam> {
     pose0_.topRightCorner<3, 1>() = Eigen::Vector3d(4, 4, 4);
   }
 
-  void both_preprocess(size_t frame) {
-    for (kfusion::Backend* b : {static_cast<kfusion::Backend*>(cpu_.get()), static_cast<kfusion::Backend*>(gpu_.get())}) {
+  // Each back-end preprocesses the sequence's frame and builds its pyramid.
+  void preprocess(std::initializer_list<kfusion::Backend*> backends, size_t frame) {
+    for (kfusion::Backend* b : backends) {
       b->preprocess(seq_.depth[frame].data(), static_cast<size_t>(seq_.camera.width),
                     static_cast<float>(1.0 / seq_.camera.depth_scale));
       b->build_pyramid();
       b->finish();
     }
+  }
+  void both_preprocess(size_t frame) { preprocess({cpu_.get(), gpu_.get()}, frame); }
+  // ICP's projection into the reference maps raycast from pose0_.
+  kfusion::Mat4f reference_view() const {
+    return kfusion::to_mat4f(kfusion::camera_matrix(setup_.k[0]) * kfusion::rigid_inverse(pose0_));
   }
 
   std::vector<float> map(kfusion::Backend& b, MapKind kind, int level, size_t per_pixel) {
@@ -127,12 +134,7 @@ TEST_P(KernelAgreement, IntegrationColumnKernel) {
 }
 
 void KernelAgreement::integration_agrees(kfusion::OpenclBackend& gpu) {
-  for (kfusion::Backend* b : {static_cast<kfusion::Backend*>(cpu_.get()), static_cast<kfusion::Backend*>(&gpu)}) {
-    b->preprocess(seq_.depth[0].data(), static_cast<size_t>(seq_.camera.width),
-                  static_cast<float>(1.0 / seq_.camera.depth_scale));
-    b->build_pyramid();
-    b->finish();
-  }
+  preprocess({cpu_.get(), &gpu}, 0);
   const kfusion::Mat4f pose = kfusion::to_mat4f(pose0_);
   cpu_->integrate(pose);
   gpu.integrate(pose);
@@ -199,8 +201,7 @@ TEST_P(KernelAgreement, TrackAndReduceEveryLevel) {
   const auto rv = map(*cpu_, MapKind::kRaycastVertex, 0, 3), rn = map(*cpu_, MapKind::kRaycastNormal, 0, 3);
   gpu_->write_reference(rv.data(), rn.data());  // identical reference maps
   both_preprocess(1);
-  const kfusion::Mat4f view =
-      kfusion::to_mat4f(kfusion::camera_matrix(setup_.k[0]) * kfusion::rigid_inverse(pose0_));
+  const kfusion::Mat4f view = reference_view();
   for (int l = 0; l < kfusion::kPyramidLevels; ++l) {
     kfusion::Reduction a{}, b{};
     cpu_->track(l, pose, view, a);
@@ -236,20 +237,14 @@ TEST_P(KernelAgreement, PortableKernelCodeGivesTheSameResults) {
   };
   const kfusion::Mat4f pose = kfusion::to_mat4f(pose0_);
   for (int frame = 0; frame < 2; ++frame) {
-    for (kfusion::OpenclBackend* b : {&native, &portable}) {
-      b->preprocess(seq_.depth[static_cast<size_t>(frame)].data(), static_cast<size_t>(seq_.camera.width),
-                    static_cast<float>(1.0 / seq_.camera.depth_scale));
-      b->build_pyramid();
-      b->finish();
-    }
+    preprocess({&native, &portable}, static_cast<size_t>(frame));
     for (int l = 0; l < kfusion::kPyramidLevels; ++l) {
       same(MapKind::kDepth, l, 1, "depth");
       same(MapKind::kVertex, l, 3, "vertex");
       same(MapKind::kNormal, l, 3, "normal");
     }
     if (frame == 1) {  // ICP of frame 1 against frame 0's raycast
-      const kfusion::Mat4f view =
-          kfusion::to_mat4f(kfusion::camera_matrix(setup_.k[0]) * kfusion::rigid_inverse(pose0_));
+      const kfusion::Mat4f view = reference_view();
       for (int l = 0; l < kfusion::kPyramidLevels; ++l) {
         kfusion::Reduction a{}, b{};
         native.track(l, pose, view, a);
@@ -287,15 +282,9 @@ TEST_P(KernelAgreement, GpuShapesGiveTheSameResults) {
   const size_t n = setup_.volume.voxels();
   std::vector<kfusion::Voxel> volume(n);
   for (int frame = 0; frame < 2; ++frame) {
-    for (kfusion::OpenclBackend* b : {&native, &shaped}) {
-      b->preprocess(seq_.depth[static_cast<size_t>(frame)].data(), static_cast<size_t>(seq_.camera.width),
-                    static_cast<float>(1.0 / seq_.camera.depth_scale));
-      b->build_pyramid();
-      b->finish();
-    }
+    preprocess({&native, &shaped}, static_cast<size_t>(frame));
     if (frame == 1) {  // ICP of frame 1 against frame 0's raycast
-      const kfusion::Mat4f view =
-          kfusion::to_mat4f(kfusion::camera_matrix(setup_.k[0]) * kfusion::rigid_inverse(pose0_));
+      const kfusion::Mat4f view = reference_view();
       for (int l = 0; l < kfusion::kPyramidLevels; ++l) {
         kfusion::Reduction a{}, b{};
         native.track(l, pose, view, a);
