@@ -26,8 +26,10 @@ add_dependencies(test_kfusion_tum kfusion-cpp)
 slamperf_add_test(test_kfusion_integration SOURCES test_kfusion_integration.cpp LIBS kfusion_test_harness kfusion_cpu)
 # kfusion-cpp's 16-ray raycast against the one-ray march, bit for bit.
 slamperf_add_test(test_kfusion_raycast SOURCES test_kfusion_raycast.cpp LIBS kfusion_test_harness kfusion_cpu)
-# kfusion-cpp's depth filter (vectorised, padded) against SLAMBench's bilateral filter.
+# kfusion-cpp's depth filter (vectorised, padded) against SLAMBench's bilateral filter, and bit
+# for bit against its sums tap by tap, which must round like the filter: no fused multiply-adds.
 slamperf_add_test(test_kfusion_depth_filter SOURCES test_kfusion_depth_filter.cpp LIBS kfusion_cpu)
+set_source_files_properties(test_kfusion_depth_filter.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 # kfusion-cpp's ICP rows (vectorised) against SLAMBench's track-and-reduce. The plain reference
 # must round like the kernel (cpu/icp_reduction.cpp): no fused multiply-adds (aarch64 has FMA).
 slamperf_add_test(test_kfusion_icp SOURCES test_kfusion_icp.cpp LIBS kfusion_cpu)

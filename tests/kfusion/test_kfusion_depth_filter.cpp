@@ -1,6 +1,7 @@
 // kfusion-cpp's preprocessing (cpu/depth_filter.h): the vectorised filter over its padded image
 // against SLAMBench's bilateral filter written plainly (clamped reads at the border, libm's
-// expf, taps without depth skipped), and exp_negative (core/exp_negative.h) against expf.
+// expf, taps without depth skipped) and, bit for bit, against the same sums tap by tap with
+// exp_negative; and exp_negative (core/exp_negative.h) against expf.
 #include "depth_filter.h"
 #include "exp_negative.h"
 
@@ -8,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <random>
 #include <vector>
 
@@ -104,6 +106,66 @@ TEST(DepthFilter, MatchesSlamBenchFilterIncludingBordersHolesAndEdges) {
       EXPECT_NEAR(out[p], want[p], 4e-6f * want[p]) << W << "x" << H << " pixel " << p % W << "," << p / W;
     }
     EXPECT_GT(holes, 0);
+  }
+}
+
+// The filter weighs each pixel pair once (DepthFilter::kForward), from either side; that must
+// give what every pixel's own 25 taps give, bit for bit: the same exp_negative() of the same
+// square, the same products and sums in the same order. Heights over several bands of rows
+// (and less than one), so bands' first rows (whose weights above come from rows computed
+// again) and the image's borders are all checked.
+std::vector<float> tap_by_tap(const std::vector<float>& metres, int W, int H) {
+  float g[2 * kBilateralRadius + 1];
+  for (int i = 0; i <= 2 * kBilateralRadius; ++i) {
+    const float x = static_cast<float>(i - kBilateralRadius);
+    g[i] = std::exp(-(x * x) / (2 * 4.0f * 4.0f));
+  }
+  const float inv_2ed2 = 1.0f / (2 * kBilateralDelta * kBilateralDelta);
+  std::vector<float> out(metres.size());
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x) {
+      const float c = metres[static_cast<size_t>(y * W + x)];
+      float sum = 0, t = 0;
+      for (int dy = -kBilateralRadius; dy <= kBilateralRadius; ++dy)
+        for (int dx = -kBilateralRadius; dx <= kBilateralRadius; ++dx) {
+          const float v = metres[static_cast<size_t>(std::clamp(y + dy, 0, H - 1) * W + std::clamp(x + dx, 0, W - 1))];
+          const float d = v - c;
+          const float weight = g[dy + kBilateralRadius] * g[dx + kBilateralRadius] * kfusion::exp_negative(-d * d * inv_2ed2);
+          const float w = weight * (v > 0 ? 1.0f : 0.0f);
+          sum += w * v;
+          t += w;
+        }
+      out[static_cast<size_t>(y * W + x)] = c > 0 ? sum / t : 0.0f;
+    }
+  return out;
+}
+
+TEST(DepthFilter, EachPairWeighedOnceGivesTheTapByTapSumsBitForBit) {
+  for (const auto& [W, H] : {std::pair{320, 240}, std::pair{41, 61}, std::pair{7, 2}, std::pair{19, 31}}) {
+    std::mt19937 rng(static_cast<unsigned>(W * 1000 + H));
+    std::uniform_real_distribution<float> depth(0.5f, 4.0f);
+    std::uniform_int_distribution<int> kind(0, 19);
+    std::vector<uint16_t> raw(static_cast<size_t>(W * H));
+    std::vector<float> metres(raw.size());
+    const float scale = 1.0f / 1000;
+    float z = 2.0f;
+    for (size_t p = 0; p < raw.size(); ++p) {
+      const int k = kind(rng);
+      z = k == 0 ? depth(rng) : z + 0.002f * static_cast<float>(k - 10);  // jumps and slopes
+      z = std::clamp(z, 0.3f, 6.0f);
+      raw[p] = k == 1 ? 0 : static_cast<uint16_t>(std::lround(z * 1000));  // and holes
+      metres[p] = static_cast<float>(raw[p]) * scale;
+    }
+    kfusion::DepthFilter filter({W, H});
+    std::vector<float> out(metres.size(), -1.0f);
+    filter.run(raw.data(), static_cast<size_t>(W), 1, scale, out.data());
+    const std::vector<float> want = tap_by_tap(metres, W, H);
+    size_t differ = 0;
+    for (size_t p = 0; p < want.size(); ++p)
+      if (std::memcmp(&out[p], &want[p], sizeof(float)) != 0 && ++differ <= 3)
+        ADD_FAILURE() << W << "x" << H << " pixel " << p % static_cast<size_t>(W) << "," << p / static_cast<size_t>(W)
+                      << ": " << out[p] << " against " << want[p];
+    EXPECT_EQ(differ, 0u) << W << "x" << H;
   }
 }
 

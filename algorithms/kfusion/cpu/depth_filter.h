@@ -1,7 +1,8 @@
 // kfusion-cpp's preprocessing: depth to metres (every ratio-th pixel) into a copy of the image
 // with a replicated border, then SLAMBench's 5x5 bilateral filter over it. The border makes
 // every pixel's window a plain 5x5 read (no clamping), and the filter has no branch per tap,
-// so it vectorises across the pixels of a row.
+// so it vectorises across the pixels of a row. A pixel pair's range weight is computed once, for
+// the later pixel's tap and the earlier one's mirror tap (its exp was three quarters of the time).
 #pragma once
 
 #include "kfusion_types.h"
@@ -19,11 +20,19 @@ class DepthFilter {
   // has no depth). Returns the largest depth in metres before filtering.
   float run(const uint16_t* raw, size_t stride, int ratio, float metres_per_unit, float* out);
 
+  // The range weight of a pixel pair is the same from either side, so each is computed once:
+  // for the window's taps after its centre (the forward offsets), mirrored for those before it.
+  static constexpr int kForward = (kBilateralRadius * 2 + 1) * kBilateralRadius + kBilateralRadius;
+  static constexpr int kWeightRows = kBilateralRadius + 1;  // a row's taps read weights of it and the rows above
+
  private:
   static constexpr int kR = kBilateralRadius;
   ImageSize size_;
   int padded_width_;
+  int threads_;                // OpenMP threads with a ring of weights each
   std::vector<float> padded_;  // size_.padded(kR) metres, border replicated
+  std::vector<float> ones_;    // the centre tap's range weight, exp(0) = 1, for every column
+  std::vector<float> weights_;  // per thread kWeightRows rows of kForward padded rows of range weights
   float gaussian_[2 * kR + 1];
 };
 
