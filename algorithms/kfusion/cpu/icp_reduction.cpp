@@ -195,6 +195,14 @@ void add_products_rows2345(const Terms& t, int n, double* s) {
   for (int i = 0; i < 10; ++i) s[i] += v[i];
 }
 
+// Requests the cache lines of the float3 [p, p + n). The maps (1.8 MiB each at level 0, more
+// than the L2) come from L3 at every iteration, and a chunk's pixels are read in three short
+// loops, too short for the hardware prefetchers to run ahead of them.
+inline void prefetch_float3(const Float3* p, int n) {
+  const char* c = reinterpret_cast<const char*>(p);
+  for (int b = 0; b < n * static_cast<int>(sizeof(Float3)); b += 64) __builtin_prefetch(c + b);
+}
+
 }  // namespace
 
 // In chunks: the association pass, then the 28 sums of products over the chunk. A rejected
@@ -205,7 +213,22 @@ void track_pixels(const Float3* vert, const Float3* norm, int n, const Float3* r
   Terms t;
   for (int x0 = 0; x0 < n; x0 += kChunk) {
     const int m = std::min(kChunk, n - x0);
+    const int next = std::min(kChunk, n - x0 - m);  // the next chunk's pixels, requested while this one runs
+    if (next > 0) {
+      prefetch_float3(vert + x0 + m, next);
+      prefetch_float3(norm + x0 + m, next);
+    }
     const Counts c = associate(vert + x0, norm + x0, m, ref_vertex, ref_normal, refW, refH, pose, view, t);
+    // Where this chunk's reference pixels ran on with its pixels (level 0 under small motion),
+    // the next chunk's most likely follow them. (At the coarse levels they step by 2 or 4, rows
+    // apart: no guess is made there.)
+    if (next > 0 && t.in_image[0] && t.in_image[m - 1] && std::abs(t.q[m - 1] - t.q[0] - (m - 1)) < m / 4) {
+      const int q = t.q[m - 1] + 1, k = std::min(next, refW * refH - q);
+      if (k > 0) {
+        prefetch_float3(ref_vertex + q, k);
+        prefetch_float3(ref_normal + q, k);
+      }
+    }
     add_products_rows01(t, m, s);                        // sums 0..17
     add_products_rows2345(t, m, s + Reduction::kJtJ + 11);  // sums 18..27: J^T J rows 2..5
     s[Reduction::kInliers] += c.inliers;
