@@ -125,9 +125,9 @@ float DepthFilter::run(const uint16_t* raw, size_t stride, int ratio, float metr
       for (int y = y0 - kR; y < y0; ++y) range_weights_row(padded_row(y) + kR, PW, W, weights_of(y));
       for (int y = y0; y < y1; ++y) {
         range_weights_row(padded_row(y) + kR, PW, W, weights_of(y));
-        // Per tap the weights of this row's pixels: tap f after the centre is forward offset
-        // f - kCentre - 1 of this row at column x; its mirror before the centre is the same
-        // forward offset of row y + dy at column x + dx.
+        // Per tap the weights of this row's pixels: tap kCentre + 1 + f (after the centre) is
+        // forward offset f of this row, at column x; its mirror tap m (before the centre,
+        // offset (dy, dx) = -f) is the same forward offset of row y + dy, at column x + dx.
         const float* tap[kWindow];
         tap[kCentre] = ones_.data() + kR;
         for (int f = 0; f < kForward; ++f) {
