@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <random>
@@ -42,13 +43,19 @@ TEST(ExpNegative, WithinOneUlpOfExpfDownToMinus86) {
   }
 }
 
-// SLAMBench's bilateral filter, pixel by pixel.
-std::vector<float> reference_filter(const std::vector<float>& metres, int W, int H) {
-  float g[2 * kBilateralRadius + 1];
+// SLAMBench's spatial weights: a Gaussian with gaussian_delta = 4 over the window's offsets.
+std::array<float, 2 * kBilateralRadius + 1> spatial_weights() {
+  std::array<float, 2 * kBilateralRadius + 1> g{};
   for (int i = 0; i <= 2 * kBilateralRadius; ++i) {
     const float x = static_cast<float>(i - kBilateralRadius);
-    g[i] = std::exp(-(x * x) / (2 * 4.0f * 4.0f));
+    g[static_cast<size_t>(i)] = std::exp(-(x * x) / (2 * 4.0f * 4.0f));
   }
+  return g;
+}
+
+// SLAMBench's bilateral filter, pixel by pixel.
+std::vector<float> reference_filter(const std::vector<float>& metres, int W, int H) {
+  const auto g = spatial_weights();
   std::vector<float> out(metres.size());
   for (int y = 0; y < H; ++y)
     for (int x = 0; x < W; ++x) {
@@ -115,11 +122,7 @@ TEST(DepthFilter, MatchesSlamBenchFilterIncludingBordersHolesAndEdges) {
 // (and less than one), so bands' first rows (whose weights above come from rows computed
 // again) and the image's borders are all checked.
 std::vector<float> tap_by_tap(const std::vector<float>& metres, int W, int H) {
-  float g[2 * kBilateralRadius + 1];
-  for (int i = 0; i <= 2 * kBilateralRadius; ++i) {
-    const float x = static_cast<float>(i - kBilateralRadius);
-    g[i] = std::exp(-(x * x) / (2 * 4.0f * 4.0f));
-  }
+  const auto g = spatial_weights();
   const float inv_2ed2 = 1.0f / (2 * kBilateralDelta * kBilateralDelta);
   std::vector<float> out(metres.size());
   for (int y = 0; y < H; ++y)

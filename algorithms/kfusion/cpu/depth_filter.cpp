@@ -17,7 +17,6 @@ constexpr int kR = kBilateralRadius;
 constexpr int kTaps = 2 * kR + 1;
 constexpr int kWindow = kTaps * kTaps;
 constexpr int kCentre = kWindow / 2;
-constexpr int kRing = DepthFilter::kWeightRows;
 constexpr int kBandRows = 30;  // rows per work item; each band computes the kR rows of weights above it again
 
 // The window's taps, row by row, as offsets; tap i's mirror is kWindow - 1 - i.
@@ -117,7 +116,7 @@ float DepthFilter::run(const uint16_t* raw, size_t stride, int ratio, float metr
   {
     float* ring = weights_.data() + static_cast<size_t>(omp_get_thread_num()) * ring_floats;
     auto weights_of = [&](int y) {  // row y's kForward weight arrays (y >= -kR)
-      return ring + static_cast<size_t>((y + kR) % kRing) * kForward * static_cast<size_t>(PW);
+      return ring + static_cast<size_t>((y + kR) % kWeightRows) * kForward * static_cast<size_t>(PW);
     };
 #pragma omp for schedule(dynamic, 1)
     for (int b = 0; b < bands; ++b) {
