@@ -2,6 +2,8 @@
 // its OpenCL C counterpart in opencl/kfusion_kernels.cl, so buffers are copied byte for byte.
 #pragma once
 
+#include <array>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 
@@ -53,6 +55,16 @@ struct Reduction {
 inline constexpr float kTsdfScale = 32766.0f;
 inline constexpr float kBilateralDelta = 0.1f;  // e_delta, metres
 inline constexpr int kBilateralRadius = 2;
+// The bilateral filter's spatial weights over the offsets -kBilateralRadius..kBilateralRadius
+// (SLAMBench's gaussian_delta = 4 pixels); both back-ends filter with these same floats.
+inline std::array<float, 2 * kBilateralRadius + 1> bilateral_spatial_weights() {
+  std::array<float, 2 * kBilateralRadius + 1> g{};
+  for (int i = 0; i <= 2 * kBilateralRadius; ++i) {
+    const float x = static_cast<float>(i - kBilateralRadius);
+    g[static_cast<size_t>(i)] = std::exp(-(x * x) / (2 * 4.0f * 4.0f));
+  }
+  return g;
+}
 inline constexpr float kDistThreshold = 0.1f;     // ICP association, metres
 inline constexpr float kNormalThreshold = 0.8f;   // ICP association, cosine
 inline constexpr float kTrackThreshold = 0.15f;   // minimum inlier fraction

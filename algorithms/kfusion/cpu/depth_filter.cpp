@@ -6,7 +6,6 @@
 #include <omp.h>
 
 #include <algorithm>
-#include <cmath>
 #include <cstring>
 
 namespace slamperf::kfusion {
@@ -78,12 +77,8 @@ DepthFilter::DepthFilter(ImageSize size)
       threads_(std::max(1, omp_get_max_threads())),
       padded_(size.padded(kR).pixels()),
       ones_(static_cast<size_t>(padded_width_), 1.0f),
-      weights_(static_cast<size_t>(threads_) * kWeightRows * kForward * static_cast<size_t>(padded_width_)) {
-  for (int i = 0; i < kTaps; ++i) {
-    const float x = static_cast<float>(i - kR);
-    gaussian_[i] = std::exp(-(x * x) / (2 * 4.0f * 4.0f));  // SLAMBench's gaussian_delta = 4
-  }
-}
+      weights_(static_cast<size_t>(threads_) * kWeightRows * kForward * static_cast<size_t>(padded_width_)),
+      gaussian_(bilateral_spatial_weights()) {}
 
 float DepthFilter::run(const uint16_t* raw, size_t stride, int ratio, float metres_per_unit, float* out) {
   const int W = size_.width, H = size_.height, PW = padded_width_;
@@ -111,7 +106,7 @@ float DepthFilter::run(const uint16_t* raw, size_t stride, int ratio, float metr
   // row y is filtered, and the kR rows' above it, which its taps above the centre read.
   const int bands = (H + kBandRows - 1) / kBandRows;
   const size_t ring_floats = static_cast<size_t>(kWeightRows) * kForward * static_cast<size_t>(PW);
-  const float* gaussian = gaussian_;
+  const float* gaussian = gaussian_.data();
 #pragma omp parallel num_threads(std::min(threads_, omp_get_max_threads()))
   {
     float* ring = weights_.data() + static_cast<size_t>(omp_get_thread_num()) * ring_floats;

@@ -7,6 +7,7 @@
 
 #include "kfusion_types.h"
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -33,7 +34,7 @@ class DepthFilter {
   std::vector<float> padded_;  // size_.padded(kR) metres, border replicated
   std::vector<float> ones_;    // the centre tap's range weight, exp(0) = 1, for every column
   std::vector<float> weights_;  // per thread kWeightRows rows of kForward padded rows of range weights
-  float gaussian_[2 * kR + 1];
+  std::array<float, 2 * kR + 1> gaussian_;  // bilateral_spatial_weights()
 };
 
 }  // namespace slamperf::kfusion

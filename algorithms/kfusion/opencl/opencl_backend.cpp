@@ -128,12 +128,9 @@ OpenclBackend::OpenclBackend(const BackendSetup& setup, const cl::DeviceChoice& 
     reduce_local_ = std::min<size_t>(8, max_wg);
   }
 
-  float g[2 * kBilateralRadius + 1];
-  for (int i = 0; i <= 2 * kBilateralRadius; ++i) {
-    const float x = static_cast<float>(i - kBilateralRadius);
-    g[i] = std::exp(-(x * x) / (2 * 4.0f * 4.0f));
-  }
-  cl::check(clEnqueueWriteBuffer(rt_->queue(), gaussian_, CL_TRUE, 0, sizeof(g), g, 0, nullptr, nullptr),
+  const auto g = bilateral_spatial_weights();
+  cl::check(clEnqueueWriteBuffer(rt_->queue(), gaussian_, CL_TRUE, 0, sizeof(float) * g.size(), g.data(), 0, nullptr,
+                                 nullptr),
             "write gaussian");
   warm_up();
   init_volume();
