@@ -26,6 +26,13 @@ struct BackendSetup {
 // floats per pixel; depth maps one.
 enum class MapKind { kFilteredDepth, kDepth, kVertex, kNormal, kRaycastVertex, kRaycastNormal };
 
+// What the ICP loop iterates: per pyramid level (index 0 = finest) at most `iterations[l]` steps,
+// a level ending early when a step's |xi| < threshold or its solve fails.
+struct IcpLoop {
+  int iterations[kPyramidLevels];
+  double threshold;
+};
+
 class Backend {
  public:
   virtual ~Backend() = default;
@@ -40,6 +47,15 @@ class Backend {
   // (camera to volume), with the raycast reference seen through `view` (K * reference pose^-1),
   // and returns the 32 reduction sums.
   virtual void track(int level, const Mat4f& pose, const Mat4f& view, Reduction& out) = 0;
+  // Pipeline::track's whole ICP loop (track(), solve, pose update and early exit per iteration,
+  // coarse to fine) run without the host between iterations, where the back-end can: `pose`
+  // (camera to volume, row-major) in and out, and the last level-0 iteration's sums in `level0`
+  // (`have_level0` false when none ran). False: it cannot, and the pipeline runs the loop.
+  virtual bool track_loop(const IcpLoop& loop, const Mat4f& view, double (&pose)[16], Reduction& level0,
+                          bool& have_level0) {
+    (void)loop, (void)view, (void)pose, (void)level0, (void)have_level0;
+    return false;
+  }
   // Fuses the filtered depth (level 0) into the TSDF from `pose` (camera to volume).
   virtual void integrate(const Mat4f& pose) = 0;
   // Raycasts the TSDF from `pose` into the reference vertex/normal maps (volume frame).

@@ -26,15 +26,24 @@ bool Pipeline::track() {
   Reduction red{};
   double sums[Reduction::kSize] = {};
   bool have_level0_sums = false;
-  for (int level = kPyramidLevels - 1; level >= 0; --level) {
-    for (int it = 0; it < config_.pyramid_iterations[static_cast<size_t>(level)]; ++it) {
-      backend_->track(level, to_mat4f(T_volume_camera_), view, red);
-      for (int i = 0; i < Reduction::kSize; ++i) sums[i] = red.sums[i];
-      have_level0_sums = level == 0;
-      Vector6d xi;
-      if (!solve_icp_step(sums, xi)) break;
-      T_volume_camera_ = se3_exp(xi) * T_volume_camera_;
-      if (xi.norm() < config_.icp_threshold) break;
+  IcpLoop loop{{}, config_.icp_threshold};
+  for (int l = 0; l < kPyramidLevels; ++l) loop.iterations[l] = config_.pyramid_iterations[static_cast<size_t>(l)];
+  double pose[16];
+  for (int k = 0; k < 16; ++k) pose[k] = T_volume_camera_(k / 4, k % 4);
+  if (backend_->track_loop(loop, view, pose, red, have_level0_sums)) {  // the same loop as below
+    for (int k = 0; k < 16; ++k) T_volume_camera_(k / 4, k % 4) = pose[k];
+    for (int i = 0; i < Reduction::kSize; ++i) sums[i] = red.sums[i];
+  } else {
+    for (int level = kPyramidLevels - 1; level >= 0; --level) {
+      for (int it = 0; it < loop.iterations[level]; ++it) {
+        backend_->track(level, to_mat4f(T_volume_camera_), view, red);
+        for (int i = 0; i < Reduction::kSize; ++i) sums[i] = red.sums[i];
+        have_level0_sums = level == 0;
+        Vector6d xi;
+        if (!solve_icp_step(sums, xi)) break;
+        T_volume_camera_ = se3_exp(xi) * T_volume_camera_;
+        if (xi.norm() < loop.threshold) break;
+      }
     }
   }
   if (!have_level0_sums) {  // no iteration at the finest level: evaluate the pose once

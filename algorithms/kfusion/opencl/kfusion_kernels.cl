@@ -325,17 +325,175 @@ INLINE void add_products(float16* s, float16 (*terms)[TRACK_CHUNK]) {
     }
 }
 
+#ifdef ICP_ON_DEVICE
+// The ICP loop on the device (the host's ICP_ON_DEVICE, where the device has fp64): after each
+// track_reduce, icp_solve does what Pipeline::track does on the host between two iterations
+// (core/pipeline.cpp, core/pose_math.cpp), in double precision, so the iterations queue without
+// a round trip to the host (on PoCL each cost 40-80 us of wake-ups, a fifth of the tracking).
+#pragma OPENCL EXTENSION cl_khr_fp64 : enable
+
+// Mirrors the host's IcpDeviceState (opencl_backend.cpp).
+typedef struct {
+  double pose[16];              // camera to volume, row-major: in before the loop, out after it
+  double sums[REDUCTION_SIZE];  // the last level-0 iteration's sums (the pose check's)
+  double threshold;             // a level ends when |xi| < threshold
+  int have_level0;              // whether a level-0 iteration ran
+  int pad[3];
+} IcpState;
+
+// solve_icp_step(): the normal equations from the sums, Eigen's LDLT of them (left-looking, each
+// step pivoting on the largest remaining diagonal entry as the input has it), the same rejections
+// (fewer than 6 inliers, a failed factorisation, pivots below 1e-12 of the largest, a result
+// that is not finite), and the solve. Equal to the host's to rounding (Eigen's sums may associate
+// differently).
+inline bool icp_step(const double* s, double* xi) {
+  double A[6][6], b[6];
+  int k = 7;
+  for (int r = 0; r < 6; ++r) {
+    b[r] = s[1 + r];
+    for (int c = r; c < 6; ++c, ++k) A[r][c] = A[c][r] = s[k];
+  }
+  if (!(s[28] >= 6)) return false;
+  int transposition[6];
+  for (int j = 0; j < 6; ++j) {
+    int p = j;  // the first of the largest, as Eigen's maxCoeff
+    for (int i = j + 1; i < 6; ++i)
+      if (fabs(A[i][i]) > fabs(A[p][p])) p = i;
+    transposition[j] = p;
+    if (p != j) {  // swap j and p in the lower triangle
+      for (int c = 0; c < j; ++c) { const double t = A[j][c]; A[j][c] = A[p][c]; A[p][c] = t; }
+      for (int r = p + 1; r < 6; ++r) { const double t = A[r][j]; A[r][j] = A[r][p]; A[r][p] = t; }
+      { const double t = A[j][j]; A[j][j] = A[p][p]; A[p][p] = t; }
+      for (int i = j + 1; i < p; ++i) { const double t = A[i][j]; A[i][j] = A[p][i]; A[p][i] = t; }
+    }
+    double temp[6];
+    for (int c = 0; c < j; ++c) temp[c] = A[c][c] * A[j][c];
+    double d = 0;
+    for (int c = 0; c < j; ++c) d += A[j][c] * temp[c];
+    A[j][j] -= d;
+    for (int r = j + 1; r < 6; ++r) {
+      double e = 0;
+      for (int c = 0; c < j; ++c) e += A[r][c] * temp[c];
+      A[r][j] -= e;
+    }
+    const double pivot = A[j][j];
+    if (j == 0 && !(fabs(pivot) > 0)) return false;  // a zero diagonal: no pivot passes the test below
+    for (int r = j + 1; r < 6; ++r) {
+      if (fabs(pivot) > 0) A[r][j] /= pivot;
+      else if (A[r][j] != 0) return false;  // Eigen's NumericalIssue
+    }
+  }
+  double dmax = 0, dmin = A[0][0];
+  for (int j = 0; j < 6; ++j) {
+    if (isnan(A[j][j])) return false;
+    dmax = fmax(dmax, fabs(A[j][j]));
+    dmin = fmin(dmin, A[j][j]);
+  }
+  if (!(dmin > dmax * 1e-12)) return false;
+  double x[6];
+  for (int j = 0; j < 6; ++j) x[j] = b[j];
+  for (int j = 0; j < 6; ++j) { const double t = x[j]; x[j] = x[transposition[j]]; x[transposition[j]] = t; }
+  for (int r = 0; r < 6; ++r)
+    for (int c = 0; c < r; ++c) x[r] -= A[r][c] * x[c];
+  for (int r = 0; r < 6; ++r) x[r] /= A[r][r];
+  for (int r = 5; r >= 0; --r)
+    for (int c = r + 1; c < 6; ++c) x[r] -= A[c][r] * x[c];
+  for (int j = 5; j >= 0; --j) { const double t = x[j]; x[j] = x[transposition[j]]; x[transposition[j]] = t; }
+  for (int j = 0; j < 6; ++j) {
+    if (!isfinite(x[j])) return false;
+    xi[j] = x[j];
+  }
+  return true;
+}
+
+// se3_exp() of core/pose_math.cpp: xi = (v, w) to a 4x4 rigid transform, row-major; R = I + a W +
+// (b W) W and V = I + b W + (c W) W, or I + W and I + W / 2 where |w| <= 1e-12.
+inline void icp_exp(const double* xi, double* T) {
+  const double wx = xi[3], wy = xi[4], wz = xi[5];
+  const double theta = sqrt(wx * wx + wy * wy + wz * wz);
+  const double W[3][3] = {{0, -wz, wy}, {wz, 0, -wx}, {-wy, wx, 0}};
+  double ra = 1, rb = 0, va = 0.5, vb = 0;
+  if (theta > 1e-12) {
+    ra = sin(theta) / theta;
+    rb = (1 - cos(theta)) / (theta * theta);
+    va = rb;
+    vb = (1 - ra) / (theta * theta);
+  }
+  for (int r = 0; r < 3; ++r) {
+    double t = 0;
+    for (int c = 0; c < 3; ++c) {
+      const double rw = rb * W[r][0] * W[0][c] + rb * W[r][1] * W[1][c] + rb * W[r][2] * W[2][c];
+      const double vw = vb * W[r][0] * W[0][c] + vb * W[r][1] * W[1][c] + vb * W[r][2] * W[2][c];
+      const double id = r == c ? 1 : 0;
+      T[4 * r + c] = id + (ra * W[r][c] + rw);
+      t += (id + (va * W[r][c] + vw)) * xi[c];
+    }
+    T[4 * r + 3] = t;
+  }
+  T[12] = T[13] = T[14] = 0;
+  T[15] = 1;
+}
+
+// What the host loop does after an iteration's track_reduce: the partial sums added in double
+// (in the host's order), the step solved, the pose moved by it, and stop[level] set where the host
+// loop breaks (a failed solve, or |xi| < threshold).
+INLINE void icp_update(__global const float* partial, const int items, __global IcpState* state,
+                       __global Mat4* pose_buffer, __global int* stop, const int level) {
+  double s[REDUCTION_SIZE];
+  for (int j = 0; j < REDUCTION_SIZE; ++j) s[j] = 0;
+  for (int i = 0; i < items; ++i)
+    for (int j = 0; j < REDUCTION_SIZE; ++j) s[j] += partial[i * REDUCTION_SIZE + j];
+  if (level == 0) {
+    for (int j = 0; j < REDUCTION_SIZE; ++j) state->sums[j] = s[j];
+    state->have_level0 = 1;
+  }
+  double xi[6];
+  if (!icp_step(s, xi)) {
+    stop[level] = 1;
+    return;
+  }
+  double E[16], P[16];
+  icp_exp(xi, E);
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c)
+      P[4 * r + c] = E[4 * r] * state->pose[c] + E[4 * r + 1] * state->pose[4 + c] + E[4 * r + 2] * state->pose[8 + c] +
+                     E[4 * r + 3] * state->pose[12 + c];
+  Mat4 f;
+  for (int r = 0; r < 4; ++r) {
+    for (int c = 0; c < 4; ++c) state->pose[4 * r + c] = P[4 * r + c];
+    f.r[r] = (float4)((float)P[4 * r], (float)P[4 * r + 1], (float)P[4 * r + 2], (float)P[4 * r + 3]);
+  }
+  *pose_buffer = f;
+  double norm2 = 0;
+  for (int j = 0; j < 6; ++j) norm2 += xi[j] * xi[j];
+  if (sqrt(norm2) < state->threshold) stop[level] = 1;
+}
+
+// icp_update() as a kernel of one work-item, queued after each track_reduce (where track_reduce
+// does not run it itself: ICP_SOLVE_IN_TRACK).
+__kernel void icp_solve(__global const float* partial, const int items, __global uchar* icp_state,
+                        __global Mat4* pose_buffer, __global int* stop, const int level) {
+  if (stop[level]) return;
+  icp_update(partial, items, (__global IcpState*)icp_state, pose_buffer, stop, level);
+}
+#endif
+
 // ICP association and its reduction in one pass: each work-item sums the 32 values over a
 // strided set of pixels (no local memory, no barriers, so PoCL keeps its fast work-group
 // method); the host adds the per-item partial sums in double. 16 consecutive pixels per step of
 // a work-item (PoCL does not vectorise across work-items here). Every pixel runs every test (masks, no early
 // exit); a rejected pixel's error and Jacobian are selected to 0, so it adds exactly 0 to the
 // sums, whose 16 lanes are added at the end. Outside the image the reference pixel 0 is read
-// (and does not count).
+// (and does not count). The pose is read from a buffer, which icp_solve updates when the ICP loop
+// runs on the device; stop[level] set (by icp_solve: the level converged or its solve failed)
+// makes the launch a no-op, so the host can queue a level's every iteration up front.
 __kernel void track_reduce(__global float* partial, const uint2 size, __global const float* in_vertex,
                            __global const float* in_normal, const uint2 ref_size,
                            __global const float* ref_vertex, __global const float* ref_normal,
-                           const Mat4 pose, const Mat4 view) {
+                           __global Mat4* pose_buffer, const Mat4 view, __global int* stop, const int level,
+                           const int solve, __global int* done_items, __global uchar* icp_state) {
+  if (stop[level]) return;
+  const Mat4 pose = *pose_buffer;
   const int gid = get_global_id(0), items = get_global_size(0);
   const int n = size.x * size.y;
   const int16 lane = (int16)(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
@@ -425,6 +583,21 @@ __kernel void track_reduce(__global float* partial, const uint2 size, __global c
     const float2 d = c.lo + c.hi;
     partial[gid * REDUCTION_SIZE + i] = d.lo + d.hi;
   }
+#if defined(ICP_ON_DEVICE) && defined(ICP_SOLVE_IN_TRACK)
+  // The last work-item to finish solves (one launch an iteration instead of two, each ~16 us on
+  // PoCL). Only on CPU devices: their coherent caches make the others' partial sums, written
+  // before their fence and increment, visible to it (OpenCL 1.2 does not promise that across
+  // work-groups, so GPUs queue icp_solve instead).
+  if (!solve) return;
+  mem_fence(CLK_GLOBAL_MEM_FENCE);
+  if (atomic_inc(done_items) == items - 1) {
+    mem_fence(CLK_GLOBAL_MEM_FENCE);
+    *done_items = 0;
+    icp_update(partial, items, (__global IcpState*)icp_state, pose_buffer, stop, level);
+  }
+#else
+  (void)solve, (void)done_items, (void)icp_state;
+#endif
 }
 
 // Narrows [lo, hi] to the t where c0 + c1 t >= 0 (the CPU's LineClipper in tsdf_sampling.h, which divides once per integration).
@@ -920,3 +1093,4 @@ __kernel void render_shaded(__global uchar* rgb, const uint count, __global cons
   rgb[3 * p + 1] = c;
   rgb[3 * p + 2] = c;
 }
+

@@ -11,6 +11,8 @@ class KFusionOpencl final : public KFusionAlgorithm {
   explicit KFusionOpencl(Host host) : KFusionAlgorithm(host) {
     host.declare_string("opencl-platform", "OpenCL platform: index or name substring (empty = any)", "");
     host.declare_string("opencl-device", "OpenCL device: index or name substring (empty = first)", "");
+    host.declare_bool("icp-on-device",
+                      "run the ICP loop's solves on the device, no host round trip per iteration (needs fp64)", true);
   }
 
  protected:
@@ -18,9 +20,14 @@ class KFusionOpencl final : public KFusionAlgorithm {
     const Host h = host();
     const cl::DeviceChoice choice{h.get_string("opencl-platform"), h.get_string("opencl-device")};
     auto backend = std::make_unique<OpenclBackend>(setup, choice, [h](int64_t bytes) { h.gpu_memory(bytes); });
-    char msg[160];
-    std::snprintf(msg, sizeof msg, "kfusion-opencl: kernel build %.3f s, first launch (warm-up) %.3f s",
-                  backend->startup().build_seconds, backend->startup().first_launch_seconds);
+    const bool want_device_icp = h.get_bool("icp-on-device");
+    backend->set_icp_on_device(want_device_icp);
+    char msg[240];
+    std::snprintf(msg, sizeof msg, "kfusion-opencl: kernel build %.3f s, first launch (warm-up) %.3f s; ICP loop on the %s",
+                  backend->startup().build_seconds, backend->startup().first_launch_seconds,
+                  backend->icp_on_device() ? "device"
+                  : want_device_icp        ? "host (the device has no fp64)"
+                                           : "host");
     h.log(SLAMPERF_LOG_INFO, msg);
     return backend;
   }

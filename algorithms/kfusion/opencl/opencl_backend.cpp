@@ -36,6 +36,9 @@ cl_uint4 super_counts(const VolumeShape& v) {
   return {{static_cast<cl_uint>(g.super_n[0]), static_cast<cl_uint>(g.super_n[1]), static_cast<cl_uint>(g.super_n[2]), 0}};
 }
 
+// The ICP loop's stop flags cleared (one per level; the source of non-blocking writes, so static).
+constexpr cl_int kNoStop[kPyramidLevels + 1] = {};
+
 }  // namespace
 
 OpenclBackend::OpenclBackend(const BackendSetup& setup, const cl::DeviceChoice& choice,
@@ -52,6 +55,13 @@ OpenclBackend::OpenclBackend(const BackendSetup& setup, const cl::DeviceChoice& 
   std::string options = "-DMAX_BLOCK_REACH=" + std::to_string(kMaxBlockReach);
   if (cpu_shapes_) options += " -DTRACK_CHUNK=16 -DTRACK_CONTIGUOUS -DTSDF_PLANE";
   if (code == KernelCode::kPortable) options += " -DKFUSION_PORTABLE_KERNELS";
+  // The ICP loop's solve needs doubles (OpenCL 1.2: a zero fp config means no fp64).
+  cl_device_fp_config fp64 = 0;
+  cl::check(clGetDeviceInfo(device_.device, CL_DEVICE_DOUBLE_FP_CONFIG, sizeof(fp64), &fp64, nullptr),
+            "CL_DEVICE_DOUBLE_FP_CONFIG");
+  if (fp64 != 0) options += " -DICP_ON_DEVICE";
+  solve_in_track_ = fp64 != 0 && cpu_shapes_;
+  if (solve_in_track_) options += " -DICP_SOLVE_IN_TRACK";
   rt_ = std::make_unique<cl::Runtime>(device_, kKfusionKernelsSource, options);
   startup_.build_seconds = rt_->build_seconds();
   size_[0] = setup.compute;
@@ -78,6 +88,11 @@ OpenclBackend::OpenclBackend(const BackendSetup& setup, const cl::DeviceChoice& 
   partial_ = buffer(reduce_items_ * Reduction::kSize * sizeof(float));
   rgb_ = buffer(n0 * 3);
   partial_host_.resize(reduce_items_ * Reduction::kSize);
+  icp_pose_ = buffer(sizeof(cl_float4) * 4);
+  icp_stop_ = buffer(sizeof(kNoStop));
+  icp_state_ = buffer(sizeof(IcpDeviceState));
+  icp_done_ = buffer(sizeof(cl_int));
+  static_assert(sizeof(IcpDeviceState) == 8 * (16 + Reduction::kSize + 1) + 16, "IcpState's layout");
 
   k_init_volume_ = rt_->create_kernel("init_volume");
   k_fill_plane_ = rt_->create_kernel("fill_plane");
@@ -87,6 +102,8 @@ OpenclBackend::OpenclBackend(const BackendSetup& setup, const cl::DeviceChoice& 
   k_depth_to_vertex_ = rt_->create_kernel("depth_to_vertex");
   k_vertex_to_normal_ = rt_->create_kernel("vertex_to_normal");
   k_track_reduce_ = rt_->create_kernel("track_reduce");
+  if (fp64 != 0) k_icp_solve_ = rt_->create_kernel("icp_solve");
+  icp_on_device_ = k_icp_solve_ != nullptr;
   // CPU devices (PoCL) walk lines of voxels along x; GPUs keep one work-item per z column.
   integrate_rows_ = integrate == IntegrateVariant::kAuto ? cpu_shapes_ : integrate == IntegrateVariant::kRows;
   k_integrate_ = rt_->create_kernel(integrate_rows_ ? "integrate_rows" : "integrate");
@@ -129,6 +146,10 @@ OpenclBackend::OpenclBackend(const BackendSetup& setup, const cl::DeviceChoice& 
   }
 
   const auto g = bilateral_spatial_weights();
+  cl::check(clEnqueueWriteBuffer(rt_->queue(), icp_stop_, CL_TRUE, 0, sizeof(kNoStop), kNoStop, 0, nullptr, nullptr),
+            "clear ICP stop flags");
+  cl::check(clEnqueueWriteBuffer(rt_->queue(), icp_done_, CL_TRUE, 0, sizeof(cl_int), kNoStop, 0, nullptr, nullptr),
+            "clear ICP count");
   cl::check(clEnqueueWriteBuffer(rt_->queue(), gaussian_, CL_TRUE, 0, sizeof(float) * g.size(), g.data(), 0, nullptr,
                                  nullptr),
             "write gaussian");
@@ -140,7 +161,7 @@ OpenclBackend::OpenclBackend(const BackendSetup& setup, const cl::DeviceChoice& 
 OpenclBackend::~OpenclBackend() {
   for (cl_kernel k : {k_init_volume_, k_depth_to_metres_, k_bilateral_, k_half_sample_, k_depth_to_vertex_,
                       k_vertex_to_normal_, k_track_reduce_, k_integrate_, k_raycast_, k_block_reach_, k_render_,
-                      k_fill_plane_})
+                      k_fill_plane_, k_icp_solve_})
     if (k) clReleaseKernel(k);
   for (auto& [m, bytes] : buffers_) {
     clReleaseMemObject(m);
@@ -199,6 +220,11 @@ void OpenclBackend::warm_up() {
   id.m[0] = id.m[5] = id.m[10] = id.m[15] = 1;
   Reduction red{};
   for (int l = 0; l < kPyramidLevels; ++l) track(l, id, id, red);
+  if (icp_on_device_) {  // icp_solve too (the empty frame's solves fail: nothing moves)
+    double pose[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+    bool level0 = false;
+    track_loop(IcpLoop{{1, 1, 1}, 0}, id, pose, red, level0);
+  }
   integrate(id);
   raycast(id);
   std::vector<uint8_t> rgb(size_[0].pixels() * 3);
@@ -240,15 +266,27 @@ void OpenclBackend::build_pyramid() {
   }
 }
 
-void OpenclBackend::track(int level, const Mat4f& pose, const Mat4f& view, Reduction& out) {
+size_t OpenclBackend::enqueue_track(int level, const Mat4f& view, bool solve) {
   // Work-items for about reduce_steps_per_item_ steps of 16 pixels each (at most
   // reduce_items_): the coarse levels then launch, write back and sum fewer partial sums.
   const size_t steps = (size_[level].pixels() + 15) / 16;
   const size_t items = std::min(
       reduce_items_, cl::padded(std::max<size_t>(steps / reduce_steps_per_item_, 2 * reduce_local_), reduce_local_));
   set_args(k_track_reduce_, partial_, u2(size_[level]), vertex_[level], normal_[level], u2(size_[0]),
-           ref_vertex_, ref_normal_, pose, view);
+           ref_vertex_, ref_normal_, icp_pose_, view, icp_stop_, static_cast<cl_int>(level),
+           static_cast<cl_int>(solve && solve_in_track_), icp_done_, icp_state_);
   run1d(k_track_reduce_, items, reduce_local_);
+  return items;
+}
+
+void OpenclBackend::track(int level, const Mat4f& pose, const Mat4f& view, Reduction& out) {
+  // (The stop flags stay 0 outside track_loop(); the blocking read below ends the write's use
+  // of pose_host_ before the next call changes it.)
+  pose_host_ = pose;
+  cl::check(clEnqueueWriteBuffer(rt_->queue(), icp_pose_, CL_FALSE, 0, sizeof(pose_host_), &pose_host_, 0, nullptr,
+                                 nullptr),
+            "write pose");
+  const size_t items = enqueue_track(level, view, false);
   cl::check(clEnqueueReadBuffer(rt_->queue(), partial_, CL_TRUE, 0, items * Reduction::kSize * sizeof(float),
                                 partial_host_.data(), 0, nullptr, nullptr),
             "read reduction");
@@ -256,6 +294,46 @@ void OpenclBackend::track(int level, const Mat4f& pose, const Mat4f& view, Reduc
   for (size_t i = 0; i < items; ++i)
     for (int j = 0; j < Reduction::kSize; ++j)
       out.sums[j] += partial_host_[i * Reduction::kSize + static_cast<size_t>(j)];
+}
+
+bool OpenclBackend::track_loop(const IcpLoop& loop, const Mat4f& view, double (&pose)[16], Reduction& level0,
+                               bool& have_level0) {
+  if (!icp_on_device_) return false;
+  for (int k = 0; k < 16; ++k) {
+    state_host_.pose[k] = pose[k];
+    pose_host_.m[k] = static_cast<float>(pose[k]);
+  }
+  state_host_.threshold = loop.threshold;
+  state_host_.have_level0 = 0;
+  cl::check(clEnqueueWriteBuffer(rt_->queue(), icp_pose_, CL_FALSE, 0, sizeof(pose_host_), &pose_host_, 0, nullptr,
+                                 nullptr),
+            "write pose");
+  cl::check(clEnqueueWriteBuffer(rt_->queue(), icp_state_, CL_FALSE, 0, sizeof(state_host_), &state_host_, 0, nullptr,
+                                 nullptr),
+            "write ICP state");
+  // Every iteration queued up front, coarse to fine, each track_reduce followed by icp_solve
+  // (or solving itself); a level's iterations after its stop flag is set are no-ops. Reading the
+  // flags back after the iterations a level usually takes, to queue the rest only where needed,
+  // was no faster on PoCL: a round trip costs about what the no-op launches it saves do.
+  for (int level = kPyramidLevels - 1; level >= 0; --level) {
+    for (int it = 0; it < loop.iterations[level]; ++it) {
+      const size_t items = enqueue_track(level, view, true);
+      if (solve_in_track_) continue;
+      set_args(k_icp_solve_, partial_, static_cast<cl_int>(items), icp_state_, icp_pose_, icp_stop_,
+               static_cast<cl_int>(level));
+      run1d(k_icp_solve_, 1, 1);
+    }
+  }
+  // The flags back to 0 (as they were at the start, and as track() needs them).
+  cl::check(clEnqueueWriteBuffer(rt_->queue(), icp_stop_, CL_FALSE, 0, sizeof(kNoStop), kNoStop, 0, nullptr, nullptr),
+            "clear ICP stop flags");
+  cl::check(clEnqueueReadBuffer(rt_->queue(), icp_state_, CL_TRUE, 0, sizeof(state_host_), &state_host_, 0, nullptr,
+                                nullptr),
+            "read ICP state");
+  for (int k = 0; k < 16; ++k) pose[k] = state_host_.pose[k];
+  for (int j = 0; j < Reduction::kSize; ++j) level0.sums[j] = state_host_.sums[j];
+  have_level0 = state_host_.have_level0 != 0;
+  return true;
 }
 
 void OpenclBackend::integrate(const Mat4f& pose) {

@@ -50,10 +50,17 @@ class OpenclBackend final : public Backend {
   // occupancy read back (the default on CPU devices, whose memory the host shares), or by the
   // block_reach kernel (the default on GPUs). The same bytes either way; a test hook.
   void set_reach_on_host(bool on) { reach_on_host_ = on; }
+  // Whether track_loop() runs the ICP loop on the device (icp_solve between the iterations, no
+  // round trip to the host per iteration): on by default where the device has double precision
+  // (cl_khr_fp64), which the solve needs; off, or without fp64, the pipeline runs the loop.
+  void set_icp_on_device(bool on) { icp_on_device_ = on && k_icp_solve_ != nullptr; }
+  bool icp_on_device() const { return icp_on_device_; }
 
   void preprocess(const uint16_t* raw, size_t stride, float metres_per_unit) override;
   void build_pyramid() override;
   void track(int level, const Mat4f& pose, const Mat4f& view, Reduction& out) override;
+  bool track_loop(const IcpLoop& loop, const Mat4f& view, double (&pose)[16], Reduction& level0,
+                  bool& have_level0) override;
   void integrate(const Mat4f& pose) override;
   void raycast(const Mat4f& pose) override;
   void render(uint8_t* rgb) override;
@@ -70,6 +77,9 @@ class OpenclBackend final : public Backend {
   // A w x h grid of work-items whose global ids start at (x0, y0) (padded to the group size).
   void run2d_at(cl_kernel k, size_t x0, size_t y0, size_t w, size_t h);
   void run1d(cl_kernel k, size_t n, size_t local);
+  // track_reduce of `level` queued, reading the pose from icp_pose_ (and, with `solve` where
+  // solve_in_track_, updating it); returns its work-items.
+  size_t enqueue_track(int level, const Mat4f& view, bool solve);
   void init_volume();
   void fill_plane();  // the tsdf plane from the voxels (where there is one)
   void warm_up();
@@ -99,6 +109,24 @@ class OpenclBackend final : public Backend {
   size_t local2d_[2] = {16, 8};
   size_t reduce_items_ = 1024, reduce_local_ = 64, reduce_steps_per_item_ = 4;  // track_reduce's work-items
   std::vector<float> partial_host_;
+  // The ICP loop's state on the device: the pose track_reduce reads (floats), a stop flag per
+  // level (track_reduce and icp_solve skip a stopped level; 0 outside track_loop()), and
+  // icp_update's double-precision pose, threshold and level-0 sums (IcpState in
+  // kfusion_kernels.cl); with the host copies that the queue's non-blocking writes read.
+  struct IcpDeviceState {
+    double pose[16];
+    double sums[Reduction::kSize];
+    double threshold;
+    cl_int have_level0;
+    cl_int pad[3];
+  };
+  cl_mem icp_pose_ = nullptr, icp_stop_ = nullptr, icp_state_ = nullptr;
+  cl_mem icp_done_ = nullptr;  // track_reduce's count of finished work-items (ICP_SOLVE_IN_TRACK)
+  cl_kernel k_icp_solve_ = nullptr;  // only where the device has fp64
+  bool solve_in_track_ = false;      // CPU devices: track_reduce's last work-item solves
+  bool icp_on_device_ = false;
+  Mat4f pose_host_{};
+  IcpDeviceState state_host_{};
   float max_depth_ = 0;
   bool integrate_rows_ = false;  // integrate_rows kernel (CPU devices) instead of integrate
   bool cpu_device_ = false;
