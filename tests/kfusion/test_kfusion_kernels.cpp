@@ -7,6 +7,7 @@
 #include "scene_backend_setup.h"
 #include "synthetic_scene.h"
 
+#include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -220,6 +221,95 @@ TEST_P(KernelAgreement, TrackAndReduceEveryLevel) {
     ASSERT_TRUE(kfusion::solve_icp_step(b.sums, xb)) << l;
     EXPECT_LE((xa - xb).norm(), 1e-4 + 0.02 * xa.norm()) << "level " << l << ": " << xa.transpose()
                                                           << " vs " << xb.transpose();
+  }
+}
+
+// Pipeline::track's ICP loop written out on the host (the reference for track_loop): track(),
+// solve, pose update and early exit per iteration, coarse to fine.
+struct HostLoopResult {
+  Eigen::Matrix4d pose;
+  kfusion::Reduction level0{};
+  bool have_level0 = false;
+};
+HostLoopResult host_icp_loop(kfusion::Backend& b, const kfusion::IcpLoop& loop, const kfusion::Mat4f& view,
+                             Eigen::Matrix4d pose) {
+  HostLoopResult r;
+  for (int level = kfusion::kPyramidLevels - 1; level >= 0; --level) {
+    for (int it = 0; it < loop.iterations[level]; ++it) {
+      kfusion::Reduction red{};
+      b.track(level, kfusion::to_mat4f(pose), view, red);
+      if (level == 0) {
+        r.level0 = red;
+        r.have_level0 = true;
+      }
+      kfusion::Vector6d xi;
+      if (!kfusion::solve_icp_step(red.sums, xi)) break;
+      pose = kfusion::se3_exp(xi) * pose;
+      if (xi.norm() < loop.threshold) break;
+    }
+  }
+  r.pose = pose;
+  return r;
+}
+
+// track_loop() (the ICP loop on the device: icp_solve, or track_reduce's last work-item solving
+// on CPU devices) against the host loop on the same back-end and inputs: ICP of frame 1 from a
+// pose 2 cm and 1 degree off, so every level takes several steps; then with a threshold that
+// ends every level at its first step, with no iterations at all, and against an empty reference
+// (every solve fails: the pose stays). The device's double-precision solve equals the host's
+// to rounding, so the poses agree far below a micrometre and the level-0 sums are those of the
+// same float pose.
+TEST_P(KernelAgreement, IcpLoopOnTheDeviceFollowsTheHostLoop) {
+  both_preprocess(0);
+  const kfusion::Mat4f pose = kfusion::to_mat4f(pose0_);
+  cpu_->integrate(pose);
+  cpu_->raycast(pose);
+  const auto rv = map(*cpu_, MapKind::kRaycastVertex, 0, 3), rn = map(*cpu_, MapKind::kRaycastNormal, 0, 3);
+  kfusion::OpenclBackend shaped(setup_, kfusion::cl::DeviceChoice{}, [](int64_t) {}, kfusion::IntegrateVariant::kAuto,
+                                kfusion::KernelCode::kNative, kfusion::KernelShapes::kGpu);
+  Eigen::Matrix4d start = pose0_;
+  start.topLeftCorner<3, 3>() = Eigen::AngleAxisd(M_PI / 180, Eigen::Vector3d(0.3, 1, 0.2).normalized()).toRotationMatrix();
+  start.topRightCorner<3, 1>() += Eigen::Vector3d(0.02, -0.01, 0.005);
+  const kfusion::Mat4f view = reference_view();
+  for (kfusion::OpenclBackend* b : {gpu_.get(), &shaped}) {
+    const char* which = b == gpu_.get() ? "device shapes" : "GPU shapes";
+    if (!b->icp_on_device()) GTEST_SKIP() << "the OpenCL device has no fp64: the pipeline runs the ICP loop";
+    b->write_reference(rv.data(), rn.data());
+    preprocess({b}, 1);
+    const auto agree = [&](const kfusion::IcpLoop& loop, const char* what) -> Eigen::Matrix4d {
+      const HostLoopResult host = host_icp_loop(*b, loop, view, start);
+      double out[16];
+      for (int k = 0; k < 16; ++k) out[k] = start(k / 4, k % 4);
+      kfusion::Reduction level0{};
+      bool have_level0 = true;
+      if (!b->track_loop(loop, view, out, level0, have_level0)) {
+        ADD_FAILURE() << which << ": track_loop() declined";
+        return host.pose;
+      }
+      Eigen::Matrix4d device;
+      for (int k = 0; k < 16; ++k) device(k / 4, k % 4) = out[k];
+      EXPECT_LE((device - host.pose).cwiseAbs().maxCoeff(), 1e-9) << which << ", " << what << ":\n"
+                                                                   << device << "\nvs\n" << host.pose;
+      EXPECT_EQ(have_level0, host.have_level0) << which << ", " << what;
+      for (int i = 0; i < kfusion::Reduction::kSize && host.have_level0; ++i)
+        EXPECT_NEAR(level0.sums[i], host.level0.sums[i], 1e-9 * std::fabs(host.level0.sums[i]))
+            << which << ", " << what << ", sum " << i;
+      return host.pose;
+    };
+    const Eigen::Matrix4d tracked = agree({{10, 5, 4}, 1e-5}, "SLAMBench's iterations");
+    EXPECT_LE((tracked.topRightCorner<3, 1>() - start.topRightCorner<3, 1>()).norm(), 0.05) << which;
+    EXPECT_GE((tracked - start).cwiseAbs().maxCoeff(), 1e-3) << which << ": ICP moved the pose";
+    agree({{10, 5, 4}, 1e3}, "every level ending at its first step");
+    agree({{0, 0, 0}, 1e-5}, "no iterations");
+    agree({{2, 0, 3}, 1e-5}, "a level without iterations");
+    // Interleaved with the host path: track() must still see cleared stop flags.
+    kfusion::Reduction red{};
+    b->track(0, kfusion::to_mat4f(start), view, red);
+    EXPECT_GT(red.sums[kfusion::Reduction::kInliers], 0) << which << ": track() after track_loop()";
+    std::vector<float> empty_vertex(rv.size(), 0), empty_normal(rn.size(), kfusion::kInvalidNormal);
+    b->write_reference(empty_vertex.data(), empty_normal.data());
+    const Eigen::Matrix4d stayed = agree({{10, 5, 4}, 1e-5}, "an empty reference");
+    EXPECT_TRUE(stayed.isApprox(start, 0)) << which << ": every solve failed";
   }
 }
 

@@ -156,6 +156,36 @@ TEST_P(KFusionPlugin, RendersEveryNthFrameWhenAsked) {
   EXPECT_EQ(h.phases()[4].count, 3);
 }
 
+// kfusion-opencl's `icp-on-device` (default on): the ICP loop solved on the device gives the
+// host loop's poses over a sweep, to far below the back-ends' 1 mm agreement; the log says which
+// ran.
+TEST(KFusionOpencl, IcpLoopOnTheDeviceTracksLikeTheHostLoop) {
+  const std::vector<std::string> built = built_plugins();
+  if (std::find(built.begin(), built.end(), "kfusion-opencl") == built.end())
+    GTEST_SKIP() << "kfusion-opencl is not built";
+  SLAMPERF_SKIP_OPENCL_UNDER_EMULATION("kfusion-opencl");
+  SequenceOptions opt;
+  opt.frames = 20;
+  opt.sweep_fraction = 20.0 / 300;  // the long sweep's speed
+  const SyntheticSequence seq = make_room_sequence(opt);
+  const std::map<std::string, std::string> base = {{"volume-resolution", "128,128,128"}, {"integration-rate", "1"}};
+  std::map<std::string, std::string> host = base;
+  host["icp-on-device"] = "false";
+  const SequenceRun on_device = run_sequence("kfusion-opencl", seq, base, false);
+  const SequenceRun on_host = run_sequence("kfusion-opencl", seq, host, false);
+  const auto logged = [](const SequenceRun& r, const std::string& what) {
+    return std::any_of(r.logs.begin(), r.logs.end(), [&](const std::string& l) { return l.find(what) != std::string::npos; });
+  };
+  EXPECT_TRUE(logged(on_host, "ICP loop on the host"));
+  if (!logged(on_device, "ICP loop on the device")) GTEST_SKIP() << "the OpenCL device has no fp64";
+  EXPECT_EQ(lost_frames(on_device), 0);
+  EXPECT_EQ(lost_frames(on_host), 0);
+  const PoseDifference d = max_pose_difference(on_device, on_host);
+  EXPECT_LE(d.max_translation_m, 1e-6);
+  EXPECT_LE(d.max_rotation_deg, 1e-4);
+  EXPECT_LE(ate_rmse(seq, on_device), 0.01);
+}
+
 INSTANTIATE_TEST_SUITE_P(Backends, KFusionPlugin, ::testing::ValuesIn(built_plugins()),
                          [](const auto& param_info) {
                            std::string n = param_info.param;
