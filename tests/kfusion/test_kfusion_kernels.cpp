@@ -194,6 +194,48 @@ TEST_P(KernelAgreement, RaycastAndRender) {
   EXPECT_LE(static_cast<double>(bad), 1e-3 * static_cast<double>(ra.size()));
 }
 
+// The raycast's block reach follows every change of the volume (it is recomputed only after
+// one): an empty volume gives no hits; the same volume written in, kfusion-cpp's maps; raycast
+// again with nothing changed (the reach kept), the same; integrated into from elsewhere, what
+// kfusion-cpp gives from the same volume; emptied again, no hits.
+TEST_P(KernelAgreement, RaycastFollowsEveryChangeOfTheVolume) {
+  const kfusion::Mat4f pose = kfusion::to_mat4f(pose0_);
+  const auto hits = [&](kfusion::Backend& b) {
+    const auto n = map(b, MapKind::kRaycastNormal, 0, 3);
+    size_t count = 0;
+    for (size_t p = 0; p < n.size(); p += 3) count += n[p] != kfusion::kInvalidNormal;
+    return count;
+  };
+  const size_t voxels = setup_.volume.voxels();
+  std::vector<kfusion::Voxel> empty(voxels), vol(voxels);
+  gpu_->read_volume(empty.data());  // as initialised
+  gpu_->raycast(pose);
+  EXPECT_EQ(hits(*gpu_), 0u) << "empty volume";
+  both_preprocess(0);
+  cpu_->integrate(pose);
+  cpu_->read_volume(vol.data());
+  gpu_->write_volume(vol.data());
+  cpu_->raycast(pose);
+  const auto expected = map(*cpu_, MapKind::kRaycastNormal, 0, 3);
+  for (int again = 0; again < 2; ++again) {
+    gpu_->raycast(pose);
+    EXPECT_LE(mismatch(expected, map(*gpu_, MapKind::kRaycastNormal, 0, 3), 1e-2f), 1e-3) << "written, pass " << again;
+  }
+  EXPECT_GT(hits(*gpu_), static_cast<size_t>(setup_.compute.pixels()) / 2);
+  Eigen::Matrix4d moved = pose0_;
+  moved.topRightCorner<3, 1>() += Eigen::Vector3d(0.3, 0, 0.4);
+  both_preprocess(1);
+  cpu_->integrate(kfusion::to_mat4f(moved));
+  gpu_->integrate(kfusion::to_mat4f(moved));
+  cpu_->raycast(pose);
+  gpu_->raycast(pose);
+  EXPECT_LE(mismatch(map(*cpu_, MapKind::kRaycastNormal, 0, 3), map(*gpu_, MapKind::kRaycastNormal, 0, 3), 1e-2f), 1e-3)
+      << "after integration";
+  gpu_->write_volume(empty.data());
+  gpu_->raycast(pose);
+  EXPECT_EQ(hits(*gpu_), 0u) << "emptied";
+}
+
 TEST_P(KernelAgreement, TrackAndReduceEveryLevel) {
   both_preprocess(0);
   const kfusion::Mat4f pose = kfusion::to_mat4f(pose0_);

@@ -49,7 +49,10 @@ class OpenclBackend final : public Backend {
   // Where the raycast's block reach (core/block_reach.h) is computed: on the host from the
   // occupancy read back (the default on CPU devices, whose memory the host shares), or by the
   // block_reach kernel (the default on GPUs). The same bytes either way; a test hook.
-  void set_reach_on_host(bool on) { reach_on_host_ = on; }
+  void set_reach_on_host(bool on) {
+    reach_on_host_ = on;
+    reach_current_ = false;  // so the next raycast computes it the new way
+  }
   // Whether track_loop() runs the ICP loop on the device (icp_solve between the iterations, no
   // round trip to the host per iteration): on by default where the device has double precision
   // (cl_khr_fp64), which the solve needs; off, or without fp64, the pipeline runs the loop.
@@ -94,6 +97,9 @@ class OpenclBackend final : public Backend {
   cl_mem occupied_ = nullptr;  // block occupancy (core/tsdf_blocks.h)
   cl_mem reach_[3] = {};       // the blocks' reach (core/block_reach.h), and scratch
   bool reach_on_host_ = false;
+  bool reach_current_ = false;           // reach_[0] is that of the volume's blocks as they are
+  cl_event occupancy_read_ = nullptr;    // the occupancy's read behind the last integration
+  void release_occupancy_read();         // waits for it, if there is one
   std::vector<uint8_t> occupied_host_;
   BlockReach block_reach_;
   // integrate_rows: per voxel slice z, the lines y0..y1 that can cross the frustum's pyramid
