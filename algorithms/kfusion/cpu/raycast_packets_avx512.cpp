@@ -124,18 +124,96 @@ KFUSION_AVX512 __m512 interp16(const VolumeView& v, __mmask16 m, __m512 px, __m5
                      axis16(pz, v.scale[2], v.res[2]));
 }
 
-// gradient(): the six samples one voxel apart, sharing the other two axes.
+// The four plane entries q .. q + 3 (q = x - 1) of voxel rows (y, z), for the lanes in `m`, as
+// tsdf floats: two 8-lane 64-bit gathers, split into the entries' 16-lane vectors.
+KFUSION_AVX512 void quad16(const VolumeView& v, __mmask16 m, __m512i q, __m512i y, __m512i z, __m512 (&out)[4]) {
+  const __m512i idx = linear16(q, y, z, v.res[0], v.res[1]);
+  const __m512i lo = _mm512_mask_i32gather_epi64(_mm512_setzero_si512(), static_cast<__mmask8>(m),
+                                                 _mm512_castsi512_si256(idx), v.tsdf, 2);
+  const __m512i hi = _mm512_mask_i32gather_epi64(_mm512_setzero_si512(), static_cast<__mmask8>(m >> 8),
+                                                 _mm512_extracti64x4_epi64(idx, 1), v.tsdf, 2);
+  // Per lane, dword 2k holds entries q, q + 1 and dword 2k + 1 entries q + 2, q + 3.
+  const __m512i even = _mm512_setr_epi32(0, 2, 4, 6, 8, 10, 12, 14, 16, 18, 20, 22, 24, 26, 28, 30);
+  const __m512i w01 = _mm512_permutex2var_epi32(lo, even, hi);
+  const __m512i w23 = _mm512_permutex2var_epi32(lo, _mm512_add_epi32(even, _mm512_set1_epi32(1)), hi);
+  out[0] = tsdf16(_mm512_srai_epi32(_mm512_slli_epi32(w01, 16), 16));
+  out[1] = tsdf16(_mm512_srai_epi32(w01, 16));
+  out[2] = tsdf16(_mm512_srai_epi32(_mm512_slli_epi32(w23, 16), 16));
+  out[3] = tsdf16(_mm512_srai_epi32(w23, 16));
+}
+
+// trilinear16()'s arithmetic on given corners: cAB is the pair along x at (y.iA, z.iB).
+KFUSION_AVX512 __m512 trilinear_of(const __m512 (&c00)[2], const __m512 (&c10)[2], const __m512 (&c01)[2],
+                                   const __m512 (&c11)[2], __m512 fx, __m512 fy, __m512 fz) {
+  return lerp(lerp(lerp(c00[0], c00[1], fx), lerp(c10[0], c10[1], fx), fy),
+              lerp(lerp(c01[0], c01[1], fx), lerp(c11[0], c11[1], fx), fy), fz);
+}
+
+// Whether, along an axis, the samples at pos -+ one voxel (`m`, `p`) take the indices just below
+// and above pos's (`c`), with none of the three clamped: i0 - 1, i0 | i0, i0 + 1 | i0 + 1, i0 + 2.
+KFUSION_AVX512 __mmask16 neighbours16(const Axis16& m, const Axis16& c, const Axis16& p) {
+  const __m512i one = _mm512_set1_epi32(1), two = _mm512_set1_epi32(2);
+  return _mm512_cmpeq_epi32_mask(m.i0, _mm512_sub_epi32(c.i0, one)) & _mm512_cmpeq_epi32_mask(m.i1, c.i0) &
+         _mm512_cmpeq_epi32_mask(c.i1, _mm512_add_epi32(c.i0, one)) &
+         _mm512_cmpeq_epi32_mask(p.i0, _mm512_add_epi32(c.i0, one)) &
+         _mm512_cmpeq_epi32_mask(p.i1, _mm512_add_epi32(c.i0, two));
+}
+
+// gradient(): the six samples one voxel apart, sharing the other two axes. Where every lane's
+// samples take the voxels next to pos's (neighbours16: all but rays near a face), the 48 voxel
+// reads overlap in 32 voxels: the x samples' four 4-voxel runs along x (their middle pairs are
+// what the y and z samples read at pos's own rows), and the y and z samples' outer rows, 12
+// gathers instead of 24, the same values, so the same sums.
 KFUSION_AVX512 void gradient16(const VolumeView& v, __mmask16 m, __m512 px, __m512 py, __m512 pz, float* gx,
                                float* gy, float* gz) {
   const __m512 hx = _mm512_set1_ps(v.voxel[0]), hy = _mm512_set1_ps(v.voxel[1]), hz = _mm512_set1_ps(v.voxel[2]);
   const Axis16 x = axis16(px, v.scale[0], v.res[0]), y = axis16(py, v.scale[1], v.res[1]),
                z = axis16(pz, v.scale[2], v.res[2]);
-  _mm512_storeu_ps(gx, _mm512_sub_ps(trilinear16(v, m, axis16(_mm512_add_ps(px, hx), v.scale[0], v.res[0]), y, z),
-                                     trilinear16(v, m, axis16(_mm512_sub_ps(px, hx), v.scale[0], v.res[0]), y, z)));
-  _mm512_storeu_ps(gy, _mm512_sub_ps(trilinear16(v, m, x, axis16(_mm512_add_ps(py, hy), v.scale[1], v.res[1]), z),
-                                     trilinear16(v, m, x, axis16(_mm512_sub_ps(py, hy), v.scale[1], v.res[1]), z)));
-  _mm512_storeu_ps(gz, _mm512_sub_ps(trilinear16(v, m, x, y, axis16(_mm512_add_ps(pz, hz), v.scale[2], v.res[2])),
-                                     trilinear16(v, m, x, y, axis16(_mm512_sub_ps(pz, hz), v.scale[2], v.res[2]))));
+  const Axis16 xp = axis16(_mm512_add_ps(px, hx), v.scale[0], v.res[0]),
+               xm = axis16(_mm512_sub_ps(px, hx), v.scale[0], v.res[0]);
+  const Axis16 yp = axis16(_mm512_add_ps(py, hy), v.scale[1], v.res[1]),
+               ym = axis16(_mm512_sub_ps(py, hy), v.scale[1], v.res[1]);
+  const Axis16 zp = axis16(_mm512_add_ps(pz, hz), v.scale[2], v.res[2]),
+               zm = axis16(_mm512_sub_ps(pz, hz), v.scale[2], v.res[2]);
+  const __mmask16 inner = neighbours16(xm, x, xp) & neighbours16(ym, y, yp) & neighbours16(zm, z, zp);
+  if ((m & inner) != m) {
+    _mm512_storeu_ps(gx, _mm512_sub_ps(trilinear16(v, m, xp, y, z), trilinear16(v, m, xm, y, z)));
+    _mm512_storeu_ps(gy, _mm512_sub_ps(trilinear16(v, m, x, yp, z), trilinear16(v, m, x, ym, z)));
+    _mm512_storeu_ps(gz, _mm512_sub_ps(trilinear16(v, m, x, y, zp), trilinear16(v, m, x, y, zm)));
+    return;
+  }
+  // q[a][b]: voxels x.i0 - 1 .. x.i0 + 2 of row (y.i0 + a, z.i0 + b).
+  const __m512i q0 = _mm512_sub_epi32(x.i0, _mm512_set1_epi32(1));
+  __m512 q[2][2][4];
+  quad16(v, m, q0, y.i0, z.i0, q[0][0]);
+  quad16(v, m, q0, y.i1, z.i0, q[1][0]);
+  quad16(v, m, q0, y.i0, z.i1, q[0][1]);
+  quad16(v, m, q0, y.i1, z.i1, q[1][1]);
+  // Pairs along x at pos's x: entries 1, 2 of a run; at x -+ 1: entries 0, 1 and 2, 3.
+  const __m512 xm00[2] = {q[0][0][0], q[0][0][1]}, xm10[2] = {q[1][0][0], q[1][0][1]},
+               xm01[2] = {q[0][1][0], q[0][1][1]}, xm11[2] = {q[1][1][0], q[1][1][1]};
+  const __m512 xp00[2] = {q[0][0][2], q[0][0][3]}, xp10[2] = {q[1][0][2], q[1][0][3]},
+               xp01[2] = {q[0][1][2], q[0][1][3]}, xp11[2] = {q[1][1][2], q[1][1][3]};
+  const __m512 c00[2] = {q[0][0][1], q[0][0][2]}, c10[2] = {q[1][0][1], q[1][0][2]},
+               c01[2] = {q[0][1][1], q[0][1][2]}, c11[2] = {q[1][1][1], q[1][1][2]};
+  _mm512_storeu_ps(gx, _mm512_sub_ps(trilinear_of(xp00, xp10, xp01, xp11, xp.f, y.f, z.f),
+                                     trilinear_of(xm00, xm10, xm01, xm11, xm.f, y.f, z.f)));
+  // The outer rows: y.i0 - 1 and y.i0 + 2 (at z.i0, z.i1), z.i0 - 1 and z.i0 + 2 (at y.i0, y.i1).
+  __m512 ylo0[2], ylo1[2], yhi0[2], yhi1[2], zlo0[2], zlo1[2], zhi0[2], zhi1[2];
+  vox_pair16(v, m, x, ym.i0, z.i0, ylo0[0], ylo0[1]);
+  vox_pair16(v, m, x, ym.i0, z.i1, ylo1[0], ylo1[1]);
+  vox_pair16(v, m, x, yp.i1, z.i0, yhi0[0], yhi0[1]);
+  vox_pair16(v, m, x, yp.i1, z.i1, yhi1[0], yhi1[1]);
+  vox_pair16(v, m, x, y.i0, zm.i0, zlo0[0], zlo0[1]);
+  vox_pair16(v, m, x, y.i1, zm.i0, zlo1[0], zlo1[1]);
+  vox_pair16(v, m, x, y.i0, zp.i1, zhi0[0], zhi0[1]);
+  vox_pair16(v, m, x, y.i1, zp.i1, zhi1[0], zhi1[1]);
+  // y + 1: rows yp.i0 = y.i1, yp.i1 = y.i0 + 2; y - 1: rows ym.i0 = y.i0 - 1, ym.i1 = y.i0.
+  _mm512_storeu_ps(gy, _mm512_sub_ps(trilinear_of(c10, yhi0, c11, yhi1, x.f, yp.f, z.f),
+                                     trilinear_of(ylo0, c00, ylo1, c01, x.f, ym.f, z.f)));
+  // z + 1: planes zp.i0 = z.i1, zp.i1 = z.i0 + 2; z - 1: planes zm.i0 = z.i0 - 1, zm.i1 = z.i0.
+  _mm512_storeu_ps(gz, _mm512_sub_ps(trilinear_of(c01, c11, zhi0, zhi1, x.f, y.f, zp.f),
+                                     trilinear_of(zlo0, zlo1, c00, c10, x.f, y.f, zm.f)));
 }
 
 // A byte of the occupancy map per lane in `m` (0 elsewhere): a 32-bit gather at byte offsets,

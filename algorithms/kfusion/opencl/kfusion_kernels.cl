@@ -878,6 +878,39 @@ INLINE float16 trilinear16(TsdfSource v, const uint4 res, const Axis16 x, const 
   return c0 * (1 - z.f) + c1 * z.f;
 }
 #endif
+#ifdef TSDF_PLANE
+// The gradient's six samples from 12 reads instead of 24 where they take the voxels next to the
+// hit's (kfusion-cpp's gradient16 in cpu/raycast_packets_avx512.cpp does the same): per lane, the
+// plane's entries q .. q + 3 of one voxel row as one 64-bit read.
+INLINE void quad16(TsdfSource v, const uint4 res, const int16 q, const int16 y, const int16 z, float16* out) {
+  const int16 i = linear16(q, y, z, res.x, res.y);
+#define QUAD_LANE(l) as_ulong(vload4(0, v + i.s##l))
+  const ulong16 w = (ulong16)LANES16(QUAD_LANE);
+#undef QUAD_LANE
+  const uint16 lo = convert_uint16(w), hi = convert_uint16(w >> 32);  // unsigned: modulo 2^32
+  out[0] = convert_float16(as_int16(lo << 16) >> 16) * (1.0f / TSDF_SCALE);
+  out[1] = convert_float16(as_int16(lo) >> 16) * (1.0f / TSDF_SCALE);
+  out[2] = convert_float16(as_int16(hi << 16) >> 16) * (1.0f / TSDF_SCALE);
+  out[3] = convert_float16(as_int16(hi) >> 16) * (1.0f / TSDF_SCALE);
+}
+// trilinear16()'s arithmetic on given corners: aAB/bAB the pair along x at (y.iA, z.iB).
+INLINE float16 trilinear_of(const float16 a00, const float16 b00, const float16 a10, const float16 b10,
+                            const float16 a01, const float16 b01, const float16 a11, const float16 b11,
+                            const float16 fx, const float16 fy, const float16 fz) {
+  const float16 c00 = a00 * (1 - fx) + b00 * fx;
+  const float16 c10 = a10 * (1 - fx) + b10 * fx;
+  const float16 c01 = a01 * (1 - fx) + b01 * fx;
+  const float16 c11 = a11 * (1 - fx) + b11 * fx;
+  const float16 c0 = c00 * (1 - fy) + c10 * fy;
+  const float16 c1 = c01 * (1 - fy) + c11 * fy;
+  return c0 * (1 - fz) + c1 * fz;
+}
+// Whether the samples at pos -+ one voxel (m, p) take the indices just below and above pos's (c),
+// none of the three clamped: i0 - 1, i0 | i0, i0 + 1 | i0 + 1, i0 + 2.
+INLINE int16 neighbours16(const Axis16 m, const Axis16 c, const Axis16 p) {
+  return (m.i0 == c.i0 - 1) & (m.i1 == c.i0) & (c.i1 == c.i0 + 1) & (p.i0 == c.i0 + 1) & (p.i1 == c.i0 + 2);
+}
+#endif
 INLINE float16 interp16(TsdfSource v, const uint4 res, const float4 scale, const float16 px,
                         const float16 py, const float16 pz) {
   return trilinear16(v, res, make_axis16(px, scale.x, res.x), make_axis16(py, scale.y, res.y),
@@ -1053,12 +1086,45 @@ __kernel void raycast(__global float* ref_vertex, __global float* ref_normal, co
     const float sx = voxel.x, sy = voxel.y, sz = voxel.z;
     const Axis16 ax = make_axis16(hx, scale.x, res.x), ay = make_axis16(hy, scale.y, res.y),
                  az = make_axis16(hz, scale.z, res.z);
-    gx = trilinear16(tsdf, res, make_axis16(hx + sx, scale.x, res.x), ay, az) -
-         trilinear16(tsdf, res, make_axis16(hx - sx, scale.x, res.x), ay, az);
-    gy = trilinear16(tsdf, res, ax, make_axis16(hy + sy, scale.y, res.y), az) -
-         trilinear16(tsdf, res, ax, make_axis16(hy - sy, scale.y, res.y), az);
-    gz = trilinear16(tsdf, res, ax, ay, make_axis16(hz + sz, scale.z, res.z)) -
-         trilinear16(tsdf, res, ax, ay, make_axis16(hz - sz, scale.z, res.z));
+    const Axis16 xp = make_axis16(hx + sx, scale.x, res.x), xm = make_axis16(hx - sx, scale.x, res.x);
+    const Axis16 yp = make_axis16(hy + sy, scale.y, res.y), ym = make_axis16(hy - sy, scale.y, res.y);
+    const Axis16 zp = make_axis16(hz + sz, scale.z, res.z), zm = make_axis16(hz - sz, scale.z, res.z);
+#ifdef TSDF_PLANE
+    // Where every hit's samples take the voxels next to its own (all but hits near a face), the
+    // 48 voxel reads overlap in 32: the x samples' four 4-voxel runs along x (their middle pairs
+    // are the y and z samples' reads at the hit's own rows) and the y and z samples' outer rows.
+    const int16 inner = neighbours16(xm, ax, xp) & neighbours16(ym, ay, yp) & neighbours16(zm, az, zp);
+    if (all16(inner | ~found)) {
+      const int16 q = ax.i0 - 1;
+      float16 r00[4], r10[4], r01[4], r11[4];  // voxels ax.i0 - 1 .. + 2 of row (ay.iA, az.iB)
+      quad16(tsdf, res, q, ay.i0, az.i0, r00);
+      quad16(tsdf, res, q, ay.i1, az.i0, r10);
+      quad16(tsdf, res, q, ay.i0, az.i1, r01);
+      quad16(tsdf, res, q, ay.i1, az.i1, r11);
+      gx = trilinear_of(r00[2], r00[3], r10[2], r10[3], r01[2], r01[3], r11[2], r11[3], xp.f, ay.f, az.f) -
+           trilinear_of(r00[0], r00[1], r10[0], r10[1], r01[0], r01[1], r11[0], r11[1], xm.f, ay.f, az.f);
+      // The outer rows: ym.i0 and yp.i1 at az.i0, az.i1; zm.i0 and zp.i1 at ay.i0, ay.i1.
+      float16 ylo0a, ylo0b, ylo1a, ylo1b, yhi0a, yhi0b, yhi1a, yhi1b;
+      vox_pair16(tsdf, res, ax, ym.i0, az.i0, &ylo0a, &ylo0b);
+      vox_pair16(tsdf, res, ax, ym.i0, az.i1, &ylo1a, &ylo1b);
+      vox_pair16(tsdf, res, ax, yp.i1, az.i0, &yhi0a, &yhi0b);
+      vox_pair16(tsdf, res, ax, yp.i1, az.i1, &yhi1a, &yhi1b);
+      gy = trilinear_of(r10[1], r10[2], yhi0a, yhi0b, r11[1], r11[2], yhi1a, yhi1b, ax.f, yp.f, az.f) -
+           trilinear_of(ylo0a, ylo0b, r00[1], r00[2], ylo1a, ylo1b, r01[1], r01[2], ax.f, ym.f, az.f);
+      float16 zlo0a, zlo0b, zlo1a, zlo1b, zhi0a, zhi0b, zhi1a, zhi1b;
+      vox_pair16(tsdf, res, ax, ay.i0, zm.i0, &zlo0a, &zlo0b);
+      vox_pair16(tsdf, res, ax, ay.i1, zm.i0, &zlo1a, &zlo1b);
+      vox_pair16(tsdf, res, ax, ay.i0, zp.i1, &zhi0a, &zhi0b);
+      vox_pair16(tsdf, res, ax, ay.i1, zp.i1, &zhi1a, &zhi1b);
+      gz = trilinear_of(r01[1], r01[2], r11[1], r11[2], zhi0a, zhi0b, zhi1a, zhi1b, ax.f, ay.f, zp.f) -
+           trilinear_of(zlo0a, zlo0b, zlo1a, zlo1b, r00[1], r00[2], r10[1], r10[2], ax.f, ay.f, zm.f);
+    } else
+#endif
+    {
+      gx = trilinear16(tsdf, res, xp, ay, az) - trilinear16(tsdf, res, xm, ay, az);
+      gy = trilinear16(tsdf, res, ax, yp, az) - trilinear16(tsdf, res, ax, ym, az);
+      gz = trilinear16(tsdf, res, ax, ay, zp) - trilinear16(tsdf, res, ax, ay, zm);
+    }
   }
   const float16 len = sqrt(gx * gx + gy * gy + gz * gz);
   const int16 has_normal = found & (len > 0);
