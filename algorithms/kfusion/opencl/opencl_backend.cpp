@@ -159,8 +159,7 @@ OpenclBackend::OpenclBackend(const BackendSetup& setup, const cl::DeviceChoice& 
 }
 
 OpenclBackend::~OpenclBackend() {
-  clFinish(rt_->queue());  // nothing queued may still read or write the host's copies
-  if (occupancy_read_) clReleaseEvent(occupancy_read_);
+  clFinish(rt_->queue());  // nothing queued may still read the host's copies (track_loop's writes)
   for (cl_kernel k : {k_init_volume_, k_depth_to_metres_, k_bilateral_, k_half_sample_, k_depth_to_vertex_,
                       k_vertex_to_normal_, k_track_reduce_, k_integrate_, k_raycast_, k_block_reach_, k_render_,
                       k_fill_plane_, k_icp_solve_})
@@ -201,7 +200,6 @@ void OpenclBackend::init_volume() {
   set_args(k_init_volume_, volume_, count, occupied_, blocks);
   run1d(k_init_volume_, std::max(count, blocks), 64);
   fill_plane();
-  release_occupancy_read();
   reach_current_ = false;
 }
 
@@ -372,21 +370,6 @@ void OpenclBackend::integrate(const Mat4f& pose) {
   run2d_at(k_integrate_, static_cast<size_t>(lo[a0]), static_cast<size_t>(lo[a1]),
            static_cast<size_t>(hi[a0] - lo[a0] + 1), static_cast<size_t>(hi[a1] - lo[a1] + 1));
   reach_current_ = false;
-  if (reach_on_host_) {
-    // The occupancy read back behind the kernel, so the raycast finds it on the host instead of
-    // waiting on a round trip for it (occupied_host_ is left alone until the event completes).
-    release_occupancy_read();
-    cl::check(clEnqueueReadBuffer(rt_->queue(), occupied_, CL_FALSE, 0, occupied_host_.size(), occupied_host_.data(), 0,
-                                  nullptr, &occupancy_read_),
-              "read block occupancy");
-  }
-}
-
-void OpenclBackend::release_occupancy_read() {
-  if (!occupancy_read_) return;
-  cl::check(clWaitForEvents(1, &occupancy_read_), "wait for the block occupancy");
-  clReleaseEvent(occupancy_read_);
-  occupancy_read_ = nullptr;
 }
 
 void OpenclBackend::raycast(const Mat4f& pose) {
@@ -400,21 +383,17 @@ void OpenclBackend::raycast(const Mat4f& pose) {
   if (reach_current_) {
     // No integration since the last raycast (integration-rate > 1): the same blocks, the same reach.
   } else if (reach_on_host_) {
-    // The occupancy (read back behind the last integration, or now), the reach computed here
-    // (core/block_reach.h) and written to the device: on a CPU device the same memory, 60 us and
-    // two 32 KiB copies at 256^3, where the block_reach kernel took 0.75-1.6 ms on PoCL.
+    // The occupancy read back, the reach computed here (core/block_reach.h) and written to the
+    // device: on a CPU device the same memory, 60 us and two 32 KiB copies at 256^3, where the
+    // block_reach kernel took 0.75-1.6 ms on PoCL.
     const BlockGrid grid(v);
-    if (occupancy_read_) {
-      release_occupancy_read();
-    } else {
-      cl::check(clEnqueueReadBuffer(rt_->queue(), occupied_, CL_TRUE, 0, grid.blocks(), occupied_host_.data(), 0,
-                                    nullptr, nullptr),
-                "read block occupancy");
-    }
+    cl::check(clEnqueueReadBuffer(rt_->queue(), occupied_, CL_TRUE, 0, grid.blocks(), occupied_host_.data(), 0,
+                                  nullptr, nullptr),
+              "read block occupancy");
     block_reach_.compute(occupied_host_.data(), grid);
-    // Not blocking: block_reach_ changes only in a later raycast, after a wait on a read queued
-    // behind this write.
-    cl::check(clEnqueueWriteBuffer(rt_->queue(), reach_[0], CL_FALSE, 0, grid.blocks(), block_reach_.reach.data(), 0,
+    // Blocking, so the host's bytes may change or go as soon as this returns (the queue is
+    // empty after the read: this waits for the copy only).
+    cl::check(clEnqueueWriteBuffer(rt_->queue(), reach_[0], CL_TRUE, 0, grid.blocks(), block_reach_.reach.data(), 0,
                                    nullptr, nullptr),
               "write block reach");
   } else {
@@ -450,7 +429,6 @@ void OpenclBackend::write_volume(const Voxel* in) {
                                  nullptr, nullptr),
             "write volume");
   fill_plane();
-  release_occupancy_read();  // that of the volume replaced
   reach_current_ = false;
   const std::vector<uint8_t> occ = block_occupancy(in, setup_.volume);
   cl::check(clEnqueueWriteBuffer(rt_->queue(), occupied_, CL_TRUE, 0, occ.size(), occ.data(), 0, nullptr, nullptr),

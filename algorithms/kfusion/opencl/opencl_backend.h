@@ -97,9 +97,7 @@ class OpenclBackend final : public Backend {
   cl_mem occupied_ = nullptr;  // block occupancy (core/tsdf_blocks.h)
   cl_mem reach_[3] = {};       // the blocks' reach (core/block_reach.h), and scratch
   bool reach_on_host_ = false;
-  bool reach_current_ = false;           // reach_[0] is that of the volume's blocks as they are
-  cl_event occupancy_read_ = nullptr;    // the occupancy's read behind the last integration
-  void release_occupancy_read();         // waits for it, if there is one
+  bool reach_current_ = false;  // reach_[0] is that of the volume's blocks as they are
   std::vector<uint8_t> occupied_host_;
   BlockReach block_reach_;
   // integrate_rows: per voxel slice z, the lines y0..y1 that can cross the frustum's pyramid
