@@ -17,6 +17,8 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace slamperf::test {
 namespace {
@@ -84,6 +86,16 @@ class KernelAgreement : public ::testing::TestWithParam<ImageSizeParam> {
     for (size_t i = 0; i < a.size(); ++i)
       if (!(std::fabs(a[i] - b[i]) <= tol)) ++bad;
     return static_cast<double>(bad) / static_cast<double>(a.size());
+  }
+
+  // Both back-ends preprocess frame 0; kfusion-cpp integrates it from pose0_ and raycasts: the
+  // reference maps ICP tests hand to the OpenCL back-end.
+  std::pair<std::vector<float>, std::vector<float>> frame0_reference() {
+    both_preprocess(0);
+    const kfusion::Mat4f pose = kfusion::to_mat4f(pose0_);
+    cpu_->integrate(pose);
+    cpu_->raycast(pose);
+    return {map(*cpu_, MapKind::kRaycastVertex, 0, 3), map(*cpu_, MapKind::kRaycastNormal, 0, 3)};
   }
 
   // Both back-ends integrate frame 0 from pose0_; their volumes must agree.
@@ -237,11 +249,8 @@ TEST_P(KernelAgreement, RaycastFollowsEveryChangeOfTheVolume) {
 }
 
 TEST_P(KernelAgreement, TrackAndReduceEveryLevel) {
-  both_preprocess(0);
+  const auto [rv, rn] = frame0_reference();
   const kfusion::Mat4f pose = kfusion::to_mat4f(pose0_);
-  cpu_->integrate(pose);
-  cpu_->raycast(pose);
-  const auto rv = map(*cpu_, MapKind::kRaycastVertex, 0, 3), rn = map(*cpu_, MapKind::kRaycastNormal, 0, 3);
   gpu_->write_reference(rv.data(), rn.data());  // identical reference maps
   both_preprocess(1);
   const kfusion::Mat4f view = reference_view();
@@ -302,11 +311,7 @@ HostLoopResult host_icp_loop(kfusion::Backend& b, const kfusion::IcpLoop& loop, 
 // to rounding, so the poses agree far below a micrometre and the level-0 sums are those of the
 // same float pose.
 TEST_P(KernelAgreement, IcpLoopOnTheDeviceFollowsTheHostLoop) {
-  both_preprocess(0);
-  const kfusion::Mat4f pose = kfusion::to_mat4f(pose0_);
-  cpu_->integrate(pose);
-  cpu_->raycast(pose);
-  const auto rv = map(*cpu_, MapKind::kRaycastVertex, 0, 3), rn = map(*cpu_, MapKind::kRaycastNormal, 0, 3);
+  const auto [rv, rn] = frame0_reference();
   kfusion::OpenclBackend shaped(setup_, kfusion::cl::DeviceChoice{}, [](int64_t) {}, kfusion::IntegrateVariant::kAuto,
                                 kfusion::KernelCode::kNative, kfusion::KernelShapes::kGpu);
   Eigen::Matrix4d start = pose0_;
