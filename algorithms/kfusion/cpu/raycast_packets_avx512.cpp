@@ -104,18 +104,22 @@ KFUSION_AVX512 __m512 lerp(__m512 a, __m512 b, __m512 f) {  // a * (1 - f) + b *
   return _mm512_add_ps(_mm512_mul_ps(a, _mm512_sub_ps(_mm512_set1_ps(1.0f), f)), _mm512_mul_ps(b, f));
 }
 
-// trilinear() of tsdf_sampling.h, same order of operations.
+// trilinear() of tsdf_sampling.h's arithmetic, same order of operations, on given corners: cAB
+// is the pair along x at (y.iA, z.iB).
+KFUSION_AVX512 __m512 trilinear_of(const __m512 (&c00)[2], const __m512 (&c10)[2], const __m512 (&c01)[2],
+                                   const __m512 (&c11)[2], __m512 fx, __m512 fy, __m512 fz) {
+  return lerp(lerp(lerp(c00[0], c00[1], fx), lerp(c10[0], c10[1], fx), fy),
+              lerp(lerp(c01[0], c01[1], fx), lerp(c11[0], c11[1], fx), fy), fz);
+}
+
+// trilinear() of tsdf_sampling.h: the four pairs read, then trilinear_of().
 KFUSION_AVX512 __m512 trilinear16(const VolumeView& v, __mmask16 m, const Axis16& x, const Axis16& y, const Axis16& z) {
-  __m512 a, b;
-  vox_pair16(v, m, x, y.i0, z.i0, a, b);
-  const __m512 c00 = lerp(a, b, x.f);
-  vox_pair16(v, m, x, y.i1, z.i0, a, b);
-  const __m512 c10 = lerp(a, b, x.f);
-  vox_pair16(v, m, x, y.i0, z.i1, a, b);
-  const __m512 c01 = lerp(a, b, x.f);
-  vox_pair16(v, m, x, y.i1, z.i1, a, b);
-  const __m512 c11 = lerp(a, b, x.f);
-  return lerp(lerp(c00, c10, y.f), lerp(c01, c11, y.f), z.f);
+  __m512 c00[2], c10[2], c01[2], c11[2];
+  vox_pair16(v, m, x, y.i0, z.i0, c00[0], c00[1]);
+  vox_pair16(v, m, x, y.i1, z.i0, c10[0], c10[1]);
+  vox_pair16(v, m, x, y.i0, z.i1, c01[0], c01[1]);
+  vox_pair16(v, m, x, y.i1, z.i1, c11[0], c11[1]);
+  return trilinear_of(c00, c10, c01, c11, x.f, y.f, z.f);
 }
 
 // interp()
@@ -140,13 +144,6 @@ KFUSION_AVX512 void quad16(const VolumeView& v, __mmask16 m, __m512i q, __m512i 
   out[1] = tsdf16(_mm512_srai_epi32(w01, 16));
   out[2] = tsdf16(_mm512_srai_epi32(_mm512_slli_epi32(w23, 16), 16));
   out[3] = tsdf16(_mm512_srai_epi32(w23, 16));
-}
-
-// trilinear16()'s arithmetic on given corners: cAB is the pair along x at (y.iA, z.iB).
-KFUSION_AVX512 __m512 trilinear_of(const __m512 (&c00)[2], const __m512 (&c10)[2], const __m512 (&c01)[2],
-                                   const __m512 (&c11)[2], __m512 fx, __m512 fy, __m512 fz) {
-  return lerp(lerp(lerp(c00[0], c00[1], fx), lerp(c10[0], c10[1], fx), fy),
-              lerp(lerp(c01[0], c01[1], fx), lerp(c11[0], c11[1], fx), fy), fz);
 }
 
 // Whether, along an axis, the samples at pos -+ one voxel (`m`, `p`) take the indices just below

@@ -327,9 +327,9 @@ INLINE void add_products(float16* s, float16 (*terms)[TRACK_CHUNK]) {
 
 #ifdef ICP_ON_DEVICE
 // The ICP loop on the device (the host's ICP_ON_DEVICE, where the device has fp64): after each
-// track_reduce, icp_solve does what Pipeline::track does on the host between two iterations
+// track_reduce, icp_update does what Pipeline::track does on the host between two iterations
 // (core/pipeline.cpp, core/pose_math.cpp), in double precision, so the iterations queue without
-// a round trip to the host (on PoCL each cost 40-80 us of wake-ups, a fifth of the tracking).
+// a synchronous round trip to the host each (on PoCL, tracking 1.72 ms a frame instead of 2.00).
 #pragma OPENCL EXTENSION cl_khr_fp64 : enable
 
 // Mirrors the host's IcpDeviceState (opencl_backend.cpp).
@@ -584,10 +584,10 @@ __kernel void track_reduce(__global float* partial, const uint2 size, __global c
     partial[gid * REDUCTION_SIZE + i] = d.lo + d.hi;
   }
 #if defined(ICP_ON_DEVICE) && defined(ICP_SOLVE_IN_TRACK)
-  // The last work-item to finish solves (one launch an iteration instead of two, each ~16 us on
-  // PoCL). Only on CPU devices: their coherent caches make the others' partial sums, written
-  // before their fence and increment, visible to it (OpenCL 1.2 does not promise that across
-  // work-groups, so GPUs queue icp_solve instead).
+  // The last work-item to finish solves (one launch an iteration instead of two). Only on CPU
+  // devices: their coherent caches make the others' partial sums, written before their fence and
+  // increment, visible to it (OpenCL 1.2 does not promise that across work-groups, so GPUs queue
+  // icp_solve instead).
   if (!solve) return;
   mem_fence(CLK_GLOBAL_MEM_FENCE);
   if (atomic_inc(done_items) == items - 1) {
@@ -853,19 +853,25 @@ INLINE void vox_pair16(TsdfSource v, const uint4 res, const Axis16 x, const int1
   *c0 = select(first, second, x.i0 != pair);
   *c1 = select(first, second, x.i1 != pair);
 }
+// The trilinear arithmetic on given corners: aAB/bAB the pair along x at (y.iA, z.iB).
+INLINE float16 trilinear_of(const float16 a00, const float16 b00, const float16 a10, const float16 b10,
+                            const float16 a01, const float16 b01, const float16 a11, const float16 b11,
+                            const float16 fx, const float16 fy, const float16 fz) {
+  const float16 c00 = a00 * (1 - fx) + b00 * fx;
+  const float16 c10 = a10 * (1 - fx) + b10 * fx;
+  const float16 c01 = a01 * (1 - fx) + b01 * fx;
+  const float16 c11 = a11 * (1 - fx) + b11 * fx;
+  const float16 c0 = c00 * (1 - fy) + c10 * fy;
+  const float16 c1 = c01 * (1 - fy) + c11 * fy;
+  return c0 * (1 - fz) + c1 * fz;
+}
 INLINE float16 trilinear16(TsdfSource v, const uint4 res, const Axis16 x, const Axis16 y, const Axis16 z) {
-  float16 a, b;
-  vox_pair16(v, res, x, y.i0, z.i0, &a, &b);
-  const float16 c00 = a * (1 - x.f) + b * x.f;
-  vox_pair16(v, res, x, y.i1, z.i0, &a, &b);
-  const float16 c10 = a * (1 - x.f) + b * x.f;
-  vox_pair16(v, res, x, y.i0, z.i1, &a, &b);
-  const float16 c01 = a * (1 - x.f) + b * x.f;
-  vox_pair16(v, res, x, y.i1, z.i1, &a, &b);
-  const float16 c11 = a * (1 - x.f) + b * x.f;
-  const float16 c0 = c00 * (1 - y.f) + c10 * y.f;
-  const float16 c1 = c01 * (1 - y.f) + c11 * y.f;
-  return c0 * (1 - z.f) + c1 * z.f;
+  float16 a00, b00, a10, b10, a01, b01, a11, b11;
+  vox_pair16(v, res, x, y.i0, z.i0, &a00, &b00);
+  vox_pair16(v, res, x, y.i1, z.i0, &a10, &b10);
+  vox_pair16(v, res, x, y.i0, z.i1, &a01, &b01);
+  vox_pair16(v, res, x, y.i1, z.i1, &a11, &b11);
+  return trilinear_of(a00, b00, a10, b10, a01, b01, a11, b11, x.f, y.f, z.f);
 }
 #else
 INLINE float16 trilinear16(TsdfSource v, const uint4 res, const Axis16 x, const Axis16 y, const Axis16 z) {
@@ -892,18 +898,6 @@ INLINE void quad16(TsdfSource v, const uint4 res, const int16 q, const int16 y, 
   out[1] = convert_float16(as_int16(lo) >> 16) * (1.0f / TSDF_SCALE);
   out[2] = convert_float16(as_int16(hi << 16) >> 16) * (1.0f / TSDF_SCALE);
   out[3] = convert_float16(as_int16(hi) >> 16) * (1.0f / TSDF_SCALE);
-}
-// trilinear16()'s arithmetic on given corners: aAB/bAB the pair along x at (y.iA, z.iB).
-INLINE float16 trilinear_of(const float16 a00, const float16 b00, const float16 a10, const float16 b10,
-                            const float16 a01, const float16 b01, const float16 a11, const float16 b11,
-                            const float16 fx, const float16 fy, const float16 fz) {
-  const float16 c00 = a00 * (1 - fx) + b00 * fx;
-  const float16 c10 = a10 * (1 - fx) + b10 * fx;
-  const float16 c01 = a01 * (1 - fx) + b01 * fx;
-  const float16 c11 = a11 * (1 - fx) + b11 * fx;
-  const float16 c0 = c00 * (1 - fy) + c10 * fy;
-  const float16 c1 = c01 * (1 - fy) + c11 * fy;
-  return c0 * (1 - fz) + c1 * fz;
 }
 // Whether the samples at pos -+ one voxel (m, p) take the indices just below and above pos's (c),
 // none of the three clamped: i0 - 1, i0 | i0, i0 + 1 | i0 + 1, i0 + 2.
