@@ -53,7 +53,7 @@ class OpenclBackend final : public Backend {
     reach_on_host_ = on;
     reach_current_ = false;  // so the next raycast computes it the new way
   }
-  // Whether track_loop() runs the ICP loop on the device (icp_solve between the iterations, no
+  // Whether track_loop() runs the ICP loop on the device (icp_update between the iterations, no
   // round trip to the host per iteration): on by default where the device has double precision
   // (cl_khr_fp64), which the solve needs; off, or without fp64, the pipeline runs the loop.
   void set_icp_on_device(bool on) { icp_on_device_ = on && k_icp_solve_ != nullptr; }
