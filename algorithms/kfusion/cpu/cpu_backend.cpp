@@ -5,6 +5,7 @@
 #include "icp_reduction.h"
 #include "pyramid_maps.h"
 #include "raycast_packets.h"
+#include "run_split.h"
 #include "tsdf_integration.h"
 #include "tsdf_plane.h"
 #include "tsdf_sampling.h"
@@ -23,11 +24,16 @@ namespace {
 constexpr Float3 kInvalidNormal3{kInvalidNormal, 0, 0};
 // Below this many pixels a loop runs on one thread: waking the team costs more than it saves
 // (and much more on a loaded machine). Level 2 of a 320x240 pyramid is 4800 pixels.
-// Parallel loops are scheduled dynamically in chunks: on a machine shared with other work, a
-// thread the OS has descheduled then does not hold up the whole loop.
+// Parallel loops share their rows (or slices) through RunSplit (run_split.h): each thread its own
+// contiguous run, the same rows in the maps, the ICP iterations and the raycast of a frame, and
+// the runs' ends taken by whoever is done first, so a thread the OS has descheduled holds up at
+// most the chunk it is on. (The depth filter's bands gained nothing from it.)
 constexpr int kMinParallelPixels = 16384;
 constexpr int kTrackChunkRows = 8;  // ICP rows per parallel work item
 constexpr int kPrefetchLines = 4;  // integration: lines of voxels requested ahead
+constexpr int kRaycastChunkRows = 4;  // raycast rows per take (run_split.h)
+constexpr int kMapChunkRows = 8;      // pyramid and map rows per take
+constexpr int kIntegrationChunkSlices = 2;  // integration: voxel slices per take
 }
 
 CpuBackend::CpuBackend(const BackendSetup& setup) : setup_(setup), depth_filter_(setup.compute) {
@@ -80,10 +86,10 @@ void CpuBackend::build_pyramid() {
     const int W = size_[l].width, H = size_[l].height, inW = size_[l - 1].width;
     const float* in = depth_[l - 1].data();
     float* out = depth_[l].data();
-#pragma omp parallel for schedule(dynamic, 8) if (W * H >= kMinParallelPixels)
-    for (int y = 0; y < H; ++y)
+    for_each_split(0, H, kMapChunkRows, W * H >= kMinParallelPixels, [&](int y) {
       half_sample_row(in + static_cast<size_t>(2 * y) * static_cast<size_t>(inW), inW, W,
                       out + static_cast<size_t>(y) * static_cast<size_t>(W));
+    });
   }
   for (int l = 0; l < kPyramidLevels; ++l) {
     const int W = size_[l].width, H = size_[l].height;
@@ -92,12 +98,15 @@ void CpuBackend::build_pyramid() {
     const float* d = depth_[l].data();
     Float3* vert = vertex_[l].data();
     Float3* norm = normal_[l].data();
-#pragma omp parallel for schedule(dynamic, 8) if (W * H >= kMinParallelPixels)
-    for (int y = 0; y < H; ++y) vertex_row(d + static_cast<size_t>(y) * w, W, y, k, vert + static_cast<size_t>(y) * w);
-#pragma omp parallel for schedule(dynamic, 8) if (W * H >= kMinParallelPixels)
-    for (int y = 0; y < H; ++y)
+    const bool parallel = W * H >= kMinParallelPixels;
+    for_each_split(0, H, kMapChunkRows, parallel, [&](int y) {
+      vertex_row(d + static_cast<size_t>(y) * w, W, y, k, vert + static_cast<size_t>(y) * w);
+    });
+    // After every row's vertices (a second region): a row's normals read its neighbours' vertices.
+    for_each_split(0, H, kMapChunkRows, parallel, [&](int y) {
       normal_row(vert + static_cast<size_t>(std::max(y - 1, 0)) * w, vert + static_cast<size_t>(y) * w,
                  vert + static_cast<size_t>(std::min(y + 1, H - 1)) * w, W, norm + static_cast<size_t>(y) * w);
+    });
   }
 }
 
@@ -107,12 +116,13 @@ void CpuBackend::track(int level, const Mat4f& pose, const Mat4f& view, Reductio
   const Float3* vert = vertex_[level].data();
   const Float3* norm = normal_[level].data();
   // Rows in chunks, each chunk's sums in its own slot, added in chunk order afterwards: the
-  // result does not depend on which thread ran what (dynamic scheduling, so a thread the OS
-  // has descheduled does not hold the other up).
+  // result does not depend on which thread ran what. A thread's chunks are the rows it built the
+  // maps of and raycast the reference for, at every iteration (run_split.h), so they are still in
+  // its core's cache: 0.82 of the tracking time of a dynamic schedule, which dealt each iteration's
+  // chunks out afresh.
   const int chunks = (H + kTrackChunkRows - 1) / kTrackChunkRows;
   double* partial = track_partial_.data();
-#pragma omp parallel for schedule(dynamic, 1) if (W * H >= kMinParallelPixels)
-  for (int c = 0; c < chunks; ++c) {
+  for_each_split(0, chunks, 1, W * H >= kMinParallelPixels, [&](int c) {
     double acc[Reduction::kSize] = {};
     // The chunk's rows as one run of pixels (the maps are row-major and a pixel's terms do not
     // depend on its row): at the coarse levels, rows of 160 and 80 pixels, each pass over the
@@ -122,7 +132,7 @@ void CpuBackend::track(int level, const Mat4f& pose, const Mat4f& view, Reductio
     track_pixels(vert + p, norm + p, (y1 - y0) * W, ref_vertex_.data(), ref_normal_.data(), refW, refH, pose, view,
                  acc);
     for (int i = 0; i < Reduction::kSize; ++i) partial[c * Reduction::kSize + i] = acc[i];
-  }
+  });
   for (int i = 0; i < Reduction::kSize; ++i) out.sums[i] = 0;
   for (int c = 0; c < chunks; ++c)
     for (int i = 0; i < Reduction::kSize; ++i) out.sums[i] += partial[c * Reduction::kSize + i];
@@ -131,7 +141,7 @@ void CpuBackend::track(int level, const Mat4f& pose, const Mat4f& view, Reductio
 void CpuBackend::integrate(const Mat4f& pose) {
   const Mat4f inv = rigid_inverse(pose);  // volume to camera
   const VolumeShape& vol = setup_.volume;
-  const int X = vol.res[0], Y = vol.res[1], Z = vol.res[2];
+  const int X = vol.res[0], Y = vol.res[1];
   const float vx = vol.voxel_size(0), vy = vol.voxel_size(1), vz = vol.voxel_size(2);
   const Intrinsics k = setup_.k[0];
   const ImageSize size = size_[0];
@@ -150,47 +160,55 @@ void CpuBackend::integrate(const Mat4f& pose) {
   const FrustumPyramid frustum(pose, k, size, zfar);
   const LineClipper clipper(step_x, k, size, zfar);
   uint64_t updated = 0, visited = 0;
-#pragma omp parallel for schedule(dynamic, 2) reduction(+ : updated, visited)
-  for (int z = 0; z < Z; ++z) {
-    // The lines that can cross the frustum (with a margin: the line clipping and the per-voxel
-    // tests still decide).
-    int y0, y1;
-    if (!frustum.slice_lines(vol, z, y0, y1)) continue;
-    // The slice's line ranges first, so the voxels of the line kPrefetchLines ahead can be
-    // requested while this one is computed: each range (about 150 voxels at 256^3) is a volume
-    // row (1 KiB) from the next, a stride the hardware prefetchers do not pick up in time, and
-    // the kernel otherwise starts every line on a cache miss.
-    int first[kMaxVolumeResolution], last[kMaxVolumeResolution];
-    Float3 start[kMaxVolumeResolution];
-    for (int y = y0; y <= y1; ++y) {
-      start[y] = transform(inv, Float3{0.5f * vx, (static_cast<float>(y) + 0.5f) * vy, (static_cast<float>(z) + 0.5f) * vz});
-      if (!clipper.range(start[y], X, first[y], last[y])) {
-        first[y] = 0;
-        last[y] = -1;
+  // The slices the frustum's bounding box spans, split into runs (run_split.h): a thread's
+  // slices are neighbours, whose lines read neighbouring pixels of the depth image.
+  int lo[3], hi[3];
+  const bool in_view = frustum.voxel_bounds(vol, lo, hi);
+  RunSplit slices(in_view ? lo[2] : 0, in_view ? hi[2] + 1 : 0, omp_get_max_threads(), kIntegrationChunkSlices);
+#pragma omp parallel reduction(+ : updated, visited)
+  for (int z0, z1, me = omp_get_thread_num(); slices.next(me, z0, z1);) {
+    for (int z = z0; z < z1; ++z) {
+      // The lines that can cross the frustum (with a margin: the line clipping and the per-voxel
+      // tests still decide).
+      int y0, y1;
+      if (!frustum.slice_lines(vol, z, y0, y1)) continue;
+      // The slice's line ranges first, so the voxels of the line kPrefetchLines ahead can be
+      // requested while this one is computed: each range (about 150 voxels at 256^3) is a volume
+      // row (1 KiB) from the next, a stride the hardware prefetchers do not pick up in time, and
+      // the kernel otherwise starts every line on a cache miss.
+      int first[kMaxVolumeResolution], last[kMaxVolumeResolution];
+      Float3 start[kMaxVolumeResolution];
+      for (int y = y0; y <= y1; ++y) {
+        start[y] = transform(
+            inv, Float3{0.5f * vx, (static_cast<float>(y) + 0.5f) * vy, (static_cast<float>(z) + 0.5f) * vz});
+        if (!clipper.range(start[y], X, first[y], last[y])) {
+          first[y] = 0;
+          last[y] = -1;
+        }
       }
-    }
-    const size_t slice_start = static_cast<size_t>(X) * static_cast<size_t>(Y) * static_cast<size_t>(z);
-    Voxel* slice = data + slice_start;
-    for (int y = y0; y <= y1; ++y) {
-      if (const int ahead = y + kPrefetchLines; ahead <= y1) {
-        const char* line = reinterpret_cast<const char*>(slice + static_cast<size_t>(X) * static_cast<size_t>(ahead));
-        for (int x = first[ahead] & ~15; x <= last[ahead]; x += 16)  // 16 voxels = one 64-byte cache line
-          __builtin_prefetch(line + static_cast<size_t>(x) * sizeof(Voxel), 1);
-      }
-      if (first[y] > last[y]) continue;
-      const size_t line = static_cast<size_t>(X) * static_cast<size_t>(y);
-      const RowResult r = row_kernel_(slice + line, plane ? plane + slice_start + line : nullptr, first[y], last[y],
-                                      start[y], step_x, params);
-      updated += r.updated;
-      visited += static_cast<uint64_t>(last[y] - first[y] + 1);
-      // Occupancy of the blocks where this line now holds a non-empty voxel (bytes only ever
-      // set to 1, so concurrent threads writing the same block agree).
-      for (uint64_t bits = r.nonempty_blocks; bits; bits &= bits - 1) {
-        const int bx = std::countr_zero(bits) << kBlockShift;
-        std::atomic_ref<uint8_t> o(occupied[grid.index(bx, y, z)]);
-        if (!o.load(std::memory_order_relaxed)) {
-          o.store(1, std::memory_order_relaxed);
-          std::atomic_ref<uint8_t>(occupied[grid.super_index(bx, y, z)]).store(1, std::memory_order_relaxed);
+      const size_t slice_start = static_cast<size_t>(X) * static_cast<size_t>(Y) * static_cast<size_t>(z);
+      Voxel* slice = data + slice_start;
+      for (int y = y0; y <= y1; ++y) {
+        if (const int ahead = y + kPrefetchLines; ahead <= y1) {
+          const char* line = reinterpret_cast<const char*>(slice + static_cast<size_t>(X) * static_cast<size_t>(ahead));
+          for (int x = first[ahead] & ~15; x <= last[ahead]; x += 16)  // 16 voxels = one 64-byte cache line
+            __builtin_prefetch(line + static_cast<size_t>(x) * sizeof(Voxel), 1);
+        }
+        if (first[y] > last[y]) continue;
+        const size_t line = static_cast<size_t>(X) * static_cast<size_t>(y);
+        const RowResult r = row_kernel_(slice + line, plane ? plane + slice_start + line : nullptr, first[y], last[y],
+                                        start[y], step_x, params);
+        updated += r.updated;
+        visited += static_cast<uint64_t>(last[y] - first[y] + 1);
+        // Occupancy of the blocks where this line now holds a non-empty voxel (bytes only ever
+        // set to 1, so concurrent threads writing the same block agree).
+        for (uint64_t bits = r.nonempty_blocks; bits; bits &= bits - 1) {
+          const int bx = std::countr_zero(bits) << kBlockShift;
+          std::atomic_ref<uint8_t> o(occupied[grid.index(bx, y, z)]);
+          if (!o.load(std::memory_order_relaxed)) {
+            o.store(1, std::memory_order_relaxed);
+            std::atomic_ref<uint8_t>(occupied[grid.super_index(bx, y, z)]).store(1, std::memory_order_relaxed);
+          }
         }
       }
     }
@@ -244,15 +262,15 @@ void CpuBackend::raycast(const Mat4f& pose) {
     view.tsdf = tsdf_plane_.data();  // there where packet_row() gives a kernel
   }
   const RaycastCamera camera{pose, k, W, step, largestep};
-  // Bands of 16 rows per thread: a row's rays sample the voxels next to those of the row above,
-  // which the same core then still holds in its L2 (3-5 % faster than bands of 4; 16x16-ray
-  // tiles gained nothing more).
-#pragma omp parallel for schedule(dynamic, 16)
-  for (int y = 0; y < H; ++y) {
+  // A run of rows per thread (run_split.h): a row's rays sample the voxels next to those of the
+  // row above, which the same core then still holds in its cache, and the threads end together.
+  // 0.82 of the time of bands of 16 rows dealt out dynamically (15 bands, alternately: a band's
+  // first rows started cold, and the last band left one thread idle), in the pipeline.
+  for_each_split(0, H, kRaycastChunkRows, true, [&](int y) {
     const size_t row = static_cast<size_t>(y) * static_cast<size_t>(W);
     if (packets) {  // 16 rays at a time (raycast_packets.h): the same maps as the loop below
       packets(view, camera, y, ref_vertex_.data() + row, ref_normal_.data() + row);
-      continue;
+      return;
     }
     for (int x = 0; x < W; ++x) {
       Float3 dir;
@@ -261,7 +279,7 @@ void CpuBackend::raycast(const Mat4f& pose) {
       const float t = tmin < tmax ? march_ray(view, origin, dir, tmin, tmax, step, largestep) : -1;
       finish(row + static_cast<size_t>(x), dir, t);
     }
-  }
+  });
 }
 
 void CpuBackend::render(uint8_t* rgb) {
