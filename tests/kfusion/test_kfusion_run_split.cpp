@@ -7,6 +7,7 @@
 #include <omp.h>
 
 #include <atomic>
+#include <utility>
 #include <vector>
 
 namespace slamperf::kfusion {
@@ -55,39 +56,37 @@ TEST(RunSplit, ManyThreadsSmallChunksUnderContention) {
   for (size_t i = 0; i < 20000; ++i) ASSERT_EQ(count[i], 1) << "index " << i;
 }
 
+// The next chunk thread `me` takes, as [first, last), or {-1, -1} when the range is done.
+std::pair<int, int> take(RunSplit& split, int me) {
+  int first = -1, last = -1;
+  if (!split.next(me, first, last)) return {-1, -1};
+  return {first, last};
+}
+
 TEST(RunSplit, OwnRunFrontToBackThenTheFullestRunsBack) {
   // Four runs of 10 over [0, 40), chunks of 3, drawn from one thread in turn as thread 1.
   RunSplit split(0, 40, 4, 3);
-  int first = -1, last = -1;
-  ASSERT_TRUE(split.next(1, first, last));
-  EXPECT_EQ(first, 10);
-  EXPECT_EQ(last, 13);
-  for (int expect = 13; expect < 20; expect += 3) {
-    ASSERT_TRUE(split.next(1, first, last));
-    EXPECT_EQ(first, expect);
-    EXPECT_EQ(last, std::min(expect + 3, 20));
-  }
+  EXPECT_EQ(take(split, 1), (std::pair{10, 13}));
+  EXPECT_EQ(take(split, 1), (std::pair{13, 16}));
+  EXPECT_EQ(take(split, 1), (std::pair{16, 19}));
+  EXPECT_EQ(take(split, 1), (std::pair{19, 20}));
   // Run 1 is done: the back of run 0 (the first of the equally full runs).
-  ASSERT_TRUE(split.next(1, first, last));
-  EXPECT_EQ(first, 7);
-  EXPECT_EQ(last, 10);
+  EXPECT_EQ(take(split, 1), (std::pair{7, 10}));
   // Run 0 now has 7 left, runs 2 and 3 have 10: run 2's back next.
-  ASSERT_TRUE(split.next(1, first, last));
-  EXPECT_EQ(first, 27);
-  EXPECT_EQ(last, 30);
+  EXPECT_EQ(take(split, 1), (std::pair{27, 30}));
   // Thread 0 still starts at the front of its own run.
-  ASSERT_TRUE(split.next(0, first, last));
-  EXPECT_EQ(first, 0);
-  EXPECT_EQ(last, 3);
+  EXPECT_EQ(take(split, 0), (std::pair{0, 3}));
 }
 
 TEST(RunSplit, ATeamLargerThanTheRunsShares) {
-  // Thread ids past the runs have no run of their own and only take from the others' backs.
+  // Thread ids past the runs have no run of their own and only take from the others' backs,
+  // until nothing is left.
   RunSplit split(0, 6, 2, 2);
-  int first = -1, last = -1;
-  ASSERT_TRUE(split.next(5, first, last));
-  EXPECT_EQ(first, 1);
-  EXPECT_EQ(last, 3);
+  EXPECT_EQ(take(split, 5), (std::pair{1, 3}));
+  EXPECT_EQ(take(split, 5), (std::pair{4, 6}));
+  EXPECT_EQ(take(split, 5), (std::pair{0, 1}));
+  EXPECT_EQ(take(split, 5), (std::pair{3, 4}));
+  EXPECT_EQ(take(split, 5), (std::pair{-1, -1}));
 }
 
 TEST(RunSplit, ForEachSplitSerialAndParallelCoverTheRange) {
