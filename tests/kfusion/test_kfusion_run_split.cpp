@@ -89,6 +89,13 @@ TEST(RunSplit, ATeamLargerThanTheRunsShares) {
   EXPECT_EQ(take(split, 5), (std::pair{-1, -1}));
 }
 
+TEST(RunSplit, AChunkBelowOneTakesOne) {
+  RunSplit split(0, 2, 1, 0);
+  EXPECT_EQ(take(split, 0), (std::pair{0, 1}));
+  EXPECT_EQ(take(split, 0), (std::pair{1, 2}));
+  EXPECT_EQ(take(split, 0), (std::pair{-1, -1}));
+}
+
 TEST(RunSplit, ForEachSplitSerialAndParallelCoverTheRange) {
   for (bool parallel : {false, true}) {
     std::vector<std::atomic<int>> count(100);

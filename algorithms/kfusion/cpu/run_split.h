@@ -19,10 +19,11 @@ class RunSplit {
  public:
   static constexpr int kMaxRuns = 64;
 
-  // [begin, end) in one run per thread of a team of `threads`, taken `chunk` at a time. Called
-  // before the parallel region; a team smaller than `threads` still covers the whole range
-  // (the runs without a thread are taken from by the others).
-  RunSplit(int begin, int end, int threads, int chunk) : runs_(std::clamp(threads, 1, kMaxRuns)), chunk_(chunk) {
+  // [begin, end) in one run per thread of a team of `threads`, taken `chunk` (at least 1) at a
+  // time. Called before the parallel region; a team smaller than `threads` still covers the
+  // whole range (the runs without a thread are taken from by the others).
+  RunSplit(int begin, int end, int threads, int chunk)
+      : runs_(std::clamp(threads, 1, kMaxRuns)), chunk_(std::max(chunk, 1)) {
     const int64_t n = std::max(end - begin, 0);
     for (int r = 0; r < runs_; ++r)
       run_[r].bounds.store(pack(begin + static_cast<int>(n * r / runs_), begin + static_cast<int>(n * (r + 1) / runs_)),
