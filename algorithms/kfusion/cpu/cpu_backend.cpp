@@ -22,14 +22,15 @@ namespace slamperf::kfusion {
 
 namespace {
 constexpr Float3 kInvalidNormal3{kInvalidNormal, 0, 0};
-// Below this many pixels a loop runs on one thread: waking the team costs more than it saves
-// (and much more on a loaded machine). Level 2 of a 320x240 pyramid (4800 pixels) runs on the
-// team since its rows stay with the threads that hold them (below): tracking 0.86-0.90 ms
-// against 0.92-0.94 with it on one thread (and 16384 here).
 // Parallel loops share their rows (or slices) through RunSplit (run_split.h): each thread its own
 // contiguous run, the same rows in the maps, the ICP iterations and the raycast of a frame, and
 // the runs' ends taken by whoever is done first, so a thread the OS has descheduled holds up at
 // most the chunk it is on. (The depth filter's bands gained nothing from it.)
+//
+// Below this many pixels a loop runs on one thread: waking the team costs more than it saves
+// (and much more on a loaded machine). Level 2 of a 320x240 pyramid (4800 pixels) runs on the
+// team since its rows stay with the threads that hold them: tracking 0.86-0.90 ms against
+// 0.92-0.94 with it on one thread (this at 16384).
 constexpr int kMinParallelPixels = 4096;
 constexpr int kTrackChunkRows = 8;  // ICP rows per parallel work item
 constexpr int kPrefetchLines = 4;  // integration: lines of voxels requested ahead
