@@ -838,6 +838,18 @@ INLINE int16 linear16(const int16 x, const int16 y, const int16 z, const uint nx
 INLINE float16 vox16(TsdfSource v, const uint4 res, const int16 x, const int16 y, const int16 z) {
   return tsdf_lanes(v, linear16(x, y, z, res.x, res.y)) * (1.0f / TSDF_SCALE);
 }
+// The trilinear arithmetic on given corners: aAB/bAB the pair along x at (y.iA, z.iB).
+INLINE float16 trilinear_of(const float16 a00, const float16 b00, const float16 a10, const float16 b10,
+                            const float16 a01, const float16 b01, const float16 a11, const float16 b11,
+                            const float16 fx, const float16 fy, const float16 fz) {
+  const float16 c00 = a00 * (1 - fx) + b00 * fx;
+  const float16 c10 = a10 * (1 - fx) + b10 * fx;
+  const float16 c01 = a01 * (1 - fx) + b01 * fx;
+  const float16 c11 = a11 * (1 - fx) + b11 * fx;
+  const float16 c0 = c00 * (1 - fy) + c10 * fy;
+  const float16 c1 = c01 * (1 - fy) + c11 * fy;
+  return c0 * (1 - fz) + c1 * fz;
+}
 #ifdef TSDF_PLANE
 // vox16() at (x.i0, y, z) and (x.i1, y, z): the plane's pair (p, p + 1), p = min(x.i0, res.x - 2),
 // as one 32-bit read per lane (i0 and i1 are consecutive, or equal where clamped at a face).
@@ -853,18 +865,6 @@ INLINE void vox_pair16(TsdfSource v, const uint4 res, const Axis16 x, const int1
   *c0 = select(first, second, x.i0 != pair);
   *c1 = select(first, second, x.i1 != pair);
 }
-// The trilinear arithmetic on given corners: aAB/bAB the pair along x at (y.iA, z.iB).
-INLINE float16 trilinear_of(const float16 a00, const float16 b00, const float16 a10, const float16 b10,
-                            const float16 a01, const float16 b01, const float16 a11, const float16 b11,
-                            const float16 fx, const float16 fy, const float16 fz) {
-  const float16 c00 = a00 * (1 - fx) + b00 * fx;
-  const float16 c10 = a10 * (1 - fx) + b10 * fx;
-  const float16 c01 = a01 * (1 - fx) + b01 * fx;
-  const float16 c11 = a11 * (1 - fx) + b11 * fx;
-  const float16 c0 = c00 * (1 - fy) + c10 * fy;
-  const float16 c1 = c01 * (1 - fy) + c11 * fy;
-  return c0 * (1 - fz) + c1 * fz;
-}
 INLINE float16 trilinear16(TsdfSource v, const uint4 res, const Axis16 x, const Axis16 y, const Axis16 z) {
   float16 a00, b00, a10, b10, a01, b01, a11, b11;
   vox_pair16(v, res, x, y.i0, z.i0, &a00, &b00);
@@ -875,13 +875,10 @@ INLINE float16 trilinear16(TsdfSource v, const uint4 res, const Axis16 x, const 
 }
 #else
 INLINE float16 trilinear16(TsdfSource v, const uint4 res, const Axis16 x, const Axis16 y, const Axis16 z) {
-  const float16 c00 = vox16(v, res, x.i0, y.i0, z.i0) * (1 - x.f) + vox16(v, res, x.i1, y.i0, z.i0) * x.f;
-  const float16 c10 = vox16(v, res, x.i0, y.i1, z.i0) * (1 - x.f) + vox16(v, res, x.i1, y.i1, z.i0) * x.f;
-  const float16 c01 = vox16(v, res, x.i0, y.i0, z.i1) * (1 - x.f) + vox16(v, res, x.i1, y.i0, z.i1) * x.f;
-  const float16 c11 = vox16(v, res, x.i0, y.i1, z.i1) * (1 - x.f) + vox16(v, res, x.i1, y.i1, z.i1) * x.f;
-  const float16 c0 = c00 * (1 - y.f) + c10 * y.f;
-  const float16 c1 = c01 * (1 - y.f) + c11 * y.f;
-  return c0 * (1 - z.f) + c1 * z.f;
+  return trilinear_of(vox16(v, res, x.i0, y.i0, z.i0), vox16(v, res, x.i1, y.i0, z.i0),
+                      vox16(v, res, x.i0, y.i1, z.i0), vox16(v, res, x.i1, y.i1, z.i0),
+                      vox16(v, res, x.i0, y.i0, z.i1), vox16(v, res, x.i1, y.i0, z.i1),
+                      vox16(v, res, x.i0, y.i1, z.i1), vox16(v, res, x.i1, y.i1, z.i1), x.f, y.f, z.f);
 }
 #endif
 #ifdef TSDF_PLANE
