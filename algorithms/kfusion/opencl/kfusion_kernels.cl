@@ -21,10 +21,18 @@ typedef struct { float4 r[4]; } Mat4;  // row-major rigid or projective transfor
 #if __has_builtin(__builtin_reduce_or)
 #define KFUSION_REDUCE_OR(m) __builtin_reduce_or(m)
 #endif
+#if __has_builtin(__builtin_elementwise_floor)
+// floor() as LLVM's own (one vrndscaleps on AVX-512): PoCL's library floor() takes about ten
+// instructions per vector (truncate, convert back, compare, correct), three per trilinear sample.
+#define KFUSION_FLOOR(x) __builtin_elementwise_floor(x)
+#endif
 #if __has_builtin(__builtin_prefetch)
 // A cache line requested for writing (OpenCL's prefetch() is a no-op on PoCL).
 #define KFUSION_PREFETCH_WRITE(p) __builtin_prefetch((p), 1)
 #endif
+#endif
+#ifndef KFUSION_FLOOR
+#define KFUSION_FLOOR(x) floor(x)
 #endif
 #ifndef KFUSION_PREFETCH_WRITE
 #define KFUSION_PREFETCH_WRITE(p) ((void)(p))
@@ -807,15 +815,42 @@ typedef __global const short* TsdfSource;
 typedef __global const short2* TsdfSource;
 #define TSDF_OF(cell) (cell).x
 #endif
+// With AVX-512 (PoCL on this machine) the reads are gathers with 32-bit indices: built lane by
+// lane, LLVM made the 32-bit pair reads two 8-lane gathers with 64-bit indices each and the
+// 16-bit, 8-bit and 64-bit reads 16 scalar loads and inserts (the march's every large step
+// read its reach and voxel that way). A gather reads 32 bits where the lane wants 8 or 16: the
+// tsdf plane has a spare entry and the reach 3 spare bytes at the end (OpenclBackend).
+#if defined(__AVX512F__) && defined(__has_builtin) && !defined(KFUSION_PORTABLE_KERNELS)
+#if __has_builtin(__builtin_ia32_gathersiv16si) && __has_builtin(__builtin_ia32_gathersiv8di)
+#define KFUSION_GATHER
+#endif
+#endif
+#ifdef KFUSION_GATHER
+// The 32-bit words at byte offsets q * scale from base (scale 1, 2, 4 or 8, a constant).
+#define GATHER32(base, q, scale) as_uint16(__builtin_ia32_gathersiv16si((int16)0, (base), (q), (ushort)0xffff, (scale)))
+// The 64-bit words at byte offsets q * scale, in two gathers of 8.
+#define GATHER64(base, q, scale)                                                                        \
+  ((ulong16)(as_ulong8(__builtin_ia32_gathersiv8di((long8)0, (base), (q).lo, (uchar)0xff, (scale))),     \
+             as_ulong8(__builtin_ia32_gathersiv8di((long8)0, (base), (q).hi, (uchar)0xff, (scale)))))
+#endif
 INLINE float16 tsdf_lanes(TsdfSource v, const int16 q) {
+#ifdef KFUSION_GATHER
+  const uint16 w = GATHER32(v, q, sizeof(*v));  // the entry's tsdf in the low 16 bits
+  return convert_float16(as_int16(w << 16) >> 16);
+#else
 #define TSDF_LANE(i) (float)TSDF_OF(v[q.s##i])
   return (float16)LANES16(TSDF_LANE);
 #undef TSDF_LANE
+#endif
 }
 INLINE int16 byte_lanes(__global const uchar* a, const int16 q) {
+#ifdef KFUSION_GATHER
+  return as_int16(GATHER32(a, q, 1) & 0xffu);
+#else
 #define BYTE_LANE(i) (int)a[q.s##i]
   return (int16)LANES16(BYTE_LANE);
 #undef BYTE_LANE
+#endif
 }
 
 // Axis of tsdf_sampling.h, 16 lanes: the two clamped voxel indices around `pos` (metres;
@@ -823,7 +858,7 @@ INLINE int16 byte_lanes(__global const uchar* a, const int16 q) {
 typedef struct { int16 i0, i1; float16 f; } Axis16;
 INLINE Axis16 make_axis16(const float16 pos, const float scale, const int res) {
   const float16 s = pos * scale - 0.5f;
-  const float16 b = floor(s);
+  const float16 b = KFUSION_FLOOR(s);
   Axis16 a;
   a.f = s - b;
   a.i0 = clamp(convert_int16(b), 0, res - 1);
@@ -857,9 +892,13 @@ INLINE void vox_pair16(TsdfSource v, const uint4 res, const Axis16 x, const int1
                        float16* c1) {
   const int16 pair = min(x.i0, (int)res.x - 2);
   const int16 q = linear16(pair, y, z, res.x, res.y);
+#ifdef KFUSION_GATHER
+  const uint16 w = GATHER32(v, q, 2);
+#else
 #define PAIR_LANE(i) as_uint(vload2(0, v + q.s##i))
   const uint16 w = (uint16)LANES16(PAIR_LANE);
 #undef PAIR_LANE
+#endif
   const float16 first = convert_float16(as_int16(w << 16) >> 16) * (1.0f / TSDF_SCALE);
   const float16 second = convert_float16(as_int16(w) >> 16) * (1.0f / TSDF_SCALE);
   *c0 = select(first, second, x.i0 != pair);
@@ -887,9 +926,13 @@ INLINE float16 trilinear16(TsdfSource v, const uint4 res, const Axis16 x, const 
 // plane's entries q .. q + 3 of one voxel row as one 64-bit read.
 INLINE void quad16(TsdfSource v, const uint4 res, const int16 q, const int16 y, const int16 z, float16* out) {
   const int16 i = linear16(q, y, z, res.x, res.y);
+#ifdef KFUSION_GATHER
+  const ulong16 w = GATHER64(v, i, 2);
+#else
 #define QUAD_LANE(l) as_ulong(vload4(0, v + i.s##l))
   const ulong16 w = (ulong16)LANES16(QUAD_LANE);
 #undef QUAD_LANE
+#endif
   const uint16 lo = convert_uint16(w), hi = convert_uint16(w >> 32);  // unsigned: modulo 2^32
   out[0] = convert_float16(as_int16(lo << 16) >> 16) * (1.0f / TSDF_SCALE);
   out[1] = convert_float16(as_int16(lo) >> 16) * (1.0f / TSDF_SCALE);
@@ -918,6 +961,7 @@ INLINE float16 cube_exit16(const float4 voxel, const float3 o, const float16* d,
   float16 t = INFINITY;
   const int16 idx[3] = {bx, by, bz};
   const float oo[3] = {o.x, o.y, o.z}, vs[3] = {voxel.x, voxel.y, voxel.z};
+#pragma unroll
   for (int a = 0; a < 3; ++a) {
     // The face the ray leaves by: block b + r's lower face going up the axis, block
     // b - (r - 1)'s going down.
@@ -955,23 +999,21 @@ __kernel void block_reach(__global uchar* out, __global const uchar* in, const u
   out[b] = (uchar)best;
 }
 
-__kernel void raycast(__global float* ref_vertex, __global float* ref_normal, const uint2 size,
-                      __global const short2* volume, const uint4 res, const float4 dim,
-                      const Mat4 pose, const float4 k, const float step, const float largestep,
-                      __global const uchar* reach, const uint4 blocks, __global const short* plane) {
-#ifdef TSDF_PLANE
-  const TsdfSource tsdf = plane;
-#else
-  const TsdfSource tsdf = volume;
-#endif
-  const int x0 = get_global_id(0) * 16, y = get_global_id(1);
-  const int W = size.x, H = size.y;
-  if (x0 >= W || y >= H) return;
-  const float4 scale = (float4)((float)res.x / dim.x, (float)res.y / dim.y, (float)res.z / dim.z, 0);
-  const float4 voxel = (float4)(dim.x / (float)res.x, dim.y / (float)res.y, dim.z / (float)res.z, 0);
+// One packet's march: 16 rays through consecutive pixels of a row, their directions and the
+// state march_ray() keeps (t, the last sample, the step, whether the last sample was exact).
+typedef struct {
+  float16 d[3], inv_d[3];
+  float16 tmax, t, f_t, stepsize, t_prev, result;
+  int16 valid, active, prev_exact;
+} RayPacket16;
+
+// The packet's rays (pixels x0 .. x0 + 15 of row y; none past the row's end) and the march's
+// first sample, at the volume's entry.
+INLINE void packet_start(RayPacket16* m, TsdfSource tsdf, const int x0, const int y, const int W, const uint4 res,
+                         const float4 dim, const float4 scale, const Mat4 pose, const float4 k, const float largestep) {
   const int16 lane = (int16)(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
   const int16 px = x0 + lane;
-  const int16 valid = px < W;
+  m->valid = px < W;
   // dir = normalize(rot(pose, ((x - cx) / fx, (y - cy) / fy, 1))), as in the scalar kernel.
   const float16 rx = (convert_float16(px) - k.z) / k.x;
   const float ry = ((float)y - k.w) / k.y;
@@ -979,96 +1021,120 @@ __kernel void raycast(__global float* ref_vertex, __global float* ref_normal, co
   float16 dy = pose.r[1].x * rx + pose.r[1].y * ry + pose.r[1].z * 1.0f;
   float16 dz = pose.r[2].x * rx + pose.r[2].y * ry + pose.r[2].z * 1.0f;
   const float16 inv_len = 1.0f / sqrt(dx * dx + dy * dy + dz * dz);
-  dx = dx * inv_len;
-  dy = dy * inv_len;
-  dz = dz * inv_len;
+  m->d[0] = dx = dx * inv_len;
+  m->d[1] = dy = dy * inv_len;
+  m->d[2] = dz = dz * inv_len;
   const float3 o = (float3)(pose.r[0].w, pose.r[1].w, pose.r[2].w);
   // Ray-box intersection, clipped to the near and far planes.
   float16 tmin = NEAR_PLANE, tmax = FAR_PLANE;
-  const float16 d[3] = {dx, dy, dz};
-  float16 inv_d[3];
   {
     const float oo[3] = {o.x, o.y, o.z}, D[3] = {dim.x, dim.y, dim.z};
+#pragma unroll
     for (int a = 0; a < 3; ++a) {
-      const float16 inv = inv_d[a] = 1.0f / d[a];
+      const float16 inv = m->inv_d[a] = 1.0f / m->d[a];
       const float16 t0 = (0 - oo[a]) * inv, t1 = (D[a] - oo[a]) * inv;
       tmin = fmax(tmin, fmin(t0, t1));
       tmax = fmin(tmax, fmax(t0, t1));
     }
   }
-  const int R0 = res.x - 1, R1 = res.y - 1, R2 = res.z - 1;
-  float16 result = -1.0f;
-  int16 active = valid & (tmin < tmax);
+  m->tmax = tmax;
+  m->result = -1.0f;
+  int16 active = m->valid & (tmin < tmax);
   float16 t = tmin;
-  float16 f_t = interp16(tsdf, res, scale, o.x + dx * t, o.y + dy * t, o.z + dz * t);
+  const float16 f_t = interp16(tsdf, res, scale, o.x + dx * t, o.y + dy * t, o.z + dz * t);
   active &= f_t > 0;
-  float16 stepsize = largestep, t_prev = t;
-  int16 prev_exact = -1;
-  t = select(t, t + stepsize, active);
-  active &= t < tmax;
-  while (any16(active)) {
-    const float16 qx = o.x + dx * t, qy = o.y + dy * t, qz = o.z + dz * t;
-    const int16 large = active & (stepsize == largestep);
-    const int16 ix = clamp(convert_int16(qx * scale.x), 0, R0);
-    const int16 iy = clamp(convert_int16(qy * scale.y), 0, R1);
-    const int16 iz = clamp(convert_int16(qz * scale.z), 0, R2);
-    int16 empty = 0;
-    if (any16(large)) {
-      // In an empty block (reach r >= 1): the sample is empty, and so are the following ones
-      // up to the far face of the empty cube of blocks b - (r - 1) .. b + (r - 1) around it:
-      // the same steps, nothing read (what march_ray() finds one block or superblock at a time).
-      const int16 bx = ix >> BLOCK_SHIFT, by = iy >> BLOCK_SHIFT, bz = iz >> BLOCK_SHIFT;
-      const int16 r = byte_lanes(reach, select((int16)0, linear16(bx, by, bz, blocks.x, blocks.y), large));
-      const int16 in_empty = large & (r != 0);
-      if (any16(in_empty)) {
-        const float16 limit = fmin(cube_exit16(voxel, o, d, inv_d, bx, by, bz, r), tmax);
-        // The same steps, eight to a test of the mask: a lane whose next step would pass the
-        // limit stays where it is (t only grows, so it would pass at every later one).
-        for (int16 m = in_empty; any16(m);) {
-          float16 tn = t;
+  m->f_t = f_t;
+  m->stepsize = largestep;
+  m->t_prev = t;
+  m->prev_exact = -1;
+  t = select(t, t + largestep, active);
+  m->active = active & (t < tmax);
+  m->t = t;
+}
+
+// One step of the packet's lanes still marching (m->active, which must not be 0).
+INLINE void packet_step(RayPacket16* m, TsdfSource tsdf, const uint4 res, const float4 scale, const float4 voxel,
+                        const float3 o, const float step, const float largestep, __global const uchar* reach,
+                        const uint4 blocks) {
+  const int R0 = res.x - 1, R1 = res.y - 1, R2 = res.z - 1;
+  const float16 dx = m->d[0], dy = m->d[1], dz = m->d[2], tmax = m->tmax;
+  float16 t = m->t, f_t = m->f_t, stepsize = m->stepsize, t_prev = m->t_prev, result = m->result;
+  int16 active = m->active, prev_exact = m->prev_exact;
+  const float16 qx = o.x + dx * t, qy = o.y + dy * t, qz = o.z + dz * t;
+  const int16 large = active & (stepsize == largestep);
+  const int16 ix = clamp(convert_int16(qx * scale.x), 0, R0);
+  const int16 iy = clamp(convert_int16(qy * scale.y), 0, R1);
+  const int16 iz = clamp(convert_int16(qz * scale.z), 0, R2);
+  int16 empty = 0;
+  if (any16(large)) {
+    // In an empty block (reach r >= 1): the sample is empty, and so are the following ones
+    // up to the far face of the empty cube of blocks b - (r - 1) .. b + (r - 1) around it:
+    // the same steps, nothing read (what march_ray() finds one block or superblock at a time).
+    const int16 bx = ix >> BLOCK_SHIFT, by = iy >> BLOCK_SHIFT, bz = iz >> BLOCK_SHIFT;
+    const int16 r = byte_lanes(reach, select((int16)0, linear16(bx, by, bz, blocks.x, blocks.y), large));
+    const int16 in_empty = large & (r != 0);
+    if (any16(in_empty)) {
+      const float16 limit = fmin(cube_exit16(voxel, o, m->d, m->inv_d, bx, by, bz, r), tmax);
+      // The same steps, eight to a test of the mask: a lane whose next step would pass the
+      // limit stays where it is (t only grows, so it would pass at every later one).
+      for (int16 go = in_empty; any16(go);) {
+        float16 tn = t;
 #pragma unroll
-          for (int s = 0; s < 8; ++s) {
-            tn = tn + stepsize;
-            m &= tn < limit;
-            t = select(t, tn, m);
-          }
+        for (int s = 0; s < 8; ++s) {
+          tn = tn + stepsize;
+          go &= tn < limit;
+          t = select(t, tn, go);
         }
       }
-      // The others are in occupied blocks: the voxel's value.
-      const int16 read = large & ~in_empty;
-      const float16 value = tsdf_lanes(tsdf, select((int16)0, linear16(ix, iy, iz, res.x, res.y), read));
-      empty = in_empty | (read & (value == TSDF_SCALE));
-      t_prev = select(t_prev, t, empty);
-      prev_exact &= ~empty;
     }
-    const int16 need = active & ~empty;
-    if (any16(need)) {
-      const float16 f_tt = interp16(tsdf, res, scale, qx, qy, qz);
-      const int16 crossed = need & (f_tt < 0);
-      const int16 hit = crossed & prev_exact;
-      result = select(result, t + stepsize * f_tt / (f_t - f_tt), hit);
-      active &= ~hit;
-      const int16 backup = crossed & ~prev_exact;  // overshot past skipped samples: resume finely
-      if (any16(backup)) {
-        t = select(t, t_prev, backup);
-        const float16 fb = interp16(tsdf, res, scale, o.x + dx * t, o.y + dy * t, o.z + dz * t);
-        const int16 stop = backup & ~(fb > 0);
-        result = select(result, t, stop);
-        active &= ~stop;
-        const int16 resume = backup & (fb > 0);
-        f_t = select(f_t, fb, resume);
-        prev_exact |= resume;
-        stepsize = select(stepsize, (float16)step, resume);
-      }
-      const int16 ahead = need & ~crossed;
-      stepsize = select(stepsize, select((float16)largestep, (float16)step, f_tt < 0.8f), ahead);
-      f_t = select(f_t, f_tt, ahead);
-      t_prev = select(t_prev, t, ahead);
-      prev_exact |= ahead;
-    }
-    t = select(t, t + stepsize, active);
-    active &= t < tmax;
+    // The others are in occupied blocks: the voxel's value.
+    const int16 read = large & ~in_empty;
+    const float16 value = tsdf_lanes(tsdf, select((int16)0, linear16(ix, iy, iz, res.x, res.y), read));
+    empty = in_empty | (read & (value == TSDF_SCALE));
+    t_prev = select(t_prev, t, empty);
+    prev_exact &= ~empty;
   }
+  const int16 need = active & ~empty;
+  if (any16(need)) {
+    const float16 f_tt = interp16(tsdf, res, scale, qx, qy, qz);
+    const int16 crossed = need & (f_tt < 0);
+    const int16 hit = crossed & prev_exact;
+    result = select(result, t + stepsize * f_tt / (f_t - f_tt), hit);
+    active &= ~hit;
+    const int16 backup = crossed & ~prev_exact;  // overshot past skipped samples: resume finely
+    if (any16(backup)) {
+      t = select(t, t_prev, backup);
+      const float16 fb = interp16(tsdf, res, scale, o.x + dx * t, o.y + dy * t, o.z + dz * t);
+      const int16 stop = backup & ~(fb > 0);
+      result = select(result, t, stop);
+      active &= ~stop;
+      const int16 resume = backup & (fb > 0);
+      f_t = select(f_t, fb, resume);
+      prev_exact |= resume;
+      stepsize = select(stepsize, (float16)step, resume);
+    }
+    const int16 ahead = need & ~crossed;
+    stepsize = select(stepsize, select((float16)largestep, (float16)step, f_tt < 0.8f), ahead);
+    f_t = select(f_t, f_tt, ahead);
+    t_prev = select(t_prev, t, ahead);
+    prev_exact |= ahead;
+  }
+  t = select(t, t + stepsize, active);
+  m->active = active & (t < tmax);
+  m->t = t;
+  m->f_t = f_t;
+  m->stepsize = stepsize;
+  m->t_prev = t_prev;
+  m->result = result;
+  m->prev_exact = prev_exact;
+}
+
+// The packet's hit points and normals, written for pixels x0 .. of row y.
+INLINE void packet_finish(const RayPacket16* m, __global float* ref_vertex, __global float* ref_normal, TsdfSource tsdf,
+                          const int x0, const int y, const int W, const uint4 res, const float4 scale,
+                          const float4 voxel, const float3 o) {
+  const float16 dx = m->d[0], dy = m->d[1], dz = m->d[2], result = m->result;
+  const int16 valid = m->valid;
   // Hit points and normals (gradient() of tsdf_sampling.h, 16 lanes).
   const int16 found = valid & (result > 0);
   const float16 hx = o.x + dx * result, hy = o.y + dy * result, hz = o.z + dz * result;
@@ -1132,6 +1198,47 @@ __kernel void raycast(__global float* ref_vertex, __global float* ref_normal, co
     vstore3((float3)(vx[i], vy[i], vz[i]), p, ref_vertex);
     vstore3((float3)(nx[i], ny[i], nz[i]), p, ref_normal);
   }
+}
+
+// RAYCAST_PACKETS packets of a row per work-item, a step of each in turn while any lane of any
+// is marching (a finished packet's turn is skipped; each packet takes exactly its own steps).
+// A march is a chain of dependent reads (each step's position comes from the last step's
+// samples), and PoCL runs a work-group's work-items one after another: with one packet, the
+// core waits on each gather. The host sets 4 on CPU devices; GPUs keep 1 (their threads hide the
+// latency).
+#ifndef RAYCAST_PACKETS
+#define RAYCAST_PACKETS 1
+#endif
+__kernel void raycast(__global float* ref_vertex, __global float* ref_normal, const uint2 size,
+                      __global const short2* volume, const uint4 res, const float4 dim,
+                      const Mat4 pose, const float4 k, const float step, const float largestep,
+                      __global const uchar* reach, const uint4 blocks, __global const short* plane) {
+#ifdef TSDF_PLANE
+  const TsdfSource tsdf = plane;
+#else
+  const TsdfSource tsdf = volume;
+#endif
+  const int x0 = get_global_id(0) * 16 * RAYCAST_PACKETS, y = get_global_id(1);
+  const int W = size.x, H = size.y;
+  if (x0 >= W || y >= H) return;
+  const float4 scale = (float4)((float)res.x / dim.x, (float)res.y / dim.y, (float)res.z / dim.z, 0);
+  const float4 voxel = (float4)(dim.x / (float)res.x, dim.y / (float)res.y, dim.z / (float)res.z, 0);
+  const float3 o = (float3)(pose.r[0].w, pose.r[1].w, pose.r[2].w);
+  RayPacket16 m[RAYCAST_PACKETS];
+#pragma unroll
+  for (int i = 0; i < RAYCAST_PACKETS; ++i) packet_start(&m[i], tsdf, x0 + 16 * i, y, W, res, dim, scale, pose, k, largestep);
+  for (;;) {
+    int16 any = 0;
+#pragma unroll
+    for (int i = 0; i < RAYCAST_PACKETS; ++i) any |= m[i].active;
+    if (!any16(any)) break;
+#pragma unroll
+    for (int i = 0; i < RAYCAST_PACKETS; ++i)
+      if (any16(m[i].active)) packet_step(&m[i], tsdf, res, scale, voxel, o, step, largestep, reach, blocks);
+  }
+#pragma unroll
+  for (int i = 0; i < RAYCAST_PACKETS; ++i)
+    if (x0 + 16 * i < W) packet_finish(&m[i], ref_vertex, ref_normal, tsdf, x0 + 16 * i, y, W, res, scale, voxel, o);
 }
 
 __kernel void render_shaded(__global uchar* rgb, const uint count, __global const float* ref_vertex,

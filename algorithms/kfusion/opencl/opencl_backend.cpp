@@ -47,13 +47,16 @@ OpenclBackend::OpenclBackend(const BackendSetup& setup, const cl::DeviceChoice& 
     : setup_(setup), device_(cl::select_device(choice)), gpu_memory_(std::move(gpu_memory)) {
   // The kernels' build options: the block reach's cap, shared with the host's computation;
   // and where CPU devices (PoCL) and GPUs differ in a kernel's shape, track_reduce's
-  // TRACK_CHUNK and TRACK_CONTIGUOUS (kfusion_kernels.cl; integration's kernel is picked below).
+  // TRACK_CHUNK and TRACK_CONTIGUOUS, the tsdf plane and the raycast's packets per work-item
+  // (kfusion_kernels.cl; integration's kernel is picked below).
   cl_device_type type = 0;
   cl::check(clGetDeviceInfo(device_.device, CL_DEVICE_TYPE, sizeof(type), &type, nullptr), "CL_DEVICE_TYPE");
   cpu_device_ = (type & CL_DEVICE_TYPE_CPU) != 0;
   cpu_shapes_ = cpu_device_ && shapes == KernelShapes::kDevice;
   std::string options = "-DMAX_BLOCK_REACH=" + std::to_string(kMaxBlockReach);
+  if (cpu_shapes_) raycast_packets_ = 4;
   if (cpu_shapes_) options += " -DTRACK_CHUNK=16 -DTRACK_CONTIGUOUS -DTSDF_PLANE";
+  options += " -DRAYCAST_PACKETS=" + std::to_string(raycast_packets_);
   if (code == KernelCode::kPortable) options += " -DKFUSION_PORTABLE_KERNELS";
   // The ICP loop's solve needs doubles (OpenCL 1.2: a zero fp config means no fp64).
   cl_device_fp_config fp64 = 0;
@@ -83,8 +86,9 @@ OpenclBackend::OpenclBackend(const BackendSetup& setup, const cl::DeviceChoice& 
   // Entries for the voxels and one more, so a pair read at the last voxel stays inside.
   tsdf_plane_ = buffer(cpu_shapes_ ? (setup.volume.voxels() + 1) * sizeof(int16_t) : sizeof(int16_t) * 2);
   occupied_ = buffer(BlockGrid(setup.volume).bytes());
-  // The blocks' reach for the raycast (kernel block_reach), and its first two axes' results.
-  for (cl_mem& m : reach_) m = buffer(BlockGrid(setup.volume).blocks());
+  // The blocks' reach for the raycast (kernel block_reach), and its first two axes' results;
+  // 3 bytes more, so a 32-bit gather at the last block stays inside.
+  for (cl_mem& m : reach_) m = buffer(BlockGrid(setup.volume).blocks() + 3);
   partial_ = buffer(reduce_items_ * Reduction::kSize * sizeof(float));
   rgb_ = buffer(n0 * 3);
   partial_host_.resize(reduce_items_ * Reduction::kSize);
@@ -407,7 +411,9 @@ void OpenclBackend::raycast(const Mat4f& pose) {
   reach_current_ = true;
   set_args(k_raycast_, ref_vertex_, ref_normal_, u2(size_[0]), volume_, res, dim, pose, f4(setup_.k[0]), step,
            largestep, reach_[0], blocks, tsdf_plane_);
-  run2d(k_raycast_, static_cast<size_t>((size_[0].width + 15) / 16), static_cast<size_t>(size_[0].height));  // 16 rays per work-item
+  const int rays_per_item = 16 * raycast_packets_;
+  run2d(k_raycast_, static_cast<size_t>((size_[0].width + rays_per_item - 1) / rays_per_item),
+        static_cast<size_t>(size_[0].height));
 }
 
 void OpenclBackend::render(uint8_t* rgb) {

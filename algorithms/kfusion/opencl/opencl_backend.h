@@ -138,6 +138,7 @@ class OpenclBackend final : public Backend {
   // With CPU devices' shapes the tsdf plane (kernels' TSDF_PLANE: the raycast reads it,
   // integration keeps it), else a placeholder the kernels do not touch.
   cl_mem tsdf_plane_ = nullptr;
+  int raycast_packets_ = 1;  // 16-ray packets per raycast work-item (kernels' RAYCAST_PACKETS)
   OpenclStartup startup_;
 };
 
