@@ -37,6 +37,22 @@ typedef struct { float4 r[4]; } Mat4;  // row-major rigid or projective transfor
 #ifndef KFUSION_PREFETCH_WRITE
 #define KFUSION_PREFETCH_WRITE(p) ((void)(p))
 #endif
+// Gathers with 32-bit indices (AVX-512, PoCL on this machine): built lane by lane, LLVM made
+// 32-bit reads at computed indices two 8-lane gathers with 64-bit indices each, and 8-, 16- and
+// 64-bit reads 16 scalar loads and inserts (the raycast's every large step read its reach and
+// voxel that way).
+#if defined(__AVX512F__) && defined(__has_builtin) && !defined(KFUSION_PORTABLE_KERNELS)
+#if __has_builtin(__builtin_ia32_gathersiv16si) && __has_builtin(__builtin_ia32_gathersiv8di)
+#define KFUSION_GATHER
+// The 32-bit words at byte offsets q * scale from base (scale 1, 2, 4 or 8, a constant).
+#define GATHER32(base, q, scale) as_uint16(__builtin_ia32_gathersiv16si((int16)0, (base), (q), (ushort)0xffff, (scale)))
+// The 64-bit words at byte offsets q * scale, in two gathers of 8.
+#define GATHER64(base, q, scale)                                                                        \
+  ((ulong16)(as_ulong8(__builtin_ia32_gathersiv8di((long8)0, (base), (q).lo, (uchar)0xff, (scale))),     \
+             as_ulong8(__builtin_ia32_gathersiv8di((long8)0, (base), (q).hi, (uchar)0xff, (scale)))))
+#endif
+#endif
+
 // `m` is a lane mask (each lane 0 or -1, as comparisons and their &, |, ~ give): the
 // reduction is then tested against 0, which LLVM does with vptest also for the masks that a
 // loop carries as vectors (testing the sign bit took the shuffle tree again there: raycast 3 %).
@@ -88,6 +104,65 @@ inline float3 rot(const Mat4 m, const float3 p) {
 // derived from them (block_reach below, or the host: core/block_reach.h).
 #define BLOCK_SHIFT 3
 #define SUPER_SHIFT 5
+
+// ---- Work sharing on CPU devices (RUN_SPLIT = the runs, one per compute unit; the host sets
+// it with CPU devices' shapes): cpu/run_split.h's scheme in 32-bit atomics. PoCL deals a
+// launch's work-groups out in fixed halves (one per thread, with under 128 groups), so the
+// thread with the costlier half set a kernel's time, and which thread took which half changed
+// from launch to launch. Instead a launch runs a few work-items per compute unit; each takes
+// units (rows, slices) from the front of its home run, the run its core had last time, and once
+// that is empty from the back of the fullest run. A run is one word, first unit in the low half
+// and end in the high half (so at most 65535 units), or -1 before the launch's first take
+// (every work-item computes the same first value for it); words[RUN_SPLIT] counts the
+// work-items done, and the last one sets the runs back to -1 for the next launch.
+#ifdef RUN_SPLIT
+INLINE int split_word(__global int* words, const int r, const int units) {
+  const int w = atomic_add(&words[r], 0);
+  if (w != -1) return w;
+  atomic_cmpxchg(&words[r], -1, (r * units / RUN_SPLIT) | (((r + 1) * units / RUN_SPLIT) << 16));
+  return atomic_add(&words[r], 0);
+}
+// The run of the core the work-item is on (the same one at every launch while the OS keeps
+// PoCL's threads where they are): rdtscp's processor id on x86, else the work-item's group.
+INLINE int split_home(void) {
+#if defined(__has_builtin) && __has_builtin(__builtin_ia32_rdtscp)
+  uint aux = 0;
+  (void)__builtin_ia32_rdtscp(&aux);
+  return aux % RUN_SPLIT;
+#else
+  return get_group_id(0) % RUN_SPLIT;
+#endif
+}
+// The next unit for a work-item whose home run is `home`, or -1 when every run is empty.
+INLINE int split_take(__global int* words, const int home, const int units) {
+  for (;;) {
+    const int w = split_word(words, home, units);
+    if ((w & 0xffff) >= (w >> 16)) break;
+    if (atomic_cmpxchg(&words[home], w, w + 1) == w) return w & 0xffff;
+  }
+  for (;;) {
+    int best = -1, most = 0, bw = 0;
+    for (int r = 0; r < RUN_SPLIT; ++r) {
+      const int w = split_word(words, r, units);
+      if ((w >> 16) - (w & 0xffff) > most) {
+        most = (w >> 16) - (w & 0xffff);
+        best = r;
+        bw = w;
+      }
+    }
+    if (best < 0) return -1;
+    if (atomic_cmpxchg(&words[best], bw, bw - 0x10000) == bw) return (bw >> 16) - 1;
+  }
+}
+// A work-item is done (after its last take returned -1).
+INLINE void split_done(__global int* words) {
+  mem_fence(CLK_GLOBAL_MEM_FENCE);
+  if (atomic_inc(&words[RUN_SPLIT]) == (int)get_global_size(0) - 1) {
+    for (int r = 0; r < RUN_SPLIT; ++r) words[r] = -1;
+    words[RUN_SPLIT] = 0;
+  }
+}
+#endif
 
 __kernel void init_volume(__global short2* volume, const uint count, __global uchar* occupied,
                           const uint blocks) {
@@ -291,6 +366,12 @@ __kernel void vertex_to_normal(__global float* normal, const uint2 size, __globa
 // 16 float3 of a packed float3 array at per-lane indices, as three float16 (x, y, z). (Built
 // lane by lane, as the raycast's reads below are, this was slower here: 3.9 -> 4.5 ms.)
 INLINE void load3_lanes(__global const float* a, const int16 index, float16* x, float16* y, float16* z) {
+#ifdef KFUSION_GATHER
+  const int16 q3 = index * 3;
+  *x = as_float16(GATHER32(a, q3, 4));
+  *y = as_float16(GATHER32(a + 1, q3, 4));
+  *z = as_float16(GATHER32(a + 2, q3, 4));
+#else
   int q[16];
   float xs[16], ys[16], zs[16];
   vstore16(index, 0, q);
@@ -303,6 +384,7 @@ INLINE void load3_lanes(__global const float* a, const int16 index, float16* x, 
   *x = vload16(0, xs);
   *y = vload16(0, ys);
   *z = vload16(0, zs);
+#endif
 }
 
 // The 28 sums of products of the ICP terms J (6) and e of TRACK_CHUNK steps, one sum at a time:
@@ -721,16 +803,11 @@ INLINE void project16(const int x, const int last, const int resx, const int16 l
 // The same update for CPU devices (PoCL): one work-item per (y, z) line of voxels marching x,
 // so a work-item walks contiguous memory, in explicit vectors (cpu/tsdf_integration.cpp's
 // update, lane for lane, with the AVX-512 kernel's shortcuts). Same results as `integrate`.
-__kernel void integrate_rows(__global short2* volume, const uint4 res, const float4 dim,
-                             __global const float* depth, const uint2 size, const Mat4 inv_pose,
-                             const float4 k, const float mu, const float zfar,
-                             __global uchar* occupied, const uint4 blocks, const uint4 supers,
-                             __global const int2* slice_lines, __global short* plane) {
-  const uint y = get_global_id(0), z = get_global_id(1);
-  if (y >= res.y || z >= res.z) return;
-  // Only the lines of this slice that can cross the frustum's pyramid (host-computed).
-  const int2 lines = slice_lines[z];
-  if ((int)y < lines.x || (int)y > lines.y) return;
+// Line (y, z) of integrate_rows.
+INLINE void integrate_line(__global short2* volume, const uint4 res, const float4 dim, __global const float* depth,
+                           const uint2 size, const Mat4 inv_pose, const float4 k, const float mu, const float zfar,
+                           __global uchar* occupied, const uint4 blocks, const uint4 supers, __global short* plane,
+                           const uint y, const uint z) {
   const float vx = dim.x / res.x, vy = dim.y / res.y, vz = dim.z / res.z;
   const float3 a = xform(inv_pose, (float3)(0.5f * vx, ((float)y + 0.5f) * vy, ((float)z + 0.5f) * vz));
   const float3 b = rot(inv_pose, (float3)(vx, 0, 0));
@@ -796,6 +873,36 @@ __kernel void integrate_rows(__global short2* volume, const uint4 res, const flo
   }
 }
 
+
+// A work-item per (y, z) line along x; on CPU devices (RUN_SPLIT) the frustum box's slices
+// shared out (split_take), box = (first line, last line, first slice, last slice).
+__kernel void integrate_rows(__global short2* volume, const uint4 res, const float4 dim,
+                             __global const float* depth, const uint2 size, const Mat4 inv_pose,
+                             const float4 k, const float mu, const float zfar,
+                             __global uchar* occupied, const uint4 blocks, const uint4 supers,
+                             __global const int2* slice_lines, __global short* plane, __global int* claim,
+                             const int4 box) {
+#ifdef RUN_SPLIT
+  const int home = split_home();
+  for (int u; (u = split_take(claim, home, box.w - box.z + 1)) >= 0;) {
+    const int z = box.z + u;
+    // Only the lines of this slice that can cross the frustum's pyramid (host-computed).
+    const int2 lines = slice_lines[z];
+    for (int y = max(lines.x, box.x); y <= min(lines.y, box.y); ++y)
+      integrate_line(volume, res, dim, depth, size, inv_pose, k, mu, zfar, occupied, blocks, supers, plane, y, z);
+  }
+  split_done(claim);
+#else
+  (void)claim, (void)box;
+  const uint y = get_global_id(0), z = get_global_id(1);
+  if (y >= res.y || z >= res.z) return;
+  // Only the lines of this slice that can cross the frustum's pyramid (host-computed).
+  const int2 lines = slice_lines[z];
+  if ((int)y < lines.x || (int)y > lines.y) return;
+  integrate_line(volume, res, dim, depth, size, inv_pose, k, mu, zfar, occupied, blocks, supers, plane, y, z);
+#endif
+}
+
 // ---- The raycast, 16 rays (consecutive pixels of a row) per work-item in vector lanes. PoCL
 // runs one work-item's march at a time, a chain of dependent reads and branches; in lanes, 16
 // of those chains advance together. Each lane takes exactly the steps of march_ray() in
@@ -815,24 +922,9 @@ typedef __global const short* TsdfSource;
 typedef __global const short2* TsdfSource;
 #define TSDF_OF(cell) (cell).x
 #endif
-// With AVX-512 (PoCL on this machine) the reads are gathers with 32-bit indices: built lane by
-// lane, LLVM made the 32-bit pair reads two 8-lane gathers with 64-bit indices each and the
-// 16-bit, 8-bit and 64-bit reads 16 scalar loads and inserts (the march's every large step
-// read its reach and voxel that way). A gather reads 32 bits where the lane wants 8 or 16: the
-// tsdf plane has a spare entry and the reach 3 spare bytes at the end (OpenclBackend).
-#if defined(__AVX512F__) && defined(__has_builtin) && !defined(KFUSION_PORTABLE_KERNELS)
-#if __has_builtin(__builtin_ia32_gathersiv16si) && __has_builtin(__builtin_ia32_gathersiv8di)
-#define KFUSION_GATHER
-#endif
-#endif
-#ifdef KFUSION_GATHER
-// The 32-bit words at byte offsets q * scale from base (scale 1, 2, 4 or 8, a constant).
-#define GATHER32(base, q, scale) as_uint16(__builtin_ia32_gathersiv16si((int16)0, (base), (q), (ushort)0xffff, (scale)))
-// The 64-bit words at byte offsets q * scale, in two gathers of 8.
-#define GATHER64(base, q, scale)                                                                        \
-  ((ulong16)(as_ulong8(__builtin_ia32_gathersiv8di((long8)0, (base), (q).lo, (uchar)0xff, (scale))),     \
-             as_ulong8(__builtin_ia32_gathersiv8di((long8)0, (base), (q).hi, (uchar)0xff, (scale)))))
-#endif
+// With AVX-512 the reads are gathers (KFUSION_GATHER, at the top). A gather reads 32 bits where
+// the lane wants 8 or 16: the tsdf plane has a spare entry and the reach 3 spare bytes at the
+// end (OpenclBackend).
 INLINE float16 tsdf_lanes(TsdfSource v, const int16 q) {
 #ifdef KFUSION_GATHER
   const uint16 w = GATHER32(v, q, sizeof(*v));  // the entry's tsdf in the low 16 bits
@@ -1209,18 +1301,11 @@ INLINE void packet_finish(const RayPacket16* m, __global float* ref_vertex, __gl
 #ifndef RAYCAST_PACKETS
 #define RAYCAST_PACKETS 1
 #endif
-__kernel void raycast(__global float* ref_vertex, __global float* ref_normal, const uint2 size,
-                      __global const short2* volume, const uint4 res, const float4 dim,
-                      const Mat4 pose, const float4 k, const float step, const float largestep,
-                      __global const uchar* reach, const uint4 blocks, __global const short* plane) {
-#ifdef TSDF_PLANE
-  const TsdfSource tsdf = plane;
-#else
-  const TsdfSource tsdf = volume;
-#endif
-  const int x0 = get_global_id(0) * 16 * RAYCAST_PACKETS, y = get_global_id(1);
-  const int W = size.x, H = size.y;
-  if (x0 >= W || y >= H) return;
+// Pixels x0 .. x0 + 16 RAYCAST_PACKETS - 1 of row y (those inside the row).
+INLINE void raycast_packets(__global float* ref_vertex, __global float* ref_normal, TsdfSource tsdf, const int x0,
+                            const int y, const int W, const uint4 res, const float4 dim, const Mat4 pose,
+                            const float4 k, const float step, const float largestep, __global const uchar* reach,
+                            const uint4 blocks) {
   const float4 scale = (float4)((float)res.x / dim.x, (float)res.y / dim.y, (float)res.z / dim.z, 0);
   const float4 voxel = (float4)(dim.x / (float)res.x, dim.y / (float)res.y, dim.z / (float)res.z, 0);
   const float3 o = (float3)(pose.r[0].w, pose.r[1].w, pose.r[2].w);
@@ -1239,6 +1324,35 @@ __kernel void raycast(__global float* ref_vertex, __global float* ref_normal, co
 #pragma unroll
   for (int i = 0; i < RAYCAST_PACKETS; ++i)
     if (x0 + 16 * i < W) packet_finish(&m[i], ref_vertex, ref_normal, tsdf, x0 + 16 * i, y, W, res, scale, voxel, o);
+}
+
+// GPUs: a work-item per RAYCAST_PACKETS packets, (x0, y) from its id. CPU devices (RUN_SPLIT):
+// bands of RAYCAST_BAND rows shared out (split_take); the host runs a few work-items per compute
+// unit.
+__kernel void raycast(__global float* ref_vertex, __global float* ref_normal, const uint2 size,
+                      __global const short2* volume, const uint4 res, const float4 dim,
+                      const Mat4 pose, const float4 k, const float step, const float largestep,
+                      __global const uchar* reach, const uint4 blocks, __global const short* plane,
+                      __global int* claim) {
+#ifdef TSDF_PLANE
+  const TsdfSource tsdf = plane;
+#else
+  const TsdfSource tsdf = volume;
+#endif
+  const int W = size.x, H = size.y;
+#ifdef RUN_SPLIT
+  const int bands = (H + RAYCAST_BAND - 1) / RAYCAST_BAND, home = split_home();
+  for (int band; (band = split_take(claim, home, bands)) >= 0;)
+    for (int y = band * RAYCAST_BAND; y < min(H, (band + 1) * RAYCAST_BAND); ++y)
+      for (int x0 = 0; x0 < W; x0 += 16 * RAYCAST_PACKETS)
+        raycast_packets(ref_vertex, ref_normal, tsdf, x0, y, W, res, dim, pose, k, step, largestep, reach, blocks);
+  split_done(claim);
+#else
+  (void)claim;
+  const int x0 = get_global_id(0) * 16 * RAYCAST_PACKETS, y = get_global_id(1);
+  if (x0 >= W || y >= H) return;
+  raycast_packets(ref_vertex, ref_normal, tsdf, x0, y, W, res, dim, pose, k, step, largestep, reach, blocks);
+#endif
 }
 
 __kernel void render_shaded(__global uchar* rgb, const uint count, __global const float* ref_vertex,

@@ -39,6 +39,12 @@ cl_uint4 super_counts(const VolumeShape& v) {
 // The ICP loop's stop flags cleared (one per level; the source of non-blocking writes, so static).
 constexpr cl_int kNoStop[kPyramidLevels + 1] = {};
 
+// Rows per unit of the raycast's work sharing on CPU devices (RAYCAST_BAND in kfusion_kernels.cl).
+constexpr int kRaycastBandRows = 2;
+// Work-items per compute unit where kernels share their work out (RUN_SPLIT): PoCL gave two
+// one-item groups to one thread (0.5 ms of compute each, all on one core).
+constexpr size_t kSplitItemsPerUnit = 4;
+
 }  // namespace
 
 OpenclBackend::OpenclBackend(const BackendSetup& setup, const cl::DeviceChoice& choice,
@@ -53,9 +59,14 @@ OpenclBackend::OpenclBackend(const BackendSetup& setup, const cl::DeviceChoice& 
   cl::check(clGetDeviceInfo(device_.device, CL_DEVICE_TYPE, sizeof(type), &type, nullptr), "CL_DEVICE_TYPE");
   cpu_device_ = (type & CL_DEVICE_TYPE_CPU) != 0;
   cpu_shapes_ = cpu_device_ && shapes == KernelShapes::kDevice;
+  cl_uint units = 1;
+  cl::check(clGetDeviceInfo(device_.device, CL_DEVICE_MAX_COMPUTE_UNITS, sizeof(units), &units, nullptr),
+            "CL_DEVICE_MAX_COMPUTE_UNITS");
+  compute_units_ = std::max<size_t>(units, 1);
   std::string options = "-DMAX_BLOCK_REACH=" + std::to_string(kMaxBlockReach);
   if (cpu_shapes_) raycast_packets_ = 4;
-  if (cpu_shapes_) options += " -DTRACK_CHUNK=16 -DTRACK_CONTIGUOUS -DTSDF_PLANE";
+  if (cpu_shapes_) options += " -DTRACK_CHUNK=16 -DTRACK_CONTIGUOUS -DTSDF_PLANE -DRUN_SPLIT=" + std::to_string(compute_units_) +
+                             " -DRAYCAST_BAND=" + std::to_string(kRaycastBandRows);
   options += " -DRAYCAST_PACKETS=" + std::to_string(raycast_packets_);
   if (code == KernelCode::kPortable) options += " -DKFUSION_PORTABLE_KERNELS";
   // The ICP loop's solve needs doubles (OpenCL 1.2: a zero fp config means no fp64).
@@ -96,6 +107,7 @@ OpenclBackend::OpenclBackend(const BackendSetup& setup, const cl::DeviceChoice& 
   icp_stop_ = buffer(sizeof(kNoStop));
   icp_state_ = buffer(sizeof(IcpDeviceState));
   icp_done_ = buffer(sizeof(cl_int));
+  split_words_ = buffer((compute_units_ + 1) * sizeof(cl_int));
   static_assert(sizeof(IcpDeviceState) == 8 * (16 + Reduction::kSize + 1) + 16, "IcpState's layout");
 
   k_init_volume_ = rt_->create_kernel("init_volume");
@@ -121,6 +133,8 @@ OpenclBackend::OpenclBackend(const BackendSetup& setup, const cl::DeviceChoice& 
   // The tsdf plane, the kernel's last argument (also set once).
   cl::check(clSetKernelArg(k_integrate_, integrate_rows_ ? 13 : 12, sizeof(cl_mem), &tsdf_plane_),
             "clSetKernelArg(tsdf plane)");
+  if (integrate_rows_)
+    cl::check(clSetKernelArg(k_integrate_, 14, sizeof(cl_mem), &split_words_), "clSetKernelArg(work sharing)");
   k_raycast_ = rt_->create_kernel("raycast");
   k_block_reach_ = rt_->create_kernel("block_reach");
   reach_on_host_ = cpu_shapes_;
@@ -154,6 +168,14 @@ OpenclBackend::OpenclBackend(const BackendSetup& setup, const cl::DeviceChoice& 
             "clear ICP stop flags");
   cl::check(clEnqueueWriteBuffer(rt_->queue(), icp_done_, CL_TRUE, 0, sizeof(cl_int), kNoStop, 0, nullptr, nullptr),
             "clear ICP count");
+  {
+    // RUN_SPLIT's runs not yet set (-1), no work-item done.
+    std::vector<cl_int> words(compute_units_ + 1, -1);
+    words.back() = 0;
+    cl::check(clEnqueueWriteBuffer(rt_->queue(), split_words_, CL_TRUE, 0, words.size() * sizeof(cl_int), words.data(),
+                                   0, nullptr, nullptr),
+              "clear work-sharing runs");
+  }
   cl::check(clEnqueueWriteBuffer(rt_->queue(), gaussian_, CL_TRUE, 0, sizeof(float) * g.size(), g.data(), 0, nullptr,
                                  nullptr),
             "write gaussian");
@@ -369,6 +391,15 @@ void OpenclBackend::integrate(const Mat4f& pose) {
                                    slice_lines_host_.data() + lo[2], 0, nullptr, nullptr),
               "clEnqueueWriteBuffer(slice lines)");
   }
+  if (integrate_rows_) {
+    const cl_int4 box = {{lo[1], hi[1], lo[2], hi[2]}};
+    cl::check(clSetKernelArg(k_integrate_, 15, sizeof(box), &box), "clSetKernelArg(box)");
+  }
+  if (integrate_rows_ && cpu_shapes_) {
+    run1d(k_integrate_, kSplitItemsPerUnit * compute_units_, 1);  // RUN_SPLIT: the box's slices shared out
+    reach_current_ = false;
+    return;
+  }
   // Rows kernel: a work-item per (y, z) line along x; columns kernel: per (x, y) column along z.
   const int a0 = integrate_rows_ ? 1 : 0, a1 = integrate_rows_ ? 2 : 1;
   run2d_at(k_integrate_, static_cast<size_t>(lo[a0]), static_cast<size_t>(lo[a1]),
@@ -410,10 +441,14 @@ void OpenclBackend::raycast(const Mat4f& pose) {
   }
   reach_current_ = true;
   set_args(k_raycast_, ref_vertex_, ref_normal_, u2(size_[0]), volume_, res, dim, pose, f4(setup_.k[0]), step,
-           largestep, reach_[0], blocks, tsdf_plane_);
+           largestep, reach_[0], blocks, tsdf_plane_, split_words_);
   const int rays_per_item = 16 * raycast_packets_;
-  run2d(k_raycast_, static_cast<size_t>((size_[0].width + rays_per_item - 1) / rays_per_item),
-        static_cast<size_t>(size_[0].height));
+  if (cpu_shapes_) {
+    run1d(k_raycast_, kSplitItemsPerUnit * compute_units_, 1);  // RUN_SPLIT
+  } else {
+    run2d(k_raycast_, static_cast<size_t>((size_[0].width + rays_per_item - 1) / rays_per_item),
+          static_cast<size_t>(size_[0].height));
+  }
 }
 
 void OpenclBackend::render(uint8_t* rgb) {
