@@ -577,14 +577,12 @@ __kernel void icp_solve(__global const float* partial, const int items, __global
 // (and does not count). The pose is read from a buffer, which icp_solve updates when the ICP loop
 // runs on the device; stop[level] set (by icp_solve: the level converged or its solve failed)
 // makes the launch a no-op, so the host can queue a level's every iteration up front.
-__kernel void track_reduce(__global float* partial, const uint2 size, __global const float* in_vertex,
-                           __global const float* in_normal, const uint2 ref_size,
-                           __global const float* ref_vertex, __global const float* ref_normal,
-                           __global Mat4* pose_buffer, const Mat4 view, __global int* stop, const int level,
-                           const int solve, __global int* done_items, __global uchar* icp_state) {
-  if (stop[level]) return;
-  const Mat4 pose = *pose_buffer;
-  const int gid = get_global_id(0), items = get_global_size(0);
+// Work-item (or, with RUN_SPLIT, unit) gid of items of track_reduce: its steps' sums, written
+// to partial[gid * REDUCTION_SIZE ..].
+INLINE void track_item(__global float* partial, const int gid, const int items, const uint2 size,
+                       __global const float* in_vertex, __global const float* in_normal, const uint2 ref_size,
+                       __global const float* ref_vertex, __global const float* ref_normal, const Mat4 pose,
+                       const Mat4 view) {
   const int n = size.x * size.y;
   const int16 lane = (int16)(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
   const float max_u = (float)(ref_size.x - 1), max_v = (float)(ref_size.y - 1);
@@ -673,6 +671,31 @@ __kernel void track_reduce(__global float* partial, const uint2 size, __global c
     const float2 d = c.lo + c.hi;
     partial[gid * REDUCTION_SIZE + i] = d.lo + d.hi;
   }
+}
+
+// On CPU devices (RUN_SPLIT) `units` items' runs of steps are shared out among the launch's few
+// work-items (split_take), each unit's sums written to its own slot as a work-item of the
+// strided form writes its own: the same sums, whichever work-item takes a unit. (PoCL ran the
+// coarse levels' two groups of eight on one thread, and level 0's five 3 : 2.)
+__kernel void track_reduce(__global float* partial, const uint2 size, __global const float* in_vertex,
+                           __global const float* in_normal, const uint2 ref_size,
+                           __global const float* ref_vertex, __global const float* ref_normal,
+                           __global Mat4* pose_buffer, const Mat4 view, __global int* stop, const int level,
+                           const int solve, __global int* done_items, __global uchar* icp_state,
+                           __global int* claim, const int units) {
+  if (stop[level]) return;
+  const Mat4 pose = *pose_buffer;
+#ifdef RUN_SPLIT
+  const int items = units, home = split_home();
+  for (int u; (u = split_take(claim, home, units)) >= 0;)
+    track_item(partial, u, units, size, in_vertex, in_normal, ref_size, ref_vertex, ref_normal, pose, view);
+  split_done(claim);
+#else
+  (void)claim, (void)units;
+  const int items = get_global_size(0);
+  track_item(partial, get_global_id(0), items, size, in_vertex, in_normal, ref_size, ref_vertex, ref_normal, pose,
+             view);
+#endif
 #if defined(ICP_ON_DEVICE) && defined(ICP_SOLVE_IN_TRACK)
   // The last work-item to finish solves (one launch an iteration instead of two). Only on CPU
   // devices: their coherent caches make the others' partial sums, written before their fence and
@@ -680,7 +703,7 @@ __kernel void track_reduce(__global float* partial, const uint2 size, __global c
   // icp_solve instead).
   if (!solve) return;
   mem_fence(CLK_GLOBAL_MEM_FENCE);
-  if (atomic_inc(done_items) == items - 1) {
+  if (atomic_inc(done_items) == (int)get_global_size(0) - 1) {
     mem_fence(CLK_GLOBAL_MEM_FENCE);
     *done_items = 0;
     icp_update(partial, items, (__global IcpState*)icp_state, pose_buffer, stop, level);

@@ -302,8 +302,12 @@ size_t OpenclBackend::enqueue_track(int level, const Mat4f& view, bool solve) {
       reduce_items_, cl::padded(std::max<size_t>(steps / reduce_steps_per_item_, 2 * reduce_local_), reduce_local_));
   set_args(k_track_reduce_, partial_, u2(size_[level]), vertex_[level], normal_[level], u2(size_[0]),
            ref_vertex_, ref_normal_, icp_pose_, view, icp_stop_, static_cast<cl_int>(level),
-           static_cast<cl_int>(solve && solve_in_track_), icp_done_, icp_state_);
-  run1d(k_track_reduce_, items, reduce_local_);
+           static_cast<cl_int>(solve && solve_in_track_), icp_done_, icp_state_, split_words_,
+           static_cast<cl_int>(items));
+  if (cpu_shapes_)
+    run1d(k_track_reduce_, kSplitItemsPerUnit * compute_units_, 1);  // RUN_SPLIT: the items' runs shared out
+  else
+    run1d(k_track_reduce_, items, reduce_local_);
   return items;
 }
 
