@@ -826,6 +826,11 @@ INLINE void project16(const int x, const int last, const int resx, const int16 l
 // The same update for CPU devices (PoCL): one work-item per (y, z) line of voxels marching x,
 // so a work-item walks contiguous memory, in explicit vectors (cpu/tsdf_integration.cpp's
 // update, lane for lane, with the AVX-512 kernel's shortcuts). Same results as `integrate`.
+// vstore16 of 16 shorts: PoCL's stores them one at a time (16 scalar stores, with shifts and
+// extracts); a store through a 2-byte-aligned vector type is one unaligned vector store.
+typedef short16 __attribute__((aligned(2))) short16_unaligned;
+INLINE void store_short16(const short16 v, __global short* p) { *(__global short16_unaligned*)p = v; }
+
 // Line (y, z) of integrate_rows.
 INLINE void integrate_line(__global short2* volume, const uint4 res, const float4 dim, __global const float* depth,
                            const uint2 size, const Mat4 inv_pose, const float4 k, const float mu, const float zfar,
@@ -881,7 +886,7 @@ INLINE void integrate_line(__global short2* volume, const uint4 res, const float
       out = select(v, (as_uint16(convert_int16(tsdf * TSDF_SCALE)) & 0xffffu) | next_weight, update);
 #ifdef TSDF_PLANE
       // The window's tsdf (lanes not updated: as read), where free space seen again left them.
-      vstore16(convert_short16(as_int16(out << 16) >> 16), 0, plane + res.x * (y + res.y * z) + x0);
+      store_short16(convert_short16(as_int16(out << 16) >> 16), plane + res.x * (y + res.y * z) + x0);
 #endif
     }
     vstore16(out, 0, words + x0);
@@ -1301,6 +1306,13 @@ INLINE void packet_finish(const RayPacket16* m, __global float* ref_vertex, __gl
   const float16 len = sqrt(gx * gx + gy * gy + gz * gz);
   const int16 has_normal = found & (len > 0);
   const float16 inv = 1.0f / len;
+  if (x0 + 16 <= W) {  // the whole packet in the row: three vector stores per map
+    store3_run(ref_vertex, x0 + y * W, select((float16)0.0f, hx, found), select((float16)0.0f, hy, found),
+               select((float16)0.0f, hz, found));
+    store3_run(ref_normal, x0 + y * W, select((float16)INVALID_NORMAL, gx * inv, has_normal),
+               select((float16)0.0f, gy * inv, has_normal), select((float16)0.0f, gz * inv, has_normal));
+    return;
+  }
   float vx[16], vy[16], vz[16], nx[16], ny[16], nz[16];
   vstore16(select((float16)0.0f, hx, found), 0, vx);
   vstore16(select((float16)0.0f, hy, found), 0, vy);
