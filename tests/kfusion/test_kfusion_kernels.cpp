@@ -275,6 +275,56 @@ TEST_P(KernelAgreement, TrackAndReduceEveryLevel) {
   }
 }
 
+// On CPU devices the raycast's row bands, integration's slices and ICP's items are shared out
+// among runs (RUN_SPLIT in kfusion_kernels.cl): a work-item takes units from its own run, then
+// from the backs of the others. Whatever the number of runs (one, as many as the compute units,
+// more than the units of a coarse ICP level), and so whichever work-item takes which unit, every
+// unit is done once: the volume, the maps and the ICP sums are the same bit for bit.
+TEST_P(KernelAgreement, WorkSharingRunsDoNotChangeResults) {
+  if (!gpu_->cpu_device()) GTEST_SKIP() << "work sharing is for CPU devices only";
+  const auto [rv, rn] = frame0_reference();
+  const kfusion::Mat4f pose = kfusion::to_mat4f(pose0_), view = reference_view();
+  std::vector<kfusion::Voxel> empty(setup_.volume.voxels());
+  gpu_->read_volume(empty.data());  // as initialised
+  struct Results {
+    std::vector<kfusion::Voxel> volume;
+    std::vector<float> vertex, normal;
+    std::vector<double> sums;
+  };
+  const auto run = [&](int runs) {
+    gpu_->set_split_runs(runs);
+    Results r;
+    gpu_->write_volume(empty.data());
+    preprocess({gpu_.get()}, 0);
+    gpu_->integrate(pose);
+    r.volume.resize(empty.size());
+    gpu_->read_volume(r.volume.data());
+    gpu_->raycast(pose);
+    gpu_->finish();
+    r.vertex = map(*gpu_, MapKind::kRaycastVertex, 0, 3);
+    r.normal = map(*gpu_, MapKind::kRaycastNormal, 0, 3);
+    gpu_->write_reference(rv.data(), rn.data());
+    preprocess({gpu_.get()}, 1);
+    for (int l = 0; l < kfusion::kPyramidLevels; ++l) {
+      kfusion::Reduction red{};
+      gpu_->track(l, pose, view, red);
+      r.sums.insert(r.sums.end(), std::begin(red.sums), std::end(red.sums));
+    }
+    return r;
+  };
+  const Results base = run(2);
+  EXPECT_NE(std::memcmp(base.volume.data(), empty.data(), empty.size() * sizeof(kfusion::Voxel)), 0) << "integrated";
+  EXPECT_GT(base.sums[kfusion::Reduction::kInliers], 0.0);
+  for (int runs : {1, 3, 7, static_cast<int>(kfusion::OpenclBackend::kMaxSplitRuns)}) {
+    const Results r = run(runs);
+    EXPECT_EQ(std::memcmp(r.volume.data(), base.volume.data(), empty.size() * sizeof(kfusion::Voxel)), 0) << runs;
+    EXPECT_EQ(mismatch(r.vertex, base.vertex, 0.0f), 0.0) << runs << " runs: vertex map";
+    EXPECT_EQ(mismatch(r.normal, base.normal, 0.0f), 0.0) << runs << " runs: normal map";
+    EXPECT_EQ(r.sums, base.sums) << runs << " runs: ICP sums";
+  }
+  EXPECT_THROW(gpu_->set_split_runs(0), std::invalid_argument);
+}
+
 // Pipeline::track's ICP loop written out on the host (the reference for track_loop): track(),
 // solve, pose update and early exit per iteration, coarse to fine.
 struct HostLoopResult {

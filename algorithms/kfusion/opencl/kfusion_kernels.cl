@@ -105,32 +105,34 @@ inline float3 rot(const Mat4 m, const float3 p) {
 #define BLOCK_SHIFT 3
 #define SUPER_SHIFT 5
 
-// ---- Work sharing on CPU devices (RUN_SPLIT = the runs, one per compute unit; the host sets
-// it with CPU devices' shapes): cpu/run_split.h's scheme in 32-bit atomics. PoCL deals a
-// launch's work-groups out in fixed halves (one per thread, with under 128 groups), so the
-// thread with the costlier half set a kernel's time, and which thread took which half changed
-// from launch to launch. Instead a launch runs a few work-items per compute unit; each takes
-// units (rows, slices) from the front of its home run, the run its core had last time, and once
-// that is empty from the back of the fullest run. A run is one word, first unit in the low half
-// and end in the high half (so at most 65535 units), or -1 before the launch's first take
-// (every work-item computes the same first value for it); words[RUN_SPLIT] counts the
-// work-items done, and the last one sets the runs back to -1 for the next launch.
+// ---- Work sharing on CPU devices (RUN_SPLIT, which the host sets with CPU devices' shapes):
+// cpu/run_split.h's scheme in 32-bit atomics. PoCL deals a launch's work-groups out in fixed
+// halves (one per thread, with under 128 groups), so the thread with the costlier half set a
+// kernel's time, and which thread took which half changed from launch to launch. Instead a
+// launch runs a few work-items per compute unit; each takes units (rows, slices, ICP items)
+// from the front of its home run, the run its core had last time, and once that is empty from
+// the back of the fullest run. words[0] is the number of runs R (the host's: one per compute
+// unit); words[1 .. R] the runs, each one word, first unit in the low half and end in the high
+// half (so at most 65535 units), or -1 before the launch's first take (every work-item computes
+// the same first value for it); words[R + 1] counts the work-items done, and the last one sets
+// the runs back to -1 for the next launch.
 #ifdef RUN_SPLIT
 INLINE int split_word(__global int* words, const int r, const int units) {
-  const int w = atomic_add(&words[r], 0);
+  const int runs = words[0];
+  const int w = atomic_add(&words[1 + r], 0);
   if (w != -1) return w;
-  atomic_cmpxchg(&words[r], -1, (r * units / RUN_SPLIT) | (((r + 1) * units / RUN_SPLIT) << 16));
-  return atomic_add(&words[r], 0);
+  atomic_cmpxchg(&words[1 + r], -1, (r * units / runs) | (((r + 1) * units / runs) << 16));
+  return atomic_add(&words[1 + r], 0);
 }
 // The run of the core the work-item is on (the same one at every launch while the OS keeps
 // PoCL's threads where they are): rdtscp's processor id on x86, else the work-item's group.
-INLINE int split_home(void) {
+INLINE int split_home(__global const int* words) {
 #if defined(__has_builtin) && __has_builtin(__builtin_ia32_rdtscp)
   uint aux = 0;
   (void)__builtin_ia32_rdtscp(&aux);
-  return aux % RUN_SPLIT;
+  return aux % (uint)words[0];
 #else
-  return get_group_id(0) % RUN_SPLIT;
+  return get_group_id(0) % words[0];
 #endif
 }
 // The next unit for a work-item whose home run is `home`, or -1 when every run is empty.
@@ -138,11 +140,11 @@ INLINE int split_take(__global int* words, const int home, const int units) {
   for (;;) {
     const int w = split_word(words, home, units);
     if ((w & 0xffff) >= (w >> 16)) break;
-    if (atomic_cmpxchg(&words[home], w, w + 1) == w) return w & 0xffff;
+    if (atomic_cmpxchg(&words[1 + home], w, w + 1) == w) return w & 0xffff;
   }
   for (;;) {
     int best = -1, most = 0, bw = 0;
-    for (int r = 0; r < RUN_SPLIT; ++r) {
+    for (int r = 0; r < words[0]; ++r) {
       const int w = split_word(words, r, units);
       if ((w >> 16) - (w & 0xffff) > most) {
         most = (w >> 16) - (w & 0xffff);
@@ -151,15 +153,16 @@ INLINE int split_take(__global int* words, const int home, const int units) {
       }
     }
     if (best < 0) return -1;
-    if (atomic_cmpxchg(&words[best], bw, bw - 0x10000) == bw) return (bw >> 16) - 1;
+    if (atomic_cmpxchg(&words[1 + best], bw, bw - 0x10000) == bw) return (bw >> 16) - 1;
   }
 }
 // A work-item is done (after its last take returned -1).
 INLINE void split_done(__global int* words) {
+  const int runs = words[0];
   mem_fence(CLK_GLOBAL_MEM_FENCE);
-  if (atomic_inc(&words[RUN_SPLIT]) == (int)get_global_size(0) - 1) {
-    for (int r = 0; r < RUN_SPLIT; ++r) words[r] = -1;
-    words[RUN_SPLIT] = 0;
+  if (atomic_inc(&words[1 + runs]) == (int)get_global_size(0) - 1) {
+    for (int r = 0; r < runs; ++r) words[1 + r] = -1;
+    words[1 + runs] = 0;
   }
 }
 #endif
@@ -686,7 +689,7 @@ __kernel void track_reduce(__global float* partial, const uint2 size, __global c
   if (stop[level]) return;
   const Mat4 pose = *pose_buffer;
 #ifdef RUN_SPLIT
-  const int items = units, home = split_home();
+  const int items = units, home = split_home(claim);
   for (int u; (u = split_take(claim, home, units)) >= 0;)
     track_item(partial, u, units, size, in_vertex, in_normal, ref_size, ref_vertex, ref_normal, pose, view);
   split_done(claim);
@@ -911,7 +914,7 @@ __kernel void integrate_rows(__global short2* volume, const uint4 res, const flo
                              __global const int2* slice_lines, __global short* plane, __global int* claim,
                              const int4 box) {
 #ifdef RUN_SPLIT
-  const int home = split_home();
+  const int home = split_home(claim);
   for (int u; (u = split_take(claim, home, box.w - box.z + 1)) >= 0;) {
     const int z = box.z + u;
     // Only the lines of this slice that can cross the frustum's pyramid (host-computed).
@@ -1376,7 +1379,7 @@ __kernel void raycast(__global float* ref_vertex, __global float* ref_normal, co
 #endif
   const int W = size.x, H = size.y;
 #ifdef RUN_SPLIT
-  const int bands = (H + RAYCAST_BAND - 1) / RAYCAST_BAND, home = split_home();
+  const int bands = (H + RAYCAST_BAND - 1) / RAYCAST_BAND, home = split_home(claim);
   for (int band; (band = split_take(claim, home, bands)) >= 0;)
     for (int y = band * RAYCAST_BAND; y < min(H, (band + 1) * RAYCAST_BAND); ++y)
       for (int x0 = 0; x0 < W; x0 += 16 * RAYCAST_PACKETS)

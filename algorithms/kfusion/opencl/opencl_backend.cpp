@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <stdexcept>
 #include <string>
 
 namespace slamperf::kfusion {
@@ -44,6 +45,8 @@ constexpr int kRaycastBandRows = 2;
 // Work-items per compute unit where kernels share their work out (RUN_SPLIT): PoCL gave two
 // one-item groups to one thread (0.5 ms of compute each, all on one core).
 constexpr size_t kSplitItemsPerUnit = 4;
+// RUN_SPLIT's units, counted in 16 bits: raycast bands, integration slices, ICP items.
+constexpr int kMaxSplitUnits = 65535;
 
 }  // namespace
 
@@ -65,8 +68,7 @@ OpenclBackend::OpenclBackend(const BackendSetup& setup, const cl::DeviceChoice& 
   compute_units_ = std::max<size_t>(units, 1);
   std::string options = "-DMAX_BLOCK_REACH=" + std::to_string(kMaxBlockReach);
   if (cpu_shapes_) raycast_packets_ = 4;
-  if (cpu_shapes_) options += " -DTRACK_CHUNK=16 -DTRACK_CONTIGUOUS -DTSDF_PLANE -DRUN_SPLIT=" + std::to_string(compute_units_) +
-                             " -DRAYCAST_BAND=" + std::to_string(kRaycastBandRows);
+  if (cpu_shapes_) options += " -DTRACK_CHUNK=16 -DTRACK_CONTIGUOUS -DTSDF_PLANE -DRUN_SPLIT -DRAYCAST_BAND=" + std::to_string(kRaycastBandRows);
   options += " -DRAYCAST_PACKETS=" + std::to_string(raycast_packets_);
   if (code == KernelCode::kPortable) options += " -DKFUSION_PORTABLE_KERNELS";
   // The ICP loop's solve needs doubles (OpenCL 1.2: a zero fp config means no fp64).
@@ -107,7 +109,7 @@ OpenclBackend::OpenclBackend(const BackendSetup& setup, const cl::DeviceChoice& 
   icp_stop_ = buffer(sizeof(kNoStop));
   icp_state_ = buffer(sizeof(IcpDeviceState));
   icp_done_ = buffer(sizeof(cl_int));
-  split_words_ = buffer((compute_units_ + 1) * sizeof(cl_int));
+  split_words_ = buffer((kMaxSplitRuns + 2) * sizeof(cl_int));
   static_assert(sizeof(IcpDeviceState) == 8 * (16 + Reduction::kSize + 1) + 16, "IcpState's layout");
 
   k_init_volume_ = rt_->create_kernel("init_volume");
@@ -168,14 +170,10 @@ OpenclBackend::OpenclBackend(const BackendSetup& setup, const cl::DeviceChoice& 
             "clear ICP stop flags");
   cl::check(clEnqueueWriteBuffer(rt_->queue(), icp_done_, CL_TRUE, 0, sizeof(cl_int), kNoStop, 0, nullptr, nullptr),
             "clear ICP count");
-  {
-    // RUN_SPLIT's runs not yet set (-1), no work-item done.
-    std::vector<cl_int> words(compute_units_ + 1, -1);
-    words.back() = 0;
-    cl::check(clEnqueueWriteBuffer(rt_->queue(), split_words_, CL_TRUE, 0, words.size() * sizeof(cl_int), words.data(),
-                                   0, nullptr, nullptr),
-              "clear work-sharing runs");
-  }
+  if (cpu_shapes_ && ((size_[0].height + kRaycastBandRows - 1) / kRaycastBandRows > kMaxSplitUnits ||
+                      setup.volume.res[2] > kMaxSplitUnits || reduce_items_ > static_cast<size_t>(kMaxSplitUnits)))
+    throw std::invalid_argument("kfusion-opencl: image or volume too large for the CPU device's work sharing");
+  set_split_runs(static_cast<int>(std::min<size_t>(compute_units_, kMaxSplitRuns)));
   cl::check(clEnqueueWriteBuffer(rt_->queue(), gaussian_, CL_TRUE, 0, sizeof(float) * g.size(), g.data(), 0, nullptr,
                                  nullptr),
             "write gaussian");
@@ -194,6 +192,18 @@ OpenclBackend::~OpenclBackend() {
     clReleaseMemObject(m);
     gpu_memory_(-static_cast<int64_t>(bytes));
   }
+}
+
+void OpenclBackend::set_split_runs(int runs) {
+  if (runs < 1 || runs > static_cast<int>(kMaxSplitRuns))
+    throw std::invalid_argument("kfusion-opencl: work-sharing runs must be 1 to " + std::to_string(kMaxSplitRuns));
+  // The runs not yet set (-1) and no work-item done; blocking, so `words` may go.
+  std::vector<cl_int> words(static_cast<size_t>(runs) + 2, -1);
+  words[0] = runs;
+  words.back() = 0;
+  cl::check(clEnqueueWriteBuffer(rt_->queue(), split_words_, CL_TRUE, 0, words.size() * sizeof(cl_int), words.data(), 0,
+                                 nullptr, nullptr),
+            "write work-sharing runs");
 }
 
 cl_mem OpenclBackend::buffer(size_t bytes) {

@@ -49,6 +49,10 @@ class OpenclBackend final : public Backend {
   // Where the raycast's block reach (core/block_reach.h) is computed: on the host from the
   // occupancy read back (the default on CPU devices, whose memory the host shares), or by the
   // block_reach kernel (the default on GPUs). The same bytes either way; a test hook.
+  // CPU devices' work sharing (RUN_SPLIT in kfusion_kernels.cl) in `runs` runs instead of one
+  // per compute unit (1 to kMaxSplitRuns): for tests, whose results must not change with it.
+  void set_split_runs(int runs);
+  static constexpr size_t kMaxSplitRuns = 64;
   void set_reach_on_host(bool on) {
     reach_on_host_ = on;
     reach_current_ = false;  // so the next raycast computes it the new way
