@@ -676,43 +676,73 @@ INLINE void track_item(__global float* partial, const int gid, const int items, 
   }
 }
 
-// On CPU devices (RUN_SPLIT) `units` items' runs of steps are shared out among the launch's few
-// work-items (split_take), each unit's sums written to its own slot as a work-item of the
-// strided form writes its own: the same sums, whichever work-item takes a unit. (PoCL ran the
-// coarse levels' two groups of eight on one thread, and level 0's five 3 : 2.)
+// GPUs: one launch per ICP iteration, a work-item per item of the strided form; icp_solve
+// follows it (OpenCL 1.2 does not promise one work-group sees another's writes within a launch).
+// CPU devices (RUN_SPLIT): one launch per pyramid level runs up to `iterations` iterations (1
+// where the host solves). Each iteration's `units` items are shared out among the launch's few
+// work-items (split_take), each unit's sums written to its own slot, so the sums are the same
+// whichever work-item takes a unit; the work-item that finishes an iteration's last unit solves
+// (ICP_SOLVE_IN_TRACK: icp_update, which sets the level's stop flag where the host loop breaks),
+// then opens the next iteration's units. A work-item that finds none left waits for that: every
+// unit taken is in the hands of a work-item running on another core (a core runs one work-item
+// at a time, and a work-item waits only once it has none), so the wait ends. CPU devices' caches
+// are coherent, so the sums and the pose, written before a fence and an atomic, are seen after
+// it. (With a launch per iteration, the 19 short launches of a frame each waited on PoCL's
+// threads to wake and find it; the coarse levels' two groups ran on one thread.)
+// done_items on CPU devices: [0] the iteration's units done, [1] its iterations done, [2] the
+// work-items that left; the last to leave sets [1] back to 0 for the next launch.
 __kernel void track_reduce(__global float* partial, const uint2 size, __global const float* in_vertex,
                            __global const float* in_normal, const uint2 ref_size,
                            __global const float* ref_vertex, __global const float* ref_normal,
                            __global Mat4* pose_buffer, const Mat4 view, __global int* stop, const int level,
                            const int solve, __global int* done_items, __global uchar* icp_state,
-                           __global int* claim, const int units) {
-  if (stop[level]) return;
-  const Mat4 pose = *pose_buffer;
+                           __global int* claim, const int units, const int iterations) {
 #ifdef RUN_SPLIT
-  const int items = units, home = split_home(claim);
-  for (int u; (u = split_take(claim, home, units)) >= 0;)
-    track_item(partial, u, units, size, in_vertex, in_normal, ref_size, ref_vertex, ref_normal, pose, view);
-  split_done(claim);
-#else
-  (void)claim, (void)units;
-  const int items = get_global_size(0);
-  track_item(partial, get_global_id(0), items, size, in_vertex, in_normal, ref_size, ref_vertex, ref_normal, pose,
-             view);
+  // (No early return on the stop flag: every work-item must count itself out below. The host
+  // launches a level once, before its flag can be set.)
+  __global int* ctl = done_items;
+  const int home = split_home(claim);
+  for (;;) {
+    const int done = atomic_add(&ctl[1], 0);
+    if (done >= iterations) break;
+    const int u = split_take(claim, home, units);
+    if (u < 0) {  // the iteration's units all taken: wait for its last one to be done
+      while (atomic_add(&ctl[1], 0) == done) {
+#if defined(__has_builtin) && __has_builtin(__builtin_ia32_pause)
+        __builtin_ia32_pause();
 #endif
-#if defined(ICP_ON_DEVICE) && defined(ICP_SOLVE_IN_TRACK)
-  // The last work-item to finish solves (one launch an iteration instead of two). Only on CPU
-  // devices: their coherent caches make the others' partial sums, written before their fence and
-  // increment, visible to it (OpenCL 1.2 does not promise that across work-groups, so GPUs queue
-  // icp_solve instead).
-  if (!solve) return;
-  mem_fence(CLK_GLOBAL_MEM_FENCE);
-  if (atomic_inc(done_items) == (int)get_global_size(0) - 1) {
+      }
+      continue;
+    }
     mem_fence(CLK_GLOBAL_MEM_FENCE);
-    *done_items = 0;
-    icp_update(partial, items, (__global IcpState*)icp_state, pose_buffer, stop, level);
+    const Mat4 pose = *pose_buffer;  // the last solve's
+    track_item(partial, u, units, size, in_vertex, in_normal, ref_size, ref_vertex, ref_normal, pose, view);
+    mem_fence(CLK_GLOBAL_MEM_FENCE);
+    if (atomic_inc(&ctl[0]) == units - 1) {  // the iteration's last unit
+      mem_fence(CLK_GLOBAL_MEM_FENCE);
+      bool last = true;
+#if defined(ICP_ON_DEVICE) && defined(ICP_SOLVE_IN_TRACK)
+      if (solve) {
+        icp_update(partial, units, (__global IcpState*)icp_state, pose_buffer, stop, level);
+        last = stop[level] != 0;
+      }
+#endif
+      ctl[0] = 0;
+      for (int r = 0; r < claim[0]; ++r) claim[1 + r] = -1;  // the next iteration's runs, unset
+      mem_fence(CLK_GLOBAL_MEM_FENCE);
+      atomic_xchg(&ctl[1], last ? iterations : done + 1);
+    }
+  }
+  mem_fence(CLK_GLOBAL_MEM_FENCE);
+  if (atomic_inc(&ctl[2]) == (int)get_global_size(0) - 1) {
+    ctl[1] = 0;
+    ctl[2] = 0;
   }
 #else
-  (void)solve, (void)done_items, (void)icp_state;
+  (void)claim, (void)units, (void)iterations, (void)solve, (void)done_items, (void)icp_state;
+  if (stop[level]) return;  // the level's remaining iterations are no-ops
+  track_item(partial, get_global_id(0), get_global_size(0), size, in_vertex, in_normal, ref_size, ref_vertex,
+             ref_normal, *pose_buffer, view);
 #endif
 }
 

@@ -108,7 +108,7 @@ OpenclBackend::OpenclBackend(const BackendSetup& setup, const cl::DeviceChoice& 
   icp_pose_ = buffer(sizeof(cl_float4) * 4);
   icp_stop_ = buffer(sizeof(kNoStop));
   icp_state_ = buffer(sizeof(IcpDeviceState));
-  icp_done_ = buffer(sizeof(cl_int));
+  icp_done_ = buffer(3 * sizeof(cl_int));
   split_words_ = buffer((kMaxSplitRuns + 2) * sizeof(cl_int));
   static_assert(sizeof(IcpDeviceState) == 8 * (16 + Reduction::kSize + 1) + 16, "IcpState's layout");
 
@@ -168,8 +168,9 @@ OpenclBackend::OpenclBackend(const BackendSetup& setup, const cl::DeviceChoice& 
   const auto g = bilateral_spatial_weights();
   cl::check(clEnqueueWriteBuffer(rt_->queue(), icp_stop_, CL_TRUE, 0, sizeof(kNoStop), kNoStop, 0, nullptr, nullptr),
             "clear ICP stop flags");
-  cl::check(clEnqueueWriteBuffer(rt_->queue(), icp_done_, CL_TRUE, 0, sizeof(cl_int), kNoStop, 0, nullptr, nullptr),
-            "clear ICP count");
+  static_assert(sizeof(kNoStop) >= 3 * sizeof(cl_int));
+  cl::check(clEnqueueWriteBuffer(rt_->queue(), icp_done_, CL_TRUE, 0, 3 * sizeof(cl_int), kNoStop, 0, nullptr, nullptr),
+            "clear ICP counts");
   if (cpu_shapes_ && ((size_[0].height + kRaycastBandRows - 1) / kRaycastBandRows > kMaxSplitUnits ||
                       setup.volume.res[2] > kMaxSplitUnits || reduce_items_ > static_cast<size_t>(kMaxSplitUnits)))
     throw std::invalid_argument("kfusion-opencl: image or volume too large for the CPU device's work sharing");
@@ -304,7 +305,7 @@ void OpenclBackend::build_pyramid() {
   }
 }
 
-size_t OpenclBackend::enqueue_track(int level, const Mat4f& view, bool solve) {
+size_t OpenclBackend::enqueue_track(int level, const Mat4f& view, bool solve, int iterations) {
   // Work-items for about reduce_steps_per_item_ steps of 16 pixels each (at most
   // reduce_items_): the coarse levels then launch, write back and sum fewer partial sums.
   const size_t steps = (size_[level].pixels() + 15) / 16;
@@ -313,7 +314,7 @@ size_t OpenclBackend::enqueue_track(int level, const Mat4f& view, bool solve) {
   set_args(k_track_reduce_, partial_, u2(size_[level]), vertex_[level], normal_[level], u2(size_[0]),
            ref_vertex_, ref_normal_, icp_pose_, view, icp_stop_, static_cast<cl_int>(level),
            static_cast<cl_int>(solve && solve_in_track_), icp_done_, icp_state_, split_words_,
-           static_cast<cl_int>(items));
+           static_cast<cl_int>(items), static_cast<cl_int>(iterations));
   if (cpu_shapes_)
     run1d(k_track_reduce_, kSplitItemsPerUnit * compute_units_, 1);  // RUN_SPLIT: the items' runs shared out
   else
@@ -328,7 +329,7 @@ void OpenclBackend::track(int level, const Mat4f& pose, const Mat4f& view, Reduc
   cl::check(clEnqueueWriteBuffer(rt_->queue(), icp_pose_, CL_FALSE, 0, sizeof(pose_host_), &pose_host_, 0, nullptr,
                                  nullptr),
             "write pose");
-  const size_t items = enqueue_track(level, view, false);
+  const size_t items = enqueue_track(level, view, false, 1);
   cl::check(clEnqueueReadBuffer(rt_->queue(), partial_, CL_TRUE, 0, items * Reduction::kSize * sizeof(float),
                                 partial_host_.data(), 0, nullptr, nullptr),
             "read reduction");
@@ -358,9 +359,12 @@ bool OpenclBackend::track_loop(const IcpLoop& loop, const Mat4f& view, double (&
   // flags back after the iterations a level usually takes, to queue the rest only where needed,
   // was no faster on PoCL: a round trip costs about what the no-op launches it saves do.
   for (int level = kPyramidLevels - 1; level >= 0; --level) {
+    if (solve_in_track_) {  // CPU devices: the level's iterations in one launch
+      enqueue_track(level, view, true, loop.iterations[level]);
+      continue;
+    }
     for (int it = 0; it < loop.iterations[level]; ++it) {
-      const size_t items = enqueue_track(level, view, true);
-      if (solve_in_track_) continue;
+      const size_t items = enqueue_track(level, view, true, 1);
       set_args(k_icp_solve_, partial_, static_cast<cl_int>(items), icp_state_, icp_pose_, icp_stop_,
                static_cast<cl_int>(level));
       run1d(k_icp_solve_, 1, 1);

@@ -85,8 +85,9 @@ class OpenclBackend final : public Backend {
   void run2d_at(cl_kernel k, size_t x0, size_t y0, size_t w, size_t h);
   void run1d(cl_kernel k, size_t n, size_t local);
   // track_reduce of `level` queued, reading the pose from icp_pose_ (and, with `solve` where
-  // solve_in_track_, updating it); returns its work-items.
-  size_t enqueue_track(int level, const Mat4f& view, bool solve);
+  // solve_in_track_, updating it, for up to `iterations` iterations: CPU devices run a level's
+  // iterations in one launch); returns its items (partial sums).
+  size_t enqueue_track(int level, const Mat4f& view, bool solve, int iterations);
   void init_volume();
   void fill_plane();  // the tsdf plane from the voxels (where there is one)
   void warm_up();
@@ -129,7 +130,7 @@ class OpenclBackend final : public Backend {
     cl_int pad[3];
   };
   cl_mem icp_pose_ = nullptr, icp_stop_ = nullptr, icp_state_ = nullptr;
-  cl_mem icp_done_ = nullptr;  // track_reduce's count of finished work-items (ICP_SOLVE_IN_TRACK)
+  cl_mem icp_done_ = nullptr;  // CPU devices: track_reduce's counts of units, iterations and work-items done
   cl_kernel k_icp_solve_ = nullptr;  // only where the device has fp64
   bool solve_in_track_ = false;      // CPU devices: track_reduce's last work-item solves
   bool icp_on_device_ = false;
