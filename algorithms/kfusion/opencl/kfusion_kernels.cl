@@ -117,12 +117,12 @@ inline float3 rot(const Mat4 m, const float3 p) {
 // the same first value for it); words[R + 1] counts the work-items done, and the last one sets
 // the runs back to -1 for the next launch.
 #ifdef RUN_SPLIT
-INLINE int split_word(__global int* words, const int r, const int units) {
-  const int runs = words[0];
-  const int w = atomic_add(&words[1 + r], 0);
+// Run r of `nruns` (runs[r]), set to its first value if the launch has not yet.
+INLINE int run_word(__global int* runs, const int nruns, const int r, const int units) {
+  const int w = atomic_add(&runs[r], 0);
   if (w != -1) return w;
-  atomic_cmpxchg(&words[1 + r], -1, (r * units / runs) | (((r + 1) * units / runs) << 16));
-  return atomic_add(&words[1 + r], 0);
+  atomic_cmpxchg(&runs[r], -1, (r * units / nruns) | (((r + 1) * units / nruns) << 16));
+  return atomic_add(&runs[r], 0);
 }
 // The run of the core the work-item is on (the same one at every launch while the OS keeps
 // PoCL's threads where they are): rdtscp's processor id on x86, else the work-item's group.
@@ -135,17 +135,20 @@ INLINE int split_home(__global const int* words) {
   return get_group_id(0) % words[0];
 #endif
 }
-// The next unit for a work-item whose home run is `home`, or -1 when every run is empty.
+// The next of `units` units for a work-item whose home run is `home`, or -1 when every run is
+// empty (every unit taken).
 INLINE int split_take(__global int* words, const int home, const int units) {
+  __global int* runs = words + 1;
+  const int nruns = words[0];
   for (;;) {
-    const int w = split_word(words, home, units);
+    const int w = run_word(runs, nruns, home, units);
     if ((w & 0xffff) >= (w >> 16)) break;
-    if (atomic_cmpxchg(&words[1 + home], w, w + 1) == w) return w & 0xffff;
+    if (atomic_cmpxchg(&runs[home], w, w + 1) == w) return w & 0xffff;
   }
   for (;;) {
     int best = -1, most = 0, bw = 0;
-    for (int r = 0; r < words[0]; ++r) {
-      const int w = split_word(words, r, units);
+    for (int r = 0; r < nruns; ++r) {
+      const int w = run_word(runs, nruns, r, units);
       if ((w >> 16) - (w & 0xffff) > most) {
         most = (w >> 16) - (w & 0xffff);
         best = r;
@@ -153,7 +156,15 @@ INLINE int split_take(__global int* words, const int home, const int units) {
       }
     }
     if (best < 0) return -1;
-    if (atomic_cmpxchg(&words[1 + best], bw, bw - 0x10000) == bw) return (bw >> 16) - 1;
+    if (atomic_cmpxchg(&runs[best], bw, bw - 0x10000) == bw) return (bw >> 16) - 1;
+  }
+}
+// Wait while *at reads `value` (another work-item's unit is being done).
+INLINE void wait_while(__global int* at, const int value) {
+  while (atomic_add(at, 0) == value) {
+#if defined(__has_builtin) && __has_builtin(__builtin_ia32_pause)
+    __builtin_ia32_pause();
+#endif
   }
 }
 // A work-item is done (after its last take returned -1).
@@ -707,11 +718,7 @@ __kernel void track_reduce(__global float* partial, const uint2 size, __global c
     if (done >= iterations) break;
     const int u = split_take(claim, home, units);
     if (u < 0) {  // the iteration's units all taken: wait for its last one to be done
-      while (atomic_add(&ctl[1], 0) == done) {
-#if defined(__has_builtin) && __has_builtin(__builtin_ia32_pause)
-        __builtin_ia32_pause();
-#endif
-      }
+      wait_while(&ctl[1], done);
       continue;
     }
     mem_fence(CLK_GLOBAL_MEM_FENCE);
@@ -730,7 +737,12 @@ __kernel void track_reduce(__global float* partial, const uint2 size, __global c
       ctl[0] = 0;
       for (int r = 0; r < claim[0]; ++r) claim[1 + r] = -1;  // the next iteration's runs, unset
       mem_fence(CLK_GLOBAL_MEM_FENCE);
-      atomic_xchg(&ctl[1], last ? iterations : done + 1);
+      // An increment, not done + 1: a work-item that read `done` before this iteration began
+      // may take and finish the next iteration's last unit before this line runs.
+      if (last)
+        atomic_xchg(&ctl[1], iterations);
+      else
+        atomic_inc(&ctl[1]);
     }
   }
   mem_fence(CLK_GLOBAL_MEM_FENCE);
