@@ -159,13 +159,16 @@ INLINE int split_take(__global int* words, const int home, const int units) {
     if (atomic_cmpxchg(&runs[best], bw, bw - 0x10000) == bw) return (bw >> 16) - 1;
   }
 }
-// Wait while *at reads `value` (another work-item's unit is being done).
-INLINE void wait_while(__global int* at, const int value) {
-  while (atomic_add(at, 0) == value) {
+// Wait while *at reads `value` (another work-item's unit is being done), for at most `limit`
+// polls; false if it still reads `value` then.
+INLINE bool wait_while(__global int* at, const int value, const int limit) {
+  for (int i = 0; *(volatile __global int*)at == value; ++i) {
+    if (i == limit) return false;
 #if defined(__has_builtin) && __has_builtin(__builtin_ia32_pause)
     __builtin_ia32_pause();
 #endif
   }
+  return true;
 }
 // A work-item is done (after its last take returned -1).
 INLINE void split_done(__global int* words) {
@@ -694,14 +697,17 @@ INLINE void track_item(__global float* partial, const int gid, const int items, 
 // work-items (split_take), each unit's sums written to its own slot, so the sums are the same
 // whichever work-item takes a unit; the work-item that finishes an iteration's last unit solves
 // (ICP_SOLVE_IN_TRACK: icp_update, which sets the level's stop flag where the host loop breaks),
-// then opens the next iteration's units. A work-item that finds none left waits for that: every
-// unit taken is in the hands of a work-item running on another core (a core runs one work-item
-// at a time, and a work-item waits only once it has none), so the wait ends. CPU devices' caches
+// then opens the next iteration's units (none after the level's last). A work-item that finds
+// none left waits for that: every unit taken is in the hands of a work-item running on another
+// core (a core runs one work-item at a time, and a work-item waits only once it has none), so
+// the wait ends; after a long wait (more threads than cores) it leaves, and the holders go on,
+// the last unit's finishing the level. CPU devices' caches
 // are coherent, so the sums and the pose, written before a fence and an atomic, are seen after
 // it. (With a launch per iteration, the 19 short launches of a frame each waited on PoCL's
 // threads to wake and find it; the coarse levels' two groups ran on one thread.)
-// done_items on CPU devices: [0] the iteration's units done, [1] its iterations done, [2] the
-// work-items that left; the last to leave sets [1] back to 0 for the next launch.
+// done_items on CPU devices: [0] the iteration's units done, [1] the iterations done as the
+// work-items go by it (raised with atomic_max, so it only grows), [2] the work-items that left,
+// [3] the iterations completed; the last to leave sets all back to 0 for the next launch.
 __kernel void track_reduce(__global float* partial, const uint2 size, __global const float* in_vertex,
                            __global const float* in_normal, const uint2 ref_size,
                            __global const float* ref_vertex, __global const float* ref_normal,
@@ -717,8 +723,11 @@ __kernel void track_reduce(__global float* partial, const uint2 size, __global c
     const int done = atomic_add(&ctl[1], 0);
     if (done >= iterations) break;
     const int u = split_take(claim, home, units);
-    if (u < 0) {  // the iteration's units all taken: wait for its last one to be done
-      wait_while(&ctl[1], done);
+    if (u < 0) {
+      // The iteration's units all taken: wait for its last one to be done. A wait of over
+      // about 100 us means the cores are shared with other threads (their holders descheduled):
+      // this work-item leaves, and the others, one of which holds a unit, go on.
+      if (!wait_while(&ctl[1], done, 4096)) break;
       continue;
     }
     mem_fence(CLK_GLOBAL_MEM_FENCE);
@@ -727,27 +736,32 @@ __kernel void track_reduce(__global float* partial, const uint2 size, __global c
     mem_fence(CLK_GLOBAL_MEM_FENCE);
     if (atomic_inc(&ctl[0]) == units - 1) {  // the iteration's last unit
       mem_fence(CLK_GLOBAL_MEM_FENCE);
-      bool last = true;
+      bool last = false;
 #if defined(ICP_ON_DEVICE) && defined(ICP_SOLVE_IN_TRACK)
       if (solve) {
         icp_update(partial, units, (__global IcpState*)icp_state, pose_buffer, stop, level);
         last = stop[level] != 0;
       }
 #endif
-      ctl[0] = 0;
-      for (int r = 0; r < claim[0]; ++r) claim[1 + r] = -1;  // the next iteration's runs, unset
+      // Iterations completed, counted by their finishers alone (a work-item's `done` may be an
+      // iteration old: it can take and finish the next iteration's last unit before this
+      // iteration's finisher gets here).
+      const int completed = atomic_inc(&ctl[3]) + 1;
+      last = last || completed >= iterations;
+      if (!last) {  // the next iteration's runs, unset (after the level's last, none: no more units)
+        ctl[0] = 0;
+        for (int r = 0; r < claim[0]; ++r) claim[1 + r] = -1;
+      }
       mem_fence(CLK_GLOBAL_MEM_FENCE);
-      // An increment, not done + 1: a work-item that read `done` before this iteration began
-      // may take and finish the next iteration's last unit before this line runs.
-      if (last)
-        atomic_xchg(&ctl[1], iterations);
-      else
-        atomic_inc(&ctl[1]);
+      atomic_max(&ctl[1], last ? iterations : completed);
     }
   }
   mem_fence(CLK_GLOBAL_MEM_FENCE);
-  if (atomic_inc(&ctl[2]) == (int)get_global_size(0) - 1) {
+  if (atomic_inc(&ctl[2]) == (int)get_global_size(0) - 1) {  // the last to leave: all back to the start
+    ctl[0] = 0;
+    for (int r = 0; r < claim[0]; ++r) claim[1 + r] = -1;
     ctl[1] = 0;
+    ctl[3] = 0;
     ctl[2] = 0;
   }
 #else

@@ -108,7 +108,7 @@ OpenclBackend::OpenclBackend(const BackendSetup& setup, const cl::DeviceChoice& 
   icp_pose_ = buffer(sizeof(cl_float4) * 4);
   icp_stop_ = buffer(sizeof(kNoStop));
   icp_state_ = buffer(sizeof(IcpDeviceState));
-  icp_done_ = buffer(3 * sizeof(cl_int));
+  icp_done_ = buffer(4 * sizeof(cl_int));
   split_words_ = buffer((kMaxSplitRuns + 2) * sizeof(cl_int));
   static_assert(sizeof(IcpDeviceState) == 8 * (16 + Reduction::kSize + 1) + 16, "IcpState's layout");
 
@@ -168,8 +168,8 @@ OpenclBackend::OpenclBackend(const BackendSetup& setup, const cl::DeviceChoice& 
   const auto g = bilateral_spatial_weights();
   cl::check(clEnqueueWriteBuffer(rt_->queue(), icp_stop_, CL_TRUE, 0, sizeof(kNoStop), kNoStop, 0, nullptr, nullptr),
             "clear ICP stop flags");
-  static_assert(sizeof(kNoStop) >= 3 * sizeof(cl_int));
-  cl::check(clEnqueueWriteBuffer(rt_->queue(), icp_done_, CL_TRUE, 0, 3 * sizeof(cl_int), kNoStop, 0, nullptr, nullptr),
+  static_assert(sizeof(kNoStop) >= 4 * sizeof(cl_int));
+  cl::check(clEnqueueWriteBuffer(rt_->queue(), icp_done_, CL_TRUE, 0, 4 * sizeof(cl_int), kNoStop, 0, nullptr, nullptr),
             "clear ICP counts");
   if (cpu_shapes_ && ((size_[0].height + kRaycastBandRows - 1) / kRaycastBandRows > kMaxSplitUnits ||
                       setup.volume.res[2] > kMaxSplitUnits || reduce_items_ > static_cast<size_t>(kMaxSplitUnits)))
