@@ -750,6 +750,7 @@ __kernel void track_reduce(__global float* partial, const uint2 size, __global c
       last = last || completed >= iterations;
       if (!last) {  // the next iteration's runs, unset (after the level's last, none: no more units)
         ctl[0] = 0;
+        mem_fence(CLK_GLOBAL_MEM_FENCE);  // the count cleared before any unit can be taken
         for (int r = 0; r < claim[0]; ++r) claim[1 + r] = -1;
       }
       mem_fence(CLK_GLOBAL_MEM_FENCE);
