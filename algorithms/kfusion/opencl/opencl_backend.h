@@ -132,7 +132,7 @@ class OpenclBackend final : public Backend {
   cl_mem icp_pose_ = nullptr, icp_stop_ = nullptr, icp_state_ = nullptr;
   cl_mem icp_done_ = nullptr;  // CPU devices: track_reduce's counts of units, iterations and work-items done
   cl_kernel k_icp_solve_ = nullptr;  // only where the device has fp64
-  bool solve_in_track_ = false;      // CPU devices: track_reduce's last work-item solves
+  bool solve_in_track_ = false;      // CPU devices: track_reduce solves, a level's iterations per launch
   bool icp_on_device_ = false;
   Mat4f pose_host_{};
   IcpDeviceState state_host_{};
