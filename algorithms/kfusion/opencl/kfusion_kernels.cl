@@ -1406,7 +1406,8 @@ INLINE void raycast_packets(__global float* ref_vertex, __global float* ref_norm
   const float3 o = (float3)(pose.r[0].w, pose.r[1].w, pose.r[2].w);
   RayPacket16 m[RAYCAST_PACKETS];
 #pragma unroll
-  for (int i = 0; i < RAYCAST_PACKETS; ++i) packet_start(&m[i], tsdf, x0 + 16 * i, y, W, res, dim, scale, pose, k, largestep);
+  for (int i = 0; i < RAYCAST_PACKETS; ++i)
+    packet_start(&m[i], tsdf, x0 + 16 * i, y, W, res, dim, scale, pose, k, largestep);
   for (;;) {
     int16 any = 0;
 #pragma unroll

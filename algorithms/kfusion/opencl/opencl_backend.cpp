@@ -67,8 +67,11 @@ OpenclBackend::OpenclBackend(const BackendSetup& setup, const cl::DeviceChoice& 
             "CL_DEVICE_MAX_COMPUTE_UNITS");
   compute_units_ = std::max<size_t>(units, 1);
   std::string options = "-DMAX_BLOCK_REACH=" + std::to_string(kMaxBlockReach);
-  if (cpu_shapes_) raycast_packets_ = 4;
-  if (cpu_shapes_) options += " -DTRACK_CHUNK=16 -DTRACK_CONTIGUOUS -DTSDF_PLANE -DRUN_SPLIT -DRAYCAST_BAND=" + std::to_string(kRaycastBandRows);
+  if (cpu_shapes_) {
+    raycast_packets_ = 4;
+    options += " -DTRACK_CHUNK=16 -DTRACK_CONTIGUOUS -DTSDF_PLANE -DRUN_SPLIT -DRAYCAST_BAND=" +
+               std::to_string(kRaycastBandRows);
+  }
   options += " -DRAYCAST_PACKETS=" + std::to_string(raycast_packets_);
   if (code == KernelCode::kPortable) options += " -DKFUSION_PORTABLE_KERNELS";
   // The ICP loop's solve needs doubles (OpenCL 1.2: a zero fp config means no fp64).
