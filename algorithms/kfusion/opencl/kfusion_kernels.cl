@@ -170,14 +170,19 @@ INLINE bool wait_while(__global int* at, const int value, const int limit) {
   }
   return true;
 }
-// A work-item is done (after its last take returned -1).
-INLINE void split_done(__global int* words) {
+// Every run back to unset (-1): the next split_take sets it from its `units`.
+INLINE void split_unset(__global int* words) {
+  for (int r = 0; r < words[0]; ++r) words[1 + r] = -1;
+}
+// A work-item is done (after its last take returned -1). True for the launch's last: the runs
+// and the count are then back to their start for the next launch.
+INLINE bool split_done(__global int* words) {
   const int runs = words[0];
   mem_fence(CLK_GLOBAL_MEM_FENCE);
-  if (atomic_inc(&words[1 + runs]) == (int)get_global_size(0) - 1) {
-    for (int r = 0; r < runs; ++r) words[1 + r] = -1;
-    words[1 + runs] = 0;
-  }
+  if (atomic_inc(&words[1 + runs]) != (int)get_global_size(0) - 1) return false;
+  split_unset(words);
+  words[1 + runs] = 0;
+  return true;
 }
 #endif
 
@@ -706,8 +711,8 @@ INLINE void track_item(__global float* partial, const int gid, const int items, 
 // it. (With a launch per iteration, the 19 short launches of a frame each waited on PoCL's
 // threads to wake and find it; the coarse levels' two groups ran on one thread.)
 // done_items on CPU devices: [0] the iteration's units done, [1] the iterations done as the
-// work-items go by it (raised with atomic_max, so it only grows), [2] the work-items that left,
-// [3] the iterations completed; the last to leave sets all back to 0 for the next launch.
+// work-items go by it (raised with atomic_max, so it only grows), [2] the iterations completed;
+// the last work-item to leave (split_done) sets them back to 0 for the next launch.
 __kernel void track_reduce(__global float* partial, const uint2 size, __global const float* in_vertex,
                            __global const float* in_normal, const uint2 ref_size,
                            __global const float* ref_vertex, __global const float* ref_normal,
@@ -746,23 +751,20 @@ __kernel void track_reduce(__global float* partial, const uint2 size, __global c
       // Iterations completed, counted by their finishers alone (a work-item's `done` may be an
       // iteration old: it can take and finish the next iteration's last unit before this
       // iteration's finisher gets here).
-      const int completed = atomic_inc(&ctl[3]) + 1;
+      const int completed = atomic_inc(&ctl[2]) + 1;
       last = last || completed >= iterations;
       if (!last) {  // the next iteration's runs, unset (after the level's last, none: no more units)
         ctl[0] = 0;
         mem_fence(CLK_GLOBAL_MEM_FENCE);  // the count cleared before any unit can be taken
-        for (int r = 0; r < claim[0]; ++r) claim[1 + r] = -1;
+        split_unset(claim);
       }
       mem_fence(CLK_GLOBAL_MEM_FENCE);
       atomic_max(&ctl[1], last ? iterations : completed);
     }
   }
-  mem_fence(CLK_GLOBAL_MEM_FENCE);
-  if (atomic_inc(&ctl[2]) == (int)get_global_size(0) - 1) {  // the last to leave: all back to the start
+  if (split_done(claim)) {  // the last to leave: the counts too back to the start
     ctl[0] = 0;
-    for (int r = 0; r < claim[0]; ++r) claim[1 + r] = -1;
     ctl[1] = 0;
-    ctl[3] = 0;
     ctl[2] = 0;
   }
 #else

@@ -42,6 +42,8 @@ constexpr cl_int kNoStop[kPyramidLevels + 1] = {};
 
 // Rows per unit of the raycast's work sharing on CPU devices (RAYCAST_BAND in kfusion_kernels.cl).
 constexpr int kRaycastBandRows = 2;
+// 16-ray packets a raycast work-item marches together on CPU devices (RAYCAST_PACKETS; GPUs 1).
+constexpr int kCpuRaycastPackets = 4;
 // Work-items per compute unit where kernels share their work out (RUN_SPLIT): PoCL gave two
 // one-item groups to one thread (0.5 ms of compute each, all on one core).
 constexpr size_t kSplitItemsPerUnit = 4;
@@ -67,12 +69,9 @@ OpenclBackend::OpenclBackend(const BackendSetup& setup, const cl::DeviceChoice& 
             "CL_DEVICE_MAX_COMPUTE_UNITS");
   compute_units_ = std::max<size_t>(units, 1);
   std::string options = "-DMAX_BLOCK_REACH=" + std::to_string(kMaxBlockReach);
-  if (cpu_shapes_) {
-    raycast_packets_ = 4;
+  if (cpu_shapes_)
     options += " -DTRACK_CHUNK=16 -DTRACK_CONTIGUOUS -DTSDF_PLANE -DRUN_SPLIT -DRAYCAST_BAND=" +
-               std::to_string(kRaycastBandRows);
-  }
-  options += " -DRAYCAST_PACKETS=" + std::to_string(raycast_packets_);
+               std::to_string(kRaycastBandRows) + " -DRAYCAST_PACKETS=" + std::to_string(kCpuRaycastPackets);
   if (code == KernelCode::kPortable) options += " -DKFUSION_PORTABLE_KERNELS";
   // The ICP loop's solve needs doubles (OpenCL 1.2: a zero fp config means no fp64).
   cl_device_fp_config fp64 = 0;
@@ -111,7 +110,7 @@ OpenclBackend::OpenclBackend(const BackendSetup& setup, const cl::DeviceChoice& 
   icp_pose_ = buffer(sizeof(cl_float4) * 4);
   icp_stop_ = buffer(sizeof(kNoStop));
   icp_state_ = buffer(sizeof(IcpDeviceState));
-  icp_done_ = buffer(4 * sizeof(cl_int));
+  icp_done_ = buffer(3 * sizeof(cl_int));
   split_words_ = buffer((kMaxSplitRuns + 2) * sizeof(cl_int));
   static_assert(sizeof(IcpDeviceState) == 8 * (16 + Reduction::kSize + 1) + 16, "IcpState's layout");
 
@@ -162,8 +161,9 @@ OpenclBackend::OpenclBackend(const BackendSetup& setup, const cl::DeviceChoice& 
   if (cpu_shapes_) {
     // A CPU device has a few threads, not thousands of lanes: a few dozen work-items, each
     // summing long runs (with a thousand, each item's 32 horizontal sums and the host's
-    // additions of its partial sums were a fifth of a level-0 iteration). Two groups at
-    // least, so both of a two-core device's threads work on the coarse levels.
+    // additions of its partial sums were a fifth of a level-0 iteration). Sixteen at least
+    // (two groups' worth), so the work sharing (RUN_SPLIT) has units to give every thread on
+    // the coarse levels.
     reduce_steps_per_item_ = 128;
     reduce_local_ = std::min<size_t>(8, max_wg);
   }
@@ -171,8 +171,8 @@ OpenclBackend::OpenclBackend(const BackendSetup& setup, const cl::DeviceChoice& 
   const auto g = bilateral_spatial_weights();
   cl::check(clEnqueueWriteBuffer(rt_->queue(), icp_stop_, CL_TRUE, 0, sizeof(kNoStop), kNoStop, 0, nullptr, nullptr),
             "clear ICP stop flags");
-  static_assert(sizeof(kNoStop) >= 4 * sizeof(cl_int));
-  cl::check(clEnqueueWriteBuffer(rt_->queue(), icp_done_, CL_TRUE, 0, 4 * sizeof(cl_int), kNoStop, 0, nullptr, nullptr),
+  static_assert(sizeof(kNoStop) >= 3 * sizeof(cl_int));
+  cl::check(clEnqueueWriteBuffer(rt_->queue(), icp_done_, CL_TRUE, 0, 3 * sizeof(cl_int), kNoStop, 0, nullptr, nullptr),
             "clear ICP counts");
   if (cpu_shapes_ && ((size_[0].height + kRaycastBandRows - 1) / kRaycastBandRows > kMaxSplitUnits ||
                       setup.volume.res[2] > kMaxSplitUnits || reduce_items_ > static_cast<size_t>(kMaxSplitUnits)))
@@ -463,11 +463,10 @@ void OpenclBackend::raycast(const Mat4f& pose) {
   reach_current_ = true;
   set_args(k_raycast_, ref_vertex_, ref_normal_, u2(size_[0]), volume_, res, dim, pose, f4(setup_.k[0]), step,
            largestep, reach_[0], blocks, tsdf_plane_, split_words_);
-  const int rays_per_item = 16 * raycast_packets_;
   if (cpu_shapes_) {
     run1d(k_raycast_, kSplitItemsPerUnit * compute_units_, 1);  // RUN_SPLIT
   } else {
-    run2d(k_raycast_, static_cast<size_t>((size_[0].width + rays_per_item - 1) / rays_per_item),
+    run2d(k_raycast_, static_cast<size_t>((size_[0].width + 15) / 16),  // GPUs: one 16-ray packet per work-item
           static_cast<size_t>(size_[0].height));
   }
 }

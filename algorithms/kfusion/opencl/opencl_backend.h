@@ -143,7 +143,6 @@ class OpenclBackend final : public Backend {
   // With CPU devices' shapes the tsdf plane (kernels' TSDF_PLANE: the raycast reads it,
   // integration keeps it), else a placeholder the kernels do not touch.
   cl_mem tsdf_plane_ = nullptr;
-  int raycast_packets_ = 1;  // 16-ray packets per raycast work-item (kernels' RAYCAST_PACKETS)
   size_t compute_units_ = 1;  // CL_DEVICE_MAX_COMPUTE_UNITS
   cl_mem split_words_ = nullptr;  // RUN_SPLIT's runs and count of work-items done (kfusion_kernels.cl)
   OpenclStartup startup_;
