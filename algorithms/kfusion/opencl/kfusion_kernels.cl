@@ -53,6 +53,23 @@ typedef struct { float4 r[4]; } Mat4;  // row-major rigid or projective transfor
 #endif
 #endif
 
+// 16-lane stores to unaligned addresses, each one vector store on CPU devices (RUN_SPLIT, set
+// with their shapes): PoCL's vstore16 stores a float16 or uint16 as three or four narrower
+// stores and a short16 as 16 scalar ones (with shifts and extracts); a store through a pointer
+// to a vector type aligned as its elements is one unaligned vector store. GPUs keep vstore16.
+#ifdef RUN_SPLIT
+typedef float16 __attribute__((aligned(4))) float16_unaligned;
+typedef uint16 __attribute__((aligned(4))) uint16_unaligned;
+typedef short16 __attribute__((aligned(2))) short16_unaligned;
+INLINE void store_float16(const float16 v, __global float* p) { *(__global float16_unaligned*)p = v; }
+INLINE void store_uint16(const uint16 v, __global uint* p) { *(__global uint16_unaligned*)p = v; }
+INLINE void store_short16(const short16 v, __global short* p) { *(__global short16_unaligned*)p = v; }
+#else
+INLINE void store_float16(const float16 v, __global float* p) { vstore16(v, 0, p); }
+INLINE void store_uint16(const uint16 v, __global uint* p) { vstore16(v, 0, p); }
+INLINE void store_short16(const short16 v, __global short* p) { vstore16(v, 0, p); }
+#endif
+
 // `m` is a lane mask (each lane 0 or -1, as comparisons and their &, |, ~ give): the
 // reduction is then tested against 0, which LLVM does with vptest also for the masks that a
 // loop carries as vectors (testing the sign bit took the shuffle tree again there: raycast 3 %).
@@ -253,7 +270,7 @@ __kernel void bilateral_filter(__global float* out, __global const float* in, co
   }
   const float16 q = select((float16)0.0f, sum / t, c > 0);
   if (x0 + 16 <= W) {
-    vstore16(q, 0, out + x0 + y * W);
+    store_float16(q, out + x0 + y * W);
   } else {
     const float lanes[16] = {q.s0, q.s1, q.s2, q.s3, q.s4, q.s5, q.s6, q.s7,
                              q.s8, q.s9, q.sa, q.sb, q.sc, q.sd, q.se, q.sf};
@@ -274,22 +291,17 @@ INLINE float half_sample_pixel(const float v0, const float v1, const float v2, c
     }
   return v0 > 0 ? sum / n : 0.0f;
 }
-__kernel void half_sample(__global float* out, const uint2 size, __global const float* in) {
-  const int x0 = get_global_id(0) * 16, y = get_global_id(1);
-  const int W = size.x, H = size.y;
-  if (x0 >= W || y >= H) return;
-  const int inW = 2 * W;
-  __global const float* top = in + 2 * x0 + 2 * y * inW;
-  __global const float* bottom = top + inW;
+// Pixels x0 .. x0 + 15 (fewer at the row's end) of a half-sampled row from the finer level's
+// rows `top` and `bottom` below it.
+INLINE void half_sample_chunk(__global const float* top, __global const float* bottom, const int x0, const int W,
+                              __global float* out) {
   if (x0 + 16 > W) {
-    for (int x = x0; x < W; ++x) {
-      const int i = 2 * (x - x0);
-      out[x + y * W] = half_sample_pixel(top[i], top[i + 1], bottom[i], bottom[i + 1]);
-    }
+    for (int x = x0; x < W; ++x) out[x] = half_sample_pixel(top[2 * x], top[2 * x + 1], bottom[2 * x], bottom[2 * x + 1]);
     return;
   }
   const uint16 even = (uint16)(0, 2, 4, 6, 8, 10, 12, 14, 16, 18, 20, 22, 24, 26, 28, 30), odd = even + 1;
-  const float16 t0 = vload16(0, top), t1 = vload16(1, top), b0 = vload16(0, bottom), b1 = vload16(1, bottom);
+  const float16 t0 = vload16(0, top + 2 * x0), t1 = vload16(1, top + 2 * x0);
+  const float16 b0 = vload16(0, bottom + 2 * x0), b1 = vload16(1, bottom + 2 * x0);
   const float16 v[4] = {shuffle2(t0, t1, even), shuffle2(t0, t1, odd), shuffle2(b0, b1, even), shuffle2(b0, b1, odd)};
   float16 sum = 0, n = 0;
   for (int i = 0; i < 4; ++i) {
@@ -297,7 +309,14 @@ __kernel void half_sample(__global float* out, const uint2 size, __global const 
     sum += select((float16)0.0f, v[i], in_range);
     n += select((float16)0.0f, (float16)1.0f, in_range);
   }
-  vstore16(select((float16)0.0f, sum / n, v[0] > 0), 0, out + x0 + y * W);
+  store_float16(select((float16)0.0f, sum / n, v[0] > 0), out + x0);
+}
+__kernel void half_sample(__global float* out, const uint2 size, __global const float* in) {
+  const int x0 = get_global_id(0) * 16, y = get_global_id(1);
+  const int W = size.x, H = size.y;
+  if (x0 >= W || y >= H) return;
+  __global const float* top = in + 2 * y * 2 * W;
+  half_sample_chunk(top, top + 2 * W, x0, W, out + y * W);
 }
 
 // depth_to_vertex and vertex_to_normal take 16 pixels of a row per work-item in float16 (PoCL
@@ -324,26 +343,31 @@ INLINE void store3_run(__global float* a, const int p0, const float16 x, const f
                               (uint16)(0, 21, 2, 3, 22, 5, 6, 23, 8, 9, 24, 11, 12, 25, 14, 15));
   const float16 o2 = shuffle2(shuffle2(x, y, (uint16)(0, 11, 27, 0, 12, 28, 0, 13, 29, 0, 14, 30, 0, 15, 31, 0)), z,
                               (uint16)(26, 1, 2, 27, 4, 5, 28, 7, 8, 29, 10, 11, 30, 13, 14, 31));
-  vstore16(o0, 0, a + 3 * p0);
-  vstore16(o1, 1, a + 3 * p0);
-  vstore16(o2, 2, a + 3 * p0);
+  store_float16(o0, a + 3 * p0);
+  store_float16(o1, a + 3 * p0 + 16);
+  store_float16(o2, a + 3 * p0 + 32);
 }
 
+// Pixels x0 .. x0 + 15 (fewer at the row's end) of vertex row y (`out`, packed float3) from its
+// depth row.
+INLINE void vertex_chunk(__global const float* depth, const int x0, const int y, const int W, const float4 k,
+                         __global float* out) {
+  if (x0 + 16 > W) {
+    for (int x = x0; x < W; ++x) vstore3(pixel_vertex(depth[x], x, y, k), x, out);
+    return;
+  }
+  const float16 z = vload16(0, depth + x0);
+  const float16 xf = convert_float16(x0 + (int16)(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15));
+  const int16 valid = z > 0;
+  store3_run(out, x0, select((float16)0.0f, z * (xf - k.z) / k.x, valid),
+             select((float16)0.0f, z * ((float)y - k.w) / k.y, valid), select((float16)0.0f, z, valid));
+}
 __kernel void depth_to_vertex(__global float* vertex, const uint2 size, __global const float* depth,
                               const float4 k /* fx fy cx cy */) {
   const int x0 = get_global_id(0) * 16, y = get_global_id(1);
   const int W = size.x, H = size.y;
   if (x0 >= W || y >= H) return;
-  const int row = y * W;
-  if (x0 + 16 > W) {
-    for (int x = x0; x < W; ++x) vstore3(pixel_vertex(depth[x + row], x, y, k), x + row, vertex);
-    return;
-  }
-  const float16 z = vload16(0, depth + x0 + row);
-  const float16 xf = convert_float16(x0 + (int16)(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15));
-  const int16 valid = z > 0;
-  store3_run(vertex, x0 + row, select((float16)0.0f, z * (xf - k.z) / k.x, valid),
-              select((float16)0.0f, z * ((float)y - k.w) / k.y, valid), select((float16)0.0f, z, valid));
+  vertex_chunk(depth + y * W, x0, y, W, k, vertex + 3 * y * W);
 }
 
 // The normal from the vertices left/right and above/below (clamped at the image's edges).
@@ -356,24 +380,36 @@ INLINE float3 pixel_normal(const float3 c, const float3 l, const float3 r, const
   return len > 0 ? n * (1.0f / len) : (float3)(INVALID_NORMAL, 0, 0);
 }
 
-__kernel void vertex_to_normal(__global float* normal, const uint2 size, __global const float* vertex) {
-  const int x0 = get_global_id(0) * 16, y = get_global_id(1);
-  const int W = size.x, H = size.y;
-  if (x0 >= W || y >= H) return;
-  const int row = y * W, up = max(y - 1, 0) * W, down = min(y + 1, H - 1) * W;
-  if (x0 == 0 || x0 + 17 > W) {  // the row's first and last pixels: clamped neighbours
-    for (int x = x0; x < min(x0 + 16, W); ++x)
-      vstore3(pixel_normal(vload3(x + row, vertex), vload3(max(x - 1, 0) + row, vertex),
-                           vload3(min(x + 1, W - 1) + row, vertex), vload3(x + up, vertex), vload3(x + down, vertex)),
-              x + row, normal);
+// Pixels x0 .. x0 + 15 (fewer at the row's end) of a normal row (`out`) from the vertex rows
+// above, at and below it (each packed float3; clamped at the image's edges by the caller).
+INLINE void normal_chunk(__global const float* up, __global const float* row, __global const float* down, const int x0,
+                         const int W, __global float* out) {
+  if (x0 + 16 > W) {  // a row's last pixels past its last multiple of 16
+    for (int x = x0; x < W; ++x)
+      vstore3(pixel_normal(vload3(x, row), vload3(max(x - 1, 0), row), vload3(min(x + 1, W - 1), row), vload3(x, up),
+                           vload3(x, down)),
+              x, out);
     return;
   }
   float16 cx, cy, cz, lx, ly, lz, rx, ry, rz, ux, uy, uz, dx, dy, dz;
-  load3_run(vertex, x0 + row, &cx, &cy, &cz);
-  load3_run(vertex, x0 - 1 + row, &lx, &ly, &lz);
-  load3_run(vertex, x0 + 1 + row, &rx, &ry, &rz);
-  load3_run(vertex, x0 + up, &ux, &uy, &uz);
-  load3_run(vertex, x0 + down, &dx, &dy, &dz);
+  load3_run(row, x0, &cx, &cy, &cz);
+  // The neighbours left and right; at the row's ends the pixel itself (clamped), moved in from
+  // the centre's lanes (one pixel at a time in the scalar form, these were 2 of a level-2 row's
+  // 5 vectors).
+  if (x0 == 0) {
+    const uint16 left = (uint16)(0, 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14);
+    lx = shuffle(cx, left), ly = shuffle(cy, left), lz = shuffle(cz, left);
+  } else {
+    load3_run(row, x0 - 1, &lx, &ly, &lz);
+  }
+  if (x0 + 16 == W) {
+    const uint16 right = (uint16)(1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 15);
+    rx = shuffle(cx, right), ry = shuffle(cy, right), rz = shuffle(cz, right);
+  } else {
+    load3_run(row, x0 + 1, &rx, &ry, &rz);
+  }
+  load3_run(up, x0, &ux, &uy, &uz);
+  load3_run(down, x0, &dx, &dy, &dz);
   const int16 valid = (cz > 0) & (lz > 0) & (rz > 0) & (uz > 0) & (dz > 0);
   const float16 ax = dx - ux, ay = dy - uy, az = dz - uz;  // dyv
   const float16 bx = rx - lx, by = ry - ly, bz = rz - lz;  // dxv
@@ -381,9 +417,100 @@ __kernel void vertex_to_normal(__global float* normal, const uint2 size, __globa
   const float16 len = sqrt(nx * nx + ny * ny + nz * nz);
   const int16 ok = valid & (len > 0);
   const float16 inv = 1.0f / len;
-  store3_run(normal, x0 + row, select((float16)INVALID_NORMAL, nx * inv, ok), select((float16)0.0f, ny * inv, ok),
-              select((float16)0.0f, nz * inv, ok));
+  store3_run(out, x0, select((float16)INVALID_NORMAL, nx * inv, ok), select((float16)0.0f, ny * inv, ok),
+             select((float16)0.0f, nz * inv, ok));
 }
+__kernel void vertex_to_normal(__global float* normal, const uint2 size, __global const float* vertex) {
+  const int x0 = get_global_id(0) * 16, y = get_global_id(1);
+  const int W = size.x, H = size.y;
+  if (x0 >= W || y >= H) return;
+  normal_chunk(vertex + 3 * max(y - 1, 0) * W, vertex + 3 * y * W, vertex + 3 * min(y + 1, H - 1) * W, x0, W,
+               normal + 3 * y * W);
+}
+
+#ifdef RUN_SPLIT
+// The pyramid and its maps in one launch on CPU devices, instead of the eight above (PoCL took
+// 0.36-0.39 ms a frame for those, most of it in starting and ending eight short launches). A
+// unit is a band of rows of every level: the coarsest level's rows [u B, u B + B) (B =
+// PYRAMID_BAND) and the finer levels' rows over them, level l's [a_l, b_l) = [u B 2^(2-l), ...),
+// the last unit's to the image's end. No unit reads what another writes, so there is no
+// barrier: the rows beside a band that its normals and coarser rows need (its halo: the depth
+// of two rows either side at level 1 and one at level 2, the vertices of one row either side
+// at every level) it computes again into its own scratch, with the same operations, so they
+// hold the values their own unit writes. (Three levels: kPyramidLevels.)
+#ifndef PYRAMID_BAND
+#define PYRAMID_BAND 2
+#endif
+// Row r of a level: in the band [a, b), row r of the level's buffer `own`; else one of the
+// band's halo rows in `halo`: the `below` rows before a, then the rows from b on. Rows of
+// `width` floats.
+INLINE __global float* band_row(__global float* own, __global float* halo, const int r, const int a, const int b,
+                                const int below, const int width) {
+  if (r >= a && r < b) return own + r * width;
+  return halo + (r < a ? r - (a - below) : below + r - b) * width;
+}
+
+__kernel void pyramid_bands(__global float* depth0, __global float* depth1, __global float* depth2,
+                            __global float* vertex0, __global float* vertex1, __global float* vertex2,
+                            __global float* normal0, __global float* normal1, __global float* normal2,
+                            const uint2 size0, const uint2 size1, const uint2 size2, const float4 k0,
+                            const float4 k1, const float4 k2, __global float* scratch, __global int* claim) {
+  __global float* depth[3] = {depth0, depth1, depth2};
+  __global float* vertex[3] = {vertex0, vertex1, vertex2};
+  __global float* normal[3] = {normal0, normal1, normal2};
+  const int W[3] = {size0.x, size1.x, size2.x}, H[3] = {size0.y, size1.y, size2.y};
+  const float4 k[3] = {k0, k1, k2};
+  // This work-item's scratch: the halo depth rows of levels 1 (4) and 2 (2), then each level's
+  // 2 halo vertex rows (the host's pyramid_scratch_floats()).
+  __global float* mine = scratch + get_global_id(0) * (4 * W[1] + 2 * W[2] + 6 * (W[0] + W[1] + W[2]));
+  __global float* halo_depth[3] = {mine, mine, mine + 4 * W[1]};  // (level 0 has none: depth0 is whole)
+  __global float* halo_vertex[3];
+  halo_vertex[0] = mine + 4 * W[1] + 2 * W[2];
+  halo_vertex[1] = halo_vertex[0] + 6 * W[0];
+  halo_vertex[2] = halo_vertex[1] + 6 * W[1];
+  const int depth_below[3] = {0, 2, 1};
+  const int units = max(H[2] / PYRAMID_BAND, 1);
+  const int home = split_home(claim);
+  for (int u; (u = split_take(claim, home, units)) >= 0;) {
+    int a[3], b[3];
+    for (int l = 0; l < 3; ++l) {
+      a[l] = (u * PYRAMID_BAND) << (2 - l);
+      b[l] = u == units - 1 ? H[l] : ((u + 1) * PYRAMID_BAND) << (2 - l);
+    }
+    a[0] = 0, b[0] = H[0];  // for reading level 0's depth rows: all in depth0
+    // Levels 1 and 2: the band's depth rows and their halo rows, each from two rows of the
+    // level above (which this unit has: a band's rows and halo at level l + 1 come from rows of
+    // its band and halo at level l).
+    for (int l = 1; l < 3; ++l)
+      for (int r = max(0, a[l] - depth_below[l]); r <= min(H[l] - 1, b[l] - 1 + depth_below[l]); ++r) {
+        __global float* out = band_row(depth[l], halo_depth[l], r, a[l], b[l], depth_below[l], W[l]);
+        __global const float* top =
+            band_row(depth[l - 1], halo_depth[l - 1], 2 * r, a[l - 1], b[l - 1], depth_below[l - 1], W[l - 1]);
+        __global const float* bottom =
+            band_row(depth[l - 1], halo_depth[l - 1], 2 * r + 1, a[l - 1], b[l - 1], depth_below[l - 1], W[l - 1]);
+        for (int x0 = 0; x0 < W[l]; x0 += 16) half_sample_chunk(top, bottom, x0, W[l], out);
+      }
+    a[0] = (u * PYRAMID_BAND) << 2;
+    b[0] = u == units - 1 ? H[0] : ((u + 1) * PYRAMID_BAND) << 2;
+    for (int l = 0; l < 3; ++l) {
+      // The band's vertex rows and the one either side, then its normals.
+      for (int r = max(0, a[l] - 1); r <= min(H[l] - 1, b[l]); ++r) {
+        __global const float* d =
+            l == 0 ? depth0 + r * W[0] : band_row(depth[l], halo_depth[l], r, a[l], b[l], depth_below[l], W[l]);
+        __global float* out = band_row(vertex[l], halo_vertex[l], r, a[l], b[l], 1, 3 * W[l]);
+        for (int x0 = 0; x0 < W[l]; x0 += 16) vertex_chunk(d, x0, r, W[l], k[l], out);
+      }
+      for (int y = a[l]; y < b[l]; ++y) {
+        __global const float* up = band_row(vertex[l], halo_vertex[l], max(y - 1, 0), a[l], b[l], 1, 3 * W[l]);
+        __global const float* down = band_row(vertex[l], halo_vertex[l], min(y + 1, H[l] - 1), a[l], b[l], 1, 3 * W[l]);
+        for (int x0 = 0; x0 < W[l]; x0 += 16)
+          normal_chunk(up, vertex[l] + 3 * y * W[l], down, x0, W[l], normal[l] + 3 * y * W[l]);
+      }
+    }
+  }
+  split_done(claim);
+}
+#endif
 
 // 16 float3 of a packed float3 array at per-lane indices, as three float16 (x, y, z). (Built
 // lane by lane, as the raycast's reads below are, this was slower here: 3.9 -> 4.5 ms.)
@@ -888,10 +1015,6 @@ INLINE void project16(const int x, const int last, const int resx, const int16 l
 // The same update for CPU devices (PoCL): one work-item per (y, z) line of voxels marching x,
 // so a work-item walks contiguous memory, in explicit vectors (cpu/tsdf_integration.cpp's
 // update, lane for lane, with the AVX-512 kernel's shortcuts). Same results as `integrate`.
-// vstore16 of 16 shorts: PoCL's stores them one at a time (16 scalar stores, with shifts and
-// extracts); a store through a 2-byte-aligned vector type is one unaligned vector store.
-typedef short16 __attribute__((aligned(2))) short16_unaligned;
-INLINE void store_short16(const short16 v, __global short* p) { *(__global short16_unaligned*)p = v; }
 
 // Line (y, z) of integrate_rows.
 INLINE void integrate_line(__global short2* volume, const uint4 res, const float4 dim, __global const float* depth,
@@ -951,7 +1074,7 @@ INLINE void integrate_line(__global short2* volume, const uint4 res, const float
       store_short16(convert_short16(as_int16(out << 16) >> 16), plane + res.x * (y + res.y * z) + x0);
 #endif
     }
-    vstore16(out, 0, words + x0);
+    store_uint16(out, words + x0);
     // Blocks given a non-empty value (a block with an older one is marked already): the 16
     // lanes span blocks x0 >> 3 and the next one or two.
     const int16 nonempty = update & ((out & 0xffffu) != (uint)TSDF_SCALE);

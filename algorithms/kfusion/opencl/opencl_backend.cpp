@@ -121,6 +121,15 @@ OpenclBackend::OpenclBackend(const BackendSetup& setup, const cl::DeviceChoice& 
   k_half_sample_ = rt_->create_kernel("half_sample");
   k_depth_to_vertex_ = rt_->create_kernel("depth_to_vertex");
   k_vertex_to_normal_ = rt_->create_kernel("vertex_to_normal");
+  if (cpu_shapes_) {
+    static_assert(kPyramidLevels == 3, "pyramid_bands builds three levels");
+    k_pyramid_bands_ = rt_->create_kernel("pyramid_bands");
+    // Per work-item (pyramid_bands' `mine`): 4 depth rows of level 1, 2 of level 2, and 2
+    // packed float3 vertex rows of each level.
+    const size_t floats = 4 * static_cast<size_t>(size_[1].width) + 2 * static_cast<size_t>(size_[2].width) +
+                          6 * static_cast<size_t>(size_[0].width + size_[1].width + size_[2].width);
+    pyramid_scratch_ = buffer(kSplitItemsPerUnit * compute_units_ * floats * sizeof(float));
+  }
   k_track_reduce_ = rt_->create_kernel("track_reduce");
   if (fp64 != 0) k_icp_solve_ = rt_->create_kernel("icp_solve");
   icp_on_device_ = k_icp_solve_ != nullptr;
@@ -190,7 +199,7 @@ OpenclBackend::~OpenclBackend() {
   clFinish(rt_->queue());  // nothing queued may still read the host's copies (track_loop's writes)
   for (cl_kernel k : {k_init_volume_, k_depth_to_metres_, k_bilateral_, k_half_sample_, k_depth_to_vertex_,
                       k_vertex_to_normal_, k_track_reduce_, k_integrate_, k_raycast_, k_block_reach_, k_render_,
-                      k_fill_plane_, k_icp_solve_})
+                      k_fill_plane_, k_icp_solve_, k_pyramid_bands_})
     if (k) clReleaseKernel(k);
   for (auto& [m, bytes] : buffers_) {
     clReleaseMemObject(m);
@@ -295,6 +304,13 @@ void OpenclBackend::preprocess(const uint16_t* raw, size_t stride, float metres_
 }
 
 void OpenclBackend::build_pyramid() {
+  if (k_pyramid_bands_) {  // CPU devices: one launch, the bands shared out (RUN_SPLIT)
+    set_args(k_pyramid_bands_, depth_[0], depth_[1], depth_[2], vertex_[0], vertex_[1], vertex_[2], normal_[0],
+             normal_[1], normal_[2], u2(size_[0]), u2(size_[1]), u2(size_[2]), f4(setup_.k[0]), f4(setup_.k[1]),
+             f4(setup_.k[2]), pyramid_scratch_, split_words_);
+    run1d(k_pyramid_bands_, kSplitItemsPerUnit * compute_units_, 1);
+    return;
+  }
   for (int l = 1; l < kPyramidLevels; ++l) {
     set_args(k_half_sample_, depth_[l], u2(size_[l]), depth_[l - 1]);
     run2d(k_half_sample_, static_cast<size_t>((size_[l].width + 15) / 16), static_cast<size_t>(size_[l].height));

@@ -115,6 +115,10 @@ class OpenclBackend final : public Backend {
             k_half_sample_ = nullptr, k_depth_to_vertex_ = nullptr, k_vertex_to_normal_ = nullptr,
             k_track_reduce_ = nullptr, k_integrate_ = nullptr, k_raycast_ = nullptr, k_block_reach_ = nullptr,
             k_render_ = nullptr, k_fill_plane_ = nullptr;
+  // CPU devices: the pyramid and its maps in one launch (pyramid_bands), with its work-items'
+  // scratch for the rows beside their bands.
+  cl_kernel k_pyramid_bands_ = nullptr;
+  cl_mem pyramid_scratch_ = nullptr;
   size_t local2d_[2] = {16, 8};
   size_t reduce_items_ = 1024, reduce_local_ = 64, reduce_steps_per_item_ = 4;  // track_reduce's work-items
   std::vector<float> partial_host_;
