@@ -46,6 +46,9 @@ typedef struct { float4 r[4]; } Mat4;  // row-major rigid or projective transfor
 #define KFUSION_GATHER
 // The 32-bit words at byte offsets q * scale from base (scale 1, 2, 4 or 8, a constant).
 #define GATHER32(base, q, scale) as_uint16(__builtin_ia32_gathersiv16si((int16)0, (base), (q), (ushort)0xffff, (scale)))
+// The same for the lanes of lane mask m (each 0 or -1) only; the others read nothing and give 0.
+#define GATHER32_MASKED(base, q, scale, m) \
+  as_uint16(__builtin_ia32_gathersiv16si((int16)0, (base), (q), (ushort)__builtin_ia32_cvtd2mask512(m), (scale)))
 // The 64-bit words at byte offsets q * scale, in two gathers of 8.
 #define GATHER64(base, q, scale)                                                                        \
   ((ulong16)(as_ulong8(__builtin_ia32_gathersiv8di((long8)0, (base), (q).lo, (uchar)0xff, (scale))),     \
@@ -997,6 +1000,12 @@ INLINE void project16(const int x, const int last, const int resx, const int16 l
   const float16 iz = 1.0f / pz;
   const float16 fu = k.x * px * iz + k.z + 0.5f, fv = k.y * py * iz + k.w + 0.5f;
   const int16 inside = live & (pz >= 1e-4f) & (fu >= 0) & (fu < W) & (fv >= 0) & (fv < H);
+#ifdef KFUSION_GATHER
+  // Only the lanes inside the image read (a masked gather; the others' depth is 0, as the
+  // clamped read's is unused there): their pixel is (int)fu, (int)fv.
+  const int16 pix = convert_int16(fu) + convert_int16(fv) * (int)size.x;
+  const float16 d = as_float16(GATHER32_MASKED(depth, pix, 4, inside));
+#else
   const float16 cu = select((float16)0.0f, select((float16)(W - 1), fu, fu < W - 1), fu > 0.0f);
   const float16 cv = select((float16)0.0f, select((float16)(H - 1), fv, fv < H - 1), fv > 0.0f);
   // Signed 32-bit indices: LLVM then reads with one 16-lane gather, not two 8-lane ones.
@@ -1005,6 +1014,7 @@ INLINE void project16(const int x, const int last, const int resx, const int16 l
                               depth[pix.s5], depth[pix.s6], depth[pix.s7], depth[pix.s8], depth[pix.s9],
                               depth[pix.sa], depth[pix.sb], depth[pix.sc], depth[pix.sd], depth[pix.se],
                               depth[pix.sf]);
+#endif
   const float16 ux = px * iz, uy = py * iz;
   const float16 diff = (d - pz) * sqrt(1 + ux * ux + uy * uy);
   *update = inside & (d > 0) & (diff > -mu);
