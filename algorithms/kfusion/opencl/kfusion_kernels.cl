@@ -281,6 +281,99 @@ __kernel void bilateral_filter(__global float* out, __global const float* in, co
   }
 }
 
+#ifdef RUN_SPLIT
+// The bilateral filter on CPU devices (RUN_SPLIT), with each range weight computed once for the
+// two pixels it serves, as kfusion-cpp's cpu/depth_filter.cpp: exp(-d^2 / 2 e_d^2) of a pixel
+// and the one at forward offset f (a tap after the window's centre) is also the second pixel's
+// weight for the mirror tap -f (the same square), so a pixel takes 12 exps, not 25 (24 and
+// e^0). A unit is a band of BILATERAL_BAND rows; its work-item keeps a ring of the range
+// weights of 3 rows (a row's taps read its own row's and the 2 rows' above it) in its scratch,
+// and computes the 2 rows above the band again. The taps are added in the same order as by
+// bilateral_filter above, each weight the same bits: the same output.
+#define BILATERAL_BAND 12
+#define BILATERAL_TAPS (2 * BILATERAL_RADIUS + 1)
+#define BILATERAL_FORWARD ((BILATERAL_TAPS * BILATERAL_TAPS - 1) / 2)
+#define BILATERAL_RING_ROWS (BILATERAL_RADIUS + 1)
+// The range weights of padded row `row` (column 0 of the image at row[0]) for the forward
+// offsets, each array of `rw` floats with column q at q + BILATERAL_RADIUS, over the columns its
+// two uses read (q = p and q = p - f); whole vectors, so up to 15 more columns, which the
+// arrays' stride and the input's slack hold and nothing reads.
+INLINE void range_weights_row(__global const float* row, const int PW, const int W, const int rw,
+                              __global float* weights) {
+  const float inv_2ed2 = 1.0f / (2 * BILATERAL_DELTA * BILATERAL_DELTA);
+  for (int f = 0; f < BILATERAL_FORWARD; ++f) {
+    const int i = BILATERAL_FORWARD + 1 + f;
+    const int dy = i / BILATERAL_TAPS - BILATERAL_RADIUS, dx = i % BILATERAL_TAPS - BILATERAL_RADIUS;
+    __global const float* other = row + dy * PW + dx;
+    __global float* out = weights + f * rw + BILATERAL_RADIUS;
+    const int lo = dx >= 0 ? -dx : 0, hi = dx >= 0 ? W : W - dx;
+    for (int q = lo; q < hi; q += 16) {
+      const float16 d = vload16(0, other + q) - vload16(0, row + q);
+      store_float16(exp_negative16(-d * d * inv_2ed2), out + q);
+    }
+  }
+}
+
+__kernel void bilateral_bands(__global float* out, __global const float* in, const uint2 size,
+                              __constant float* gaussian, __global float* scratch, __global int* claim) {
+  const int W = size.x, H = size.y, PW = W + 2 * BILATERAL_RADIUS;
+  const int rw = PW + 16;  // a weight array's stride (range_weights_row's whole vectors)
+  __global float* ring = scratch + get_global_id(0) * (BILATERAL_RING_ROWS * BILATERAL_FORWARD * rw + 16);
+  // The taps' spatial weights, g_dy g_dx as bilateral_filter multiplies them.
+  float g[BILATERAL_TAPS * BILATERAL_TAPS];
+  for (int i = 0; i < BILATERAL_TAPS * BILATERAL_TAPS; ++i) g[i] = gaussian[i / BILATERAL_TAPS] * gaussian[i % BILATERAL_TAPS];
+  const int units = (H + BILATERAL_BAND - 1) / BILATERAL_BAND;
+  const int home = split_home(claim);
+  for (int u; (u = split_take(claim, home, units)) >= 0;) {
+    const int y0 = u * BILATERAL_BAND, y1 = min(H, y0 + BILATERAL_BAND);
+    for (int y = y0 - BILATERAL_RADIUS; y < y1; ++y) {
+      // Row y's weights (y >= -BILATERAL_RADIUS: the padded rows above the image too).
+      __global const float* row = in + (y + BILATERAL_RADIUS) * PW + BILATERAL_RADIUS;
+      range_weights_row(row, PW, W, rw,
+                        ring + ((y + BILATERAL_RADIUS) % BILATERAL_RING_ROWS) * BILATERAL_FORWARD * rw);
+      if (y < y0) continue;
+      // The weights of rows y - 2, y - 1 and y (row r in ring slot (r + 2) % 3), column 0 of
+      // each array at [0].
+      __global const float* wrow[BILATERAL_RING_ROWS];
+      for (int j = 0; j < BILATERAL_RING_ROWS; ++j)
+        wrow[j] = ring + ((y + j) % BILATERAL_RING_ROWS) * BILATERAL_FORWARD * rw + BILATERAL_RADIUS;
+      for (int x0 = 0; x0 < W; x0 += 16) {
+        const float16 c = vload16(0, row + x0);
+        float16 sum = 0, t = 0;
+#pragma unroll
+        for (int dy = -BILATERAL_RADIUS; dy <= BILATERAL_RADIUS; ++dy) {
+#pragma unroll
+          for (int dx = -BILATERAL_RADIUS; dx <= BILATERAL_RADIUS; ++dx) {
+            const int i = (dy + BILATERAL_RADIUS) * BILATERAL_TAPS + dx + BILATERAL_RADIUS;
+            const float16 v = vload16(0, row + dx + dy * PW + x0);
+            // Tap i's range weight: the centre's is 1; a tap after the centre is forward
+            // offset f of this row at column x; one before it (offset -f) is offset f of row
+            // y + dy at column x + dx.
+            float16 e = 1.0f;
+            if (i > BILATERAL_FORWARD)
+              e = vload16(0, wrow[BILATERAL_RADIUS] + (i - BILATERAL_FORWARD - 1) * rw + x0);
+            else if (i < BILATERAL_FORWARD)
+              e = vload16(0, wrow[BILATERAL_RADIUS + dy] + (BILATERAL_FORWARD - 1 - i) * rw + dx + x0);
+            const float16 w = g[i] * e * select((float16)0.0f, (float16)1.0f, v > 0);
+            sum += w * v;
+            t += w;
+          }
+        }
+        const float16 q = select((float16)0.0f, sum / t, c > 0);
+        if (x0 + 16 <= W) {
+          store_float16(q, out + x0 + y * W);
+        } else {
+          const float lanes[16] = {q.s0, q.s1, q.s2, q.s3, q.s4, q.s5, q.s6, q.s7,
+                                   q.s8, q.s9, q.sa, q.sb, q.sc, q.sd, q.se, q.sf};
+          for (int k = 0; x0 + k < W; ++k) out[x0 + k + y * W] = lanes[k];
+        }
+      }
+    }
+  }
+  split_done(claim);
+}
+#endif
+
 // Half-size depth: the mean of the 2x2 block's depths within 3 * BILATERAL_DELTA of its first.
 // 16 output pixels of a row per work-item in float16 (as depth_to_vertex below), the row's last
 // ones past its last multiple of 16 one at a time, with the same operations.

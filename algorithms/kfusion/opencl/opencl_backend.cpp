@@ -129,6 +129,11 @@ OpenclBackend::OpenclBackend(const BackendSetup& setup, const cl::DeviceChoice& 
     const size_t floats = 4 * static_cast<size_t>(size_[1].width) + 2 * static_cast<size_t>(size_[2].width) +
                           6 * static_cast<size_t>(size_[0].width + size_[1].width + size_[2].width);
     pyramid_scratch_ = buffer(kSplitItemsPerUnit * compute_units_ * floats * sizeof(float));
+    k_bilateral_bands_ = rt_->create_kernel("bilateral_bands");
+    // Per work-item (bilateral_bands' `ring`): 3 rows of 12 arrays of range weights, each
+    // padded width + 16 floats, and 16 floats of slack.
+    const size_t ring = 3 * 12 * (static_cast<size_t>(size_[0].padded(kBilateralRadius).width) + 16) + 16;
+    bilateral_scratch_ = buffer(kSplitItemsPerUnit * compute_units_ * ring * sizeof(float));
   }
   k_track_reduce_ = rt_->create_kernel("track_reduce");
   if (fp64 != 0) k_icp_solve_ = rt_->create_kernel("icp_solve");
@@ -199,7 +204,7 @@ OpenclBackend::~OpenclBackend() {
   clFinish(rt_->queue());  // nothing queued may still read the host's copies (track_loop's writes)
   for (cl_kernel k : {k_init_volume_, k_depth_to_metres_, k_bilateral_, k_half_sample_, k_depth_to_vertex_,
                       k_vertex_to_normal_, k_track_reduce_, k_integrate_, k_raycast_, k_block_reach_, k_render_,
-                      k_fill_plane_, k_icp_solve_, k_pyramid_bands_})
+                      k_fill_plane_, k_icp_solve_, k_pyramid_bands_, k_bilateral_bands_})
     if (k) clReleaseKernel(k);
   for (auto& [m, bytes] : buffers_) {
     clReleaseMemObject(m);
@@ -299,6 +304,11 @@ void OpenclBackend::preprocess(const uint16_t* raw, size_t stride, float metres_
            metres_per_unit);
   const ImageSize padded = size_[0].padded(kBilateralRadius);
   run2d(k_depth_to_metres_, static_cast<size_t>(padded.width), static_cast<size_t>(padded.height));
+  if (k_bilateral_bands_) {  // CPU devices: bands shared out (RUN_SPLIT)
+    set_args(k_bilateral_bands_, depth_[0], metres_, u2(size_[0]), gaussian_, bilateral_scratch_, split_words_);
+    run1d(k_bilateral_bands_, kSplitItemsPerUnit * compute_units_, 1);
+    return;
+  }
   set_args(k_bilateral_, depth_[0], metres_, u2(size_[0]), gaussian_);
   run2d(k_bilateral_, static_cast<size_t>((size_[0].width + 15) / 16), static_cast<size_t>(size_[0].height));
 }

@@ -119,6 +119,10 @@ class OpenclBackend final : public Backend {
   // scratch for the rows beside their bands.
   cl_kernel k_pyramid_bands_ = nullptr;
   cl_mem pyramid_scratch_ = nullptr;
+  // CPU devices: the bilateral filter weighing each pixel pair once (bilateral_bands), with its
+  // work-items' rings of range weights.
+  cl_kernel k_bilateral_bands_ = nullptr;
+  cl_mem bilateral_scratch_ = nullptr;
   size_t local2d_[2] = {16, 8};
   size_t reduce_items_ = 1024, reduce_local_ = 64, reduce_steps_per_item_ = 4;  // track_reduce's work-items
   std::vector<float> partial_host_;
