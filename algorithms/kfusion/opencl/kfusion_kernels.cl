@@ -147,6 +147,15 @@ INLINE int run_word(__global int* runs, const int nruns, const int r, const int 
 // The run of the core the work-item is on (the same one at every launch while the OS keeps
 // PoCL's threads where they are): rdtscp's processor id on x86, else the work-item's group.
 INLINE int split_home(__global const int* words) {
+#if defined(__x86_64__) && defined(__linux__)
+  // Linux's number of the CPU (its vDSO getcpu's way: the limit of the per-CPU GDT entry 15
+  // holds it in its low 12 bits); where the entry is not readable, lsl leaves `limit` as it
+  // was, and rdtscp's processor id (TSC_AUX) is taken instead, which a hypervisor may set to
+  // anything (this VM's: its host's CPU numbers, 78 and 67).
+  uint limit = 0xffffffffu;
+  __asm__ volatile("lsl %1, %0" : "+r"(limit) : "r"(0x7bu));
+  if (limit != 0xffffffffu) return (limit & 0xfffu) % (uint)words[0];
+#endif
 #if defined(__has_builtin) && __has_builtin(__builtin_ia32_rdtscp)
   uint aux = 0;
   (void)__builtin_ia32_rdtscp(&aux);
