@@ -4,6 +4,7 @@
 // exp_negative; and exp_negative (core/exp_negative.h) against expf.
 #include "depth_filter.h"
 #include "exp_negative.h"
+#include "raw_depth_max.h"
 
 #include <gtest/gtest.h>
 
@@ -24,6 +25,37 @@ using kfusion::kBilateralRadius;
 double ulps(float a, float b) {
   return std::fabs(static_cast<double>(a) - static_cast<double>(b)) /
          static_cast<double>(std::nextafter(std::fabs(b), INFINITY) - std::fabs(b));
+}
+
+// core/raw_depth_max.h (kfusion-opencl's far bound) against the plain scan of the compute
+// image's pixels, at every ratio, odd widths, padded strides, and with the largest value on the
+// last pixel, the first, and on a pixel the compute image skips (which must not count).
+TEST(RawDepthMax, MatchesThePlainScanAtEveryRatio) {
+  std::mt19937 rng(3);
+  std::uniform_int_distribution<int> depth(0, 9000);
+  for (int ratio = 1; ratio <= 4; ++ratio)
+    for (int width : {1, 7, 16, 33, 320}) {
+      const int height = 5, in_width = width * ratio + (ratio > 1 ? 1 : 0), stride = in_width + 3;
+      std::vector<uint16_t> raw(static_cast<size_t>(stride) * static_cast<size_t>(height * ratio));
+      for (uint16_t& v : raw) v = static_cast<uint16_t>(depth(rng));
+      auto plain = [&] {
+        uint16_t m = 0;
+        for (int y = 0; y < height; ++y)
+          for (int x = 0; x < width; ++x) m = std::max(m, raw[static_cast<size_t>(y * ratio * stride + x * ratio)]);
+        return m;
+      };
+      EXPECT_EQ(kfusion::raw_depth_max(raw.data(), static_cast<size_t>(stride), ratio, width, height), plain())
+          << "ratio " << ratio << " width " << width;
+      const size_t last = static_cast<size_t>((height - 1) * ratio * stride + (width - 1) * ratio);
+      raw[last] = 60000;
+      EXPECT_EQ(kfusion::raw_depth_max(raw.data(), static_cast<size_t>(stride), ratio, width, height), 60000);
+      raw[0] = 61000;
+      EXPECT_EQ(kfusion::raw_depth_max(raw.data(), static_cast<size_t>(stride), ratio, width, height), 61000);
+      if (ratio > 1) {  // a skipped pixel (odd column of a kept row) does not count
+        raw[1] = 65000;
+        EXPECT_EQ(kfusion::raw_depth_max(raw.data(), static_cast<size_t>(stride), ratio, width, height), 61000);
+      }
+    }
 }
 
 TEST(ExpNegative, WithinOneUlpOfExpfDownToMinus86) {

@@ -2,6 +2,7 @@
 
 #include "kfusion_kernels_source.h"  // generated: kKfusionKernelsSource
 #include "frustum_pyramid.h"
+#include "raw_depth_max.h"
 #include "tsdf_blocks.h"
 #include "vec3.h"
 
@@ -291,12 +292,7 @@ void OpenclBackend::warm_up() {
 
 void OpenclBackend::preprocess(const uint16_t* raw, size_t stride, float metres_per_unit) {
   const int r = setup_.ratio;
-  uint16_t max_raw = 0;
-  for (int y = 0; y < size_[0].height; ++y) {
-    const uint16_t* row = raw + static_cast<size_t>(y * r) * stride;
-    for (int x = 0; x < size_[0].width; ++x) max_raw = std::max(max_raw, row[x * r]);
-  }
-  max_depth_ = static_cast<float>(max_raw) * metres_per_unit;
+  max_depth_ = static_cast<float>(raw_depth_max(raw, stride, r, size_[0].width, size_[0].height)) * metres_per_unit;
   const size_t bytes = (static_cast<size_t>(setup_.input.height - 1) * stride +
                         static_cast<size_t>(setup_.input.width)) * sizeof(uint16_t);
   cl::check(clEnqueueWriteBuffer(rt_->queue(), raw_, CL_TRUE, 0, bytes, raw, 0, nullptr, nullptr), "write depth");
