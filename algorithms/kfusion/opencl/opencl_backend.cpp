@@ -292,10 +292,14 @@ void OpenclBackend::warm_up() {
 
 void OpenclBackend::preprocess(const uint16_t* raw, size_t stride, float metres_per_unit) {
   const int r = setup_.ratio;
-  max_depth_ = static_cast<float>(raw_depth_max(raw, stride, r, size_[0].width, size_[0].height)) * metres_per_unit;
   const size_t bytes = (static_cast<size_t>(setup_.input.height - 1) * stride +
                         static_cast<size_t>(setup_.input.width)) * sizeof(uint16_t);
-  cl::check(clEnqueueWriteBuffer(rt_->queue(), raw_, CL_TRUE, 0, bytes, raw, 0, nullptr, nullptr), "write depth");
+  // Not blocking, and the kernels queued behind it at once: the device goes from the copy to
+  // the kernels without waiting for this thread (a blocking write and the enqueues after it
+  // were a round trip through PoCL's threads' wake-ups); the wait at the end keeps `raw` the
+  // caller's once this returns.
+  cl_event written = nullptr;
+  cl::check(clEnqueueWriteBuffer(rt_->queue(), raw_, CL_FALSE, 0, bytes, raw, 0, nullptr, &written), "write depth");
   set_args(k_depth_to_metres_, metres_, u2(size_[0]), raw_, static_cast<cl_uint>(stride), static_cast<cl_int>(r),
            metres_per_unit);
   const ImageSize padded = size_[0].padded(kBilateralRadius);
@@ -303,10 +307,14 @@ void OpenclBackend::preprocess(const uint16_t* raw, size_t stride, float metres_
   if (k_bilateral_bands_) {  // CPU devices: bands shared out (RUN_SPLIT)
     set_args(k_bilateral_bands_, depth_[0], metres_, u2(size_[0]), gaussian_, bilateral_scratch_, split_words_);
     run1d(k_bilateral_bands_, kSplitItemsPerUnit * compute_units_, 1);
-    return;
+  } else {
+    set_args(k_bilateral_, depth_[0], metres_, u2(size_[0]), gaussian_);
+    run2d(k_bilateral_, static_cast<size_t>((size_[0].width + 15) / 16), static_cast<size_t>(size_[0].height));
   }
-  set_args(k_bilateral_, depth_[0], metres_, u2(size_[0]), gaussian_);
-  run2d(k_bilateral_, static_cast<size_t>((size_[0].width + 15) / 16), static_cast<size_t>(size_[0].height));
+  max_depth_ = static_cast<float>(raw_depth_max(raw, stride, r, size_[0].width, size_[0].height)) * metres_per_unit;
+  const cl_int waited = clWaitForEvents(1, &written);
+  clReleaseEvent(written);
+  cl::check(waited, "write depth (wait)");
 }
 
 void OpenclBackend::build_pyramid() {
