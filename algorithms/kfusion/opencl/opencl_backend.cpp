@@ -437,9 +437,11 @@ void OpenclBackend::integrate(const Mat4f& pose) {
       if (!frustum.slice_lines(v, z, lines.s[0], lines.s[1])) lines = {{1, 0}};
     }
     const size_t first = static_cast<size_t>(lo[2]) * sizeof(cl_int2);
-    cl::check(clEnqueueWriteBuffer(rt_->queue(), slice_lines_, CL_TRUE, first,
+    // Not blocking, the kernel queued behind it at once (as preprocess()'s upload); the wait
+    // at the end keeps the host's copy free for the next integration.
+    cl::check(clEnqueueWriteBuffer(rt_->queue(), slice_lines_, CL_FALSE, first,
                                    static_cast<size_t>(hi[2] - lo[2] + 1) * sizeof(cl_int2),
-                                   slice_lines_host_.data() + lo[2], 0, nullptr, nullptr),
+                                   slice_lines_host_.data() + lo[2], 0, nullptr, &slice_lines_written_),
               "clEnqueueWriteBuffer(slice lines)");
   }
   if (integrate_rows_) {
@@ -448,14 +450,19 @@ void OpenclBackend::integrate(const Mat4f& pose) {
   }
   if (integrate_rows_ && cpu_shapes_) {
     run1d(k_integrate_, kSplitItemsPerUnit * compute_units_, 1);  // RUN_SPLIT: the box's slices shared out
-    reach_current_ = false;
-    return;
+  } else {
+    // Rows kernel: a work-item per (y, z) line along x; columns kernel: per (x, y) column along z.
+    const int a0 = integrate_rows_ ? 1 : 0, a1 = integrate_rows_ ? 2 : 1;
+    run2d_at(k_integrate_, static_cast<size_t>(lo[a0]), static_cast<size_t>(lo[a1]),
+             static_cast<size_t>(hi[a0] - lo[a0] + 1), static_cast<size_t>(hi[a1] - lo[a1] + 1));
   }
-  // Rows kernel: a work-item per (y, z) line along x; columns kernel: per (x, y) column along z.
-  const int a0 = integrate_rows_ ? 1 : 0, a1 = integrate_rows_ ? 2 : 1;
-  run2d_at(k_integrate_, static_cast<size_t>(lo[a0]), static_cast<size_t>(lo[a1]),
-           static_cast<size_t>(hi[a0] - lo[a0] + 1), static_cast<size_t>(hi[a1] - lo[a1] + 1));
   reach_current_ = false;
+  if (slice_lines_written_) {
+    const cl_int waited = clWaitForEvents(1, &slice_lines_written_);
+    clReleaseEvent(slice_lines_written_);
+    slice_lines_written_ = nullptr;
+    cl::check(waited, "clEnqueueWriteBuffer(slice lines) (wait)");
+  }
 }
 
 void OpenclBackend::raycast(const Mat4f& pose) {
@@ -466,6 +473,7 @@ void OpenclBackend::raycast(const Mat4f& pose) {
   const float step = std::min({v.dim[0], v.dim[1], v.dim[2]}) / static_cast<float>(std::max({v.res[0], v.res[1], v.res[2]}));
   const float largestep = 0.75f * setup_.mu;
   const cl_uint4 blocks = block_counts(v);
+  cl_event reach_written = nullptr;
   if (reach_current_) {
     // No integration since the last raycast (integration-rate > 1): the same blocks, the same reach.
   } else if (reach_on_host_) {
@@ -477,10 +485,10 @@ void OpenclBackend::raycast(const Mat4f& pose) {
                                   nullptr, nullptr),
               "read block occupancy");
     block_reach_.compute(occupied_host_.data(), grid);
-    // Blocking, so the host's bytes may change or go as soon as this returns (the queue is
-    // empty after the read: this waits for the copy only).
-    cl::check(clEnqueueWriteBuffer(rt_->queue(), reach_[0], CL_TRUE, 0, grid.blocks(), block_reach_.reach.data(), 0,
-                                   nullptr, nullptr),
+    // Not blocking, the raycast queued behind it at once; the wait at the end keeps the host's
+    // bytes free to change once this returns.
+    cl::check(clEnqueueWriteBuffer(rt_->queue(), reach_[0], CL_FALSE, 0, grid.blocks(), block_reach_.reach.data(), 0,
+                                   nullptr, &reach_written),
               "write block reach");
   } else {
     // The blocks' reach, an axis at a time: occupancy -> reach_[1] -> reach_[2] -> reach_[0].
@@ -498,6 +506,11 @@ void OpenclBackend::raycast(const Mat4f& pose) {
   } else {
     run2d(k_raycast_, static_cast<size_t>((size_[0].width + 15) / 16),  // GPUs: one 16-ray packet per work-item
           static_cast<size_t>(size_[0].height));
+  }
+  if (reach_written) {
+    const cl_int waited = clWaitForEvents(1, &reach_written);
+    clReleaseEvent(reach_written);
+    cl::check(waited, "write block reach (wait)");
   }
 }
 
