@@ -255,6 +255,17 @@ INLINE float16 exp_negative16(const float16 x) {
   return p * as_float16((convert_int16(k) + 127) << 23);
 }
 
+// Pixels x0 .. x0 + 15 of a filtered row, those inside the row (W pixels) at its end.
+INLINE void store_filtered(const float16 q, const int x0, const int W, __global float* row) {
+  if (x0 + 16 <= W) {
+    store_float16(q, row + x0);
+  } else {
+    const float lanes[16] = {q.s0, q.s1, q.s2, q.s3, q.s4, q.s5, q.s6, q.s7,
+                             q.s8, q.s9, q.sa, q.sb, q.sc, q.sd, q.se, q.sf};
+    for (int i = 0; x0 + i < W; ++i) row[x0 + i] = lanes[i];
+  }
+}
+
 // The bilateral filter, 16 consecutive pixels of a row per work-item (PoCL does not vectorise
 // across work-items here; explicit vectors it does), over the padded image of
 // depth_to_metres so every window is a plain 5x5 read. A tap without depth weighs 0 (a factor,
@@ -280,14 +291,7 @@ __kernel void bilateral_filter(__global float* out, __global const float* in, co
       t += w;
     }
   }
-  const float16 q = select((float16)0.0f, sum / t, c > 0);
-  if (x0 + 16 <= W) {
-    store_float16(q, out + x0 + y * W);
-  } else {
-    const float lanes[16] = {q.s0, q.s1, q.s2, q.s3, q.s4, q.s5, q.s6, q.s7,
-                             q.s8, q.s9, q.sa, q.sb, q.sc, q.sd, q.se, q.sf};
-    for (int i = 0; x0 + i < W; ++i) out[x0 + i + y * W] = lanes[i];
-  }
+  store_filtered(select((float16)0.0f, sum / t, c > 0), x0, W, out + y * W);
 }
 
 #ifdef RUN_SPLIT
@@ -368,14 +372,7 @@ __kernel void bilateral_bands(__global float* out, __global const float* in, con
             t += w;
           }
         }
-        const float16 q = select((float16)0.0f, sum / t, c > 0);
-        if (x0 + 16 <= W) {
-          store_float16(q, out + x0 + y * W);
-        } else {
-          const float lanes[16] = {q.s0, q.s1, q.s2, q.s3, q.s4, q.s5, q.s6, q.s7,
-                                   q.s8, q.s9, q.sa, q.sb, q.sc, q.sd, q.se, q.sf};
-          for (int k = 0; x0 + k < W; ++k) out[x0 + k + y * W] = lanes[k];
-        }
+        store_filtered(select((float16)0.0f, sum / t, c > 0), x0, W, out + y * W);
       }
     }
   }
