@@ -145,7 +145,8 @@ INLINE int run_word(__global int* runs, const int nruns, const int r, const int 
   return atomic_add(&runs[r], 0);
 }
 // The run of the core the work-item is on (the same one at every launch while the OS keeps
-// PoCL's threads where they are): rdtscp's processor id on x86, else the work-item's group.
+// PoCL's threads where they are): the CPU's number on x86 (Linux's, else rdtscp's processor
+// id), else the work-item's group.
 INLINE int split_home(__global const int* words) {
 #if defined(__x86_64__) && defined(__linux__)
   // Linux's number of the CPU (its vDSO getcpu's way: the limit of the per-CPU GDT entry 15

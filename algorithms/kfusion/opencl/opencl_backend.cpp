@@ -131,9 +131,12 @@ OpenclBackend::OpenclBackend(const BackendSetup& setup, const cl::DeviceChoice& 
                           6 * static_cast<size_t>(size_[0].width + size_[1].width + size_[2].width);
     pyramid_scratch_ = buffer(kSplitItemsPerUnit * compute_units_ * floats * sizeof(float));
     k_bilateral_bands_ = rt_->create_kernel("bilateral_bands");
-    // Per work-item (bilateral_bands' `ring`): 3 rows of 12 arrays of range weights, each
-    // padded width + 16 floats, and 16 floats of slack.
-    const size_t ring = 3 * 12 * (static_cast<size_t>(size_[0].padded(kBilateralRadius).width) + 16) + 16;
+    // Per work-item (bilateral_bands' `ring`): kBilateralRadius + 1 rows of an array of range
+    // weights per forward offset (a tap after the window's centre), each padded width + 16
+    // floats, and 16 floats of slack.
+    constexpr size_t kForward = ((2 * kBilateralRadius + 1) * (2 * kBilateralRadius + 1) - 1) / 2;
+    const size_t ring = (kBilateralRadius + 1) * kForward *
+                            (static_cast<size_t>(size_[0].padded(kBilateralRadius).width) + 16) + 16;
     bilateral_scratch_ = buffer(kSplitItemsPerUnit * compute_units_ * ring * sizeof(float));
   }
   k_track_reduce_ = rt_->create_kernel("track_reduce");
@@ -427,6 +430,7 @@ void OpenclBackend::integrate(const Mat4f& pose) {
   int lo[3], hi[3];
   const FrustumPyramid frustum(pose, setup_.k[0], size_[0], zfar);
   if (!frustum.voxel_bounds(v, lo, hi)) return;
+  cl_event lines_written = nullptr;
   set_args(k_integrate_, volume_, res, dim, depth_[0], u2(size_[0]), inv, f4(setup_.k[0]), setup_.mu, zfar,
            occupied_, block_counts(v), super_counts(v));
   if (integrate_rows_) {
@@ -441,7 +445,7 @@ void OpenclBackend::integrate(const Mat4f& pose) {
     // at the end keeps the host's copy free for the next integration.
     cl::check(clEnqueueWriteBuffer(rt_->queue(), slice_lines_, CL_FALSE, first,
                                    static_cast<size_t>(hi[2] - lo[2] + 1) * sizeof(cl_int2),
-                                   slice_lines_host_.data() + lo[2], 0, nullptr, &slice_lines_written_),
+                                   slice_lines_host_.data() + lo[2], 0, nullptr, &lines_written),
               "clEnqueueWriteBuffer(slice lines)");
   }
   if (integrate_rows_) {
@@ -457,10 +461,9 @@ void OpenclBackend::integrate(const Mat4f& pose) {
              static_cast<size_t>(hi[a0] - lo[a0] + 1), static_cast<size_t>(hi[a1] - lo[a1] + 1));
   }
   reach_current_ = false;
-  if (slice_lines_written_) {
-    const cl_int waited = clWaitForEvents(1, &slice_lines_written_);
-    clReleaseEvent(slice_lines_written_);
-    slice_lines_written_ = nullptr;
+  if (lines_written) {
+    const cl_int waited = clWaitForEvents(1, &lines_written);
+    clReleaseEvent(lines_written);
     cl::check(waited, "clEnqueueWriteBuffer(slice lines) (wait)");
   }
 }

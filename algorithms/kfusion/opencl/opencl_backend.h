@@ -109,7 +109,6 @@ class OpenclBackend final : public Backend {
   // (FrustumPyramid::slice_lines; y0 > y1 for none), written before each integration.
   cl_mem slice_lines_ = nullptr;
   std::vector<cl_int2> slice_lines_host_;
-  cl_event slice_lines_written_ = nullptr;  // integrate()'s upload of them, until it waits on it
   cl_mem depth_[kPyramidLevels] = {}, vertex_[kPyramidLevels] = {}, normal_[kPyramidLevels] = {};
   cl_mem ref_vertex_ = nullptr, ref_normal_ = nullptr, partial_ = nullptr, rgb_ = nullptr;
   cl_kernel k_init_volume_ = nullptr, k_depth_to_metres_ = nullptr, k_bilateral_ = nullptr,
