@@ -552,6 +552,12 @@ INLINE __global float* band_row(__global float* own, __global float* halo, const
   if (r >= a && r < b) return own + r * width;
   return halo + (r < a ? r - (a - below) : below + r - b) * width;
 }
+// Depth row r of level l for a band (levels 1 and 2 as band_row gives them; level 0's rows
+// are all in depth0, the preprocessing's output).
+INLINE __global float* band_depth_row(__global float* depth0, __global float* own, __global float* halo, const int l,
+                                      const int r, const int a, const int b, const int below, const int width) {
+  return l == 0 ? depth0 + r * width : band_row(own, halo, r, a, b, below, width);
+}
 
 __kernel void pyramid_bands(__global float* depth0, __global float* depth1, __global float* depth2,
                             __global float* vertex0, __global float* vertex1, __global float* vertex2,
@@ -564,9 +570,9 @@ __kernel void pyramid_bands(__global float* depth0, __global float* depth1, __gl
   const int W[3] = {size0.x, size1.x, size2.x}, H[3] = {size0.y, size1.y, size2.y};
   const float4 k[3] = {k0, k1, k2};
   // This work-item's scratch: the halo depth rows of levels 1 (4) and 2 (2), then each level's
-  // 2 halo vertex rows (the host's pyramid_scratch_floats()).
+  // 2 halo vertex rows (the host allocates as much per work-item).
   __global float* mine = scratch + get_global_id(0) * (4 * W[1] + 2 * W[2] + 6 * (W[0] + W[1] + W[2]));
-  __global float* halo_depth[3] = {mine, mine, mine + 4 * W[1]};  // (level 0 has none: depth0 is whole)
+  __global float* halo_depth[3] = {0, mine, mine + 4 * W[1]};  // (level 0 has none: depth0 is whole)
   __global float* halo_vertex[3];
   halo_vertex[0] = mine + 4 * W[1] + 2 * W[2];
   halo_vertex[1] = halo_vertex[0] + 6 * W[0];
@@ -580,26 +586,23 @@ __kernel void pyramid_bands(__global float* depth0, __global float* depth1, __gl
       a[l] = (u * PYRAMID_BAND) << (2 - l);
       b[l] = u == units - 1 ? H[l] : ((u + 1) * PYRAMID_BAND) << (2 - l);
     }
-    a[0] = 0, b[0] = H[0];  // for reading level 0's depth rows: all in depth0
     // Levels 1 and 2: the band's depth rows and their halo rows, each from two rows of the
     // level above (which this unit has: a band's rows and halo at level l + 1 come from rows of
     // its band and halo at level l).
     for (int l = 1; l < 3; ++l)
       for (int r = max(0, a[l] - depth_below[l]); r <= min(H[l] - 1, b[l] - 1 + depth_below[l]); ++r) {
         __global float* out = band_row(depth[l], halo_depth[l], r, a[l], b[l], depth_below[l], W[l]);
-        __global const float* top =
-            band_row(depth[l - 1], halo_depth[l - 1], 2 * r, a[l - 1], b[l - 1], depth_below[l - 1], W[l - 1]);
-        __global const float* bottom =
-            band_row(depth[l - 1], halo_depth[l - 1], 2 * r + 1, a[l - 1], b[l - 1], depth_below[l - 1], W[l - 1]);
+        __global const float* top = band_depth_row(depth0, depth[l - 1], halo_depth[l - 1], l - 1, 2 * r, a[l - 1],
+                                                   b[l - 1], depth_below[l - 1], W[l - 1]);
+        __global const float* bottom = band_depth_row(depth0, depth[l - 1], halo_depth[l - 1], l - 1, 2 * r + 1,
+                                                      a[l - 1], b[l - 1], depth_below[l - 1], W[l - 1]);
         for (int x0 = 0; x0 < W[l]; x0 += 16) half_sample_chunk(top, bottom, x0, W[l], out);
       }
-    a[0] = (u * PYRAMID_BAND) << 2;
-    b[0] = u == units - 1 ? H[0] : ((u + 1) * PYRAMID_BAND) << 2;
     for (int l = 0; l < 3; ++l) {
       // The band's vertex rows and the one either side, then its normals.
       for (int r = max(0, a[l] - 1); r <= min(H[l] - 1, b[l]); ++r) {
         __global const float* d =
-            l == 0 ? depth0 + r * W[0] : band_row(depth[l], halo_depth[l], r, a[l], b[l], depth_below[l], W[l]);
+            band_depth_row(depth0, depth[l], halo_depth[l], l, r, a[l], b[l], depth_below[l], W[l]);
         __global float* out = band_row(vertex[l], halo_vertex[l], r, a[l], b[l], 1, 3 * W[l]);
         for (int x0 = 0; x0 < W[l]; x0 += 16) vertex_chunk(d, x0, r, W[l], k[l], out);
       }
@@ -1195,7 +1198,6 @@ INLINE void integrate_line(__global short2* volume, const uint4 res, const float
     }
   }
 }
-
 
 // A work-item per (y, z) line along x; on CPU devices (RUN_SPLIT) the frustum box's slices
 // shared out (split_take), box = (first line, last line, first slice, last slice).
