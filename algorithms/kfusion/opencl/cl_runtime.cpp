@@ -68,6 +68,12 @@ void check(cl_int err, const char* what) {
     throw std::runtime_error(std::string(what) + ": " + error_name(err) + " (" + std::to_string(err) + ")");
 }
 
+void wait_and_release(cl_event event, const char* what) {
+  const cl_int err = clWaitForEvents(1, &event);
+  clReleaseEvent(event);
+  check(err, what);
+}
+
 SelectedDevice select_device(const DeviceChoice& choice) {
   cl_uint count = 0;
   const cl_int err = clGetPlatformIDs(0, nullptr, &count);

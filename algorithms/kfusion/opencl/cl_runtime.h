@@ -19,6 +19,8 @@ namespace slamperf::kfusion::cl {
 
 // Throws std::runtime_error("<what>: <CL error name> (<code>)") unless err == CL_SUCCESS.
 void check(cl_int err, const char* what);
+// Waits for `event` (a command queued without blocking), releases it, then check()s the wait.
+void wait_and_release(cl_event event, const char* what);
 
 struct DeviceChoice {
   std::string platform;  // index ("0") or case-insensitive name substring; empty = any

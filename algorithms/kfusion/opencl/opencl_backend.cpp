@@ -129,7 +129,7 @@ OpenclBackend::OpenclBackend(const BackendSetup& setup, const cl::DeviceChoice& 
     // packed float3 vertex rows of each level.
     const size_t floats = 4 * static_cast<size_t>(size_[1].width) + 2 * static_cast<size_t>(size_[2].width) +
                           6 * static_cast<size_t>(size_[0].width + size_[1].width + size_[2].width);
-    pyramid_scratch_ = buffer(kSplitItemsPerUnit * compute_units_ * floats * sizeof(float));
+    pyramid_scratch_ = buffer(split_items() * floats * sizeof(float));
     k_bilateral_bands_ = rt_->create_kernel("bilateral_bands");
     // Per work-item (bilateral_bands' `ring`): kBilateralRadius + 1 rows of an array of range
     // weights per forward offset (a tap after the window's centre), each padded width + 16
@@ -137,7 +137,7 @@ OpenclBackend::OpenclBackend(const BackendSetup& setup, const cl::DeviceChoice& 
     constexpr size_t kForward = ((2 * kBilateralRadius + 1) * (2 * kBilateralRadius + 1) - 1) / 2;
     const size_t ring = (kBilateralRadius + 1) * kForward *
                             (static_cast<size_t>(size_[0].padded(kBilateralRadius).width) + 16) + 16;
-    bilateral_scratch_ = buffer(kSplitItemsPerUnit * compute_units_ * ring * sizeof(float));
+    bilateral_scratch_ = buffer(split_items() * ring * sizeof(float));
   }
   k_track_reduce_ = rt_->create_kernel("track_reduce");
   if (fp64 != 0) k_icp_solve_ = rt_->create_kernel("icp_solve");
@@ -250,6 +250,10 @@ void OpenclBackend::run1d(cl_kernel k, size_t n, size_t local) {
             "clEnqueueNDRangeKernel");
 }
 
+size_t OpenclBackend::split_items() const { return kSplitItemsPerUnit * compute_units_; }
+
+void OpenclBackend::run_split(cl_kernel k) { run1d(k, split_items(), 1); }
+
 void OpenclBackend::finish() { cl::check(clFinish(rt_->queue()), "clFinish"); }
 
 void OpenclBackend::init_volume() {
@@ -309,15 +313,13 @@ void OpenclBackend::preprocess(const uint16_t* raw, size_t stride, float metres_
   run2d(k_depth_to_metres_, static_cast<size_t>(padded.width), static_cast<size_t>(padded.height));
   if (k_bilateral_bands_) {  // CPU devices: bands shared out (RUN_SPLIT)
     set_args(k_bilateral_bands_, depth_[0], metres_, u2(size_[0]), gaussian_, bilateral_scratch_, split_words_);
-    run1d(k_bilateral_bands_, kSplitItemsPerUnit * compute_units_, 1);
+    run_split(k_bilateral_bands_);
   } else {
     set_args(k_bilateral_, depth_[0], metres_, u2(size_[0]), gaussian_);
     run2d(k_bilateral_, static_cast<size_t>((size_[0].width + 15) / 16), static_cast<size_t>(size_[0].height));
   }
   max_depth_ = static_cast<float>(raw_depth_max(raw, stride, r, size_[0].width, size_[0].height)) * metres_per_unit;
-  const cl_int waited = clWaitForEvents(1, &written);
-  clReleaseEvent(written);
-  cl::check(waited, "write depth (wait)");
+  cl::wait_and_release(written, "write depth (wait)");
 }
 
 void OpenclBackend::build_pyramid() {
@@ -325,7 +327,7 @@ void OpenclBackend::build_pyramid() {
     set_args(k_pyramid_bands_, depth_[0], depth_[1], depth_[2], vertex_[0], vertex_[1], vertex_[2], normal_[0],
              normal_[1], normal_[2], u2(size_[0]), u2(size_[1]), u2(size_[2]), f4(setup_.k[0]), f4(setup_.k[1]),
              f4(setup_.k[2]), pyramid_scratch_, split_words_);
-    run1d(k_pyramid_bands_, kSplitItemsPerUnit * compute_units_, 1);
+    run_split(k_pyramid_bands_);
     return;
   }
   for (int l = 1; l < kPyramidLevels; ++l) {
@@ -352,7 +354,7 @@ size_t OpenclBackend::enqueue_track(int level, const Mat4f& view, bool solve, in
            static_cast<cl_int>(solve && solve_in_track_), icp_done_, icp_state_, split_words_,
            static_cast<cl_int>(items), static_cast<cl_int>(iterations));
   if (cpu_shapes_)
-    run1d(k_track_reduce_, kSplitItemsPerUnit * compute_units_, 1);  // RUN_SPLIT: the items' runs shared out
+    run_split(k_track_reduce_);  // the items' runs shared out
   else
     run1d(k_track_reduce_, items, reduce_local_);
   return items;
@@ -453,7 +455,7 @@ void OpenclBackend::integrate(const Mat4f& pose) {
     cl::check(clSetKernelArg(k_integrate_, 15, sizeof(box), &box), "clSetKernelArg(box)");
   }
   if (integrate_rows_ && cpu_shapes_) {
-    run1d(k_integrate_, kSplitItemsPerUnit * compute_units_, 1);  // RUN_SPLIT: the box's slices shared out
+    run_split(k_integrate_);  // the box's slices shared out
   } else {
     // Rows kernel: a work-item per (y, z) line along x; columns kernel: per (x, y) column along z.
     const int a0 = integrate_rows_ ? 1 : 0, a1 = integrate_rows_ ? 2 : 1;
@@ -461,11 +463,7 @@ void OpenclBackend::integrate(const Mat4f& pose) {
              static_cast<size_t>(hi[a0] - lo[a0] + 1), static_cast<size_t>(hi[a1] - lo[a1] + 1));
   }
   reach_current_ = false;
-  if (lines_written) {
-    const cl_int waited = clWaitForEvents(1, &lines_written);
-    clReleaseEvent(lines_written);
-    cl::check(waited, "clEnqueueWriteBuffer(slice lines) (wait)");
-  }
+  if (lines_written) cl::wait_and_release(lines_written, "clEnqueueWriteBuffer(slice lines) (wait)");
 }
 
 void OpenclBackend::raycast(const Mat4f& pose) {
@@ -505,16 +503,12 @@ void OpenclBackend::raycast(const Mat4f& pose) {
   set_args(k_raycast_, ref_vertex_, ref_normal_, u2(size_[0]), volume_, res, dim, pose, f4(setup_.k[0]), step,
            largestep, reach_[0], blocks, tsdf_plane_, split_words_);
   if (cpu_shapes_) {
-    run1d(k_raycast_, kSplitItemsPerUnit * compute_units_, 1);  // RUN_SPLIT
+    run_split(k_raycast_);  // the row bands shared out
   } else {
     run2d(k_raycast_, static_cast<size_t>((size_[0].width + 15) / 16),  // GPUs: one 16-ray packet per work-item
           static_cast<size_t>(size_[0].height));
   }
-  if (reach_written) {
-    const cl_int waited = clWaitForEvents(1, &reach_written);
-    clReleaseEvent(reach_written);
-    cl::check(waited, "write block reach (wait)");
-  }
+  if (reach_written) cl::wait_and_release(reach_written, "write block reach (wait)");
 }
 
 void OpenclBackend::render(uint8_t* rgb) {

@@ -84,6 +84,10 @@ class OpenclBackend final : public Backend {
   // A w x h grid of work-items whose global ids start at (x0, y0) (padded to the group size).
   void run2d_at(cl_kernel k, size_t x0, size_t y0, size_t w, size_t h);
   void run1d(cl_kernel k, size_t n, size_t local);
+  // CPU devices' work-sharing launch (RUN_SPLIT): split_items() one-item groups, which share the
+  // kernel's units out among themselves.
+  size_t split_items() const;
+  void run_split(cl_kernel k);
   // track_reduce of `level` queued, reading the pose from icp_pose_ (and, with `solve` where
   // solve_in_track_, updating it, for up to `iterations` iterations: CPU devices run a level's
   // iterations in one launch); returns its items (partial sums).
