@@ -1,7 +1,8 @@
 // kfusion-cpp's preprocessing (cpu/depth_filter.h): the vectorised filter over its padded image
 // against SLAMBench's bilateral filter written plainly (clamped reads at the border, libm's
 // expf, taps without depth skipped) and, bit for bit, against the same sums tap by tap with
-// exp_negative; and exp_negative (core/exp_negative.h) against expf.
+// exp_negative; exp_negative (core/exp_negative.h) against expf; and raw_depth_max
+// (core/raw_depth_max.h) against the plain scan.
 #include "depth_filter.h"
 #include "exp_negative.h"
 #include "raw_depth_max.h"

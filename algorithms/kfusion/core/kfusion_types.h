@@ -55,6 +55,11 @@ struct Reduction {
 inline constexpr float kTsdfScale = 32766.0f;
 inline constexpr float kBilateralDelta = 0.1f;  // e_delta, metres
 inline constexpr int kBilateralRadius = 2;
+// The range weight of a pixel pair is the same from either side, so both back-ends compute each
+// once: for the window's taps after its centre (its forward offsets), mirrored for those before
+// it; and a row's taps read the weights of that row and of the kBilateralRadius rows above it.
+inline constexpr int kBilateralForwardTaps = ((2 * kBilateralRadius + 1) * (2 * kBilateralRadius + 1) - 1) / 2;
+inline constexpr int kBilateralWeightRows = kBilateralRadius + 1;
 // The bilateral filter's spatial weights over the offsets -kBilateralRadius..kBilateralRadius
 // (SLAMBench's gaussian_delta = 4 pixels); both back-ends filter with these same floats.
 inline std::array<float, 2 * kBilateralRadius + 1> bilateral_spatial_weights() {

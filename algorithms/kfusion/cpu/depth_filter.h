@@ -21,10 +21,9 @@ class DepthFilter {
   // has no depth). Returns the largest depth in metres before filtering.
   float run(const uint16_t* raw, size_t stride, int ratio, float metres_per_unit, float* out);
 
-  // The range weight of a pixel pair is the same from either side, so each is computed once:
-  // for the window's taps after its centre (the forward offsets), mirrored for those before it.
-  static constexpr int kForward = (kBilateralRadius * 2 + 1) * kBilateralRadius + kBilateralRadius;
-  static constexpr int kWeightRows = kBilateralRadius + 1;  // a row's taps read weights of it and the rows above
+  // Each pixel pair's range weight computed once (kfusion_types.h).
+  static constexpr int kForward = kBilateralForwardTaps;
+  static constexpr int kWeightRows = kBilateralWeightRows;
 
  private:
   static constexpr int kR = kBilateralRadius;

@@ -131,11 +131,10 @@ OpenclBackend::OpenclBackend(const BackendSetup& setup, const cl::DeviceChoice& 
                           6 * static_cast<size_t>(size_[0].width + size_[1].width + size_[2].width);
     pyramid_scratch_ = buffer(split_items() * floats * sizeof(float));
     k_bilateral_bands_ = rt_->create_kernel("bilateral_bands");
-    // Per work-item (bilateral_bands' `ring`): kBilateralRadius + 1 rows of an array of range
+    // Per work-item (bilateral_bands' `ring`): kBilateralWeightRows rows of an array of range
     // weights per forward offset (a tap after the window's centre), each padded width + 16
     // floats, and 16 floats of slack.
-    constexpr size_t kForward = ((2 * kBilateralRadius + 1) * (2 * kBilateralRadius + 1) - 1) / 2;
-    const size_t ring = (kBilateralRadius + 1) * kForward *
+    const size_t ring = size_t{kBilateralWeightRows} * kBilateralForwardTaps *
                             (static_cast<size_t>(size_[0].padded(kBilateralRadius).width) + 16) + 16;
     bilateral_scratch_ = buffer(split_items() * ring * sizeof(float));
   }
