@@ -33,6 +33,8 @@ __attribute__((target("avx512f"))) RowResult integrate_row_avx512(Voxel* row, in
   const __m512 neg_mu = _mm512_set1_ps(-p.mu), inv_mu = _mm512_set1_ps(p.inv_mu);
   const __m512 inv_scale = _mm512_set1_ps(1.0f / kTsdfScale), scale = _mm512_set1_ps(kTsdfScale);
   const __m512i stride = _mm512_set1_epi32(p.stride);
+  const __m512i znear_bits = _mm512_castps_si512(znear), W_bits = _mm512_castps_si512(W),
+                H_bits = _mm512_castps_si512(H);
   const __m512i max_weight = _mm512_set1_epi32(kMaxWeight), one_i = _mm512_set1_epi32(1);
   const __m512i low16 = _mm512_set1_epi32(0xffff), empty = _mm512_set1_epi32(static_cast<int>(kTsdfScale));
   int32_t* words = reinterpret_cast<int32_t*>(row);
@@ -57,10 +59,16 @@ __attribute__((target("avx512f"))) RowResult integrate_row_avx512(Voxel* row, in
     const __m512 iz = _mm512_div_ps(one, pz);
     const __m512 fu = _mm512_add_ps(_mm512_add_ps(_mm512_mul_ps(_mm512_mul_ps(fx, px), iz), cx), half);
     const __m512 fv = _mm512_add_ps(_mm512_add_ps(_mm512_mul_ps(_mm512_mul_ps(fy, py), iz), cy), half);
-    // Ordered comparisons: false for NaN, as in the portable loop.
-    const __mmask16 inside = live & _mm512_cmp_ps_mask(pz, znear, _CMP_GE_OQ) & _mm512_cmp_ps_mask(fu, zero, _CMP_GE_OQ) &
-                             _mm512_cmp_ps_mask(fu, W, _CMP_LT_OQ) & _mm512_cmp_ps_mask(fv, zero, _CMP_GE_OQ) &
-                             _mm512_cmp_ps_mask(fv, H, _CMP_LT_OQ);
+    // The portable loop's float comparisons, made on the floats' bits as integers (6-7 % of
+    // the integration here, where the float compares held the loop up); the masks are the same:
+    // - fu in [0, W) as unsigned bits < bits(W): a float >= +0 orders as its bits, a negative
+    //   one or a NaN reads above bits(W). Only -0 would differ, and fu, a sum with +0.5, is
+    //   never -0 (a sum is -0 only when both terms are).
+    // - pz >= znear as signed bits: a negative pz (or -0) reads negative; a NaN pz reads large
+    //   but makes fu NaN, which the test on fu rejects.
+    const __mmask16 inside = _mm512_mask_cmpge_epi32_mask(live, _mm512_castps_si512(pz), znear_bits) &
+                             _mm512_cmplt_epu32_mask(_mm512_castps_si512(fu), W_bits) &
+                             _mm512_cmplt_epu32_mask(_mm512_castps_si512(fv), H_bits);
     // Only the lanes inside the image read a pixel: (int)fu, (int)fv, the pixel the portable
     // loop's clamped read gives them.
     const __m512i pixel = _mm512_add_epi32(_mm512_mullo_epi32(_mm512_cvttps_epi32(fv), stride), _mm512_cvttps_epi32(fu));
@@ -69,7 +77,10 @@ __attribute__((target("avx512f"))) RowResult integrate_row_avx512(Voxel* row, in
     const __m512 norm = _mm512_add_ps(_mm512_add_ps(one, _mm512_mul_ps(ux, ux)), _mm512_mul_ps(uy, uy));
     const __m512 diff = _mm512_mul_ps(_mm512_sub_ps(d, pz), _mm512_sqrt_ps(norm));
     update_of[vectors] =
-        inside & _mm512_cmp_ps_mask(d, zero, _CMP_GT_OQ) & _mm512_cmp_ps_mask(diff, neg_mu, _CMP_GT_OQ);
+        // d > 0 as signed bits: a NaN d reads positive but makes diff NaN, which fails the
+        // ordered float comparison with -mu.
+        _mm512_mask_cmpgt_epi32_mask(inside, _mm512_castps_si512(d), _mm512_setzero_si512()) &
+        _mm512_cmp_ps_mask(diff, neg_mu, _CMP_GT_OQ);
     // min(a, b) is a < b ? a : b: the portable loop's `scaled < 1 ? scaled : 1`.
     sdf_of[vectors] = _mm512_min_ps(_mm512_mul_ps(diff, inv_mu), one);
   }
