@@ -16,49 +16,45 @@
 namespace slamperf::kfusion {
 
 // GCC 12's own avx512fintrin.h initialises its "undefined" vectors from themselves, which
-// -Wmaybe-uninitialized reports once the intrinsics are inlined here (a header false positive).
+// -Wmaybe-uninitialized and -Wuninitialized report once the intrinsics are inlined here (a
+// header false positive).
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-__attribute__((target("avx512f"))) RowResult integrate_row_avx512(Voxel* row, int16_t* tsdf_row, int first, int last,
-                                                                  Float3 a, Float3 b, const RowParams& p) {
-  RowResult r;
-  const __m512 lane = _mm512_setr_ps(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
-  const __m512 ax = _mm512_set1_ps(a.x), ay = _mm512_set1_ps(a.y), az = _mm512_set1_ps(a.z);
-  const __m512 bx = _mm512_set1_ps(b.x), by = _mm512_set1_ps(b.y), bz = _mm512_set1_ps(b.z);
-  const __m512 fx = _mm512_set1_ps(p.fx), fy = _mm512_set1_ps(p.fy);
-  const __m512 cx = _mm512_set1_ps(p.cx), cy = _mm512_set1_ps(p.cy);
-  const __m512 W = _mm512_set1_ps(p.width), H = _mm512_set1_ps(p.height);
-  const __m512 zero = _mm512_setzero_ps(), one = _mm512_set1_ps(1.0f), half = _mm512_set1_ps(0.5f);
-  const __m512 minus_one = _mm512_set1_ps(-1.0f), znear = _mm512_set1_ps(1e-4f);
-  const __m512 neg_mu = _mm512_set1_ps(-p.mu), inv_mu = _mm512_set1_ps(p.inv_mu);
-  const __m512 inv_scale = _mm512_set1_ps(1.0f / kTsdfScale), scale = _mm512_set1_ps(kTsdfScale);
-  const __m512i stride = _mm512_set1_epi32(p.stride);
-  const __m512i znear_bits = _mm512_castps_si512(znear), W_bits = _mm512_castps_si512(W),
-                H_bits = _mm512_castps_si512(H);
-  const __m512i max_weight = _mm512_set1_epi32(kMaxWeight), one_i = _mm512_set1_epi32(1);
-  const __m512i low16 = _mm512_set1_epi32(0xffff), empty = _mm512_set1_epi32(static_cast<int>(kTsdfScale));
-  int32_t* words = reinterpret_cast<int32_t*>(row);
+#pragma GCC diagnostic ignored "-Wuninitialized"
 
-  // Two passes over the line. The first has no branch but its loop's: every vector's projection,
-  // depth and update mask, so the depth gathers of successive vectors overlap (a branch on each
-  // gather's result, mispredicted where the line enters or leaves the surface's band, made each
-  // wait for the last: 6-10 % of the integration). The second updates the voxels, branching on
-  // masks already known.
-  constexpr int kVectors = kMaxVolumeResolution / 16 + 1;
-  __m512 sdf_of[kVectors];
-  __mmask16 update_of[kVectors];
-  int vectors = 0;
-  __m512 t = _mm512_add_ps(_mm512_set1_ps(static_cast<float>(first)), lane);  // exact: x < 2^24
-  const __m512 sixteen = _mm512_set1_ps(16.0f);
-  for (int x0 = first; x0 <= last; x0 += 16, t = _mm512_add_ps(t, sixteen), ++vectors) {
-    const int n = last - x0 + 1;
-    const __mmask16 live = n >= 16 ? __mmask16(0xffff) : __mmask16((1u << n) - 1);
-    const __m512 px = _mm512_add_ps(ax, _mm512_mul_ps(bx, t));
-    const __m512 py = _mm512_add_ps(ay, _mm512_mul_ps(by, t));
-    const __m512 pz = _mm512_add_ps(az, _mm512_mul_ps(bz, t));
-    const __m512 iz = _mm512_div_ps(one, pz);
-    const __m512 fu = _mm512_add_ps(_mm512_add_ps(_mm512_mul_ps(_mm512_mul_ps(fx, px), iz), cx), half);
-    const __m512 fv = _mm512_add_ps(_mm512_add_ps(_mm512_mul_ps(_mm512_mul_ps(fy, py), iz), cy), half);
+namespace {
+
+// One window of 16 voxels projected: what its depth read and its sdf need.
+struct WindowProjection {
+  __m512 pz;       // voxel depth in the camera
+  __m512 ray;      // sqrt(1 + (x/z)^2 + (y/z)^2): the sdf's distance along the ray per unit of z
+  __m512i pixel;   // the pixel each lane reads (valid where `inside`)
+  __mmask16 inside;
+};
+
+// The voxels a + t * b of one line projected into the image, 16 at a time.
+class LineProjector {
+ public:
+  __attribute__((target("avx512f"))) LineProjector(Float3 a, Float3 b, int last, const RowParams& p)
+      : ax_(_mm512_set1_ps(a.x)), ay_(_mm512_set1_ps(a.y)), az_(_mm512_set1_ps(a.z)), bx_(_mm512_set1_ps(b.x)),
+        by_(_mm512_set1_ps(b.y)), bz_(_mm512_set1_ps(b.z)), fx_(_mm512_set1_ps(p.fx)), fy_(_mm512_set1_ps(p.fy)),
+        cx_(_mm512_set1_ps(p.cx)), cy_(_mm512_set1_ps(p.cy)), stride_(_mm512_set1_epi32(p.stride)),
+        width_bits_(_mm512_castps_si512(_mm512_set1_ps(p.width))),
+        height_bits_(_mm512_castps_si512(_mm512_set1_ps(p.height))),
+        znear_bits_(_mm512_castps_si512(_mm512_set1_ps(1e-4f))), last_(last) {}
+
+  // The window of voxels x0 .. x0 + 15 (those past `last` not inside), t = x0 + lane.
+  __attribute__((target("avx512f"), always_inline)) inline WindowProjection project(int x0, __m512 t) const {
+    const __m512 one = _mm512_set1_ps(1.0f), half = _mm512_set1_ps(0.5f);
+    const int n = last_ - x0 + 1;
+    const __mmask16 live = n >= 16 ? __mmask16(0xffff) : n > 0 ? __mmask16((1u << n) - 1) : __mmask16(0);
+    const __m512 px = _mm512_add_ps(ax_, _mm512_mul_ps(bx_, t));
+    const __m512 py = _mm512_add_ps(ay_, _mm512_mul_ps(by_, t));
+    WindowProjection w;
+    w.pz = _mm512_add_ps(az_, _mm512_mul_ps(bz_, t));
+    const __m512 iz = _mm512_div_ps(one, w.pz);
+    const __m512 fu = _mm512_add_ps(_mm512_add_ps(_mm512_mul_ps(_mm512_mul_ps(fx_, px), iz), cx_), half);
+    const __m512 fv = _mm512_add_ps(_mm512_add_ps(_mm512_mul_ps(_mm512_mul_ps(fy_, py), iz), cy_), half);
     // The portable loop's float comparisons, made on the floats' bits as integers (6-7 % of
     // the integration here, where the float compares held the loop up); the masks are the same:
     // - fu in [0, W) as unsigned bits < bits(W): a float >= +0 orders as its bits, a negative
@@ -66,23 +62,66 @@ __attribute__((target("avx512f"))) RowResult integrate_row_avx512(Voxel* row, in
     //   never -0 (a sum is -0 only when both terms are).
     // - pz >= znear as signed bits: a negative pz (or -0) reads negative; a NaN pz reads large
     //   but makes fu NaN, which the test on fu rejects.
-    const __mmask16 inside = _mm512_mask_cmpge_epi32_mask(live, _mm512_castps_si512(pz), znear_bits) &
-                             _mm512_cmplt_epu32_mask(_mm512_castps_si512(fu), W_bits) &
-                             _mm512_cmplt_epu32_mask(_mm512_castps_si512(fv), H_bits);
-    // Only the lanes inside the image read a pixel: (int)fu, (int)fv, the pixel the portable
-    // loop's clamped read gives them.
-    const __m512i pixel = _mm512_add_epi32(_mm512_mullo_epi32(_mm512_cvttps_epi32(fv), stride), _mm512_cvttps_epi32(fu));
-    const __m512 d = _mm512_mask_i32gather_ps(zero, inside, pixel, p.depth, 4);
+    w.inside = _mm512_mask_cmpge_epi32_mask(live, _mm512_castps_si512(w.pz), znear_bits_) &
+               _mm512_cmplt_epu32_mask(_mm512_castps_si512(fu), width_bits_) &
+               _mm512_cmplt_epu32_mask(_mm512_castps_si512(fv), height_bits_);
+    // (int)fu, (int)fv: the pixel the portable loop's clamped read gives the lanes inside.
+    w.pixel = _mm512_add_epi32(_mm512_mullo_epi32(_mm512_cvttps_epi32(fv), stride_), _mm512_cvttps_epi32(fu));
     const __m512 ux = _mm512_mul_ps(px, iz), uy = _mm512_mul_ps(py, iz);
-    const __m512 norm = _mm512_add_ps(_mm512_add_ps(one, _mm512_mul_ps(ux, ux)), _mm512_mul_ps(uy, uy));
-    const __m512 diff = _mm512_mul_ps(_mm512_sub_ps(d, pz), _mm512_sqrt_ps(norm));
-    update_of[vectors] =
+    w.ray = _mm512_sqrt_ps(_mm512_add_ps(_mm512_add_ps(one, _mm512_mul_ps(ux, ux)), _mm512_mul_ps(uy, uy)));
+    return w;
+  }
+
+ private:
+  __m512 ax_, ay_, az_, bx_, by_, bz_, fx_, fy_, cx_, cy_;
+  __m512i stride_, width_bits_, height_bits_, znear_bits_;
+  int last_;
+};
+
+}  // namespace
+
+__attribute__((target("avx512f"))) RowResult integrate_row_avx512(Voxel* row, int16_t* tsdf_row, int first, int last,
+                                                                  Float3 a, Float3 b, const RowParams& p) {
+  RowResult r;
+  const __m512 lane = _mm512_setr_ps(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
+  const LineProjector line(a, b, last, p);
+  const __m512 zero = _mm512_setzero_ps(), one = _mm512_set1_ps(1.0f), minus_one = _mm512_set1_ps(-1.0f);
+  const __m512 neg_mu = _mm512_set1_ps(-p.mu), inv_mu = _mm512_set1_ps(p.inv_mu);
+  const __m512 inv_scale = _mm512_set1_ps(1.0f / kTsdfScale), scale = _mm512_set1_ps(kTsdfScale);
+  const __m512i max_weight = _mm512_set1_epi32(kMaxWeight), one_i = _mm512_set1_epi32(1);
+  const __m512i low16 = _mm512_set1_epi32(0xffff), empty = _mm512_set1_epi32(static_cast<int>(kTsdfScale));
+  int32_t* words = reinterpret_cast<int32_t*>(row);
+
+  // Two passes over the line. The first has no branch but its loop's: every window's
+  // projection, depth and update mask, so the depth gathers of successive windows overlap (a
+  // branch on each gather's result, mispredicted where the line enters or leaves the surface's
+  // band, made each wait for the last: 6-10 % of the integration). It projects the next window
+  // before it reads this one's depth: the gather then has its inputs ready and the projection's
+  // long chain (a division among it) is not queued behind it (8-10 % of the integration). The
+  // second pass updates the voxels, branching on masks already known.
+  constexpr int kVectors = kMaxVolumeResolution / 16 + 1;
+  __m512 sdf_of[kVectors];
+  __mmask16 update_of[kVectors];
+  const int vectors = last >= first ? (last - first) / 16 + 1 : 0;
+  __m512 t = _mm512_add_ps(_mm512_set1_ps(static_cast<float>(first)), lane);  // exact: x < 2^24
+  const __m512 sixteen = _mm512_set1_ps(16.0f);
+  WindowProjection window = line.project(first, t);
+  for (int i = 0; i < vectors; ++i) {
+    t = _mm512_add_ps(t, sixteen);
+    WindowProjection next = line.project(first + 16 * (i + 1), t);  // none inside past the line
+    // Opaque to GCC, which would otherwise fold `next` back into the next iteration's
+    // projection and so undo the order.
+    asm("" : "+v"(next.pz), "+v"(next.ray), "+v"(next.pixel), "+k"(next.inside));
+    const __m512 d = _mm512_mask_i32gather_ps(zero, window.inside, window.pixel, p.depth, 4);
+    const __m512 diff = _mm512_mul_ps(_mm512_sub_ps(d, window.pz), window.ray);
+    update_of[i] =
         // d > 0 as signed bits: a NaN d reads positive but makes diff NaN, which fails the
         // ordered float comparison with -mu.
-        _mm512_mask_cmpgt_epi32_mask(inside, _mm512_castps_si512(d), _mm512_setzero_si512()) &
+        _mm512_mask_cmpgt_epi32_mask(window.inside, _mm512_castps_si512(d), _mm512_setzero_si512()) &
         _mm512_cmp_ps_mask(diff, neg_mu, _CMP_GT_OQ);
     // min(a, b) is a < b ? a : b: the portable loop's `scaled < 1 ? scaled : 1`.
-    sdf_of[vectors] = _mm512_min_ps(_mm512_mul_ps(diff, inv_mu), one);
+    sdf_of[i] = _mm512_min_ps(_mm512_mul_ps(diff, inv_mu), one);
+    window = next;
   }
   for (int i = 0; i < vectors; ++i) {
     const __mmask16 update = update_of[i];
