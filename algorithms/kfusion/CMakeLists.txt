@@ -18,8 +18,9 @@ set_target_properties(kfusion_core PROPERTIES CXX_VISIBILITY_PRESET hidden VISIB
 if(NOT OpenMP_CXX_FOUND)
   message(STATUS "slamperf: kfusion-cpp skipped (OpenMP not found: install libomp-dev or use GCC)")
 else()
-  add_library(kfusion_cpu STATIC cpu/cpu_backend.cpp cpu/depth_filter.cpp cpu/icp_reduction.cpp cpu/pyramid_maps.cpp
-              cpu/raycast_packets_avx512.cpp cpu/tsdf_integration.cpp cpu/tsdf_integration_avx512.cpp)
+  add_library(kfusion_cpu STATIC cpu/cpu_backend.cpp cpu/depth_filter.cpp cpu/icp_reduction.cpp cpu/line_clipper.cpp
+              cpu/pyramid_maps.cpp cpu/raycast_packets_avx512.cpp cpu/tsdf_integration.cpp
+              cpu/tsdf_integration_avx512.cpp)
   target_include_directories(kfusion_cpu PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cpu)
   target_link_libraries(kfusion_cpu PUBLIC kfusion_core OpenMP::OpenMP_CXX)
   # -fno-math-errno / -fno-trapping-math: no errno from sqrt and no FP-exception flags to keep
@@ -28,10 +29,11 @@ else()
   target_compile_options(kfusion_cpu PRIVATE -O3 -fno-math-errno -fno-trapping-math)
   # The AVX-512 kernel must round exactly like the portable loop: GCC would otherwise fuse its
   # multiply-adds (AVX-512 has FMA; the portable x86-64 clones have none).
-  # The same for the depth filter, the pyramid's rows and the ICP rows, whose loops are cloned
-  # for AVX-512 and AVX2.
+  # The same for the depth filter, the pyramid's rows, the ICP rows and the line clipping, whose
+  # loops are cloned for AVX-512 and AVX2.
   set_source_files_properties(cpu/tsdf_integration_avx512.cpp cpu/raycast_packets_avx512.cpp cpu/depth_filter.cpp
-                              cpu/pyramid_maps.cpp cpu/icp_reduction.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+                              cpu/pyramid_maps.cpp cpu/icp_reduction.cpp cpu/line_clipper.cpp
+                              PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
   slamperf_target_defaults(kfusion_cpu)
   set_target_properties(kfusion_cpu PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
   slamperf_add_plugin(kfusion-cpp SOURCES cpu/kfusion_cpp_plugin.cpp LIBS kfusion_cpu)

@@ -24,6 +24,9 @@ slamperf_add_test(test_kfusion_tum SOURCES test_kfusion_tum.cpp LIBS kfusion_tes
 add_dependencies(test_kfusion_tum kfusion-cpp)
 # kfusion-cpp's TSDF row kernels: portable vs a plain reference, AVX-512 vs portable bit for bit.
 slamperf_add_test(test_kfusion_integration SOURCES test_kfusion_integration.cpp LIBS kfusion_test_harness kfusion_cpu)
+# kfusion-cpp's line clipping (cpu/line_clipper.h): the ranges hold every voxel that can project.
+slamperf_add_test(test_kfusion_line_clipper SOURCES test_kfusion_line_clipper.cpp LIBS kfusion_cpu)
+set_source_files_properties(test_kfusion_line_clipper.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 # kfusion-cpp's work sharing over rows and slices (cpu/run_split.h): every index once, runs kept.
 slamperf_add_test(test_kfusion_run_split SOURCES test_kfusion_run_split.cpp LIBS kfusion_cpu)
 # kfusion-cpp's 16-ray raycast against the one-ray march, bit for bit.

@@ -3,6 +3,7 @@
 #include "block_reach.h"
 #include "frustum_pyramid.h"
 #include "icp_reduction.h"
+#include "line_clipper.h"
 #include "pyramid_maps.h"
 #include "raycast_packets.h"
 #include "run_split.h"
@@ -180,15 +181,15 @@ void CpuBackend::integrate(const Mat4f& pose) {
       // row (1 KiB) from the next, a stride the hardware prefetchers do not pick up in time, and
       // the kernel otherwise starts every line on a cache miss.
       int first[kMaxVolumeResolution], last[kMaxVolumeResolution];
-      Float3 start[kMaxVolumeResolution];
+      float start_x[kMaxVolumeResolution], start_y[kMaxVolumeResolution], start_z[kMaxVolumeResolution];
       for (int y = y0; y <= y1; ++y) {
-        start[y] = transform(
+        const Float3 start = transform(
             inv, Float3{0.5f * vx, (static_cast<float>(y) + 0.5f) * vy, (static_cast<float>(z) + 0.5f) * vz});
-        if (!clipper.range(start[y], X, first[y], last[y])) {
-          first[y] = 0;
-          last[y] = -1;
-        }
+        start_x[y] = start.x;
+        start_y[y] = start.y;
+        start_z[y] = start.z;
       }
+      clipper.ranges(start_x + y0, start_y + y0, start_z + y0, y1 - y0 + 1, X, first + y0, last + y0);
       const size_t slice_start = static_cast<size_t>(X) * static_cast<size_t>(Y) * static_cast<size_t>(z);
       Voxel* slice = data + slice_start;
       for (int y = y0; y <= y1; ++y) {
@@ -200,7 +201,7 @@ void CpuBackend::integrate(const Mat4f& pose) {
         if (first[y] > last[y]) continue;
         const size_t line = static_cast<size_t>(X) * static_cast<size_t>(y);
         const RowResult r = row_kernel_(slice + line, plane ? plane + slice_start + line : nullptr, first[y], last[y],
-                                        start[y], step_x, params);
+                                        Float3{start_x[y], start_y[y], start_z[y]}, step_x, params);
         updated += r.updated;
         visited += static_cast<uint64_t>(last[y] - first[y] + 1);
         // Occupancy of the blocks where this line now holds a non-empty voxel (bytes only ever

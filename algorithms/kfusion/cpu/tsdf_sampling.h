@@ -1,5 +1,5 @@
-// Reading the TSDF at arbitrary points (trilinear, nearest) and the clipping of a line of
-// voxels against the camera frustum; used by integration, raycast and rendering on the CPU.
+// Reading the TSDF at arbitrary points (trilinear, nearest) and the raycast's march; used by
+// raycast and rendering on the CPU.
 // opencl/kfusion_kernels.cl implements the same functions in OpenCL C.
 #pragma once
 
@@ -134,57 +134,6 @@ inline Float3 gradient(const VolumeView& v, Float3 pos) {
           trilinear(v, x, y, Axis(pos.z + hz, v.scale[2], v.res[2])) -
               trilinear(v, x, y, Axis(pos.z - hz, v.scale[2], v.res[2]))};
 }
-
-// Clips lines of voxels p(t) = a + t * b (camera frame; one b for all lines of an
-// integration) to the t where the voxel can project into the image at a depth in
-// [1e-4, zfar]. Each bound is a plane c0 + c1 t >= 0 with c1 fixed by b, so the divisions
-// are done once per integration (a multiply per line and plane after that); one voxel of
-// margin, so the exact per-voxel checks still decide.
-class LineClipper {
- public:
-  LineClipper(Float3 b, const Intrinsics& k, ImageSize size, float zfar) : k_(k), zfar_(zfar) {
-    W_ = static_cast<float>(size.width);
-    H_ = static_cast<float>(size.height);
-    float c1[kPlanes];
-    coefficients(b, false, c1);
-    for (int i = 0; i < kPlanes; ++i) {
-      slope_[i] = c1[i] > 0 ? 1 : c1[i] < 0 ? -1 : 0;
-      neg_inv_[i] = c1[i] != 0 ? -1.0f / c1[i] : 0.0f;
-    }
-  }
-  // Range of t in [0, count) for the line starting at a; false when empty.
-  bool range(Float3 a, int count, int& first, int& last) const {
-    float c0[kPlanes];
-    coefficients(a, true, c0);
-    float lo = 0, hi = static_cast<float>(count - 1);
-    for (int i = 0; i < kPlanes; ++i) {
-      if (slope_[i] > 0) lo = std::max(lo, c0[i] * neg_inv_[i]);
-      else if (slope_[i] < 0) hi = std::min(hi, c0[i] * neg_inv_[i]);
-      else if (!(c0[i] >= 0)) return false;  // parallel to the plane and outside (or NaN)
-    }
-    if (!(lo <= hi)) return false;
-    first = std::max(0, static_cast<int>(std::floor(lo)) - 1);
-    last = std::min(count - 1, static_cast<int>(std::ceil(hi)) + 1);
-    return first <= last;
-  }
-
- private:
-  static constexpr int kPlanes = 6;
-  // The planes' c0 (for a point, with the constant terms) or c1 (for a direction).
-  void coefficients(Float3 v, bool point, float* c) const {
-    const float one = point ? 1.0f : 0.0f;
-    c[0] = v.z - 1e-4f * one;
-    c[1] = zfar_ * one - v.z;
-    c[2] = k_.fx * v.x + (k_.cx + 0.5f) * v.z;
-    c[3] = (W_ - k_.cx - 0.5f) * v.z - k_.fx * v.x;
-    c[4] = k_.fy * v.y + (k_.cy + 0.5f) * v.z;
-    c[5] = (H_ - k_.cy - 0.5f) * v.z - k_.fy * v.y;
-  }
-  Intrinsics k_;
-  float zfar_, W_ = 0, H_ = 0;
-  int slope_[kPlanes];
-  float neg_inv_[kPlanes];
-};
 
 // Distance along the unit ray where it first crosses the surface, or -1 (SLAMBench's march:
 // large steps while far from the surface, one voxel near it, then linear interpolation).
