@@ -32,7 +32,14 @@ struct WindowProjection {
   __mmask16 inside;
 };
 
-// The voxels a + t * b of one line projected into the image, 16 at a time.
+// A window's camera coordinates and 1 / z: the projection's first half, up to its division.
+struct WindowStart {
+  __m512 px, py, pz, iz;
+  __mmask16 live;  // the lanes on the line
+};
+
+// The voxels a + t * b of one line projected into the image, 16 at a time, in two halves
+// (start, then finish) that the kernel runs for different windows.
 class LineProjector {
  public:
   __attribute__((target("avx512f"))) LineProjector(Float3 a, Float3 b, int last, const RowParams& p)
@@ -43,18 +50,24 @@ class LineProjector {
         height_bits_(_mm512_castps_si512(_mm512_set1_ps(p.height))),
         znear_bits_(_mm512_castps_si512(_mm512_set1_ps(1e-4f))), last_(last) {}
 
-  // The window of voxels x0 .. x0 + 15 (those past `last` not inside), t = x0 + lane.
-  __attribute__((target("avx512f"), always_inline)) inline WindowProjection project(int x0, __m512 t) const {
-    const __m512 one = _mm512_set1_ps(1.0f), half = _mm512_set1_ps(0.5f);
+  // The window of voxels x0 .. x0 + 15 (those past `last` not on the line), t = x0 + lane.
+  __attribute__((target("avx512f"), always_inline)) inline WindowStart start(int x0, __m512 t) const {
     const int n = last_ - x0 + 1;
-    const __mmask16 live = n >= 16 ? __mmask16(0xffff) : n > 0 ? __mmask16((1u << n) - 1) : __mmask16(0);
-    const __m512 px = _mm512_add_ps(ax_, _mm512_mul_ps(bx_, t));
-    const __m512 py = _mm512_add_ps(ay_, _mm512_mul_ps(by_, t));
+    WindowStart s;
+    s.live = n >= 16 ? __mmask16(0xffff) : n > 0 ? __mmask16((1u << n) - 1) : __mmask16(0);
+    s.px = _mm512_add_ps(ax_, _mm512_mul_ps(bx_, t));
+    s.py = _mm512_add_ps(ay_, _mm512_mul_ps(by_, t));
+    s.pz = _mm512_add_ps(az_, _mm512_mul_ps(bz_, t));
+    s.iz = _mm512_div_ps(_mm512_set1_ps(1.0f), s.pz);
+    return s;
+  }
+
+  __attribute__((target("avx512f"), always_inline)) inline WindowProjection finish(const WindowStart& s) const {
+    const __m512 one = _mm512_set1_ps(1.0f), half = _mm512_set1_ps(0.5f);
     WindowProjection w;
-    w.pz = _mm512_add_ps(az_, _mm512_mul_ps(bz_, t));
-    const __m512 iz = _mm512_div_ps(one, w.pz);
-    const __m512 fu = _mm512_add_ps(_mm512_add_ps(_mm512_mul_ps(_mm512_mul_ps(fx_, px), iz), cx_), half);
-    const __m512 fv = _mm512_add_ps(_mm512_add_ps(_mm512_mul_ps(_mm512_mul_ps(fy_, py), iz), cy_), half);
+    w.pz = s.pz;
+    const __m512 fu = _mm512_add_ps(_mm512_add_ps(_mm512_mul_ps(_mm512_mul_ps(fx_, s.px), s.iz), cx_), half);
+    const __m512 fv = _mm512_add_ps(_mm512_add_ps(_mm512_mul_ps(_mm512_mul_ps(fy_, s.py), s.iz), cy_), half);
     // The portable loop's float comparisons, made on the floats' bits as integers (6-7 % of
     // the integration here, where the float compares held the loop up); the masks are the same:
     // - fu in [0, W) as unsigned bits < bits(W): a float >= +0 orders as its bits, a negative
@@ -62,12 +75,12 @@ class LineProjector {
     //   never -0 (a sum is -0 only when both terms are).
     // - pz >= znear as signed bits: a negative pz (or -0) reads negative; a NaN pz reads large
     //   but makes fu NaN, which the test on fu rejects.
-    w.inside = _mm512_mask_cmpge_epi32_mask(live, _mm512_castps_si512(w.pz), znear_bits_) &
+    w.inside = _mm512_mask_cmpge_epi32_mask(s.live, _mm512_castps_si512(s.pz), znear_bits_) &
                _mm512_cmplt_epu32_mask(_mm512_castps_si512(fu), width_bits_) &
                _mm512_cmplt_epu32_mask(_mm512_castps_si512(fv), height_bits_);
     // (int)fu, (int)fv: the pixel the portable loop's clamped read gives the lanes inside.
     w.pixel = _mm512_add_epi32(_mm512_mullo_epi32(_mm512_cvttps_epi32(fv), stride_), _mm512_cvttps_epi32(fu));
-    const __m512 ux = _mm512_mul_ps(px, iz), uy = _mm512_mul_ps(py, iz);
+    const __m512 ux = _mm512_mul_ps(s.px, s.iz), uy = _mm512_mul_ps(s.py, s.iz);
     w.ray = _mm512_sqrt_ps(_mm512_add_ps(_mm512_add_ps(one, _mm512_mul_ps(ux, ux)), _mm512_mul_ps(uy, uy)));
     return w;
   }
@@ -95,22 +108,29 @@ __attribute__((target("avx512f"))) RowResult integrate_row_avx512(Voxel* row, in
   // Two passes over the line. The first has no branch but its loop's: every window's
   // projection, depth and update mask, so the depth gathers of successive windows overlap (a
   // branch on each gather's result, mispredicted where the line enters or leaves the surface's
-  // band, made each wait for the last: 6-10 % of the integration). It projects the next window
-  // before it reads this one's depth: the gather then has its inputs ready and the projection's
-  // long chain (a division among it) is not queued behind it (8-10 % of the integration). The
-  // second pass updates the voxels, branching on masks already known.
+  // band, made each wait for the last: 6-10 % of the integration). It is a pipeline of three
+  // windows: window i + 2's division, window i + 1's pixel, and window i's gather and mask, so
+  // neither the division nor the gather waits on the other's chain (the loop is bound by
+  // latency, not by its count of instructions: one window at a time took about 1.15 times as
+  // long, a pipeline of two 1.05). The second pass updates the voxels, branching on masks
+  // already known.
   constexpr int kVectors = kMaxVolumeResolution / 16 + 1;
   __m512 sdf_of[kVectors];
   __mmask16 update_of[kVectors];
   const int vectors = last >= first ? (last - first) / 16 + 1 : 0;
   __m512 t = _mm512_add_ps(_mm512_set1_ps(static_cast<float>(first)), lane);  // exact: x < 2^24
   const __m512 sixteen = _mm512_set1_ps(16.0f);
-  WindowProjection window = line.project(first, t);
+  WindowProjection window = line.finish(line.start(first, t));
+  t = _mm512_add_ps(t, sixteen);
+  WindowStart ahead = line.start(first + 16, t);
   for (int i = 0; i < vectors; ++i) {
     t = _mm512_add_ps(t, sixteen);
-    WindowProjection next = line.project(first + 16 * (i + 1), t);  // none inside past the line
-    // Opaque to GCC, which would otherwise fold `next` back into the next iteration's
-    // projection and so undo the order.
+    // Windows past the line have no lane on it.
+    WindowStart ahead2 = line.start(first + 16 * (i + 2), t);
+    WindowProjection next = line.finish(ahead);
+    // Opaque to GCC, which would otherwise fold these back into the next iterations'
+    // projections and so undo the order.
+    asm("" : "+v"(ahead2.px), "+v"(ahead2.py), "+v"(ahead2.pz), "+v"(ahead2.iz));
     asm("" : "+v"(next.pz), "+v"(next.ray), "+v"(next.pixel), "+k"(next.inside));
     const __m512 d = _mm512_mask_i32gather_ps(zero, window.inside, window.pixel, p.depth, 4);
     const __m512 diff = _mm512_mul_ps(_mm512_sub_ps(d, window.pz), window.ray);
@@ -122,6 +142,7 @@ __attribute__((target("avx512f"))) RowResult integrate_row_avx512(Voxel* row, in
     // min(a, b) is a < b ? a : b: the portable loop's `scaled < 1 ? scaled : 1`.
     sdf_of[i] = _mm512_min_ps(_mm512_mul_ps(diff, inv_mu), one);
     window = next;
+    ahead = ahead2;
   }
   for (int i = 0; i < vectors; ++i) {
     const __mmask16 update = update_of[i];
