@@ -23,9 +23,16 @@ class LineClipper {
 
  private:
   static constexpr int kPlanes = 6;
-  Intrinsics k_;
-  float zfar_, W_, H_;
-  int slope_[kPlanes];  // the sign of the plane's c1
+  // The planes' c0 (for a point, with the constant terms) or c1 (for a direction): z >= 1e-4,
+  // z <= zfar, and u, v within [0, W) x [0, H) (the pixel the per-voxel test rounds to).
+  struct Planes {
+    float fx, fy, cx, cy, W, H, zfar;
+    float c(int i, float x, float y, float z, float one) const;
+  };
+  Planes planes_;
+  // Per plane, from its c1: the lines rise through it (it bounds t below), fall (above), or
+  // run parallel to it.
+  bool rising_[kPlanes], falling_[kPlanes], parallel_[kPlanes];
   float neg_inv_[kPlanes];  // -1 / c1
 };
 
