@@ -1,6 +1,7 @@
 #include "cpu_backend.h"
 
 #include "block_reach.h"
+#include "cache_pull.h"
 #include "frustum_pyramid.h"
 #include "icp_reduction.h"
 #include "line_clipper.h"
@@ -170,48 +171,55 @@ void CpuBackend::integrate(const Mat4f& pose) {
   const bool in_view = frustum.voxel_bounds(vol, lo, hi);
   RunSplit slices(in_view ? lo[2] : 0, in_view ? hi[2] + 1 : 0, omp_get_max_threads(), kIntegrationChunkSlices);
 #pragma omp parallel reduction(+ : updated, visited)
-  for (int z0, z1, me = omp_get_thread_num(); slices.next(me, z0, z1);) {
-    for (int z = z0; z < z1; ++z) {
-      // The lines that can cross the frustum (with a margin: the line clipping and the per-voxel
-      // tests still decide).
-      int y0, y1;
-      if (!frustum.slice_lines(vol, z, y0, y1)) continue;
-      // The slice's line ranges first, so the voxels of the line kPrefetchLines ahead can be
-      // requested while this one is computed: each range (about 150 voxels at 256^3) is a volume
-      // row (1 KiB) from the next, a stride the hardware prefetchers do not pick up in time, and
-      // the kernel otherwise starts every line on a cache miss.
-      int first[kMaxVolumeResolution], last[kMaxVolumeResolution];
-      float start_x[kMaxVolumeResolution], start_y[kMaxVolumeResolution], start_z[kMaxVolumeResolution];
-      for (int y = y0; y <= y1; ++y) {
-        const Float3 start = transform(
-            inv, Float3{0.5f * vx, (static_cast<float>(y) + 0.5f) * vy, (static_cast<float>(z) + 0.5f) * vz});
-        start_x[y] = start.x;
-        start_y[y] = start.y;
-        start_z[y] = start.z;
-      }
-      clipper.ranges(start_x + y0, start_y + y0, start_z + y0, y1 - y0 + 1, X, first + y0, last + y0);
-      const size_t slice_start = static_cast<size_t>(X) * static_cast<size_t>(Y) * static_cast<size_t>(z);
-      Voxel* slice = data + slice_start;
-      for (int y = y0; y <= y1; ++y) {
-        if (const int ahead = y + kPrefetchLines; ahead <= y1) {
-          const char* line = reinterpret_cast<const char*>(slice + static_cast<size_t>(X) * static_cast<size_t>(ahead));
-          for (int x = first[ahead] & ~15; x <= last[ahead]; x += 16)  // 16 voxels = one 64-byte cache line
-            __builtin_prefetch(line + static_cast<size_t>(x) * sizeof(Voxel), 1);
+  {
+    // The depth image's rows were filtered by all the threads, and every thread's lines read all
+    // of it: pulled in whole first (cache_pull.h; 0.88 against 0.95 ms on two threads here; on
+    // one it would gain nothing).
+    if (omp_get_num_threads() > 1) pull_into_cache(params.depth, depth_[0].size() * sizeof(float));
+    for (int z0, z1, me = omp_get_thread_num(); slices.next(me, z0, z1);) {
+      for (int z = z0; z < z1; ++z) {
+        // The lines that can cross the frustum (with a margin: the line clipping and the per-voxel
+        // tests still decide).
+        int y0, y1;
+        if (!frustum.slice_lines(vol, z, y0, y1)) continue;
+        // The slice's line ranges first, so the voxels of the line kPrefetchLines ahead can be
+        // requested while this one is computed: each range (about 150 voxels at 256^3) is a volume
+        // row (1 KiB) from the next, a stride the hardware prefetchers do not pick up in time, and
+        // the kernel otherwise starts every line on a cache miss.
+        int first[kMaxVolumeResolution], last[kMaxVolumeResolution];
+        float start_x[kMaxVolumeResolution], start_y[kMaxVolumeResolution], start_z[kMaxVolumeResolution];
+        for (int y = y0; y <= y1; ++y) {
+          const Float3 start = transform(
+              inv, Float3{0.5f * vx, (static_cast<float>(y) + 0.5f) * vy, (static_cast<float>(z) + 0.5f) * vz});
+          start_x[y] = start.x;
+          start_y[y] = start.y;
+          start_z[y] = start.z;
         }
-        if (first[y] > last[y]) continue;
-        const size_t line = static_cast<size_t>(X) * static_cast<size_t>(y);
-        const RowResult r = row_kernel_(slice + line, plane ? plane + slice_start + line : nullptr, first[y], last[y],
-                                        Float3{start_x[y], start_y[y], start_z[y]}, step_x, params);
-        updated += r.updated;
-        visited += static_cast<uint64_t>(last[y] - first[y] + 1);
-        // Occupancy of the blocks where this line now holds a non-empty voxel (bytes only ever
-        // set to 1, so concurrent threads writing the same block agree).
-        for (uint64_t bits = r.nonempty_blocks; bits; bits &= bits - 1) {
-          const int bx = std::countr_zero(bits) << kBlockShift;
-          std::atomic_ref<uint8_t> o(occupied[grid.index(bx, y, z)]);
-          if (!o.load(std::memory_order_relaxed)) {
-            o.store(1, std::memory_order_relaxed);
-            std::atomic_ref<uint8_t>(occupied[grid.super_index(bx, y, z)]).store(1, std::memory_order_relaxed);
+        clipper.ranges(start_x + y0, start_y + y0, start_z + y0, y1 - y0 + 1, X, first + y0, last + y0);
+        const size_t slice_start = static_cast<size_t>(X) * static_cast<size_t>(Y) * static_cast<size_t>(z);
+        Voxel* slice = data + slice_start;
+        for (int y = y0; y <= y1; ++y) {
+          if (const int ahead = y + kPrefetchLines; ahead <= y1) {
+            const char* line =
+                reinterpret_cast<const char*>(slice + static_cast<size_t>(X) * static_cast<size_t>(ahead));
+            for (int x = first[ahead] & ~15; x <= last[ahead]; x += 16)  // 16 voxels = one 64-byte cache line
+              __builtin_prefetch(line + static_cast<size_t>(x) * sizeof(Voxel), 1);
+          }
+          if (first[y] > last[y]) continue;
+          const size_t line = static_cast<size_t>(X) * static_cast<size_t>(y);
+          const RowResult r = row_kernel_(slice + line, plane ? plane + slice_start + line : nullptr, first[y], last[y],
+                                          Float3{start_x[y], start_y[y], start_z[y]}, step_x, params);
+          updated += r.updated;
+          visited += static_cast<uint64_t>(last[y] - first[y] + 1);
+          // Occupancy of the blocks where this line now holds a non-empty voxel (bytes only ever
+          // set to 1, so concurrent threads writing the same block agree).
+          for (uint64_t bits = r.nonempty_blocks; bits; bits &= bits - 1) {
+            const int bx = std::countr_zero(bits) << kBlockShift;
+            std::atomic_ref<uint8_t> o(occupied[grid.index(bx, y, z)]);
+            if (!o.load(std::memory_order_relaxed)) {
+              o.store(1, std::memory_order_relaxed);
+              std::atomic_ref<uint8_t>(occupied[grid.super_index(bx, y, z)]).store(1, std::memory_order_relaxed);
+            }
           }
         }
       }
