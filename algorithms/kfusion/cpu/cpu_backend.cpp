@@ -198,6 +198,12 @@ void CpuBackend::integrate(const Mat4f& pose) {
         clipper.ranges(start_x + y0, start_y + y0, start_z + y0, y1 - y0 + 1, X, first + y0, last + y0);
         const size_t slice_start = static_cast<size_t>(X) * static_cast<size_t>(Y) * static_cast<size_t>(z);
         Voxel* slice = data + slice_start;
+        // Per row of blocks (8 lines), the blocks its lines wrote a non-empty value into, marked
+        // after the slice's lines: a branch on a line's result waits for the whole kernel call,
+        // and where it mispredicted, the next call started again behind it (a loop over the bits
+        // after each call took 7 % of the integration).
+        uint64_t nonempty_blocks[kMaxVolumeResolution >> kBlockShift];
+        for (int by = y0 >> kBlockShift; by <= y1 >> kBlockShift; ++by) nonempty_blocks[by] = 0;
         for (int y = y0; y <= y1; ++y) {
           if (const int ahead = y + kPrefetchLines; ahead <= y1) {
             const char* line =
@@ -211,10 +217,13 @@ void CpuBackend::integrate(const Mat4f& pose) {
                                           Float3{start_x[y], start_y[y], start_z[y]}, step_x, params);
           updated += r.updated;
           visited += static_cast<uint64_t>(last[y] - first[y] + 1);
-          // Occupancy of the blocks where this line now holds a non-empty voxel (bytes only ever
-          // set to 1, so concurrent threads writing the same block agree).
-          for (uint64_t bits = r.nonempty_blocks; bits; bits &= bits - 1) {
-            const int bx = std::countr_zero(bits) << kBlockShift;
+          nonempty_blocks[y >> kBlockShift] |= r.nonempty_blocks;
+        }
+        // Occupancy of the blocks where the slice now holds a non-empty voxel (bytes only ever
+        // set to 1, so concurrent threads writing the same block agree).
+        for (int by = y0 >> kBlockShift; by <= y1 >> kBlockShift; ++by) {
+          for (uint64_t bits = nonempty_blocks[by]; bits; bits &= bits - 1) {
+            const int bx = std::countr_zero(bits) << kBlockShift, y = by << kBlockShift;
             std::atomic_ref<uint8_t> o(occupied[grid.index(bx, y, z)]);
             if (!o.load(std::memory_order_relaxed)) {
               o.store(1, std::memory_order_relaxed);
