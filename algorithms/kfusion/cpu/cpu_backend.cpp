@@ -1,7 +1,6 @@
 #include "cpu_backend.h"
 
 #include "block_reach.h"
-#include "cache_pull.h"
 #include "frustum_pyramid.h"
 #include "icp_reduction.h"
 #include "line_clipper.h"
@@ -39,6 +38,7 @@ constexpr int kPrefetchLines = 4;  // integration: lines of voxels requested ahe
 constexpr int kRaycastChunkRows = 4;  // raycast rows per take (run_split.h)
 constexpr int kMapChunkRows = 8;      // pyramid and map rows per take
 constexpr int kIntegrationChunkSlices = 2;  // integration: voxel slices per take
+constexpr size_t kCacheLineFloats = 64 / sizeof(float);
 }
 
 CpuBackend::CpuBackend(const BackendSetup& setup) : setup_(setup), depth_filter_(setup.compute) {
@@ -54,10 +54,16 @@ CpuBackend::CpuBackend(const BackendSetup& setup) : setup_(setup), depth_filter_
   ref_normal_.assign(size_[0].pixels(), kInvalidNormal3);
   volume_.assign(setup.volume.voxels(), Voxel{static_cast<int16_t>(kTsdfScale), 0});
   block_occupied_.assign(BlockGrid(setup.volume).bytes(), 0);
+  if (omp_get_max_threads() > 1) depth_copy_.assign(static_cast<size_t>(omp_get_max_threads()), depth_copy_buffer());
   packet_row_ = packet_row(setup.volume);
   if (packet_row_) tsdf_plane_ = empty_tsdf_plane(setup.volume.voxels());
   track_partial_.resize(static_cast<size_t>((size_[0].height + kTrackChunkRows - 1) / kTrackChunkRows) *
                         Reduction::kSize);
+}
+
+std::vector<float> CpuBackend::depth_copy_buffer() const {
+  // A cache line more than the image, so no two threads' copies share one.
+  return std::vector<float>(depth_[0].size() + kCacheLineFloats);
 }
 
 std::string CpuBackend::describe() const {
@@ -170,13 +176,24 @@ void CpuBackend::integrate(const Mat4f& pose) {
   int lo[3], hi[3];
   const bool in_view = frustum.voxel_bounds(vol, lo, hi);
   RunSplit slices(in_view ? lo[2] : 0, in_view ? hi[2] + 1 : 0, omp_get_max_threads(), kIntegrationChunkSlices);
+  const int team = omp_get_max_threads();
+  if (team > 1 && static_cast<int>(depth_copy_.size()) < team) depth_copy_.resize(team, depth_copy_buffer());
 #pragma omp parallel reduction(+ : updated, visited)
   {
     // The depth image's rows were filtered by all the threads, and every thread's lines read all
-    // of it: pulled in whole first (cache_pull.h; 0.88 against 0.95 ms on two threads here; on
-    // one it would gain nothing).
-    if (omp_get_num_threads() > 1) pull_into_cache(params.depth, depth_[0].size() * sizeof(float));
-    for (int z0, z1, me = omp_get_thread_num(); slices.next(me, z0, z1);) {
+    // of it at random: each thread gathers from its own copy. Gathers on lines another core
+    // wrote and still shares wait on them (on this VM a line takes about 200 ns between the
+    // vCPUs): first the whole image read in order (0.88 against 0.95 ms), and even so, with both
+    // threads gathering on the shared lines, one ran 2-3 times slower for its first 100 us
+    // (0.80-0.82 against 0.83-0.87 ms with the copies).
+    RowParams own = params;
+    const int me = omp_get_thread_num();
+    if (omp_get_num_threads() > 1) {
+      float* copy = depth_copy_[static_cast<size_t>(me)].data();
+      std::memcpy(copy, params.depth, depth_[0].size() * sizeof(float));
+      own.depth = copy;
+    }
+    for (int z0, z1; slices.next(me, z0, z1);) {
       for (int z = z0; z < z1; ++z) {
         // The lines that can cross the frustum (with a margin: the line clipping and the per-voxel
         // tests still decide).
@@ -214,7 +231,7 @@ void CpuBackend::integrate(const Mat4f& pose) {
           if (first[y] > last[y]) continue;
           const size_t line = static_cast<size_t>(X) * static_cast<size_t>(y);
           const RowResult r = row_kernel_(slice + line, plane ? plane + slice_start + line : nullptr, first[y], last[y],
-                                          Float3{start_x[y], start_y[y], start_z[y]}, step_x, params);
+                                          Float3{start_x[y], start_y[y], start_z[y]}, step_x, own);
           updated += r.updated;
           visited += static_cast<uint64_t>(last[y] - first[y] + 1);
           nonempty_blocks[y >> kBlockShift] |= r.nonempty_blocks;

@@ -42,10 +42,14 @@ class CpuBackend final : public Backend {
   void write_reference(const float* vertex, const float* normal) override;
 
  private:
+  std::vector<float> depth_copy_buffer() const;
+
   BackendSetup setup_;
   ImageSize size_[kPyramidLevels];
   DepthFilter depth_filter_;  // depth to metres and the bilateral filter
   std::vector<float> depth_[kPyramidLevels];  // level 0 = filtered depth
+  // Per thread of the integration's team (where it has more than one): its copy of depth_[0].
+  std::vector<std::vector<float>> depth_copy_;
   std::vector<Float3> vertex_[kPyramidLevels];
   std::vector<Float3> normal_[kPyramidLevels];
   std::vector<Float3> ref_vertex_, ref_normal_;
