@@ -180,13 +180,18 @@ void CpuBackend::integrate(const Mat4f& pose) {
   if (team > 1 && static_cast<int>(depth_copy_.size()) < team) depth_copy_.resize(team, depth_copy_buffer());
 #pragma omp parallel reduction(+ : updated, visited)
   {
-    // The depth image's rows were filtered by all the threads, and every thread's lines read all
-    // of it at random: each thread gathers from its own copy. Gathers on lines another core
-    // wrote and still shares wait on them (on this VM a line takes about 200 ns between the
-    // vCPUs): first the whole image read in order (0.88 against 0.95 ms), and even so, with both
-    // threads gathering on the shared lines, one ran 2-3 times slower for its first 100 us
-    // (0.80-0.82 against 0.83-0.87 ms with the copies).
+    // Every thread's lines read all of the depth image at random, and its rows were filtered by
+    // all the threads: each thread gathers from its own copy. Gathers on lines that another core
+    // wrote and still shares wait for them (on this VM a line takes about 200 ns between the
+    // vCPUs): with the shared image read in whole first, one thread still ran 2-3 times slower
+    // for its first 100 us (0.80-0.82 ms with the copies against 0.83-0.87). What every slice
+    // reads besides is copied from the calling thread's stack frame too (0.80-0.82 against
+    // 0.82-0.83 ms, 8 runs each, alternating).
     RowParams own = params;
+    const LineClipper own_clipper = clipper;
+    const FrustumPyramid own_frustum = frustum;
+    const Float3 own_step = step_x;
+    const Mat4f own_inv = inv;
     const int me = omp_get_thread_num();
     if (omp_get_num_threads() > 1) {
       float* copy = depth_copy_[static_cast<size_t>(me)].data();
@@ -198,7 +203,7 @@ void CpuBackend::integrate(const Mat4f& pose) {
         // The lines that can cross the frustum (with a margin: the line clipping and the per-voxel
         // tests still decide).
         int y0, y1;
-        if (!frustum.slice_lines(vol, z, y0, y1)) continue;
+        if (!own_frustum.slice_lines(vol, z, y0, y1)) continue;
         // The slice's line ranges first, so the voxels of the line kPrefetchLines ahead can be
         // requested while this one is computed: each range (about 150 voxels at 256^3) is a volume
         // row (1 KiB) from the next, a stride the hardware prefetchers do not pick up in time, and
@@ -207,12 +212,12 @@ void CpuBackend::integrate(const Mat4f& pose) {
         float start_x[kMaxVolumeResolution], start_y[kMaxVolumeResolution], start_z[kMaxVolumeResolution];
         for (int y = y0; y <= y1; ++y) {
           const Float3 start = transform(
-              inv, Float3{0.5f * vx, (static_cast<float>(y) + 0.5f) * vy, (static_cast<float>(z) + 0.5f) * vz});
+              own_inv, Float3{0.5f * vx, (static_cast<float>(y) + 0.5f) * vy, (static_cast<float>(z) + 0.5f) * vz});
           start_x[y] = start.x;
           start_y[y] = start.y;
           start_z[y] = start.z;
         }
-        clipper.ranges(start_x + y0, start_y + y0, start_z + y0, y1 - y0 + 1, X, first + y0, last + y0);
+        own_clipper.ranges(start_x + y0, start_y + y0, start_z + y0, y1 - y0 + 1, X, first + y0, last + y0);
         const size_t slice_start = static_cast<size_t>(X) * static_cast<size_t>(Y) * static_cast<size_t>(z);
         Voxel* slice = data + slice_start;
         // Per row of blocks (8 lines), the blocks its lines wrote a non-empty value into, marked
@@ -231,7 +236,7 @@ void CpuBackend::integrate(const Mat4f& pose) {
           if (first[y] > last[y]) continue;
           const size_t line = static_cast<size_t>(X) * static_cast<size_t>(y);
           const RowResult r = row_kernel_(slice + line, plane ? plane + slice_start + line : nullptr, first[y], last[y],
-                                          Float3{start_x[y], start_y[y], start_z[y]}, step_x, own);
+                                          Float3{start_x[y], start_y[y], start_z[y]}, own_step, own);
           updated += r.updated;
           visited += static_cast<uint64_t>(last[y] - first[y] + 1);
           nonempty_blocks[y >> kBlockShift] |= r.nonempty_blocks;
