@@ -1,7 +1,7 @@
 // kfusion-cpp's TSDF row kernels (cpu/tsdf_integration.h): the portable loop against a plain
 // per-voxel reference of the update rule, and the AVX-512 kernel against the portable one bit
 // for bit (random lines through and around the frustum, NaN and zero depth, every tail length),
-// then whole volumes and raycasts of a real frame with either kernel.
+// then whole volumes and raycasts of a real frame with either kernel, and on one thread or many.
 #include "cpu_backend.h"
 #include "pose_math.h"
 #include "scene_backend_setup.h"
@@ -10,6 +10,7 @@
 #include "tsdf_integration.h"
 
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <Eigen/Geometry>
 
@@ -17,6 +18,7 @@
 #include <cstring>
 #include <limits>
 #include <random>
+#include <utility>
 #include <vector>
 
 namespace slamperf::test {
@@ -233,6 +235,38 @@ TEST(TsdfRowKernel, ClippedIntegrationEqualsThePlainRuleOnEveryVoxel) {
     EXPECT_EQ(backend.last_integrated_voxels(), updated) << "pose " << c;
     EXPECT_TRUE(same_voxels(want, got)) << "pose " << c;
   }
+}
+
+// The same two frames integrated on one thread and on a team of three, the team larger than
+// when the back-end was made (so its per-thread copies of the depth image are made on the way):
+// identical volumes, whatever the threads' shares of the slices.
+TEST(TsdfRowKernel, OneThreadAndATeamIntegrateTheSameVolume) {
+  SequenceOptions opt;
+  opt.frames = 2;
+  opt.sweep_fraction = 1.0 / 299;
+  opt.kinect_noise = true;
+  const SyntheticSequence seq = make_room_sequence(opt);
+  const kfusion::BackendSetup setup = room_setup(seq);
+  const int threads = omp_get_max_threads();
+  omp_set_num_threads(1);
+  kfusion::CpuBackend alone(setup), team(setup);
+  std::vector<std::vector<Voxel>> volumes;
+  for (auto [b, n] : {std::pair{&alone, 1}, std::pair{&team, 3}}) {
+    omp_set_num_threads(n);
+    for (size_t f = 0; f < 2; ++f) {
+      Eigen::Matrix4d pose = seq.poses[f];
+      pose.topRightCorner<3, 1>() += Eigen::Vector3d(4, 4, 4);
+      b->preprocess(seq.depth[f].data(), static_cast<size_t>(seq.camera.width),
+                    static_cast<float>(1.0 / seq.camera.depth_scale));
+      b->integrate(kfusion::to_mat4f(pose));
+    }
+    volumes.emplace_back(setup.volume.voxels());
+    b->read_volume(volumes.back().data());
+  }
+  omp_set_num_threads(threads);
+  EXPECT_GT(alone.last_integrated_voxels(), 30000u);
+  EXPECT_EQ(alone.last_integrated_voxels(), team.last_integrated_voxels());
+  EXPECT_TRUE(same_voxels(volumes[0], volumes[1]));
 }
 
 // Two frames of the synthetic room integrated by two back-ends, one per kernel: identical
