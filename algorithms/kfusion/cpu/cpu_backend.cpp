@@ -176,8 +176,10 @@ void CpuBackend::integrate(const Mat4f& pose) {
   int lo[3], hi[3];
   const bool in_view = frustum.voxel_bounds(vol, lo, hi);
   RunSplit slices(in_view ? lo[2] : 0, in_view ? hi[2] + 1 : 0, omp_get_max_threads(), kIntegrationChunkSlices);
-  const int team = omp_get_max_threads();
-  if (team > 1 && static_cast<int>(depth_copy_.size()) < team) depth_copy_.resize(team, depth_copy_buffer());
+  // The threads' depth copies (below): made with the back-end, and here only where the team has
+  // grown since.
+  const size_t team = static_cast<size_t>(omp_get_max_threads());
+  if (team > 1 && depth_copy_.size() < team) depth_copy_.resize(team, depth_copy_buffer());
 #pragma omp parallel reduction(+ : updated, visited)
   {
     // Every thread's lines read all of the depth image at random, and its rows were filtered by
