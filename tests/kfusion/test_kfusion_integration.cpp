@@ -237,15 +237,32 @@ TEST(TsdfRowKernel, ClippedIntegrationEqualsThePlainRuleOnEveryVoxel) {
   }
 }
 
-// The same two frames integrated on one thread and on a team of three, the team larger than
-// when the back-end was made (so its per-thread copies of the depth image are made on the way):
-// identical volumes, whatever the threads' shares of the slices.
-TEST(TsdfRowKernel, OneThreadAndATeamIntegrateTheSameVolume) {
+// Two frames of the synthetic room (Kinect noise) and, per frame, the camera's pose in the
+// volume (4 m in along each axis).
+SyntheticSequence two_room_frames() {
   SequenceOptions opt;
   opt.frames = 2;
   opt.sweep_fraction = 1.0 / 299;
   opt.kinect_noise = true;
-  const SyntheticSequence seq = make_room_sequence(opt);
+  return make_room_sequence(opt);
+}
+
+kfusion::Mat4f pose_in_volume(const SyntheticSequence& seq, size_t frame) {
+  Eigen::Matrix4d pose = seq.poses[frame];
+  pose.topRightCorner<3, 1>() += Eigen::Vector3d(4, 4, 4);
+  return kfusion::to_mat4f(pose);
+}
+
+void preprocess(kfusion::CpuBackend& b, const SyntheticSequence& seq, size_t frame) {
+  b.preprocess(seq.depth[frame].data(), static_cast<size_t>(seq.camera.width),
+               static_cast<float>(1.0 / seq.camera.depth_scale));
+}
+
+// The same two frames integrated on one thread and on a team of three, the team larger than
+// when the back-end was made (so its per-thread copies of the depth image are made on the way):
+// identical volumes, whatever the threads' shares of the slices.
+TEST(TsdfRowKernel, OneThreadAndATeamIntegrateTheSameVolume) {
+  const SyntheticSequence seq = two_room_frames();
   const kfusion::BackendSetup setup = room_setup(seq);
   const int threads = omp_get_max_threads();
   omp_set_num_threads(1);
@@ -254,11 +271,8 @@ TEST(TsdfRowKernel, OneThreadAndATeamIntegrateTheSameVolume) {
   for (auto [b, n] : {std::pair{&alone, 1}, std::pair{&team, 3}}) {
     omp_set_num_threads(n);
     for (size_t f = 0; f < 2; ++f) {
-      Eigen::Matrix4d pose = seq.poses[f];
-      pose.topRightCorner<3, 1>() += Eigen::Vector3d(4, 4, 4);
-      b->preprocess(seq.depth[f].data(), static_cast<size_t>(seq.camera.width),
-                    static_cast<float>(1.0 / seq.camera.depth_scale));
-      b->integrate(kfusion::to_mat4f(pose));
+      preprocess(*b, seq, f);
+      b->integrate(pose_in_volume(seq, f));
     }
     volumes.emplace_back(setup.volume.voxels());
     b->read_volume(volumes.back().data());
@@ -272,11 +286,7 @@ TEST(TsdfRowKernel, OneThreadAndATeamIntegrateTheSameVolume) {
 // Two frames of the synthetic room integrated by two back-ends, one per kernel: identical
 // volumes, identical raycasts (so identical block occupancy too).
 TEST(TsdfRowKernel, WholeVolumeAndRaycastAgreeAcrossKernels) {
-  SequenceOptions opt;
-  opt.frames = 2;
-  opt.sweep_fraction = 1.0 / 299;
-  opt.kinect_noise = true;
-  const SyntheticSequence seq = make_room_sequence(opt);
+  const SyntheticSequence seq = two_room_frames();
   const kfusion::BackendSetup setup = room_setup(seq);
   kfusion::CpuBackend portable(setup), best(setup);
   ASSERT_TRUE(portable.set_integration_isa(IntegrationIsa::portable));
@@ -287,13 +297,10 @@ TEST(TsdfRowKernel, WholeVolumeAndRaycastAgreeAcrossKernels) {
   std::vector<std::vector<Voxel>> volumes;
   for (kfusion::CpuBackend* b : {&portable, &best}) {
     for (size_t f = 0; f < 2; ++f) {
-      Eigen::Matrix4d pose = seq.poses[f];
-      pose.topRightCorner<3, 1>() += Eigen::Vector3d(4, 4, 4);
-      b->preprocess(seq.depth[f].data(), static_cast<size_t>(seq.camera.width),
-                    static_cast<float>(1.0 / seq.camera.depth_scale));
+      preprocess(*b, seq, f);
       b->build_pyramid();
-      b->integrate(kfusion::to_mat4f(pose));
-      if (f == 1) b->raycast(kfusion::to_mat4f(pose));
+      b->integrate(pose_in_volume(seq, f));
+      if (f == 1) b->raycast(pose_in_volume(seq, f));
     }
     volumes.emplace_back(setup.volume.voxels());
     b->read_volume(volumes.back().data());
