@@ -188,6 +188,27 @@ kfusion::BackendSetup room_setup(const SyntheticSequence& seq) {
   return backend_setup_for(seq.camera, {{128, 128, 128}, {8, 8, 8}});
 }
 
+// Two frames of the synthetic room (Kinect noise) and, per frame, the camera's pose in the
+// volume (4 m in along each axis).
+SyntheticSequence two_room_frames() {
+  SequenceOptions opt;
+  opt.frames = 2;
+  opt.sweep_fraction = 1.0 / 299;
+  opt.kinect_noise = true;
+  return make_room_sequence(opt);
+}
+
+kfusion::Mat4f pose_in_volume(const SyntheticSequence& seq, size_t frame) {
+  Eigen::Matrix4d pose = seq.poses[frame];
+  pose.topRightCorner<3, 1>() += Eigen::Vector3d(4, 4, 4);
+  return kfusion::to_mat4f(pose);
+}
+
+void preprocess(kfusion::CpuBackend& b, const SyntheticSequence& seq, size_t frame) {
+  b.preprocess(seq.depth[frame].data(), static_cast<size_t>(seq.camera.width),
+               static_cast<float>(1.0 / seq.camera.depth_scale));
+}
+
 // The back-end's integration (frustum bounding per slice, clipping per line, prefetching,
 // whichever kernel) against the plain rule applied to every voxel of the volume, unclipped:
 // the clipping must never drop a voxel the rule updates. Three poses: the room's start, and
@@ -203,8 +224,7 @@ TEST(TsdfRowKernel, ClippedIntegrationEqualsThePlainRuleOnEveryVoxel) {
   const double angles[3] = {0, 2.4, -1.1};
   for (int c = 0; c < 3; ++c) {
     kfusion::CpuBackend backend(setup);
-    backend.preprocess(seq.depth[0].data(), static_cast<size_t>(seq.camera.width),
-                       static_cast<float>(1.0 / seq.camera.depth_scale));
+    preprocess(backend, seq, 0);
     Eigen::Matrix4d pose = Eigen::Matrix4d::Identity();
     pose.topLeftCorner<3, 3>() = Eigen::AngleAxisd(angles[c], axes[c].normalized()).toRotationMatrix() *
                                  seq.poses[0].topLeftCorner<3, 3>();
@@ -235,27 +255,6 @@ TEST(TsdfRowKernel, ClippedIntegrationEqualsThePlainRuleOnEveryVoxel) {
     EXPECT_EQ(backend.last_integrated_voxels(), updated) << "pose " << c;
     EXPECT_TRUE(same_voxels(want, got)) << "pose " << c;
   }
-}
-
-// Two frames of the synthetic room (Kinect noise) and, per frame, the camera's pose in the
-// volume (4 m in along each axis).
-SyntheticSequence two_room_frames() {
-  SequenceOptions opt;
-  opt.frames = 2;
-  opt.sweep_fraction = 1.0 / 299;
-  opt.kinect_noise = true;
-  return make_room_sequence(opt);
-}
-
-kfusion::Mat4f pose_in_volume(const SyntheticSequence& seq, size_t frame) {
-  Eigen::Matrix4d pose = seq.poses[frame];
-  pose.topRightCorner<3, 1>() += Eigen::Vector3d(4, 4, 4);
-  return kfusion::to_mat4f(pose);
-}
-
-void preprocess(kfusion::CpuBackend& b, const SyntheticSequence& seq, size_t frame) {
-  b.preprocess(seq.depth[frame].data(), static_cast<size_t>(seq.camera.width),
-               static_cast<float>(1.0 / seq.camera.depth_scale));
 }
 
 // The same two frames integrated on one thread and on a team of three, the team larger than

@@ -54,16 +54,18 @@ CpuBackend::CpuBackend(const BackendSetup& setup) : setup_(setup), depth_filter_
   ref_normal_.assign(size_[0].pixels(), kInvalidNormal3);
   volume_.assign(setup.volume.voxels(), Voxel{static_cast<int16_t>(kTsdfScale), 0});
   block_occupied_.assign(BlockGrid(setup.volume).bytes(), 0);
-  if (omp_get_max_threads() > 1) depth_copy_.assign(static_cast<size_t>(omp_get_max_threads()), depth_copy_buffer());
+  size_depth_copies();
   packet_row_ = packet_row(setup.volume);
   if (packet_row_) tsdf_plane_ = empty_tsdf_plane(setup.volume.voxels());
   track_partial_.resize(static_cast<size_t>((size_[0].height + kTrackChunkRows - 1) / kTrackChunkRows) *
                         Reduction::kSize);
 }
 
-std::vector<float> CpuBackend::depth_copy_buffer() const {
+void CpuBackend::size_depth_copies() {
+  const size_t team = static_cast<size_t>(omp_get_max_threads());
   // A cache line more than the image, so no two threads' copies share one.
-  return std::vector<float>(depth_[0].size() + kCacheLineFloats);
+  if (team > 1 && depth_copy_.size() < team)
+    depth_copy_.resize(team, std::vector<float>(depth_[0].size() + kCacheLineFloats));
 }
 
 std::string CpuBackend::describe() const {
@@ -176,10 +178,7 @@ void CpuBackend::integrate(const Mat4f& pose) {
   int lo[3], hi[3];
   const bool in_view = frustum.voxel_bounds(vol, lo, hi);
   RunSplit slices(in_view ? lo[2] : 0, in_view ? hi[2] + 1 : 0, omp_get_max_threads(), kIntegrationChunkSlices);
-  // The threads' depth copies (below): made with the back-end, and here only where the team has
-  // grown since.
-  const size_t team = static_cast<size_t>(omp_get_max_threads());
-  if (team > 1 && depth_copy_.size() < team) depth_copy_.resize(team, depth_copy_buffer());
+  size_depth_copies();  // allocates only where the team has grown since the last call
 #pragma omp parallel reduction(+ : updated, visited)
   {
     // Every thread's lines read all of the depth image at random, and its rows were filtered by

@@ -42,7 +42,8 @@ class CpuBackend final : public Backend {
   void write_reference(const float* vertex, const float* normal) override;
 
  private:
-  std::vector<float> depth_copy_buffer() const;
+  // depth_copy_ for a team of omp_get_max_threads(): one copy a thread, none for one thread.
+  void size_depth_copies();
 
   BackendSetup setup_;
   ImageSize size_[kPyramidLevels];
