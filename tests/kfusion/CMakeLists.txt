@@ -23,7 +23,9 @@ endif()
 slamperf_add_test(test_kfusion_tum SOURCES test_kfusion_tum.cpp LIBS kfusion_test_harness opencv_imgcodecs opencv_core)
 add_dependencies(test_kfusion_tum kfusion-cpp)
 # kfusion-cpp's TSDF row kernels: portable vs a plain reference, AVX-512 vs portable bit for bit.
+# The reference must round like the kernels: no fused multiply-adds (aarch64 has FMA).
 slamperf_add_test(test_kfusion_integration SOURCES test_kfusion_integration.cpp LIBS kfusion_test_harness kfusion_cpu)
+set_source_files_properties(test_kfusion_integration.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 # kfusion-cpp's line clipping (cpu/line_clipper.h): the ranges hold every voxel that can project.
 slamperf_add_test(test_kfusion_line_clipper SOURCES test_kfusion_line_clipper.cpp LIBS kfusion_cpu)
 set_source_files_properties(test_kfusion_line_clipper.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)

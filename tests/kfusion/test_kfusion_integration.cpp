@@ -32,8 +32,46 @@ using kfusion::Voxel;
 
 constexpr int kWidth = 64, kHeight = 48, kLine = 512;
 
-// The update rule voxel by voxel, written plainly (SLAMBench's integrateKernel on one line).
+// One voxel's update, as SLAMBench's integrateKernel makes it once the depth is read: diff / mu
+// is `scaled`.
+void update_voxel(Voxel& v, float scaled) {
+  const float sdf = std::min(1.0f, scaled);
+  const float w = v.weight;
+  const float mean = (w * (static_cast<float>(v.tsdf) * (1.0f / kfusion::kTsdfScale)) + sdf) / (w + 1);
+  v.tsdf = static_cast<int16_t>(static_cast<int32_t>(std::clamp(mean, -1.0f, 1.0f) * kfusion::kTsdfScale));
+  v.weight = static_cast<int16_t>(std::min<int>(v.weight + 1, kfusion::kMaxWeight));
+}
+
+void mark_nonempty(const Voxel& v, int x, RowResult& r) {
+  if (v.tsdf != static_cast<int16_t>(kfusion::kTsdfScale)) r.nonempty_blocks |= uint64_t{1} << (x >> 3);
+}
+
+// The update rule voxel by voxel, written plainly: SLAMBench's integrateKernel on one line, the
+// projection made in the line's homogeneous image coordinates (kfusion::LineProjection) as the
+// kernels make it. A pixel coordinate of -0 counts as outside the image, as in the kernels.
 RowResult reference_row(Voxel* row, int first, int last, Float3 a, Float3 b, const RowParams& p) {
+  const kfusion::LineProjection l = kfusion::line_projection(a, b, p);
+  RowResult r;
+  for (int x = first; x <= last; ++x) {
+    const float t = static_cast<float>(x);
+    const float pz = l.z0 + l.z1 * t;
+    const float iz = 1.0f / pz;
+    const float fu = (l.u0 + l.u1 * t) * iz, fv = (l.v0 + l.v1 * t) * iz;
+    if (pz >= 1e-4f && !std::signbit(fu) && fu < p.width && !std::signbit(fv) && fv < p.height) {
+      const float d = p.depth[static_cast<int>(fv) * p.stride + static_cast<int>(fu)];
+      const float scaled = (d - pz) * (std::sqrt((l.q2 * t + l.q1) * t + l.q0) * iz);
+      if (d > 0 && scaled > -1) {
+        update_voxel(row[x], scaled);
+        ++r.updated;
+      }
+    }
+    mark_nonempty(row[x], x, r);
+  }
+  return r;
+}
+
+// The same rule in SLAMBench's own form: the voxel's camera coordinates, then x/z and y/z.
+RowResult slambench_row(Voxel* row, int first, int last, Float3 a, Float3 b, const RowParams& p) {
   RowResult r;
   for (int x = first; x <= last; ++x) {
     const float t = static_cast<float>(x);
@@ -45,15 +83,11 @@ RowResult reference_row(Voxel* row, int first, int last, Float3 a, Float3 b, con
       const float ux = px * iz, uy = py * iz;
       const float diff = (d - pz) * std::sqrt(1 + ux * ux + uy * uy);
       if (d > 0 && diff > -p.mu) {
-        const float sdf = std::min(1.0f, diff * p.inv_mu);
-        const float w = row[x].weight;
-        const float mean = (w * (static_cast<float>(row[x].tsdf) * (1.0f / kfusion::kTsdfScale)) + sdf) / (w + 1);
-        row[x].tsdf = static_cast<int16_t>(static_cast<int32_t>(std::clamp(mean, -1.0f, 1.0f) * kfusion::kTsdfScale));
-        row[x].weight = static_cast<int16_t>(std::min<int>(row[x].weight + 1, kfusion::kMaxWeight));
+        update_voxel(row[x], diff / p.mu);
         ++r.updated;
       }
     }
-    if (row[x].tsdf != static_cast<int16_t>(kfusion::kTsdfScale)) r.nonempty_blocks |= uint64_t{1} << (x >> 3);
+    mark_nonempty(row[x], x, r);
   }
   return r;
 }
@@ -146,6 +180,38 @@ TEST(TsdfRowKernel, PortableMatchesThePlainUpdateRule) {
     updated += r.updated;
   }
   EXPECT_GT(updated, 10000u);  // the lines do reach into the frustum
+}
+
+// The kernels' projection (homogeneous image coordinates) against SLAMBench's (x/z, y/z): the
+// same formulas rounded differently, so a voxel whose pixel coordinate or sdf lies within a
+// rounding of a bound may fall the other way; anywhere else the two agree to a unit or two of
+// the stored tsdf.
+TEST(TsdfRowKernel, ProjectionAgreesWithSlambenchsForm) {
+  RandomRows in;
+  uint64_t updated = 0, decided_otherwise = 0;
+  int worst_tsdf = 0;
+  for (int i = 0; i < 30000; ++i) {
+    Float3 a, b;
+    in.line(a, b);
+    int first, last;
+    in.span(200, first, last);
+    std::vector<Voxel> ours = in.voxels(), theirs = ours;
+    const std::vector<Voxel> before = ours;
+    reference_row(ours.data(), first, last, a, b, in.params);
+    updated += slambench_row(theirs.data(), first, last, a, b, in.params).updated;
+    for (int x = first; x <= last; ++x) {
+      const bool ours_updated = ours[x].weight != before[x].weight || ours[x].tsdf != before[x].tsdf;
+      const bool theirs_updated = theirs[x].weight != before[x].weight || theirs[x].tsdf != before[x].tsdf;
+      if (ours_updated != theirs_updated)
+        ++decided_otherwise;
+      else
+        worst_tsdf = std::max(worst_tsdf, std::abs(ours[x].tsdf - theirs[x].tsdf));
+    }
+  }
+  EXPECT_GT(updated, 50000u);
+  EXPECT_LE(static_cast<double>(decided_otherwise), 1e-4 * static_cast<double>(updated))
+      << decided_otherwise << " of " << updated;
+  EXPECT_LE(worst_tsdf, 2);
 }
 
 TEST(TsdfRowKernel, Avx512IsBitIdenticalToPortable) {

@@ -25,31 +25,33 @@ namespace {
 KFUSION_AVX2_CLONES
 uint32_t update_row(Voxel* __restrict row, int first, int last, Float3 a, Float3 b, const RowParams& P) {
   uint32_t updated = 0;
-  const float fx = P.fx, fy = P.fy, cx = P.cx, cy = P.cy, W = P.width, H = P.height, mu = P.mu,
-              inv_mu = P.inv_mu;
+  const LineProjection L = line_projection(a, b, P);
+  const float W = P.width, H = P.height;
+  const uint32_t width_bits = std::bit_cast<uint32_t>(W), height_bits = std::bit_cast<uint32_t>(H);
   const int stride = P.stride;
   const float* __restrict depth = P.depth;
 #pragma omp simd reduction(+ : updated)
   for (int x = first; x <= last; ++x) {
     const float t = static_cast<float>(x);
-    const float px = a.x + b.x * t, py = a.y + b.y * t, pz = a.z + b.z * t;
+    const float hu = L.u0 + L.u1 * t, hv = L.v0 + L.v1 * t, pz = L.z0 + L.z1 * t;
     const float iz = 1.0f / pz;
-    const float fu = fx * px * iz + cx + 0.5f;
-    const float fv = fy * py * iz + cy + 0.5f;
-    // Written so that NaN coordinates fail the check; `&`, not `&&`: every condition is
-    // evaluated (no branches), which is what lets the loop vectorise.
-    const bool inside = (pz >= 1e-4f) & (fu >= 0) & (fu < W) & (fv >= 0) & (fv < H);
+    const float fu = hu * iz, fv = hv * iz;
+    // fu in [+0, W) as its bits below W's (a negative float, -0 or a NaN reads above them: the
+    // AVX-512 kernel's test; fu >= 0 would let -0 in); pz written so that NaN fails. `&`, not
+    // `&&`: every condition is evaluated (no branches), which is what lets the loop vectorise.
+    const bool inside = (pz >= 1e-4f) & (std::bit_cast<uint32_t>(fu) < width_bits) &
+                        (std::bit_cast<uint32_t>(fv) < height_bits);
     // The pixel read is clamped into the image (NaN to 0) and so always valid; `inside`
     // decides whether it counts. Inside the image it is the pixel (int)fu, (int)fv.
     const float cu = fu > 0.0f ? (fu < W - 1 ? fu : W - 1) : 0.0f;
     const float cv = fv > 0.0f ? (fv < H - 1 ? fv : H - 1) : 0.0f;
     const float d = depth[static_cast<int>(cv) * stride + static_cast<int>(cu)];
-    const float ux = px * iz, uy = py * iz;
-    const float diff = (d - pz) * std::sqrt(1 + ux * ux + uy * uy);
-    const bool update = inside & (d > 0) & (diff > -mu);
+    // SLAMBench's diff / mu: (d - z) sqrt(1 + (x/z)^2 + (y/z)^2) / mu.
+    const float q = (L.q2 * t + L.q1) * t + L.q0;
+    const float scaled = (d - pz) * (std::sqrt(q) * iz);
+    const bool update = inside & (d > 0) & (scaled > -1.0f);
     // std::min / std::clamp spelt out on values (they return references, which the
     // vectoriser cannot follow); same comparisons, same results.
-    const float scaled = diff * inv_mu;
     const float sdf = scaled < 1.0f ? scaled : 1.0f;
     uint32_t bits;
     std::memcpy(&bits, row + x, sizeof bits);

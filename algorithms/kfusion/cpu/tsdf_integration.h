@@ -20,6 +20,31 @@ struct RowParams {
   float mu, inv_mu;
 };
 
+// A line of voxel centres a + t * b (camera coordinates) in the form both row kernels project
+// it in: the image's homogeneous coordinates, so that fu = hu / z and fv = hv / z, with hu, hv
+// and z linear in t (the pixel centre's +0.5 folded in: hu = fx x + (cx + 0.5) z), and the
+// squared distance to the camera over mu^2 as a quadratic in t, so that sqrt(q) / z is
+// SLAMBench's sqrt(1 + (x/z)^2 + (y/z)^2) / mu, its sdf's factor. The same formulas as
+// SLAMBench's (x/z and y/z never formed) in eight operations fewer per voxel; the rounding
+// differs (test_kfusion_integration bounds by how much).
+struct LineProjection {
+  float u0, u1, v0, v1, z0, z1;  // hu = u0 + u1 t, hv = v0 + v1 t, z = z0 + z1 t
+  float q0, q1, q2;              // q = (q2 t + q1) t + q0
+};
+
+inline LineProjection line_projection(Float3 a, Float3 b, const RowParams& p) {
+  const float su = p.cx + 0.5f, sv = p.cy + 0.5f, m2 = p.inv_mu * p.inv_mu;
+  return {p.fx * a.x + su * a.z,
+          p.fx * b.x + su * b.z,
+          p.fy * a.y + sv * a.z,
+          p.fy * b.y + sv * b.z,
+          a.z,
+          b.z,
+          dot(a, a) * m2,
+          2 * dot(a, b) * m2,
+          dot(b, b) * m2};
+}
+
 struct RowResult {
   uint32_t updated = 0;  // voxels given a new value
   // Bit b: the 8-voxel block b of the line (x >> 3) must be marked occupied (tsdf_blocks.h).

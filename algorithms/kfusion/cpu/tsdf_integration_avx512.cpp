@@ -27,25 +27,27 @@ namespace {
 // One window of 16 voxels projected: what its depth read and its sdf need.
 struct WindowProjection {
   __m512 pz;       // voxel depth in the camera
-  __m512 ray;      // sqrt(1 + (x/z)^2 + (y/z)^2): the sdf's distance along the ray per unit of z
+  __m512 ray;      // sqrt(1 + (x/z)^2 + (y/z)^2) / mu: the sdf per metre of depth difference
   __m512i pixel;   // the pixel each lane reads (valid where `inside`)
   __mmask16 inside;
 };
 
-// A window's camera coordinates and 1 / z: the projection's first half, up to its division.
+// A window's homogeneous image coordinates, depth, 1 / z and sqrt(q) (LineProjection): the
+// projection's first half, up to its division and square root.
 struct WindowStart {
-  __m512 px, py, pz, iz;
+  __m512 hu, hv, pz, iz, root_q;
   __mmask16 live;  // the lanes on the line
 };
 
 // The voxels a + t * b of one line projected into the image, 16 at a time, in two halves
-// (start, then finish) that the kernel runs for different windows.
+// (start, then finish) that the kernel runs for different windows: the portable loop's
+// operations on the line's LineProjection, in its order.
 class LineProjector {
  public:
-  __attribute__((target("avx512f"))) LineProjector(Float3 a, Float3 b, int last, const RowParams& p)
-      : ax_(_mm512_set1_ps(a.x)), ay_(_mm512_set1_ps(a.y)), az_(_mm512_set1_ps(a.z)), bx_(_mm512_set1_ps(b.x)),
-        by_(_mm512_set1_ps(b.y)), bz_(_mm512_set1_ps(b.z)), fx_(_mm512_set1_ps(p.fx)), fy_(_mm512_set1_ps(p.fy)),
-        cx_(_mm512_set1_ps(p.cx)), cy_(_mm512_set1_ps(p.cy)), stride_(_mm512_set1_epi32(p.stride)),
+  __attribute__((target("avx512f"))) LineProjector(const LineProjection& l, int last, const RowParams& p)
+      : u0_(_mm512_set1_ps(l.u0)), u1_(_mm512_set1_ps(l.u1)), v0_(_mm512_set1_ps(l.v0)), v1_(_mm512_set1_ps(l.v1)),
+        z0_(_mm512_set1_ps(l.z0)), z1_(_mm512_set1_ps(l.z1)), q0_(_mm512_set1_ps(l.q0)), q1_(_mm512_set1_ps(l.q1)),
+        q2_(_mm512_set1_ps(l.q2)), stride_(_mm512_set1_epi32(p.stride)),
         width_bits_(_mm512_castps_si512(_mm512_set1_ps(p.width))),
         height_bits_(_mm512_castps_si512(_mm512_set1_ps(p.height))),
         znear_bits_(_mm512_castps_si512(_mm512_set1_ps(1e-4f))), last_(last) {}
@@ -55,24 +57,22 @@ class LineProjector {
     const int n = last_ - x0 + 1;
     WindowStart s;
     s.live = n >= 16 ? __mmask16(0xffff) : n > 0 ? __mmask16((1u << n) - 1) : __mmask16(0);
-    s.px = _mm512_add_ps(ax_, _mm512_mul_ps(bx_, t));
-    s.py = _mm512_add_ps(ay_, _mm512_mul_ps(by_, t));
-    s.pz = _mm512_add_ps(az_, _mm512_mul_ps(bz_, t));
+    s.hu = _mm512_add_ps(u0_, _mm512_mul_ps(u1_, t));
+    s.hv = _mm512_add_ps(v0_, _mm512_mul_ps(v1_, t));
+    s.pz = _mm512_add_ps(z0_, _mm512_mul_ps(z1_, t));
     s.iz = _mm512_div_ps(_mm512_set1_ps(1.0f), s.pz);
+    s.root_q = _mm512_sqrt_ps(_mm512_add_ps(_mm512_mul_ps(_mm512_add_ps(_mm512_mul_ps(q2_, t), q1_), t), q0_));
     return s;
   }
 
   __attribute__((target("avx512f"), always_inline)) inline WindowProjection finish(const WindowStart& s) const {
-    const __m512 one = _mm512_set1_ps(1.0f), half = _mm512_set1_ps(0.5f);
     WindowProjection w;
     w.pz = s.pz;
-    const __m512 fu = _mm512_add_ps(_mm512_add_ps(_mm512_mul_ps(_mm512_mul_ps(fx_, s.px), s.iz), cx_), half);
-    const __m512 fv = _mm512_add_ps(_mm512_add_ps(_mm512_mul_ps(_mm512_mul_ps(fy_, s.py), s.iz), cy_), half);
+    const __m512 fu = _mm512_mul_ps(s.hu, s.iz), fv = _mm512_mul_ps(s.hv, s.iz);
     // The portable loop's float comparisons, made on the floats' bits as integers (6-7 % of
     // the integration here, where the float compares held the loop up); the masks are the same:
-    // - fu in [0, W) as unsigned bits < bits(W): a float >= +0 orders as its bits, a negative
-    //   one or a NaN reads above bits(W). Only -0 would differ, and fu, a sum with +0.5, is
-    //   never -0 (a sum is -0 only when both terms are).
+    // - fu in [+0, W) as unsigned bits < bits(W): a float >= +0 orders as its bits, a negative
+    //   one, -0 or a NaN reads above bits(W) (the portable loop tests the bits too).
     // - pz >= znear as signed bits: a negative pz (or -0) reads negative; a NaN pz reads large
     //   but makes fu NaN, which the test on fu rejects.
     w.inside = _mm512_mask_cmpge_epi32_mask(s.live, _mm512_castps_si512(s.pz), znear_bits_) &
@@ -80,13 +80,12 @@ class LineProjector {
                _mm512_cmplt_epu32_mask(_mm512_castps_si512(fv), height_bits_);
     // (int)fu, (int)fv: the pixel the portable loop's clamped read gives the lanes inside.
     w.pixel = _mm512_add_epi32(_mm512_mullo_epi32(_mm512_cvttps_epi32(fv), stride_), _mm512_cvttps_epi32(fu));
-    const __m512 ux = _mm512_mul_ps(s.px, s.iz), uy = _mm512_mul_ps(s.py, s.iz);
-    w.ray = _mm512_sqrt_ps(_mm512_add_ps(_mm512_add_ps(one, _mm512_mul_ps(ux, ux)), _mm512_mul_ps(uy, uy)));
+    w.ray = _mm512_mul_ps(s.root_q, s.iz);
     return w;
   }
 
  private:
-  __m512 ax_, ay_, az_, bx_, by_, bz_, fx_, fy_, cx_, cy_;
+  __m512 u0_, u1_, v0_, v1_, z0_, z1_, q0_, q1_, q2_;
   __m512i stride_, width_bits_, height_bits_, znear_bits_;
   int last_;
 };
@@ -97,9 +96,8 @@ __attribute__((target("avx512f"))) RowResult integrate_row_avx512(Voxel* row, in
                                                                   Float3 a, Float3 b, const RowParams& p) {
   RowResult r;
   const __m512 lane = _mm512_setr_ps(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
-  const LineProjector line(a, b, last, p);
+  const LineProjector line(line_projection(a, b, p), last, p);
   const __m512 zero = _mm512_setzero_ps(), one = _mm512_set1_ps(1.0f), minus_one = _mm512_set1_ps(-1.0f);
-  const __m512 neg_mu = _mm512_set1_ps(-p.mu), inv_mu = _mm512_set1_ps(p.inv_mu);
   const __m512 inv_scale = _mm512_set1_ps(1.0f / kTsdfScale), scale = _mm512_set1_ps(kTsdfScale);
   const __m512i max_weight = _mm512_set1_epi32(kMaxWeight), one_i = _mm512_set1_epi32(1);
   const __m512i low16 = _mm512_set1_epi32(0xffff), empty = _mm512_set1_epi32(static_cast<int>(kTsdfScale));
@@ -130,17 +128,17 @@ __attribute__((target("avx512f"))) RowResult integrate_row_avx512(Voxel* row, in
     WindowProjection next = line.finish(ahead);
     // Opaque to GCC, which would otherwise fold these back into the next iterations'
     // projections and so undo the order.
-    asm("" : "+v"(ahead2.px), "+v"(ahead2.py), "+v"(ahead2.pz), "+v"(ahead2.iz));
+    asm("" : "+v"(ahead2.hu), "+v"(ahead2.hv), "+v"(ahead2.pz), "+v"(ahead2.iz), "+v"(ahead2.root_q));
     asm("" : "+v"(next.pz), "+v"(next.ray), "+v"(next.pixel), "+k"(next.inside));
     const __m512 d = _mm512_mask_i32gather_ps(zero, window.inside, window.pixel, p.depth, 4);
-    const __m512 diff = _mm512_mul_ps(_mm512_sub_ps(d, window.pz), window.ray);
+    const __m512 scaled = _mm512_mul_ps(_mm512_sub_ps(d, window.pz), window.ray);  // SLAMBench's diff / mu
     update_of[i] =
-        // d > 0 as signed bits: a NaN d reads positive but makes diff NaN, which fails the
-        // ordered float comparison with -mu.
+        // d > 0 as signed bits: a NaN d reads positive but makes `scaled` NaN, which fails the
+        // ordered float comparison with -1.
         _mm512_mask_cmpgt_epi32_mask(window.inside, _mm512_castps_si512(d), _mm512_setzero_si512()) &
-        _mm512_cmp_ps_mask(diff, neg_mu, _CMP_GT_OQ);
+        _mm512_cmp_ps_mask(scaled, minus_one, _CMP_GT_OQ);
     // min(a, b) is a < b ? a : b: the portable loop's `scaled < 1 ? scaled : 1`.
-    sdf_of[i] = _mm512_min_ps(_mm512_mul_ps(diff, inv_mu), one);
+    sdf_of[i] = _mm512_min_ps(scaled, one);
     window = next;
     ahead = ahead2;
   }

@@ -1042,6 +1042,27 @@ inline void mark_block(__global uchar* occupied, const uint4 blocks, const uint4
   occupied[blocks.w + ((uint)bx >> (SUPER_SHIFT - BLOCK_SHIFT)) + supers.x * ((y >> SUPER_SHIFT) + supers.y * (z >> SUPER_SHIFT))] = 1;
 }
 
+// A line of voxel centres a + t b (camera coordinates) in the image's homogeneous coordinates,
+// as kfusion-cpp's row kernels project it (cpu/tsdf_integration.h, LineProjection): hu, hv and
+// z linear in t, fu = hu / z and fv = hv / z (the pixel centre's +0.5 folded in), and
+// q = |a + t b|^2 / mu^2, so that sqrt(q) / z is SLAMBench's sqrt(1 + (x/z)^2 + (y/z)^2) / mu.
+typedef struct { float u0, u1, v0, v1, z0, z1, q0, q1, q2; } LineProjection;
+
+INLINE LineProjection line_projection(const float3 a, const float3 b, const float4 k, const float inv_mu) {
+  const float su = k.z + 0.5f, sv = k.w + 0.5f, m2 = inv_mu * inv_mu;
+  LineProjection l;
+  l.u0 = k.x * a.x + su * a.z;
+  l.u1 = k.x * b.x + su * b.z;
+  l.v0 = k.y * a.y + sv * a.z;
+  l.v1 = k.y * b.y + sv * b.z;
+  l.z0 = a.z;
+  l.z1 = b.z;
+  l.q0 = dot(a, a) * m2;
+  l.q1 = 2 * dot(a, b) * m2;
+  l.q2 = dot(b, b) * m2;
+  return l;
+}
+
 // One work-item per (x, y) column of voxels, marching z; the column is clipped to the camera
 // frustum analytically so voxels that cannot project into the image are never read.
 __kernel void integrate(__global short2* volume, const uint4 res, const float4 dim,
@@ -1056,21 +1077,21 @@ __kernel void integrate(__global short2* volume, const uint4 res, const float4 d
   const float W = (float)size.x, H = (float)size.y;
   int first, last;
   if (!line_range(a, b, k, size, zfar, (int)res.z, &first, &last)) return;
-  const float inv_mu = 1.0f / mu;
+  const LineProjection l = line_projection(a, b, k, 1.0f / mu);
   // This column's blocks: (x >> 3, y >> 3, z >> 3); the byte is written once per block.
   int marked_bz = -1;
   for (int z = first; z <= last; ++z) {
-    const float3 p = a + b * (float)z;
-    if (!(p.z >= 1e-4f)) continue;
-    const float iz = 1.0f / p.z;
-    const float fu = k.x * p.x * iz + k.z + 0.5f, fv = k.y * p.y * iz + k.w + 0.5f;
+    const float s = (float)z;
+    const float pz = l.z0 + l.z1 * s;
+    if (!(pz >= 1e-4f)) continue;
+    const float iz = 1.0f / pz;
+    const float fu = (l.u0 + l.u1 * s) * iz, fv = (l.v0 + l.v1 * s) * iz;
     if (!(fu >= 0 && fu < W && fv >= 0 && fv < H)) continue;
     const float d = depth[(uint)fu + (uint)fv * size.x];
     if (!(d > 0)) continue;
-    const float ux = p.x * iz, uy = p.y * iz;
-    const float diff = (d - p.z) * sqrt(1 + ux * ux + uy * uy);
-    if (!(diff > -mu)) continue;
-    const float sdf = fmin(1.0f, diff * inv_mu);
+    const float scaled = (d - pz) * (sqrt((l.q2 * s + l.q1) * s + l.q0) * iz);  // SLAMBench's diff / mu
+    if (!(scaled > -1.0f)) continue;
+    const float sdf = fmin(1.0f, scaled);
     const uint idx = x + res.x * (y + res.y * (uint)z);
     const short2 v = volume[idx];
     const float w = (float)v.y;
@@ -1091,17 +1112,16 @@ __kernel void integrate(__global short2* volume, const uint4 res, const float4 d
 // integrate_rows' projection of the 16 voxels of the window at x (x0 = min(x, res.x - 16): the
 // window stays inside the row; lanes outside [x, last] are not updated): which lanes are updated,
 // and their sdf. Lane for lane the operations of integrate() above.
-INLINE void project16(const int x, const int last, const int resx, const int16 lanes, const float3 a, const float3 b,
-                      const float4 k, const uint2 size, __global const float* depth, const float mu,
-                      const float inv_mu, int16* update, float16* sdf) {
+INLINE void project16(const int x, const int last, const int resx, const int16 lanes, const LineProjection l,
+                      const uint2 size, __global const float* depth, int16* update, float16* sdf) {
   const float W = (float)size.x, H = (float)size.y;
   const int x0 = min(x, resx - 16);
   const int16 xi = x0 + lanes;
   const int16 live = (xi >= x) & (xi <= last);
   const float16 t = convert_float16(xi);
-  const float16 px = a.x + b.x * t, py = a.y + b.y * t, pz = a.z + b.z * t;
+  const float16 pz = l.z0 + l.z1 * t;
   const float16 iz = 1.0f / pz;
-  const float16 fu = k.x * px * iz + k.z + 0.5f, fv = k.y * py * iz + k.w + 0.5f;
+  const float16 fu = (l.u0 + l.u1 * t) * iz, fv = (l.v0 + l.v1 * t) * iz;
   const int16 inside = live & (pz >= 1e-4f) & (fu >= 0) & (fu < W) & (fv >= 0) & (fv < H);
 #ifdef KFUSION_GATHER
   // Only the lanes inside the image read (a masked gather; the others' depth is 0, as the
@@ -1118,10 +1138,8 @@ INLINE void project16(const int x, const int last, const int resx, const int16 l
                               depth[pix.sa], depth[pix.sb], depth[pix.sc], depth[pix.sd], depth[pix.se],
                               depth[pix.sf]);
 #endif
-  const float16 ux = px * iz, uy = py * iz;
-  const float16 diff = (d - pz) * sqrt(1 + ux * ux + uy * uy);
-  *update = inside & (d > 0) & (diff > -mu);
-  const float16 scaled = diff * inv_mu;
+  const float16 scaled = (d - pz) * (sqrt((l.q2 * t + l.q1) * t + l.q0) * iz);  // SLAMBench's diff / mu
+  *update = inside & (d > 0) & (scaled > -1.0f);
   *sdf = select((float16)1.0f, scaled, scaled < 1.0f);
 }
 
@@ -1139,7 +1157,7 @@ INLINE void integrate_line(__global short2* volume, const uint4 res, const float
   const float3 b = rot(inv_pose, (float3)(vx, 0, 0));
   int first, last;
   if (!line_range(a, b, k, size, zfar, (int)res.x, &first, &last)) return;
-  const float inv_mu = 1.0f / mu;
+  const LineProjection l = line_projection(a, b, k, 1.0f / mu);
   // A voxel as one word: tsdf in the low half.
   __global uint* words = (__global uint*)(volume + res.x * (y + res.y * z));
   // Sixteen voxels at a time in explicit vectors (PoCL does not vectorise a work-item's loop;
@@ -1158,12 +1176,12 @@ INLINE void integrate_line(__global short2* volume, const uint4 res, const float
   // which on PoCL was slower).
   int16 next_update;
   float16 next_sdf;
-  project16(first, last, (int)res.x, lanes, a, b, k, size, depth, mu, inv_mu, &next_update, &next_sdf);
+  project16(first, last, (int)res.x, lanes, l, size, depth, &next_update, &next_sdf);
   for (int x = first; x <= last; x += 16) {
     const int16 update = next_update;
     const float16 sdf = next_sdf;
     if (x + 16 <= last)
-      project16(x + 16, last, (int)res.x, lanes, a, b, k, size, depth, mu, inv_mu, &next_update, &next_sdf);
+      project16(x + 16, last, (int)res.x, lanes, l, size, depth, &next_update, &next_sdf);
     const int x0 = min(x, (int)res.x - 16);
     KFUSION_PREFETCH_WRITE(ahead + x0);
     if (!any16(update)) continue;  // outside the image, behind the surface, or no depth
