@@ -30,10 +30,11 @@ else()
   # The AVX-512 kernel must round exactly like the portable loop: GCC would otherwise fuse its
   # multiply-adds (AVX-512 has FMA; the portable x86-64 clones have none, aarch64 has it).
   # The same for the depth filter, the pyramid's rows, the ICP rows and the line clipping, whose
-  # loops are cloned for AVX-512 and AVX2.
+  # loops are cloned for AVX-512 and AVX2, and for the lines' projections the back-end makes
+  # (cpu_backend.cpp), which the tests make with the same function.
   set_source_files_properties(cpu/tsdf_integration.cpp cpu/tsdf_integration_avx512.cpp cpu/raycast_packets_avx512.cpp
                               cpu/depth_filter.cpp cpu/pyramid_maps.cpp cpu/icp_reduction.cpp cpu/line_clipper.cpp
-                              PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+                              cpu/cpu_backend.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
   slamperf_target_defaults(kfusion_cpu)
   set_target_properties(kfusion_cpu PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
   slamperf_add_plugin(kfusion-cpp SOURCES cpu/kfusion_cpp_plugin.cpp LIBS kfusion_cpu)

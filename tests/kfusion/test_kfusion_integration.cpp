@@ -170,7 +170,8 @@ TEST(TsdfRowKernel, PortableMatchesThePlainUpdateRule) {
     std::vector<int16_t> plane = plane_of(got);
     const RowResult want = reference_row(expected.data(), first, last, a, b, in.params);
     // Every other line without a plane (the back-end has none where the 16-ray raycast cannot run).
-    const RowResult r = kernel(got.data(), i % 2 ? plane.data() : nullptr, first, last, a, b, in.params);
+    const RowResult r =
+        kernel(got.data(), i % 2 ? plane.data() : nullptr, first, last, kfusion::line_projection(a, b, in.params), in.params);
     ASSERT_TRUE(same_voxels(expected, got)) << "line " << i << " [" << first << ", " << last << "]";
     if (i % 2) {
       ASSERT_TRUE(plane_mirrors(plane, got)) << "line " << i << " [" << first << ", " << last << "]";
@@ -229,8 +230,9 @@ TEST(TsdfRowKernel, Avx512IsBitIdenticalToPortable) {
     std::vector<Voxel> expected = in.voxels(), got = expected;
     const std::vector<Voxel> before = expected;
     std::vector<int16_t> plane = plane_of(got);
-    const RowResult want = portable(expected.data(), nullptr, first, last, a, b, in.params);
-    const RowResult r = fast(got.data(), i % 2 ? plane.data() : nullptr, first, last, a, b, in.params);
+    const kfusion::LineProjection l = kfusion::line_projection(a, b, in.params);
+    const RowResult want = portable(expected.data(), nullptr, first, last, l, in.params);
+    const RowResult r = fast(got.data(), i % 2 ? plane.data() : nullptr, first, last, l, in.params);
     ASSERT_TRUE(same_voxels(expected, got)) << "line " << i << " [" << first << ", " << last << "]";
     if (i % 2) {
       ASSERT_TRUE(plane_mirrors(plane, got)) << "line " << i << " [" << first << ", " << last << "]";

@@ -219,6 +219,19 @@ void CpuBackend::integrate(const Mat4f& pose) {
           start_z[y] = start.z;
         }
         own_clipper.ranges(start_x + y0, start_y + y0, start_z + y0, y1 - y0 + 1, X, first + y0, last + y0);
+        // The lines' projections (tsdf_integration.h) as arrays, which GCC vectorises; a kernel
+        // call then starts from loads, not behind their chain of products (the integration 1-2 %
+        // faster, in three alternating series of 8). What depends on the step alone (u1, v1, z1,
+        // q2) is the same for every line.
+        float u0[kMaxVolumeResolution], v0[kMaxVolumeResolution], q0[kMaxVolumeResolution], q1[kMaxVolumeResolution];
+        for (int y = y0; y <= y1; ++y) {
+          const LineProjection l = line_projection(Float3{start_x[y], start_y[y], start_z[y]}, own_step, own);
+          u0[y] = l.u0;
+          v0[y] = l.v0;
+          q0[y] = l.q0;
+          q1[y] = l.q1;
+        }
+        LineProjection projection = line_projection(Float3{0, 0, 0}, own_step, own);
         const size_t slice_start = static_cast<size_t>(X) * static_cast<size_t>(Y) * static_cast<size_t>(z);
         Voxel* slice = data + slice_start;
         // Per row of blocks (8 lines), the blocks its lines wrote a non-empty value into, marked
@@ -236,8 +249,13 @@ void CpuBackend::integrate(const Mat4f& pose) {
           }
           if (first[y] > last[y]) continue;
           const size_t line = static_cast<size_t>(X) * static_cast<size_t>(y);
+          projection.u0 = u0[y];
+          projection.v0 = v0[y];
+          projection.z0 = start_z[y];
+          projection.q0 = q0[y];
+          projection.q1 = q1[y];
           const RowResult r = row_kernel_(slice + line, plane ? plane + slice_start + line : nullptr, first[y], last[y],
-                                          Float3{start_x[y], start_y[y], start_z[y]}, own_step, own);
+                                          projection, own);
           updated += r.updated;
           visited += static_cast<uint64_t>(last[y] - first[y] + 1);
           nonempty_blocks[y >> kBlockShift] |= r.nonempty_blocks;

@@ -10,7 +10,7 @@
 namespace slamperf::kfusion {
 
 #if defined(__x86_64__)
-RowResult integrate_row_avx512(Voxel* row, int16_t* tsdf_row, int first, int last, Float3 a, Float3 b,
+RowResult integrate_row_avx512(Voxel* row, int16_t* tsdf_row, int first, int last, const LineProjection& l,
                                const RowParams& p);
 #endif
 
@@ -23,9 +23,8 @@ namespace {
 // unchanged) and on 32-bit lanes only (a voxel is handled as one word), so the loop vectorises:
 // 4 lanes with SSE2, 8 in the AVX2 clone (its AVX-512 form is tsdf_integration_avx512.cpp).
 KFUSION_AVX2_CLONES
-uint32_t update_row(Voxel* __restrict row, int first, int last, Float3 a, Float3 b, const RowParams& P) {
+uint32_t update_row(Voxel* __restrict row, int first, int last, const LineProjection& L, const RowParams& P) {
   uint32_t updated = 0;
-  const LineProjection L = line_projection(a, b, P);
   const float W = P.width, H = P.height;
   const uint32_t width_bits = std::bit_cast<uint32_t>(W), height_bits = std::bit_cast<uint32_t>(H);
   const int stride = P.stride;
@@ -71,10 +70,10 @@ uint32_t update_row(Voxel* __restrict row, int first, int last, Float3 a, Float3
   return updated;
 }
 
-RowResult integrate_row_portable(Voxel* row, int16_t* tsdf_row, int first, int last, Float3 a, Float3 b,
+RowResult integrate_row_portable(Voxel* row, int16_t* tsdf_row, int first, int last, const LineProjection& l,
                                  const RowParams& p) {
   RowResult r;
-  r.updated = update_row(row, first, last, a, b, p);
+  r.updated = update_row(row, first, last, l, p);
   if (tsdf_row)  // every voxel of the range was written (most with its old value): copy them all
     for (int x = first; x <= last; ++x) tsdf_row[x] = row[x].tsdf;
   const int16_t empty = static_cast<int16_t>(kTsdfScale);

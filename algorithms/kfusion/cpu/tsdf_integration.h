@@ -57,10 +57,12 @@ struct RowResult {
 static_assert(kMaxVolumeResolution / 8 <= 64, "RowResult::nonempty_blocks has a bit per 8-voxel block of a line");
 
 // TSDF update of voxels [first, last] of one line of at most kMaxVolumeResolution voxels along x, whose
-// centres are a + x * b in camera coordinates. Voxels that are not updated keep their value.
+// centres are a + x * b in camera coordinates, given as line_projection(a, b, p) (the caller makes
+// a slice's projections together, GCC vectorising them, so a call starts from loads rather than
+// behind their chain of products). Voxels that are not updated keep their value.
 // `tsdf_row`, where not null, is the line's tsdf plane (TsdfPlane): the kernel keeps each
 // voxel's entry equal to its tsdf.
-using RowKernel = RowResult (*)(Voxel* row, int16_t* tsdf_row, int first, int last, Float3 a, Float3 b,
+using RowKernel = RowResult (*)(Voxel* row, int16_t* tsdf_row, int first, int last, const LineProjection& l,
                                 const RowParams& p);
 
 enum class IntegrationIsa { portable, avx512 };

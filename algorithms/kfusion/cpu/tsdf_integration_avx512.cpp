@@ -93,10 +93,10 @@ class LineProjector {
 }  // namespace
 
 __attribute__((target("avx512f"))) RowResult integrate_row_avx512(Voxel* row, int16_t* tsdf_row, int first, int last,
-                                                                  Float3 a, Float3 b, const RowParams& p) {
+                                                                  const LineProjection& l, const RowParams& p) {
   RowResult r;
   const __m512 lane = _mm512_setr_ps(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
-  const LineProjector line(line_projection(a, b, p), last, p);
+  const LineProjector line(l, last, p);
   const __m512 zero = _mm512_setzero_ps(), one = _mm512_set1_ps(1.0f), minus_one = _mm512_set1_ps(-1.0f);
   const __m512 inv_scale = _mm512_set1_ps(1.0f / kTsdfScale), scale = _mm512_set1_ps(kTsdfScale);
   const __m512i max_weight = _mm512_set1_epi32(kMaxWeight), one_i = _mm512_set1_epi32(1);
