@@ -131,6 +131,20 @@ struct RandomRows {
     }
     return v;
   }
+
+  // One case: a line, a range of it and the line's voxels before the update.
+  struct Case {
+    Float3 a, b;
+    int first, last;
+    std::vector<Voxel> before;
+  };
+  Case next(int max_extra) {
+    Case c;
+    line(c.a, c.b);
+    span(max_extra, c.first, c.last);
+    c.before = voxels();
+    return c;
+  }
 };
 
 ::testing::AssertionResult same_voxels(const std::vector<Voxel>& a, const std::vector<Voxel>& b) {
@@ -162,11 +176,8 @@ TEST(TsdfRowKernel, PortableMatchesThePlainUpdateRule) {
   ASSERT_NE(kernel, nullptr);
   uint64_t updated = 0;
   for (int i = 0; i < 10000; ++i) {
-    Float3 a, b;
-    in.line(a, b);
-    int first, last;
-    in.span(200, first, last);
-    std::vector<Voxel> expected = in.voxels(), got = expected;
+    const auto [a, b, first, last, before] = in.next(200);
+    std::vector<Voxel> expected = before, got = before;
     std::vector<int16_t> plane = plane_of(got);
     const RowResult want = reference_row(expected.data(), first, last, a, b, in.params);
     // Every other line without a plane (the back-end has none where the 16-ray raycast cannot run).
@@ -192,12 +203,8 @@ TEST(TsdfRowKernel, ProjectionAgreesWithSlambenchsForm) {
   uint64_t updated = 0, decided_otherwise = 0;
   int worst_tsdf = 0;
   for (int i = 0; i < 30000; ++i) {
-    Float3 a, b;
-    in.line(a, b);
-    int first, last;
-    in.span(200, first, last);
-    std::vector<Voxel> ours = in.voxels(), theirs = ours;
-    const std::vector<Voxel> before = ours;
+    const auto [a, b, first, last, before] = in.next(200);
+    std::vector<Voxel> ours = before, theirs = before;
     reference_row(ours.data(), first, last, a, b, in.params);
     updated += slambench_row(theirs.data(), first, last, a, b, in.params).updated;
     for (int x = first; x <= last; ++x) {
@@ -222,13 +229,9 @@ TEST(TsdfRowKernel, Avx512IsBitIdenticalToPortable) {
   RandomRows in;
   uint64_t updated = 0;
   for (int i = 0; i < 20000; ++i) {
-    Float3 a, b;
-    in.line(a, b);
     // Every start offset within a block and every tail length occur.
-    int first, last;
-    in.span(70, first, last);
-    std::vector<Voxel> expected = in.voxels(), got = expected;
-    const std::vector<Voxel> before = expected;
+    const auto [a, b, first, last, before] = in.next(70);
+    std::vector<Voxel> expected = before, got = before;
     std::vector<int16_t> plane = plane_of(got);
     const kfusion::LineProjection l = kfusion::line_projection(a, b, in.params);
     const RowResult want = portable(expected.data(), nullptr, first, last, l, in.params);
