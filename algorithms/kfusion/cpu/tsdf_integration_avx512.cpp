@@ -113,7 +113,7 @@ __attribute__((target("avx512f"))) RowResult integrate_row_avx512(Voxel* row, in
   // long, a pipeline of two 1.05). The second pass updates the voxels, branching on masks
   // already known.
   constexpr int kVectors = kMaxVolumeResolution / 16 + 1;
-  __m512 sdf_of[kVectors];
+  __m512 scaled_of[kVectors];
   __mmask16 update_of[kVectors];
   const int vectors = last >= first ? (last - first) / 16 + 1 : 0;
   __m512 t = _mm512_add_ps(_mm512_set1_ps(static_cast<float>(first)), lane);  // exact: x < 2^24
@@ -137,8 +137,9 @@ __attribute__((target("avx512f"))) RowResult integrate_row_avx512(Voxel* row, in
         // ordered float comparison with -1.
         _mm512_mask_cmpgt_epi32_mask(window.inside, _mm512_castps_si512(d), _mm512_setzero_si512()) &
         _mm512_cmp_ps_mask(scaled, minus_one, _CMP_GT_OQ);
-    // min(a, b) is a < b ? a : b: the portable loop's `scaled < 1 ? scaled : 1`.
-    sdf_of[i] = _mm512_min_ps(scaled, one);
+    // The sdf is min(scaled, 1), taken in the second pass where a mean needs it (a sixth of the
+    // windows; this pass is the longer one: 1 % of the integration).
+    scaled_of[i] = scaled;
     window = next;
     ahead = ahead2;
   }
@@ -146,7 +147,7 @@ __attribute__((target("avx512f"))) RowResult integrate_row_avx512(Voxel* row, in
     const __mmask16 update = update_of[i];
     if (!update) continue;  // behind the surface, or no depth: nothing to read or write
     const int x0 = first + 16 * i;
-    const __m512 sdf = sdf_of[i];
+    const __m512 scaled = scaled_of[i];  // the sdf before its cap at 1
     const __m512i bits = _mm512_maskz_loadu_epi32(update, words + x0);
     const __m512i old_weight = _mm512_srai_epi32(bits, 16);
     const __m512i new_weight = _mm512_slli_epi32(_mm512_min_epi32(_mm512_add_epi32(old_weight, one_i), max_weight), 16);
@@ -154,14 +155,16 @@ __attribute__((target("avx512f"))) RowResult integrate_row_avx512(Voxel* row, in
     // Free space seen again (sdf 1 onto an empty voxel): the weighted mean is exactly 1
     // ((w * 1 + 1) / (w + 1); 32766 * (1 / 32766.f) is exactly 1), so the voxel stays empty
     // and only its weight moves (so the tsdf plane, empty too, stays). Most updated voxels are
-    // such; the mean is computed only where some lane differs.
+    // such; the mean is computed only where some lane differs. (sdf 1 is scaled >= 1.)
     const __mmask16 free_space =
-        _mm512_mask_cmpeq_epi32_mask(_mm512_cmp_ps_mask(sdf, one, _CMP_EQ_OQ), old_tsdf16, empty);
+        _mm512_mask_cmpeq_epi32_mask(_mm512_cmp_ps_mask(scaled, one, _CMP_GE_OQ), old_tsdf16, empty);
     if (free_space == update) {
       _mm512_mask_storeu_epi32(words + x0, update, _mm512_or_si512(empty, new_weight));
       r.updated += static_cast<uint32_t>(__builtin_popcount(update));
       continue;
     }
+    // min(a, b) is a < b ? a : b: the portable loop's `scaled < 1 ? scaled : 1`.
+    const __m512 sdf = _mm512_min_ps(scaled, one);
     const __m512 w = _mm512_cvtepi32_ps(old_weight);
     const __m512i old_tsdf = _mm512_srai_epi32(_mm512_slli_epi32(bits, 16), 16);
     const __m512 mean = _mm512_div_ps(
