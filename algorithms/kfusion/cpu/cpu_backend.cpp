@@ -199,6 +199,9 @@ void CpuBackend::integrate(const Mat4f& pose) {
       std::memcpy(copy, params.depth, depth_[0].size() * sizeof(float));
       own.depth = copy;
     }
+    // What every line's projection shares, depending on the step alone (u1, v1, z1, q2); a
+    // line's own fields (u0, v0, z0, q0, q1) are set before its kernel call.
+    LineProjection projection = line_projection(Float3{0, 0, 0}, own_step, own);
     for (int z0, z1; slices.next(me, z0, z1);) {
       for (int z = z0; z < z1; ++z) {
         // The lines that can cross the frustum (with a margin: the line clipping and the per-voxel
@@ -221,8 +224,7 @@ void CpuBackend::integrate(const Mat4f& pose) {
         own_clipper.ranges(start_x + y0, start_y + y0, start_z + y0, y1 - y0 + 1, X, first + y0, last + y0);
         // The lines' projections (tsdf_integration.h) as arrays, which GCC vectorises; a kernel
         // call then starts from loads, not behind their chain of products (the integration 1-2 %
-        // faster, in three alternating series of 8). What depends on the step alone (u1, v1, z1,
-        // q2) is the same for every line.
+        // faster, in three alternating series of 8).
         float u0[kMaxVolumeResolution], v0[kMaxVolumeResolution], q0[kMaxVolumeResolution], q1[kMaxVolumeResolution];
         for (int y = y0; y <= y1; ++y) {
           const LineProjection l = line_projection(Float3{start_x[y], start_y[y], start_z[y]}, own_step, own);
@@ -231,7 +233,6 @@ void CpuBackend::integrate(const Mat4f& pose) {
           q0[y] = l.q0;
           q1[y] = l.q1;
         }
-        LineProjection projection = line_projection(Float3{0, 0, 0}, own_step, own);
         const size_t slice_start = static_cast<size_t>(X) * static_cast<size_t>(Y) * static_cast<size_t>(z);
         Voxel* slice = data + slice_start;
         // Per row of blocks (8 lines), the blocks its lines wrote a non-empty value into, marked
