@@ -25,7 +25,7 @@ add_library(slamperf_power STATIC
 add_library(slamperf::power ALIAS slamperf_power)
 target_include_directories(slamperf_power PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(slamperf_power PUBLIC slamperf::common nlohmann_json::nlohmann_json Threads::Threads)
-# Optional libraries degrade to a clear message at run time (DESIGN.md "Boards and cross builds").
+# Optional libraries degrade to a clear message at run time, so one build serves every board.
 foreach(opt PAPI GPIOD HWLOC)
   target_compile_definitions(slamperf_power PRIVATE SLAMPERF_HAVE_${opt}=${SLAMPERF_HAVE_${opt}})
   if(SLAMPERF_HAVE_${opt})

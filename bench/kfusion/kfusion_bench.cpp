@@ -291,7 +291,7 @@ int main(int argc, char** argv) {
   std::printf("kfusion bench: %d frames 320x240 (%s), volume 256^3 over 4.8 m, integration every frame\n", frames,
               noise ? "Kinect noise" : "noise-free");
   const test::SyntheticSequence seq = test::make_room_sequence(opt);
-  // SLAMBench's comparison settings (facts-algorithms.md §8).
+  // SLAMBench's comparison settings (docs/kfusion.md, speed).
   const std::map<std::string, std::string> params = {{"volume-size", "4.8,4.8,4.8"},
                                                      {"volume-resolution", "256,256,256"},
                                                      {"volume-direction", "2.4,2.4,1.2"},

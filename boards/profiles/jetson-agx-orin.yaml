@@ -1,5 +1,5 @@
 # NVIDIA Jetson AGX Orin (T234, 12x Cortex-A78AE, INA3221 0x40/0x41, no input rail).
-# Rails, addresses and the "total" rail: facts-power-boards.md §2.2. Channels are found by label
+# Rails, addresses and the "total" rail: the module's L4T device tree. Channels are found by label
 # (rail_name_<ch> on L4T <= 32, in<ch>_label on L4T 34+), never by bus or hwmon number.
 # period_s is the assumed conversion period where sysfs does not report one (ina3221x).
 name: jetson-agx-orin

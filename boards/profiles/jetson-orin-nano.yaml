@@ -1,5 +1,5 @@
 # NVIDIA Jetson Orin Nano (T234, 6x Cortex-A78AE, INA3221 0x40).
-# Rails, addresses and the "total" rail: facts-power-boards.md §2.2. Channels are found by label
+# Rails, addresses and the "total" rail: the module's L4T device tree. Channels are found by label
 # (rail_name_<ch> on L4T <= 32, in<ch>_label on L4T 34+), never by bus or hwmon number.
 # period_s is the assumed conversion period where sysfs does not report one (ina3221x).
 name: jetson-orin-nano

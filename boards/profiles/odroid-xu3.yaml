@@ -1,5 +1,5 @@
 # Hardkernel ODROID-XU3: Exynos5422, 4x Cortex-A7 (cpu0-3, "KFC") + 4x Cortex-A15 (cpu4-7),
-# four TI INA231 monitors (facts-power-boards.md §1). Vendor kernels (3.4/3.10) expose them
+# four TI INA231 monitors (10 mOhm shunts). Vendor kernels (3.4/3.10) expose them
 # through the INA231 driver (disabled at boot, 263.8 ms per value); mainline through ina2xx hwmon.
 name: odroid-xu3
 description: Hardkernel ODROID-XU3 (Exynos5422, 4x A7 + 4x A15, 4x INA231)

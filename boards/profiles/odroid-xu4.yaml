@@ -1,5 +1,5 @@
 # Hardkernel ODROID-XU4: same SoC and clusters as the XU3, but no INA231 on the board
-# (facts-power-boards.md §1.1): energy needs an external meter (SmartPower, Joulescope) with
+# (the XU3-Lite has none either): energy needs an external meter (SmartPower, Joulescope) with
 # --gpio-marker and `slamperf power import`.
 name: odroid-xu4
 description: Hardkernel ODROID-XU4 (Exynos5422, 4x A7 + 4x A15, no power sensors)

@@ -1,5 +1,5 @@
-// Cumulative energy E(t) of one rail, reconstructed from its samples (facts-power-boards.md
-// §7.4 step 3). The energy of any interval [a, b] is E(b) - E(a), with partial sensor windows
+// Cumulative energy E(t) of one rail, reconstructed from its samples (docs/power.md, energy
+// per frame). The energy of any interval [a, b] is E(b) - E(a), with partial sensor windows
 // pro-rated, so frames need not line up with sensor refreshes.
 #pragma once
 

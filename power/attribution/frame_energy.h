@@ -1,5 +1,5 @@
 // Energy per frame and per rail from reconstructed curves, the idle baseline, and the
-// summary statistics written to summary.json (facts-power-boards.md §7.4 steps 4-6).
+// summary statistics written to summary.json (docs/power.md, outputs).
 #pragma once
 
 #include <cstdint>

@@ -1,6 +1,6 @@
 // GPIO frame markers: a line raised at frame start and lowered at frame end, so an external
 // meter (Joulescope, Monsoon, Otii) that records the line can be aligned with frames
-// (facts-power-boards.md §6). Behind an interface: libgpiod 1.6 on boards, a fake in tests.
+// (docs/power.md, external meters). Behind an interface: libgpiod 1.6 on boards, a fake in tests.
 #pragma once
 
 #include <memory>

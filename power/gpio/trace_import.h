@@ -2,7 +2,7 @@
 // power, and the recorded GPIO marker line) to the frames of a finished run. Marker edges are
 // matched to frame boundaries in order; a least-squares line maps board time to meter time
 // (offset and drift), then the meter's power is integrated over each mapped frame
-// (facts-power-boards.md §6.3).
+// (docs/power.md, external meters).
 #pragma once
 
 #include <filesystem>

@@ -1,5 +1,5 @@
 // GPU memory of one process on Tegra, from debugfs /sys/kernel/debug/nvmap/iovmm/maps
-// (root and a mounted debugfs; facts-power-boards.md §2.5): lines "user <name> <pid> <size>K"
+// (root and a mounted debugfs): lines "user <name> <pid> <size>K"
 // and a "total <size>K" line. Tegra GPUs share DRAM, so this is the nvmap view, not NVML.
 #pragma once
 

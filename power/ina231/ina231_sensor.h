@@ -1,7 +1,7 @@
 // What the two INA231 back-ends (the vendor driver, power/ina231/, and mainline hwmon,
 // power/hwmon/) share once they have found a rail's directory: both drivers cache one power
 // value that they refresh every period, so the sampler holds each reading back to the previous
-// refresh (facts §1.2, §1.3).
+// refresh (docs/power.md, energy per frame).
 #pragma once
 
 #include <filesystem>

@@ -1,6 +1,6 @@
 // ODROID-XU3 INA231 through the Hardkernel vendor driver (3.4/3.10 kernels):
 // /sys/bus/i2c/drivers/INA231/<bus>-00<addr>/{sensor_W,enable,update_period,sensor_name}.
-// The sensors boot disabled (enable = 0): we write 1 before sampling (facts §1.2).
+// The sensors boot disabled (enable = 0): we write 1 before sampling.
 #include <fstream>
 
 #include "ina231/ina231_sensor.h"

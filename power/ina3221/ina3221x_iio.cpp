@@ -1,7 +1,7 @@
 // Jetson INA3221 on L4T <= 32 (JetPack 4): NVIDIA's ina3221x IIO driver,
 // /sys/bus/i2c/drivers/ina3221x/<bus>-00<addr>/iio:deviceN/{rail_name_<ch>,in_power<ch>_input (mW)}.
 // Channels are matched on rail_name, so bus and iio numbers may change; a channel without a
-// readable rail_name is not connected (facts §2.1).
+// readable rail_name is not connected.
 #include "sensor/discovery.h"
 
 namespace slamperf::power {

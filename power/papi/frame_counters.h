@@ -1,7 +1,7 @@
 // PAPI counters per frame: set up once in the algorithm's child process, then reset at frame
 // begin and read at frame end (no allocation on that path). Any failure (no PMU, disabled
 // component, paranoid level, unknown event) becomes a warning naming the reason and the
-// counters read as unavailable; the run goes on (facts-power-boards.md §4.2-4.3).
+// counters read as unavailable; the run goes on (docs/power.md, PAPI).
 #pragma once
 
 #include <cstdint>

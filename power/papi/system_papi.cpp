@@ -1,4 +1,4 @@
-// PapiApi over the real libpapi (PAPI 7.0 in Debian 12; facts-power-boards.md §4.2).
+// PapiApi over the real libpapi (PAPI 7.0 in Debian 12).
 #include "papi/papi_api.h"
 
 #if SLAMPERF_HAVE_PAPI

@@ -1,6 +1,6 @@
 // CPU clusters and binding through hwloc: which CPUs `--pin big|little|all|cpus:LIST` means on
 // this machine (hwloc CPU kinds first, the board profile's clusters as fallback) and binding
-// the algorithm's process to them (facts-power-boards.md §5).
+// the algorithm's process to them (docs/power.md, pinning).
 #pragma once
 
 #include <filesystem>

@@ -1,6 +1,6 @@
 // Intel RAPL through powercap: /sys/class/powercap/intel-rapl:N[:M]/{name,energy_uj,
 // max_energy_range_uj}. energy_uj is a counter that wraps at max_energy_range_uj and is
-// root-only since CVE-2020-8694 (facts §3.2).
+// root-only since CVE-2020-8694.
 #include <unistd.h>
 
 #include <cerrno>

@@ -1,6 +1,6 @@
 // The power sampler: one thread that reads every rail at a fixed rate from held-open files
 // and timestamps each read on CLOCK_MONOTONIC (the clock frame boundaries use), so samples
-// and frames share one timebase (facts-power-boards.md §7.4 steps 1-2).
+// and frames share one timebase (docs/power.md, energy per frame).
 #pragma once
 
 #include <atomic>

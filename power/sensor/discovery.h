@@ -1,6 +1,6 @@
 // Finds the sensors a board profile names, under an injectable sysfs root. Bus and hwmon
 // numbers change between kernels and boots, so rules match drivers, I2C addresses and
-// channel labels, never fixed paths (facts-power-boards.md §1.2, §1.3, §2.1, §2.3).
+// channel labels, never fixed paths.
 #pragma once
 
 #include <filesystem>

@@ -14,7 +14,7 @@ enum class ReadingKind {
   energy_j,  // cumulative energy counter (RAPL energy_uj, hwmon energy*_input)
 };
 
-// How a rail's samples become energy (facts-power-boards.md §7.4 step 3).
+// How a rail's samples become energy (docs/power.md, energy per frame).
 enum class Reconstruction {
   held_backward,  // each new value is the mean over the window that ended at its timestamp
   trapezoid,      // near-instantaneous readings: linear between samples

@@ -1,7 +1,7 @@
 // `slamperf convert iclnuim`: the TUM-compatible ICL-NUIM release (rgb/, depth/,
 // associations.txt, one *.gt.freiburg) to a container.
 //
-// Conventions (facts-algorithms.md §1.3), and what the converter does about them:
+// ICL-NUIM's conventions, and what the converter does about them:
 // - Timestamps: associations.txt and *.gt.freiburg use the frame index; a frame's timestamp is
 //   index / options.iclnuim_frame_rate_hz (30 Hz), rounded to the nanosecond, for both.
 // - Intrinsics: ICL-NUIM renders with fx = 481.2, fy = -480 (cx 319.5, cy 239.5, 640x480, no

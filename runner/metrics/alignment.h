@@ -1,5 +1,5 @@
-// Aligning the matched estimate to the reference (metrics-definitions.md §5.3, evo's
-// PoseTrajectory3D.align / align_origin).
+// Aligning the matched estimate to the reference (evo's PoseTrajectory3D.align /
+// align_origin).
 #pragma once
 #include <Eigen/Geometry>
 #include <vector>

@@ -1,4 +1,4 @@
-// Matching reference and estimated poses by time (metrics-definitions.md §5.2).
+// Matching reference and estimated poses by time (evo's rules; docs/eval.md).
 #pragma once
 #include <cstddef>
 #include <vector>

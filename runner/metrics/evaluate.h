@@ -1,7 +1,7 @@
 // Trajectory accuracy as evo computes it (association, Umeyama alignment, APE, RPE), plus the
 // KITTI devkit's segment errors and SLAMBench's first-frame-aligned mean ATE. Pure math: the
 // caller reads the files (runner/trajectory) and decides what to print.
-// Semantics: ../shared/docs/metrics-definitions.md §5 (section numbers cited in the sources).
+// User-facing definitions (defaults, alignments, statistics): docs/eval.md.
 #pragma once
 #include <Eigen/Core>
 #include <cstddef>

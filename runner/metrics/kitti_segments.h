@@ -1,4 +1,4 @@
-// KITTI odometry devkit segment errors (evaluate_odometry.cpp; metrics-definitions.md §5.6),
+// KITTI odometry devkit segment errors (its evaluate_odometry.cpp),
 // including its float32 arithmetic, so t_rel/r_rel match the devkit's stats.txt.
 #pragma once
 #include <cstdint>

@@ -1,4 +1,4 @@
-// Per-pose and per-pair error terms (metrics-definitions.md §5.4, §5.5).
+// Per-pose (APE) and per-pair (RPE) error terms, as evo defines them (docs/eval.md).
 #pragma once
 #include <Eigen/Geometry>
 #include <cstddef>

@@ -1,4 +1,4 @@
-// Summary statistics of an error array, with numpy's conventions (metrics-definitions.md §5.4):
+// Summary statistics of an error array, with numpy's conventions (as evo):
 // population std (ddof = 0), median = mean of the two middle values for even n.
 #pragma once
 #include <cstddef>

@@ -1,5 +1,5 @@
 // Umeyama's least-squares similarity transform (Umeyama 1991, eqs. 34–43), as evo's
-// geometry.umeyama_alignment (metrics-definitions.md §5.3): y ≈ c R x + t.
+// geometry.umeyama_alignment: y ≈ c R x + t.
 #pragma once
 #include <Eigen/Core>
 

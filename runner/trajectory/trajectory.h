@@ -1,6 +1,6 @@
 // A trajectory: poses T_world_frame (camera/body to world) with one stamp each.
 //
-// Stamps are int64 nanoseconds since the dataset's epoch (DESIGN.md, units). Formats without
+// Stamps are int64 nanoseconds since the dataset's epoch (slamperf's unit). Formats without
 // time (KITTI, Redwood .log) carry frame indices instead; `stamp_kind` says which, so
 // association matches indices exactly rather than by a time tolerance.
 #pragma once

@@ -1,4 +1,4 @@
-// TUM RGB-D trajectories (metrics-definitions.md §5.1): `t tx ty tz qx qy qz qw`, '#' comments.
+// TUM RGB-D trajectories: `t tx ty tz qx qy qz qw`, '#' comments.
 #include <string>
 #include <vector>
 

@@ -33,7 +33,7 @@ TEST_P(KFusionTum, StaticCameraAndAShiftedImage) {
   const cv::Mat depth = cv::imread((shared_data() / kDepth).string(), cv::IMREAD_ANYDEPTH);
   ASSERT_EQ(depth.type(), CV_16UC1);
   ASSERT_EQ(depth.cols, 640);
-  // fr3 intrinsics (facts-algorithms.md §2.1), TUM's 5000 units per metre.
+  // fr3's published intrinsics (TUM RGB-D's camera calibration), TUM's 5000 units per metre.
   SceneCamera cam;
   cam.width = 640;
   cam.height = 480;

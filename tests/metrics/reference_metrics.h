@@ -1,5 +1,5 @@
-// A deliberately straightforward re-implementation of the metrics, written from
-// metrics-definitions.md without sharing code with runner/metrics: brute-force association,
+// A deliberately straightforward re-implementation of the metrics, written from evo's and
+// the KITTI devkit's definitions without sharing code with runner/metrics: brute-force association,
 // explicit sums, general 4x4 inverses, the KITTI devkit's linear scans. The tests compare the
 // library against it, and bench/eval measures the library's speed-up over it.
 #pragma once

@@ -1,4 +1,4 @@
-// Association semantics (metrics-definitions.md §5.2): evo's nearest/inclusive/many-to-one and
+// Association semantics: evo's nearest/inclusive/many-to-one and
 // TUM's greedy one-to-one, on synthetic stamps and on the real fr1/xyz files.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// RPE pair selection and values on analytic trajectories (metrics-definitions.md §5.5).
+// RPE pair selection and values on analytic trajectories (evo's definition, docs/eval.md).
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -28,7 +28,7 @@ struct TrackData {
 };
 static_assert(sizeof(TrackData) == 32);
 
-// Rejection codes of the ICP data association (facts-algorithms.md §1.1).
+// Rejection codes of the ICP data association (SLAMBench's trackKernel codes).
 enum TrackResult : int32_t {
   kTrackInlier = 1,
   kTrackNoInputNormal = -1,
