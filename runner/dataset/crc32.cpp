@@ -1,6 +1,6 @@
 // x86-64 with PCLMULQDQ: carry-less multiplication folding (Gopal et al., Intel, "Fast CRC
 // Computation for Generic Polynomials Using PCLMULQDQ", 2009; constants as in Linux
-// arch/x86/crypto/crc32-pclmul_asm.S), ~10x the table speed. Elsewhere, and for the tail:
+// arch/x86/crypto/crc32-pclmul_asm.S), far faster than tables. Elsewhere, and for the tail:
 // slicing-by-8, eight table lookups per 8 bytes.
 #include "dataset/crc32.h"
 

@@ -12,7 +12,7 @@ namespace {
 
 // Row maxima in loops GCC vectorises (cloned for AVX2). At ratio 2 (640x480 input, 320x240
 // compute) a row's pixels are the low halves of its 32-bit words: a strided 16-bit read did not
-// vectorise, and the scalar scan took 43 us a frame, the workers idle meanwhile.
+// vectorise, and a scalar scan left the workers idle meanwhile.
 KFUSION_AVX2_CLONES
 uint16_t max_of_row(const uint16_t* row, int n) {
   uint16_t m = 0;

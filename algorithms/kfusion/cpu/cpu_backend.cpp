@@ -30,8 +30,7 @@ constexpr Float3 kInvalidNormal3{kInvalidNormal, 0, 0};
 //
 // Below this many pixels a loop runs on one thread: waking the team costs more than it saves
 // (and much more on a loaded machine). Level 2 of a 320x240 pyramid (4800 pixels) runs on the
-// team since its rows stay with the threads that hold them: tracking 0.86-0.90 ms against
-// 0.92-0.94 with it on one thread (this at 16384).
+// team since its rows stay with the threads that hold them (faster than on one thread).
 constexpr int kMinParallelPixels = 4096;
 constexpr int kTrackChunkRows = 8;  // ICP rows per parallel work item
 constexpr int kPrefetchLines = 4;  // integration: lines of voxels requested ahead
@@ -131,8 +130,7 @@ void CpuBackend::track(int level, const Mat4f& pose, const Mat4f& view, Reductio
   // Rows in chunks, each chunk's sums in its own slot, added in chunk order afterwards: the
   // result does not depend on which thread ran what. A thread's chunks are the rows it built the
   // maps of and raycast the reference for, at every iteration (run_split.h), so they are still in
-  // its core's cache: 0.82 of the tracking time of a dynamic schedule, which dealt each iteration's
-  // chunks out afresh.
+  // its core's cache, where a dynamic schedule dealt each iteration's chunks out afresh.
   const int chunks = (H + kTrackChunkRows - 1) / kTrackChunkRows;
   double* partial = track_partial_.data();
   for_each_split(0, chunks, 1, W * H >= kMinParallelPixels, [&](int c) {
@@ -183,11 +181,9 @@ void CpuBackend::integrate(const Mat4f& pose) {
   {
     // Every thread's lines read all of the depth image at random, and its rows were filtered by
     // all the threads: each thread gathers from its own copy. Gathers on lines that another core
-    // wrote and still shares wait for them (on this VM a line takes about 200 ns between the
-    // vCPUs): with the shared image read in whole first, one thread still ran 2-3 times slower
-    // for its first 100 us (0.80-0.82 ms with the copies against 0.83-0.87). What every slice
-    // reads besides is copied from the calling thread's stack frame too (0.80-0.82 against
-    // 0.82-0.83 ms, 8 runs each, alternating).
+    // wrote and still shares wait for them: with the shared image read in whole first, one
+    // thread still started every integration slowly. What every slice reads besides is copied
+    // from the calling thread's stack frame too (measured faster, cause not pinned down).
     RowParams own = params;
     const LineClipper own_clipper = clipper;
     const FrustumPyramid own_frustum = frustum;
@@ -223,8 +219,7 @@ void CpuBackend::integrate(const Mat4f& pose) {
         }
         own_clipper.ranges(start_x + y0, start_y + y0, start_z + y0, y1 - y0 + 1, X, first + y0, last + y0);
         // The lines' projections (tsdf_integration.h) as arrays, which GCC vectorises; a kernel
-        // call then starts from loads, not behind their chain of products (the integration 1-2 %
-        // faster, in three alternating series of 8).
+        // call then starts from loads, not behind their chain of products.
         float u0[kMaxVolumeResolution], v0[kMaxVolumeResolution], q0[kMaxVolumeResolution], q1[kMaxVolumeResolution];
         for (int y = y0; y <= y1; ++y) {
           const LineProjection l = line_projection(Float3{start_x[y], start_y[y], start_z[y]}, own_step, own);
@@ -237,8 +232,7 @@ void CpuBackend::integrate(const Mat4f& pose) {
         Voxel* slice = data + slice_start;
         // Per row of blocks (8 lines), the blocks its lines wrote a non-empty value into, marked
         // after the slice's lines: a branch on a line's result waits for the whole kernel call,
-        // and where it mispredicted, the next call started again behind it (a loop over the bits
-        // after each call took 7 % of the integration).
+        // and where it mispredicted, the next call started again behind it.
         uint64_t nonempty_blocks[kMaxVolumeResolution >> kBlockShift];
         for (int by = y0 >> kBlockShift; by <= y1 >> kBlockShift; ++by) nonempty_blocks[by] = 0;
         for (int y = y0; y <= y1; ++y) {
@@ -326,9 +320,9 @@ void CpuBackend::raycast(const Mat4f& pose) {
   }
   const RaycastCamera camera{pose, k, W, step, largestep};
   // A run of rows per thread (run_split.h): a row's rays sample the voxels next to those of the
-  // row above, which the same core then still holds in its cache, and the threads end together.
-  // 0.82 of the time of bands of 16 rows dealt out dynamically (15 bands, alternately: a band's
-  // first rows started cold, and the last band left one thread idle), in the pipeline.
+  // row above, which the same core then still holds in its cache, and the threads end together
+  // (bands dealt out dynamically started each band's first rows cold, and the last band left
+  // one thread idle).
   for_each_split(0, H, kRaycastChunkRows, true, [&](int y) {
     const size_t row = static_cast<size_t>(y) * static_cast<size_t>(W);
     if (packets) {  // 16 rays at a time (raycast_packets.h): the same maps as the loop below

@@ -11,7 +11,7 @@ namespace {
 
 // Pixels per pass: a row at 320x240, two or four rows of its coarser levels. The chunk's values
 // (27 KiB) stay in L1, and each pass's call and horizontal additions are paid once per 320
-// pixels (64 pixels per pass: level-0 iterations 1.15x, level 2 1.35x the time).
+// pixels (shorter passes paid those per pass noticeably more often).
 constexpr int kChunk = 320;
 
 // A chunk's per-pixel values: the moved point and normal, the reference pixel read, then the
@@ -103,7 +103,7 @@ Counts associate(const Float3* __restrict vert, const Float3* __restrict norm, i
   // Under small motion 16 consecutive pixels mostly read 16 consecutive reference pixels
   // (at level 0; the coarse levels' step by 2 or 4, where runs of those gained nothing): their
   // float3 are then contiguous, read at fixed offsets (vector loads and shuffles) instead of
-  // one pixel at a time (a level-0 iteration 0.88-0.92).
+  // one pixel at a time.
   int x0 = 0;
   for (; x0 + kRun <= n; x0 += kRun) {
     bool run = true;

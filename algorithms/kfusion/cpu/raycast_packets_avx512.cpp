@@ -497,8 +497,8 @@ KFUSION_AVX512 void write_packet(const RayPacket& rays, const PacketHits& hits, 
   }
 }
 
-// Packets marched together (march_packets()): 64 pixels of a row. Against one packet at a time,
-// in the one-thread A/B harness: 2 packets 0.89-0.94 of the time, 3 to 5 packets 0.86-0.93.
+// Packets marched together (march_packets()): 64 pixels of a row, so that four independent
+// chains of gathers overlap where one packet left the core waiting on each.
 constexpr int kPacketsPerGroup = 4;
 
 __attribute__((target("avx512f"))) void raycast_row_avx512(const VolumeView& v, const RaycastCamera& c, int y,

@@ -69,8 +69,8 @@ class LineProjector {
     WindowProjection w;
     w.pz = s.pz;
     const __m512 fu = _mm512_mul_ps(s.hu, s.iz), fv = _mm512_mul_ps(s.hv, s.iz);
-    // The portable loop's float comparisons, made on the floats' bits as integers (6-7 % of
-    // the integration here, where the float compares held the loop up); the masks are the same:
+    // The portable loop's float comparisons, made on the floats' bits as integers (the float
+    // compares held the loop up); the masks are the same:
     // - fu in [+0, W) as unsigned bits < bits(W): a float >= +0 orders as its bits, a negative
     //   one, -0 or a NaN reads above bits(W) (the portable loop tests the bits too).
     // - pz >= znear as signed bits: a negative pz (or -0) reads negative; a NaN pz reads large
@@ -106,12 +106,11 @@ __attribute__((target("avx512f"))) RowResult integrate_row_avx512(Voxel* row, in
   // Two passes over the line. The first has no branch but its loop's: every window's
   // projection, depth and update mask, so the depth gathers of successive windows overlap (a
   // branch on each gather's result, mispredicted where the line enters or leaves the surface's
-  // band, made each wait for the last: 6-10 % of the integration). It is a pipeline of three
-  // windows: window i + 2's division, window i + 1's pixel, and window i's gather and mask, so
-  // neither the division nor the gather waits on the other's chain (the loop is bound by
-  // latency, not by its count of instructions: one window at a time took about 1.15 times as
-  // long, a pipeline of two 1.05). The second pass updates the voxels, branching on masks
-  // already known.
+  // band, made each wait for the last). It is a pipeline of three windows: window i + 2's
+  // division, window i + 1's pixel, and window i's gather and mask, so neither the division nor
+  // the gather waits on the other's chain (the loop is bound by latency, not by its count of
+  // instructions, so shallower pipelines were slower). The second pass updates the voxels,
+  // branching on masks already known.
   constexpr int kVectors = kMaxVolumeResolution / 16 + 1;
   __m512 scaled_of[kVectors];
   __mmask16 update_of[kVectors];
@@ -138,7 +137,7 @@ __attribute__((target("avx512f"))) RowResult integrate_row_avx512(Voxel* row, in
         _mm512_mask_cmpgt_epi32_mask(window.inside, _mm512_castps_si512(d), _mm512_setzero_si512()) &
         _mm512_cmp_ps_mask(scaled, minus_one, _CMP_GT_OQ);
     // The sdf is min(scaled, 1), taken in the second pass where a mean needs it (a sixth of the
-    // windows; this pass is the longer one: 1 % of the integration).
+    // windows; this pass is the longer one).
     scaled_of[i] = scaled;
     window = next;
     ahead = ahead2;

@@ -1,7 +1,7 @@
 // The volume's tsdf values alone, as a plane of int16 (x fastest, like the voxels), for
 // kfusion-cpp's 16-ray raycast: a 32-bit gather element there holds two neighbours along x,
 // the pair a trilinear read needs, where a pair of 32-bit voxels takes a 64-bit element (twice
-// the gathers for the same pairs: the raycast takes 0.87-0.88 of the time, maps bit-identical).
+// the gathers for the same pairs; the maps are bit-identical).
 // The integration kernels keep it equal to the voxels' tsdf (RowKernel's tsdf_row); it exists
 // only where the 16-ray raycast runs (a third more memory than the voxels alone).
 #pragma once

@@ -75,7 +75,7 @@ INLINE void store_short16(const short16 v, __global short* p) { vstore16(v, 0, p
 
 // `m` is a lane mask (each lane 0 or -1, as comparisons and their &, |, ~ give): the
 // reduction is then tested against 0, which LLVM does with vptest also for the masks that a
-// loop carries as vectors (testing the sign bit took the shuffle tree again there: raycast 3 %).
+// loop carries as vectors (testing the sign bit took the shuffle tree again there).
 INLINE bool any16(const int16 m) {
 #ifdef KFUSION_REDUCE_OR
   return KFUSION_REDUCE_OR(m) != 0;
@@ -532,8 +532,8 @@ __kernel void vertex_to_normal(__global float* normal, const uint2 size, __globa
 }
 
 #ifdef RUN_SPLIT
-// The pyramid and its maps in one launch on CPU devices, instead of the eight above (PoCL took
-// 0.36-0.39 ms a frame for those, most of it in starting and ending eight short launches). A
+// The pyramid and its maps in one launch on CPU devices, instead of the eight above (on PoCL
+// most of their time went in starting and ending eight short launches). A
 // unit is a band of rows of every level: the coarsest level's rows [u B, u B + B) (B =
 // PYRAMID_BAND) and the finer levels' rows over them, level l's [a_l, b_l) = [u B 2^(2-l), ...),
 // the last unit's to the image's end. No unit reads what another writes, so there is no
@@ -619,7 +619,7 @@ __kernel void pyramid_bands(__global float* depth0, __global float* depth1, __gl
 #endif
 
 // 16 float3 of a packed float3 array at per-lane indices, as three float16 (x, y, z). (Built
-// lane by lane, as the raycast's reads below are, this was slower here: 3.9 -> 4.5 ms.)
+// lane by lane, as the raycast's reads below are, this was slower here.)
 INLINE void load3_lanes(__global const float* a, const int16 index, float16* x, float16* y, float16* z) {
 #ifdef KFUSION_GATHER
   const int16 q3 = index * 3;
@@ -646,9 +646,8 @@ INLINE void load3_lanes(__global const float* a, const int16 index, float16* x, 
 // s[0] += e e, s[1..6] += J_i e, s[7..27] += J_i J_j (i <= j), each over the steps in order, so
 // every sum adds the same products in the same order whatever TRACK_CHUNK is. On CPU devices
 // the host sets TRACK_CHUNK to 16, so the accumulators are loaded and stored once per 16 steps
-// instead of being live across every step (32 float16 of them fill AVX-512's 32 registers):
-// a level-0 iteration 0.93-0.97 on PoCL, the coarse levels within the noise (chunks of 8: no
-// better; of 2: 1.08, slower). GPUs keep 1 (a step at a time, no private array).
+// instead of being live across every step (32 float16 of them fill AVX-512's 32 registers;
+// shorter chunks were no better). GPUs keep 1 (a step at a time, no private array).
 #ifndef TRACK_CHUNK
 #define TRACK_CHUNK 1
 #endif
@@ -674,7 +673,7 @@ INLINE void add_products(float16* s, float16 (*terms)[TRACK_CHUNK]) {
 // The ICP loop on the device (the host's ICP_ON_DEVICE, where the device has fp64): after each
 // track_reduce, icp_update does what Pipeline::track does on the host between two iterations
 // (core/pipeline.cpp, core/pose_math.cpp), in double precision, so the iterations queue without
-// a synchronous round trip to the host each (on PoCL, tracking 1.72 ms a frame instead of 2.00).
+// a synchronous round trip to the host each.
 #pragma OPENCL EXTENSION cl_khr_fp64 : enable
 
 // Mirrors the host's IcpDeviceState (opencl_backend.cpp).
@@ -1171,9 +1170,9 @@ INLINE void integrate_line(__global short2* volume, const uint4 res, const float
   // last, a stride the hardware prefetchers do not pick up in time (as kfusion-cpp's slices).
   __global const uint* ahead = y + 4 < res.y ? words + 4 * res.x : words;
   // Each vector's depths are gathered one step ahead, so the branch on a vector's update mask
-  // does not wait for its own gather (a mispredicted branch there made every vector wait:
-  // integration -7 %; kfusion-cpp's kernel computes a line's masks in a first pass instead,
-  // which on PoCL was slower).
+  // does not wait for its own gather (a mispredicted branch there made every vector wait;
+  // kfusion-cpp's kernel computes a line's masks in a first pass instead, which on PoCL was
+  // slower).
   int16 next_update;
   float16 next_sdf;
   project16(first, last, (int)res.x, lanes, l, size, depth, &next_update, &next_sdf);
@@ -1255,7 +1254,7 @@ __kernel void integrate_rows(__global short2* volume, const uint4 res, const flo
 
 // Per-lane reads (OpenCL C has no gather): 16 loads at computed indices, built into the vector
 // lane by lane (through a private array, as load3_lanes does, each read paid a failed
-// store-to-load forward: the raycast took 12.1 ms instead of 7.2).
+// store-to-load forward).
 #define LANES16(E) (E(0), E(1), E(2), E(3), E(4), E(5), E(6), E(7), E(8), E(9), E(a), E(b), E(c), E(d), E(e), E(f))
 // What the raycast reads the tsdf from: the plane where the host keeps one, else the voxels.
 #ifdef TSDF_PLANE

@@ -46,7 +46,7 @@ constexpr int kRaycastBandRows = 2;
 // 16-ray packets a raycast work-item marches together on CPU devices (RAYCAST_PACKETS; GPUs 1).
 constexpr int kCpuRaycastPackets = 4;
 // Work-items per compute unit where kernels share their work out (RUN_SPLIT): PoCL gave two
-// one-item groups to one thread (0.5 ms of compute each, all on one core).
+// one-item groups to one thread (both on one core).
 constexpr size_t kSplitItemsPerUnit = 4;
 // RUN_SPLIT's units, counted in 16 bits: raycast bands, integration slices, ICP items.
 constexpr int kMaxSplitUnits = 65535;
@@ -178,7 +178,7 @@ OpenclBackend::OpenclBackend(const BackendSetup& setup, const cl::DeviceChoice& 
   if (cpu_shapes_) {
     // A CPU device has a few threads, not thousands of lanes: a few dozen work-items, each
     // summing long runs (with a thousand, each item's 32 horizontal sums and the host's
-    // additions of its partial sums were a fifth of a level-0 iteration). Sixteen at least
+    // additions of its partial sums were a large part of a level-0 iteration). Sixteen at least
     // (two groups' worth), so the work sharing (RUN_SPLIT) has units to give every thread on
     // the coarse levels.
     reduce_steps_per_item_ = 128;
@@ -478,8 +478,8 @@ void OpenclBackend::raycast(const Mat4f& pose) {
     // No integration since the last raycast (integration-rate > 1): the same blocks, the same reach.
   } else if (reach_on_host_) {
     // The occupancy read back, the reach computed here (core/block_reach.h) and written to the
-    // device: on a CPU device the same memory, 60 us and two 32 KiB copies at 256^3, where the
-    // block_reach kernel took 0.75-1.6 ms on PoCL.
+    // device: on a CPU device the same memory, and two 32 KiB copies at 256^3 cost far less
+    // than the block_reach kernel does on PoCL.
     const BlockGrid grid(v);
     cl::check(clEnqueueReadBuffer(rt_->queue(), occupied_, CL_TRUE, 0, grid.blocks(), occupied_host_.data(), 0,
                                   nullptr, nullptr),
