@@ -2,8 +2,8 @@
 //
 // On-disk layout, byte order and versioning are documented in runner/dataset/FORMAT.md.
 // In short: header (magic, format version) | frames (header + payload, optional lz4/zstd,
-// CRC32 per frame) | sensor table | footer index (one entry per frame) | trailer pointing at
-// the index. The index makes frame counts, per-sensor lists and any frame O(1).
+// CRC32 of the raw and of the stored bytes) | sensor table | footer index (one entry per
+// frame) | trailer pointing at the index. The index makes frame counts, per-sensor lists and any frame O(1).
 //
 // The reader never trusts the file: every offset and size is bounds-checked and every error
 // is a UserError naming the file and byte offset.
@@ -37,18 +37,18 @@ struct FrameEntry {
 };
 
 struct WriterOptions {
+  // Applies to images and point clouds; IMU samples and poses are tiny and always stored raw.
   Compression compression = Compression::None;
   int level = 0;  // 0 = the codec's default
   // A frame is stored compressed only if that saves at least this fraction of its size;
-  // otherwise raw (zero-copy in mmap, nothing to decode). Noisy colour saves ~3% with lz4.
+  // otherwise raw (zero-copy in mmap, nothing to decode): noise barely compresses.
   double min_saving = 0.125;
-  // Per sensor type: store frames of these types compressed (images by default); IMU and
-  // poses are tiny and always stored raw.
 };
 
-// Writes a container. Usage: add sensors, then frames (any order; the index is sorted by
-// timestamp then sensor id), then finish(). Writing goes to "<path>.partial" and is renamed
-// on finish(), so a crashed conversion never leaves a file that looks complete.
+// Writes a container. Usage: add sensors, then frames (sensors interleaved in any order, each
+// sensor's in time order; the index is sorted by timestamp then sensor id), then finish().
+// Writing goes to "<path>.partial" and is renamed on finish(), so a crashed conversion never
+// leaves a file that looks complete.
 class ContainerWriter {
  public:
   ContainerWriter(const std::filesystem::path& path, WriterOptions options = {});
@@ -56,7 +56,8 @@ class ContainerWriter {
   ContainerWriter(const ContainerWriter&) = delete;
   ContainerWriter& operator=(const ContainerWriter&) = delete;
 
-  // Returns the sensor id. Only before the first frame.
+  // Returns the sensor id. Only before the first frame; throws UserError for an invalid
+  // description or more than format::kMaxSensors sensors.
   uint16_t add_sensor(SensorDesc sensor);
   // Throws UserError if the payload size does not match the sensor's layout, or if the
   // timestamp is not strictly greater than the previous one of the same sensor.
@@ -112,7 +113,7 @@ class Container {
   // mapping) for uncompressed frames in Mmap mode; otherwise decoded into `scratch`, which
   // is resized as needed (reuse it across calls to avoid allocation).
   std::span<const uint8_t> read(size_t index, std::vector<uint8_t>& scratch) const;
-  // Same without the CRC check (for hot paths after a validate).
+  // Same without the CRC check (validate(), which checks both CRCs itself).
   std::span<const uint8_t> read_unchecked(size_t index, std::vector<uint8_t>& scratch) const;
 
   // Convenience for ground truth.
@@ -127,7 +128,7 @@ class Container {
 
 // Result of `slamperf validate`: one verdict per check, with the reason when it failed.
 struct ValidationCheck {
-  std::string name;    // "index", "crc", "ordering", "payload-sizes", ...
+  std::string name;    // "structure", "index", "ordering", "payload-sizes", "crc", "ground-truth"
   bool ok = true;
   std::string detail;  // first problem found (file offset, frame index), or a summary
 };

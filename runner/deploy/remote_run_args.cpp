@@ -5,8 +5,9 @@
 namespace slamperf::deploy {
 namespace {
 
-// Matches `arg` against a short/long option with a value; returns the inline value (after
-// "=" or glued to -i) or an empty optional plus `takes_next` when the value is the next word.
+// Whether `arg` is the option with short form `s` or long form `l`. A value given in the same
+// word (after "=" of the long form, or glued to the short one: -iX) goes to `inline_value`,
+// which stays empty when the value is the next word.
 bool match(const std::string& arg, const char* s, const char* l, std::optional<std::string>& inline_value) {
   const std::string shrt = s, lng = l;
   inline_value.reset();
@@ -28,7 +29,7 @@ RunArgs split_run_args(const std::vector<std::string>& args) {
   RunArgs r;
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
-    if (a == "--") {  // the rest is positional: forward unchanged
+    if (a == "--") {  // "--" and the rest are positional: forwarded unchanged
       r.args.insert(r.args.end(), args.begin() + static_cast<std::ptrdiff_t>(i), args.end());
       break;
     }

@@ -18,7 +18,7 @@
 namespace slamperf::run {
 
 struct AlgorithmResult {
-  std::string status = "ok";  // ok | failed | crashed | timeout
+  std::string status = "ok";  // ok | failed | crashed | timeout | interrupted
   std::optional<std::string> error;
   std::optional<int64_t> failure_frame;
   std::vector<std::string> phases;
@@ -38,7 +38,8 @@ struct AlgorithmResult {
   void add_frame(const FrameRecordWire& record, const int64_t* phase_ns);
 };
 
-// The summary.json block of one algorithm (without accuracy and measurement blocks).
+// The summary.json block of one algorithm (without the accuracy, harness and measurement
+// blocks, which the run session adds).
 nlohmann::json summary_block(const AlgorithmSpec& spec, const AlgorithmResult& result);
 
 // numpy-compatible statistics (median: mean of the middle two; percentile: linear).

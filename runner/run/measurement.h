@@ -5,7 +5,7 @@
 // creates one Measurement per provider whose options were given. Calls, in order:
 //
 //   parent: begin_run()                               once, before any algorithm
-//   for each algorithm (child process, see frame_loop):
+//   for each algorithm (child process, see algorithm_child.cpp):
 //     child:  child_setup()                           after fork, before plugin configure
 //     child:  { child_frame_begin() [timed window] child_frame_end(values) }*
 //     parent: end_algorithm()                         after the child exited
@@ -34,7 +34,7 @@ struct FrameInterval {
 };
 
 // frames.csv loaded after the run, so measurements can add columns (e.g. energy per rail);
-// the runner rewrites frames.csv atomically afterwards. Columns every row has:
+// the runner rewrites frames.csv atomically afterwards when columns were added. Columns every row has:
 // "algorithm", "frame", "timestamp_ns", "begin_ns", "end_ns", "duration_s", ...
 struct FrameTable {
   std::vector<std::string> header;
@@ -59,13 +59,15 @@ class Measurement {
 
   // [child] After fork, before the plugin is configured (pinning, counter set-up).
   virtual void child_setup(const std::string& alias) { (void)alias; }
-  // [child, hot path] Names of the per-frame counter columns this measurement produces
-  // (written to frames.csv as given, e.g. "papi_PAPI_TOT_CYC"); fixed after child_setup.
+  // [child] Names of the per-frame counter columns this measurement produces (written to
+  // frames.csv as given, e.g. "papi_PAPI_TOT_CYC"); read once, right after child_setup.
   virtual std::vector<std::string> counter_columns() const { return {}; }
+  // [child, hot path] Just before and just after each frame's timed window.
   virtual void child_frame_begin() {}
   // `values` has counter_columns().size() slots; leave -1 where a value is unavailable.
   virtual void child_frame_end(std::span<int64_t> values) { (void)values; }
-  // [child] Facts to record in the manifest under "measurements.<name>" (e.g. the binding).
+  // [child] Facts to record in the manifest under the algorithm's "measurements.<name>"
+  // (e.g. the binding), read as the child finishes, after the plugin's clean.
   virtual nlohmann::json child_report() const { return nlohmann::json::object(); }
 
   // [parent] After one algorithm finished (or failed): its frames, and its block of

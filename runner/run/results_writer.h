@@ -31,7 +31,8 @@ class ResultsWriter {
 
   const std::filesystem::path& frames_csv() const { return csv_path_; }
   std::filesystem::path trajectory_path(const std::string& alias) const;
-  // Closes frames.csv so that it can be rewritten, and reopens it for appending.
+  // Closes frames.csv so that it can be rewritten (measurements' columns); a later
+  // begin_algorithm() reopens it for appending.
   void close();
 
  private:

@@ -27,13 +27,11 @@ struct RunRequest {
   nlohmann::json options_json;  // as given, for the manifest
 };
 
-// Returns the exit status: 0 all completed, 3 when an algorithm failed, crashed or timed out.
+// Returns the exit status: 0 all completed, 3 when an algorithm failed, crashed or timed out,
+// 128 + the signal when SIGINT, SIGTERM or SIGHUP stopped the run (results completed).
 // Throws UserError / UsageError for anything wrong before the first algorithm runs.
 int execute_run(const RunRequest& request, std::vector<std::unique_ptr<Measurement>> measurements);
 
-// The container to run from: `input` itself, or for a dataset directory a converted copy in
-// the cache ($XDG_CACHE_HOME/slamperf, ~/.cache/slamperf, else <output_dir>/cache), keyed by
-// the directory's content (names, sizes, modification times).
 // slamperf's folder in the user's cache: $XDG_CACHE_HOME/slamperf or ~/.cache/slamperf;
 // empty when neither variable is set.
 std::filesystem::path user_cache_dir();
@@ -42,6 +40,10 @@ std::filesystem::path user_cache_dir();
 // whenever a file is replaced, added or removed (the cache key of a dataset directory).
 std::string directory_content_key(const std::filesystem::path& dir);
 
+// The container to run from: `input` itself, or for a dataset directory a converted copy in
+// the cache (user_cache_dir(), else <output_dir>/cache), keyed by directory_content_key()
+// and converted there once; for a directory, `provenance` records the source and the cache
+// file.
 std::filesystem::path resolve_input(const std::filesystem::path& input, const std::filesystem::path& output_dir,
                                     nlohmann::json& provenance);
 
