@@ -1,5 +1,5 @@
 # Board profiles (YAML, compiled in), board detection, the sensor simulator and the `boards`
-# command (issue 4).
+# command.
 set(SLAMPERF_BOARD_PROFILES
   profiles/odroid-xu3.yaml profiles/odroid-xu4.yaml
   profiles/jetson-tx1.yaml profiles/jetson-tx2.yaml profiles/jetson-nano.yaml

@@ -1,4 +1,4 @@
-# Power, counters and pinning (issue 4). One folder per sensor back-end; slamperf_power is the
+# Power, counters and pinning. One folder per sensor back-end; slamperf_power is the
 # library. The `slamperf run` measurement ("power") and the `power` command go into the
 # slamperf executable.
 add_library(slamperf_power STATIC

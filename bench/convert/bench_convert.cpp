@@ -7,7 +7,7 @@
 //   convert-lz4   `slamperf convert` with the default lz4 compression, N decode threads
 //   convert-none  the same without compression
 // Each is the best of --repeat runs. Ratios are against decode-N (same parallelism) and
-// decode-1. Goal (issue 2): conversion within 1.2x of bare PNG decoding.
+// decode-1. Goal: conversion within 1.2x of bare PNG decoding.
 #include <boost/program_options.hpp>
 
 #include <opencv2/core.hpp>

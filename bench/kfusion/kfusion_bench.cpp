@@ -1,6 +1,6 @@
 // One-command KinectFusion benchmark: kfusion-cpp, kfusion-opencl and the opencv-rgbd ICP
 // baseline on the same generated sequence in one run, plus TSDF integration bandwidth against
-// a memcpy measured in the same run. Prints fps, per-stage ms, ATE and the ratios, and
+// a memcpy measured in the same run. Prints fps, per-stage ms, ATE and the target ratios, and
 // kfusion-cpp's kernels timed one by one on the ground-truth poses with a checksum of the
 // raycast's maps (equal checksums from two builds: bit-identical raycasts).
 //

@@ -1,4 +1,4 @@
-# Power back-ends, energy attribution, sampler, PAPI, pinning, GPIO import (issue 4).
+# Power back-ends, energy attribution, sampler, PAPI, pinning, GPIO import.
 slamperf_add_test(test_power_attribution SOURCES test_attribution.cpp LIBS slamperf::power)
 slamperf_add_test(test_power_readers SOURCES test_readers.cpp LIBS slamperf::power)
 slamperf_add_test(test_power_sampler SOURCES test_sampler.cpp LIBS slamperf::power)
