@@ -16,6 +16,7 @@ add_library(slamperf_run STATIC
   algorithm_child.cpp
   algorithm_result.cpp
   algorithm_supervisor.cpp
+  parent_death.cpp
   run_interrupt.cpp
   results_writer.cpp
   frame_table_io.cpp

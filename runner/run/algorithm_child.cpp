@@ -13,6 +13,7 @@
 
 #include "run/frame_feeder.h"
 #include "run/heap_counters.h"
+#include "run/parent_death.h"
 #include "run/plugin_host.h"
 
 namespace slamperf::run {
@@ -92,7 +93,7 @@ class ChildRun {
       if (!ok) return finish(end, "failed", "init returned false", std::nullopt, instance);
 
       nlohmann::json header = {{"phases", host_.phase_names()}, {"counters", counter_names_}};
-      write_message(fd_, MessageType::Header, header.dump());
+      send(MessageType::Header, header.dump());
       loop(instance, end);
     } catch (const std::exception& e) {
       return finish(end, "failed", e.what(), status_->frame.load() >= 0
@@ -109,12 +110,21 @@ class ChildRun {
     status_->stage.store(static_cast<int32_t>(stage), std::memory_order_release);
   }
 
+  // A broken result pipe means the runner is gone: nobody would read another record, so stop
+  // at once instead of computing on (or hanging in a plugin call) as an orphan.
+  void send(MessageType type, std::span<const uint8_t> payload) {
+    if (!write_message(fd_, type, payload)) _exit(kParentGoneExitStatus);
+  }
+  void send(MessageType type, const std::string& payload) {
+    send(type, std::span(reinterpret_cast<const uint8_t*>(payload.data()), payload.size()));
+  }
+
   void send_log(uint32_t level, const char* message) {
     uint8_t buf[4 + 2000];
     size_t len = std::min<size_t>(std::strlen(message), sizeof buf - 4);
     std::memcpy(buf, &level, 4);
     std::memcpy(buf + 4, message, len);
-    write_message(fd_, MessageType::Log, std::span<const uint8_t>(buf, 4 + len));
+    send(MessageType::Log, std::span<const uint8_t>(buf, 4 + len));
   }
 
   void loop(void* instance, nlohmann::json& end) {
@@ -227,7 +237,7 @@ class ChildRun {
         std::memcpy(tail + 8 * p, &ns, 8);
       }
       if (counters) std::memcpy(tail + 8 * phases, counter_values.data(), 8 * counters);  // data() may be null
-      write_message(fd_, MessageType::Frame, record);
+      send(MessageType::Frame, record);
       // Steady state starts once the prefetch ring's buffers have been sized.
       if (++processed == kWarmupFrames) runner_allocs_after_first = hc.runner_allocations.load(std::memory_order_relaxed);
       if (!ok) {
@@ -275,7 +285,7 @@ class ChildRun {
     end["reports"] = reports;
     end["misuse_count"] = host_.misuse_count();
     end["heap_end_bytes"] = heap::tracking_available() ? nlohmann::json(heap::counters().live_bytes.load()) : nlohmann::json(nullptr);
-    write_message(fd_, MessageType::End, end.dump());
+    send(MessageType::End, end.dump());
     return 0;
   }
 

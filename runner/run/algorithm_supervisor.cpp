@@ -12,6 +12,7 @@
 
 #include "common/error.h"
 #include "run/algorithm_child.h"
+#include "run/parent_death.h"
 #include "run/plugin_host.h"
 #include "run/run_interrupt.h"
 
@@ -107,9 +108,11 @@ AlgorithmResult run_isolated(const AlgorithmSpec& spec, const dataset::Container
   int fds[2];
   if (pipe2(fds, O_CLOEXEC) != 0) throw UserError(std::string("pipe failed: ") + std::strerror(errno));
   std::fflush(nullptr);  // nothing buffered may be written twice
+  const pid_t parent = getpid();
   pid_t pid = fork();
   if (pid < 0) throw UserError(std::string("fork failed: ") + std::strerror(errno));
   if (pid == 0) {
+    end_with_parent(parent);
     close(fds[0]);
     reset_interrupt_handlers_in_child();
     run_algorithm_child(spec, container, options, measurements, output_dir, fds[1], status);
@@ -161,6 +164,14 @@ AlgorithmResult run_isolated(const AlgorithmSpec& spec, const dataset::Container
   while (waitpid(pid, &wstatus, 0) < 0 && errno == EINTR) {
   }
   const auto& end = collector.end();
+  // A stop signal sent to the whole process group (kill -TERM -<pgid>; a plugin that restored
+  // SIGINT) can end the child before the loop above saw the runner's flag. The kernel queues a
+  // group's signal to every member before any of them can be reaped, so the flag is set by now.
+  if (stop_signal == 0 && end.is_null() && WIFSIGNALED(wstatus) && is_stop_signal(WTERMSIG(wstatus)) &&
+      interrupt_signal() != 0) {
+    stop_signal = interrupt_signal();
+    stop_where = where(*status);
+  }
   if (stop_signal != 0 && end.is_null()) {
     result.status = "interrupted";
     result.error = "stopped by " + signal_name(stop_signal) + " " + stop_where +

@@ -44,6 +44,12 @@ InterruptGuard::~InterruptGuard() {
 int interrupt_signal() { return g_signal.load(); }
 int interrupt_count() { return g_count.load(); }
 
+bool is_stop_signal(int sig) {
+  for (int s : kStopSignals)
+    if (s == sig) return true;
+  return false;
+}
+
 std::string signal_name(int sig) {
   const char* abbrev = sigabbrev_np(sig);
   return abbrev ? std::string("SIG") + abbrev : "signal " + std::to_string(sig);
@@ -51,9 +57,11 @@ std::string signal_name(int sig) {
 
 void reset_interrupt_handlers_in_child() {
   struct sigaction sa{};
-  sa.sa_handler = SIG_DFL;
   sigemptyset(&sa.sa_mask);
-  for (int sig : kStopSignals) sigaction(sig, &sa, nullptr);
+  for (int sig : kStopSignals) {
+    sa.sa_handler = sig == SIGTERM ? SIG_DFL : SIG_IGN;
+    sigaction(sig, &sa, nullptr);
+  }
 }
 
 }  // namespace slamperf::run

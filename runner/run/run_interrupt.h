@@ -23,11 +23,16 @@ int interrupt_signal();
 // How many stop signals arrived since the guard was installed (a second Ctrl-C insists).
 int interrupt_count();
 
+// SIGINT, SIGTERM or SIGHUP: the signals that stop a run.
+bool is_stop_signal(int sig);
+
 // "SIGINT" for SIGINT.
 std::string signal_name(int sig);
 
-// In a forked algorithm child: default dispositions again, so the parent's stop (SIGTERM) and a
-// terminal's Ctrl-C end it at once.
+// In a forked algorithm child: SIGTERM ends it at once again (the parent's stop), while SIGINT
+// and SIGHUP are ignored. Those come from a terminal's Ctrl-C or a dropped session, which signal
+// the whole process group: the parent, which gets them too, then stops the child with SIGTERM
+// and records it as interrupted, whichever process the kernel signals first.
 void reset_interrupt_handlers_in_child();
 
 }  // namespace slamperf::run

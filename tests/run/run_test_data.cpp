@@ -2,7 +2,10 @@
 
 #include <unistd.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cstdlib>
+#include <thread>
 
 #include "generate/generator.h"
 #include "run/frame_table_io.h"
@@ -60,6 +63,19 @@ size_t rows_of(const run::FrameTable& table, const std::string& alias) {
   size_t n = 0;
   for (const auto& row : table.rows) n += row[static_cast<size_t>(col)] == alias ? 1 : 0;
   return n;
+}
+
+size_t wait_for_rows(const fs::path& dir, size_t rows) {
+  size_t have = 0;
+  for (int i = 0; i < 1000 && have < rows; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    if (fs::exists(dir / "frames.csv")) {
+      std::string csv = read_file(dir / "frames.csv");
+      have = static_cast<size_t>(std::count(csv.begin(), csv.end(), '\n'));
+      have = have > 0 ? have - 1 : 0;
+    }
+  }
+  return have;
 }
 
 nlohmann::json algorithm_block(const nlohmann::json& summary, const std::string& alias) {

@@ -20,6 +20,8 @@ nlohmann::json read_json(const std::filesystem::path& path);
 run::FrameTable read_frames(const std::filesystem::path& path);
 // Rows of frames.csv belonging to one algorithm.
 size_t rows_of(const run::FrameTable& table, const std::string& alias);
+// Waits (up to 20 s) until <dir>/frames.csv has at least `rows` data rows; returns the count seen.
+size_t wait_for_rows(const std::filesystem::path& dir, size_t rows);
 // The summary.json block of one alias.
 nlohmann::json algorithm_block(const nlohmann::json& summary, const std::string& alias);
 

@@ -32,16 +32,7 @@ pid_t start_and_wait_for_rows(const TempDir& out, const std::string& args, size_
     std::ifstream(pid_file) >> runner;
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
-  size_t have = 0;
-  for (int i = 0; i < 1000 && have < rows; ++i) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    if (fs::exists(out / "frames.csv")) {
-      std::string csv = read_file(out / "frames.csv");
-      have = static_cast<size_t>(std::count(csv.begin(), csv.end(), '\n'));
-      have = have > 0 ? have - 1 : 0;
-    }
-  }
-  return have == rows ? runner : 0;
+  return wait_for_rows(out.path(), rows) == rows ? runner : 0;
 }
 
 }  // namespace
