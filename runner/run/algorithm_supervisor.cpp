@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -123,7 +124,9 @@ AlgorithmResult run_isolated(const AlgorithmSpec& spec, const dataset::Container
   MessageReader reader;
   std::vector<uint8_t> payload;
   uint8_t buf[65536];
-  const int64_t timeout_ns = static_cast<int64_t>(options.frame_timeout_s * 1e9);
+  // At least 1 ns: a tiny positive --frame-timeout must not round to 0 (= never).
+  const int64_t timeout_ns =
+      options.frame_timeout_s > 0 ? std::max<int64_t>(1, static_cast<int64_t>(options.frame_timeout_s * 1e9)) : 0;
   bool timed_out = false;
   std::string timeout_where;
   int64_t timeout_frame = -1;

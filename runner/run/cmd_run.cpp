@@ -2,6 +2,7 @@
 #include <unistd.h>
 
 #include <boost/program_options.hpp>
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 
@@ -13,6 +14,15 @@
 namespace po = boost::program_options;
 
 namespace {
+
+// A year: the watchdog works in int64 nanoseconds, and no frame takes longer.
+constexpr double kMaxFrameTimeoutS = 365.0 * 24 * 3600;
+
+std::string format_number(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", v);
+  return text;
+}
 
 int run_run(const slamperf::cli::Args& args) {
   using namespace slamperf;
@@ -62,7 +72,10 @@ int run_run(const slamperf::cli::Args& args) {
   if (algorithms.empty()) throw UsageError("no algorithm given (-a <plugin>)");
   if (vm.count("frames") && frames <= 0) throw UsageError("--frames must be >= 1 (got " + std::to_string(frames) + ")");
   if (start < 0) throw UsageError("--start must be >= 0 (got " + std::to_string(start) + ")");
-  if (timeout < 0) throw UsageError("--frame-timeout must be >= 0");
+  // nan and inf would pass a plain `< 0` test and silently disable the watchdog.
+  if (!std::isfinite(timeout) || timeout < 0 || timeout > kMaxFrameTimeoutS)
+    throw UsageError("--frame-timeout must be a number of seconds from 0 (never) to " +
+                     std::to_string(static_cast<int64_t>(kMaxFrameTimeoutS)) + " (got " + format_number(timeout) + ")");
 
   run::RunRequest request;
   request.input = input;

@@ -45,6 +45,13 @@ TEST(RunOptions, DuplicatesAndConflictsAreErrors) {
   expect_usage_error("-a test-noop --realtime --realtime", "cannot be specified more than once");
 }
 
+TEST(RunOptions, FrameTimeoutMustBeAFiniteNumberOfSeconds) {
+  // nan and inf would otherwise switch the watchdog off without a word.
+  for (const char* bad : {"nan", "inf", "-inf", "-1", "1e30"})
+    expect_usage_error(std::string("-a test-noop --frame-timeout=") + bad,
+                       "--frame-timeout must be a number of seconds from 0 (never) to 31536000 (got ");
+}
+
 TEST(RunOptions, ParameterValuesReachThePluginAndTheManifest) {
   TempDir out;
   auto r = run_in(out, "-a test-params=p -p p.flag=true -p p.count=7 -p p.ratio=0.25 -p p.method=accurate "
