@@ -2,7 +2,15 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <nlohmann/json.hpp>
+
+#include <atomic>
+#include <chrono>
+#include <thread>
 
 #include "corrupt_bytes.h"
 #include "dataset/container.h"
@@ -89,6 +97,42 @@ TEST(InfoCommand, BadInputGivesOneLineAndNonZeroExit) {
   EXPECT_EQ(r.exit_code, 2);
   // Option order does not matter.
   EXPECT_EQ(run_slamperf("info " + q(dir / "s.spseq") + " --json").exit_code, 0);
+}
+
+// Runs `slamperf <args>` on a FIFO that nobody writes to. A command that blocks opening it is
+// let go after 10 s by opening the write end (and `blocked` says so), so the test always ends.
+slamperf::test::CommandResult run_on_fifo(const std::string& args, const std::filesystem::path& fifo, bool& blocked) {
+  slamperf::test::CommandResult r;
+  std::atomic<bool> done{false};
+  std::thread command([&] {
+    r = run_slamperf(args);
+    done = true;
+  });
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+  while (!done && std::chrono::steady_clock::now() < deadline) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  blocked = !done;
+  while (!done) {
+    int fd = open(fifo.c_str(), O_WRONLY | O_NONBLOCK);
+    if (fd >= 0) close(fd);
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  command.join();
+  return r;
+}
+
+TEST(InfoCommand, FifoIsRefusedInsteadOfWaitedFor) {
+  slamperf::test::TempDir dir;
+  const auto fifo = dir / "pipe.spseq";
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+  const std::vector<std::string> commands = {"info ", "validate ", "run -a test-noop -o " + q(dir / "out") + " -i "};
+  for (const std::string& command : commands) {
+    bool blocked = false;
+    auto r = run_on_fifo(command + q(fifo), fifo, blocked);
+    EXPECT_FALSE(blocked) << command << "waited for a writer";
+    EXPECT_EQ(r.exit_code, 1) << command << r.err;
+    EXPECT_EQ(lines(r.err), 1u) << r.err;
+    EXPECT_THAT(r.err, HasSubstr(fifo.string() + ": is a FIFO (named pipe), not a regular file")) << command;
+  }
 }
 
 TEST(ValidateCommand, GoodFilePassesEveryCheck) {
