@@ -95,6 +95,10 @@ class ChildRun {
       nlohmann::json header = {{"phases", host_.phase_names()}, {"counters", counter_names_}};
       send(MessageType::Header, header.dump());
       loop(instance, end);
+    } catch (const FrameReadError& e) {
+      // Reading happens ahead of the plugin calls, so the shared status still names the frame
+      // before the one that could not be read.
+      return finish(end, "failed", e.what(), spec_.schedule.items[e.item()].frame, instance);
     } catch (const std::exception& e) {
       return finish(end, "failed", e.what(), status_->frame.load() >= 0
                                                  ? std::optional<int64_t>(status_->frame.load())

@@ -27,7 +27,12 @@ FrameFeeder::FrameFeeder(const dataset::Container& container, const FrameSchedul
     preloaded_.resize(schedule.items.size());
     preloaded_spans_.resize(schedule.items.size());
     for (size_t i = 0; i < schedule.items.size(); ++i) {
-      auto data = container_.read(schedule.items[i].entry, preloaded_[i]);
+      std::span<const uint8_t> data;
+      try {
+        data = container_.read(schedule.items[i].entry, preloaded_[i]);
+      } catch (const UserError& e) {
+        throw FrameReadError(e.what(), i);
+      }
       if (data.data() != preloaded_[i].data()) preloaded_[i].assign(data.begin(), data.end());
       preloaded_spans_[i] = {preloaded_[i].data(), preloaded_[i].size()};
     }
@@ -63,6 +68,7 @@ void FrameFeeder::prefetch_loop() {
       std::lock_guard lock(mutex_);
       std::snprintf(error_, sizeof error_, "%s", e.what());
       failed_ = true;
+      failed_item_ = i;
       cv_.notify_all();
       return;
     }
@@ -87,7 +93,7 @@ std::span<const uint8_t> FrameFeeder::get(size_t index) {
     cv_.wait(lock, [&] { return produced_ > index || failed_; });
     wait_ns_ += monotonic_ns() - t0;
   }
-  if (produced_ <= index) throw UserError(error_);
+  if (produced_ <= index) throw FrameReadError(error_, failed_item_);
   return slots_[index % kSlots].data;
 }
 

@@ -11,10 +11,22 @@
 #include <thread>
 #include <vector>
 
+#include "common/error.h"
 #include "dataset/container.h"
 #include "run/frame_schedule.h"
 
 namespace slamperf::run {
+
+// A scheduled frame's payload could not be read (I/O error, CRC mismatch, corrupt payload).
+// `item` is its index in the schedule, so the run names the frame it failed at.
+class FrameReadError : public UserError {
+ public:
+  FrameReadError(const std::string& message, size_t item) : UserError(message), item_(item) {}
+  size_t item() const { return item_; }
+
+ private:
+  size_t item_;
+};
 
 class FrameFeeder {
  public:
@@ -24,7 +36,8 @@ class FrameFeeder {
   FrameFeeder& operator=(const FrameFeeder&) = delete;
 
   // Payload of schedule item `index` (called with 0, 1, 2, ... in order); valid until the next
-  // call. Throws UserError if the dataset could not be read.
+  // call. Throws FrameReadError if the dataset could not be read (the constructor does, with
+  // --preload).
   std::span<const uint8_t> get(size_t index);
   // Nanoseconds the loop spent waiting for the prefetch thread.
   int64_t wait_ns() const { return wait_ns_; }
@@ -49,6 +62,7 @@ class FrameFeeder {
   size_t consumed_ = 0;   // items released by the consumer
   bool stop_ = false;
   bool failed_ = false;
+  size_t failed_item_ = 0;
   char error_[512] = {};
   int64_t wait_ns_ = 0;
   std::thread thread_;

@@ -54,6 +54,10 @@ fs::path test_plugin(const std::string& name) {
   return fs::path(dir ? dir : ".") / ("lib" + name + ".so");
 }
 
+CommandResult run_on(const fs::path& input, const TempDir& out, const std::string& args) {
+  return run_slamperf("run -i '" + input.string() + "' -o '" + out.path().string() + "' " + args);
+}
+
 nlohmann::json read_json(const fs::path& path) { return nlohmann::json::parse(read_file(path)); }
 
 run::FrameTable read_frames(const fs::path& path) { return run::load_frame_table(path); }

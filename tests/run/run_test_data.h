@@ -8,6 +8,7 @@
 #include <string>
 
 #include "run/measurement.h"
+#include "support/test_support.h"
 
 namespace slamperf::test {
 
@@ -15,6 +16,9 @@ namespace slamperf::test {
 const std::filesystem::path& rgbd_sequence();
 // Path of a built test plugin (lib<name>.so in SLAMPERF_PLUGIN_PATH).
 std::filesystem::path test_plugin(const std::string& name);
+
+// `slamperf run -i <input> -o <out> <args>`.
+CommandResult run_on(const std::filesystem::path& input, const TempDir& out, const std::string& args);
 
 nlohmann::json read_json(const std::filesystem::path& path);
 run::FrameTable read_frames(const std::filesystem::path& path);
