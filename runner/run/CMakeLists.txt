@@ -12,6 +12,7 @@ add_library(slamperf_run STATIC
   sensor_selection.cpp
   frame_schedule.cpp
   frame_feeder.cpp
+  preload_budget.cpp
   child_protocol.cpp
   algorithm_child.cpp
   algorithm_result.cpp

@@ -11,6 +11,7 @@
 #include "run/heap_counters.h"
 #include "run/host_info.h"
 #include "run/json_file.h"
+#include "run/preload_budget.h"
 #include "run/results_writer.h"
 #include "run/run_accuracy.h"
 #include "run/run_interrupt.h"
@@ -83,6 +84,8 @@ int execute_run(const RunRequest& request, std::vector<std::unique_ptr<Measureme
   fs::path input = resolve_input(request.input, request.output_dir, provenance);
   dataset::Container container = dataset::Container::open(input);
   RunPlan plan = make_plan(container, request.algorithms, request.params, request.start, request.frames);
+  if (request.loop.preload)
+    for (const auto& spec : plan.algorithms) check_preload_fits(container, spec.schedule, spec.alias);
 
   std::error_code ec;
   fs::create_directories(request.output_dir, ec);
