@@ -50,12 +50,12 @@ pid_t start_group(const TempDir& out, const std::vector<std::string>& args, size
   return 0;
 }
 
-// The runner's child processes (the algorithm's process while one runs).
-std::vector<pid_t> children_of(pid_t pid) {
+// The algorithm's process: the runner's one child while an algorithm runs (0 if not exactly one).
+pid_t algorithm_process_of(pid_t runner) {
   std::vector<pid_t> children;
-  std::istringstream in(read_file("/proc/" + std::to_string(pid) + "/task/" + std::to_string(pid) + "/children"));
+  std::istringstream in(read_file("/proc/" + std::to_string(runner) + "/task/" + std::to_string(runner) + "/children"));
   for (pid_t child; in >> child;) children.push_back(child);
-  return children;
+  return children.size() == 1 ? children.front() : 0;
 }
 
 // True once `pid` has ended: gone, or a zombie waiting for whoever adopted it.
@@ -93,41 +93,45 @@ void expect_interrupted_by_sigint(const TempDir& out, int rc) {
   EXPECT_EQ(read_frames(out / "frames.csv").rows.size(), 6u);
 }
 
+// Each test starts a run whose first algorithm hangs at frame 6, then signals it.
+class RunSignals : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    runner = start_group(out, hanging_run(out), 6);
+    ASSERT_GT(runner, 0) << read_file(out / "err");
+    child = algorithm_process_of(runner);
+    ASSERT_GT(child, 0);
+  }
+  // Whatever a test left running in the group (nothing when it passed) goes.
+  void TearDown() override {
+    if (runner <= 0) return;
+    kill(-runner, SIGKILL);
+    waitpid(runner, nullptr, 0);
+  }
+  TempDir out;
+  pid_t runner = 0;
+  pid_t child = 0;  // the algorithm's process
+};
+
 }  // namespace
 
-TEST(RunSignals, AlgorithmProcessEndsWithAKilledRunner) {
-  TempDir out;
-  pid_t runner = start_group(out, hanging_run(out), 6);
-  ASSERT_GT(runner, 0) << read_file(out / "err");
-  const std::vector<pid_t> children = children_of(runner);
-  ASSERT_EQ(children.size(), 1u);
-  const pid_t child = children.front();
+TEST_F(RunSignals, AlgorithmProcessEndsWithAKilledRunner) {
   kill(runner, SIGKILL);
   waitpid(runner, nullptr, 0);
   const auto deadline = Clock::now() + std::chrono::seconds(5);
   while (!ended(child) && Clock::now() < deadline) std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  const bool child_ended = ended(child);
-  if (!child_ended) kill(child, SIGKILL);  // leave no orphan behind, whatever the verdict
-  EXPECT_TRUE(child_ended) << "the algorithm's process " << child << " outlived its SIGKILLed runner";
+  EXPECT_TRUE(ended(child)) << "the algorithm's process " << child << " outlived its SIGKILLed runner";
 }
 
-TEST(RunSignals, CtrlCToTheProcessGroupRecordsInterrupted) {
-  TempDir out;
-  pid_t runner = start_group(out, hanging_run(out), 6);
-  ASSERT_GT(runner, 0) << read_file(out / "err");
+TEST_F(RunSignals, CtrlCToTheProcessGroupRecordsInterrupted) {
   kill(-runner, SIGINT);  // what a terminal's Ctrl-C does: the runner and its child at once
   expect_interrupted_by_sigint(out, exit_status_of(runner));
 }
 
-TEST(RunSignals, CtrlCReachingTheAlgorithmBeforeTheRunnerRecordsInterrupted) {
-  TempDir out;
-  pid_t runner = start_group(out, hanging_run(out), 6);
-  ASSERT_GT(runner, 0) << read_file(out / "err");
-  const std::vector<pid_t> children = children_of(runner);
-  ASSERT_EQ(children.size(), 1u);
+TEST_F(RunSignals, CtrlCReachingTheAlgorithmBeforeTheRunnerRecordsInterrupted) {
   // The kernel signals a group's members in some order; the worst case for the runner is the
   // child handling its SIGINT well before the runner does.
-  kill(children.front(), SIGINT);
+  kill(child, SIGINT);
   std::this_thread::sleep_for(std::chrono::milliseconds(200));
   kill(-runner, SIGINT);
   expect_interrupted_by_sigint(out, exit_status_of(runner));
