@@ -10,6 +10,7 @@
 #include <cstring>
 
 #include "common/error.h"
+#include "run/parent_death.h"
 
 namespace slamperf::deploy {
 
@@ -21,9 +22,11 @@ ProcessResult run_process(const std::vector<std::string>& argv, bool pass_stdout
   std::vector<char*> args;
   for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
   args.push_back(nullptr);
+  const pid_t parent = getpid();
   pid_t pid = fork();
   if (pid < 0) throw UserError(std::string("cannot start ") + argv[0] + ": " + std::strerror(errno));
   if (pid == 0) {
+    run::end_with_parent(parent);  // no ssh or rsync left running after a killed slamperf
     if (!pass_stdout) dup2(out_pipe[1], STDOUT_FILENO);
     dup2(err_pipe[1], STDERR_FILENO);
     int devnull = open("/dev/null", O_RDONLY);
@@ -68,9 +71,13 @@ int run_process_streamed(const std::vector<std::string>& argv, const std::functi
   for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
   args.push_back(nullptr);
   std::fflush(nullptr);
+  const pid_t parent = getpid();
   pid_t pid = fork();
   if (pid < 0) throw UserError(std::string("cannot start ") + argv[0] + ": " + std::strerror(errno));
   if (pid == 0) {
+    // Its own group keeps a terminal's Ctrl-C from it, so only its parent's death can stop it
+    // when slamperf is SIGKILLed: the ssh session then drops and the board's run stops (SIGHUP).
+    run::end_with_parent(parent);
     setpgid(0, 0);
     int devnull = open("/dev/null", O_RDONLY);
     if (devnull >= 0) dup2(devnull, STDIN_FILENO);

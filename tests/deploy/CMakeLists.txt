@@ -4,7 +4,7 @@ target_include_directories(slamperf_sshd_fixture PUBLIC ${CMAKE_CURRENT_SOURCE_D
 target_link_libraries(slamperf_sshd_fixture PUBLIC slamperf_test_support GTest::gtest)
 slamperf_target_defaults(slamperf_sshd_fixture)
 
-slamperf_add_test(test_remote_target SOURCES test_remote_target.cpp LIBS slamperf::deploy)
+slamperf_add_test(test_remote_target SOURCES test_remote_target.cpp test_process.cpp LIBS slamperf::deploy)
 slamperf_add_test(test_sysroot_pull SOURCES test_sysroot_pull.cpp LIBS slamperf::deploy slamperf_sshd_fixture
                   TIMEOUT 120)
 add_dependencies(test_sysroot_pull slamperf)

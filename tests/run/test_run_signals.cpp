@@ -58,14 +58,6 @@ pid_t algorithm_process_of(pid_t runner) {
   return children.size() == 1 ? children.front() : 0;
 }
 
-// True once `pid` has ended: gone, or a zombie waiting for whoever adopted it.
-bool ended(pid_t pid) {
-  const std::string stat = read_file("/proc/" + std::to_string(pid) + "/stat");
-  if (stat.empty()) return true;
-  const size_t paren = stat.rfind(')');
-  return paren != std::string::npos && paren + 2 < stat.size() && stat[paren + 2] == 'Z';
-}
-
 // The runner's exit status, waiting up to 20 s (then it is killed and -1 returned).
 int exit_status_of(pid_t runner) {
   const auto deadline = Clock::now() + std::chrono::seconds(20);
@@ -119,8 +111,8 @@ TEST_F(RunSignals, AlgorithmProcessEndsWithAKilledRunner) {
   kill(runner, SIGKILL);
   waitpid(runner, nullptr, 0);
   const auto deadline = Clock::now() + std::chrono::seconds(5);
-  while (!ended(child) && Clock::now() < deadline) std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  EXPECT_TRUE(ended(child)) << "the algorithm's process " << child << " outlived its SIGKILLed runner";
+  while (!process_ended(child) && Clock::now() < deadline) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  EXPECT_TRUE(process_ended(child)) << "the algorithm's process " << child << " outlived its SIGKILLed runner";
 }
 
 TEST_F(RunSignals, CtrlCToTheProcessGroupRecordsInterrupted) {

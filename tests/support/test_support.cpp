@@ -74,6 +74,13 @@ CommandResult run_slamperf(const std::string& args) {
   return run_command(emulator + "'" + slamperf_exe().string() + "' " + args);
 }
 
+bool process_ended(int pid) {
+  const std::string stat = read_file("/proc/" + std::to_string(pid) + "/stat");
+  if (stat.empty()) return true;
+  const size_t paren = stat.rfind(')');  // the name in parentheses may hold anything
+  return paren != std::string::npos && paren + 2 < stat.size() && stat[paren + 2] == 'Z';
+}
+
 bool running_under_emulation() {
 #ifdef SLAMPERF_DEFAULT_EMULATOR
   return true;

@@ -53,4 +53,7 @@ bool running_under_emulation();
 
 std::string read_file(const std::filesystem::path& p);
 
+// True once process `pid` has ended: gone, or a zombie waiting for whoever adopted it.
+bool process_ended(int pid);
+
 }  // namespace slamperf::test
