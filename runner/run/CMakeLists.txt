@@ -12,10 +12,12 @@ add_library(slamperf_run STATIC
   sensor_selection.cpp
   frame_schedule.cpp
   frame_feeder.cpp
+  preload_budget.cpp
   child_protocol.cpp
   algorithm_child.cpp
   algorithm_result.cpp
   algorithm_supervisor.cpp
+  parent_death.cpp
   run_interrupt.cpp
   results_writer.cpp
   frame_table_io.cpp

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "run/measurement.h"
+#include "support/test_support.h"
 
 namespace slamperf::test {
 
@@ -16,10 +17,15 @@ const std::filesystem::path& rgbd_sequence();
 // Path of a built test plugin (lib<name>.so in SLAMPERF_PLUGIN_PATH).
 std::filesystem::path test_plugin(const std::string& name);
 
+// `slamperf run -i <input> -o <out> <args>`.
+CommandResult run_on(const std::filesystem::path& input, const TempDir& out, const std::string& args);
+
 nlohmann::json read_json(const std::filesystem::path& path);
 run::FrameTable read_frames(const std::filesystem::path& path);
 // Rows of frames.csv belonging to one algorithm.
 size_t rows_of(const run::FrameTable& table, const std::string& alias);
+// Waits (up to 20 s) until <dir>/frames.csv has at least `rows` data rows; returns the count seen.
+size_t wait_for_rows(const std::filesystem::path& dir, size_t rows);
 // The summary.json block of one alias.
 nlohmann::json algorithm_block(const nlohmann::json& summary, const std::string& alias);
 
