@@ -4,7 +4,8 @@ configure_file(common/build_info.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/slam
 
 add_library(slamperf_common STATIC
   common/error.cpp
-  common/build_info.cpp)
+  common/build_info.cpp
+  common/output_dir.cpp)
 add_library(slamperf::common ALIAS slamperf_common)
 target_include_directories(slamperf_common PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
