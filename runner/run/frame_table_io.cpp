@@ -4,6 +4,7 @@
 #include <fstream>
 
 #include "common/error.h"
+#include "run/checked_file.h"
 
 namespace slamperf::run {
 namespace {
@@ -87,27 +88,17 @@ FrameTable load_frame_table(const std::filesystem::path& path) {
 }
 
 void save_frame_table_atomic(const FrameTable& table, const std::filesystem::path& path) {
-  std::filesystem::path tmp = path;
-  tmp += ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::trunc);
-    if (!out) throw UserError("cannot write '" + tmp.string() + "'");
-    std::string line;
-    auto write_row = [&](const std::vector<std::string>& cells) {
-      line.clear();
-      for (size_t i = 0; i < cells.size(); ++i) {
-        if (i) line += ',';
-        append_csv_cell(line, cells[i]);
-      }
-      line += '\n';
-      out << line;
-    };
-    write_row(table.header);
-    for (const auto& row : table.rows) write_row(row);
-    out.flush();
-    if (!out) throw UserError("cannot write '" + tmp.string() + "'");
-  }
-  std::filesystem::rename(tmp, path);
+  std::string content;
+  auto add_row = [&](const std::vector<std::string>& cells) {
+    for (size_t i = 0; i < cells.size(); ++i) {
+      if (i) content += ',';
+      append_csv_cell(content, cells[i]);
+    }
+    content += '\n';
+  };
+  add_row(table.header);
+  for (const auto& row : table.rows) add_row(row);
+  write_file_atomic(path, content);
 }
 
 }  // namespace slamperf::run

@@ -1,22 +1,13 @@
 #include "run/json_file.h"
 
 #include <ctime>
-#include <fstream>
 
-#include "common/error.h"
+#include "run/checked_file.h"
 
 namespace slamperf::run {
 
 void write_json_atomic(const std::filesystem::path& path, const nlohmann::json& value) {
-  std::filesystem::path tmp = path;
-  tmp += ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::trunc);
-    out << value.dump(2) << '\n';
-    out.flush();
-    if (!out) throw UserError("cannot write '" + tmp.string() + "'");
-  }
-  std::filesystem::rename(tmp, path);
+  write_file_atomic(path, value.dump(2) + '\n');
 }
 
 std::string utc_now_iso8601() {

@@ -1,4 +1,5 @@
 // Writing a JSON result file atomically (temporary file + rename): readers never see half.
+// Throws UserError naming the file and the reason when it cannot be written (checked_file.h).
 #pragma once
 
 #include <nlohmann/json.hpp>

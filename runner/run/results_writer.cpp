@@ -19,12 +19,6 @@ const std::vector<std::string> kBefore = {"algorithm", "frame", "timestamp_ns", 
 const std::vector<std::string> kAfter = {"heap_bytes", "heap_peak_bytes", "rss_bytes", "gpu_bytes",
                                          "status", "tx", "ty", "tz", "qx", "qy", "qz", "qw"};
 
-std::FILE* open_or_throw(const std::filesystem::path& p, const char* mode) {
-  std::FILE* f = std::fopen(p.c_str(), mode);
-  if (!f) throw UserError("cannot write '" + p.string() + "'");
-  return f;
-}
-
 void add_int(std::string& s, int64_t v) {
   char buf[32];
   int n = std::snprintf(buf, sizeof buf, "%" PRId64, v);
@@ -57,18 +51,18 @@ void rotation_to_quaternion(const double T[16], double q[4]) {
 ResultsWriter::ResultsWriter(const std::filesystem::path& output_dir, bool log_frames, bool progress)
     : dir_(output_dir), csv_path_(output_dir / "frames.csv"), log_frames_(log_frames),
       progress_(progress) {
-  csv_ = open_or_throw(csv_path_, "w");
+  if (!csv_.open(csv_path_, true)) throw UserError(csv_.error());
   line_.reserve(1024);
 }
 
-ResultsWriter::~ResultsWriter() {
-  if (csv_) std::fclose(csv_);
-  if (tum_) std::fclose(tum_);
+ResultsWriter::~ResultsWriter() = default;
+
+void ResultsWriter::record_error(const std::string& message) {
+  if (error_.empty()) error_ = message;
 }
 
 void ResultsWriter::close() {
-  if (csv_) std::fclose(csv_);
-  csv_ = nullptr;
+  if (csv_.is_open() && !csv_.close()) record_error(csv_.error());
 }
 
 std::filesystem::path ResultsWriter::trajectory_path(const std::string& alias) const {
@@ -92,33 +86,35 @@ void ResultsWriter::write_header_or_widen() {
       append_csv_cell(line_, h[i]);
     }
     line_ += '\n';
-    std::fputs(line_.c_str(), csv_);
-    std::fflush(csv_);
+    if (!csv_.append(line_)) record_error(csv_.error());
     header_written_ = true;
     return;
   }
   // A later algorithm brought new columns: rewrite the file with the wider header.
-  std::fflush(csv_);
-  FrameTable old = load_frame_table(csv_path_);
-  FrameTable wide;
-  wide.header = h;
-  for (const auto& row : old.rows) {
-    std::vector<std::string> cells(h.size());
-    for (size_t c = 0; c < old.header.size(); ++c) {
-      auto it = std::find(h.begin(), h.end(), old.header[c]);
-      if (it != h.end()) cells[static_cast<size_t>(it - h.begin())] = row[c];
+  try {
+    FrameTable old = load_frame_table(csv_path_);
+    FrameTable wide;
+    wide.header = h;
+    for (const auto& row : old.rows) {
+      std::vector<std::string> cells(h.size());
+      for (size_t c = 0; c < old.header.size(); ++c) {
+        auto it = std::find(h.begin(), h.end(), old.header[c]);
+        if (it != h.end()) cells[static_cast<size_t>(it - h.begin())] = row[c];
+      }
+      wide.rows.push_back(std::move(cells));
     }
-    wide.rows.push_back(std::move(cells));
+    save_frame_table_atomic(wide, csv_path_);
+  } catch (const UserError& e) {
+    record_error(e.what());  // the narrower file is still whole
+    return;
   }
-  std::fclose(csv_);
-  csv_ = nullptr;
-  save_frame_table_atomic(wide, csv_path_);
-  csv_ = open_or_throw(csv_path_, "a");
+  if (!csv_.close()) record_error(csv_.error());
+  if (!csv_.open(csv_path_, false)) record_error(csv_.error());
 }
 
 void ResultsWriter::begin_algorithm(const std::string& alias, const std::vector<std::string>& phases,
                                     const std::vector<std::string>& counters, int64_t frames_in_window) {
-  if (!csv_) csv_ = open_or_throw(csv_path_, "a");
+  if (error_.empty() && !csv_.is_open() && !csv_.open(csv_path_, false)) record_error(csv_.error());
   bool widened = false;
   for (const auto& p : phases)
     if (std::find(phase_cols_.begin(), phase_cols_.end(), p) == phase_cols_.end()) {
@@ -130,7 +126,7 @@ void ResultsWriter::begin_algorithm(const std::string& alias, const std::vector<
       counter_cols_.push_back(c);
       widened = true;
     }
-  if (!header_written_ || widened) write_header_or_widen();
+  if (error_.empty() && (!header_written_ || widened)) write_header_or_widen();
   phase_map_.assign(phase_cols_.size(), -1);
   for (size_t i = 0; i < phase_cols_.size(); ++i)
     for (size_t k = 0; k < phases.size(); ++k)
@@ -140,8 +136,8 @@ void ResultsWriter::begin_algorithm(const std::string& alias, const std::vector<
     for (size_t k = 0; k < counters.size(); ++k)
       if (counters[k] == counter_cols_[i]) counter_map_[i] = static_cast<int>(k);
   alias_ = alias;
-  if (tum_) std::fclose(tum_);
-  tum_ = open_or_throw(trajectory_path(alias), "w");
+  if (tum_.is_open() && !tum_.close()) record_error(tum_.error());
+  if (error_.empty() && !tum_.open(trajectory_path(alias), true)) record_error(tum_.error());
   frames_in_window_ = frames_in_window;
   frames_done_ = 0;
   started_ns_ = monotonic_ns();
@@ -192,13 +188,21 @@ void ResultsWriter::frame(const FrameRecordWire& r, std::span<const int64_t> pha
     if (k >= 0 && static_cast<size_t>(k) < counters.size() && counters[k] != -1) add_int(line_, counters[k]);
   }
   line_ += '\n';
-  std::fwrite(line_.data(), 1, line_.size(), csv_);
-  std::fflush(csv_);
-
-  std::fprintf(tum_, "%" PRId64 ".%09" PRId64 " %.17g %.17g %.17g %.17g %.17g %.17g %.17g\n",
-               r.timestamp_ns / 1000000000, r.timestamp_ns % 1000000000, t[0], t[1], t[2], q[0], q[1],
-               q[2], q[3]);
-  std::fflush(tum_);
+  // Both files get the frame, or neither: a failed trajectory line takes its CSV row back.
+  if (error_.empty()) {
+    const int64_t csv_before = csv_.size();
+    char tum_line[384];
+    const int n = std::snprintf(tum_line, sizeof tum_line,
+                                "%" PRId64 ".%09" PRId64 " %.17g %.17g %.17g %.17g %.17g %.17g %.17g\n",
+                                r.timestamp_ns / 1000000000, r.timestamp_ns % 1000000000, t[0], t[1], t[2],
+                                q[0], q[1], q[2], q[3]);
+    if (!csv_.append(line_)) {
+      record_error(csv_.error());
+    } else if (!tum_.append({tum_line, static_cast<size_t>(std::clamp(n, 0, static_cast<int>(sizeof tum_line) - 1))})) {
+      record_error(tum_.error());
+      csv_.truncate_to(csv_before);
+    }
+  }
 
   if (log_frames_) {
     std::printf("%-8" PRId64 " %-20.9f %-12.6f %-10.6f %-14" PRId64 " %-14" PRId64 " %s\n", r.frame,
@@ -230,8 +234,7 @@ void ResultsWriter::progress(bool final) {
 }
 
 void ResultsWriter::end_algorithm() {
-  if (tum_) std::fclose(tum_);
-  tum_ = nullptr;
+  if (tum_.is_open() && !tum_.close()) record_error(tum_.error());
   if (alias_.size()) progress(true);
 }
 

@@ -1,15 +1,17 @@
 // The parent's incremental result files: frames.csv (one row per processed frame and
-// algorithm) and <alias>.tum, each line flushed as it arrives; plus the per-frame table of
-// --log-frames on stdout and the progress line on a terminal.
+// algorithm) and <alias>.tum, each line written as it arrives; plus the per-frame table of
+// --log-frames on stdout and the progress line on a terminal. A write fault (full disk, I/O
+// error) stops the writing, not the run: the files keep every complete row before it (a row is
+// in both files or in neither), and error() says which file failed and why.
 #pragma once
 
 #include <cstdint>
-#include <cstdio>
 #include <filesystem>
 #include <span>
 #include <string>
 #include <vector>
 
+#include "run/checked_file.h"
 #include "run/child_protocol.h"
 
 namespace slamperf::run {
@@ -33,16 +35,19 @@ class ResultsWriter {
   std::filesystem::path trajectory_path(const std::string& alias) const;
   // Closes frames.csv so that it can be rewritten, and reopens it for appending.
   void close();
+  // The first write fault ("cannot write 'out/frames.csv': No space left on device"), or empty.
+  const std::string& error() const { return error_; }
 
  private:
   std::vector<std::string> header() const;
   void write_header_or_widen();
   void progress(bool final);
+  void record_error(const std::string& message);
 
   std::filesystem::path dir_, csv_path_;
   bool log_frames_, progress_;
-  std::FILE* csv_ = nullptr;
-  std::FILE* tum_ = nullptr;
+  AppendFile csv_, tum_;
+  std::string error_;
   bool header_written_ = false;
   std::vector<std::string> phase_cols_, counter_cols_;
   std::vector<int> phase_map_, counter_map_;  // column -> index in this algorithm's arrays
