@@ -22,10 +22,21 @@ int run_summary(const slamperf::cli::Args& args) {
   if (!in) throw slamperf::UserError(path.string() + ": cannot open (not a slamperf result?)");
   auto summary = nlohmann::json::parse(in, nullptr, false);
   if (summary.is_discarded()) throw slamperf::UserError(path.string() + ": not valid JSON");
+  const std::string status = summary.is_object() && summary.contains("status") && summary["status"].is_string()
+                                 ? summary["status"].get<std::string>()
+                                 : "";
+  if (status.empty() || !summary.contains("algorithms") || !summary["algorithms"].is_array())
+    throw slamperf::UserError(path.string() + ": not a slamperf summary (no \"status\" or \"algorithms\")");
+  if (summary["algorithms"].empty() && status == "ok")
+    throw slamperf::UserError(path.string() + ": holds no algorithm");
   slamperf::summary::TableStyle style;
   style.color = slamperf::summary::supports_color(stdout);
   std::fputs(slamperf::summary::render_table(summary, style).c_str(), stdout);
-  return 0;
+  // The same statuses as the run that wrote it: 0 ok, 3 failed or stopped, 1 never finished.
+  if (status == "ok") return 0;
+  std::fprintf(stderr, "slamperf summary: %s: the run %s\n", args[1].c_str(),
+               status == "running" ? "did not finish" : status == "interrupted" ? "was interrupted" : "failed");
+  return status == "running" ? 1 : 3;
 }
 
 }  // namespace

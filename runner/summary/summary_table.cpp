@@ -37,6 +37,15 @@ std::string text(const nlohmann::json& j, const char* key, const char* fallback 
   return j.contains(key) && j[key].is_string() ? j[key].get<std::string>() : fallback;
 }
 
+// The messages of an algorithm's "warnings" entries.
+std::vector<std::string> warnings_of(const nlohmann::json& a) {
+  std::vector<std::string> out;
+  if (!a.contains("warnings") || !a["warnings"].is_array()) return out;
+  for (const auto& w : a["warnings"])
+    if (w.is_object()) out.push_back(text(w, "message", "(no message)"));
+  return out;
+}
+
 }  // namespace
 
 bool supports_color(std::FILE* stream) {
@@ -51,6 +60,7 @@ std::string render_table(const nlohmann::json& summary, const TableStyle& style)
       "heap MB", "RSS MB", "GPU MB", "J/frame", "W mean", "dyn J"};
   std::vector<std::vector<std::string>> rows;
   std::vector<bool> failed;
+  std::vector<std::vector<std::string>> warnings;
   bool any_energy = false;
   const double mb = 1.0 / (1024.0 * 1024.0);
   if (summary.contains("algorithms") && summary["algorithms"].is_array()) {
@@ -61,7 +71,10 @@ std::string render_table(const nlohmann::json& summary, const TableStyle& style)
       std::string ok_lost = fmt(ok, 0) + "/" + fmt(lost, 0);
       double j_frame = at(energy, {"scope_total", "J_per_frame_median"});
       any_energy = any_energy || std::isfinite(j_frame);
-      rows.push_back({text(a, "alias"), text(a, "status", "unknown"), ok_lost,
+      const std::string status = text(a, "status", "unknown");
+      warnings.push_back(warnings_of(a));
+      // A completed run with a warning is marked, not shown as a plain "ok".
+      rows.push_back({text(a, "alias"), status == "ok" && !warnings.back().empty() ? "warning" : status, ok_lost,
                       fmt(median > 0 ? 1.0 / median : NAN, 1),
                       fmt(at(a, {"frame_time_s", "p95"}), 2, 1e3),
                       fmt(at(a, {"ate", "rmse"}), 2, 100),
@@ -71,7 +84,7 @@ std::string render_table(const nlohmann::json& summary, const TableStyle& style)
                       fmt(at(a, {"memory", "gpu_peak_bytes"}), 1, mb),
                       fmt(j_frame, 4, 1, true), fmt(at(energy, {"scope_total", "W_mean"}), 3, 1, true),
                       fmt(at(energy, {"dynamic_J"}), 4, 1, true)});
-      failed.push_back(text(a, "status", "unknown") != "ok");
+      failed.push_back(status != "ok");
     }
   }
   // Energy columns only when something measured energy.
@@ -102,6 +115,19 @@ std::string render_table(const nlohmann::json& summary, const TableStyle& style)
                         summary["algorithms"][i]["error"].get<std::string>() + "\n";
       out += style.color ? "\033[31m" + err + "\033[0m" : err;
     }
+    for (const auto& w : warnings[i]) {
+      const std::string l2 = "  " + rows[i][0] + ": warning: " + w + "\n";
+      out += style.color ? "\033[33m" + l2 + "\033[0m" : l2;
+    }
+  }
+  // What stopped the run as a whole (a result file that could not be written, a measurement
+  // that failed), and a run that never finished.
+  const std::string run_status = text(summary, "status", "");
+  if (summary.contains("error") && summary["error"].is_string()) {
+    const std::string err = "run failed: " + summary["error"].get<std::string>() + "\n";
+    out += style.color ? "\033[31m" + err + "\033[0m" : err;
+  } else if (run_status == "running") {
+    out += "(the run did not finish: still running, or its runner was killed)\n";
   }
   if (!any_energy) out += "(no energy measured: run with --power on a board with sensors)\n";
   return out;

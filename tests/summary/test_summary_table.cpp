@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <regex>
 
 #include "summary/summary_table.h"
 #include "support/test_support.h"
@@ -58,13 +59,69 @@ TEST(SummaryTable, FailuresInRedWithTheirError) {
   EXPECT_EQ(t.find("\033[31mfast"), std::string::npos) << t;
 }
 
+TEST(SummaryTable, AWarningMarksTheRowAndIsShownUnderIt) {
+  json s = two_algorithms(false);
+  s["algorithms"][0]["warnings"] = {{{"code", "most_frames_lost"}, {"message", "210 of 211 frames lost"}}};
+  std::string t = slamperf::summary::render_table(s);
+  EXPECT_TRUE(std::regex_search(t, std::regex("\nfast +warning +298/2 "))) << t;
+  EXPECT_NE(t.find("  fast: warning: 210 of 211 frames lost\n"), std::string::npos) << t;
+}
+
+TEST(SummaryTable, TheRunsOwnFailureIsShown) {
+  json s = {{"status", "failed"}, {"error", "cannot write 'out/frames.csv': No space left on device"},
+            {"algorithms", json::array()}};
+  std::string t = slamperf::summary::render_table(s);
+  EXPECT_NE(t.find("run failed: cannot write 'out/frames.csv': No space left on device\n"), std::string::npos) << t;
+}
+
+namespace {
+
+slamperf::test::CommandResult summary_of(const slamperf::test::TempDir& dir, const std::string& content) {
+  std::ofstream(dir / "summary.json") << content;
+  return slamperf::test::run_slamperf("summary '" + dir.path().string() + "'");
+}
+
+}  // namespace
+
 TEST(SummaryTable, CommandReadsAResultDirectory) {
   slamperf::test::TempDir dir;
-  std::ofstream(dir / "summary.json") << two_algorithms(true).dump();
-  auto r = slamperf::test::run_slamperf("summary '" + dir.path().string() + "'");
+  json s = two_algorithms(true);
+  s["algorithms"].erase(1);
+  s["status"] = "ok";
+  auto r = summary_of(dir, s.dump());
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("fast"), std::string::npos);
   auto missing = slamperf::test::run_slamperf("summary '" + (dir / "nope").string() + "'");
   EXPECT_EQ(missing.exit_code, 1);
   EXPECT_NE(missing.err.find("summary.json: cannot open"), std::string::npos) << missing.err;
+}
+
+TEST(SummaryTable, CommandFailsLikeTheRunItShows) {
+  slamperf::test::TempDir dir;
+  json s = two_algorithms(false);
+  s["status"] = "failed";
+  auto r = summary_of(dir, s.dump());
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  EXPECT_NE(r.out.find("broken: killed by signal 11"), std::string::npos) << r.out;
+  EXPECT_NE(r.err.find("the run failed"), std::string::npos) << r.err;
+
+  s = {{"status", "failed"}, {"error", "--power: no power rail found"}, {"algorithms", json::array()}};
+  r = summary_of(dir, s.dump());
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  EXPECT_NE(r.out.find("run failed: --power: no power rail found"), std::string::npos) << r.out;
+
+  s = {{"status", "running"}, {"algorithms", json::array()}};
+  r = summary_of(dir, s.dump());
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_NE(r.out.find("did not finish"), std::string::npos) << r.out;
+}
+
+TEST(SummaryTable, CommandRejectsAnEmptyOrForeignSummary) {
+  slamperf::test::TempDir dir;
+  for (const char* content : {"{}", "[]", "{\"status\": \"ok\", \"algorithms\": []}", "{\"algorithms\": 3}"}) {
+    auto r = summary_of(dir, content);
+    EXPECT_EQ(r.exit_code, 1) << content;
+    EXPECT_NE(r.err.find("summary.json: "), std::string::npos) << r.err;
+    EXPECT_EQ(r.out, "") << content;
+  }
 }
