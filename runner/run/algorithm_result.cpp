@@ -44,6 +44,18 @@ void AlgorithmResult::add_frame(const FrameRecordWire& r, const int64_t* phase_n
   trajectory.push_back(r.timestamp_ns, pose);
 }
 
+nlohmann::json result_warnings(const AlgorithmResult& r) {
+  nlohmann::json warnings = nlohmann::json::array();
+  const auto processed = static_cast<int64_t>(r.durations_s.size());
+  // Tracking lost for most of the window: the run "completed", but its speed is that of an
+  // algorithm that gave up, and its accuracy rests on a handful of poses.
+  if (processed > 0 && 2 * r.count_lost > processed)
+    warnings.push_back({{"code", "most_frames_lost"},
+                        {"message", std::to_string(r.count_lost) + " of " + std::to_string(processed) +
+                                        " frames lost: fps and accuracy describe lost tracking"}});
+  return warnings;
+}
+
 nlohmann::json summary_block(const AlgorithmSpec& spec, const AlgorithmResult& r) {
   auto opt = [](int64_t v) { return v >= 0 ? nlohmann::json(v) : nlohmann::json(nullptr); };
   const auto& d = r.durations_s;
@@ -61,6 +73,7 @@ nlohmann::json summary_block(const AlgorithmSpec& spec, const AlgorithmResult& r
                  {"lost", r.count_lost},      {"initialising", r.count_initialising},
                  {"failed", r.count_failed},  {"skipped", r.skipped},
                  {"in_window", spec.schedule.primary_in_window}};
+  j["warnings"] = result_warnings(r);
   if (!d.empty()) {
     j["frame_time_s"] = {{"mean", total / static_cast<double>(d.size())},
                          {"median", percentile(d, 50)},

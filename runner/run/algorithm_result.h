@@ -41,6 +41,10 @@ struct AlgorithmResult {
 // The summary.json block of one algorithm (without accuracy and measurement blocks).
 nlohmann::json summary_block(const AlgorithmSpec& spec, const AlgorithmResult& result);
 
+// What the outcome should not hide even when the status is "ok": [{"code", "message"}], e.g.
+// "most_frames_lost" when more than half of the processed frames were LOST.
+nlohmann::json result_warnings(const AlgorithmResult& result);
+
 // numpy-compatible statistics (median: mean of the middle two; percentile: linear).
 double percentile(std::vector<double> values, double p);
 

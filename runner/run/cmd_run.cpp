@@ -23,7 +23,7 @@ int run_run(const slamperf::cli::Args& args) {
   std::vector<std::string> algorithms, params;
   int64_t frames = 0, start = 0;
   double timeout = 60;
-  bool realtime = false, preload = false, log_frames = false, progress = false, help = false;
+  bool realtime = false, preload = false, log_frames = false, progress = false, overwrite = false, help = false;
   desc.add_options()
       ("help,h", po::bool_switch(&help), "show this help")
       ("input,i", po::value(&input)->value_name("file|dir"),
@@ -41,7 +41,9 @@ int run_run(const slamperf::cli::Args& args) {
       ("log-frames", po::bool_switch(&log_frames), "print the per-frame table to stdout")
       ("progress", po::bool_switch(&progress),
        "show the progress line on stderr even when it is not a terminal (slamperf remote streams it)")
-      ("output,o", po::value(&output)->value_name("dir"), "result directory (default: slamperf-results)");
+      ("output,o", po::value(&output)->value_name("dir"), "result directory (default: slamperf-results)")
+      ("overwrite", po::bool_switch(&overwrite),
+       "replace the result directory when it holds an earlier run (only one slamperf run wrote)");
   for (const auto& provider : run::measurement_providers()) {
     po::options_description group(std::string("measurement: ") + provider.name);
     provider.add_options(group);
@@ -75,7 +77,8 @@ int run_run(const slamperf::cli::Args& args) {
   request.loop.frame_timeout_s = timeout;
   request.log_frames = log_frames;
   request.progress = !log_frames && (progress || isatty(STDERR_FILENO));
-  request.output_dir = output.empty() ? "slamperf-results" : output;
+  request.output_dir = vm.count("output") ? output : "slamperf-results";  // -o '' is refused
+  request.overwrite = overwrite;
   request.command_line.push_back("slamperf");
   request.command_line.insert(request.command_line.end(), args.begin(), args.end());
   request.options_json = {{"frames", vm.count("frames") ? nlohmann::json(frames) : nlohmann::json(nullptr)},

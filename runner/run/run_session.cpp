@@ -1,9 +1,11 @@
 #include "run/run_session.h"
 
+#include <csignal>
 #include <cstdio>
 
 #include "common/build_info.h"
 #include "common/error.h"
+#include "common/output_dir.h"
 #include "dataset/container.h"
 #include "run/algorithm_supervisor.h"
 #include "run/file_hash.h"
@@ -76,17 +78,48 @@ nlohmann::json harness_total(const nlohmann::json& algorithms) {
 
 }  // namespace
 
+OutputDirKind run_output_kind() {
+  OutputDirKind kind = output_kind_marked_by("slamperf run", {"manifest.json", "summary.json"});
+  kind.option = "-o";
+  return kind;
+}
+
+namespace {
+
+// The last word on summary.json. When even that cannot be written, says so on stderr, since
+// the file on disk then still holds an earlier state (e.g. "running").
+bool write_summary_or_say_so(const fs::path& path, const nlohmann::json& summary) {
+  try {
+    write_json_atomic(path, summary);
+    return true;
+  } catch (const UserError& e) {
+    std::fprintf(stderr, "slamperf run: error: %s; it does not hold the outcome of this run (\"%s\")\n", e.what(),
+                 summary.value("status", "").c_str());
+    return false;
+  }
+}
+
+}  // namespace
+
 int execute_run(const RunRequest& request, std::vector<std::unique_ptr<Measurement>> measurements) {
   heap::Scope runner(true);
   InterruptGuard interrupt_guard;
+  // Past a file-size limit (ulimit -f) a write fails with EFBIG, which the result files report
+  // like a full disk, instead of the default SIGXFSZ killing the runner mid-row.
+  std::signal(SIGXFSZ, SIG_IGN);
+  // Refused before any work; replaced only once the plan is valid, so a run that fails at
+  // start-up leaves an earlier result folder as it was.
+  const bool replacing = check_output_dir(request.output_dir, request.overwrite, run_output_kind(), {request.input});
   nlohmann::json provenance = {{"source_directory", nullptr}};
   fs::path input = resolve_input(request.input, request.output_dir, provenance);
   dataset::Container container = dataset::Container::open(input);
   RunPlan plan = make_plan(container, request.algorithms, request.params, request.start, request.frames);
-
-  std::error_code ec;
-  fs::create_directories(request.output_dir, ec);
-  if (ec) throw UserError("cannot create output directory '" + request.output_dir.string() + "': " + ec.message());
+  // Without a user cache, a converted dataset lives in <outdir>/cache (input_resolution.cpp).
+  const std::vector<std::string> keep = user_cache_dir().empty() ? std::vector<std::string>{"cache"}
+                                                                 : std::vector<std::string>{};
+  if (replacing) std::fprintf(stderr, "slamperf run: replacing the earlier results in %s (--overwrite)\n",
+                              request.output_dir.string().c_str());
+  replace_output_dir(request.output_dir, keep);
 
   nlohmann::json manifest;
   manifest["schema_version"] = 1;
@@ -116,68 +149,99 @@ int execute_run(const RunRequest& request, std::vector<std::unique_ptr<Measureme
   const fs::path summary_path = request.output_dir / "summary.json";
   write_json_atomic(manifest_path, manifest);
 
-  std::vector<Measurement*> active;
-  for (auto& m : measurements) active.push_back(m.get());
-  RunInfo info{request.output_dir, {}};
-  for (const auto& spec : plan.algorithms) info.aliases.push_back(spec.alias);
-  for (auto* m : active) m->begin_run(info);
-
   nlohmann::json summary;
-  summary["schema_version"] = 1;
+  summary["schema_version"] = kSummarySchemaVersion;
   summary["status"] = "running";
+  summary["error"] = nullptr;
   summary["dataset"] = {{"path", manifest["dataset"]["path"]}, {"frames", container.frame_count()}};
   summary["algorithms"] = nlohmann::json::array();
   write_json_atomic(summary_path, summary);
 
-  const Trajectory ground_truth = ground_truth_trajectory(container);
-  ResultsWriter writer(request.output_dir, request.log_frames, request.progress);
-  bool all_ok = true;
-  for (size_t i = 0; i < plan.algorithms.size(); ++i) {
-    const AlgorithmSpec& spec = plan.algorithms[i];
-    AlgorithmResult result;
-    if (interrupt_signal() == 0) {
-      result = run_isolated(spec, container, request.loop, active, request.output_dir, writer);
-    } else {
-      result.status = "interrupted";
-      result.error = "not started: the run was stopped before it";
-    }
-    nlohmann::json block = summary_block(spec, result);
-    add_accuracy(ground_truth, result.trajectory, spec.sensors.monocular, block);
-    block["harness"] = result.harness;
-    for (auto* m : active) m->end_algorithm(spec.alias, result.intervals, block);
-    manifest["algorithms"][i]["measurements"] = result.reports;
-    all_ok = all_ok && result.status == "ok";
-    if (result.status != "ok" && !request.log_frames)
-      std::fprintf(stderr, "slamperf run: %s: %s: %s\n", spec.alias.c_str(), result.status.c_str(),
-                   result.error.value_or("").c_str());
-    summary["algorithms"].push_back(block);
-    write_json_atomic(summary_path, summary);
-  }
-  writer.close();
+  // From here on summary.json says "running": whatever stops the run must leave it "failed",
+  // with the reason.
+  try {
+    std::vector<Measurement*> active;
+    for (auto& m : measurements) active.push_back(m.get());
+    RunInfo info{request.output_dir, {}};
+    for (const auto& spec : plan.algorithms) info.aliases.push_back(spec.alias);
+    for (auto* m : active) m->begin_run(info);
 
-  if (!active.empty()) {
-    FrameTable table = load_frame_table(writer.frames_csv());
-    const size_t columns = table.header.size();
-    for (auto* m : active) m->end_run(table, summary, manifest);
-    if (table.header.size() != columns) save_frame_table_atomic(table, writer.frames_csv());
+    const Trajectory ground_truth = ground_truth_trajectory(container);
+    ResultsWriter writer(request.output_dir, request.log_frames, request.progress);
+    bool all_ok = true;
+    for (size_t i = 0; i < plan.algorithms.size(); ++i) {
+      const AlgorithmSpec& spec = plan.algorithms[i];
+      AlgorithmResult result;
+      if (!writer.error().empty()) {
+        result.status = "failed";
+        result.error = "not started: the results could not be written";
+      } else if (interrupt_signal() == 0) {
+        result = run_isolated(spec, container, request.loop, active, request.output_dir, writer);
+        if (!writer.error().empty()) {
+          result.status = "failed";
+          result.error = writer.error() + " (the result files hold the frames before it)";
+        }
+      } else {
+        result.status = "interrupted";
+        result.error = "not started: the run was stopped before it";
+      }
+      nlohmann::json block = summary_block(spec, result);
+      add_accuracy(ground_truth, result.trajectory, spec.sensors.monocular, block);
+      block["harness"] = result.harness;
+      for (auto* m : active) m->end_algorithm(spec.alias, result.intervals, block);
+      manifest["algorithms"][i]["measurements"] = result.reports;
+      all_ok = all_ok && result.status == "ok";
+      if (result.status != "ok" && !request.log_frames)
+        std::fprintf(stderr, "slamperf run: %s: %s: %s\n", spec.alias.c_str(), result.status.c_str(),
+                     result.error.value_or("").c_str());
+      summary["algorithms"].push_back(block);
+      if (!writer.error().empty()) summary["error"] = writer.error();
+      if (writer.error().empty()) write_json_atomic(summary_path, summary);
+    }
+    writer.close();
+    const bool write_fault = !writer.error().empty();
+
+    if (!active.empty() && !write_fault) {
+      FrameTable table = load_frame_table(writer.frames_csv());
+      const size_t columns = table.header.size();
+      for (auto* m : active) m->end_run(table, summary, manifest);
+      if (table.header.size() != columns) save_frame_table_atomic(table, writer.frames_csv());
+    }
+    summary["harness"] = harness_total(summary["algorithms"]);
+    const int stop_signal = interrupt_signal();
+    if (write_fault) summary["error"] = writer.error();
+    summary["status"] = write_fault ? "failed" : stop_signal != 0 ? "interrupted" : all_ok ? "ok" : "failed";
+    bool complete = write_summary_or_say_so(summary_path, summary);
+    manifest["finished_utc"] = utc_now_iso8601();
+    try {
+      write_json_atomic(manifest_path, manifest);
+    } catch (const UserError& e) {
+      std::fprintf(stderr, "slamperf run: error: %s; its finished_utc stays null\n", e.what());
+      complete = false;
+    }
+    // The compact per-algorithm table, on the terminal channel (stderr, like the progress bar),
+    // so stdout stays the machine-readable --log-frames table.
+    summary::TableStyle style;
+    style.color = summary::supports_color(stderr);
+    std::fputs(summary::render_table(summary, style).c_str(), stderr);
+    if (write_fault || !complete) {
+      std::fprintf(stderr, "slamperf run: error: the results in %s are incomplete: %s\n",
+                   request.output_dir.string().c_str(),
+                   write_fault ? writer.error().c_str() : "see above");
+      return 1;
+    }
+    if (stop_signal != 0) {
+      std::fprintf(stderr, "slamperf run: stopped by %s; results of the frames measured are in %s\n",
+                   signal_name(stop_signal).c_str(), request.output_dir.string().c_str());
+      return 128 + stop_signal;
+    }
+    return all_ok ? 0 : 3;
+  } catch (const std::exception& e) {
+    summary["status"] = "failed";
+    if (!summary["error"].is_string()) summary["error"] = e.what();
+    write_summary_or_say_so(summary_path, summary);
+    throw;
   }
-  summary["harness"] = harness_total(summary["algorithms"]);
-  const int stop_signal = interrupt_signal();
-  summary["status"] = stop_signal != 0 ? "interrupted" : all_ok ? "ok" : "failed";
-  write_json_atomic(summary_path, summary);
-  manifest["finished_utc"] = utc_now_iso8601();
-  write_json_atomic(manifest_path, manifest);
-  // The compact per-algorithm table, on the terminal channel (stderr, like the progress bar),
-  // so stdout stays the machine-readable --log-frames table.
-  summary::TableStyle style;
-  style.color = summary::supports_color(stderr);
-  std::fputs(summary::render_table(summary, style).c_str(), stderr);
-  if (stop_signal != 0) {
-    std::fprintf(stderr, "slamperf run: stopped by %s; results of the frames measured are in %s\n",
-                 signal_name(stop_signal).c_str(), request.output_dir.string().c_str());
-    return 128 + stop_signal;
-  }
-  return all_ok ? 0 : 3;
 }
 
 }  // namespace slamperf::run

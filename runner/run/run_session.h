@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "common/output_dir.h"
 #include "run/algorithm_spec.h"
 #include "run/measurement.h"
 
@@ -23,12 +24,22 @@ struct RunRequest {
   bool log_frames = false;
   bool progress = false;
   std::filesystem::path output_dir;
+  bool overwrite = false;  // --overwrite: replace an earlier run's output_dir (common/output_dir.h)
   std::vector<std::string> command_line;
   nlohmann::json options_json;  // as given, for the manifest
 };
 
-// Returns the exit status: 0 all completed, 3 when an algorithm failed, crashed or timed out.
-// Throws UserError / UsageError for anything wrong before the first algorithm runs.
+// summary.json's format version (docs/results-format.md).
+inline constexpr int kSummarySchemaVersion = 2;
+
+// What `slamperf run` writes, for check_output_dir: a folder with manifest.json or summary.json.
+OutputDirKind run_output_kind();
+
+// Returns the exit status: 0 all completed, 3 when an algorithm failed, crashed or timed out,
+// 1 when a result file could not be written (summary.json then says "failed" with the reason,
+// or stderr says that it could not be written either), 128 + signal when stopped.
+// Throws UserError / UsageError for anything wrong before the first algorithm runs, and for a
+// failure after (summary.json then says "failed" with the reason).
 int execute_run(const RunRequest& request, std::vector<std::unique_ptr<Measurement>> measurements);
 
 // The container to run from: `input` itself, or for a dataset directory a converted copy in

@@ -140,7 +140,9 @@ TEST(PowerRun, EndToEndOnASimulatedXu3WithPinningAndPapi) {
 
 TEST(PowerRun, BadMeasurementOptionsAreClearErrors) {
   TempDir dir;
-  const std::string run = "run -i '" + test::rgbd_sequence().string() + "' -a test-noop -o '" + (dir / "o").string() + "' ";
+  // --overwrite: a run that fails once the folder is made leaves a summary.json saying so.
+  const std::string run =
+      "run -i '" + test::rgbd_sequence().string() + "' -a test-noop --overwrite -o '" + (dir / "o").string() + "' ";
   auto r = test::run_slamperf(run + "--power-rate 5");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("--power-rate needs --power"), std::string::npos) << r.err;
@@ -153,6 +155,9 @@ TEST(PowerRun, BadMeasurementOptionsAreClearErrors) {
   r = test::run_slamperf(run + "--power --sysfs-root '" + test::fixture("odroid-xu4").string() + "'");
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("board odroid-xu4: no power rail found"), std::string::npos) << r.err;
+  const auto summary = test::read_json(dir / "o/summary.json");
+  EXPECT_EQ(summary["status"], "failed") << summary.dump(1);
+  EXPECT_NE(summary["error"].get<std::string>().find("no power rail found"), std::string::npos) << summary.dump(1);
   r = test::run_slamperf(run + "--power --power --sysfs-root /");
   EXPECT_EQ(r.exit_code, 2) << r.err;
 }

@@ -20,12 +20,13 @@ std::string run_args(const TempDir& out, const std::string& algos) {
   return "run -i '" + rgbd_sequence().string() + "' " + algos + " -o '" + out.path().string() + "'";
 }
 
-// Starts `slamperf <args>` in the background (its exit status lands in <out>/rc) and waits
-// until its frames.csv has `rows` rows. Returns the runner's pid (0 on failure).
-pid_t start_and_wait_for_rows(const TempDir& out, const std::string& args, size_t rows) {
-  const fs::path pid_file = out / "pid";
-  std::string cmd = "( '" + slamperf_exe().string() + "' " + args + " >/dev/null 2>'" + (out / "err").string() +
-                    "' & echo $! > '" + pid_file.string() + "'; wait $!; echo $? > '" + (out / "rc").string() + "' ) &";
+// Starts `slamperf <args>` in the background (its exit status lands in <ctl>/rc, its stderr in
+// <ctl>/err: not in the result folder, which must be empty) and waits until its frames.csv has
+// `rows` rows. Returns the runner's pid (0 on failure).
+pid_t start_and_wait_for_rows(const TempDir& out, const TempDir& ctl, const std::string& args, size_t rows) {
+  const fs::path pid_file = ctl / "pid";
+  std::string cmd = "( '" + slamperf_exe().string() + "' " + args + " >/dev/null 2>'" + (ctl / "err").string() +
+                    "' & echo $! > '" + pid_file.string() + "'; wait $!; echo $? > '" + (ctl / "rc").string() + "' ) &";
   if (std::system(cmd.c_str()) != 0) return 0;
   pid_t runner = 0;
   for (int i = 0; i < 200 && runner == 0; ++i) {
@@ -100,9 +101,9 @@ TEST(RunIsolation, FalseReturnIsAFailureWithTheFrameAndMessage) {
 }
 
 TEST(RunIsolation, KillNineKeepsEveryMeasuredRow) {
-  TempDir out;
+  TempDir out, ctl;
   // The plugin hangs at frame 6 and no timeout is set: the runner waits until we kill it.
-  pid_t runner = start_and_wait_for_rows(out, run_args(out, "-a test-misbehave=h -p h.mode=hang -p h.at-frame=6 --frame-timeout 0"), 6);
+  pid_t runner = start_and_wait_for_rows(out, ctl, run_args(out, "-a test-misbehave=h -p h.mode=hang -p h.at-frame=6 --frame-timeout 0"), 6);
   ASSERT_GT(runner, 0);
   std::string children = read_file("/proc/" + std::to_string(runner) + "/task/" + std::to_string(runner) + "/children");
   kill(runner, SIGKILL);
@@ -119,21 +120,21 @@ TEST(RunIsolation, KillNineKeepsEveryMeasuredRow) {
 }
 
 TEST(RunIsolation, InterruptStopsTheRunAndCompletesTheResultFiles) {
-  TempDir out;
+  TempDir out, ctl;
   // The first algorithm hangs at frame 6 with no timeout; SIGINT (Ctrl-C, or `slamperf remote`
   // stopping a run on the board) must end the run with its 6 rows kept and the files complete.
   pid_t runner = start_and_wait_for_rows(
-      out, run_args(out, "-a test-misbehave=h -p h.mode=hang -p h.at-frame=6 --frame-timeout 0 -a test-noop"), 6);
+      out, ctl, run_args(out, "-a test-misbehave=h -p h.mode=hang -p h.at-frame=6 --frame-timeout 0 -a test-noop"), 6);
   ASSERT_GT(runner, 0);
-  const fs::path rc_file = out / "rc";
+  const fs::path rc_file = ctl / "rc";
   kill(runner, SIGINT);
   int rc = -1;
   for (int i = 0; i < 1000 && rc < 0; ++i) {
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
     std::ifstream(rc_file) >> rc;
   }
-  EXPECT_EQ(rc, 130) << read_file(out / "err");
-  EXPECT_NE(read_file(out / "err").find("stopped by SIGINT"), std::string::npos) << read_file(out / "err");
+  EXPECT_EQ(rc, 130) << read_file(ctl / "err");
+  EXPECT_NE(read_file(ctl / "err").find("stopped by SIGINT"), std::string::npos) << read_file(ctl / "err");
   auto summary = read_json(out / "summary.json");
   EXPECT_EQ(summary["status"], "interrupted");
   auto h = algorithm_block(summary, "h");

@@ -37,12 +37,14 @@ TEST(RunResults, NoopWritesEveryFile) {
   EXPECT_TRUE(std::regex_search(tum, std::regex(R"(^0\.000000000 0 0 0 0 0 0 1\n)")));
 
   auto summary = read_json(out / "summary.json");
-  EXPECT_EQ(summary["schema_version"], 1);
+  EXPECT_EQ(summary["schema_version"], 2);
   EXPECT_EQ(summary["status"], "ok");
+  EXPECT_TRUE(summary["error"].is_null());
   auto a = algorithm_block(summary, "test-noop");
   ASSERT_FALSE(a.is_null());
   EXPECT_EQ(a["status"], "ok");
   EXPECT_TRUE(a["error"].is_null());
+  EXPECT_EQ(a["warnings"], nlohmann::json::array());
   EXPECT_EQ(a["frames"]["processed"], 12);
   EXPECT_EQ(a["frames"]["ok"], 12);
   EXPECT_EQ(a["sensor_set"], (std::vector<std::string>{"rgb", "depth"}));
@@ -107,4 +109,26 @@ TEST(RunResults, LaterAlgorithmWidensTheHeaderWithItsPhases) {
   EXPECT_GT(m["ate"]["rmse"].get<double>(), 0);
   EXPECT_EQ(m["rpe"]["n"], 11);
   EXPECT_TRUE(m["slambench_mean_ate_m"].is_number());
+}
+
+TEST(RunResults, AnAlgorithmThatLosesMostFramesIsWarnedAbout) {
+  TempDir out;
+  // 9 of 12 frames lost: a warning. 5 of 12: no warning (not more than half).
+  auto r = run_slamperf("run -i '" + rgbd_sequence().string() +
+                        "' -a test-lost=gone -p gone.lost-from=3 -a test-lost=half -p half.lost-from=7 -o '" +
+                        out.path().string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  auto summary = read_json(out / "summary.json");
+  EXPECT_EQ(summary["status"], "ok");
+  auto gone = algorithm_block(summary, "gone");
+  EXPECT_EQ(gone["status"], "ok");
+  EXPECT_EQ(gone["frames"]["lost"], 9);
+  ASSERT_EQ(gone["warnings"].size(), 1u) << gone.dump(1);
+  EXPECT_EQ(gone["warnings"][0]["code"], "most_frames_lost");
+  EXPECT_NE(gone["warnings"][0]["message"].get<std::string>().find("9 of 12 frames lost"), std::string::npos);
+  EXPECT_EQ(algorithm_block(summary, "half")["warnings"], nlohmann::json::array());
+  // The terminal table marks the row and says why.
+  EXPECT_TRUE(std::regex_search(r.err, std::regex("\ngone +warning +3/9 "))) << r.err;
+  EXPECT_NE(r.err.find("gone: warning: 9 of 12 frames lost"), std::string::npos) << r.err;
+  EXPECT_TRUE(std::regex_search(r.err, std::regex("\nhalf +ok +7/5 "))) << r.err;
 }
