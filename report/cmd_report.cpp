@@ -1,7 +1,9 @@
 // `slamperf report <outdir> [<outdir> ...] -o <report-dir>`: an HTML page of figures and a
 // comparison table, built by the slamperf_report Python package (report/slamperf_report).
 // This command finds the package and the interpreter, and exports each run's ground truth
-// from its dataset (manifest.json) so the trajectory figures have a reference.
+// from its dataset (manifest.json) so the trajectory figures have a reference. The report
+// folder follows the rule of every result folder (common/output_dir.h): the package checks and
+// replaces it; this command checks it first too, before any export is done.
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -19,6 +21,7 @@
 
 #include "cli/command_registry.h"
 #include "common/error.h"
+#include "common/output_dir.h"
 
 namespace fs = std::filesystem;
 namespace po = boost::program_options;
@@ -74,13 +77,52 @@ std::string ground_truth_for(const fs::path& run, const fs::path& gt_dir) {
   return rc == 0 && fs::exists(out) ? out.string() : std::string{};
 }
 
+// A folder `slamperf report` wrote: its index.html has the report's title (templates/).
+slamperf::OutputDirKind report_output_kind() {
+  slamperf::OutputDirKind kind;
+  kind.made_by = "slamperf report";
+  kind.markers = "index.html of a slamperf report";
+  kind.looks_ours = [](const fs::path& dir) {
+    std::ifstream in(dir / "index.html");
+    std::string head(4096, '\0');
+    in.read(head.data(), static_cast<std::streamsize>(head.size()));
+    head.resize(static_cast<size_t>(in.gcount()));
+    return head.find("<title>slamperf report</title>") != std::string::npos;
+  };
+  return kind;
+}
+
+// A private temporary folder for the exported ground truth, removed with this object: the
+// report folder itself holds only what the report is made of.
+class TempFolder {
+ public:
+  TempFolder() {
+    const char* tmp = std::getenv("TMPDIR");
+    std::string pattern = std::string(tmp && *tmp ? tmp : "/tmp") + "/slamperf-report-XXXXXX";
+    if (!mkdtemp(pattern.data())) throw slamperf::UserError("cannot create a temporary folder in " + pattern);
+    path_ = pattern;
+  }
+  ~TempFolder() {
+    std::error_code ec;
+    fs::remove_all(path_, ec);
+  }
+  TempFolder(const TempFolder&) = delete;
+  TempFolder& operator=(const TempFolder&) = delete;
+  const fs::path& path() const { return path_; }
+
+ private:
+  fs::path path_;
+};
+
 int run_report(const slamperf::cli::Args& args) {
   po::options_description opts("slamperf report <run-dir> [<run-dir> ...] -o <report-dir>");
   std::vector<std::string> runs;
   std::string output;
   double target_fps = 30;
+  bool overwrite = false;
   opts.add_options()("help,h", "this help")(
       "output,o", po::value(&output)->required(), "report directory to write")(
+      "overwrite", po::bool_switch(&overwrite), "replace the report directory when it holds an earlier report")(
       "target-fps", po::value(&target_fps)->default_value(30),
       "frame-rate target line in the time figures")(
       "runs", po::value(&runs)->composing(), "result directories of slamperf run");
@@ -101,12 +143,17 @@ int run_report(const slamperf::cli::Args& args) {
   if (runs.empty()) throw slamperf::UsageError("give at least one result directory");
   if (!(target_fps > 0)) throw slamperf::UsageError("--target-fps must be > 0");
 
+  std::vector<fs::path> inputs(runs.begin(), runs.end());
+  slamperf::check_output_dir(output, overwrite, report_output_kind(), inputs);
+
   std::vector<std::string> cmd = {python(), "-m", "slamperf_report", "-o", output,
                                   "--target-fps", std::to_string(target_fps)};
+  if (overwrite) cmd.push_back("--overwrite");
+  const TempFolder gt_dir;
   for (const auto& r : runs) {
     if (!fs::exists(r)) throw slamperf::UserError(r + ": no such directory");
     cmd.push_back(r);
-    const std::string gt = ground_truth_for(r, fs::path(output) / "groundtruth");
+    const std::string gt = ground_truth_for(r, gt_dir.path());
     if (!gt.empty()) cmd.push_back("--gt=" + r + "=" + gt);
   }
   const int rc = spawn(cmd, {"PYTHONPATH=" + package_dir().string(), "MPLBACKEND=Agg",

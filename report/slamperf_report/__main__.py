@@ -5,6 +5,7 @@ from __future__ import annotations
 import argparse
 import sys
 
+from . import output_dir
 from .loader import load_runs, read_tum
 from .page import build
 
@@ -18,7 +19,14 @@ def main(argv=None) -> int:
                     help="frame-rate target line in the time figures (default 30)")
     ap.add_argument("--gt", action="append", default=[], metavar="RUN_DIR=FILE",
                     help="ground truth (TUM) for a run without groundtruth.tum")
+    ap.add_argument("--overwrite", action="store_true",
+                    help="replace the report directory when it holds an earlier report")
     args = ap.parse_intermixed_args(argv)  # --gt may follow a run directory
+    try:
+        replacing = output_dir.check(args.output, args.overwrite, args.runs)
+    except output_dir.OutputDirError as e:
+        print(f"slamperf report: error: {e}", file=sys.stderr)
+        return 2
     runs, skipped = load_runs(args.runs)
     gt_files = dict(g.split("=", 1) for g in args.gt if "=" in g)
     for run in runs:
@@ -36,6 +44,14 @@ def main(argv=None) -> int:
     for run in runs:
         for note in run.notes:
             print(f"slamperf report: {run.run_id}: {note}", file=sys.stderr)
+    if replacing:
+        print(f"slamperf report: replacing the earlier report in {args.output} (--overwrite)",
+              file=sys.stderr)
+    try:
+        output_dir.replace(args.output)
+    except OSError as e:
+        print(f"slamperf report: error: cannot replace {args.output}: {e}", file=sys.stderr)
+        return 1
     index = build(runs, skipped, args.output, args.target_fps)
     print(index)
     return 0

@@ -43,6 +43,9 @@ def build(runs: List[RunData], skipped, out_dir: str, target_fps: float = 30.0) 
             if algo.status not in ("ok",):
                 err = algo.summary.get("error") or "no summary entry"
                 notes.append(f"{algo.alias}: status {algo.status} — {err}")
+            for w in algo.summary.get("warnings") or []:
+                if isinstance(w, dict) and w.get("message"):
+                    notes.append(f"{algo.alias}: warning — {w['message']}")
         sections.append({"run": run, "notes": notes,
                          "figures": all_for_run(run, out_dir, target_fps)})
 

@@ -19,6 +19,7 @@ from slamperf_report.table import best_cells, build_rows  # noqa: E402
 from slamperf_report.trajectory import aligned_errors, associate, umeyama_se3  # noqa: E402
 from slamperf_report.loader import Trajectory  # noqa: E402
 from slamperf_report.page import build  # noqa: E402
+from slamperf_report.__main__ import main  # noqa: E402
 
 HEADER = ("algorithm,frame,timestamp_ns,begin_ns,end_ns,duration_s,cpu_s,thread_cpu_s,"
           "phase_tracking_s,heap_bytes,heap_peak_bytes,rss_bytes,gpu_bytes,status,"
@@ -180,6 +181,60 @@ class PageTest(unittest.TestCase):
                 csv_text = f.read()
             self.assertIn("fast", csv_text)
             self.assertIn('"{""speed"": 5.0}"', csv_text)
+
+
+class OutputDirTest(unittest.TestCase):
+    """The report folder: refused when not empty, replaced whole with --overwrite, but only
+    when it holds an earlier report."""
+
+    def run_main(self, *args):
+        import contextlib
+        import io
+        err = io.StringIO()
+        with contextlib.redirect_stderr(err), contextlib.redirect_stdout(io.StringIO()):
+            rc = main(list(args))
+        return rc, err.getvalue()
+
+    def test_an_earlier_report_is_refused_then_replaced_whole(self):
+        with tempfile.TemporaryDirectory() as root:
+            run = make_run(root, "run-a")
+            out = os.path.join(root, "report")
+            self.assertEqual(self.run_main(run, "-o", out)[0], 0)
+            with open(os.path.join(out, "stale.png"), "w") as f:
+                f.write("from an earlier report")
+            rc, err = self.run_main(run, "-o", out)
+            self.assertEqual(rc, 2)
+            self.assertIn(f"output directory '{out}' is not empty; pass --overwrite", err)
+            self.assertTrue(os.path.exists(os.path.join(out, "stale.png")))
+            rc, err = self.run_main(run, "-o", out, "--overwrite")
+            self.assertEqual(rc, 0, err)
+            self.assertFalse(os.path.exists(os.path.join(out, "stale.png")))
+            self.assertTrue(os.path.exists(os.path.join(out, "index.html")))
+
+    def test_a_folder_the_report_did_not_write_is_never_replaced(self):
+        with tempfile.TemporaryDirectory() as root:
+            run = make_run(root, "run-a")
+            rc, err = self.run_main(run, "-o", run, "--overwrite")  # a typo: the run itself
+            self.assertEqual(rc, 2)
+            self.assertIn("not replacing it, even with --overwrite", err)
+            self.assertTrue(os.path.exists(os.path.join(run, "frames.csv")))
+            rc, err = self.run_main(run, "-o", "")
+            self.assertEqual(rc, 2)
+            self.assertIn("-o ''", err)
+
+    def test_warnings_of_an_algorithm_are_noted(self):
+        with tempfile.TemporaryDirectory() as root:
+            run = make_run(root, "run-a")
+            with open(os.path.join(run, "summary.json")) as f:
+                summary = json.load(f)
+            summary["algorithms"][0]["warnings"] = [
+                {"code": "most_frames_lost", "message": "19 of 20 frames lost"}]
+            with open(os.path.join(run, "summary.json"), "w") as f:
+                json.dump(summary, f)
+            out = os.path.join(root, "report")
+            self.assertEqual(self.run_main(run, "-o", out)[0], 0)
+            with open(os.path.join(out, "index.html")) as f:
+                self.assertIn("algo: warning — 19 of 20 frames lost", f.read())
 
 
 if __name__ == "__main__":
