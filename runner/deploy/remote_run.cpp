@@ -9,12 +9,14 @@
 #include <fstream>
 
 #include "common/error.h"
+#include "common/output_dir.h"
 #include "deploy/board_dataset_cache.h"
 #include "deploy/board_deploy.h"
 #include "deploy/remote_run_args.h"
 #include "deploy/remote_shell.h"
 #include "run/json_file.h"
 #include "run/run_interrupt.h"
+#include "run/run_session.h"
 
 namespace fs = std::filesystem;
 
@@ -65,10 +67,14 @@ int remote_run(const RemoteRunRequest& request) {
   if (request.command.empty()) throw UsageError("no command for the board (slamperf remote --host H -- run ...)");
   const bool is_run = request.command.front() == "run";
   RunArgs args{request.command, {}, std::nullopt};
+  bool replacing = false;
   if (is_run) {
     args = split_run_args(request.command);
     for (size_t slot : args.input_slots)  // local mistakes first, before any connection
       if (!fs::exists(args.args[slot])) throw UserError("input '" + args.args[slot] + "' does not exist");
+    std::vector<fs::path> inputs;
+    for (size_t slot : args.input_slots) inputs.emplace_back(args.args[slot]);
+    replacing = check_output_dir(args.output.value_or("slamperf-results"), args.overwrite, run::run_output_kind(), inputs);
   }
   const nlohmann::json bundle = read_bundle_info(board, dest);
   const BoardFacts facts = board_facts(board);
@@ -117,9 +123,14 @@ int remote_run(const RemoteRunRequest& request) {
   if (!is_run) return code == 255 ? 1 : code;
 
   const fs::path local_out = args.output.value_or("slamperf-results");
-  std::error_code ec;
-  fs::create_directories(local_out, ec);
-  if (ec) throw UserError("cannot create output directory '" + local_out.string() + "': " + ec.message());
+  // A run that failed at start-up (an unknown plugin, a bad option) made no result folder on
+  // the board: its own error is all there is to say. Only ssh failing (255) leaves it unknown.
+  const int board_has_results =
+      run_process(ssh_argv(board, "cd " + shell_quote(dest) + " && test -d " + shell_quote(remote_out))).exit_code;
+  if (board_has_results == 1) return code == 255 ? 1 : code;
+  if (replacing)
+    std::fprintf(stderr, "slamperf remote: replacing the earlier results in %s (--overwrite)\n", local_out.string().c_str());
+  replace_output_dir(local_out);
   bool pulled = true;
   try {
     run_rsync(board, {"-a", board.login() + ":" + dest + "/" + remote_out + "/", local_out.string() + "/"},

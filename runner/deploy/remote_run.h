@@ -2,7 +2,9 @@
 // bundle deployed on the board (slamperf deploy), copying datasets on demand into the board's
 // cache, streaming the run's progress, and pulling the result folder back into a local one
 // whose manifest.json gains a "remote" block (board, kernel, governors, bundle hash).
-// Ctrl-C (SIGINT/SIGTERM) stops the run on the board and still pulls what was measured.
+// Ctrl-C (SIGINT/SIGTERM) stops the run on the board and still pulls what was measured. The
+// local folder follows run's rule (common/output_dir.h), checked before anything happens on the
+// board; a board run that made no result folder (it failed at start-up) pulls nothing.
 #pragma once
 #include <filesystem>
 #include <string>

@@ -32,6 +32,10 @@ RunArgs split_run_args(const std::vector<std::string>& args) {
       r.args.insert(r.args.end(), args.begin() + static_cast<std::ptrdiff_t>(i), args.end());
       break;
     }
+    if (a == "--overwrite") {  // the board's folder is always a fresh one
+      r.overwrite = true;
+      continue;
+    }
     std::optional<std::string> value;
     const bool is_input = match(a, "-i", "--input", value);
     const bool is_output = !is_input && match(a, "-o", "--output", value);

@@ -12,9 +12,10 @@ struct RunArgs {
   std::vector<std::string> args;       // everything else, in order ("run" first)
   std::vector<size_t> input_slots;     // indices in args whose value is a local input path
   std::optional<std::string> output;   // -o / --output, removed from args
+  bool overwrite = false;              // --overwrite, removed from args: it is about the local folder
 };
 
-// Accepts -i X, -iX, --input X, --input=X and the same for -o/--output. Throws UsageError
+// Accepts -i X, -iX, --input X, --input=X and the same for -o/--output; takes --overwrite out. Throws UsageError
 // naming the option when its value is missing.
 RunArgs split_run_args(const std::vector<std::string>& args);
 

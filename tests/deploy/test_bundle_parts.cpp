@@ -36,6 +36,13 @@ TEST(RemoteRunArgs, InputsAreMarkedAndTheOutputIsTakenOut) {
   EXPECT_EQ(p.args.size(), 4u);
 }
 
+TEST(RemoteRunArgs, OverwriteIsAboutTheLocalFolderAndNotForwarded) {
+  auto r = split_run_args({"run", "-i", "a.spseq", "--overwrite", "-a", "kfusion-cpp", "-o", "out"});
+  EXPECT_TRUE(r.overwrite);
+  EXPECT_EQ(std::count(r.args.begin(), r.args.end(), "--overwrite"), 0);
+  EXPECT_FALSE(split_run_args({"run", "-i", "a.spseq"}).overwrite);
+}
+
 TEST(FindLibrary, FollowsAbsoluteSymlinksInsideTheRootAndLooksIntoSubfolders) {
   TempDir tmp;
   const fs::path root = tmp / "root";

@@ -307,6 +307,35 @@ TEST_F(DeployE2E, FailuresAreOneClearLineAndNonZero) {
   EXPECT_NE(r.err.find(bundle_architecture() == "armhf" ? "runs aarch64" : "runs armhf"), std::string::npos) << r.err;
 }
 
+TEST_F(DeployE2E, ABoardRunThatFailsAtOnceShowsOnlyItsOwnError) {
+  REQUIRE_SSHD(*board_);
+  ASSERT_EQ(deploy_.exit_code, 0) << deploy_.err;
+  TempDir tmp;
+  auto r = run_slamperf(remote_args("run -i " + q(dataset()) + " -a no-such-plugin -o " + q(tmp / "out")));
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_NE(r.err.find("no-such-plugin"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("pulling"), std::string::npos) << "a pull of results that do not exist: " << r.err;
+  EXPECT_FALSE(fs::exists(tmp / "out")) << "a folder for results that do not exist";
+}
+
+TEST_F(DeployE2E, TheLocalFolderOfAnEarlierRunIsRefusedOrReplaced) {
+  REQUIRE_SSHD(*board_);
+  ASSERT_EQ(deploy_.exit_code, 0) << deploy_.err;
+  TempDir out;
+  const std::string run = "run -i " + q(dataset()) + kAlgo + "--frames 2 -o " + q(out.path());
+  ASSERT_EQ(run_slamperf(remote_args(run)).exit_code, 0);
+  { std::ofstream(out / "stale.tum") << "0 0 0 0 0 0 0 1\n"; }
+  // Refused before the board is asked to run anything.
+  auto again = run_slamperf(remote_args(run));
+  EXPECT_EQ(again.exit_code, 2) << again.err;
+  EXPECT_NE(again.err.find("pass --overwrite"), std::string::npos) << again.err;
+  auto replaced = run_slamperf(remote_args(run + " --overwrite"));
+  ASSERT_EQ(replaced.exit_code, 0) << replaced.err;
+  EXPECT_FALSE(fs::exists(out / "stale.tum"));
+  EXPECT_EQ(csv_rows(out / "frames.csv"), 2u);
+  EXPECT_TRUE(read_json(out / "manifest.json").contains("remote"));
+}
+
 TEST_F(DeployE2E, BoardWithoutRsyncOrOfAnotherArchitectureIsRefused) {
   REQUIRE_SSHD(*board_);
   TempDir bin, tmp;
