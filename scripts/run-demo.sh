@@ -16,9 +16,9 @@ algos=()
 for a in opencv-rgbd kfusion-cpp kfusion-opencl; do
   [ -f "build/host/plugins/lib$a.so" ] && algos+=(-a "$a")
 done
-rm -rf "$out/run"
-"$slamperf" run -i "$out/room.spseq" "${algos[@]}" -o "$out/run"
+# --overwrite: a second demo replaces the first one's results and report whole.
+"$slamperf" run -i "$out/room.spseq" "${algos[@]}" -o "$out/run" --overwrite
 if "$slamperf" --help | grep -q '^  report '; then
-  "$slamperf" report "$out/run" -o "$out/report"
+  "$slamperf" report "$out/run" -o "$out/report" --overwrite
   echo "report: $out/report/index.html"
 fi
