@@ -21,28 +21,37 @@ struct GeneratedFile {
   }
 };
 
+// An uncompressed generated RGB-D sequence with ground truth in the build tree's test-tmp.
+fs::path generate_small(const std::string& name, int64_t frames, int width, int height) {
+  const char* bin = std::getenv("SLAMPERF_BINARY_DIR");
+  fs::path dir = fs::path(bin ? bin : ".") / "test-tmp";
+  fs::create_directories(dir);
+  fs::path out = dir / (name + "-" + std::to_string(getpid()) + ".spseq");
+  generate::GeneratorOptions options;
+  options.frames = frames;
+  options.width = width;
+  options.height = height;
+  options.fx = options.fy = width * 50.0 / 64.0;
+  options.cx = (width - 1) / 2.0;
+  options.cy = (height - 1) / 2.0;
+  options.gt_points = 500;
+  options.compression = "none";
+  options.threads = 1;
+  generate::generate_sequence(options, out);
+  return out;
+}
+
 }  // namespace
 
 const fs::path& rgbd_sequence() {
   static GeneratedFile file;
-  if (file.path.empty()) {
-    const char* bin = std::getenv("SLAMPERF_BINARY_DIR");
-    fs::path dir = fs::path(bin ? bin : ".") / "test-tmp";
-    fs::create_directories(dir);
-    fs::path out = dir / ("run-rgbd-" + std::to_string(getpid()) + ".spseq");
-    generate::GeneratorOptions options;
-    options.frames = 12;
-    options.width = 64;
-    options.height = 48;
-    options.fx = options.fy = 50;
-    options.cx = 31.5;
-    options.cy = 23.5;
-    options.gt_points = 500;
-    options.compression = "none";
-    options.threads = 1;
-    generate::generate_sequence(options, out);
-    file.path = out;
-  }
+  if (file.path.empty()) file.path = generate_small("run-rgbd", 12, 64, 48);
+  return file.path;
+}
+
+const fs::path& long_rgbd_sequence() {
+  static GeneratedFile file;
+  if (file.path.empty()) file.path = generate_small("run-rgbd-long", 150, 32, 24);
   return file.path;
 }
 

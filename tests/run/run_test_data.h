@@ -13,6 +13,8 @@ namespace slamperf::test {
 
 // 12 frames of 64x48 RGB-D at 30 Hz with ground truth, uncompressed.
 const std::filesystem::path& rgbd_sequence();
+// 150 frames of 32x24, the same way: for result files that outgrow a limit.
+const std::filesystem::path& long_rgbd_sequence();
 // Path of a built test plugin (lib<name>.so in SLAMPERF_PLUGIN_PATH).
 std::filesystem::path test_plugin(const std::string& name);
 

@@ -11,7 +11,6 @@
 #include <fstream>
 
 #include "common/error.h"
-#include "generate/generator.h"
 #include "run/checked_file.h"
 #include "run/results_writer.h"
 #include "run_test_data.h"
@@ -43,27 +42,6 @@ class SmallTmpfs {
   bool mounted_ = false;
   std::string why_;
 };
-
-// 150 frames: enough rows for frames.csv to outgrow a limit the other files stay under.
-const fs::path& long_sequence() {
-  static TempDir dir;  // removed when the test program ends
-  static fs::path file;
-  if (file.empty()) {
-    slamperf::generate::GeneratorOptions options;
-    options.frames = 150;
-    options.width = 32;
-    options.height = 24;
-    options.fx = options.fy = 25;
-    options.cx = 15.5;
-    options.cy = 11.5;
-    options.gt_points = 100;
-    options.compression = "none";
-    options.threads = 1;
-    file = dir / "long.spseq";
-    slamperf::generate::generate_sequence(options, file);
-  }
-  return file;
-}
 
 size_t lines_of(const fs::path& p) {
   const std::string s = read_file(p);
@@ -121,7 +99,7 @@ TEST(WriteFaults, RunPastAFileSizeLimitFailsWithTheReasonAndKeepsWholeRows) {
   TempDir out;
   const fs::path dir = out / "res";
   const auto r = run_command("ulimit -f 16 && exec '" + slamperf_exe().string() + "' run -i '" +
-                             long_sequence().string() + "' -a test-noop -a test-noop=second -o '" + dir.string() + "'");
+                             long_rgbd_sequence().string() + "' -a test-noop -a test-noop=second -o '" + dir.string() + "'");
   EXPECT_EQ(r.exit_code, 1) << r.err;
   const std::string why = "cannot write '" + (dir / "frames.csv").string() + "': " + std::strerror(EFBIG);
   EXPECT_NE(r.err.find(why), std::string::npos) << r.err;
