@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cinttypes>
 #include <cmath>
+#include <cstdio>
 
 #include "common/error.h"
 #include "run/frame_table_io.h"
@@ -140,6 +141,7 @@ void ResultsWriter::begin_algorithm(const std::string& alias, const std::vector<
   if (error_.empty() && !tum_.open(trajectory_path(alias), true)) record_error(tum_.error());
   frames_in_window_ = frames_in_window;
   frames_done_ = 0;
+  frames_written_ = 0;
   started_ns_ = monotonic_ns();
   last_progress_ns_ = 0;
   if (log_frames_) {
@@ -201,6 +203,8 @@ void ResultsWriter::frame(const FrameRecordWire& r, std::span<const int64_t> pha
     } else if (!tum_.append({tum_line, static_cast<size_t>(std::clamp(n, 0, static_cast<int>(sizeof tum_line) - 1))})) {
       record_error(tum_.error());
       csv_.truncate_to(csv_before);
+    } else {
+      ++frames_written_;
     }
   }
 

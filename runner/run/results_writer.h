@@ -37,6 +37,8 @@ class ResultsWriter {
   void close();
   // The first write fault ("cannot write 'out/frames.csv': No space left on device"), or empty.
   const std::string& error() const { return error_; }
+  // Frames of the current (or last) algorithm that are in both files.
+  int64_t frames_written() const { return frames_written_; }
 
  private:
   std::vector<std::string> header() const;
@@ -52,7 +54,7 @@ class ResultsWriter {
   std::vector<std::string> phase_cols_, counter_cols_;
   std::vector<int> phase_map_, counter_map_;  // column -> index in this algorithm's arrays
   std::string alias_, line_;
-  int64_t frames_in_window_ = 0, frames_done_ = 0, started_ns_ = 0, last_progress_ns_ = 0;
+  int64_t frames_in_window_ = 0, frames_done_ = 0, frames_written_ = 0, started_ns_ = 0, last_progress_ns_ = 0;
 };
 
 // Unit quaternion (x y z w, w >= 0) of the rotation part of a row-major 4x4.

@@ -179,7 +179,8 @@ int execute_run(const RunRequest& request, std::vector<std::unique_ptr<Measureme
         result = run_isolated(spec, container, request.loop, active, request.output_dir, writer);
         if (!writer.error().empty()) {
           result.status = "failed";
-          result.error = writer.error() + " (the result files hold the frames before it)";
+          result.error = writer.error() + " (the result files hold its first " +
+                         std::to_string(writer.frames_written()) + " frames)";
         }
       } else {
         result.status = "interrupted";

@@ -113,6 +113,10 @@ TEST(WriteFaults, RunPastAFileSizeLimitFailsWithTheReasonAndKeepsWholeRows) {
   EXPECT_EQ(summary["status"], "failed");
   EXPECT_NE(summary["error"].get<std::string>().find(why), std::string::npos) << summary["error"];
   EXPECT_EQ(algorithm_block(summary, "test-noop")["status"], "failed");
+  EXPECT_NE(algorithm_block(summary, "test-noop")["error"].get<std::string>().find(
+                "hold its first " + std::to_string(frames.rows.size()) + " frames"),
+            std::string::npos)
+      << algorithm_block(summary, "test-noop")["error"];
   EXPECT_EQ(algorithm_block(summary, "second")["status"], "failed");
   EXPECT_EQ(algorithm_block(summary, "second")["frames"]["processed"], 0);
   EXPECT_FALSE(read_json(dir / "manifest.json")["finished_utc"].is_null());
