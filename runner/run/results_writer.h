@@ -1,15 +1,17 @@
 // The parent's incremental result files: frames.csv (one row per processed frame and
-// algorithm) and <alias>.tum, each line flushed as it arrives; plus the per-frame table of
-// --log-frames on stdout and the progress line on a terminal.
+// algorithm) and <alias>.tum, each line written as it arrives; plus the per-frame table of
+// --log-frames on stdout and the progress line on a terminal. A write fault (full disk, I/O
+// error) stops the writing, not the run: the files keep every complete row before it (a row is
+// in both files or in neither), and error() says which file failed and why.
 #pragma once
 
 #include <cstdint>
-#include <cstdio>
 #include <filesystem>
 #include <span>
 #include <string>
 #include <vector>
 
+#include "run/checked_file.h"
 #include "run/child_protocol.h"
 
 namespace slamperf::run {
@@ -34,21 +36,26 @@ class ResultsWriter {
   // Closes frames.csv so that it can be rewritten (measurements' columns); a later
   // begin_algorithm() reopens it for appending.
   void close();
+  // The first write fault ("cannot write 'out/frames.csv': No space left on device"), or empty.
+  const std::string& error() const { return error_; }
+  // Frames of the current (or last) algorithm that are in both files.
+  int64_t frames_written() const { return frames_written_; }
 
  private:
   std::vector<std::string> header() const;
   void write_header_or_widen();
   void progress(bool final);
+  void record_error(const std::string& message);
 
   std::filesystem::path dir_, csv_path_;
   bool log_frames_, progress_;
-  std::FILE* csv_ = nullptr;
-  std::FILE* tum_ = nullptr;
+  AppendFile csv_, tum_;
+  std::string error_;
   bool header_written_ = false;
   std::vector<std::string> phase_cols_, counter_cols_;
   std::vector<int> phase_map_, counter_map_;  // column -> index in this algorithm's arrays
   std::string alias_, line_;
-  int64_t frames_in_window_ = 0, frames_done_ = 0, started_ns_ = 0, last_progress_ns_ = 0;
+  int64_t frames_in_window_ = 0, frames_done_ = 0, frames_written_ = 0, started_ns_ = 0, last_progress_ns_ = 0;
 };
 
 // Unit quaternion (x y z w, w >= 0) of the rotation part of a row-major 4x4.
