@@ -134,8 +134,11 @@ AlgorithmResult run_isolated(const AlgorithmSpec& spec, const dataset::Container
   int64_t stop_sent_ns = 0;
   std::string stop_where;
   while (true) {
-    if (const int sig = interrupt_signal(); sig != 0 && stop_signal == 0) {
-      stop_signal = sig;
+    // After a write fault nothing more can be recorded (run_session.cpp marks the algorithm
+    // failed with the fault), so the plugin is stopped like an interrupted one, not left computing.
+    const int sig = interrupt_signal();
+    if (stop_signal == 0 && (sig != 0 || !writer.error().empty())) {
+      stop_signal = sig != 0 ? sig : SIGTERM;
       stop_where = where(*status);
       stop_sent_ns = monotonic_ns();
       kill(pid, SIGTERM);
