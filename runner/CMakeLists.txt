@@ -4,6 +4,8 @@ configure_file(common/build_info.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/slam
 
 add_library(slamperf_common STATIC
   common/error.cpp
+  common/output_guard.cpp
+  common/printable.cpp
   common/build_info.cpp)
 add_library(slamperf::common ALIAS slamperf_common)
 target_include_directories(slamperf_common PUBLIC

@@ -7,6 +7,7 @@
 
 #include "cli/command_registry.h"
 #include "common/error.h"
+#include "common/printable.h"
 
 namespace {
 
@@ -39,14 +40,15 @@ int main(int argc, char** argv) {
   try {
     return command->run(args);
   } catch (const slamperf::UserError& e) {
-    std::fprintf(stderr, "slamperf %s: error: %s\n", name.c_str(), e.what());
+    // Messages quote dataset strings (file names from index files): never raw control bytes.
+    std::fprintf(stderr, "slamperf %s: error: %s\n", name.c_str(), slamperf::printable(e.what()).c_str());
     return e.exit_code();
   } catch (const boost::program_options::error& e) {
     std::fprintf(stderr, "slamperf %s: error: %s (see slamperf %s --help)\n", name.c_str(),
-                 e.what(), name.c_str());
+                 slamperf::printable(e.what()).c_str(), name.c_str());
     return 2;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "slamperf %s: internal error: %s\n", name.c_str(), e.what());
+    std::fprintf(stderr, "slamperf %s: internal error: %s\n", name.c_str(), slamperf::printable(e.what()).c_str());
     return 70;
   }
 }
