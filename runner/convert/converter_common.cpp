@@ -3,6 +3,8 @@
 #include <cstdio>
 
 #include "common/error.h"
+#include "common/output_guard.h"
+#include "common/printable.h"
 #include "convert/text_table.h"
 
 namespace slamperf::convert {
@@ -12,7 +14,7 @@ void emit_warning(const ConvertOptions& options, const std::string& line) {
   if (options.warn)
     options.warn(line);
   else
-    std::fprintf(stderr, "slamperf convert: warning: %s\n", line.c_str());
+    std::fprintf(stderr, "slamperf convert: warning: %s\n", printable(line).c_str());
 }
 
 void require_directory(const fs::path& dir, const std::string& what) {
@@ -36,6 +38,23 @@ dataset::WriterOptions writer_options(const ConvertOptions& options) {
   w.compression = options.image_compression;
   w.level = options.compression_level;
   return w;
+}
+
+fs::path dataset_entry(const fs::path& base, const std::string& entry, const fs::path& index, size_t line) {
+  const fs::path p(entry);
+  if (p.is_absolute())
+    throw UserError(where(index, line) + ": '" + entry + "' is an absolute path; the files of a dataset are named "
+                    "relative to it");
+  for (const auto& part : p)
+    if (part == "..")
+      throw UserError(where(index, line) + ": '" + entry + "' leads out of the dataset directory ('..')");
+  return base / p;
+}
+
+void refuse_output_over_inputs(const fs::path& out, std::vector<fs::path> files, const std::vector<ImageJob>& jobs) {
+  files.reserve(files.size() + jobs.size());
+  for (const ImageJob& job : jobs) files.push_back(job.file);
+  slamperf::refuse_output_over_inputs(out, files);
 }
 
 void require_increasing(std::span<const int64_t> stamps, std::span<const size_t> lines,

@@ -25,6 +25,17 @@ std::filesystem::path require_file(const std::filesystem::path& dir, const std::
 
 dataset::WriterOptions writer_options(const ConvertOptions& options);
 
+// `base / entry` for a file named by an index file (rgb.txt, data.csv, associations.txt).
+// Throws UserError "<index>:<line>: '<entry>' ..." when the entry is absolute or has a ".."
+// component: a dataset's lists name files inside the dataset, never elsewhere.
+std::filesystem::path dataset_entry(const std::filesystem::path& base, const std::string& entry,
+                                    const std::filesystem::path& index, size_t line);
+
+// Refuses (UsageError) an output that is one of the files the conversion reads: `files` (index
+// files, ground truth, calibration) or an image of `jobs`. Called before the writer is created.
+void refuse_output_over_inputs(const std::filesystem::path& out, std::vector<std::filesystem::path> files,
+                               const std::vector<ImageJob>& jobs);
+
 // Throws UserError "file:line: timestamp ... is not after the previous one (line ...)" unless
 // stamps are strictly increasing. `lines` gives the source line of each stamp.
 void require_increasing(std::span<const int64_t> stamps, std::span<const size_t> lines,

@@ -45,9 +45,11 @@ ConvertSummary convert_euroc(const fs::path& dir, const fs::path& out, const Con
   std::vector<std::string> names;
   std::vector<ImageJob> jobs;
   std::vector<dataset::SensorDesc> cameras;
+  std::vector<fs::path> read_files;  // besides the images: for refuse_output_over_inputs
 
   for (const std::string& cam : camera_dirs(mav0)) {
     const fs::path csv = mav0 / cam / "data.csv";
+    read_files.insert(read_files.end(), {csv, mav0 / cam / "sensor.yaml"});
     const EurocSensorYaml yaml = read_euroc_sensor_yaml(require_file(mav0 / cam, "sensor.yaml", "EuRoC camera"),
                                                         EurocSensorKind::Camera);
     std::vector<ImageJob> cam_jobs;
@@ -58,7 +60,7 @@ ConvertSummary convert_euroc(const fs::path& dir, const fs::path& out, const Con
       require_fields(csv, row, 2);
       stamps.push_back(parse_ns(row.fields[0], csv, row.line));
       lines.push_back(row.line);
-      cam_jobs.push_back({id, stamps.back(), mav0 / cam / "data" / row.fields[1], dataset::PixelFormat::Grey8,
+      cam_jobs.push_back({id, stamps.back(), dataset_entry(mav0 / cam / "data", row.fields[1], csv, row.line), dataset::PixelFormat::Grey8,
                           {yaml.width, yaml.height}, where(csv, row.line)});
     }
     require_increasing(stamps, lines, csv);
@@ -140,6 +142,8 @@ ConvertSummary convert_euroc(const fs::path& dir, const fs::path& out, const Con
       gt_sensor.T_body_sensor = read_euroc_sensor_yaml(gt_dir / "sensor.yaml", EurocSensorKind::Other).T_BS;
   }
 
+  read_files.insert(read_files.end(), {imu_csv, mav0 / "imu0" / "sensor.yaml", gt_dir / "data.csv", gt_dir / "sensor.yaml"});
+  refuse_output_over_inputs(out, read_files, jobs);
   dataset::ContainerWriter writer(out, writer_options(options));
   for (const auto& cam : cameras) {
     SLAMPERF_CHECK(writer.add_sensor(cam) == names.size());

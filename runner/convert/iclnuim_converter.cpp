@@ -70,8 +70,10 @@ ConvertSummary convert_iclnuim(const fs::path& dir, const fs::path& out, const C
     const int64_t t_rgb = index_to_ns(parse_seconds_to_ns(row.fields[rc - 1], assoc, row.line), rate);
     const int64_t t_depth = index_to_ns(parse_seconds_to_ns(row.fields[dc - 1], assoc, row.line), rate);
     ++listed;
-    ImageJob d{1, t_depth, dir / row.fields[dc], dataset::PixelFormat::DepthU16, {}, where(assoc, row.line)};
-    ImageJob c{0, t_rgb, dir / row.fields[rc], dataset::PixelFormat::Rgb8, {}, where(assoc, row.line)};
+    ImageJob d{1, t_depth, dataset_entry(dir, row.fields[dc], assoc, row.line), dataset::PixelFormat::DepthU16, {},
+               where(assoc, row.line)};
+    ImageJob c{0, t_rgb, dataset_entry(dir, row.fields[rc], assoc, row.line), dataset::PixelFormat::Rgb8, {},
+               where(assoc, row.line)};
     std::error_code ec;
     if (!fs::exists(c.file, ec) || !fs::exists(d.file, ec)) continue;
     rgb_stamps.push_back(t_rgb);
@@ -107,6 +109,8 @@ ConvertSummary convert_iclnuim(const fs::path& dir, const fs::path& out, const C
   cam.fx = kIclFx, cam.fy = -kIclFy, cam.cx = kIclCx, cam.cy = kIclCy;
   cam.distortion = dataset::Distortion::None;
 
+  const fs::path gt_file = find_ground_truth(dir);
+  refuse_output_over_inputs(out, {assoc, gt_file, options.iclnuim_ply}, jobs);
   dataset::ContainerWriter writer(out, writer_options(options));
   std::vector<std::string> names;
   dataset::SensorDesc rgb;
@@ -127,7 +131,6 @@ ConvertSummary convert_iclnuim(const fs::path& dir, const fs::path& out, const C
   SLAMPERF_CHECK(writer.add_sensor(depth) == 1);
   names.push_back("depth");
 
-  const fs::path gt_file = find_ground_truth(dir);
   Trajectory gt;
   std::vector<int64_t> gt_stamps;
   uint16_t gt_id = 0;

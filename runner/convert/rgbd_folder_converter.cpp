@@ -118,6 +118,7 @@ ConvertSummary convert_rgbd_folder(const RgbdFolderInput& in, const fs::path& ou
   cam.fx = in.fx, cam.fy = in.fy, cam.cx = in.cx, cam.cy = in.cy;
   const double rate = nominal_rate_hz(stamps);
 
+  refuse_output_over_inputs(out, {in.timestamps_file, in.groundtruth_file}, jobs);
   dataset::ContainerWriter writer(out, writer_options(options));
   std::vector<std::string> names = {"rgb", "depth"};
   dataset::SensorDesc rgb;

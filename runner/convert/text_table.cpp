@@ -51,6 +51,8 @@ void split_comma(std::string_view s, std::vector<std::string>& out) {
 }  // namespace
 
 std::vector<TextRow> read_text_table(const fs::path& file, FieldSeparator separator) {
+  std::error_code ec;
+  if (fs::is_directory(file, ec)) throw UserError(file.string() + ": is a directory, not a text file");
   std::ifstream in(file, std::ios::binary);
   if (!in) throw UserError(file.string() + ": cannot open file");
   std::vector<TextRow> rows;
@@ -116,6 +118,9 @@ int64_t parse_seconds_to_ns(std::string_view text, const fs::path& file, size_t 
 int64_t parse_ns(std::string_view text, const fs::path& file, size_t line) {
   int64_t value = 0;
   auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (ec == std::errc::result_out_of_range)
+    throw UserError(where(file, line) + ": timestamp '" + std::string(text) +
+                    "' is out of range (more than the 19 digits of a 64-bit nanosecond count)");
   if (ec != std::errc() || end != text.data() + text.size())
     bad_number(text, "an integer timestamp in nanoseconds", file, line);
   return value;

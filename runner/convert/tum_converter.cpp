@@ -17,16 +17,16 @@ namespace {
 struct ImageList {
   std::vector<int64_t> stamps;
   std::vector<size_t> lines;
-  std::vector<std::string> files;
+  std::vector<fs::path> files;
 };
 
-ImageList read_image_list(const fs::path& file) {
+ImageList read_image_list(const fs::path& dir, const fs::path& file) {
   ImageList list;
   for (const TextRow& row : read_text_table(file, FieldSeparator::Whitespace)) {
     require_fields(file, row, 2);
     list.stamps.push_back(parse_seconds_to_ns(row.fields[0], file, row.line));
     list.lines.push_back(row.line);
-    list.files.push_back(row.fields[1]);
+    list.files.push_back(dataset_entry(dir, row.fields[1], file, row.line));
   }
   require_increasing(list.stamps, list.lines, file);
   return list;
@@ -60,8 +60,8 @@ ConvertSummary convert_tum(const fs::path& dir, const fs::path& out, const Conve
                      "pass --camera fr1|fr2|fr3|ros");
   const FreiburgCamera camera = freiburg_camera(camera_name);
 
-  const ImageList rgb = read_image_list(rgb_txt);
-  const ImageList depth = read_image_list(depth_txt);
+  const ImageList rgb = read_image_list(dir, rgb_txt);
+  const ImageList depth = read_image_list(dir, depth_txt);
   const auto max_diff_ns = static_cast<int64_t>(std::llround(options.tum_max_diff_s * 1e9));
   const auto pairs = associate_tum(rgb.stamps, depth.stamps, max_diff_ns);
   if (pairs.empty())
@@ -73,8 +73,8 @@ ConvertSummary convert_tum(const fs::path& dir, const fs::path& out, const Conve
   jobs.reserve(2 * pairs.size());
   size_t missing_pairs = 0;
   for (const auto& [i, j] : pairs) {
-    ImageJob c{0, rgb.stamps[i], dir / rgb.files[i], dataset::PixelFormat::Rgb8, {}, where(rgb_txt, rgb.lines[i])};
-    ImageJob d{1, depth.stamps[j], dir / depth.files[j], dataset::PixelFormat::DepthU16, {}, where(depth_txt, depth.lines[j])};
+    ImageJob c{0, rgb.stamps[i], rgb.files[i], dataset::PixelFormat::Rgb8, {}, where(rgb_txt, rgb.lines[i])};
+    ImageJob d{1, depth.stamps[j], depth.files[j], dataset::PixelFormat::DepthU16, {}, where(depth_txt, depth.lines[j])};
     std::error_code ec;
     if (!fs::exists(c.file, ec) || !fs::exists(d.file, ec)) {
       ++missing_pairs;
@@ -107,6 +107,7 @@ ConvertSummary convert_tum(const fs::path& dir, const fs::path& out, const Conve
   std::vector<int64_t> rgb_stamps, depth_stamps;
   for (const auto& job : jobs) (job.sensor_id == 0 ? rgb_stamps : depth_stamps).push_back(job.timestamp_ns);
 
+  refuse_output_over_inputs(out, {rgb_txt, depth_txt, dir / "groundtruth.txt", dir / "accelerometer.txt"}, jobs);
   dataset::ContainerWriter writer(out, writer_options(options));
   std::vector<std::string> names;
   dataset::SensorDesc rgb_sensor;

@@ -9,5 +9,5 @@ slamperf_add_test(test_convert
           test_convert_euroc.cpp test_convert_rgbd_folder.cpp
   LIBS slamperf_convert_test_helpers slamperf::convert opencv_core opencv_imgcodecs Eigen3::Eigen)
 
-slamperf_add_test(test_convert_cli SOURCES test_convert_cli.cpp LIBS slamperf_convert_test_helpers)
+slamperf_add_test(test_convert_cli SOURCES test_convert_cli.cpp test_convert_hostile.cpp LIBS slamperf_convert_test_helpers)
 add_dependencies(test_convert_cli slamperf)
