@@ -10,6 +10,8 @@
 
 #include "cli/command_registry.h"
 #include "common/error.h"
+#include "common/output_guard.h"
+#include "common/printable.h"
 #include "dataset/container.h"
 #include "dataset/tum_time.h"
 
@@ -38,12 +40,16 @@ int run_export_gt(const cli::Args& args) {
   const std::string file = vm["file"].as<std::string>();
   const std::string output = vm["output"].as<std::string>();
 
+  const std::filesystem::path input = file;
+  refuse_output_over_inputs(output, std::span(&input, 1));
   const Container c = Container::open(file);
   const SensorDesc* gt = c.find_sensor(SensorType::GtTrajectory);
   if (!gt) throw UserError(file + ": no ground-truth trajectory in this container");
   const auto poses = c.ground_truth();
 
-  std::string text = "# ground truth '" + gt->name + "' of " + file + "\n# timestamp tx ty tz qx qy qz qw\n";
+  // Escaped: a newline in the sensor name or the path would end the comment line.
+  std::string text = "# ground truth '" + printable(gt->name) + "' of " + printable(file) +
+                     "\n# timestamp tx ty tz qx qy qz qw\n";
   for (const auto& [t_ns, p] : poses) {
     std::string line = format_tum_seconds(t_ns);
     for (double v : p.t) append_double(line, v);
@@ -55,7 +61,8 @@ int run_export_gt(const cli::Args& args) {
   if (!f) throw UserError(output + ": cannot create: " + std::strerror(errno));
   const bool ok = std::fwrite(text.data(), 1, text.size(), f) == text.size();
   if (std::fclose(f) != 0 || !ok) throw UserError(output + ": write failed: " + std::strerror(errno));
-  std::printf("%s: %zu poses of '%s' written to %s\n", file.c_str(), poses.size(), gt->name.c_str(), output.c_str());
+  std::printf("%s: %zu poses of '%s' written to %s\n", printable(file).c_str(), poses.size(),
+              printable(gt->name).c_str(), printable(output).c_str());
   return 0;
 }
 

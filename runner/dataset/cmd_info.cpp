@@ -7,6 +7,7 @@
 
 #include "cli/command_registry.h"
 #include "common/error.h"
+#include "common/printable.h"
 #include "dataset/container.h"
 #include "dataset/format.h"
 
@@ -63,7 +64,8 @@ ordered_json sensor_json(const SensorDesc& s, const SensorStats& st) {
 }
 
 void print_text(const Container& c, const std::vector<SensorStats>& stats, const ordered_json& j) {
-  std::printf("%s: slamperf container, format version %u, %llu bytes\n", c.path().c_str(), c.format_version(),
+  std::printf("%s: slamperf container, format version %u, %llu bytes\n", printable(c.path().string()).c_str(),
+              c.format_version(),
               static_cast<unsigned long long>(c.file_size()));
   std::printf("frames: %zu, duration %.9f s (%lld .. %lld ns)\n", c.frame_count(), j["duration_s"].get<double>(),
               j["start_ns"].get<long long>(), j["end_ns"].get<long long>());
@@ -75,7 +77,7 @@ void print_text(const Container& c, const std::vector<SensorStats>& stats, const
   std::printf("sensors:\n");
   for (const SensorDesc& s : c.sensors()) {
     const SensorStats& st = stats[s.id];
-    std::printf("  [%u] %s (%s, schema %u): %zu frames, %.3f Hz nominal, %lld .. %lld ns\n", s.id, s.name.c_str(),
+    std::printf("  [%u] %s (%s, schema %u): %zu frames, %.3f Hz nominal, %lld .. %lld ns\n", s.id, printable(s.name).c_str(),
                 to_string(s.type), format::schema_version(s.type), st.frames, s.rate_hz,
                 static_cast<long long>(st.first_ns), static_cast<long long>(st.last_ns));
     std::printf("      stored %llu bytes for %llu raw (ratio %.2f; frames none/lz4/zstd: %zu/%zu/%zu)\n",
@@ -99,7 +101,7 @@ void print_text(const Container& c, const std::vector<SensorStats>& stats, const
   }
   if (!c.metadata().empty()) {
     std::printf("metadata:\n");
-    for (const auto& [k, v] : c.metadata()) std::printf("  %s: %s\n", k.c_str(), v.c_str());
+    for (const auto& [k, v] : c.metadata()) std::printf("  %s: %s\n", printable(k).c_str(), printable(v).c_str());
   }
 }
 
@@ -159,7 +161,7 @@ int run_info(const cli::Args& args) {
   j["metadata"] = meta;
 
   if (vm.count("json"))
-    std::cout << j.dump(2) << "\n";
+    std::cout << j.dump(2, ' ', false, ordered_json::error_handler_t::replace) << "\n";  // names are bytes
   else
     print_text(c, stats, j);
   return 0;

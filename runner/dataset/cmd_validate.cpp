@@ -6,6 +6,7 @@
 
 #include "cli/command_registry.h"
 #include "common/error.h"
+#include "common/printable.h"
 #include "dataset/container.h"
 
 namespace po = boost::program_options;
@@ -14,7 +15,7 @@ namespace slamperf::dataset {
 namespace {
 
 void print_check(const ValidationCheck& c) {
-  std::printf("  %-14s %-6s %s\n", c.name.c_str(), c.ok ? "ok" : "FAILED", c.detail.c_str());
+  std::printf("  %-14s %-6s %s\n", c.name.c_str(), c.ok ? "ok" : "FAILED", printable(c.detail).c_str());
 }
 
 int run_validate(const cli::Args& args) {
@@ -27,7 +28,7 @@ int run_validate(const cli::Args& args) {
   if (!cli::parse_options(args, options, positional, vm)) return 0;
   const std::string file = vm["file"].as<std::string>();
 
-  std::printf("%s:\n", file.c_str());
+  std::printf("%s:\n", printable(file).c_str());
   std::vector<ValidationCheck> checks;
   try {
     const Container c = Container::open(file, vm.count("stream") ? ReadMode::Stream : ReadMode::Mmap);
@@ -47,7 +48,7 @@ int run_validate(const cli::Args& args) {
     std::fflush(stdout);
     for (const ValidationCheck& c : checks)
       if (!c.ok) {
-        std::fprintf(stderr, "slamperf validate: error: %s: %s\n", c.name.c_str(), c.detail.c_str());
+        std::fprintf(stderr, "slamperf validate: error: %s: %s\n", c.name.c_str(), printable(c.detail).c_str());
         break;
       }
     return 1;

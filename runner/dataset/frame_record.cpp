@@ -21,7 +21,8 @@ void check_record_crc(ByteReader& in, std::span<const uint8_t> covered, const ch
   uint32_t stored = in.u32();
   uint32_t computed = crc32(covered);
   if (stored != computed)
-    in.fail_at(at, std::string(what) + " CRC mismatch (stored " + hex(stored) + ", computed " + hex(computed) + ")");
+    in.fail_at(at, std::string(what) + " CRC mismatch (stored " + hex(stored) + ", computed " + hex(computed) +
+                       "): the file is corrupt");
 }
 
 }  // namespace
@@ -85,17 +86,19 @@ uint32_t decode_file_header(ByteReader in) {
   if (!std::equal(magic.begin(), magic.end(), format::kMagic.begin()))
     in.fail_at(0, "not a slamperf container (magic \\x89SPSEQ\\r\\n missing)");
   const uint32_t version = in.u32();
+  const uint32_t header_size = in.u32();
+  const uint64_t flags = in.u64();
+  in.u32();  // reserved
+  // The CRC before the fields: garbage after a valid magic is a corrupt file, and only a header
+  // that is intact can really come from a newer slamperf.
+  auto covered = std::span<const uint8_t>(magic.data(), 28);
+  check_record_crc(in, covered, "file header");
   if (version > format::kFormatVersion)
     in.fail_at(8, "format version " + std::to_string(version) + " is newer than the version " +
                       std::to_string(format::kFormatVersion) + " this build reads; upgrade slamperf");
   if (version == 0) in.fail_at(8, "format version 0 is invalid");
-  const uint32_t header_size = in.u32();
   if (header_size != format::kHeaderSize)
     in.fail_at(12, "header size " + std::to_string(header_size) + ", expected " + std::to_string(format::kHeaderSize));
-  const uint64_t flags = in.u64();
-  in.u32();  // reserved
-  auto covered = std::span<const uint8_t>(magic.data(), 28);
-  check_record_crc(in, covered, "file header");
   if (flags != 0) in.fail_at(16, "unknown header flags " + std::to_string(flags) + " (written by a newer slamperf?)");
   return version;
 }

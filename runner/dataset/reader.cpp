@@ -240,6 +240,11 @@ std::vector<std::pair<int64_t, PoseSample>> Container::ground_truth() const {
     auto payload = read(i, scratch);
     PoseSample pose;
     std::memcpy(&pose, payload.data(), sizeof pose);  // size checked on open
+    // Refused here, not only by validate: export-gt and run would pass the NaN on silently.
+    if (!is_valid_pose(pose))
+      throw UserError(offset_error(impl_->source.name(), impl_->entries[i].offset,
+                                   "ground-truth " + frame_label(*impl_, i) +
+                                       ": pose not finite or quaternion not unit length"));
     out.emplace_back(impl_->entries[i].timestamp_ns, pose);
   }
   return out;

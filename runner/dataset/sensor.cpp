@@ -2,6 +2,8 @@
 // by --compression options.
 #include "dataset/sensor.h"
 
+#include <cmath>
+
 #include "common/error.h"
 #include "dataset/container.h"
 
@@ -62,6 +64,15 @@ Compression parse_compression(const std::string& name) {
   if (name == "lz4") return Compression::Lz4;
   if (name == "zstd") return Compression::Zstd;
   throw UserError("unknown compression '" + name + "' (expected none, lz4 or zstd)");
+}
+
+bool is_valid_pose(const PoseSample& p) {
+  for (double v : p.t)
+    if (!std::isfinite(v)) return false;
+  for (double v : p.q)
+    if (!std::isfinite(v)) return false;
+  const double n = std::sqrt(p.q[0] * p.q[0] + p.q[1] * p.q[1] + p.q[2] * p.q[2] + p.q[3] * p.q[3]);
+  return std::abs(n - 1.0) < 1e-3;
 }
 
 }  // namespace slamperf::dataset

@@ -93,4 +93,8 @@ struct PoseSample {
 };
 static_assert(sizeof(PoseSample) == 56);
 
+// A usable ground-truth pose: every value finite and the quaternion of unit length to 1e-3
+// (TUM ground truth has 4 decimals). A NaN or zero quaternion would make every metric NaN.
+bool is_valid_pose(const PoseSample& pose);
+
 }  // namespace slamperf::dataset

@@ -109,11 +109,6 @@ ValidationCheck check_ordering(const ContainerAccess::Impl& c) {
   return result.verdict("index sorted by time; timestamps strictly increasing per sensor");
 }
 
-bool unit_quaternion(const PoseSample& p) {
-  const double n = std::sqrt(p.q[0] * p.q[0] + p.q[1] * p.q[1] + p.q[2] * p.q[2] + p.q[3] * p.q[3]);
-  return std::abs(n - 1.0) < 1e-3;  // TUM ground truth has 4 decimals
-}
-
 }  // namespace
 
 std::vector<ValidationCheck> validate(const Container& container) {
@@ -150,9 +145,7 @@ std::vector<ValidationCheck> validate(const Container& container) {
     if (type == SensorType::GtTrajectory) {
       PoseSample p;
       std::memcpy(&p, payload.data(), sizeof p);
-      const bool finite = std::all_of(p.t, p.t + 3, [](double v) { return std::isfinite(v); }) &&
-                          std::all_of(p.q, p.q + 4, [](double v) { return std::isfinite(v); });
-      if (!finite || !unit_quaternion(p))
+      if (!is_valid_pose(p))
         gt.problem(at(c.source.name(), e.offset, label(c, i) + ": pose not finite or quaternion not unit length"));
       ++gt_poses;
     } else if (type == SensorType::GtPointCloud) {

@@ -17,6 +17,7 @@
 namespace ds = slamperf::dataset;
 namespace dt = slamperf::dataset::testing;
 using ::testing::HasSubstr;
+using ::testing::Not;
 
 namespace {
 
@@ -118,8 +119,17 @@ TEST(Corruption, NewerFormatVersionIsRefusedClearly) {
   dt::put_u32(bytes, 8, 2);
   dt::reseal(bytes);
   EXPECT_THAT(open_error(bytes), HasSubstr("mem.spseq: offset 8: format version 2 is newer than the version 1 this build reads"));
-  dt::put_u32(bytes, 28, 0);  // even with a broken header CRC, the version is what we report
-  EXPECT_THAT(open_error(bytes), HasSubstr("format version 2 is newer"));
+}
+
+TEST(Corruption, GarbageAfterTheMagicIsCorruptNotNewer) {
+  auto bytes = sample_bytes();
+  for (size_t k = 8; k < 32; ++k) bytes[k] = static_cast<uint8_t>(0xa5 ^ k);  // version field 0xa6a7a4a5
+  const std::string error = open_error(bytes);
+  EXPECT_THAT(error, HasSubstr("offset 28: file header CRC mismatch"));
+  EXPECT_THAT(error, HasSubstr("the file is corrupt"));
+  EXPECT_THAT(error, Not(HasSubstr("upgrade")));
+  dt::put_u32(bytes, 8, 2);  // a newer version with a broken CRC is still a broken header
+  EXPECT_THAT(open_error(bytes), HasSubstr("corrupt"));
 }
 
 TEST(Corruption, NewerSensorSchemaVersionIsRefusedClearly) {
