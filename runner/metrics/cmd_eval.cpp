@@ -8,6 +8,7 @@
 
 #include "cli/command_registry.h"
 #include "common/error.h"
+#include "common/printable.h"
 #include "metrics/eval_table.h"
 #include "metrics/evaluate.h"
 #include "trajectory/trajectory_io.h"
@@ -75,6 +76,9 @@ int run_eval(const cli::Args& args) {
       est_format.empty() ? guess_trajectory_format(est_path) : parse_trajectory_format(est_format);
   const Trajectory ref = read_trajectory(ref_path, rf);
   const Trajectory est = read_trajectory(est_path, ef);
+  for (const auto& [trajectory, path] : {std::pair{&ref, &ref_path}, std::pair{&est, &est_path}})
+    if (const std::string warning = stamp_order_warning(*trajectory, *path); !warning.empty())
+      std::fprintf(stderr, "slamperf eval: warning: %s\n", printable(warning).c_str());
   const EvalResult result = evaluate(ref, est, options);
   if (json) {
     std::printf("%s\n", to_json(result).dump().c_str());

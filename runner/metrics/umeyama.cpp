@@ -3,6 +3,7 @@
 #include <Eigen/LU>
 #include <Eigen/SVD>
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <string>
 
@@ -21,6 +22,11 @@ Similarity umeyama_alignment(const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd& 
   const double sigma_x = dx.squaredNorm() / n;               // eq. 36
   const Eigen::Matrix3d cov_xy = (dy * dx.transpose()) / n;  // eq. 38
 
+  // Finite inputs can still overflow here (a coordinate of 1e308 squared): say so rather than
+  // let the SVD of an inf/NaN matrix report "collinear".
+  if (!std::isfinite(sigma_x) || !cov_xy.allFinite() || !mean_x.allFinite() || !mean_y.allFinite())
+    throw UserError("alignment: the positions are out of range (their spread is not finite after "
+                    "computation; a coordinate near 1e308?)");
   const Eigen::JacobiSVD<Eigen::Matrix3d> svd(cov_xy, Eigen::ComputeFullU | Eigen::ComputeFullV);
   const Eigen::Vector3d d = svd.singularValues();
   // Numerical rank. evo counts singular values above machine eps in absolute terms, which makes

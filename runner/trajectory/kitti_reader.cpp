@@ -1,5 +1,6 @@
 // KITTI odometry poses: 12 values (3x4 row-major) per line, frame = line index; or 13 values
 // with a leading frame index (the kitti-odom-eval variant), which must increase strictly.
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -34,6 +35,7 @@ Trajectory read_kitti(const std::filesystem::path& path) {
     if (first == 1) {
       // The index is written as an integer or as a float ("12.0") by numpy-based tools.
       const double value = lines.to_double(f[0], "frame index");
+      if (std::fabs(value) >= 9.2e18) lines.fail("frame index '" + std::string(f[0]) + "' is out of range");
       index = static_cast<int64_t>(value);
       if (static_cast<double>(index) != value || index < 0)
         lines.fail("frame index '" + std::string(f[0]) + "' is not a non-negative integer");

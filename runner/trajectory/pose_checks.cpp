@@ -1,5 +1,6 @@
 #include "trajectory/pose_checks.h"
 
+#include <cmath>
 #include <cstdio>
 #include <string>
 
@@ -10,6 +11,9 @@ Eigen::Isometry3d pose_from_quaternion(const TextLines& lines, double tx, double
   Eigen::Quaterniond q(qw, qx, qy, qz);
   const double norm = q.norm();
   if (!(norm > 1e-12)) lines.fail("quaternion has zero norm");
+  // Finite components can still overflow the norm (1e200): dividing by inf would give the zero
+  // quaternion, read as the identity rotation without a word.
+  if (!std::isfinite(norm)) lines.fail("quaternion is out of range (its norm is not finite)");
   q.coeffs() /= norm;
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
   pose.linear() = q.toRotationMatrix();

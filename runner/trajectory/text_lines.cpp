@@ -12,6 +12,9 @@
 namespace slamperf::detail {
 
 std::string read_text_file(const std::filesystem::path& path) {
+  std::error_code is_dir;
+  if (std::filesystem::is_directory(path, is_dir))
+    throw UserError(path.string() + ": is a directory, not a trajectory file");
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     std::error_code ec;
@@ -100,6 +103,8 @@ int64_t TextLines::seconds_to_ns(std::string_view field, const char* what) const
   if (i == field.size() && has_digits && int_end - int_begin <= 10) {
     int64_t seconds = 0;
     for (std::size_t k = int_begin; k < int_end; ++k) seconds = seconds * 10 + (field[k] - '0');
+    // Ten digits reach 9999999999 s, past int64 nanoseconds (about 9223372036 s).
+    if (seconds >= 9'223'372'036) fail(std::string(what) + " '" + std::string(field) + "' is out of range");
     int64_t frac_ns = 0;
     std::size_t digits = 0;
     for (std::size_t k = frac_begin; k < frac_end && digits < 9; ++k, ++digits)

@@ -21,6 +21,9 @@ struct Trajectory {
   // vectorisable alignment requirement beyond 16 bytes, which std::allocator provides.
   std::vector<Eigen::Isometry3d> poses;
   StampKind stamp_kind = StampKind::Nanoseconds;
+  // 1-based line of each pose in the file it was read from (empty when not read from a file),
+  // for messages that name the line.
+  std::vector<std::size_t> source_lines;
 
   std::size_t size() const { return poses.size(); }
   bool empty() const { return poses.empty(); }

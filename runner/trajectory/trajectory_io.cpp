@@ -26,6 +26,24 @@ Trajectory read_trajectory(const std::filesystem::path& path) {
   return read_trajectory(path, guess_trajectory_format(path));
 }
 
+std::string stamp_order_warning(const Trajectory& trajectory, const std::filesystem::path& path) {
+  const auto& stamps = trajectory.stamps_ns;
+  const bool have_lines = trajectory.source_lines.size() == stamps.size();
+  size_t first = 0, count = 0;
+  for (size_t i = 1; i < stamps.size(); ++i)
+    if (stamps[i] <= stamps[i - 1] && count++ == 0) first = i;
+  if (count == 0) return {};
+  const auto place = [&](size_t i) {
+    return have_lines ? "line " + std::to_string(trajectory.source_lines[i]) : "pose " + std::to_string(i + 1);
+  };
+  std::string text = path.string() +
+                     (have_lines ? ":" + std::to_string(trajectory.source_lines[first]) : ": " + place(first)) +
+                     ": timestamp " + std::to_string(stamps[first]) + " ns is not after the previous one (" +
+                     place(first - 1) + ")";
+  if (count > 1) text += "; " + std::to_string(count) + " poses out of order in all";
+  return text + "; the metrics assume time order";
+}
+
 namespace {
 
 struct FileCloser {

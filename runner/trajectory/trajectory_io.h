@@ -22,6 +22,12 @@ Trajectory read_euroc(const std::filesystem::path& path);
 // Stamps are the first metadata integer of each pose (the frame index).
 Trajectory read_redwood_log(const std::filesystem::path& path);
 
+// Empty when the stamps increase strictly; else one line for the user naming the first pose
+// whose stamp is not after the previous one ("<file>:<line>: timestamp ... (line ...)") and how
+// many such poses there are. Readers accept such files (association sorts nothing), so a
+// command warns with it.
+std::string stamp_order_warning(const Trajectory& trajectory, const std::filesystem::path& path);
+
 // TUM text: stamps in seconds with 9 decimals (exact ns), positions and quaternion with 9
 // decimals (sub-nanometre).
 // A FrameIndex trajectory is written with the index as seconds. Throws UserError on I/O failure.

@@ -26,6 +26,7 @@ Trajectory read_tum(const std::filesystem::path& path) {
     for (int k = 0; k < 7; ++k) v[k] = lines.to_double(f[k + 1], names[k]);
     trajectory.push_back(
         stamp, detail::pose_from_quaternion(lines, v[0], v[1], v[2], v[6], v[3], v[4], v[5]));
+    trajectory.source_lines.push_back(lines.line_number());
   }
   return trajectory;
 }

@@ -112,4 +112,28 @@ TEST(EvalCli, BadInputs) {
                         "cannot associate a trajectory with frame indices");
 }
 
+TEST(EvalCli, HostileInputsGetMessagesThatSayWhatIsWrong) {
+  const TempDir dir;
+  const std::string d = dir.path().string() + "/";
+  write(d + "ok.txt", "1.0 0 0 0 0 0 0 1\n2.0 1 0 0 0 0 0 1\n3.0 0 1 0 0 0 0 1\n4.0 1 1 1 0 0 0 1\n");
+  std::filesystem::create_directory(d + "ref");
+  expect_one_line_error("--ref " + d + "ref --est " + d + "ok.txt", d + "ref: is a directory, not a trajectory file");
+  // Finite values whose spread overflows: not "collinear".
+  write(d + "huge.txt", "1.0 0 0 0 0 0 0 1\n2.0 1e308 0 0 0 0 0 1\n3.0 0 -1e308 0 0 0 0 1\n4.0 1 1 1e308 0 0 0 1\n");
+  expect_one_line_error("--ref " + d + "huge.txt --est " + d + "huge.txt", "positions are out of range");
+}
+
+TEST(EvalCli, NonMonotonicTimestampsAreWarnedAboutWithFileAndLine) {
+  const TempDir dir;
+  const std::string d = dir.path().string() + "/";
+  write(d + "ok.txt", "1.0 0 0 0 0 0 0 1\n2.0 1 0 0 0 0 0 1\n3.0 0 1 0 0 0 0 1\n4.0 1 1 1 0 0 0 1\n");
+  write(d + "back.txt", "1.0 0 0 0 0 0 0 1\n3.0 0 1 0 0 0 0 1\n2.0 1 0 0 0 0 0 1\n4.0 1 1 1 0 0 0 1\n");
+  const auto r = run_slamperf("eval --align none --ref " + d + "ok.txt --est " + d + "back.txt");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err, "slamperf eval: warning: " + d +
+                       "back.txt:3: timestamp 2000000000 ns is not after the previous one (line 2); the metrics "
+                       "assume time order\n");
+  EXPECT_EQ(run_slamperf("eval --align none --ref " + d + "ok.txt --est " + d + "ok.txt").err, "");
+}
+
 }  // namespace

@@ -162,3 +162,46 @@ TEST(FormatNames, ParseAndGuess) {
 
 }  // namespace
 }  // namespace slamperf
+
+namespace slamperf {
+namespace {
+
+TEST(HostileTrajectories, OverflowingValuesAreOutOfRangeNotSilentlyWrong) {
+  TempDir d;
+  // The quaternion's norm overflows: dividing by inf would give the identity without a word.
+  EXPECT_EQ(error_of(write(d, "q.txt", "1.0 0 0 0 1e200 1e200 0 1e200\n"), TrajectoryFormat::Tum),
+            (d / "q.txt").string() + ":1: quaternion is out of range (its norm is not finite)");
+  // Ten integer digits pass the exact path but overflow int64 nanoseconds.
+  EXPECT_EQ(error_of(write(d, "t.txt", "9999999999.5 0 0 0 0 0 0 1\n"), TrajectoryFormat::Tum),
+            (d / "t.txt").string() + ":1: timestamp '9999999999.5' is out of range");
+  const std::string pose = " 1 0 0 0 0 1 0 0 0 0 1 0\n";
+  EXPECT_EQ(error_of(write(d, "k.txt", "1e30" + pose), TrajectoryFormat::Kitti),
+            (d / "k.txt").string() + ":1: frame index '1e30' is out of range");
+  EXPECT_EQ(error_of(write(d, "e.csv", "12345678901234567890123,0,0,0,1,0,0,0\n"), TrajectoryFormat::Euroc),
+            (d / "e.csv").string() + ":1: timestamp [ns] '12345678901234567890123' is out of range");
+}
+
+TEST(HostileTrajectories, DirectoryIsNamedAsOne) {
+  TempDir d;
+  EXPECT_EQ(error_of(d.path(), TrajectoryFormat::Tum), d.path().string() + ": is a directory, not a trajectory file");
+  try {
+    guess_trajectory_format(d.path());
+    ADD_FAILURE() << "no error";
+  } catch (const UserError& e) {
+    EXPECT_EQ(std::string(e.what()), d.path().string() + ": is a directory, not a trajectory file");
+  }
+}
+
+TEST(HostileTrajectories, StampOrderWarningNamesFileAndLine) {
+  TempDir d;
+  const auto p = write(d, "t.txt", "# x\n1.0 0 0 0 0 0 0 1\n2.0 0 0 0 0 0 0 1\n\n1.5 0 0 0 0 0 0 1\n1.5 0 0 0 0 0 0 1\n");
+  const Trajectory t = read_trajectory(p, TrajectoryFormat::Tum);
+  EXPECT_EQ(stamp_order_warning(t, p), p.string() +
+                                           ":5: timestamp 1500000000 ns is not after the previous one (line 3); "
+                                           "2 poses out of order in all; the metrics assume time order");
+  const auto ok = write(d, "ok.txt", "1.0 0 0 0 0 0 0 1\n2.0 0 0 0 0 0 0 1\n");
+  EXPECT_EQ(stamp_order_warning(read_trajectory(ok, TrajectoryFormat::Tum), ok), "");
+}
+
+}  // namespace
+}  // namespace slamperf
