@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "common/error.h"
+#include "common/printable.h"
 #include "convert/convert_directory.h"
 #include "dataset/container.h"
 #include "run/file_hash.h"
@@ -50,14 +51,17 @@ fs::path resolve_input(const fs::path& input, const fs::path& output_dir, nlohma
   if (layout == convert::Layout::Unknown)
     throw UserError("input directory '" + input.string() +
                     "' is not a TUM, EuRoC or ICL-NUIM dataset (and not a container file)");
-  std::string key = directory_content_key(input);
+  // The directory's own path is part of the key: the conversion reads it too (TUM's camera
+  // comes from the directory name, the metadata records it).
+  const std::string content = directory_content_key(input) + "\n" + fs::absolute(input).lexically_normal().string();
+  const std::string key = sha256_hex(content.data(), content.size());
   fs::path dir = cache_dir(output_dir);
   fs::create_directories(dir);
   fs::path cached = dir / (std::string(convert::to_string(layout)) + "-" + key.substr(0, 24) + ".spseq");
   bool hit = fs::exists(cached) && dataset::Container::is_container(cached);
   if (!hit) {
     std::fprintf(stderr, "slamperf run: converting %s dataset '%s' into %s (once)\n", convert::to_string(layout),
-                 input.string().c_str(), cached.string().c_str());
+                 printable(input.string()).c_str(), printable(cached.string()).c_str());
     convert::ConvertOptions options;
     options.metadata["source-directory"] = fs::absolute(input).string();
     convert::convert_directory(input, cached, options);

@@ -8,11 +8,14 @@
 namespace slamperf::run {
 
 void write_json_atomic(const std::filesystem::path& path, const nlohmann::json& value) {
+  // Paths and -p values are bytes: invalid UTF-8 is written as U+FFFD rather than throwing
+  // (docs/results-format.md, "Strings"). Serialised before the file is opened.
+  const std::string text = value.dump(2, ' ', false, nlohmann::json::error_handler_t::replace);
   std::filesystem::path tmp = path;
   tmp += ".tmp";
   {
     std::ofstream out(tmp, std::ios::trunc);
-    out << value.dump(2) << '\n';
+    out << text << '\n';
     out.flush();
     if (!out) throw UserError("cannot write '" + tmp.string() + "'");
   }

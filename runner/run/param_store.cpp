@@ -44,6 +44,8 @@ int64_t parse_int(const std::string& text) {
   std::string t = trim(text);
   int64_t v = 0;
   auto [ptr, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
+  if (ec == std::errc::result_out_of_range && ptr == t.data() + t.size())
+    throw std::invalid_argument("'" + text + "' is out of range for a 64-bit integer");
   if (t.empty() || ec != std::errc() || ptr != t.data() + t.size())
     throw std::invalid_argument("'" + text + "' is not an integer");
   return v;

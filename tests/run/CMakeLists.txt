@@ -1,7 +1,7 @@
 # Tests of the benchmark runner (slamperf run / list / params) and its test plugins.
 add_subdirectory(plugins)
 
-slamperf_add_test(test_run_params SOURCES test_param_store.cpp LIBS slamperf_run)
+slamperf_add_test(test_run_params SOURCES test_param_store.cpp test_hostile_inputs.cpp LIBS slamperf_run)
 
 slamperf_add_test(test_run_cli
   SOURCES run_test_data.cpp test_run_results.cpp test_run_isolation.cpp test_run_options.cpp

@@ -96,6 +96,8 @@ TEST(ParamStore, BadValuesAreRejectedWithTheReason) {
   {
     EXPECT_NE(set_error(s, "flag", "yes").find("not a boolean"), std::string::npos);
     EXPECT_NE(set_error(s, "count", "3.5").find("not an integer"), std::string::npos);
+    EXPECT_NE(set_error(s, "count", "12345678901234567890123").find("out of range for a 64-bit integer"),
+              std::string::npos);
     EXPECT_NE(set_error(s, "count", "11").find("outside the range [1, 10]"), std::string::npos);
     EXPECT_NE(set_error(s, "level", "3").find("not one of 1|2|4|8"), std::string::npos);
     EXPECT_NE(set_error(s, "ratio", "1.5").find("outside the range"), std::string::npos);
