@@ -22,3 +22,7 @@ slamperf_target_defaults(slamperf_convert)
 
 target_sources(slamperf PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/cmd_convert.cpp)
 target_link_libraries(slamperf PRIVATE slamperf::convert)
+
+if(SLAMPERF_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
+endif()
