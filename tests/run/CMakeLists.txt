@@ -5,6 +5,6 @@ slamperf_add_test(test_run_params SOURCES test_param_store.cpp test_hostile_inpu
 
 slamperf_add_test(test_run_cli
   SOURCES run_test_data.cpp test_run_results.cpp test_run_isolation.cpp test_run_options.cpp
-          test_run_plugins.cpp test_run_heap.cpp
+          test_run_plugins.cpp test_run_heap.cpp test_run_hostile.cpp
   LIBS slamperf_run slamperf_generate)
 add_dependencies(test_run_cli slamperf ${SLAMPERF_RUN_TEST_PLUGINS})
