@@ -83,6 +83,8 @@ int execute_run(const RunRequest& request, std::vector<std::unique_ptr<Measureme
   fs::path input = resolve_input(request.input, request.output_dir, provenance);
   dataset::Container container = dataset::Container::open(input);
   RunPlan plan = make_plan(container, request.algorithms, request.params, request.start, request.frames);
+  // Read (and checked: a NaN pose is refused naming its frame) before anything is written.
+  const Trajectory ground_truth = ground_truth_trajectory(container);
 
   std::error_code ec;
   fs::create_directories(request.output_dir, ec);
@@ -129,7 +131,6 @@ int execute_run(const RunRequest& request, std::vector<std::unique_ptr<Measureme
   summary["algorithms"] = nlohmann::json::array();
   write_json_atomic(summary_path, summary);
 
-  const Trajectory ground_truth = ground_truth_trajectory(container);
   ResultsWriter writer(request.output_dir, request.log_frames, request.progress);
   bool all_ok = true;
   for (size_t i = 0; i < plan.algorithms.size(); ++i) {

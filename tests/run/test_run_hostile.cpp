@@ -1,6 +1,11 @@
-// `slamperf run` with bytes that are not UTF-8 in the dataset path and in a -p value: the run
-// goes on and every result file is valid JSON with U+FFFD for each invalid byte.
+// `slamperf run` facing hostile inputs: bytes that are not UTF-8 in the dataset path and in a
+// -p value (the run goes on, result files hold U+FFFD), and ground truth that is NaN.
 #include <gtest/gtest.h>
+
+#include <cstring>
+#include <limits>
+
+#include "dataset/container.h"
 
 #include "run_test_data.h"
 #include "support/test_support.h"
@@ -22,4 +27,33 @@ TEST(RunHostile, PathAndParameterBytesThatAreNotUtf8AreRecordedNotFatal) {
   EXPECT_EQ(manifest["algorithms"][0]["parameters"]["tags"][0], "x\xef\xbf\xbd");
   const auto summary = read_json(tmp / "out/summary.json");
   EXPECT_EQ(summary["status"], "ok");
+}
+
+TEST(RunHostile, NanGroundTruthIsRefusedNamingTheFrameBeforeAnythingIsWritten) {
+  namespace ds = slamperf::dataset;
+  TempDir tmp;
+  // The test sequence again, with its third ground-truth pose made NaN.
+  {
+    const ds::Container in = ds::Container::open(rgbd_sequence());
+    ds::ContainerWriter out(tmp / "nan.spseq");
+    for (const ds::SensorDesc& s : in.sensors()) out.add_sensor(s);
+    std::vector<uint8_t> scratch;
+    int gt_seen = 0;
+    for (size_t i = 0; i < in.frame_count(); ++i) {
+      const auto payload = in.read(i, scratch);
+      std::vector<uint8_t> bytes(payload.begin(), payload.end());
+      if (in.sensors()[in.frame(i).sensor_id].type == ds::SensorType::GtTrajectory && gt_seen++ == 2) {
+        const double nan = std::numeric_limits<double>::quiet_NaN();
+        std::memcpy(bytes.data(), &nan, sizeof nan);  // t.x
+      }
+      out.add_frame(in.frame(i).sensor_id, in.frame(i).timestamp_ns, bytes);
+    }
+    out.finish();
+  }
+  const auto r = run_slamperf("run -i '" + (tmp / "nan.spseq").string() + "' -o '" + (tmp / "out").string() +
+                              "' -a test-noop");
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_NE(r.err.find("pose not finite or quaternion not unit length"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("ground-truth frame "), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(tmp / "out/summary.json"));
 }
