@@ -9,6 +9,7 @@
 #include "convert/iclnuim_converter.h"
 #include "convert/text_table.h"
 #include "convert/euroc_converter.h"
+#include "convert/rgbd_folder_converter.h"
 #include "convert/tum_converter.h"
 #include "convert_test_helpers.h"
 #include "support/test_support.h"
@@ -81,6 +82,29 @@ TEST(OutputOverInput, IclNuimRefusesTheAssociationsFile) {
               }),
               HasSubstr("associations.txt: is the input"));
   EXPECT_EQ(slamperf::test::read_file(tmp / "icl/associations.txt"), "0 depth/0.png 0 rgb/0.png\n");
+}
+
+TEST(OutputOverInput, EurocAndRgbdFolderRefuseTheirInputs) {
+  SLAMPERF_REQUIRE_SHARED_DATA("euroc_micro_v101");
+  slamperf::test::TempDir tmp;
+  std::vector<std::string> warnings;
+  // A link to the sample's ground truth (which must stay untouched): refused before any write.
+  const fs::path mav0 = slamperf::test::shared_data() / "euroc_micro_v101/mav0";
+  fs::create_symlink(mav0 / "state_groundtruth_estimate0/data.csv", tmp / "gt-link.spseq");
+  EXPECT_THAT(error_of([&] { slamperf::convert::convert_euroc(mav0, tmp / "gt-link.spseq", collecting_options(warnings)); }),
+              HasSubstr("state_groundtruth_estimate0/data.csv (same file); refusing to overwrite an input"));
+  fs::create_directories(tmp / "c");
+  fs::create_directories(tmp / "d");
+  fs::copy_file(tum_color_png(), tmp / "c/0.png");
+  fs::copy_file(tum_depth_png(), tmp / "d/0.png");
+  slamperf::convert::RgbdFolderInput in;
+  in.color_dir = tmp / "c";
+  in.depth_dir = tmp / "d";
+  in.fx = in.fy = 525, in.cx = 320, in.cy = 240, in.depth_scale = 5000;
+  const std::string before = slamperf::test::read_file(tmp / "d/0.png");
+  EXPECT_THAT(error_of([&] { slamperf::convert::convert_rgbd_folder(in, tmp / "d/0.png", collecting_options(warnings)); }),
+              HasSubstr("d/0.png: is the input"));
+  EXPECT_EQ(slamperf::test::read_file(tmp / "d/0.png"), before);
 }
 
 TEST(OutputOverInput, ExportGtRefusesItsOwnContainer) {
