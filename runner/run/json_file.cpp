@@ -7,7 +7,9 @@
 namespace slamperf::run {
 
 void write_json_atomic(const std::filesystem::path& path, const nlohmann::json& value) {
-  write_file_atomic(path, value.dump(2) + '\n');
+  // Paths and -p values are bytes: invalid UTF-8 is written as U+FFFD rather than throwing
+  // (docs/results-format.md, "Strings").
+  write_file_atomic(path, value.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + '\n');
 }
 
 std::string utc_now_iso8601() {

@@ -117,6 +117,8 @@ int execute_run(const RunRequest& request, std::vector<std::unique_ptr<Measureme
   RunPlan plan = make_plan(container, request.algorithms, request.params, request.start, request.frames);
   if (request.loop.preload)
     for (const auto& spec : plan.algorithms) check_preload_fits(container, spec.schedule, spec.alias);
+  // Read (and checked: a NaN pose is refused naming its frame) before anything is written.
+  const Trajectory ground_truth = ground_truth_trajectory(container);
 
   // Without a user cache, a converted dataset lives in <outdir>/cache (input_resolution.cpp).
   const std::vector<std::string> keep = user_cache_dir().empty() ? std::vector<std::string>{"cache"}
@@ -170,7 +172,6 @@ int execute_run(const RunRequest& request, std::vector<std::unique_ptr<Measureme
     for (const auto& spec : plan.algorithms) info.aliases.push_back(spec.alias);
     for (auto* m : active) m->begin_run(info);
 
-    const Trajectory ground_truth = ground_truth_trajectory(container);
     ResultsWriter writer(request.output_dir, request.log_frames, request.progress);
     bool all_ok = true;
     for (size_t i = 0; i < plan.algorithms.size(); ++i) {
