@@ -10,6 +10,9 @@ find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d feature
 find_package(yaml-cpp REQUIRED)
 pkg_check_modules(LZ4 REQUIRED IMPORTED_TARGET liblz4)
 pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
+# The runner decodes PNG and JPEG itself (runner/convert): no OpenCV in the executable.
+pkg_check_modules(LIBPNG REQUIRED IMPORTED_TARGET libpng)
+pkg_check_modules(LIBJPEG REQUIRED IMPORTED_TARGET libjpeg)
 if(SLAMPERF_BUILD_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)

@@ -4,6 +4,10 @@ add_library(slamperf_convert STATIC
   text_table.cpp
   tum_association.cpp
   freiburg_camera.cpp
+  pixel_rows.cpp
+  png_source.cpp
+  jpeg_source.cpp
+  image_codec_module.cpp
   image_decoder.cpp
   image_pipeline.cpp
   ply_reader.cpp
@@ -17,8 +21,21 @@ add_library(slamperf_convert STATIC
 add_library(slamperf::convert ALIAS slamperf_convert)
 target_link_libraries(slamperf_convert
   PUBLIC slamperf::common slamperf::dataset slamperf::trajectory Eigen3::Eigen
-  PRIVATE opencv_core opencv_imgproc opencv_imgcodecs yaml-cpp Threads::Threads)
+  PRIVATE PkgConfig::LIBPNG PkgConfig::LIBJPEG yaml-cpp Threads::Threads ${CMAKE_DL_LIBS})
+target_compile_definitions(slamperf_convert PRIVATE SLAMPERF_INSTALL_LIBDIR="${CMAKE_INSTALL_LIBDIR}")
 slamperf_target_defaults(slamperf_convert)
+
+# The optional codec module for the formats other than PNG and JPEG, loaded only by `convert`
+# (image_codec_module.cpp), so OpenCV's codec stack never loads into the runner otherwise.
+add_library(slamperf_opencv_codecs MODULE opencv_codecs/opencv_codecs.cpp)
+target_include_directories(slamperf_opencv_codecs PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(slamperf_opencv_codecs PRIVATE opencv_core opencv_imgcodecs)
+set_target_properties(slamperf_opencv_codecs PROPERTIES
+  CXX_VISIBILITY_PRESET hidden
+  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/slamperf)
+slamperf_target_defaults(slamperf_opencv_codecs)
+install(TARGETS slamperf_opencv_codecs LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/slamperf)
 
 target_sources(slamperf PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/cmd_convert.cpp)
 target_link_libraries(slamperf PRIVATE slamperf::convert)
+add_dependencies(slamperf slamperf_opencv_codecs)

@@ -1,16 +1,56 @@
 #include "convert/image_decoder.h"
 
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
+#include <array>
+#include <cstring>
+#include <fstream>
 
 #include "common/error.h"
+#include "convert/image_codec_module.h"
+#include "convert/image_source.h"
 
 namespace slamperf::convert {
 namespace {
 
-std::string describe(const cv::Mat& m) {
-  const char* depth = m.depth() == CV_8U ? "8-bit" : m.depth() == CV_16U ? "16-bit" : "non-integer";
-  return std::string(depth) + " with " + std::to_string(m.channels()) + " channel(s)";
+enum class FileKind { Missing, Png, Jpeg, Other, Unknown };
+
+// By content, as imread picks its decoder; the extension does not matter.
+FileKind sniff(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) {
+    std::error_code ec;
+    return std::filesystem::is_regular_file(file, ec) ? FileKind::Unknown : FileKind::Missing;
+  }
+  std::array<unsigned char, 8> head{};
+  in.read(reinterpret_cast<char*>(head.data()), head.size());
+  const auto n = static_cast<size_t>(in.gcount());
+  auto starts = [&](const char* magic, size_t len) { return n >= len && std::memcmp(head.data(), magic, len) == 0; };
+  if (starts("\x89PNG\r\n\x1a\n", 8)) return FileKind::Png;
+  if (starts("\xff\xd8\xff", 3)) return FileKind::Jpeg;
+  // What the codec module (OpenCV) reads besides: BMP, TIFF, PNM/PAM, PFM, Sun raster,
+  // OpenEXR, WebP, JPEG 2000, Radiance HDR.
+  if (starts("BM", 2) || starts("II*\0", 4) || starts("MM\0*", 4) || starts("\x59\xa6\x6a\x95", 4) ||
+      starts("v/1\x01", 4) || starts("RIFF", 4) || starts("\0\0\0\x0cjP  ", 8) || starts("\xff\x4f\xff\x51", 4) ||
+      starts("#?", 2) || (n >= 2 && head[0] == 'P' && std::strchr("1234567fF", head[1]) != nullptr && head[1] != 0))
+    return FileKind::Other;
+  return FileKind::Unknown;
+}
+
+std::string describe(const ImageInfo& info) {
+  const char* depth = info.bits == 8 ? "8-bit" : info.bits == 16 ? "16-bit" : "non-integer";
+  return std::string(depth) + " with " + std::to_string(info.channels) + " channel(s)";
+}
+
+bool accepts(const ImageInfo& info, dataset::PixelFormat format) {
+  switch (format) {
+    case dataset::PixelFormat::Rgb8:
+    case dataset::PixelFormat::Grey8:
+      return info.bits == 8 && (info.channels == 1 || info.channels == 3 || info.channels == 4);
+    case dataset::PixelFormat::DepthU16:
+      return info.bits == 16 && info.channels == 1;
+    case dataset::PixelFormat::None:
+      break;
+  }
+  return false;
 }
 
 }  // namespace
@@ -18,55 +58,30 @@ std::string describe(const cv::Mat& m) {
 ImageSize decode_image(const std::filesystem::path& file, dataset::PixelFormat format,
                        ImageSize expected, const std::string& origin, std::vector<uint8_t>& pixels) {
   const std::string listed = origin.empty() ? "" : " (listed at " + origin + ")";
-  cv::Mat image = cv::imread(file.string(), cv::IMREAD_UNCHANGED);
-  if (image.empty()) {
-    std::error_code ec;
-    bool exists = std::filesystem::is_regular_file(file, ec);
-    throw UserError(file.string() + ": " + (exists ? "unreadable or corrupt image" : "image not found") +
-                    listed);
-  }
-  ImageSize size{static_cast<uint32_t>(image.cols), static_cast<uint32_t>(image.rows)};
+  const FileKind kind = sniff(file);
+  if (kind == FileKind::Missing) throw UserError(file.string() + ": image not found" + listed);
+  std::unique_ptr<ImageSource> source;
+  if (kind == FileKind::Png) source = open_png(file);
+  if (kind == FileKind::Jpeg) source = open_jpeg(file);
+  if (kind == FileKind::Other) source = open_with_codec_module(file, listed);
+  if (!source || source->info().width == 0 || source->info().height == 0)
+    throw UserError(file.string() + ": unreadable or corrupt image" + listed);
+
+  const ImageInfo& info = source->info();
+  ImageSize size{info.width, info.height};
   if (expected.width != 0 && (size.width != expected.width || size.height != expected.height))
     throw UserError(file.string() + ": image is " + std::to_string(size.width) + "x" +
                     std::to_string(size.height) + ", expected " + std::to_string(expected.width) +
                     "x" + std::to_string(expected.height) + " like the sequence's first image" + listed);
-
-  const int channels = image.channels();
-  int target_type = 0;
-  int conversion = -1;  // cv::COLOR_* or -1 for a plain copy
-  bool ok = false;
-  switch (format) {
-    case dataset::PixelFormat::Rgb8:
-      target_type = CV_8UC3;
-      ok = image.depth() == CV_8U && (channels == 1 || channels == 3 || channels == 4);
-      conversion = channels == 1 ? cv::COLOR_GRAY2RGB : channels == 3 ? cv::COLOR_BGR2RGB : cv::COLOR_BGRA2RGB;
-      break;
-    case dataset::PixelFormat::Grey8:
-      target_type = CV_8UC1;
-      ok = image.depth() == CV_8U && (channels == 1 || channels == 3 || channels == 4);
-      conversion = channels == 1 ? -1 : channels == 3 ? cv::COLOR_BGR2GRAY : cv::COLOR_BGRA2GRAY;
-      break;
-    case dataset::PixelFormat::DepthU16:
-      target_type = CV_16UC1;
-      ok = image.depth() == CV_16U && channels == 1;
-      break;
-    case dataset::PixelFormat::None:
-      break;
-  }
-  if (!ok) {
+  if (!accepts(info, format)) {
     const char* want = format == dataset::PixelFormat::DepthU16 ? "16-bit single-channel depth"
                        : format == dataset::PixelFormat::Grey8  ? "8-bit grey or colour"
                                                                 : "8-bit colour or grey";
-    throw UserError(file.string() + ": image is " + describe(image) + ", expected " + want + listed);
+    throw UserError(file.string() + ": image is " + describe(info) + ", expected " + want + listed);
   }
+  // Decoded straight into the caller's buffer, converted on the way.
   pixels.resize(static_cast<size_t>(size.width) * size.height * dataset::bytes_per_pixel(format));
-  // Decode straight into the caller's buffer: no extra copy for the conversion.
-  cv::Mat out(image.rows, image.cols, target_type, pixels.data());
-  if (conversion >= 0)
-    cv::cvtColor(image, out, conversion);
-  else
-    image.copyTo(out);
-  SLAMPERF_CHECK(out.data == pixels.data());  // OpenCV wrote in place, did not reallocate
+  if (!source->read(format, pixels.data())) throw UserError(file.string() + ": unreadable or corrupt image" + listed);
   return size;
 }
 

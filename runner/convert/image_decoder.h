@@ -1,5 +1,7 @@
-// Decodes one image file (PNG, JPEG, anything OpenCV imgcodecs reads) into a tightly packed
-// frame payload of the container's pixel formats, checking bit depth, channels and size.
+// Decodes one image file (PNG and JPEG by the runner itself; BMP, TIFF, PNM, ... through the
+// optional codec module, image_codec_module.h) into a tightly packed frame payload of the
+// container's pixel formats, checking bit depth, channels and size. Pixels are those OpenCV's
+// imread(IMREAD_UNCHANGED) + cvtColor gave, to the bit.
 #pragma once
 
 #include <cstdint>

@@ -9,5 +9,10 @@ slamperf_add_test(test_convert
           test_convert_euroc.cpp test_convert_rgbd_folder.cpp
   LIBS slamperf_convert_test_helpers slamperf::convert opencv_core opencv_imgcodecs Eigen3::Eigen)
 
+slamperf_add_test(test_image_decoder SOURCES test_image_decoder.cpp
+  LIBS slamperf_convert_test_helpers slamperf::convert opencv_core opencv_imgproc opencv_imgcodecs
+       PkgConfig::LIBPNG PkgConfig::LIBJPEG)
+add_dependencies(test_image_decoder slamperf_opencv_codecs)
+
 slamperf_add_test(test_convert_cli SOURCES test_convert_cli.cpp LIBS slamperf_convert_test_helpers)
 add_dependencies(test_convert_cli slamperf)
