@@ -11,6 +11,7 @@ add_library(slamperf_deploy STATIC
   remote_shell.cpp
   sysroot_pull.cpp
   elf_info.cpp
+  debug_split.cpp
   bundle_assembler.cpp
   board_deploy.cpp
   stamped_memo.cpp

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "common/error.h"
+#include "deploy/debug_split.h"
 #include "deploy/elf_info.h"
 #include "deploy/stamped_memo.h"
 #include "run/file_hash.h"
@@ -169,6 +170,10 @@ fs::path find_library(const fs::path& root, const std::string& triplet, const st
   return {};
 }
 
+fs::path debug_bundle_dir(const fs::path& out_dir) {
+  return out_dir.parent_path() / (out_dir.filename().string() + ".debug");
+}
+
 std::string launcher_script(const std::string& loader) {
   return "#!/bin/sh\n"
          "# slamperf bundle launcher (written by `slamperf deploy`; docs/deploy.md). It starts the\n"
@@ -220,11 +225,26 @@ Bundle assemble_bundle(const BuildOutputs& build, const fs::path& out_dir, const
     }
   }
 
-  const auto own_runpath = [](const fs::path& f) { elf_set_runpath(f, "$ORIGIN/../lib"); };
   const auto as_is = [](const fs::path&) {};
   std::set<std::string> wanted{"bin/slamperf", "lib/" + loader, "BUNDLE.json"};
+  // Our files go stripped of debug information; it stays here in the debug bundle, linked by
+  // name and CRC (strip before patchelf: patchelf's layout must be the last one written).
+  const fs::path debug_dir = debug_bundle_dir(out_dir);
+  const std::string objcopy = objcopy_for(build.triplet);
+  std::set<fs::path> debug_files;
   for (const auto& [src, rel] : ours) {
-    stage_file(src, out_dir / rel, own_runpath, kExec, memo);
+    const fs::path debug_file = debug_dir / (rel + ".debug");
+    fs::create_directories(debug_file.parent_path());
+    stage_file(src, debug_file, [&](const fs::path& f) {
+      const fs::path kept = f.string() + ".kept";
+      write_debug_file(objcopy, f, kept);
+      fs::rename(kept, f);
+    }, kData, memo);
+    debug_files.insert(debug_file);
+    stage_file(src, out_dir / rel, [&](const fs::path& f) {
+      strip_to_debuglink(objcopy, f, debug_file);
+      elf_set_runpath(f, "$ORIGIN/../lib");
+    }, kExec, memo);
     wanted.insert(rel);
   }
   stage_file(loader_src, out_dir / "lib" / loader, as_is, kExec, memo);
@@ -244,11 +264,19 @@ Bundle assemble_bundle(const BuildOutputs& build, const fs::path& out_dir, const
   }
   for (const auto& p : stale) fs::remove(p);
   std::sort(files.begin(), files.end());
+  uint64_t debug_bytes = 0;
+  for (const auto& e : fs::recursive_directory_iterator(debug_dir)) {
+    if (!e.is_regular_file()) continue;
+    if (debug_files.count(e.path())) debug_bytes += e.file_size();
+    else fs::remove(e.path());
+  }
 
   Bundle b;
   b.dir = out_dir;
   b.architecture = build.architecture;
   b.loader = loader;
+  b.debug_dir = debug_dir;
+  b.debug_bytes = debug_bytes;
   std::string listing;
   for (const auto& rel : files) {
     const fs::path f = out_dir / rel;

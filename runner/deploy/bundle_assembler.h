@@ -5,6 +5,8 @@
 //   plugins/lib*.so     the algorithm plugins (RUNPATH $ORIGIN/../lib)
 //   lib/                every shared library they need, glibc and its loader included
 //   BUNDLE.json         architecture, board, hash of all the files above, the libraries
+// Our own files go without their debug information, which stays on the desktop in the debug
+// bundle beside it (debug_split.h).
 // The launcher runs lib/<loader> --library-path lib, so the board's own glibc and libraries
 // (Debian 12's glibc 2.36 is newer than many board images') are never mixed in.
 #pragma once
@@ -36,12 +38,18 @@ struct Bundle {
   std::string loader;               // file name in lib/, e.g. "ld-linux-aarch64.so.1"
   uint64_t bytes = 0;
   size_t files = 0;
+  std::filesystem::path debug_dir;  // debug_bundle_dir(dir): never copied to the board
+  uint64_t debug_bytes = 0;
   nlohmann::json info;              // the content of BUNDLE.json
 };
 
 // Assembles (or updates) the bundle in out_dir. Files whose content did not change keep their
 // modification time, so rsync copies only what changed.
 Bundle assemble_bundle(const BuildOutputs& build, const std::filesystem::path& out_dir, const std::string& board);
+
+// The optional debug bundle beside `out_dir` (`<out_dir>.debug`): the debug information of
+// libexec/slamperf and plugins/*.so as libexec/slamperf.debug, plugins/<name>.so.debug.
+std::filesystem::path debug_bundle_dir(const std::filesystem::path& out_dir);
 
 // The launcher script for a loader file name.
 std::string launcher_script(const std::string& loader);

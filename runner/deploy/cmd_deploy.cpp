@@ -65,6 +65,8 @@ int run_deploy(const slamperf::cli::Args& args) {
   std::fprintf(stderr, "slamperf deploy: bundle %s: %zu files, %.1f MB, %s, glibc %s (%s)\n", bundle.hash.substr(0, 12).c_str(),
                bundle.files, static_cast<double>(bundle.bytes) / 1e6, bundle.architecture.c_str(),
                bundle.info["glibc"].get<std::string>().c_str(), staging.c_str());
+  std::fprintf(stderr, "slamperf deploy: debug information (stays here): %.1f MB in %s\n",
+               static_cast<double>(bundle.debug_bytes) / 1e6, bundle.debug_dir.c_str());
   slamperf::deploy::SharedConnection connection(target);
   auto result = slamperf::deploy::deploy_bundle(target, bundle, dest);
   std::printf("%s bundle %s to %s:%s (%s, Linux %s%s)\n", result.up_to_date ? "already up to date:" : "deployed",

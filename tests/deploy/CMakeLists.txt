@@ -18,3 +18,6 @@ if(NOT CMAKE_CROSSCOMPILING)
   add_dependencies(test_deploy_e2e slamperf bundle-contents)
 endif()
 slamperf_add_test(test_bundle_parts SOURCES test_bundle_parts.cpp LIBS slamperf::deploy)
+target_compile_definitions(test_bundle_parts PRIVATE SLAMPERF_TEST_TRIPLET="${CMAKE_LIBRARY_ARCHITECTURE}"
+                           SLAMPERF_TEST_SYSROOT="${CMAKE_SYSROOT}")
+add_dependencies(test_bundle_parts slamperf test-noop)

@@ -1,12 +1,16 @@
 // The pieces of deploy/remote that need no board: `run` argument rewriting, library lookup in
 // a target root (symlinks resolved inside it), ELF architecture, board architecture matching,
-// and the launcher script.
+// the launcher script, the debug information split off the deployed files, and what the
+// deployed runner links.
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <set>
+#include <iterator>
 
 #include "common/error.h"
 #include "deploy/bundle_assembler.h"
+#include "deploy/debug_split.h"
 #include "deploy/elf_info.h"
 #include "deploy/remote_run_args.h"
 #include "support/test_support.h"
@@ -90,4 +94,68 @@ TEST(BundleLauncher, RunsTheBundledLoaderOnTheBundledRunner) {
   EXPECT_NE(s.find("\"$here/lib/ld-linux-aarch64.so.1\" --library-path \"$here/lib\""), std::string::npos) << s;
   EXPECT_NE(s.find("\"$here/libexec/slamperf\" \"$@\""), std::string::npos) << s;
   EXPECT_NE(s.find("exec ${SLAMPERF_BOARD_EMULATOR:-}"), std::string::npos) << s;
+}
+
+namespace {
+
+std::string file_text(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
+}  // namespace
+
+// What goes to the board loses its DWARF sections but names its debug file (.gnu_debuglink);
+// the debug file keeps them. Section names are in each file's section-name table.
+TEST(DebugSplit, DeployedCopyLinksToADebugFileThatKeepsTheDwarf) {
+  TempDir tmp;
+  // A small plugin of this build (built with -g like the runner), so the test stays quick.
+  const fs::path original = slamperf::test::slamperf_exe().parent_path().parent_path() / "plugins" / "libtest-noop.so";
+  ASSERT_TRUE(fs::exists(original)) << original;
+  const fs::path copy = tmp / "libtest-noop.so", debug = tmp / "libtest-noop.so.debug";
+  if (file_text(original).find(".debug_info") == std::string::npos)
+    GTEST_SKIP() << original << " was built without debug information";
+  fs::copy_file(original, copy);
+  const std::string objcopy = objcopy_for(SLAMPERF_TEST_TRIPLET);
+  write_debug_file(objcopy, copy, debug);
+  strip_to_debuglink(objcopy, copy, debug);
+  const std::string stripped = file_text(copy), kept = file_text(debug);
+  EXPECT_EQ(stripped.find(".debug_info"), std::string::npos);
+  EXPECT_NE(stripped.find(".gnu_debuglink"), std::string::npos);
+  EXPECT_NE(stripped.find("libtest-noop.so.debug"), std::string::npos);
+  EXPECT_NE(kept.find(".debug_info"), std::string::npos);
+  EXPECT_LT(fs::file_size(copy), fs::file_size(original));
+  EXPECT_EQ(elf_architecture(copy), elf_architecture(original));
+  try {
+    write_debug_file(objcopy, tmp / "missing", tmp / "missing.debug");
+    ADD_FAILURE() << "no error";
+  } catch (const slamperf::UserError& e) {
+    EXPECT_NE(std::string(e.what()).find("missing"), std::string::npos) << e.what();
+  }
+}
+
+// The runner that goes to boards carries no image-codec stack: OpenCV stays in the codec module
+// that only `convert` loads, and the runner's whole library closure stays small.
+TEST(DeployedRunner, LinksNoOpenCvAndFewLibraries) {
+  const fs::path runner = slamperf::test::slamperf_exe();
+  const fs::path root = std::string(SLAMPERF_TEST_SYSROOT).empty() ? fs::path("/") : fs::path(SLAMPERF_TEST_SYSROOT);
+  std::set<std::string> closure;
+  std::vector<fs::path> queue{runner};
+  while (!queue.empty()) {
+    const fs::path file = queue.back();
+    queue.pop_back();
+    for (const std::string& soname : elf_needed(file)) {
+      EXPECT_EQ(soname.find("opencv"), std::string::npos) << soname << " needed by " << file;
+      if (!closure.insert(soname).second) continue;
+      const fs::path found = find_library(root, SLAMPERF_TEST_TRIPLET, soname, {});
+      ASSERT_FALSE(found.empty()) << soname << " not found under " << root;
+      queue.push_back(found);
+    }
+  }
+  std::string all;
+  for (const auto& s : closure) all += s + " ";
+  // ldd also lists the vdso and the loader: 18 libraries are its goal of 20 lines.
+  EXPECT_LE(closure.size(), 18u) << all;
+  for (const char* heavy : {"libgdal", "libpoppler", "libhdf5", "libmariadb", "libX11", "libtiff"})
+    EXPECT_EQ(all.find(heavy), std::string::npos) << all;
 }
