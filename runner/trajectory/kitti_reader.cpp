@@ -1,5 +1,6 @@
 // KITTI odometry poses: 12 values (3x4 row-major) per line, frame = line index; or 13 values
 // with a leading frame index (the kitti-odom-eval variant), which must increase strictly.
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,9 @@ Trajectory read_kitti(const std::filesystem::path& path) {
   detail::TextLines lines(path, text);
   Trajectory trajectory;
   trajectory.stamp_kind = StampKind::FrameIndex;
+  const auto rows = static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')) + 1;
+  trajectory.stamps_ns.reserve(rows);
+  trajectory.poses.reserve(rows);
   std::vector<std::string_view> f;
   std::string_view line;
   std::size_t columns = 0;  // fixed by the first data line

@@ -19,7 +19,17 @@ std::string read_text_file(const std::filesystem::path& path) {
                                                         : "no such file";
     throw UserError(path.string() + ": cannot open: " + why);
   }
-  std::ostringstream buffer;
+  // One read of the known size: growing a stream buffer copied and page-faulted a KITTI
+  // sequence's text several times over, the largest cost of `slamperf eval` after start-up.
+  std::error_code ec;
+  const auto size = std::filesystem::file_size(path, ec);
+  if (!ec) {
+    std::string text(static_cast<std::size_t>(size), '\0');
+    in.read(text.data(), static_cast<std::streamsize>(size));
+    if (in.bad() || static_cast<std::uintmax_t>(in.gcount()) != size) throw UserError(path.string() + ": read error");
+    return text;
+  }
+  std::ostringstream buffer;  // not a regular file (a pipe): its size is not known
   buffer << in.rdbuf();
   if (in.bad()) throw UserError(path.string() + ": read error");
   return std::move(buffer).str();
@@ -46,12 +56,18 @@ void TextLines::fail(const std::string& reason) const {
 void TextLines::split(std::string_view line, std::string_view separators,
                       std::vector<std::string_view>& fields) const {
   fields.clear();
+  // A plain loop over the two or three separators: string_view::find calls memchr per character.
+  const auto is_separator = [separators](char c) {
+    for (char s : separators)
+      if (c == s) return true;
+    return false;
+  };
   std::size_t i = 0;
   while (i < line.size()) {
-    while (i < line.size() && separators.find(line[i]) != std::string_view::npos) ++i;
+    while (i < line.size() && is_separator(line[i])) ++i;
     if (i >= line.size()) break;
     std::size_t j = i;
-    while (j < line.size() && separators.find(line[j]) == std::string_view::npos) ++j;
+    while (j < line.size() && !is_separator(line[j])) ++j;
     fields.push_back(line.substr(i, j - i));
     i = j;
   }
