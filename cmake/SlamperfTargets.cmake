@@ -1,5 +1,9 @@
 # Shared target settings: warnings (errors only for our own code), sanitizers, test registration.
 
+# Where runtime modules (runner/common/runtime_module.h) are built, under the build folder, and
+# installed: the same path relative to bin/'s parent.
+set(SLAMPERF_RUNTIME_MODULE_DIR ${CMAKE_INSTALL_LIBDIR}/slamperf)
+
 function(slamperf_target_defaults target)
   target_compile_options(${target} PRIVATE
     $<$<COMPILE_LANGUAGE:CXX>:-Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor

@@ -28,11 +28,26 @@ target_link_libraries(slamperf_power PUBLIC slamperf::common nlohmann_json::nloh
 # Optional libraries degrade to a clear message at run time (DESIGN.md "Boards and cross builds").
 foreach(opt PAPI GPIOD HWLOC)
   target_compile_definitions(slamperf_power PRIVATE SLAMPERF_HAVE_${opt}=${SLAMPERF_HAVE_${opt}})
-  if(SLAMPERF_HAVE_${opt})
+  if(SLAMPERF_HAVE_${opt} AND NOT opt STREQUAL "PAPI")
     target_link_libraries(slamperf_power PRIVATE PkgConfig::${opt})
   endif()
 endforeach()
 slamperf_target_defaults(slamperf_power)
+
+# libpapi lives in a runtime module loaded only by `run --papi` (papi/system_papi.cpp); bundles
+# carry it (cmake/SlamperfBundle.cmake).
+if(SLAMPERF_HAVE_PAPI)
+  add_library(slamperf_papi MODULE papi/papi_module.cpp)
+  target_include_directories(slamperf_papi PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(slamperf_papi PRIVATE PkgConfig::PAPI)
+  set_target_properties(slamperf_papi PROPERTIES
+    CXX_VISIBILITY_PRESET hidden
+    LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/${SLAMPERF_RUNTIME_MODULE_DIR})
+  slamperf_target_defaults(slamperf_papi)
+  install(TARGETS slamperf_papi LIBRARY DESTINATION ${SLAMPERF_RUNTIME_MODULE_DIR})
+  add_dependencies(slamperf slamperf_papi)
+  set_property(GLOBAL APPEND PROPERTY SLAMPERF_BUNDLE_MODULES slamperf_papi)
+endif()
 
 target_sources(slamperf PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/cli/cmd_power.cpp)
 target_link_libraries(slamperf PRIVATE slamperf::power)

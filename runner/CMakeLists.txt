@@ -4,11 +4,13 @@ configure_file(common/build_info.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/slam
 
 add_library(slamperf_common STATIC
   common/error.cpp
-  common/build_info.cpp)
+  common/build_info.cpp
+  common/runtime_module.cpp)
 add_library(slamperf::common ALIAS slamperf_common)
 target_include_directories(slamperf_common PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(slamperf_common PUBLIC slamperf::sdk Threads::Threads)
+target_link_libraries(slamperf_common PUBLIC slamperf::sdk Threads::Threads PRIVATE ${CMAKE_DL_LIBS})
+target_compile_definitions(slamperf_common PRIVATE SLAMPERF_INSTALL_LIBDIR="${CMAKE_INSTALL_LIBDIR}")
 slamperf_target_defaults(slamperf_common)
 
 add_executable(slamperf cli/main.cpp cli/command_registry.cpp cli/cmd_version.cpp)

@@ -1,52 +1,48 @@
-// PapiApi over the real libpapi (PAPI 7.0 in Debian 12; facts-power-boards.md §4.2).
-#include "papi/papi_api.h"
+// make_system_papi(): the real libpapi through the PAPI module (papi_module.cpp), loaded on
+// first use.
+#include <dlfcn.h>
 
-#if SLAMPERF_HAVE_PAPI
-#include <papi.h>
-#endif
+#include "common/runtime_module.h"
+#include "papi/papi_api.h"
 
 namespace slamperf::power {
 
 #if SLAMPERF_HAVE_PAPI
 namespace {
 
-class SystemPapi final : public PapiApi {
+constexpr const char* kModuleFile = "libslamperf_papi.so";
+
+// Stands in when the module cannot be loaded: library_init fails and strerror says why, which
+// FrameCounters turns into its "PAPI counters unavailable" warning.
+class UnloadablePapi final : public PapiApi {
  public:
-  int library_init() override { return PAPI_library_init(PAPI_VER_CURRENT); }
-  int version_current() const override { return PAPI_VER_CURRENT; }
-  int create_eventset(int* eventset) override {
-    *eventset = PAPI_NULL;
-    return PAPI_create_eventset(eventset);
-  }
-  int set_inherit(int eventset) override {
-    PAPI_option_t opt{};
-    opt.inherit.eventset = eventset;
-    opt.inherit.inherit = PAPI_INHERIT_ALL;
-    return PAPI_set_opt(PAPI_INHERIT, &opt);
-  }
-  int add_named_event(int eventset, const std::string& name) override {
-    return PAPI_add_named_event(eventset, name.c_str());
-  }
-  int start(int eventset) override { return PAPI_start(eventset); }
-  int reset(int eventset) override { return PAPI_reset(eventset); }
-  int read(int eventset, long long* values) override { return PAPI_read(eventset, values); }
-  int stop(int eventset, long long* values) override { return PAPI_stop(eventset, values); }
-  std::string strerror(int code) override {
-    const char* s = PAPI_strerror(code);
-    return s ? s : "unknown PAPI error";
-  }
-  std::string disabled_reason() override {
-    int cid = PAPI_get_component_index("perf_event");
-    if (cid < 0) return "";
-    const PAPI_component_info_t* info = PAPI_get_component_info(cid);
-    if (!info || !info->disabled) return "";
-    return info->disabled_reason;
-  }
+  explicit UnloadablePapi(std::string why) : why_(std::move(why)) {}
+  int library_init() override { return -1; }
+  int version_current() const override { return 0; }
+  int create_eventset(int*) override { return -1; }
+  int set_inherit(int) override { return -1; }
+  int add_named_event(int, const std::string&) override { return -1; }
+  int start(int) override { return -1; }
+  int reset(int) override { return -1; }
+  int read(int, long long*) override { return -1; }
+  int stop(int, long long*) override { return -1; }
+  std::string strerror(int) override { return "the PAPI module cannot be loaded: " + why_; }
+  std::string disabled_reason() override { return ""; }
+
+ private:
+  std::string why_;
 };
 
 }  // namespace
 
-std::unique_ptr<PapiApi> make_system_papi() { return std::make_unique<SystemPapi>(); }
+std::unique_ptr<PapiApi> make_system_papi() {
+  static const RuntimeModule module = open_runtime_module(kModuleFile);
+  if (!module.handle) return std::make_unique<UnloadablePapi>(module.error);
+  using CreateFn = PapiApi* (*)();
+  const auto create = reinterpret_cast<CreateFn>(dlsym(module.handle, "slamperf_papi_create"));
+  if (!create) return std::make_unique<UnloadablePapi>(module.file.string() + " has no slamperf_papi_create");
+  return std::unique_ptr<PapiApi>(create());
+}
 #else
 std::unique_ptr<PapiApi> make_system_papi() { return nullptr; }
 #endif

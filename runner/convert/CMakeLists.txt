@@ -22,7 +22,6 @@ add_library(slamperf::convert ALIAS slamperf_convert)
 target_link_libraries(slamperf_convert
   PUBLIC slamperf::common slamperf::dataset slamperf::trajectory Eigen3::Eigen
   PRIVATE PkgConfig::LIBPNG PkgConfig::LIBJPEG yaml-cpp Threads::Threads ${CMAKE_DL_LIBS})
-target_compile_definitions(slamperf_convert PRIVATE SLAMPERF_INSTALL_LIBDIR="${CMAKE_INSTALL_LIBDIR}")
 slamperf_target_defaults(slamperf_convert)
 
 # The optional codec module for the formats other than PNG and JPEG, loaded only by `convert`
@@ -32,9 +31,9 @@ target_include_directories(slamperf_opencv_codecs PRIVATE ${CMAKE_CURRENT_SOURCE
 target_link_libraries(slamperf_opencv_codecs PRIVATE opencv_core opencv_imgcodecs)
 set_target_properties(slamperf_opencv_codecs PROPERTIES
   CXX_VISIBILITY_PRESET hidden
-  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/slamperf)
+  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/${SLAMPERF_RUNTIME_MODULE_DIR})
 slamperf_target_defaults(slamperf_opencv_codecs)
-install(TARGETS slamperf_opencv_codecs LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/slamperf)
+install(TARGETS slamperf_opencv_codecs LIBRARY DESTINATION ${SLAMPERF_RUNTIME_MODULE_DIR})
 
 target_sources(slamperf PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/cmd_convert.cpp)
 target_link_libraries(slamperf PRIVATE slamperf::convert)

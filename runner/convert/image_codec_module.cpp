@@ -3,9 +3,9 @@
 #include <dlfcn.h>
 
 #include <algorithm>
-#include <mutex>
 
 #include "common/error.h"
+#include "common/runtime_module.h"
 #include "convert/image_codec_module_abi.h"
 #include "convert/pixel_rows.h"
 
@@ -18,30 +18,23 @@ using DecodeFn = int (*)(const char*, slamperf_decoded_image*);
 using ReleaseFn = void (*)(slamperf_decoded_image*);
 
 struct Module {
-  fs::path file;
-  std::string error;  // why it could not be loaded, empty when loaded
+  RuntimeModule loaded;
+  std::string error;  // why it cannot be used, empty when it can
   DecodeFn decode = nullptr;
   ReleaseFn release = nullptr;
 };
 
 const Module& module() {
-  static Module m;
-  static std::once_flag once;
-  std::call_once(once, [] {
-    std::error_code ec;
-    const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-    m.file = exe.parent_path().parent_path() / SLAMPERF_INSTALL_LIBDIR / "slamperf" / SLAMPERF_IMAGE_CODEC_MODULE_FILE;
-    // Never unloaded: OpenCV keeps threads and static state alive until exit.
-    void* handle = dlopen(m.file.c_str(), RTLD_NOW | RTLD_LOCAL);
-    if (!handle) {
-      const char* why = dlerror();
-      m.error = why ? why : "cannot be loaded";
-      return;
-    }
-    m.decode = reinterpret_cast<DecodeFn>(dlsym(handle, "slamperf_codec_decode"));
-    m.release = reinterpret_cast<ReleaseFn>(dlsym(handle, "slamperf_codec_release"));
-    if (!m.decode || !m.release) m.error = m.file.string() + ": not a slamperf codec module";
-  });
+  static const Module m = [] {
+    Module r;
+    r.loaded = open_runtime_module(SLAMPERF_IMAGE_CODEC_MODULE_FILE);
+    r.error = r.loaded.error;
+    if (!r.loaded.handle) return r;
+    r.decode = reinterpret_cast<DecodeFn>(dlsym(r.loaded.handle, "slamperf_codec_decode"));
+    r.release = reinterpret_cast<ReleaseFn>(dlsym(r.loaded.handle, "slamperf_codec_release"));
+    if (!r.decode || !r.release) r.error = r.loaded.file.string() + ": not a slamperf codec module";
+    return r;
+  }();
   return m;
 }
 

@@ -1,7 +1,7 @@
 // Opens images of the formats the runner's own readers do not decode (BMP, TIFF, PNM, ...)
-// through the optional OpenCV codec module, loaded on first use from
-// <executable's dir>/../<libdir>/slamperf/ (the build tree and installs; deploy bundles leave it
-// out). Without the module such files get a UserError that says what to do.
+// through the optional OpenCV codec module, a runtime module (common/runtime_module.h) loaded on
+// first use; deploy bundles leave it out. Without it such files get a UserError that says what
+// to do.
 #pragma once
 
 #include <filesystem>

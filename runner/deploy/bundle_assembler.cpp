@@ -133,9 +133,11 @@ BuildOutputs read_build_outputs(const fs::path& build_dir) {
     else if (key == "sysroot") b.sysroot = value;
     else if (key == "runner") b.runner = value;
     else if (key == "plugin") b.plugins.emplace_back(value);
+    else if (key == "module") b.modules.emplace_back(value);
+    else if (key == "module_dir") b.module_dir = value;
   }
   if (b.sysroot.empty()) b.sysroot = "/";
-  for (const auto& f : [&] { auto v = b.plugins; v.push_back(b.runner); return v; }())
+  for (const auto& f : [&] { auto v = b.plugins; v.insert(v.end(), b.modules.begin(), b.modules.end()); v.push_back(b.runner); return v; }())
     if (!fs::is_regular_file(f))
       throw UserError("'" + f.string() + "' is missing: build it first (cmake --build " + build_dir.string() +
                       " --target bundle-contents)");
@@ -190,6 +192,7 @@ std::string launcher_script(const std::string& loader) {
 
 Bundle assemble_bundle(const BuildOutputs& build, const fs::path& out_dir, const std::string& board) {
   for (const char* d : {"bin", "libexec", "plugins", "lib"}) fs::create_directories(out_dir / d);
+  if (!build.modules.empty()) fs::create_directories(out_dir / build.module_dir);
   const std::string interp = elf_interpreter(build.runner);
   if (interp.empty()) throw UserError(build.runner.string() + " has no program interpreter (a static build?)");
   const fs::path loader_src = resolve_in_root(build.sysroot, build.sysroot / fs::path(interp).relative_path());
@@ -199,8 +202,10 @@ Bundle assemble_bundle(const BuildOutputs& build, const fs::path& out_dir, const
 
   std::vector<std::pair<fs::path, std::string>> ours{{build.runner, "libexec/slamperf"}};
   for (const auto& p : build.plugins) ours.emplace_back(p, "plugins/" + p.filename().string());
+  for (const auto& m : build.modules) ours.emplace_back(m, build.module_dir + "/" + m.filename().string());
   std::vector<fs::path> own_dirs{build.runner.parent_path()};
   for (const auto& p : build.plugins) own_dirs.push_back(p.parent_path());
+  for (const auto& m : build.modules) own_dirs.push_back(m.parent_path());
 
   // What the last assembly learnt of each file, next to the bundle (not copied to the board).
   StampedMemo memo(out_dir.parent_path() / (out_dir.filename().string() + ".assembly-state.json"), false);
@@ -241,9 +246,12 @@ Bundle assemble_bundle(const BuildOutputs& build, const fs::path& out_dir, const
       fs::rename(kept, f);
     }, kData, memo);
     debug_files.insert(debug_file);
+    std::string runpath = "$ORIGIN";  // to lib/ from the file's folder (libexec/, plugins/, lib/slamperf/)
+    for (auto dir = fs::path(rel).parent_path(); !dir.empty(); dir = dir.parent_path()) runpath += "/..";
+    runpath += "/lib";
     stage_file(src, out_dir / rel, [&](const fs::path& f) {
       strip_to_debuglink(objcopy, f, debug_file);
-      elf_set_runpath(f, "$ORIGIN/../lib");
+      elf_set_runpath(f, runpath);
     }, kExec, memo);
     wanted.insert(rel);
   }
@@ -289,8 +297,9 @@ Bundle assemble_bundle(const BuildOutputs& build, const fs::path& out_dir, const
   b.hash = run::sha256_hex(listing.data(), listing.size());
   nlohmann::json libs = nlohmann::json::array();
   for (const auto& [soname, src] : libraries) libs.push_back(soname);
-  nlohmann::json plugins = nlohmann::json::array();
+  nlohmann::json plugins = nlohmann::json::array(), modules = nlohmann::json::array();
   for (const auto& p : build.plugins) plugins.push_back(p.filename().string());
+  for (const auto& m : build.modules) modules.push_back(build.module_dir + "/" + m.filename().string());
   const fs::path libc = out_dir / "lib/libc.so.6";
   b.info = {{"schema_version", 1},
             {"bundle_hash", b.hash},
@@ -303,6 +312,7 @@ Bundle assemble_bundle(const BuildOutputs& build, const fs::path& out_dir, const
             {"files", b.files},
             {"bytes", b.bytes},
             {"plugins", plugins},
+            {"modules", modules},
             {"libraries", libs},
             {"build_dir", fs::absolute(build.build_dir).string()},
             {"sysroot", build.sysroot.string()}};

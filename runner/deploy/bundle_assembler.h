@@ -3,6 +3,7 @@
 //   bin/slamperf        launcher (POSIX sh): starts the runner with the bundled loader
 //   libexec/slamperf    the runner (RUNPATH $ORIGIN/../lib)
 //   plugins/lib*.so     the algorithm plugins (RUNPATH $ORIGIN/../lib)
+//   lib/slamperf/*.so   runtime modules the runner loads when a command needs them (libpapi's)
 //   lib/                every shared library they need, glibc and its loader included
 //   BUNDLE.json         architecture, board, hash of all the files above, the libraries
 // Our own files go without their debug information, which stays on the desktop in the debug
@@ -25,6 +26,8 @@ struct BuildOutputs {
   std::filesystem::path sysroot;    // "/" for a native build
   std::filesystem::path runner;
   std::vector<std::filesystem::path> plugins;
+  std::vector<std::filesystem::path> modules;  // runtime modules, staged into module_dir
+  std::string module_dir;                       // "lib/slamperf", relative to the bundle
   std::string architecture;         // of the runner: "aarch64", "armhf", "x86_64"
 };
 

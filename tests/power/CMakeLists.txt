@@ -3,6 +3,9 @@ slamperf_add_test(test_power_attribution SOURCES test_attribution.cpp LIBS slamp
 slamperf_add_test(test_power_readers SOURCES test_readers.cpp LIBS slamperf::power)
 slamperf_add_test(test_power_sampler SOURCES test_sampler.cpp LIBS slamperf::power)
 slamperf_add_test(test_power_papi SOURCES test_papi.cpp LIBS slamperf::power)
+if(TARGET slamperf_papi)
+  add_dependencies(test_power_papi slamperf_papi)  # make_system_papi() loads it
+endif()
 slamperf_add_test(test_power_pinning SOURCES test_pinning.cpp LIBS slamperf::power)
 slamperf_add_test(test_power_import SOURCES test_import.cpp LIBS slamperf::power)
 add_dependencies(test_power_import slamperf)
