@@ -1,7 +1,6 @@
 // bench_eval: APE (SE(3)) + RPE (Δ = 1 frame) + KITTI segments on KITTI 00 (4,541 poses)
 // with the metrics library and with the straightforward reference of the tests, ratio measured
-// in the same run; then the wall time of whole `slamperf eval` processes (goal < 50 ms).
-#include <sys/wait.h>
+// in the same run. The whole `slamperf eval` process is timed by bench_footprint.
 #include <unistd.h>
 
 #include <algorithm>
@@ -95,26 +94,6 @@ double time_median(int repeat, F f) {
   return median(times);
 }
 
-double time_process(const std::string& exe, const std::vector<std::string>& args) {
-  std::vector<char*> argv;
-  argv.push_back(const_cast<char*>(exe.c_str()));
-  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  const auto t0 = Clock::now();
-  const pid_t pid = fork();
-  if (pid == 0) {
-    if (!std::freopen("/dev/null", "w", stdout)) _exit(126);
-    execv(exe.c_str(), argv.data());
-    _exit(127);
-  }
-  int status = 0;
-  waitpid(pid, &status, 0);
-  const double t = seconds_since(t0);
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
-    throw slamperf::UserError(exe + " eval failed (status " + std::to_string(status) + ")");
-  return t;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) try {
@@ -122,10 +101,9 @@ int main(int argc, char** argv) try {
   int repeat = 10;
   std::string data = std::getenv("SLAMPERF_SHARED_DATA") ? std::getenv("SLAMPERF_SHARED_DATA")
                                                          : SLAMPERF_DEFAULT_SHARED_DATA;
-  std::string exe = SLAMPERF_EXE;
   po::options_description desc("bench_eval options");
   desc.add_options()("help,h", "this help")("repeat", po::value(&repeat)->default_value(10), "repetitions")(
-      "data", po::value(&data), "shared data directory")("slamperf", po::value(&exe), "slamperf executable");
+      "data", po::value(&data), "shared data directory");
   po::variables_map vm;
   po::store(po::parse_command_line(argc, argv, desc), vm);
   po::notify(vm);
@@ -161,16 +139,6 @@ int main(int argc, char** argv) try {
   });
   std::printf("reading both files: %.3f ms\n", t_read * 1e3);
 
-  const std::vector<std::string> args = {"eval", "--ref", gt_path.string(), "--est", est_path.string(),
-                                         "--kitti-segments", "--json"};
-  time_process(exe, args);  // warm the page cache
-  std::vector<double> proc;
-  for (int k = 0; k < repeat; ++k) proc.push_back(time_process(exe, args));
-  const double t_version = time_process(exe, {"version"});
-  const double t_proc = median(proc);
-  std::printf("`slamperf eval --kitti-segments --json` process: median %.1f ms over %d runs "
-              "(goal < 50 ms: %s); `slamperf version` process %.1f ms\n",
-              t_proc * 1e3, repeat, t_proc < 0.05 ? "met" : "NOT met", t_version * 1e3);
   fs::remove_all(tmp);
   return 0;
 } catch (const std::exception& e) {
