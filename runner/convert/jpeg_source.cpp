@@ -21,7 +21,7 @@ struct ErrorManager {
 
 // Fatal errors longjmp back; warnings (a truncated scan is filled in and decoded, as OpenCV
 // accepts it) are not printed.
-void on_jpeg_error(j_common_ptr info) { std::longjmp(reinterpret_cast<ErrorManager*>(info->err)->jump, 1); }
+void on_jpeg_error(j_common_ptr info) { std::longjmp(static_cast<ErrorManager*>(info->client_data)->jump, 1); }
 void on_jpeg_message(j_common_ptr, int) {}
 
 // Kept apart from any object with a destructor: libjpeg's longjmp lands in these frames.
@@ -64,6 +64,7 @@ class JpegSource final : public ImageSource {
     info_ptr_.err = jpeg_std_error(&err_.base);
     err_.base.error_exit = on_jpeg_error;
     err_.base.emit_message = on_jpeg_message;
+    info_ptr_.client_data = &err_;  // for on_jpeg_error: casting `err` would need stricter alignment
     jpeg_create_decompress(&info_ptr_);
   }
   ~JpegSource() override {

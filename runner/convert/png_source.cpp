@@ -2,6 +2,7 @@
 // (alpha stripped or kept, palette and 1/2/4-bit grey expanded), so pixels are identical.
 #include <png.h>
 
+#include <bit>
 #include <cstdio>
 #include <vector>
 
@@ -67,7 +68,7 @@ class PngSource final : public ImageSource {
     // libpng produces the target's bytes itself except for grey from colour.
     const bool colour_to_grey = target == dataset::PixelFormat::Grey8 && info_.channels != 1;
     if (target == dataset::PixelFormat::DepthU16) {
-      if (!host_is_big_endian()) png_set_swap(png_);
+      if constexpr (std::endian::native == std::endian::little) png_set_swap(png_);
     } else {
       png_set_strip_alpha(png_);
       if (color_type_ == PNG_COLOR_TYPE_PALETTE) png_set_palette_to_rgb(png_);
@@ -90,11 +91,6 @@ class PngSource final : public ImageSource {
   }
 
  private:
-  static bool host_is_big_endian() {
-    const uint16_t probe = 1;
-    return *reinterpret_cast<const uint8_t*>(&probe) == 0;
-  }
-
   FILE* file_;
   png_structp png_;
   png_infop info_ptr_;
