@@ -35,6 +35,23 @@ std::string read_text_file(const std::filesystem::path& path) {
   return std::move(buffer).str();
 }
 
+std::string read_text_head(const std::filesystem::path& path, std::size_t max_bytes) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return read_text_file(path);  // which names the reason
+  std::string head(max_bytes, '\0');
+  in.read(head.data(), static_cast<std::streamsize>(max_bytes));
+  if (in.bad()) throw UserError(path.string() + ": read error");
+  const auto got = static_cast<std::size_t>(in.gcount());
+  if (got < max_bytes) {
+    head.resize(got);
+    return head;
+  }
+  const std::size_t last_line_end = head.rfind('\n');
+  if (last_line_end == std::string::npos) return read_text_file(path);
+  head.resize(last_line_end + 1);
+  return head;
+}
+
 TextLines::TextLines(const std::filesystem::path& path, std::string_view text)
     : file_(path.string()), text_(text) {}
 

@@ -12,6 +12,9 @@ namespace slamperf::detail {
 // The whole file in memory (trajectory files are small; one read is the fastest path).
 // Throws UserError "<file>: cannot open: <reason>" when unreadable.
 std::string read_text_file(const std::filesystem::path& path);
+// The first whole lines of the file within `max_bytes` (all of it when it is shorter or has no
+// line end there): enough to look at its first data line without reading a long file twice.
+std::string read_text_head(const std::filesystem::path& path, std::size_t max_bytes);
 
 class TextLines {
  public:

@@ -1,5 +1,6 @@
 #include "trajectory/trajectory_format.h"
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -27,12 +28,10 @@ const char* trajectory_format_name(TrajectoryFormat format) {
   return "?";
 }
 
-TrajectoryFormat guess_trajectory_format(const std::filesystem::path& path) {
-  const std::string ext = path.extension().string();
-  if (ext == ".csv") return TrajectoryFormat::Euroc;
-  if (ext == ".log") return TrajectoryFormat::RedwoodLog;
-  if (ext == ".tum") return TrajectoryFormat::Tum;
-  const std::string text = detail::read_text_file(path);
+namespace {
+
+// The format of the file's first data line; nullopt when `text` has none.
+std::optional<TrajectoryFormat> format_of_first_data_line(const std::filesystem::path& path, const std::string& text) {
   detail::TextLines lines(path, text);
   std::string_view line;
   std::vector<std::string_view> fields;
@@ -48,6 +47,22 @@ TrajectoryFormat guess_trajectory_format(const std::filesystem::path& path) {
     lines.fail("cannot guess the trajectory format from " + std::to_string(fields.size()) +
                " fields (8: tum, 12/13: kitti, csv: euroc); give it explicitly");
   }
+  return std::nullopt;
+}
+
+}  // namespace
+
+TrajectoryFormat guess_trajectory_format(const std::filesystem::path& path) {
+  const std::string ext = path.extension().string();
+  if (ext == ".csv") return TrajectoryFormat::Euroc;
+  if (ext == ".log") return TrajectoryFormat::RedwoodLog;
+  if (ext == ".tum") return TrajectoryFormat::Tum;
+  // The first data line decides: a long file is not read here in full (its reader does that).
+  const std::string head = detail::read_text_head(path, 64 * 1024);
+  if (auto format = format_of_first_data_line(path, head)) return *format;
+  std::error_code ec;
+  if (const auto size = std::filesystem::file_size(path, ec); !ec && size > head.size())
+    if (auto format = format_of_first_data_line(path, detail::read_text_file(path))) return *format;
   throw UserError(path.string() + ": no trajectory data (file is empty or only comments)");
 }
 

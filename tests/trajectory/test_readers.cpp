@@ -151,6 +151,19 @@ TEST(RedwoodLogReader, PosesAndErrors) {
             d + "c.log:1: expected a metadata line of 3 integers, found 2 fields");
 }
 
+// The format is guessed from the first 64 KiB; a longer run of comments before the first data
+// line is read on, and a file without line ends in that span is read whole.
+TEST(FormatNames, GuessLooksPastALongHeader) {
+  TempDir dir;
+  std::string comments;
+  while (comments.size() < 70 * 1024) comments += "# a header line of a long comment block\n";
+  EXPECT_EQ(guess_trajectory_format(write(dir, "h.txt", comments + "1 0 0 0 0 1 0 0 0 0 1 0\n")), TrajectoryFormat::Kitti);
+  EXPECT_EQ(guess_trajectory_format(write(dir, "w.txt", "#" + std::string(70 * 1024, 'x') + "\n1 2 3 4 5 6 7 8\n")),
+            TrajectoryFormat::Tum);
+  EXPECT_THROW(guess_trajectory_format(write(dir, "c.txt", comments)), UserError);
+  EXPECT_THROW(guess_trajectory_format(dir / "missing.txt"), UserError);
+}
+
 TEST(FormatNames, ParseAndGuess) {
   EXPECT_EQ(parse_trajectory_format("kitti"), TrajectoryFormat::Kitti);
   EXPECT_EQ(parse_trajectory_format("redwood"), TrajectoryFormat::RedwoodLog);
