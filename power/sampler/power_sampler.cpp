@@ -85,9 +85,10 @@ void PowerSampler::record(size_t rail, int64_t t_ns, ReadStatus status, double v
     last_valid_ns_[rail] = t_ns;
     return;
   }
-  if (status == ReadStatus::error) {
+  if (status == ReadStatus::error || status == ReadStatus::vanished) {
     s.invalid_since_ns = last_valid_ns_[rail] ? last_valid_ns_[rail] : t_ns;
-    s.invalid_reason = "read failed (sensor vanished?)";
+    s.invalid_reason = status == ReadStatus::error ? "read failed (sensor vanished?)"
+                                                   : "sensor file removed (sensor vanished)";
     return;
   }
   garbage_reads_.fetch_add(1, std::memory_order_relaxed);

@@ -1,6 +1,7 @@
 #include "sysfs/sysfs_file.h"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -71,6 +72,9 @@ ReadStatus HeldFile::read(double& value) const {
   char buf[64];
   ssize_t n = ::pread(fd_, buf, sizeof buf, 0);
   if (n < 0) return ReadStatus::error;
+  struct stat st {};
+  if (::fstat(fd_, &st) != 0) return ReadStatus::error;
+  if (st.st_nlink == 0) return ReadStatus::vanished;
   if (n == 0) return ReadStatus::garbage;  // being rewritten, or an empty attribute
   return parse_number(std::string_view(buf, static_cast<size_t>(n)), value) ? ReadStatus::ok
                                                                              : ReadStatus::garbage;

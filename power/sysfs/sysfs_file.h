@@ -21,7 +21,10 @@ bool parse_number(std::string_view text, double& value);
 // Number from a file; nullopt if unreadable or not a number.
 std::optional<double> read_number(const std::filesystem::path& path);
 
-enum class ReadStatus { ok, garbage, error };
+// vanished: the file was deleted while held (its inode has no link left). sysfs itself fails
+// the read of a removed attribute (error), but a plain file keeps answering with its last
+// contents, so the link count is what tells.
+enum class ReadStatus { ok, garbage, error, vanished };
 
 class HeldFile {
  public:
@@ -33,7 +36,8 @@ class HeldFile {
   HeldFile& operator=(const HeldFile&) = delete;
   ~HeldFile();
 
-  // pread from offset 0 and parse; `error` when the read itself fails (device gone).
+  // pread from offset 0 and parse; `error` when the read itself fails (device gone),
+  // `vanished` when the file no longer has a name (fstat: st_nlink == 0).
   ReadStatus read(double& value) const;
   const std::filesystem::path& path() const { return path_; }
 

@@ -37,6 +37,25 @@ std::string text(const nlohmann::json& j, const char* key, const char* fallback 
   return j.contains(key) && j[key].is_string() ? j[key].get<std::string>() : fallback;
 }
 
+// When the scope total is missing because some rails stopped answering (a total is never
+// half-counted), the rails that were measured: "A15 0.0123 J/frame, A7 0.004 J/frame; not
+// measured: GPU". Empty when the total exists or no rail was measured.
+std::string partial_rails(const nlohmann::json& energy) {
+  if (std::isfinite(at(energy, {"scope_total", "J_per_frame_median"})) || !energy.contains("rails") ||
+      !energy["rails"].is_object())
+    return {};
+  std::string measured, missing;
+  for (const auto& [rail, stats] : energy["rails"].items()) {
+    const double j = at(stats, {"J_per_frame_median"});
+    if (std::isfinite(j))
+      measured += (measured.empty() ? "" : ", ") + rail + " " + fmt(j, 4, 1, true) + " J/frame";
+    else
+      missing += (missing.empty() ? "" : ", ") + rail;
+  }
+  if (measured.empty()) return {};
+  return measured + (missing.empty() ? "" : "; not measured: " + missing);
+}
+
 }  // namespace
 
 bool supports_color(std::FILE* stream) {
@@ -60,7 +79,7 @@ std::string render_table(const nlohmann::json& summary, const TableStyle& style)
       const double ok = at(a, {"frames", "ok"}), lost = at(a, {"frames", "lost"});
       std::string ok_lost = fmt(ok, 0) + "/" + fmt(lost, 0);
       double j_frame = at(energy, {"scope_total", "J_per_frame_median"});
-      any_energy = any_energy || std::isfinite(j_frame);
+      any_energy = any_energy || std::isfinite(j_frame) || !partial_rails(energy).empty();
       rows.push_back({text(a, "alias"), text(a, "status", "unknown"), ok_lost,
                       fmt(median > 0 ? 1.0 / median : NAN, 1),
                       fmt(at(a, {"frame_time_s", "p95"}), 2, 1e3),
@@ -104,6 +123,11 @@ std::string render_table(const nlohmann::json& summary, const TableStyle& style)
     }
   }
   if (!any_energy) out += "(no energy measured: run with --power on a board with sensors)\n";
+  for (size_t i = 0; i < rows.size(); ++i) {
+    const auto& a = summary["algorithms"][i];
+    const std::string rails = a.contains("energy") ? partial_rails(a["energy"]) : "";
+    if (!rails.empty()) out += "  " + rows[i][0] + ": no energy total (a rail stopped); measured: " + rails + "\n";
+  }
   return out;
 }
 

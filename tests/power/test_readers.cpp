@@ -145,3 +145,16 @@ TEST(Discovery, MissingDriverSaysWhy) {
   EXPECT_NE(r.missing[0].find("INA231"), std::string::npos) << r.missing[0];
   EXPECT_NE(r.missing[0].find("hwmon"), std::string::npos) << r.missing[0];
 }
+
+// A held file keeps answering with its last contents after it is deleted: the reader must tell
+// from the link count that the rail is gone (sysfs fails the read itself, a fixture does not).
+TEST(HeldFile, ReportsAFileDeletedWhileHeldAsVanished) {
+  TempDir dir;
+  const auto root = copy_fixture("odroid-xu3-mainline", dir.path());
+  auto r = discover_sensors(root, {{"A15", "ina231-hwmon", 0x40, "", "", 0}});
+  ASSERT_EQ(r.sensors.size(), 1u);
+  EXPECT_NEAR(read_once(r.sensors[0]), 1.234567, 1e-12);
+  std::filesystem::remove_all(under_root(root, r.sensors[0].location));
+  double v = 0;
+  EXPECT_EQ(r.sensors[0].reader->read(v), ReadStatus::vanished);
+}

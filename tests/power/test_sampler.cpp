@@ -76,6 +76,33 @@ TEST(PowerSampler, OccasionalGarbageIsSkippedPersistentGarbageInvalidates) {
   EXPECT_GT(sampler.garbage_reads(), 50u);
 }
 
+// The rail's files are deleted while the sampler holds them open (a driver unbound mid-run):
+// that rail is invalid from its last sample on, the other keeps being sampled.
+TEST(PowerSampler, RailWhoseFileIsDeletedMidRunIsInvalidFromThenOn) {
+  slamperf::test::TempDir dir;
+  const auto root = slamperf::test::copy_fixture("odroid-xu3-mainline", dir.path());
+  auto found = discover_sensors(root, {{"A15", "ina231-hwmon", 0x40, "", "", 0}, {"GPU", "ina231-hwmon", 0x44, "", "", 0}});
+  ASSERT_EQ(found.sensors.size(), 2u);
+  ASSERT_EQ(found.sensors[1].rail, "GPU");
+  const auto gpu_dir = under_root(root, found.sensors[1].location);
+  PowerSampler sampler(std::move(found.sensors), 500);
+  sampler.start();
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  std::filesystem::remove_all(gpu_dir);
+  const int64_t removed_ns = monotonic_ns();
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  sampler.stop();
+  const auto series = sampler.snapshot();
+  ASSERT_EQ(series.size(), 2u);
+  EXPECT_EQ(series[0].invalid_since_ns, std::numeric_limits<int64_t>::max());
+  ASSERT_FALSE(series[0].samples.empty());
+  EXPECT_GT(series[0].samples.back().t_ns, removed_ns + 50'000'000);  // A15 still sampled
+  ASSERT_FALSE(series[1].samples.empty());
+  EXPECT_LE(series[1].samples.back().t_ns, removed_ns);  // nothing after the deletion
+  EXPECT_EQ(series[1].invalid_since_ns, series[1].samples.back().t_ns);
+  EXPECT_NE(series[1].invalid_reason.find("removed"), std::string::npos) << series[1].invalid_reason;
+}
+
 TEST(PowerSampler, SamplesFixtureFilesAndWritesRawCsv) {
   slamperf::test::TempDir dir;
   const auto root = slamperf::test::copy_fixture("odroid-xu3-mainline", dir.path());

@@ -51,6 +51,23 @@ TEST(SummaryTable, NoEnergyColumnsWithoutPowerData) {
   EXPECT_NE(t.find("no energy measured"), std::string::npos) << t;
 }
 
+// A scope rail vanished mid-run: no total (never half-counted), but the table names the rails
+// that were measured instead of claiming that nothing was.
+TEST(SummaryTable, NamesTheMeasuredRailsWhenARailVanished) {
+  json summary = two_algorithms(false);
+  summary["algorithms"][0]["energy"] = {
+      {"rails", {{"A15", {{"J_per_frame_median", 0.0215}, {"J_total", 6.4}}},
+                 {"GPU", {{"J_per_frame_median", nullptr}, {"J_total", nullptr}}}}},
+      {"scope_total", {{"J_per_frame_median", nullptr}, {"W_mean", nullptr}, {"rails", {"A15", "GPU"}}}},
+      {"dynamic_J", nullptr}};
+  std::string t = slamperf::summary::render_table(summary);
+  EXPECT_EQ(t.find("no energy measured"), std::string::npos) << t;
+  EXPECT_NE(t.find("J/frame"), std::string::npos) << t;
+  EXPECT_NE(t.find("fast: no energy total (a rail stopped); measured: A15 0.0215 J/frame; not measured: GPU"),
+            std::string::npos)
+      << t;
+}
+
 TEST(SummaryTable, FailuresInRedWithTheirError) {
   std::string t = slamperf::summary::render_table(two_algorithms(false), {.color = true});
   EXPECT_NE(t.find("\033[31mbroken"), std::string::npos) << t;
