@@ -36,7 +36,7 @@ extern "C" {
 #endif
 
 #define SLAMPERF_ABI_VERSION_MAJOR 1u
-#define SLAMPERF_ABI_VERSION_MINOR 0u
+#define SLAMPERF_ABI_VERSION_MINOR 1u
 #define SLAMPERF_PLUGIN_ENTRY_SYMBOL "slamperf_plugin_entry"
 
 #if defined(_WIN32)
@@ -67,7 +67,10 @@ typedef enum slamperf_sensor_type {
   SLAMPERF_SENSOR_IMU = 3,           /* gyro + accelerometer, slamperf_imu_sample          */
   SLAMPERF_SENSOR_GT_TRAJECTORY = 4, /* never delivered to plugins                         */
   SLAMPERF_SENSOR_GT_POINTCLOUD = 5, /* never delivered to plugins                         */
-  SLAMPERF_SENSOR_TYPE_COUNT = 6
+  /* Since ABI 1.1: an accelerometer without a gyroscope (TUM RGB-D's Kinect), so a plugin
+   * never takes a missing gyroscope for "not rotating"; slamperf_accel_sample.          */
+  SLAMPERF_SENSOR_ACCELEROMETER = 6,
+  SLAMPERF_SENSOR_TYPE_COUNT = 7
 } slamperf_sensor_type;
 
 /* Bit for a sensor type in slamperf_plugin_descriptor::sensor_sets. */
@@ -114,7 +117,7 @@ typedef struct slamperf_sensor_info {
   double rate_hz;         /* nominal rate, 0 if unknown */
   double T_body_sensor[16]; /* row-major 4x4 */
   slamperf_camera_info camera; /* RGB, GREY, DEPTH */
-  slamperf_imu_info imu;       /* IMU */
+  slamperf_imu_info imu;       /* IMU; ACCELEROMETER: the accel fields only (gyro ones 0) */
 } slamperf_sensor_info;
 
 /* IMU frame payload. */
@@ -122,6 +125,11 @@ typedef struct slamperf_imu_sample {
   double gyro[3];   /* rad/s   */
   double accel[3];  /* m/s^2   */
 } slamperf_imu_sample;
+
+/* ACCELEROMETER frame payload (since ABI 1.1). */
+typedef struct slamperf_accel_sample {
+  double accel[3];  /* m/s^2   */
+} slamperf_accel_sample;
 
 /* One sensor measurement. `data` is owned by the runner and valid only during the
  * update_frame call that receives it: copy what you keep. */

@@ -144,7 +144,7 @@ ConvertSummary convert_tum(const fs::path& dir, const fs::path& out, const Conve
   // Accelerometer (optional).
   std::vector<int64_t> accel_stamps;
   std::vector<size_t> accel_lines;
-  std::vector<dataset::ImuSample> accel;
+  std::vector<dataset::AccelSample> accel;
   const fs::path accel_file = dir / "accelerometer.txt";
   uint16_t accel_id = 0;
   if (fs::is_regular_file(accel_file, ec)) {
@@ -152,16 +152,14 @@ ConvertSummary convert_tum(const fs::path& dir, const fs::path& out, const Conve
       require_fields(accel_file, row, 4);
       accel_stamps.push_back(parse_seconds_to_ns(row.fields[0], accel_file, row.line));
       accel_lines.push_back(row.line);
-      dataset::ImuSample sample{};
-      for (int k = 0; k < 3; ++k) {
-        sample.gyro[k] = std::numeric_limits<double>::quiet_NaN();
+      dataset::AccelSample sample{};
+      for (int k = 0; k < 3; ++k)
         sample.accel[k] = parse_double(row.fields[static_cast<size_t>(k + 1)], accel_file, row.line);
-      }
       accel.push_back(sample);
     }
     require_increasing(accel_stamps, accel_lines, accel_file);
     dataset::SensorDesc s;
-    s.type = dataset::SensorType::Imu;
+    s.type = dataset::SensorType::Accelerometer;  // the Kinect has no gyroscope
     s.name = "accelerometer";
     s.rate_hz = nominal_rate_hz(accel_stamps);
     accel_id = writer.add_sensor(s);
@@ -174,7 +172,7 @@ ConvertSummary convert_tum(const fs::path& dir, const fs::path& out, const Conve
       {"tum-camera", camera.name},
       {"tum-max-diff-s", std::to_string(options.tum_max_diff_s)}};
   if (!accel.empty())
-    meta.emplace_back("accelerometer", "Kinect accelerometer only: gyro values are NaN, noise parameters unknown (0)");
+    meta.emplace_back("accelerometer", "Kinect accelerometer (no gyroscope), noise parameters unknown (0)");
   write_metadata(writer, options, meta);
 
   if (!gt.empty()) summary.frames_per_sensor["groundtruth"] = write_ground_truth(writer, gt_id, gt.stamps_ns, gt);

@@ -53,6 +53,10 @@ ordered_json sensor_json(const SensorDesc& s, const SensorStats& st) {
                 {"gyro_random_walk", s.imu.gyro_random_walk},
                 {"accel_noise_density", s.imu.accel_noise_density},
                 {"accel_random_walk", s.imu.accel_random_walk}};
+  if (s.type == SensorType::Accelerometer)
+    j["accelerometer"] = {{"gyroscope", false},
+                          {"accel_noise_density", s.imu.accel_noise_density},
+                          {"accel_random_walk", s.imu.accel_random_walk}};
   j["frame_count"] = st.frames;
   j["first_ns"] = st.first_ns;
   j["last_ns"] = st.last_ns;
@@ -93,6 +97,9 @@ void print_text(const Container& c, const std::vector<SensorStats>& stats, const
       std::printf("      gyro noise %.6g rad/s/sqrt(Hz), gyro random walk %.6g, accel noise %.6g m/s^2/sqrt(Hz), "
                   "accel random walk %.6g\n",
                   s.imu.gyro_noise_density, s.imu.gyro_random_walk, s.imu.accel_noise_density, s.imu.accel_random_walk);
+    if (s.type == SensorType::Accelerometer)
+      std::printf("      accelerometer only (no gyroscope), accel noise %.6g m/s^2/sqrt(Hz), accel random walk %.6g\n",
+                  s.imu.accel_noise_density, s.imu.accel_random_walk);
     const auto& T = s.T_body_sensor;
     std::printf("      T_body_sensor [%.6g %.6g %.6g %.6g; %.6g %.6g %.6g %.6g; %.6g %.6g %.6g %.6g; %.6g %.6g %.6g %.6g]\n",
                 T[0], T[1], T[2], T[3], T[4], T[5], T[6], T[7], T[8], T[9], T[10], T[11], T[12], T[13], T[14], T[15]);

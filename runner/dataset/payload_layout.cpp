@@ -21,6 +21,7 @@ uint64_t fixed_payload_size(const SensorDesc& sensor) {
     case SensorType::Imu: return sizeof(ImuSample);
     case SensorType::GtTrajectory: return sizeof(PoseSample);
     case SensorType::GtPointCloud: return 0;
+    case SensorType::Accelerometer: return sizeof(AccelSample);
   }
   return 0;
 }

@@ -15,6 +15,7 @@ const char* to_string(SensorType type) {
     case SensorType::Imu: return "imu";
     case SensorType::GtTrajectory: return "gt-trajectory";
     case SensorType::GtPointCloud: return "gt-pointcloud";
+    case SensorType::Accelerometer: return "accelerometer";
   }
   return "unknown";
 }

@@ -22,8 +22,11 @@ enum class SensorType : uint8_t {
   Imu = SLAMPERF_SENSOR_IMU,
   GtTrajectory = SLAMPERF_SENSOR_GT_TRAJECTORY,
   GtPointCloud = SLAMPERF_SENSOR_GT_POINTCLOUD,
+  Accelerometer = SLAMPERF_SENSOR_ACCELEROMETER,  // accelerometer only: no gyroscope at all
 };
-const char* to_string(SensorType type);  // "rgb", "grey", "depth", "imu", "gt-trajectory", "gt-pointcloud"
+inline constexpr SensorType kLastSensorType = SensorType::Accelerometer;
+// "rgb", "grey", "depth", "imu", "gt-trajectory", "gt-pointcloud", "accelerometer"
+const char* to_string(SensorType type);
 
 // Same numbering as slamperf_distortion_model.
 enum class Distortion : uint8_t {
@@ -70,7 +73,7 @@ struct SensorDesc {
   double rate_hz = 0;  // nominal, 0 if unknown
   Matrix4 T_body_sensor = kIdentity4;
   CameraModel camera;  // Rgb, Grey, Depth
-  ImuNoise imu;        // Imu
+  ImuNoise imu;        // Imu; Accelerometer: the accel fields only (gyro ones stay 0)
 };
 
 // ---- Frame payload layouts (all little-endian, tightly packed) ----
@@ -78,6 +81,7 @@ struct SensorDesc {
 // Rgb / Grey / Depth: width*height*bytes_per_pixel, row-major, no padding (stride =
 //   width*bpp). Depth is uint16 raw units (0 = no measurement).
 // Imu: ImuSample (6 float64: gyro xyz rad/s, accel xyz m/s^2) = 48 bytes.
+// Accelerometer: AccelSample (3 float64: accel xyz m/s^2) = 24 bytes.
 // GtTrajectory: PoseSample (7 float64: tx ty tz qx qy qz qw), T_world_<sensor frame> where the
 //   sensor frame is given by the GT sensor's T_body_sensor (identity: the body) = 56 bytes.
 // GtPointCloud: N*3 float32 xyz in the world frame (one frame, usually at timestamp 0).
@@ -86,6 +90,11 @@ struct ImuSample {
   double accel[3];
 };
 static_assert(sizeof(ImuSample) == 48);
+
+struct AccelSample {
+  double accel[3];
+};
+static_assert(sizeof(AccelSample) == 24);
 
 struct PoseSample {
   double t[3];

@@ -51,6 +51,10 @@ std::string sensor_problem(const SensorDesc& s) {
     for (double v : {n.gyro_noise_density, n.gyro_random_walk, n.accel_noise_density, n.accel_random_walk})
       if (!finite(v) || v < 0) return "IMU noise parameters must be finite and >= 0";
   }
+  if (s.type == SensorType::Accelerometer) {
+    for (double v : {s.imu.accel_noise_density, s.imu.accel_random_walk})
+      if (!finite(v) || v < 0) return "accelerometer noise parameters must be finite and >= 0";
+  }
   return {};
 }
 
@@ -84,6 +88,9 @@ void encode_sensor_table(const std::vector<SensorDesc>& sensors, const Metadata&
     } else if (s.type == SensorType::Imu) {
       w.f64(s.imu.gyro_noise_density);
       w.f64(s.imu.gyro_random_walk);
+      w.f64(s.imu.accel_noise_density);
+      w.f64(s.imu.accel_random_walk);
+    } else if (s.type == SensorType::Accelerometer) {
       w.f64(s.imu.accel_noise_density);
       w.f64(s.imu.accel_random_walk);
     }
@@ -121,7 +128,7 @@ void decode_sensor_table(ByteReader& in, std::vector<SensorDesc>& sensors, Metad
     if (!format::is_valid_sensor_type(type))
       in.fail_at(at + 2, "sensor " + std::to_string(i) + " has unknown type " + std::to_string(type) +
                              " (written by a newer slamperf? this build knows types 0.." +
-                             std::to_string(static_cast<int>(SensorType::GtPointCloud)) + ")");
+                             std::to_string(static_cast<int>(kLastSensorType)) + ")");
     s.type = static_cast<SensorType>(type);
     const uint16_t known = format::schema_version(s.type);
     if (schema > known)
@@ -150,6 +157,9 @@ void decode_sensor_table(ByteReader& in, std::vector<SensorDesc>& sensors, Metad
     } else if (s.type == SensorType::Imu) {
       s.imu.gyro_noise_density = in.f64();
       s.imu.gyro_random_walk = in.f64();
+      s.imu.accel_noise_density = in.f64();
+      s.imu.accel_random_walk = in.f64();
+    } else if (s.type == SensorType::Accelerometer) {
       s.imu.accel_noise_density = in.f64();
       s.imu.accel_random_walk = in.f64();
     }

@@ -18,9 +18,9 @@
 namespace slamperf::dataset {
 namespace {
 
-// Images and point clouds are worth compressing; IMU samples and poses (48/56 bytes) are not.
+// Images and point clouds are worth compressing; IMU samples and poses (24-56 bytes) are not.
 bool compressible(SensorType type) {
-  return type != SensorType::Imu && type != SensorType::GtTrajectory;
+  return type != SensorType::Imu && type != SensorType::Accelerometer && type != SensorType::GtTrajectory;
 }
 
 }  // namespace
@@ -86,7 +86,10 @@ uint16_t ContainerWriter::add_sensor(SensorDesc sensor) {
     throw UserError(w.path.string() + ": sensor '" + sensor.name + "': " + problem);
   sensor.id = static_cast<uint16_t>(w.sensors.size());
   if (!format::is_camera(sensor.type)) sensor.camera = CameraModel{};  // not stored
-  if (sensor.type != SensorType::Imu) sensor.imu = ImuNoise{};
+  if (sensor.type == SensorType::Accelerometer)
+    sensor.imu.gyro_noise_density = sensor.imu.gyro_random_walk = 0;  // no gyroscope: not stored
+  else if (sensor.type != SensorType::Imu)
+    sensor.imu = ImuNoise{};
   w.sensors.push_back(std::move(sensor));
   w.last_timestamp.push_back(0);
   w.has_frame.push_back(false);

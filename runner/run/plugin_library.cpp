@@ -2,6 +2,8 @@
 
 #include <dlfcn.h>
 
+#include <iterator>
+
 #include "common/error.h"
 
 namespace slamperf::run {
@@ -72,7 +74,8 @@ std::vector<uint32_t> PluginLibrary::sensor_sets() const {
 }
 
 std::vector<std::string> sensor_set_names(uint32_t set) {
-  static const char* names[] = {"rgb", "grey", "depth", "imu", "gt-trajectory", "gt-pointcloud"};
+  static const char* names[] = {"rgb", "grey", "depth", "imu", "gt-trajectory", "gt-pointcloud", "accelerometer"};
+  static_assert(std::size(names) == SLAMPERF_SENSOR_TYPE_COUNT);
   std::vector<std::string> out;
   for (uint32_t t = 0; t < SLAMPERF_SENSOR_TYPE_COUNT; ++t)
     if (set & SLAMPERF_SENSOR_BIT(t)) out.push_back(names[t]);

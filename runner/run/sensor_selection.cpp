@@ -47,6 +47,7 @@ uint32_t offered_sensor_bits(const dataset::Container& c) {
   uint32_t bits = 0;
   for (uint32_t t = 0; t < SLAMPERF_SENSOR_GT_TRAJECTORY; ++t)
     if (count_of(c, static_cast<SensorType>(t)) > 0) bits |= SLAMPERF_SENSOR_BIT(t);
+  if (count_of(c, SensorType::Accelerometer) > 0) bits |= SLAMPERF_SENSOR_BIT(SLAMPERF_SENSOR_ACCELEROMETER);
   if (count_of(c, SensorType::Grey) >= 2) bits |= SLAMPERF_SENSOR_BIT_STEREO;
   return bits;
 }
@@ -72,13 +73,15 @@ SensorSelection select_sensors(const dataset::Container& c, const std::vector<ui
     bool stereo = needed & SLAMPERF_SENSOR_BIT_STEREO;
     bool depth = needed & SLAMPERF_SENSOR_BIT(SLAMPERF_SENSOR_DEPTH);
     bool imu = needed & SLAMPERF_SENSOR_BIT(SLAMPERF_SENSOR_IMU);
+    bool accel = needed & SLAMPERF_SENSOR_BIT(SLAMPERF_SENSOR_ACCELEROMETER);
     if (rgb) add(SensorType::Rgb, 0);
     if (grey || stereo) add(SensorType::Grey, 0);
     if (stereo) add(SensorType::Grey, 1);
     if (depth) add(SensorType::Depth, 0);
     if (imu) add(SensorType::Imu, 0);
-    sel.primary = sel.sensor_ids.front();  // camera order: rgb, grey, depth, then imu
-    sel.monocular = (rgb != grey) && !stereo && !depth && !imu;
+    if (accel) add(SensorType::Accelerometer, 0);
+    sel.primary = sel.sensor_ids.front();  // camera order: rgb, grey, depth, then imu, accelerometer
+    sel.monocular = (rgb != grey) && !stereo && !depth && !imu && !accel;
     return sel;
   }
   std::string wanted;

@@ -10,4 +10,5 @@ slamperf_add_test(test_convert
   LIBS slamperf_convert_test_helpers slamperf::convert opencv_core opencv_imgcodecs Eigen3::Eigen)
 
 slamperf_add_test(test_convert_cli SOURCES test_convert_cli.cpp LIBS slamperf_convert_test_helpers)
-add_dependencies(test_convert_cli slamperf)
+# test-stereo-imu (tests/run/plugins): sensor matching of a converted TUM folder.
+add_dependencies(test_convert_cli slamperf test-stereo-imu)

@@ -69,6 +69,28 @@ TEST(ConvertCli, OptionOrderDoesNotMatterAndCompressionIsLossless) {
   EXPECT_EQ(payload_of(Container::open(tmp / "d.spseq"), "depth", 0), payload_of(ca, "depth", 0));
 }
 
+TEST(ConvertCli, TumAccelerometerShowsInInfoWithoutAGyroscope) {
+  SLAMPERF_REQUIRE_SHARED_DATA("tum_single_frame");
+  slamperf::test::TempDir tmp;
+  make_tum(tmp / "seq");
+  write_text(tmp / "seq/accelerometer.txt", "# accelerometer\n# timestamp ax ay az\n1.00 -0.05 -9.40 -1.81\n1.01 -0.04 -9.43 -1.79\n");
+  auto r = run_slamperf("convert tum " + q(tmp / "seq") + " --camera fr1 -o " + q(tmp / "a.spseq"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  auto text = run_slamperf("info " + q(tmp / "a.spseq"));
+  ASSERT_EQ(text.exit_code, 0) << text.err;
+  EXPECT_NE(text.out.find("accelerometer (accelerometer, schema 1): 2 frames"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("accelerometer only (no gyroscope)"), std::string::npos) << text.out;
+  EXPECT_EQ(text.out.find("(imu,"), std::string::npos) << text.out;
+  auto json = run_slamperf("info --json " + q(tmp / "a.spseq"));
+  ASSERT_EQ(json.exit_code, 0) << json.err;
+  EXPECT_NE(json.out.find("\"type\": \"accelerometer\""), std::string::npos) << json.out;
+  EXPECT_NE(json.out.find("\"gyroscope\": false"), std::string::npos) << json.out;
+  // Offered as what it is: a plugin that needs an IMU is not given the accelerometer.
+  auto run = run_slamperf("run -i " + q(tmp / "a.spseq") + " -a test-stereo-imu -o " + q(tmp / "out"));
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_NE(run.err.find("offers rgb+depth+accelerometer but"), std::string::npos) << run.err;
+}
+
 TEST(ConvertCli, UsageErrorsExitTwoWithOneLine) {
   slamperf::test::TempDir tmp;
   const std::string out = " -o " + q(tmp / "x.spseq");

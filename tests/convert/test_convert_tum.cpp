@@ -111,12 +111,18 @@ TEST(TumConvert, AssociationIntrinsicsDepthAndGroundTruth) {
   EXPECT_NEAR(gt[0].second.q[0], -0.6132, 1e-3);
   EXPECT_NEAR(gt[0].second.q[3], 0.3986, 1e-3);
 
+  // The Kinect has no gyroscope: an accelerometer sensor, not an IMU whose gyro a VIO plugin
+  // would read as "not rotating".
+  ASSERT_NE(sensor_named(c, "accelerometer"), nullptr);
+  EXPECT_EQ(sensor_named(c, "accelerometer")->type, slamperf::dataset::SensorType::Accelerometer);
+  EXPECT_EQ(c.find_sensor(slamperf::dataset::SensorType::Imu), nullptr);
   auto accel = payload_of(c, "accelerometer", 1);
-  ASSERT_EQ(accel.size(), sizeof(slamperf::dataset::ImuSample));
-  slamperf::dataset::ImuSample s;
+  ASSERT_EQ(accel.size(), sizeof(slamperf::dataset::AccelSample));
+  slamperf::dataset::AccelSample s;
   std::memcpy(&s, accel.data(), sizeof(s));
+  EXPECT_EQ(s.accel[0], -0.0402);
   EXPECT_EQ(s.accel[1], -9.4284);
-  EXPECT_TRUE(std::isnan(s.gyro[0]));
+  EXPECT_EQ(s.accel[2], -1.7880);
 }
 
 TEST(TumConvert, MaxDiffAndCameraOptions) {

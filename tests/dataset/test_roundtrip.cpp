@@ -75,7 +75,8 @@ TEST_P(RoundTrip, FramesAndSensorsComeBackExactly) {
     auto unchecked = c.read_unchecked(static_cast<size_t>(k), scratch);
     EXPECT_TRUE(std::equal(unchecked.begin(), unchecked.end(), expected.begin()));
     // Images and point clouds are stored compressed when asked; IMU and poses never.
-    const bool small = type == ds::SensorType::Imu || type == ds::SensorType::GtTrajectory;
+    const bool small = type == ds::SensorType::Imu || type == ds::SensorType::Accelerometer ||
+                       type == ds::SensorType::GtTrajectory;
     EXPECT_EQ(e.compression, small ? ds::Compression::None : codec);
     EXPECT_EQ(e.raw_size, expected.size());
     if (e.compression != ds::Compression::None) {
@@ -95,6 +96,14 @@ std::string param_name(const ::testing::TestParamInfo<Param>& info) {
 
 INSTANTIATE_TEST_SUITE_P(AllSensorsCodecsModes, RoundTrip,
                          ::testing::Combine(::testing::ValuesIn(dt::kAllSensorTypes),
+                                            ::testing::Values(ds::Compression::None, ds::Compression::Lz4,
+                                                              ds::Compression::Zstd),
+                                            ::testing::Values(ds::ReadMode::Mmap, ds::ReadMode::Stream)),
+                         param_name);
+// Added after the first six types (code 6), outside kAllSensorTypes whose sample files other
+// tests count.
+INSTANTIATE_TEST_SUITE_P(AccelerometerCodecsModes, RoundTrip,
+                         ::testing::Combine(::testing::Values(ds::SensorType::Accelerometer),
                                             ::testing::Values(ds::Compression::None, ds::Compression::Lz4,
                                                               ds::Compression::Zstd),
                                             ::testing::Values(ds::ReadMode::Mmap, ds::ReadMode::Stream)),

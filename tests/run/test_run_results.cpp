@@ -61,7 +61,7 @@ TEST(RunResults, NoopWritesEveryFile) {
   EXPECT_EQ(manifest["dataset"]["size_bytes"], fs::file_size(rgbd_sequence()));
   ASSERT_EQ(manifest["algorithms"].size(), 1u);
   EXPECT_TRUE(std::regex_match(manifest["algorithms"][0]["sha256"].get<std::string>(), sha));
-  EXPECT_EQ(manifest["algorithms"][0]["abi"], "1.0");
+  EXPECT_EQ(manifest["algorithms"][0]["abi"], "1.1");
   EXPECT_EQ(manifest["command_line"][0], "slamperf");
   EXPECT_EQ(manifest["command_line"][1], "run");
   EXPECT_FALSE(manifest["slamperf"]["git_hash"].get<std::string>().empty());

@@ -29,5 +29,16 @@ TEST(SdkAbi, VersionIsTheFirstDescriptorField) {
 
 TEST(SdkAbi, PayloadStructsHaveFixedSizes) {
   EXPECT_EQ(sizeof(slamperf_imu_sample), 48u);
+  EXPECT_EQ(sizeof(slamperf_accel_sample), 24u);
   EXPECT_EQ(sizeof(slamperf_abi_version), 8u);
+}
+
+TEST(SdkAbi, SensorTypesOnlyGrow) {
+  // Codes are stored in files and sets: a new kind takes the next code, old ones never move.
+  EXPECT_EQ(SLAMPERF_SENSOR_IMU, 3);
+  EXPECT_EQ(SLAMPERF_SENSOR_GT_POINTCLOUD, 5);
+  EXPECT_EQ(SLAMPERF_SENSOR_ACCELEROMETER, 6);  // since ABI 1.1
+  EXPECT_EQ(SLAMPERF_SENSOR_TYPE_COUNT, 7);
+  EXPECT_GE(SLAMPERF_ABI_VERSION_MINOR, 1u);
+  EXPECT_LT(SLAMPERF_SENSOR_BIT(SLAMPERF_SENSOR_ACCELEROMETER), SLAMPERF_SENSOR_BIT_STEREO);
 }

@@ -14,7 +14,7 @@ SensorDesc sample_sensor(SensorType type, uint32_t width, uint32_t height) {
   SensorDesc s;
   s.type = type;
   s.name = std::string(to_string(type)) + "0";
-  s.rate_hz = type == SensorType::Imu ? 200.0 : 30.0;
+  s.rate_hz = type == SensorType::Imu || type == SensorType::Accelerometer ? 200.0 : 30.0;
   s.T_body_sensor = {0, -1, 0, 0.05, 1, 0, 0, -0.01, 0, 0, 1, 0.002, 0, 0, 0, 1};
   if (type == SensorType::Rgb || type == SensorType::Grey || type == SensorType::Depth) {
     s.camera.width = width;
@@ -29,6 +29,7 @@ SensorDesc sample_sensor(SensorType type, uint32_t width, uint32_t height) {
     if (type == SensorType::Depth) s.camera.depth_scale = 5000;
   }
   if (type == SensorType::Imu) s.imu = {1.6968e-4, 1.9393e-5, 2.0e-3, 3.0e-3};
+  if (type == SensorType::Accelerometer) s.imu = {0, 0, 2.0e-3, 3.0e-3};
   return s;
 }
 
@@ -59,6 +60,12 @@ std::vector<uint8_t> sample_payload(const SensorDesc& s, int k) {
       ImuSample imu{{0.01 * k, -0.02, 0.003}, {0.1, 9.81 + 0.001 * k, -0.2}};
       out.resize(sizeof imu);
       std::memcpy(out.data(), &imu, sizeof imu);
+      break;
+    }
+    case SensorType::Accelerometer: {
+      AccelSample accel{{0.1, 9.81 + 0.001 * k, -0.2}};
+      out.resize(sizeof accel);
+      std::memcpy(out.data(), &accel, sizeof accel);
       break;
     }
     case SensorType::GtTrajectory: {
