@@ -294,7 +294,7 @@ int main(int argc, char** argv) {
   // SLAMBench's comparison settings (facts-algorithms.md §8).
   const std::map<std::string, std::string> params = {{"volume-size", "4.8,4.8,4.8"},
                                                      {"volume-resolution", "256,256,256"},
-                                                     {"volume-direction", "2.4,2.4,1.2"},
+                                                     {"initial-position", "0.5,0.5,0.25"},
                                                      {"integration-rate", "1"}};
   // Each plugin `rounds` times, the plugins taking turns, and per plugin the run with the median
   // fps: the VM's speed drifts by tens of percent within a minute, and one run each, one after

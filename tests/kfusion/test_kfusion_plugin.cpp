@@ -35,7 +35,7 @@ TEST_P(KFusionPlugin, DeclaresSlambenchParametersWithDefaults) {
       {"compute-size-ratio", "1"}, {"integration-rate", "2"}, {"tracking-rate", "1"},
       {"icp-threshold", "1e-05"},  {"mu", "0.1"},             {"volume-size", "8,8,8"},
       {"volume-resolution", "256,256,256"}, {"pyramid-levels", "10,5,4"},
-      {"volume-direction", "4,4,4"}};
+      {"initial-position", "0.5,0.5,0"}};
   for (const auto& [name, def] : defaults) {
     ASSERT_TRUE(p.count(name)) << name;
     EXPECT_EQ(p.at(name).default_value, def) << name;
@@ -114,6 +114,20 @@ TEST_P(KFusionPlugin, TracksAShortSweepAndWritesTheSurface) {
   const size_t body = text.find("end_header\n") + 11;
   EXPECT_EQ(text.size() - body, run.cloud.size() * sizeof(float));
   EXPECT_LE(cloud_error(seq, run.cloud).median_m, 0.015);
+}
+
+// The first camera is placed at initial-position x volume-size: a smaller volume alone must not
+// leave it near (or outside) the volume's far corner, where nothing it sees can be fused.
+TEST_P(KFusionPlugin, FirstCameraFollowsTheVolumeSize) {
+  SLAMPERF_SKIP_OPENCL_UNDER_EMULATION(GetParam());
+  SequenceOptions opt;
+  opt.frames = 12;
+  opt.sweep_fraction = 12.0 / 300;  // the long sweep's speed
+  const SyntheticSequence seq = make_room_sequence(opt);
+  const SequenceRun run =
+      run_sequence(GetParam(), seq, {{"volume-size", "4.8"}, {"volume-resolution", "128,128,128"}}, false);
+  EXPECT_EQ(lost_frames(run), 0);
+  EXPECT_LE(ate_rmse(seq, run), 0.02);
 }
 
 TEST_P(KFusionPlugin, ReportsLostWhenTheDepthStopsMatchingTheModel) {

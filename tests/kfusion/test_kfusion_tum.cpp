@@ -48,7 +48,7 @@ TEST_P(KFusionTum, StaticCameraAndAShiftedImage) {
 
   PluginHarness h(GetParam());
   ASSERT_TRUE(h.configure({{"compute-size-ratio", "2"}, {"volume-resolution", "256,256,256"},
-                           {"volume-size", "4.8,4.8,4.8"}, {"volume-direction", "2.4,2.4,0.4"}}));
+                           {"volume-size", "4.8,4.8,4.8"}, {"initial-position", "0.5,0.5,0.0833333333"}}));
   ASSERT_TRUE(h.init({depth_sensor_info(cam)}));
   auto feed = [&](const cv::Mat& img, int64_t t) {
     slamperf_frame f{};

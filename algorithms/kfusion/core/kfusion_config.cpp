@@ -19,9 +19,9 @@ void declare_parameters(const Host& host) {
                       "8,8,8", 3, nullptr, true, 0.1, 100.0);
   host.declare_vector(SLAMPERF_PARAM_INT_VECTOR, "volume-resolution",
                       "volume resolution x,y,z in voxels", "256,256,256", 3, "64|128|256|512");
-  host.declare_vector(SLAMPERF_PARAM_DOUBLE_VECTOR, "volume-direction",
-                      "position of the first camera in the volume x,y,z in metres", "4,4,4", 3,
-                      nullptr, true, -100.0, 100.0);
+  host.declare_vector(SLAMPERF_PARAM_DOUBLE_VECTOR, "initial-position",
+                      "position of the first camera x,y,z as a fraction of volume-size", "0.5,0.5,0",
+                      3, nullptr, true, -1.0, 2.0);
   host.declare_vector(SLAMPERF_PARAM_INT_VECTOR, "pyramid-levels",
                       "ICP iterations per pyramid level, finest first", "10,5,4", 3, nullptr, true,
                       0, 100);
@@ -49,7 +49,7 @@ Config read_config(const Host& host) {
   c.mu = static_cast<float>(host.get_double("mu"));
   c.volume_size = three<float>(host.get_double_vector("volume-size"), "volume-size");
   c.volume_resolution = three<int>(host.get_int_vector("volume-resolution"), "volume-resolution");
-  c.volume_direction = three<float>(host.get_double_vector("volume-direction"), "volume-direction");
+  c.initial_position = three<float>(host.get_double_vector("initial-position"), "initial-position");
   c.pyramid_iterations = three<int>(host.get_int_vector("pyramid-levels"), "pyramid-levels");
   c.cloud_file = host.get_string("cloud-file");
   const int r = c.compute_size_ratio;

@@ -19,7 +19,10 @@ struct Config {
   float mu = 0.1f;                            // TSDF truncation, metres
   std::array<float, 3> volume_size{8, 8, 8};  // metres
   std::array<int, 3> volume_resolution{256, 256, 256};
-  std::array<float, 3> volume_direction{4, 4, 4};  // first camera position in the volume, metres
+  // First camera position as a fraction of volume_size (SLAMBench's -p), so it stays inside
+  // the volume whatever its size: centred in x and y, on the z = 0 face, looking along +z
+  // through the whole volume.
+  std::array<float, 3> initial_position{0.5f, 0.5f, 0.0f};
   std::array<int, 3> pyramid_iterations{10, 5, 4};  // index 0 = finest level
   std::string cloud_file = "kfusion-surface.ply";   // written to the output dir on request
 };

@@ -10,7 +10,8 @@ Pipeline::Pipeline(const Config& config, const BackendSetup& setup,
                    std::unique_ptr<Backend> backend)
     : config_(config), setup_(setup), backend_(std::move(backend)) {
   T_volume_camera0_ = Eigen::Matrix4d::Identity();
-  for (int i = 0; i < 3; ++i) T_volume_camera0_(i, 3) = config.volume_direction[static_cast<size_t>(i)];
+  for (int i = 0; i < 3; ++i)
+    T_volume_camera0_(i, 3) = config.initial_position[static_cast<size_t>(i)] * setup.volume.dim[i];
   T_volume_camera_ = T_volume_camera0_;
   T_volume_reference_ = T_volume_camera0_;
   rendering_.assign(setup.compute.pixels() * 3, 0);
