@@ -15,4 +15,5 @@ slamperf_add_test(test_image_decoder SOURCES test_image_decoder.cpp
 add_dependencies(test_image_decoder slamperf_opencv_codecs)
 
 slamperf_add_test(test_convert_cli SOURCES test_convert_cli.cpp test_convert_hostile.cpp LIBS slamperf_convert_test_helpers)
-add_dependencies(test_convert_cli slamperf)
+# test-stereo-imu (tests/run/plugins): sensor matching of a converted TUM folder.
+add_dependencies(test_convert_cli slamperf test-stereo-imu)
