@@ -6,7 +6,6 @@ add_library(slamperf_convert STATIC
   freiburg_camera.cpp
   image_decoder.cpp
   image_pipeline.cpp
-  ply_reader.cpp
   converter_common.cpp
   euroc_sensor_yaml.cpp
   tum_converter.cpp
@@ -16,7 +15,7 @@ add_library(slamperf_convert STATIC
   convert_directory.cpp)
 add_library(slamperf::convert ALIAS slamperf_convert)
 target_link_libraries(slamperf_convert
-  PUBLIC slamperf::common slamperf::dataset slamperf::trajectory Eigen3::Eigen
+  PUBLIC slamperf::common slamperf::cloud slamperf::dataset slamperf::trajectory Eigen3::Eigen
   PRIVATE opencv_core opencv_imgproc opencv_imgcodecs yaml-cpp Threads::Threads)
 slamperf_target_defaults(slamperf_convert)
 

@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "cloud/ply_reader.h"
 #include "common/error.h"
 #include "convert/converter_common.h"
-#include "convert/ply_reader.h"
 #include "convert/text_table.h"
 #include "trajectory/trajectory_io.h"
 
@@ -148,7 +148,7 @@ ConvertSummary convert_iclnuim(const fs::path& dir, const fs::path& out, const C
   std::vector<float> cloud;
   uint16_t cloud_id = 0;
   if (!options.iclnuim_ply.empty()) {
-    cloud = read_ply_vertices(options.iclnuim_ply);
+    cloud = slamperf::cloud::read_ply_vertices(options.iclnuim_ply);
     for (size_t k = 1; k < cloud.size(); k += 3) cloud[k] = -cloud[k];  // same mirror as the poses
     dataset::SensorDesc s;
     s.type = dataset::SensorType::GtPointCloud;

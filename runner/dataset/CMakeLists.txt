@@ -22,7 +22,7 @@ target_sources(slamperf PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/cmd_info.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/cmd_validate.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/cmd_export_gt.cpp)
-target_link_libraries(slamperf PRIVATE slamperf::dataset nlohmann_json::nlohmann_json)
+target_link_libraries(slamperf PRIVATE slamperf::dataset slamperf::cloud nlohmann_json::nlohmann_json)
 
 # Deterministic sample containers for tests, the fuzz seed corpus and the benchmark.
 add_library(slamperf_dataset_samples STATIC testing/sample_sequence.cpp)

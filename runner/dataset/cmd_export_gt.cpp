@@ -1,6 +1,7 @@
-// `slamperf export-gt <file> -o traj.tum`: the ground-truth trajectory as TUM text,
-// "t tx ty tz qx qy qz qw", t in seconds with exactly 9 decimals (from the int64 ns, no
-// floating point), pose values in the shortest form that reads back to the same double.
+// `slamperf export-gt <file> [-o traj.tum] [--cloud model.ply]`: the ground-truth trajectory
+// as TUM text, "t tx ty tz qx qy qz qw", t in seconds with exactly 9 decimals (from the int64
+// ns, no floating point), pose values in the shortest form that reads back to the same double;
+// the ground-truth point cloud as binary PLY (for `slamperf eval-cloud --ref`).
 #include <boost/program_options.hpp>
 #include <cerrno>
 #include <charconv>
@@ -9,6 +10,7 @@
 #include <iostream>
 
 #include "cli/command_registry.h"
+#include "cloud/ply_writer.h"
 #include "common/error.h"
 #include "dataset/container.h"
 #include "dataset/tum_time.h"
@@ -26,24 +28,9 @@ void append_double(std::string& line, double v) {
   line.append(buf, end);
 }
 
-int run_export_gt(const cli::Args& args) {
-  po::options_description options("slamperf export-gt <file> -o <traj.tum>");
-  options.add_options()("help,h", "show this help")("output,o", po::value<std::string>()->required(),
-                                                      "TUM trajectory to write")(
-      "file", po::value<std::string>()->required(), "container file");
-  po::positional_options_description positional;
-  positional.add("file", 1);
-  po::variables_map vm;
-  if (!cli::parse_options(args, options, positional, vm)) return 0;
-  const std::string file = vm["file"].as<std::string>();
-  const std::string output = vm["output"].as<std::string>();
-
-  const Container c = Container::open(file);
-  const SensorDesc* gt = c.find_sensor(SensorType::GtTrajectory);
-  if (!gt) throw UserError(file + ": no ground-truth trajectory in this container");
+void write_trajectory(const Container& c, const SensorDesc& gt, const std::string& file, const std::string& output) {
   const auto poses = c.ground_truth();
-
-  std::string text = "# ground truth '" + gt->name + "' of " + file + "\n# timestamp tx ty tz qx qy qz qw\n";
+  std::string text = "# ground truth '" + gt.name + "' of " + file + "\n# timestamp tx ty tz qx qy qz qw\n";
   for (const auto& [t_ns, p] : poses) {
     std::string line = format_tum_seconds(t_ns);
     for (double v : p.t) append_double(line, v);
@@ -55,12 +42,42 @@ int run_export_gt(const cli::Args& args) {
   if (!f) throw UserError(output + ": cannot create: " + std::strerror(errno));
   const bool ok = std::fwrite(text.data(), 1, text.size(), f) == text.size();
   if (std::fclose(f) != 0 || !ok) throw UserError(output + ": write failed: " + std::strerror(errno));
-  std::printf("%s: %zu poses of '%s' written to %s\n", file.c_str(), poses.size(), gt->name.c_str(), output.c_str());
+  std::printf("%s: %zu poses of '%s' written to %s\n", file.c_str(), poses.size(), gt.name.c_str(), output.c_str());
+}
+
+int run_export_gt(const cli::Args& args) {
+  po::options_description options("slamperf export-gt <file> [-o <traj.tum>] [--cloud <model.ply>]");
+  options.add_options()("help,h", "show this help")("output,o", po::value<std::string>(),
+                                                      "TUM trajectory to write")(
+      "cloud", po::value<std::string>(), "PLY file to write the ground-truth point cloud to")(
+      "file", po::value<std::string>()->required(), "container file");
+  po::positional_options_description positional;
+  positional.add("file", 1);
+  po::variables_map vm;
+  if (!cli::parse_options(args, options, positional, vm)) return 0;
+  const std::string file = vm["file"].as<std::string>();
+  const std::string output = vm.count("output") ? vm["output"].as<std::string>() : "";
+  const std::string cloud_file = vm.count("cloud") ? vm["cloud"].as<std::string>() : "";
+  if (output.empty() && cloud_file.empty())
+    throw UsageError("nothing to export: give --output/-o <traj.tum> and/or --cloud <model.ply>");
+
+  const Container c = Container::open(file);
+  const SensorDesc* gt = c.find_sensor(SensorType::GtTrajectory);
+  if (!output.empty() && !gt) throw UserError(file + ": no ground-truth trajectory in this container");
+  const SensorDesc* gt_cloud = c.find_sensor(SensorType::GtPointCloud);
+  if (!cloud_file.empty() && !gt_cloud) throw UserError(file + ": no ground-truth point cloud in this container");
+  if (!output.empty()) write_trajectory(c, *gt, file, output);
+  if (!cloud_file.empty()) {
+    const std::vector<float> xyz = c.ground_truth_points();
+    cloud::write_ply_vertices(cloud_file, xyz);
+    std::printf("%s: %zu points of '%s' written to %s\n", file.c_str(), xyz.size() / 3, gt_cloud->name.c_str(),
+                cloud_file.c_str());
+  }
   return 0;
 }
 
 }  // namespace
 }  // namespace slamperf::dataset
 
-SLAMPERF_COMMAND("export-gt", "write a container's ground-truth trajectory as TUM text",
+SLAMPERF_COMMAND("export-gt", "write a container's ground truth: trajectory as TUM text, point cloud as PLY",
                  slamperf::dataset::run_export_gt);

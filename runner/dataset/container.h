@@ -117,6 +117,8 @@ class Container {
 
   // Convenience for ground truth.
   std::vector<std::pair<int64_t, PoseSample>> ground_truth() const;  // empty if none
+  // x y z triplets of the first ground-truth point cloud's frames (world frame); empty if none.
+  std::vector<float> ground_truth_points() const;
 
  private:
   struct Impl;

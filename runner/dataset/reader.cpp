@@ -245,4 +245,18 @@ std::vector<std::pair<int64_t, PoseSample>> Container::ground_truth() const {
   return out;
 }
 
+std::vector<float> Container::ground_truth_points() const {
+  std::vector<float> xyz;
+  const SensorDesc* gt = find_sensor(SensorType::GtPointCloud);
+  if (!gt) return xyz;
+  std::vector<uint8_t> scratch;
+  for (uint32_t i : frames_of(gt->id)) {  // one frame by convention; every one is taken
+    auto payload = read(i, scratch);       // a multiple of 12 bytes, checked on open
+    const size_t old = xyz.size();
+    xyz.resize(old + payload.size() / sizeof(float));
+    if (!payload.empty()) std::memcpy(xyz.data() + old, payload.data(), payload.size());
+  }
+  return xyz;
+}
+
 }  // namespace slamperf::dataset

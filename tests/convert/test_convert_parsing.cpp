@@ -5,10 +5,10 @@
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
 
+#include "cloud/ply_reader.h"
 #include "common/error.h"
 #include "convert/freiburg_camera.h"
 #include "convert/image_pipeline.h"
-#include "convert/ply_reader.h"
 #include "convert/rgbd_folder_converter.h"
 #include "convert/text_table.h"
 #include "convert/tum_association.h"
@@ -16,6 +16,7 @@
 
 namespace fs = std::filesystem;
 using namespace slamperf::convert;
+using slamperf::cloud::read_ply_vertices;
 using slamperf::UserError;
 
 namespace {

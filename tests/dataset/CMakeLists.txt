@@ -7,5 +7,5 @@ slamperf_add_test(test_dataset_corruption
   LIBS slamperf::dataset slamperf::dataset_samples)
 slamperf_add_test(test_dataset_commands
   SOURCES test_commands.cpp
-  LIBS slamperf::dataset slamperf::dataset_samples)
+  LIBS slamperf::dataset slamperf::dataset_samples slamperf::cloud)
 add_dependencies(test_dataset_commands slamperf)

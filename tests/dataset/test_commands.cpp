@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cloud/ply_reader.h"
 #include "corrupt_bytes.h"
 #include "dataset/container.h"
 #include "dataset/testing/sample_sequence.h"
@@ -165,6 +166,30 @@ TEST(ExportGtCommand, NoGroundTruthAndMissingOutputAreErrors) {
   r = run_slamperf("export-gt " + q(dir / "rgb.spseq"));
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_THAT(r.err, HasSubstr("output"));
+}
+
+TEST(ExportGtCommand, CloudAsPlyAndTrajectoryTogether) {
+  slamperf::test::TempDir dir;
+  dt::SampleSpec spec;
+  spec.types = {ds::SensorType::GtTrajectory, ds::SensorType::GtPointCloud};
+  const auto sensors = dt::write_sample(dir / "gt.spseq", spec);
+  auto r = run_slamperf("export-gt " + q(dir / "gt.spseq") + " -o " + q(dir / "t.tum") + " --cloud " +
+                        q(dir / "model.ply"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("40 points of 'gt-pointcloud1' written to"));
+  const auto payload = dt::sample_payload(sensors[1], 0);
+  std::vector<float> expected(payload.size() / sizeof(float));
+  std::memcpy(expected.data(), payload.data(), payload.size());
+  EXPECT_EQ(slamperf::cloud::read_ply_vertices(dir / "model.ply"), expected);
+  EXPECT_EQ(lines(slamperf::test::read_file(dir / "t.tum")), 2u + spec.frames);
+
+  // Only the trajectory: the cloud is not required, and vice versa.
+  spec.types = {ds::SensorType::GtTrajectory};
+  dt::write_sample(dir / "traj-only.spseq", spec);
+  r = run_slamperf("export-gt " + q(dir / "traj-only.spseq") + " --cloud " + q(dir / "m2.ply"));
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_THAT(r.err, HasSubstr("traj-only.spseq: no ground-truth point cloud"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "m2.ply"));
 }
 
 }  // namespace

@@ -5,11 +5,11 @@
 #include <filesystem>
 #include <vector>
 
-namespace slamperf::convert {
+namespace slamperf::cloud {
 
 // x y z of every vertex, in file order. Throws UserError naming the file and the line (header,
 // ascii body) or byte offset (binary body) on anything malformed or truncated;
 // binary_big_endian is refused.
 std::vector<float> read_ply_vertices(const std::filesystem::path& file);
 
-}  // namespace slamperf::convert
+}  // namespace slamperf::cloud

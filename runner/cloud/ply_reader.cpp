@@ -1,4 +1,4 @@
-#include "convert/ply_reader.h"
+#include "cloud/ply_reader.h"
 
 #include <bit>
 #include <charconv>
@@ -9,7 +9,7 @@
 
 #include "common/error.h"
 
-namespace slamperf::convert {
+namespace slamperf::cloud {
 namespace fs = std::filesystem;
 namespace {
 
@@ -202,4 +202,4 @@ std::vector<float> read_ply_vertices(const fs::path& file) {
   return xyz;
 }
 
-}  // namespace slamperf::convert
+}  // namespace slamperf::cloud
