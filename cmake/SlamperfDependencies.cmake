@@ -5,6 +5,7 @@ find_package(PkgConfig REQUIRED)
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
+find_package(nanoflann 1.4 REQUIRED)   # header-only k-d tree (reconstruction error)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d features2d
              OPTIONAL_COMPONENTS rgbd)
 find_package(yaml-cpp REQUIRED)

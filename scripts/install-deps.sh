@@ -9,7 +9,7 @@ HOST_PKGS=(
   build-essential cmake ninja-build ccache pkg-config git
   libboost-program-options-dev libgtest-dev libgmock-dev libbenchmark-dev
   libeigen3-dev libopencv-dev libopencv-contrib-dev libyaml-cpp-dev
-  liblz4-dev libzstd-dev nlohmann-json3-dev libssl-dev
+  liblz4-dev libzstd-dev nlohmann-json3-dev libnanoflann-dev libssl-dev
   libhwloc-dev hwloc-nox libpapi-dev papi-tools libgpiod-dev gpiod
   ocl-icd-opencl-dev opencl-c-headers opencl-clhpp-headers pocl-opencl-icd clinfo
   clang libclang-rt-14-dev

@@ -6,3 +6,8 @@ target_include_directories(test_metrics PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 
 slamperf_add_test(test_eval_cli SOURCES test_eval_cli.cpp LIBS slamperf::trajectory)
 add_dependencies(test_eval_cli slamperf)
+
+slamperf_add_test(test_cloud_metrics SOURCES test_cloud_metrics.cpp LIBS slamperf::metrics slamperf::cloud)
+
+slamperf_add_test(test_eval_cloud_cli SOURCES test_eval_cloud_cli.cpp LIBS slamperf::cloud nlohmann_json::nlohmann_json)
+add_dependencies(test_eval_cloud_cli slamperf)
