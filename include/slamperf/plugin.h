@@ -237,7 +237,9 @@ typedef struct slamperf_outputs {
   double T_world_body[16];    /* row-major 4x4 (mandatory) */
 
   /* Optional map: xyz triplets in world coordinates. Only read when the runner asked for
-   * it (want_point_cloud != 0), at the end of the run or on request. */
+   * it (want_point_cloud != 0): `slamperf run` does so once, after the last frame, in an
+   * extra untimed update_outputs call, when the dataset has a ground-truth point cloud to
+   * score it against (summary.json "rer"). */
   uint32_t want_point_cloud;  /* set by the runner */
   uint32_t reserved0;
   const float* points_xyz;
@@ -284,7 +286,8 @@ typedef struct slamperf_plugin_descriptor {
   bool (*process_once)(void* instance);
 
   /* 5. update_outputs [runner-thread, after process_once]: publish the pose and status.
-   *    Timed together with process_once. Return false on a fatal error. */
+   *    Timed together with process_once. Return false on a fatal error. May be called once
+   *    more after the last frame, untimed, with want_point_cloud set (see slamperf_outputs). */
   bool (*update_outputs)(void* instance, slamperf_outputs* outputs);
 
   /* 6. clean [runner-thread]: free everything; the instance pointer is dead afterwards. */

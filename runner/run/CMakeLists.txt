@@ -21,6 +21,8 @@ add_library(slamperf_run STATIC
   frame_table_io.cpp
   run_plan.cpp
   run_accuracy.cpp
+  final_cloud.cpp
+  run_reconstruction.cpp
   run_session.cpp
   input_resolution.cpp
   file_hash.cpp
@@ -28,7 +30,7 @@ add_library(slamperf_run STATIC
   json_file.cpp)
 add_library(slamperf::run ALIAS slamperf_run)
 target_link_libraries(slamperf_run PUBLIC
-  slamperf::common slamperf_dataset slamperf_metrics slamperf_trajectory slamperf_convert
+  slamperf::common slamperf_cloud slamperf_dataset slamperf_metrics slamperf_trajectory slamperf_convert
   slamperf_summary
   Boost::program_options nlohmann_json::nlohmann_json Eigen3::Eigen
   PRIVATE OpenSSL::Crypto ${CMAKE_DL_LIBS} Threads::Threads)

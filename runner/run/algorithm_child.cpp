@@ -11,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "run/final_cloud.h"
 #include "run/frame_feeder.h"
 #include "run/heap_counters.h"
 #include "run/plugin_host.h"
@@ -58,12 +59,15 @@ class ChildRun {
       : spec_(spec), container_(container), options_(options), measurements_(measurements),
         fd_(fd), status_(status), params_(spec.params),
         host_(params_, true, output_dir.string(),
-              [this](uint32_t level, const char* message) { send_log(level, message); }) {}
+              [this](uint32_t level, const char* message) { send_log(level, message); }),
+        cloud_file_(estimated_cloud_file(output_dir, spec.alias)) {}
 
   int run() {
     nlohmann::json end = {{"status", "ok"}, {"error", nullptr}, {"failure_frame", nullptr}};
     void* instance = nullptr;
     const auto& d = spec_.library->descriptor();
+    std::error_code ignored;
+    std::filesystem::remove(cloud_file_, ignored);  // an earlier run's cloud must not pass for this one's
     try {
       enter(ChildStage::Setup, -1);
       for (auto* m : measurements_) m->child_setup(spec_.alias);
@@ -94,6 +98,13 @@ class ChildRun {
       nlohmann::json header = {{"phases", host_.phase_names()}, {"counters", counter_names_}};
       write_message(fd_, MessageType::Header, header.dump());
       loop(instance, end);
+      // Only a cloud that can be scored is worth extracting (a whole volume, for a TSDF).
+      if (end["status"] == "ok" && processed_frames_ > 0 &&
+          container_.find_sensor(dataset::SensorType::GtPointCloud)) {
+        enter(ChildStage::FinalCloud, -1);
+        const FinalCloud cloud = save_final_cloud(d, instance, cloud_file_);
+        if (!cloud.error.empty()) send_log(SLAMPERF_LOG_WARNING, ("no point cloud: " + cloud.error).c_str());
+      }
     } catch (const std::exception& e) {
       return finish(end, "failed", e.what(), status_->frame.load() >= 0
                                                  ? std::optional<int64_t>(status_->frame.load())
@@ -238,6 +249,7 @@ class ChildRun {
       }
     }
     const int64_t loop_ns = monotonic_ns() - loop_start;
+    processed_frames_ = processed;
     // Snapshot before building the report below, whose JSON allocations are not the loop's.
     const uint64_t runner_allocs_end = hc.runner_allocations.load(std::memory_order_relaxed);
     const int64_t outside = loop_ns - plugin_ns - feeder.wait_ns() - sleep_ns;
@@ -289,6 +301,8 @@ class ChildRun {
   PluginHost host_;
   std::vector<std::string> counter_names_;
   std::vector<size_t> counter_offsets_;
+  std::filesystem::path cloud_file_;
+  int64_t processed_frames_ = 0;
 };
 
 }  // namespace

@@ -29,6 +29,7 @@ const char* to_string(ChildStage stage) {
     case ChildStage::Init: return "init";
     case ChildStage::UpdateFrame: return "update_frame";
     case ChildStage::Process: return "process_once/update_outputs";
+    case ChildStage::FinalCloud: return "the final update_outputs (point cloud)";
     case ChildStage::Clean: return "clean";
     case ChildStage::Done: return "exit";
   }

@@ -45,7 +45,7 @@ struct FrameRecordWire {
 enum class FrameStatus : uint32_t { Ok = 0, Lost = 1, Initialising = 2, Failed = 3 };
 const char* to_string(FrameStatus status);
 
-enum class ChildStage : int32_t { Setup, Configure, Init, UpdateFrame, Process, Clean, Done };
+enum class ChildStage : int32_t { Setup, Configure, Init, UpdateFrame, Process, FinalCloud, Clean, Done };
 const char* to_string(ChildStage stage);
 
 // In a MAP_SHARED page created before fork.

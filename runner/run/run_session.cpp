@@ -15,6 +15,7 @@
 #include "run/run_accuracy.h"
 #include "run/run_interrupt.h"
 #include "run/run_plan.h"
+#include "run/run_reconstruction.h"
 #include "summary/summary_table.h"
 
 namespace fs = std::filesystem;
@@ -143,6 +144,7 @@ int execute_run(const RunRequest& request, std::vector<std::unique_ptr<Measureme
     }
     nlohmann::json block = summary_block(spec, result);
     add_accuracy(ground_truth, result.trajectory, spec.sensors.monocular, block);
+    add_reconstruction(container, request.output_dir, spec.alias, block);
     block["harness"] = result.harness;
     for (auto* m : active) m->end_algorithm(spec.alias, result.intervals, block);
     manifest["algorithms"][i]["measurements"] = result.reports;

@@ -61,3 +61,9 @@ endif()
 # TUM-layout and ICL-NUIM-layout directories given straight to `slamperf run` (converted on the fly).
 slamperf_add_test(test_kfusion_layouts SOURCES test_kfusion_layouts.cpp LIBS nlohmann_json::nlohmann_json)
 add_dependencies(test_kfusion_layouts slamperf kfusion-cpp)
+# The reconstruction error through the CLI: kfusion-cpp's final cloud in summary.json and
+# `slamperf eval-cloud` on the same files.
+if(NOT SLAMPERF_SANITIZE)
+  slamperf_add_test(test_kfusion_rer SOURCES test_kfusion_rer.cpp LIBS nlohmann_json::nlohmann_json)
+  add_dependencies(test_kfusion_rer slamperf kfusion-cpp)
+endif()

@@ -2,6 +2,8 @@
 add_subdirectory(plugins)
 
 slamperf_add_test(test_run_params SOURCES test_param_store.cpp LIBS slamperf_run)
+slamperf_add_test(test_run_reconstruction SOURCES test_run_reconstruction.cpp
+  LIBS slamperf_run slamperf::dataset_samples)
 
 slamperf_add_test(test_run_cli
   SOURCES run_test_data.cpp test_run_results.cpp test_run_isolation.cpp test_run_options.cpp
