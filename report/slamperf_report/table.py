@@ -33,6 +33,7 @@ COLUMNS = [
     Column("p95_ms", "p95 frame", "ms", "min", "{:.2f}"),
     Column("ate_rmse_cm", "ATE RMSE", "cm", "min", "{:.2f}"),
     Column("rpe_trans_cm", "RPE trans RMSE", "cm", "min", "{:.3f}"),
+    Column("rer_mean_cm", "RER mean", "cm", "min", "{:.2f}"),
     Column("heap_peak_mb", "Peak heap", "MB", "min", "{:.1f}"),
     Column("rss_peak_mb", "Peak RSS", "MB", "min", "{:.1f}"),
     Column("gpu_peak_mb", "GPU mem", "MB", "min", "{:.1f}"),
@@ -67,6 +68,7 @@ def row_for(run: RunData, alias: str) -> dict:
         else _get(s, "ate", "rmse") * 100,
         "rpe_trans_cm": _get(s, "rpe", "rpe", "trans", "rmse") * 100 if "rpe" in (s.get("rpe") or {})
         else _get(s, "rpe", "trans", "rmse") * 100,
+        "rer_mean_cm": _get(s, "rer", "mean") * 100,
         "heap_peak_mb": _get(s, "memory", "heap_peak_bytes") * mb,
         "rss_peak_mb": _get(s, "memory", "rss_peak_bytes") * mb,
         "gpu_peak_mb": _get(s, "memory", "gpu_peak_bytes") * mb,

@@ -97,6 +97,9 @@ class ReportEndToEnd(unittest.TestCase):
                 self.assertEqual(cells["fps"], f"{a['fps']:.1f}")
                 self.assertEqual(cells["ate_rmse_cm"], f"{a['ate']['rmse'] * 100:.2f}")
                 self.assertEqual(cells["frames_ok"], f"{a['frames']['ok']:.0f}")
+                # kfusion returns its map; the sequences have a ground-truth cloud.
+                if a["plugin"] == "kfusion-cpp":
+                    self.assertEqual(cells["rer_mean_cm"], f"{a['rer']['mean'] * 100:.2f}")
                 if run == "run-power":
                     self.assertEqual(cells["energy_j_median"],
                                      f"{a['energy']['scope_total']['J_per_frame_median']:.4g}")

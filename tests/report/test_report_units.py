@@ -26,7 +26,7 @@ HEADER = ("algorithm,frame,timestamp_ns,begin_ns,end_ns,duration_s,cpu_s,thread_
 
 
 def make_run(root, name, alias="algo", n=20, ms=10.0, with_summary=True, crash_row=False,
-             power=False):
+             power=False, rer_m=None):
     d = os.path.join(root, name)
     os.makedirs(d)
     with open(os.path.join(d, "frames.csv"), "w") as f:
@@ -56,6 +56,8 @@ def make_run(root, name, alias="algo", n=20, ms=10.0, with_summary=True, crash_r
                                    "memory": {"heap_peak_bytes": 2000, "rss_peak_bytes": 50 << 20,
                                               "gpu_peak_bytes": 0},
                                    "ate": {"rmse": ms / 1000.0, "n": n}}]}
+        if rer_m is not None:
+            summary["algorithms"][0]["rer"] = {"mean": rer_m, "median": rer_m, "rmse": rer_m}
         if power:
             summary["algorithms"][0]["energy"] = {
                 "scope_total": {"J_per_frame_median": 0.01 * ms, "W_mean": 1.0},
@@ -158,7 +160,7 @@ class TrajectoryTest(unittest.TestCase):
 class PageTest(unittest.TestCase):
     def test_best_cells_and_page(self):
         with tempfile.TemporaryDirectory() as root:
-            fast = make_run(root, "fast", alias="fast", ms=5.0, power=True)
+            fast = make_run(root, "fast", alias="fast", ms=5.0, power=True, rer_m=0.0123)
             slow = make_run(root, "slow", alias="slow", ms=20.0)
             runs, skipped = load_runs([fast, slow])
             rows = build_rows(runs)
@@ -176,8 +178,10 @@ class PageTest(unittest.TestCase):
                          "distributions", "pareto-speed"):
                 self.assertTrue(os.path.exists(os.path.join(out, "figures", name + ".png")), name)
                 self.assertTrue(os.path.exists(os.path.join(out, "figures", name + ".svg")), name)
+            self.assertIn('data-key="rer_mean_cm">1.23<', html)  # 0.0123 m; the slow run has none
             with open(os.path.join(out, "comparison.csv")) as f:
                 csv_text = f.read()
+            self.assertIn("rer_mean_cm", csv_text.splitlines()[0])
             self.assertIn("fast", csv_text)
             self.assertIn('"{""speed"": 5.0}"', csv_text)
 
