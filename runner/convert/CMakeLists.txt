@@ -10,7 +10,6 @@ add_library(slamperf_convert STATIC
   image_codec_module.cpp
   image_decoder.cpp
   image_pipeline.cpp
-  ply_reader.cpp
   converter_common.cpp
   euroc_sensor_yaml.cpp
   tum_converter.cpp
@@ -20,7 +19,7 @@ add_library(slamperf_convert STATIC
   convert_directory.cpp)
 add_library(slamperf::convert ALIAS slamperf_convert)
 target_link_libraries(slamperf_convert
-  PUBLIC slamperf::common slamperf::dataset slamperf::trajectory Eigen3::Eigen
+  PUBLIC slamperf::common slamperf::cloud slamperf::dataset slamperf::trajectory Eigen3::Eigen
   PRIVATE PkgConfig::LIBPNG PkgConfig::LIBJPEG yaml-cpp Threads::Threads ${CMAKE_DL_LIBS})
 slamperf_target_defaults(slamperf_convert)
 
