@@ -1,0 +1,25 @@
+# Sparse feature SLAM (ORB-SLAM2's tracking recipe), one description of tracking and mapping
+# (core/) and extraction back-ends, each its own plugin: sparse-orb (ORB on the CPU, cpu/).
+add_library(sparse_orb_core STATIC
+  core/camera.cpp
+  core/frame.cpp
+  core/map.cpp
+  core/pose_optimizer.cpp
+  core/projection_matcher.cpp
+  core/scale_levels.cpp
+  core/sparse_algorithm.cpp
+  core/sparse_config.cpp
+  core/tracker.cpp)
+target_include_directories(sparse_orb_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/core)
+target_link_libraries(sparse_orb_core PUBLIC slamperf::sdk Eigen3::Eigen opencv_calib3d opencv_imgproc opencv_core)
+target_compile_options(sparse_orb_core PRIVATE -O2)
+slamperf_target_defaults(sparse_orb_core)
+set_target_properties(sparse_orb_core PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+
+add_library(sparse_orb_cpu STATIC cpu/orb_extractor.cpp cpu/quadtree.cpp cpu/rotated_brief.cpp)
+target_include_directories(sparse_orb_cpu PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cpu)
+target_link_libraries(sparse_orb_cpu PUBLIC sparse_orb_core opencv_features2d opencv_imgproc opencv_core)
+target_compile_options(sparse_orb_cpu PRIVATE -O2)
+slamperf_target_defaults(sparse_orb_cpu)
+set_target_properties(sparse_orb_cpu PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+slamperf_add_plugin(sparse-orb SOURCES cpu/sparse_orb_plugin.cpp LIBS sparse_orb_cpu)

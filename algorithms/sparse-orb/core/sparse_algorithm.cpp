@@ -1,0 +1,138 @@
+#include "sparse_algorithm.h"
+
+#include <opencv2/imgproc.hpp>
+
+#include <stdexcept>
+#include <string>
+
+namespace slamperf::sparse_orb {
+namespace {
+
+std::string sensor_name(const slamperf_sensor_info& s, const char* fallback) { return s.name ? s.name : fallback; }
+
+Eigen::Isometry3d to_isometry(const double* row_major) {
+  Eigen::Matrix4d m;
+  for (int i = 0; i < 16; ++i) m(i / 4, i % 4) = row_major[i];
+  Eigen::Isometry3d T;
+  T.matrix() = m;
+  return T;
+}
+
+// Copies an image frame after checking it against its sensor's size and format.
+void copy_image(const slamperf_frame& f, int width, int height, int type, uint32_t format, const char* what,
+                cv::Mat& out) {
+  const size_t row = static_cast<size_t>(width) * CV_ELEM_SIZE(type);
+  if (f.width != static_cast<uint32_t>(width) || f.height != static_cast<uint32_t>(height) ||
+      f.pixel_format != format || f.stride_bytes < row ||
+      f.size_bytes < static_cast<uint64_t>(f.stride_bytes) * (f.height - 1) + row)
+    throw std::invalid_argument(std::string(what) + " frame at t=" + std::to_string(f.timestamp_ns) +
+                                " ns does not match the sensor's size/format");
+  cv::Mat(height, width, type, const_cast<void*>(f.data), f.stride_bytes).copyTo(out);
+}
+
+}  // namespace
+
+SparseAlgorithm::SparseAlgorithm(Host host) : Algorithm(host) { declare_parameters(host); }
+
+bool SparseAlgorithm::init(std::span<const slamperf_sensor_info> sensors) {
+  config_ = read_config(host());
+  const slamperf_sensor_info* rgb = nullptr;
+  const slamperf_sensor_info* depth = nullptr;
+  for (const auto& s : sensors) {
+    if (s.type == SLAMPERF_SENSOR_RGB && !rgb) rgb = &s;
+    if (s.type == SLAMPERF_SENSOR_DEPTH && !depth) depth = &s;
+  }
+  if (!rgb || !depth) throw std::invalid_argument("sparse feature SLAM needs an RGB and a depth camera");
+  const slamperf_camera_info& c = rgb->camera;
+  if (c.pixel_format != SLAMPERF_PIXEL_RGB8)
+    throw std::invalid_argument("camera '" + sensor_name(*rgb, "rgb") + "' is not RGB8");
+  if (depth->camera.pixel_format != SLAMPERF_PIXEL_DEPTH_U16 || !(depth->camera.depth_scale > 0))
+    throw std::invalid_argument("depth sensor '" + sensor_name(*depth, "depth") +
+                                "' is not DEPTH_U16 with a positive depth_scale");
+  if (depth->camera.width != c.width || depth->camera.height != c.height)
+    throw std::invalid_argument("depth must be registered to the RGB image (same size)");
+  if (!(c.fx > 0 && c.fy > 0)) throw std::invalid_argument("camera '" + sensor_name(*rgb, "rgb") + "' needs positive focal lengths");
+  std::array<double, 5> radtan{};
+  if (c.distortion_model == SLAMPERF_DISTORTION_RADTAN)
+    for (size_t i = 0; i < radtan.size(); ++i) radtan[i] = c.distortion[i];
+  else if (c.distortion_model != SLAMPERF_DISTORTION_NONE)
+    throw std::invalid_argument("camera '" + sensor_name(*rgb, "rgb") + "': only radial-tangential distortion is supported");
+  const int w = static_cast<int>(c.width), h = static_cast<int>(c.height);
+  camera_ = Camera(w, h, c.fx, c.fy, c.cx, c.cy, config_.tracking.virtual_baseline, radtan);
+  rgb_id_ = rgb->id;
+  depth_id_ = depth->id;
+  metres_per_unit_ = 1.0 / depth->camera.depth_scale;
+  T_body_camera_ = to_isometry(rgb->T_body_sensor);
+  extractor_ = make_extractor(config_.extractor, w, h);
+  tracker_ = std::make_unique<Tracker>(config_.tracking, camera_,
+                                       ScaleLevels(config_.extractor.levels, config_.extractor.scale_factor));
+  host().log(SLAMPERF_LOG_INFO, "sparse SLAM, RGB-D as virtual stereo; " + extractor_->describe());
+  const char* names[kPhaseCount] = {"extraction", "stereo-matching", "tracking", "local-mapping"};
+  for (int p = 0; p < kPhaseCount; ++p) {
+    phase_ids_[p] = host().add_phase(names[p]);
+    if (phase_ids_[p] < 0) throw std::runtime_error(std::string("cannot declare phase ") + names[p]);
+  }
+  return true;
+}
+
+bool SparseAlgorithm::update_frame(const slamperf_frame& f) {
+  if (f.sensor_id == rgb_id_) {
+    copy_image(f, camera_.width, camera_.height, CV_8UC3, SLAMPERF_PIXEL_RGB8, "RGB", rgb_);
+    have_rgb_ = true;
+  } else if (f.sensor_id == depth_id_) {
+    copy_image(f, camera_.width, camera_.height, CV_16UC1, SLAMPERF_PIXEL_DEPTH_U16, "depth", depth_);
+    have_depth_ = true;
+    timestamp_ns_ = f.timestamp_ns;  // the pose belongs to the depth frame's time
+  } else {
+    return false;
+  }
+  return have_rgb_ && have_depth_;
+}
+
+bool SparseAlgorithm::process_once() {
+  have_rgb_ = have_depth_ = false;
+  frame_.timestamp_ns = timestamp_ns_;
+  {
+    ScopedPhase phase(host(), phase_ids_[kExtraction]);
+    cv::cvtColor(rgb_, grey_, cv::COLOR_RGB2GRAY);
+    extractor_->extract(grey_, frame_.features);
+  }
+  {
+    ScopedPhase phase(host(), phase_ids_[kStereoMatching]);
+    camera_.undistort(frame_.features.keys, frame_.points);
+    frame_.index(camera_);
+    attach_depth(frame_, camera_, depth_, metres_per_unit_);
+  }
+  {
+    ScopedPhase phase(host(), phase_ids_[kTracking]);
+    status_ = tracker_->track(frame_).status;
+  }
+  {
+    ScopedPhase phase(host(), phase_ids_[kLocalMapping]);
+    if (tracker_->wants_keyframe(frame_)) tracker_->insert_keyframe(frame_);
+  }
+  T_cw_ = frame_.T_cw;
+  tracker_->finish(frame_);
+  return true;
+}
+
+bool SparseAlgorithm::update_outputs(slamperf_outputs& outputs) {
+  // World = body at the first frame: T_world_body = T_bc * T_c0_c * T_bc^-1.
+  const Eigen::Matrix4d T_world_body = (T_body_camera_ * T_cw_.inverse() * T_body_camera_.inverse()).matrix();
+  for (int i = 0; i < 16; ++i) outputs.T_world_body[i] = T_world_body(i / 4, i % 4);
+  outputs.timestamp_ns = timestamp_ns_;
+  outputs.tracking_status = status_;
+  if (outputs.want_point_cloud) {
+    cloud_ = tracker_->map().cloud();
+    // Map points are in the first camera's frame; the cloud is in the world (body) frame.
+    for (size_t i = 0; i + 2 < cloud_.size(); i += 3) {
+      const Eigen::Vector3d p = T_body_camera_ * Eigen::Vector3d(cloud_[i], cloud_[i + 1], cloud_[i + 2]);
+      for (int a = 0; a < 3; ++a) cloud_[i + static_cast<size_t>(a)] = static_cast<float>(p[a]);
+    }
+    outputs.points_xyz = cloud_.data();
+    outputs.point_count = cloud_.size() / 3;
+  }
+  return true;
+}
+
+}  // namespace slamperf::sparse_orb

@@ -1,0 +1,42 @@
+// The sparse feature SLAM's tunable parameters, declared once for every extraction back-end.
+// Defaults follow ORB-SLAM2's RGB-D configuration (1000 features, 8 levels of 1.2, FAST 20
+// falling back to 7, Hamming 100 for projection matches).
+#pragma once
+
+#include <slamperf/plugin.hpp>
+
+namespace slamperf::sparse_orb {
+
+struct ExtractorConfig {
+  int features = 1000;        // per frame, over all levels
+  int levels = 8;             // pyramid levels
+  double scale_factor = 1.2;  // between consecutive levels
+  int fast_threshold = 20;    // FAST threshold per cell ...
+  int fast_min_threshold = 7; // ... and the fallback where a cell finds nothing
+};
+
+struct TrackingConfig {
+  int match_max_distance = 100;       // Hamming distance of an accepted projection match
+  double match_ratio = 0.8;           // best / second best distance when matching the local map
+  double last_frame_radius = 7;       // search radius (px at level 0) around the predicted position
+  double local_map_radius = 3;        // the same when matching the local map
+  double keyframe_ratio = 0.75;       // new keyframe below this share of the reference's points
+  int keyframe_max_frames = 30;       // ... or after this many frames
+  int local_window = 10;              // keyframes whose points make the local map
+  int pose_iterations = 10;           // Gauss-Newton steps per motion-only BA round
+  double virtual_baseline = 0.08;     // metres: RGB-D depth as a stereo disparity u_R = u - f b / d
+  double depth_threshold = 40;        // close points: depth below this many baselines
+};
+
+struct Config {
+  ExtractorConfig extractor;
+  TrackingConfig tracking;
+};
+
+// Declares every parameter (the plugin's configure call).
+void declare_parameters(const Host& host);
+// Reads them back (init); throws std::invalid_argument naming the parameter when values
+// contradict each other.
+Config read_config(const Host& host);
+
+}  // namespace slamperf::sparse_orb

@@ -1,0 +1,65 @@
+// Frame-to-local-map tracking and keyframe making, ORB-SLAM2's order reduced to a single
+// thread: predict the pose with a constant-velocity model, match the previous frame's points
+// by projection, motion-only BA, match the local map's points, motion-only BA again; then
+// decide whether the frame becomes a keyframe, which back-projects its unmatched close
+// features into new map points.
+#pragma once
+
+#include "camera.h"
+#include "frame.h"
+#include "map.h"
+#include "pose_optimizer.h"
+#include "projection_matcher.h"
+#include "sparse_config.h"
+
+#include <slamperf/plugin.h>
+
+#include <vector>
+
+namespace slamperf::sparse_orb {
+
+struct TrackingOutcome {
+  slamperf_tracking_status status = SLAMPERF_TRACKING_INITIALISING;
+  int last_frame_matches = 0;
+  int inliers = 0;            // after the local map
+};
+
+class Tracker {
+ public:
+  Tracker(const TrackingConfig& config, const Camera& camera, const ScaleLevels& levels);
+
+  // Tracks `frame` (features, depth and grid set); sets frame.T_cw.
+  TrackingOutcome track(Frame& frame);
+  // After track(): whether the frame should become a keyframe, and making it one.
+  bool wants_keyframe(const Frame& frame) const;
+  void insert_keyframe(Frame& frame);
+  // The frame becomes the previous frame of the next track() (call after insert_keyframe).
+  void finish(Frame& frame);
+
+  const Map& map() const { return map_; }
+  int frames() const { return frame_id_; }
+
+ private:
+  TrackingOutcome track_frame(Frame& frame);
+  bool initialise(Frame& frame);
+  int optimise(Frame& frame);
+  void forget_matches(Frame& frame);
+  bool is_close(float depth) const { return depth > 0 && depth < close_depth_; }
+
+  TrackingConfig config_;
+  Camera camera_;
+  ScaleLevels levels_;
+  ProjectionMatcher matcher_;
+  PoseSolverSettings solver_;
+  double close_depth_;
+  Map map_;
+  Frame last_;
+  slamperf_tracking_status last_status_ = SLAMPERF_TRACKING_INITIALISING;
+  bool initialised_ = false, have_last_ = false, have_velocity_ = false, lost_ = false;
+  Eigen::Isometry3d velocity_ = Eigen::Isometry3d::Identity();  // T_cw(k) * T_cw(k-1)^-1
+  int frame_id_ = -1, frames_since_keyframe_ = 0, inliers_ = 0;
+  std::vector<PoseObservation> observations_;
+  std::vector<int> observed_feature_, local_;
+};
+
+}  // namespace slamperf::sparse_orb

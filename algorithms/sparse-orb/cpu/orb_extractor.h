@@ -1,0 +1,42 @@
+// ORB extraction on the CPU, ORB-SLAM2's recipe: an image pyramid, FAST run per grid cell of
+// every level (falling back to a lower threshold where a cell finds nothing), the detections
+// spread by a quadtree to each level's share of the features, then the intensity-centroid
+// orientation and a rotated BRIEF descriptor on the smoothed level.
+#pragma once
+
+#include "feature_set.h"
+#include "sparse_config.h"
+
+#include <opencv2/core.hpp>
+
+#include <vector>
+
+namespace slamperf::sparse_orb {
+
+// Keypoints keep this far (pixels of their level) from the level's border, room for the
+// descriptor's rotated patch.
+inline constexpr int kEdgeThreshold = 19;
+
+class OrbExtractor final : public FeatureExtractor {
+ public:
+  OrbExtractor(const ExtractorConfig& config, int width, int height);
+  std::string describe() const override;
+  void extract(const cv::Mat& grey, Features& out) override;
+
+  const ScaleLevels& levels() const { return levels_; }
+  // Features wanted at each level (geometric in the level's area, summing to the total).
+  const std::vector<int>& features_per_level() const { return per_level_; }
+  const cv::Mat& level_image(int level) const { return pyramid_[static_cast<size_t>(level)]; }
+
+ private:
+  void detect(int level);
+
+  ExtractorConfig config_;
+  ScaleLevels levels_;
+  std::vector<int> per_level_;
+  std::vector<cv::Mat> pyramid_, smoothed_;
+  std::vector<cv::KeyPoint> candidates_, cell_keys_;
+  std::vector<std::vector<cv::KeyPoint>> level_keys_;
+};
+
+}  // namespace slamperf::sparse_orb
