@@ -1,4 +1,5 @@
-# Sparse feature SLAM tests: the ORB extractor and the motion-only BA as units.
+# Sparse feature SLAM tests: the ORB extractor and the motion-only BA as units, and the
+# sparse-orb plugin end to end through the CLI on a short generated room.
 if(NOT TARGET sparse-orb)
   message(STATUS "slamperf: sparse-orb tests skipped (sparse-orb is not built)")
   return()
@@ -6,3 +7,5 @@ endif()
 slamperf_add_test(test_sparse_orb_extractor SOURCES test_sparse_orb_extractor.cpp textured_image.cpp
                   LIBS sparse_orb_cpu opencv_imgproc opencv_core)
 slamperf_add_test(test_sparse_orb_pose SOURCES test_sparse_orb_pose.cpp LIBS sparse_orb_core)
+slamperf_add_test(test_sparse_orb_run SOURCES test_sparse_orb_run.cpp LIBS nlohmann_json::nlohmann_json)
+add_dependencies(test_sparse_orb_run slamperf sparse-orb)

@@ -33,17 +33,23 @@ int ProjectionMatcher::best_feature(const Frame& frame, const MapPoint& point, d
   return best_index;
 }
 
+bool ProjectionMatcher::project(const MapPoint& point, const Frame& frame, Projection& out) const {
+  out.camera = frame.T_cw * point.position;
+  if (out.camera.z() <= 0) return false;
+  out.pixel = camera_.project(out.camera);
+  return camera_.in_image(out.pixel.x(), out.pixel.y());
+}
+
 int ProjectionMatcher::match_last_frame(const Frame& last, Frame& current, Map& map, int frame_id, double radius) {
   int matches = 0;
   for (size_t i = 0; i < last.size(); ++i) {
     const int id = last.map_point[i];
     if (id < 0 || last.outlier[i]) continue;
     MapPoint& p = map.points[static_cast<size_t>(id)];
-    if (p.bad || p.last_matched_frame == frame_id) continue;
-    const Eigen::Vector3d pc = current.T_cw * p.position;
-    if (pc.z() <= 0) continue;
-    const Eigen::Vector2d uv = camera_.project(pc);
-    if (!camera_.in_image(uv.x(), uv.y())) continue;
+    Projection at;
+    if (p.bad || p.last_matched_frame == frame_id || !project(p, current, at)) continue;
+    const Eigen::Vector3d& pc = at.camera;
+    const Eigen::Vector2d& uv = at.pixel;
     const int level = last.features.keys[i].octave;
     const double r = radius * levels_.scale[static_cast<size_t>(level)];
     const double u_right = uv.x() - camera_.bf / pc.z();
@@ -63,11 +69,10 @@ int ProjectionMatcher::match_local_map(const std::vector<int>& candidates, Frame
   int matches = 0;
   for (int id : candidates) {
     MapPoint& p = map.points[static_cast<size_t>(id)];
-    if (p.bad || p.last_matched_frame == frame_id) continue;
-    const Eigen::Vector3d pc = current.T_cw * p.position;
-    if (pc.z() <= 0) continue;
-    const Eigen::Vector2d uv = camera_.project(pc);
-    if (!camera_.in_image(uv.x(), uv.y())) continue;
+    Projection at;
+    if (p.bad || p.last_matched_frame == frame_id || !project(p, current, at)) continue;
+    const Eigen::Vector3d& pc = at.camera;
+    const Eigen::Vector2d& uv = at.pixel;
     const Eigen::Vector3d ray = p.position - centre;
     const double distance = ray.norm();
     if (distance < 0.8 * p.min_distance || distance > 1.2 * p.max_distance) continue;

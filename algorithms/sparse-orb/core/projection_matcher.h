@@ -25,6 +25,12 @@ class ProjectionMatcher {
   int match_local_map(const std::vector<int>& candidates, Frame& current, Map& map, int frame_id);
 
  private:
+  struct Projection {
+    Eigen::Vector3d camera;  // the point in the frame's camera coordinates
+    Eigen::Vector2d pixel;
+  };
+  // False when the point lies behind the frame's camera or projects outside its image.
+  bool project(const MapPoint& point, const Frame& frame, Projection& out) const;
   // Best unmatched feature for a point predicted at (u, v, u_right) around `level`; -1 if none.
   int best_feature(const Frame& frame, const MapPoint& point, double u, double v, double u_right, double radius,
                    int min_level, int max_level, bool ratio_test);

@@ -23,7 +23,7 @@ void declare_parameters(const Host& host) {
                       "reference keyframe's", "0.75", 0.0, 1.0);
   host.declare_int("keyframe-max-frames", "new keyframe at the latest after this many frames", 30, 1, 100000);
   host.declare_int("local-window", "keyframes (the newest) whose points form the local map", 10, 1, 1000);
-  host.declare_int("pose-iterations", "Gauss-Newton iterations per round of the motion-only BA", 10, 1, 100);
+  host.declare_int("pose-iterations", "Levenberg-Marquardt iterations per round of the motion-only BA", 10, 1, 100);
   host.declare_double("virtual-baseline", "baseline of the RGB-D virtual stereo pair [m]", "0.08", 0.001, 10);
   host.declare_double("depth-threshold", "close points are nearer than this many baselines", "40", 1, 10000);
 }

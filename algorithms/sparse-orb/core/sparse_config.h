@@ -20,10 +20,10 @@ struct TrackingConfig {
   double match_ratio = 0.8;           // best / second best distance when matching the local map
   double last_frame_radius = 7;       // search radius (px at level 0) around the predicted position
   double local_map_radius = 3;        // the same when matching the local map
-  double keyframe_ratio = 0.75;       // new keyframe below this share of the reference's points
+  double keyframe_ratio = 0.75;       // new keyframe below this share of the reference keyframe's points
   int keyframe_max_frames = 30;       // ... or after this many frames
   int local_window = 10;              // keyframes whose points make the local map
-  int pose_iterations = 10;           // Gauss-Newton steps per motion-only BA round
+  int pose_iterations = 10;           // Levenberg-Marquardt steps per motion-only BA round
   double virtual_baseline = 0.08;     // metres: RGB-D depth as a stereo disparity u_R = u - f b / d
   double depth_threshold = 40;        // close points: depth below this many baselines
 };
