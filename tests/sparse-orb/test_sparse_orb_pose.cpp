@@ -49,6 +49,22 @@ TEST(PoseOptimizer, JacobianMatchesFiniteDifferencesForMonoObservations) { check
 
 TEST(PoseOptimizer, JacobianMatchesFiniteDifferencesForStereoObservations) { check_jacobian(true); }
 
+TEST(PoseOptimizer, UpdatesKeepTheRotationOrthonormalThroughTheConstantVelocityChain) {
+  // Tracking predicts T_k+1 = T_k T_k-1^-1 T_k and refines it; Isometry3d inverts by
+  // transposing, so rounding drift off a rotation must not survive an update.
+  Eigen::Isometry3d previous = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d current = apply_update(previous, (Vector6d() << 0.03, -0.01, 0.02, 0.04, -0.07, 0.02).finished());
+  Vector6d refinement;
+  refinement << 1e-4, -2e-4, 1e-4, 3e-5, 2e-5, -1e-5;
+  for (int k = 0; k < 80; ++k) {
+    const Eigen::Isometry3d predicted = current * previous.inverse() * current;
+    previous = current;
+    current = apply_update(predicted, refinement);
+    const Eigen::Matrix3d R = current.linear();
+    ASSERT_LT((R.transpose() * R - Eigen::Matrix3d::Identity()).norm(), 1e-12) << "frame " << k;
+  }
+}
+
 TEST(PoseOptimizer, RecoversThePoseAndRejectsGrossOutliers) {
   const Eigen::Isometry3d truth = some_pose();
   std::mt19937 rng(3);

@@ -116,7 +116,9 @@ Eigen::Isometry3d apply_update(const Eigen::Isometry3d& T_cw, const Vector6d& xi
   const Eigen::Matrix3d R = angle > 0 ? Eigen::AngleAxisd(angle, phi / angle).toRotationMatrix()
                                       : Eigen::Matrix3d::Identity();
   Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
-  out.linear() = R * T_cw.linear();
+  // Re-orthonormalised: Isometry3d inverts by transposing, and the constant-velocity
+  // prediction (T_k T_k-1^-1 T_k) would otherwise double the rounding drift every frame.
+  out.linear() = Eigen::Quaterniond(R * T_cw.linear()).normalized().toRotationMatrix();
   out.translation() = R * T_cw.translation() + xi.head<3>();
   return out;
 }
