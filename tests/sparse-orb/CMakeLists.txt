@@ -7,5 +7,7 @@ endif()
 slamperf_add_test(test_sparse_orb_extractor SOURCES test_sparse_orb_extractor.cpp textured_image.cpp
                   LIBS sparse_orb_cpu opencv_imgproc opencv_core)
 slamperf_add_test(test_sparse_orb_pose SOURCES test_sparse_orb_pose.cpp LIBS sparse_orb_core)
-slamperf_add_test(test_sparse_orb_run SOURCES test_sparse_orb_run.cpp LIBS nlohmann_json::nlohmann_json)
+# Generating and tracking 60 frames at 640x480 takes seconds natively, minutes under qemu-user.
+slamperf_add_test(test_sparse_orb_run SOURCES test_sparse_orb_run.cpp LIBS nlohmann_json::nlohmann_json
+                  LABELS slow TIMEOUT 600)
 add_dependencies(test_sparse_orb_run slamperf sparse-orb)
