@@ -1,7 +1,6 @@
 #include "tracker.h"
 
 #include <algorithm>
-#include <numeric>
 
 namespace slamperf::sparse_orb {
 namespace {

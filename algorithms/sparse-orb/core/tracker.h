@@ -37,7 +37,6 @@ class Tracker {
   void finish(Frame& frame);
 
   const Map& map() const { return map_; }
-  int frames() const { return frame_id_; }
 
  private:
   TrackingOutcome track_frame(Frame& frame);
