@@ -69,6 +69,7 @@ nlohmann::json summary_block(const AlgorithmSpec& spec, const AlgorithmResult& r
   j["error"] = r.error ? nlohmann::json(*r.error) : nlohmann::json(nullptr);
   j["failure_frame"] = r.failure_frame ? nlohmann::json(*r.failure_frame) : nlohmann::json(nullptr);
   j["sensor_set"] = sensor_set_names(spec.sensors.set);
+  j["sensors"] = sensor_names(spec.sensors);
   j["frames"] = {{"processed", d.size()},     {"ok", r.count_ok},
                  {"lost", r.count_lost},      {"initialising", r.count_initialising},
                  {"failed", r.count_failed},  {"skipped", r.skipped},

@@ -18,7 +18,7 @@
 namespace slamperf::run {
 
 struct AlgorithmResult {
-  std::string status = "ok";  // ok | failed | crashed | timeout | interrupted
+  std::string status = "ok";  // ok | failed | crashed | timeout | interrupted | skipped
   std::optional<std::string> error;
   std::optional<int64_t> failure_frame;
   std::vector<std::string> phases;

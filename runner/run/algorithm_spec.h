@@ -20,6 +20,9 @@ struct AlgorithmSpec {
   ParamStore params;
   SensorSelection sensors;
   FrameSchedule schedule;
+  // Why it does not run: with several -a, an algorithm the dataset has no sensor set for is
+  // recorded as "skipped" while the others run. Empty when it runs.
+  std::string skipped;
 };
 
 struct LoopOptions {

@@ -30,7 +30,7 @@ int run_run(const slamperf::cli::Args& args) {
       "usage: slamperf run -i <file|dir> -a <algo>[=alias] [-a ...] [-p <alias>.<param>=<value> ...] "
       "[options]\n\noptions");
   std::string input, output;
-  std::vector<std::string> algorithms, params;
+  std::vector<std::string> algorithms, params, sensors;
   int64_t frames = 0, start = 0;
   double timeout = 60;
   bool realtime = false, preload = false, log_frames = false, progress = false, overwrite = false, help = false;
@@ -42,6 +42,9 @@ int run_run(const slamperf::cli::Args& args) {
        "plugin name on the plugin path or path to a .so; repeat for several")
       ("param,p", po::value(&params)->composing()->value_name("alias.name=value"),
        "parameter of one algorithm (see slamperf params <algo>)")
+      ("sensors", po::value(&sensors)->composing()->value_name("alias=name[,name...]"),
+       "the dataset sensors one algorithm gets (names as slamperf info lists them), e.g. orb=cam0 for "
+       "monocular on a stereo sequence; default: the first of its sensor sets the dataset offers")
       ("frames", po::value(&frames)->value_name("N"), "process at most N frames")
       ("start", po::value(&start)->value_name("K"), "start at frame K (default 0)")
       ("realtime", po::bool_switch(&realtime), "feed frames at dataset rate, dropping frames that are late")
@@ -83,6 +86,7 @@ int run_run(const slamperf::cli::Args& args) {
   request.input = input;
   request.algorithms = algorithms;
   request.params = params;
+  request.sensors = sensors;
   if (vm.count("frames")) request.frames = frames;
   request.start = start;
   request.loop.realtime = realtime;

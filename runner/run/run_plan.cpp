@@ -1,6 +1,8 @@
 #include "run/run_plan.h"
 
+#include <algorithm>
 #include <cctype>
+#include <map>
 #include <set>
 
 #include "common/error.h"
@@ -41,6 +43,22 @@ ParamRequest parse_param_arg(const std::string& arg) {
   return {arg.substr(0, dot), arg.substr(dot + 1, eq - dot - 1), arg.substr(eq + 1), arg};
 }
 
+SensorRequest parse_sensors_arg(const std::string& arg) {
+  size_t eq = arg.find('=');
+  if (eq == std::string::npos || eq == 0 || eq + 1 == arg.size())
+    throw UsageError("--sensors " + arg + ": expected <alias>=<sensor>[,<sensor>...] (sensor names as slamperf info lists them)");
+  SensorRequest r{arg.substr(0, eq), {}, arg};
+  for (size_t begin = eq + 1;;) {
+    size_t comma = arg.find(',', begin);
+    std::string name = arg.substr(begin, comma == std::string::npos ? std::string::npos : comma - begin);
+    if (name.empty()) throw UsageError("--sensors " + arg + ": empty sensor name");
+    r.names.push_back(name);
+    if (comma == std::string::npos) break;
+    begin = comma + 1;
+  }
+  return r;
+}
+
 ParamStore probe_parameters(const PluginLibrary& library) {
   heap::Scope runner(true);
   ParamStore store;
@@ -59,10 +77,17 @@ ParamStore probe_parameters(const PluginLibrary& library) {
 }
 
 RunPlan make_plan(const dataset::Container& container, const std::vector<std::string>& algorithm_args,
-                  const std::vector<std::string>& param_args, int64_t start,
-                  std::optional<int64_t> frames) {
+                  const std::vector<std::string>& param_args, const std::vector<std::string>& sensor_args,
+                  int64_t start, std::optional<int64_t> frames) {
   if (algorithm_args.empty()) throw UsageError("no algorithm given (-a <plugin>)");
   RunPlan plan;
+  std::map<std::string, SensorRequest> sensor_requests;
+  for (const auto& arg : sensor_args) {
+    SensorRequest req = parse_sensors_arg(arg);
+    auto [it, added] = sensor_requests.emplace(req.alias, req);
+    if (!added)
+      throw UsageError("--sensors " + arg + ": alias '" + req.alias + "' already has --sensors " + it->second.text);
+  }
   std::set<std::string> aliases;
   for (const auto& arg : algorithm_args) {
     AlgorithmRequest req = parse_algorithm_arg(arg);
@@ -73,21 +98,46 @@ RunPlan make_plan(const dataset::Container& container, const std::vector<std::st
       throw UsageError("-a " + arg + ": alias '" + spec.alias +
                        "' is used twice (run one plugin twice with -a name=alias1 -a name=alias2)");
     spec.params = probe_parameters(*spec.library);
-    spec.sensors = select_sensors(container, spec.library->sensor_sets(),
-                                  "plugin '" + spec.library->name() + "' (" + spec.alias + ")");
-    spec.schedule = build_schedule(container, spec.sensors.sensor_ids, spec.sensors.primary, start, frames);
     plan.algorithms.push_back(std::move(spec));
   }
+  auto known_aliases = [&] {
+    std::string known;
+    for (const auto& a : plan.algorithms) known += (known.empty() ? "" : ", ") + a.alias;
+    return known;
+  };
+  for (const auto& [alias, req] : sensor_requests)
+    if (!aliases.count(alias))
+      throw UsageError("--sensors " + req.text + ": no algorithm with alias '" + alias + "' (given: " +
+                       known_aliases() + ")");
+  std::string skipped;
+  for (auto& spec : plan.algorithms) {
+    const std::string label = "plugin '" + spec.library->name() + "' (" + spec.alias + ")";
+    auto req = sensor_requests.find(spec.alias);
+    if (req != sensor_requests.end()) {
+      spec.sensors = select_named_sensors(container, spec.library->sensor_sets(), req->second.names,
+                                          "--sensors " + req->second.text, label);
+    } else {
+      try {
+        spec.sensors = select_sensors(container, spec.library->sensor_sets(), label);
+      } catch (const UserError& e) {
+        // One algorithm the dataset cannot serve does not stop the others.
+        if (plan.algorithms.size() == 1) throw;
+        spec.skipped = e.what();
+        skipped += (skipped.empty() ? "" : "; ") + spec.skipped;
+        continue;
+      }
+    }
+    spec.schedule = build_schedule(container, spec.sensors.sensor_ids, spec.sensors.primary, start, frames);
+  }
+  if (std::all_of(plan.algorithms.begin(), plan.algorithms.end(), [](const auto& a) { return !a.skipped.empty(); }))
+    throw UserError("no algorithm can run on this dataset: " + skipped);
   for (const auto& arg : param_args) {
     ParamRequest p = parse_param_arg(arg);
     AlgorithmSpec* target = nullptr;
     for (auto& a : plan.algorithms)
       if (a.alias == p.alias) target = &a;
-    if (!target) {
-      std::string known;
-      for (const auto& a : plan.algorithms) known += (known.empty() ? "" : ", ") + a.alias;
-      throw UsageError("-p " + arg + ": no algorithm with alias '" + p.alias + "' (given: " + known + ")");
-    }
+    if (!target)
+      throw UsageError("-p " + arg + ": no algorithm with alias '" + p.alias + "' (given: " + known_aliases() + ")");
     target->params.set(p.name, p.value, "-p " + arg);
   }
   return plan;

@@ -1,6 +1,7 @@
 // From the command line to a fully validated plan, before anything runs: the dataset is
 // opened, every plugin loaded and ABI-checked, its parameters declared (a probe configure in
-// the parent) and the user's -p values checked against them, its sensors matched.
+// the parent) and the user's -p values checked against them, its sensors matched (or those
+// named by --sensors checked against its sensor sets).
 #pragma once
 
 #include <filesystem>
@@ -22,10 +23,19 @@ struct ParamRequest {
   std::string alias, name, value, text;  // text: the -p argument as given
 };
 
+struct SensorRequest {
+  std::string alias;
+  std::vector<std::string> names;  // dataset sensor names
+  std::string text;                // the --sensors argument as given
+};
+
 // "-a name[=alias]"; throws UsageError.
 AlgorithmRequest parse_algorithm_arg(const std::string& arg);
 // "-p alias.name=value"; throws UsageError.
 ParamRequest parse_param_arg(const std::string& arg);
+
+// "--sensors alias=name[,name...]"; throws UsageError.
+SensorRequest parse_sensors_arg(const std::string& arg);
 
 // Declarations of a plugin (configure + clean in this process). Throws UserError when the
 // plugin's configure fails or declares a parameter badly.
@@ -36,7 +46,7 @@ struct RunPlan {
 };
 
 RunPlan make_plan(const dataset::Container& container, const std::vector<std::string>& algorithm_args,
-                  const std::vector<std::string>& param_args, int64_t start,
-                  std::optional<int64_t> frames);
+                  const std::vector<std::string>& param_args, const std::vector<std::string>& sensor_args,
+                  int64_t start, std::optional<int64_t> frames);
 
 }  // namespace slamperf::run

@@ -115,7 +115,8 @@ int execute_run(const RunRequest& request, std::vector<std::unique_ptr<Measureme
   nlohmann::json provenance = {{"source_directory", nullptr}};
   fs::path input = resolve_input(request.input, request.output_dir, provenance);
   dataset::Container container = dataset::Container::open(input);
-  RunPlan plan = make_plan(container, request.algorithms, request.params, request.start, request.frames);
+  RunPlan plan = make_plan(container, request.algorithms, request.params, request.sensors, request.start,
+                           request.frames);
   if (request.loop.preload)
     for (const auto& spec : plan.algorithms) check_preload_fits(container, spec.schedule, spec.alias);
   // Read (and checked: a NaN pose is refused naming its frame) before anything is written.
@@ -148,6 +149,7 @@ int execute_run(const RunRequest& request, std::vector<std::unique_ptr<Measureme
          {"sha256", sha256_file(spec.library->path())},
          {"abi", std::to_string(d.abi.major) + "." + std::to_string(d.abi.minor)},
          {"sensor_set", sensor_set_names(spec.sensors.set)},
+         {"sensors", sensor_names(spec.sensors)},
          {"parameters", spec.params.values_json()}});
   }
   manifest["host"] = host_info();
@@ -178,7 +180,10 @@ int execute_run(const RunRequest& request, std::vector<std::unique_ptr<Measureme
     for (size_t i = 0; i < plan.algorithms.size(); ++i) {
       const AlgorithmSpec& spec = plan.algorithms[i];
       AlgorithmResult result;
-      if (!writer.error().empty()) {
+      if (!spec.skipped.empty()) {
+        result.status = "skipped";
+        result.error = spec.skipped;
+      } else if (!writer.error().empty()) {
         result.status = "failed";
         result.error = "not started: the results could not be written";
       } else if (interrupt_signal() == 0) {

@@ -18,6 +18,7 @@ struct RunRequest {
   std::filesystem::path input;
   std::vector<std::string> algorithms;  // -a arguments
   std::vector<std::string> params;      // -p arguments
+  std::vector<std::string> sensors;     // --sensors arguments
   std::optional<int64_t> frames;
   int64_t start = 0;
   LoopOptions loop;
@@ -35,7 +36,8 @@ inline constexpr int kSummarySchemaVersion = 2;
 // What `slamperf run` writes, for check_output_dir: a folder with manifest.json or summary.json.
 OutputDirKind run_output_kind();
 
-// Returns the exit status: 0 all completed, 3 when an algorithm failed, crashed or timed out,
+// Returns the exit status: 0 all completed, 3 when an algorithm failed, crashed, timed out or
+// was skipped (no sensor set of it on the dataset),
 // 1 when a result file could not be written (summary.json then says "failed" with the reason,
 // or stderr says that it could not be written either), 128 + signal when stopped.
 // Throws UserError / UsageError for anything wrong before the first algorithm runs, and for a

@@ -65,6 +65,23 @@ std::string partial_rails(const nlohmann::json& energy) {
   return measured + (missing.empty() ? "" : "; not measured: " + missing);
 }
 
+// "sensors: orb cam0 (grey), vo cam0+cam1 (grey+stereo)": what each algorithm was given.
+// Empty when no algorithm records its sensors (a skipped one, or a summary that predates them).
+std::string sensors_line(const nlohmann::json& algorithms) {
+  std::string out;
+  for (const auto& a : algorithms) {
+    if (!a.contains("sensors") || !a["sensors"].is_array() || a["sensors"].empty()) continue;
+    std::string names, set;
+    for (const auto& n : a["sensors"])
+      if (n.is_string()) names += (names.empty() ? "" : "+") + n.get<std::string>();
+    if (a.contains("sensor_set") && a["sensor_set"].is_array())
+      for (const auto& n : a["sensor_set"])
+        if (n.is_string()) set += (set.empty() ? "" : "+") + n.get<std::string>();
+    out += (out.empty() ? "sensors: " : ", ") + text(a, "alias") + " " + names + (set.empty() ? "" : " (" + set + ")");
+  }
+  return out.empty() ? out : out + "\n";
+}
+
 }  // namespace
 
 bool supports_color(std::FILE* stream) {
@@ -148,6 +165,7 @@ std::string render_table(const nlohmann::json& summary, const TableStyle& style)
   } else if (run_status == "running") {
     out += "(the run did not finish: still running, or its runner was killed)\n";
   }
+  if (summary.contains("algorithms") && summary["algorithms"].is_array()) out += sensors_line(summary["algorithms"]);
   if (!any_energy) out += "(no energy measured: run with --power on a board with sensors)\n";
   for (size_t i = 0; i < rows.size(); ++i) {
     const auto& a = summary["algorithms"][i];

@@ -9,6 +9,6 @@ slamperf_add_test(test_run_cli
   SOURCES run_test_data.cpp test_run_results.cpp test_run_isolation.cpp test_run_options.cpp
           test_run_plugins.cpp test_run_heap.cpp test_run_signals.cpp test_run_read_errors.cpp
           test_run_preload.cpp test_run_output_dir.cpp test_run_write_faults.cpp
-          test_run_hostile.cpp
+          test_run_hostile.cpp test_run_sensors.cpp
   LIBS slamperf_run slamperf_generate slamperf::dataset_samples)
 add_dependencies(test_run_cli slamperf ${SLAMPERF_RUN_TEST_PLUGINS})

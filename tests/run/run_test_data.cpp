@@ -24,8 +24,8 @@ struct GeneratedFile {
   }
 };
 
-// An uncompressed generated RGB-D sequence with ground truth in the build tree's test-tmp.
-fs::path generate_small(const std::string& name, int64_t frames, int width, int height) {
+// Made once per test binary, removed at exit.
+fs::path generate_small(const std::string& name, int64_t frames, int width, int height, bool stereo) {
   const char* bin = std::getenv("SLAMPERF_BINARY_DIR");
   fs::path dir = fs::path(bin ? bin : ".") / "test-tmp";
   fs::create_directories(dir);
@@ -38,6 +38,7 @@ fs::path generate_small(const std::string& name, int64_t frames, int width, int 
   options.cx = (width - 1) / 2.0;
   options.cy = (height - 1) / 2.0;
   options.gt_points = 500;
+  options.stereo = stereo;
   options.compression = "none";
   options.threads = 1;
   generate::generate_sequence(options, out);
@@ -48,13 +49,19 @@ fs::path generate_small(const std::string& name, int64_t frames, int width, int 
 
 const fs::path& rgbd_sequence() {
   static GeneratedFile file;
-  if (file.path.empty()) file.path = generate_small("run-rgbd", 12, 64, 48);
+  if (file.path.empty()) file.path = generate_small("run-rgbd", 12, 64, 48, false);
   return file.path;
 }
 
 const fs::path& long_rgbd_sequence() {
   static GeneratedFile file;
-  if (file.path.empty()) file.path = generate_small("run-rgbd-long", 150, 32, 24);
+  if (file.path.empty()) file.path = generate_small("run-rgbd-long", 150, 32, 24, false);
+  return file.path;
+}
+
+const fs::path& stereo_sequence() {
+  static GeneratedFile file;
+  if (file.path.empty()) file.path = generate_small("run-stereo", 12, 64, 48, true);
   return file.path;
 }
 

@@ -16,6 +16,8 @@ namespace slamperf::test {
 const std::filesystem::path& rgbd_sequence();
 // 150 frames of 32x24, the same way: for result files that outgrow a limit.
 const std::filesystem::path& long_rgbd_sequence();
+// The same with stereo grey cameras cam0 and cam1 added (sensors rgb, depth, cam0, cam1).
+const std::filesystem::path& stereo_sequence();
 // Path of a built test plugin (lib<name>.so in SLAMPERF_PLUGIN_PATH).
 std::filesystem::path test_plugin(const std::string& name);
 

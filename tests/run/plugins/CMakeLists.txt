@@ -8,5 +8,6 @@ slamperf_add_plugin(test-stereo-imu SOURCES test_stereo_imu.cpp)
 slamperf_add_plugin(test-wrong-abi SOURCES test_wrong_abi.c)
 slamperf_add_plugin(test-no-entry SOURCES test_no_entry.c)
 slamperf_add_plugin(test-lost SOURCES test_lost.cpp)
+slamperf_add_plugin(test-sensor-echo SOURCES test_sensor_echo.cpp)
 set(SLAMPERF_RUN_TEST_PLUGINS test-noop test-misbehave test-alloc test-params test-stereo-imu
-    test-wrong-abi test-no-entry test-lost PARENT_SCOPE)
+    test-wrong-abi test-no-entry test-lost test-sensor-echo PARENT_SCOPE)
