@@ -47,6 +47,16 @@ TEST(RunSensors, NamedSensorsAreTheOnesDelivered) {
   EXPECT_NE(r.err.find("sensors: vo cam1 (grey), n rgb+depth (rgb+depth)"), std::string::npos) << r.err;
 }
 
+TEST(RunSensors, StereoCamerasComeInTheOrderGiven) {
+  TempDir out;
+  auto r = run_on(stereo_sequence(), out, "-a test-sensor-echo=vo --sensors vo=cam1,cam0");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  auto vo = algorithm_block(read_json(out / "summary.json"), "vo");
+  EXPECT_EQ(vo["sensors"], nlohmann::json({"cam1", "cam0"}));
+  EXPECT_EQ(vo["sensor_set"], nlohmann::json({"grey", "stereo"}));
+  EXPECT_TRUE(logged(vo, "init: cam1,cam0")) << vo["log"];
+}
+
 TEST(RunSensors, ASetThePluginDoesNotDeclareIsRefusedBeforeAnythingRuns) {
   TempDir out;
   auto r = run_on(stereo_sequence(), out, "-a test-noop=n --sensors n=cam0,cam1");
