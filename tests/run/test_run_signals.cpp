@@ -25,10 +25,12 @@ std::vector<std::string> hanging_run(const TempDir& out) {
 }
 
 // Starts `slamperf <args>` as the leader of its own process group, as a shell starts a
-// foreground job, with stderr in <out>/err; waits for `rows` rows in frames.csv. Returns the
+// foreground job, with stderr in `err` (outside `out`, which the run wants empty); waits for
+// `rows` rows in frames.csv. Returns the
 // runner's pid (also its group id), or 0 when the rows did not come.
-pid_t start_group(const TempDir& out, const std::vector<std::string>& args, size_t rows) {
-  const std::string exe = slamperf_exe().string(), err = (out / "err").string();
+pid_t start_group(const TempDir& out, const std::filesystem::path& err_file, const std::vector<std::string>& args,
+                  size_t rows) {
+  const std::string exe = slamperf_exe().string(), err = err_file.string();
   std::vector<char*> argv{const_cast<char*>(exe.c_str())};
   for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
@@ -73,8 +75,8 @@ int exit_status_of(pid_t runner) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
 }
 
-void expect_interrupted_by_sigint(const TempDir& out, int rc) {
-  EXPECT_EQ(rc, 130) << read_file(out / "err");
+void expect_interrupted_by_sigint(const TempDir& out, const std::filesystem::path& err, int rc) {
+  EXPECT_EQ(rc, 130) << read_file(err);
   auto summary = read_json(out / "summary.json");
   EXPECT_EQ(summary["status"], "interrupted");
   auto h = algorithm_block(summary, "h");
@@ -89,8 +91,8 @@ void expect_interrupted_by_sigint(const TempDir& out, int rc) {
 class RunSignals : public ::testing::Test {
  protected:
   void SetUp() override {
-    runner = start_group(out, hanging_run(out), 6);
-    ASSERT_GT(runner, 0) << read_file(out / "err");
+    runner = start_group(out, ctl / "err", hanging_run(out), 6);
+    ASSERT_GT(runner, 0) << read_file(ctl / "err");
     child = algorithm_process_of(runner);
     ASSERT_GT(child, 0);
   }
@@ -101,6 +103,7 @@ class RunSignals : public ::testing::Test {
     waitpid(runner, nullptr, 0);
   }
   TempDir out;
+  TempDir ctl;  // the runner's stderr
   pid_t runner = 0;
   pid_t child = 0;  // the algorithm's process
 };
@@ -117,7 +120,7 @@ TEST_F(RunSignals, AlgorithmProcessEndsWithAKilledRunner) {
 
 TEST_F(RunSignals, CtrlCToTheProcessGroupRecordsInterrupted) {
   kill(-runner, SIGINT);  // what a terminal's Ctrl-C does: the runner and its child at once
-  expect_interrupted_by_sigint(out, exit_status_of(runner));
+  expect_interrupted_by_sigint(out, ctl / "err", exit_status_of(runner));
 }
 
 TEST_F(RunSignals, CtrlCReachingTheAlgorithmBeforeTheRunnerRecordsInterrupted) {
@@ -126,5 +129,5 @@ TEST_F(RunSignals, CtrlCReachingTheAlgorithmBeforeTheRunnerRecordsInterrupted) {
   kill(child, SIGINT);
   std::this_thread::sleep_for(std::chrono::milliseconds(200));
   kill(-runner, SIGINT);
-  expect_interrupted_by_sigint(out, exit_status_of(runner));
+  expect_interrupted_by_sigint(out, ctl / "err", exit_status_of(runner));
 }
