@@ -68,9 +68,10 @@ TEST(KFusionReconstructionError, NoGroundTruthCloudNoExtraction) {
   auto r = run_slamperf("generate -o " + q(seq) + " --frames 3 --size 320x240 --gt-points 0");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const fs::path out = dir / "results";
-  fs::create_directories(out);
-  std::ofstream(out / "kfusion-cpp.ply") << "a cloud of an earlier run\n";
   r = run_slamperf("run -i " + q(seq) + " -a kfusion-cpp --frame-timeout 600 -o " + q(out));
+  ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
+  std::ofstream(out / "kfusion-cpp.ply") << "a cloud of an earlier run\n";
+  r = run_slamperf("run -i " + q(seq) + " -a kfusion-cpp --frame-timeout 600 --overwrite -o " + q(out));
   ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
   const auto summary = read_json(out / "summary.json");
   const auto& a = summary["algorithms"][0];
