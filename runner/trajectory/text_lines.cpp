@@ -39,8 +39,9 @@ std::string read_text_file(const std::filesystem::path& path) {
 }
 
 std::string read_text_head(const std::filesystem::path& path, std::size_t max_bytes) {
+  std::error_code is_dir;
   std::ifstream in(path, std::ios::binary);
-  if (!in) return read_text_file(path);  // which names the reason
+  if (!in || std::filesystem::is_directory(path, is_dir)) return read_text_file(path);  // which names the reason
   std::string head(max_bytes, '\0');
   in.read(head.data(), static_cast<std::streamsize>(max_bytes));
   if (in.bad()) throw UserError(path.string() + ": read error");
