@@ -11,7 +11,8 @@ target_link_libraries(kfusion_test_harness PUBLIC slamperf::sdk Eigen3::Eigen ${
 target_compile_options(kfusion_test_harness PRIVATE -O2)
 slamperf_target_defaults(kfusion_test_harness)
 
-slamperf_add_test(test_kfusion_plugin SOURCES test_kfusion_plugin.cpp LIBS kfusion_test_harness)
+slamperf_add_test(test_kfusion_plugin SOURCES test_kfusion_plugin.cpp LIBS kfusion_test_harness nlohmann_json::nlohmann_json)
+add_dependencies(test_kfusion_plugin slamperf)
 add_dependencies(test_kfusion_plugin kfusion-cpp)
 # The 300-frame accuracy runs are numeric checks of optimised code: too slow under the
 # sanitizers, which the plugin and kernel tests already exercise.

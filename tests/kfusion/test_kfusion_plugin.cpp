@@ -6,6 +6,7 @@
 #include "support/test_support.h"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <cstdlib>
 #include <filesystem>
@@ -35,7 +36,7 @@ TEST_P(KFusionPlugin, DeclaresSlambenchParametersWithDefaults) {
       {"compute-size-ratio", "1"}, {"integration-rate", "2"}, {"tracking-rate", "1"},
       {"icp-threshold", "1e-05"},  {"mu", "0.1"},             {"volume-size", "8,8,8"},
       {"volume-resolution", "256,256,256"}, {"pyramid-levels", "10,5,4"},
-      {"initial-position", "0.5,0.5,0"}};
+      {"initial-position", "0.5,0.5,0.5"}};
   for (const auto& [name, def] : defaults) {
     ASSERT_TRUE(p.count(name)) << name;
     EXPECT_EQ(p.at(name).default_value, def) << name;
@@ -117,17 +118,26 @@ TEST_P(KFusionPlugin, TracksAShortSweepAndWritesTheSurface) {
 }
 
 // The first camera is placed at initial-position x volume-size: a smaller volume alone must not
-// leave it near (or outside) the volume's far corner, where nothing it sees can be fused.
-TEST_P(KFusionPlugin, FirstCameraFollowsTheVolumeSize) {
-  SLAMPERF_SKIP_OPENCL_UNDER_EMULATION(GetParam());
-  SequenceOptions opt;
-  opt.frames = 12;
-  opt.sweep_fraction = 12.0 / 300;  // the long sweep's speed
-  const SyntheticSequence seq = make_room_sequence(opt);
-  const SequenceRun run =
-      run_sequence(GetParam(), seq, {{"volume-size", "4.8"}, {"volume-resolution", "128,128,128"}}, false);
-  EXPECT_EQ(lost_frames(run), 0);
-  EXPECT_LE(ate_rmse(seq, run), 0.02);
+// leave it near (or outside) the volume's far corner, where nothing it sees can be fused (with
+// the camera at 4,4,4 m, as volume-direction had it, 39 of these 40 frames are lost).
+TEST(KFusionPluginCli, FirstCameraFollowsTheVolumeSize) {
+  slamperf::test::TempDir dir;
+  const std::string seq = (dir / "room.spseq").string(), out = (dir / "results").string();
+  auto r = slamperf::test::run_slamperf("generate -o '" + seq + "' --frames 40 --size 320x240 --gt-points 0");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::vector<std::string> plugins = {"kfusion-cpp"};
+  if (slamperf::test::opencl_missing_under_emulation().empty()) plugins.push_back("kfusion-opencl");
+  std::string args;
+  for (const auto& p : plugins) args += " -a " + p + " -p " + p + ".volume-size=4.8";
+  r = slamperf::test::run_slamperf("run -i '" + seq + "'" + args + " --frame-timeout 600 -o '" + out + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream in(dir / "results" / "summary.json");
+  const auto summary = nlohmann::json::parse(in);
+  ASSERT_EQ(summary["algorithms"].size(), plugins.size());
+  for (const auto& a : summary["algorithms"]) {
+    EXPECT_EQ(a["frames"]["lost"], 0) << a["alias"];
+    EXPECT_TRUE(a["warnings"].empty()) << a["warnings"];
+  }
 }
 
 TEST_P(KFusionPlugin, ReportsLostWhenTheDepthStopsMatchingTheModel) {

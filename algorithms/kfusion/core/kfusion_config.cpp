@@ -20,7 +20,7 @@ void declare_parameters(const Host& host) {
   host.declare_vector(SLAMPERF_PARAM_INT_VECTOR, "volume-resolution",
                       "volume resolution x,y,z in voxels", "256,256,256", 3, "64|128|256|512");
   host.declare_vector(SLAMPERF_PARAM_DOUBLE_VECTOR, "initial-position",
-                      "position of the first camera x,y,z as a fraction of volume-size", "0.5,0.5,0",
+                      "position of the first camera x,y,z as a fraction of volume-size", "0.5,0.5,0.5",
                       3, nullptr, true, -1.0, 2.0);
   host.declare_vector(SLAMPERF_PARAM_INT_VECTOR, "pyramid-levels",
                       "ICP iterations per pyramid level, finest first", "10,5,4", 3, nullptr, true,

@@ -20,9 +20,10 @@ struct Config {
   std::array<float, 3> volume_size{8, 8, 8};  // metres
   std::array<int, 3> volume_resolution{256, 256, 256};
   // First camera position as a fraction of volume_size (SLAMBench's -p), so it stays inside
-  // the volume whatever its size: centred in x and y, on the z = 0 face, looking along +z
-  // through the whole volume.
-  std::array<float, 3> initial_position{0.5f, 0.5f, 0.0f};
+  // the volume whatever its size. The centre by default: slamperf's generated room surrounds
+  // its camera, which at SLAMBench's 0.5,0.5,0 (the z = 0 face) would leave most of the room
+  // outside the volume.
+  std::array<float, 3> initial_position{0.5f, 0.5f, 0.5f};
   std::array<int, 3> pyramid_iterations{10, 5, 4};  // index 0 = finest level
   std::string cloud_file = "kfusion-surface.ply";   // written to the output dir on request
 };
