@@ -4,12 +4,13 @@
 
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <iostream>
 #include <map>
+#include <sstream>
 #include <nlohmann/json.hpp>
 
 #include "cli/command_registry.h"
+#include "common/checked_file.h"
 #include "common/error.h"
 #include "gpio/trace_import.h"
 
@@ -40,7 +41,7 @@ int import_trace(const slamperf::cli::Args& args) {
   const auto r = slamperf::power::attribute_trace(trace, frames, trace_path.string());
 
   const fs::path csv = run / "external_energy.csv";
-  std::ofstream out(csv);
+  std::ostringstream out;
   out << "algorithm,frame,begin_ns,end_ns,energy_external_j\n";
   char buf[64];
   std::map<std::string, std::pair<double, size_t>> per_algorithm;
@@ -54,7 +55,7 @@ int import_trace(const slamperf::cli::Args& args) {
     joules += r.frame_joules[k];
     ++n;
   }
-  if (!out) throw slamperf::UserError("cannot write " + csv.string());
+  slamperf::write_file_atomic(csv, out.str());
   nlohmann::json j;
   j["source"] = "external meter trace " + trace_path.string();
   j["alignment"] = {{"edges", r.edges}, {"offset_s", r.offset_s}, {"drift_ppm", (r.scale - 1) * 1e6},
@@ -63,7 +64,7 @@ int import_trace(const slamperf::cli::Args& args) {
     const auto& [joules, n] = per_algorithm[name];
     j["algorithms"][name] = {{"J_total", joules}, {"J_per_frame_mean", joules / static_cast<double>(n)}, {"frames", n}};
   }
-  std::ofstream(run / "external_energy.json") << j.dump(2) << '\n';
+  slamperf::write_file_atomic(run / "external_energy.json", j.dump(2) + '\n');
   std::printf("aligned %zu marker edges: offset %.6f s, drift %.1f ppm, residual %.1f us\n", r.edges,
               r.offset_s, (r.scale - 1) * 1e6, r.residual_rms_s * 1e6);
   for (const auto& name : order) {

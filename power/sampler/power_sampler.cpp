@@ -6,8 +6,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
+#include <sstream>
 
+#include "common/checked_file.h"
 #include "common/error.h"
 
 namespace slamperf::power {
@@ -151,17 +152,20 @@ double PowerSampler::achieved_rate_hz() const {
 }
 
 void PowerSampler::write_csv(const std::filesystem::path& path) const {
-  std::ofstream out(path);
-  if (!out) throw UserError("cannot write " + path.string());
+  // Built whole, then written through a checked rename: a full disk names the file and the
+  // reason instead of leaving a torn power.csv that a report would plot.
+  std::ostringstream out;
   out.precision(12);
   out << "t_ns,rail,value,unit\n";
-  std::lock_guard lock(mutex_);
-  for (size_t i = 0; i < series_.size(); ++i) {
-    const char* unit = sensors_[i].kind == ReadingKind::power_w ? "W" : "J";
-    for (const auto& s : series_[i].samples)
-      out << s.t_ns << ',' << series_[i].rail << ',' << s.value << ',' << unit << '\n';
+  {
+    std::lock_guard lock(mutex_);
+    for (size_t i = 0; i < series_.size(); ++i) {
+      const char* unit = sensors_[i].kind == ReadingKind::power_w ? "W" : "J";
+      for (const auto& s : series_[i].samples)
+        out << s.t_ns << ',' << series_[i].rail << ',' << s.value << ',' << unit << '\n';
+    }
   }
-  if (!out) throw UserError("cannot write " + path.string());
+  write_file_atomic(path, out.str());
 }
 
 }  // namespace slamperf::power

@@ -1,4 +1,4 @@
-#include "run/checked_file.h"
+#include "common/checked_file.h"
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -9,7 +9,7 @@
 
 #include "common/error.h"
 
-namespace slamperf::run {
+namespace slamperf {
 namespace {
 
 // Writes all of `data` at `offset`; 0, or the errno of the write that failed (ENOSPC when a
@@ -97,4 +97,4 @@ bool AppendFile::close() {
   return error_.empty();
 }
 
-}  // namespace slamperf::run
+}  // namespace slamperf

@@ -9,7 +9,7 @@
 #include <string>
 #include <string_view>
 
-namespace slamperf::run {
+namespace slamperf {
 
 // "cannot write 'out/frames.csv': No space left on device"
 std::string write_error_text(const std::filesystem::path& path, int errnum);
@@ -51,4 +51,4 @@ class AppendFile {
   std::string error_;
 };
 
-}  // namespace slamperf::run
+}  // namespace slamperf

@@ -29,8 +29,7 @@ add_library(slamperf_run STATIC
   input_resolution.cpp
   file_hash.cpp
   host_info.cpp
-  json_file.cpp
-  checked_file.cpp)
+  json_file.cpp)
 add_library(slamperf::run ALIAS slamperf_run)
 target_link_libraries(slamperf_run PUBLIC
   slamperf::common slamperf_cloud slamperf_dataset slamperf_metrics slamperf_trajectory slamperf_convert

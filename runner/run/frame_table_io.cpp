@@ -4,7 +4,7 @@
 #include <fstream>
 
 #include "common/error.h"
-#include "run/checked_file.h"
+#include "common/checked_file.h"
 
 namespace slamperf::run {
 namespace {

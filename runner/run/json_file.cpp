@@ -2,7 +2,7 @@
 
 #include <ctime>
 
-#include "run/checked_file.h"
+#include "common/checked_file.h"
 
 namespace slamperf::run {
 

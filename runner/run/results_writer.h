@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "run/checked_file.h"
+#include "common/checked_file.h"
 #include "run/child_protocol.h"
 
 namespace slamperf::run {

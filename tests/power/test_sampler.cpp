@@ -3,8 +3,12 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <cerrno>
+#include <cstring>
+#include <fstream>
 #include <thread>
 
+#include "common/error.h"
 #include "power_fixtures.h"
 #include "sampler/power_sampler.h"
 #include "sensor/discovery.h"
@@ -125,4 +129,25 @@ TEST(PowerSampler, SamplesFixtureFilesAndWritesRawCsv) {
   EXPECT_EQ(csv.rfind("t_ns,rail,value,unit\n", 0), 0u);
   EXPECT_NE(csv.find(",A15,1.234567,W\n"), std::string::npos);
   EXPECT_NE(csv.find(",GPU,0.087625,W\n"), std::string::npos);
+}
+
+TEST(PowerSampler, AFailedCsvWriteNamesTheFileAndTheReason) {
+  slamperf::test::TempDir dir;
+  std::vector<RailSensor> sensors;
+  sensors.push_back(scripted("A15", 1.5, -1, ReadStatus::ok, 0.01));
+  PowerSampler sampler(std::move(sensors), 200);
+  sampler.start();
+  std::this_thread::sleep_for(std::chrono::milliseconds(30));
+  sampler.stop();
+  // A file where the folder should be: the write cannot even start (on a full disk it would fail
+  // mid-way; both go through the same checked path).
+  { std::ofstream(dir / "not-a-folder") << "x"; }
+  try {
+    sampler.write_csv(dir / "not-a-folder" / "power.csv");
+    FAIL() << "write_csv succeeded";
+  } catch (const slamperf::UserError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("not-a-folder/power.csv"), std::string::npos) << what;
+    EXPECT_NE(what.find(std::strerror(ENOTDIR)), std::string::npos) << what;
+  }
 }

@@ -11,14 +11,14 @@
 #include <fstream>
 
 #include "common/error.h"
-#include "run/checked_file.h"
+#include "common/checked_file.h"
 #include "run/results_writer.h"
 #include "run_test_data.h"
 #include "support/test_support.h"
 
 namespace fs = std::filesystem;
 using namespace slamperf::test;
-using slamperf::run::AppendFile;
+using slamperf::AppendFile;
 
 namespace {
 
@@ -72,9 +72,9 @@ TEST(WriteFaults, AtomicWriteNamesTheFileAndKeepsTheOldOneOnAFullTmpfs) {
   SmallTmpfs fs_(dir.path(), "16k");
   if (!fs_.mounted()) GTEST_SKIP() << "cannot mount a tmpfs here (" << fs_.why() << "; needs root)";
   const fs::path p = dir / "summary.json";
-  slamperf::run::write_file_atomic(p, "{\"status\": \"running\"}\n");
+  slamperf::write_file_atomic(p, "{\"status\": \"running\"}\n");
   try {
-    slamperf::run::write_file_atomic(p, std::string(64 * 1024, ' '));
+    slamperf::write_file_atomic(p, std::string(64 * 1024, ' '));
     FAIL() << "64 KiB fitted into a 16 KiB tmpfs";
   } catch (const slamperf::UserError& e) {
     EXPECT_EQ(std::string(e.what()), "cannot write '" + p.string() + "': " + std::strerror(ENOSPC));
