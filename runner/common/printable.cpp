@@ -56,6 +56,24 @@ std::string printable(std::string_view text) {
   return out;
 }
 
+std::string utf8_with_escaped_bytes(std::string_view text) {
+  if (is_valid_utf8(text)) return std::string(text);
+  std::string out;
+  out.reserve(text.size() + 8);
+  for (size_t i = 0; i < text.size();) {
+    const size_t n = utf8_sequence_length(text, i);
+    if (n == 0) {
+      append_hex(out, static_cast<uint8_t>(text[i]));
+      ++i;
+    } else {
+      if (text[i] == '\\') out += '\\';  // doubled, so every \xNN in the result is an escape
+      out.append(text.substr(i, n));
+      i += n;
+    }
+  }
+  return out;
+}
+
 bool is_valid_utf8(std::string_view text) {
   for (size_t i = 0; i < text.size();) {
     const size_t n = utf8_sequence_length(text, i);

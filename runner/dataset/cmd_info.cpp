@@ -167,10 +167,12 @@ int run_info(const cli::Args& args) {
   for (const auto& [k, v] : c.metadata()) meta[k] = v;
   j["metadata"] = meta;
 
-  if (vm.count("json"))
-    std::cout << j.dump(2, ' ', false, ordered_json::error_handler_t::replace) << "\n";  // names are bytes
-  else
+  if (vm.count("json")) {
+    escape_invalid_utf8(j);  // names are bytes: recorded as run's result files record them
+    std::cout << j.dump(2, ' ', false, ordered_json::error_handler_t::replace) << "\n";
+  } else {
     print_text(c, stats, j);
+  }
   return 0;
 }
 

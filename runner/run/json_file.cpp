@@ -3,13 +3,16 @@
 #include <ctime>
 
 #include "common/checked_file.h"
+#include "common/printable.h"
 
 namespace slamperf::run {
 
 void write_json_atomic(const std::filesystem::path& path, const nlohmann::json& value) {
-  // Paths and -p values are bytes: invalid UTF-8 is written as U+FFFD rather than throwing
-  // (docs/results-format.md, "Strings").
-  write_file_atomic(path, value.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + '\n');
+  // Paths and -p values are bytes: a string that is not UTF-8 is recorded with its bytes
+  // escaped (docs/results-format.md, "Strings that are not UTF-8") instead of failing the dump.
+  nlohmann::json escaped = value;
+  escape_invalid_utf8(escaped);
+  write_file_atomic(path, escaped.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + '\n');
 }
 
 std::string utc_now_iso8601() {

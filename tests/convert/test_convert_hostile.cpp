@@ -3,6 +3,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 #include "common/error.h"
 #include "common/output_guard.h"
 #include "common/printable.h"
@@ -189,6 +191,18 @@ TEST(Printable, EscapesControlBytesC1AndInvalidUtf8Only) {
   EXPECT_EQ(slamperf::printable("\xed\xa0\x80"), "\\xed\\xa0\\x80");  // a surrogate
   EXPECT_TRUE(slamperf::is_valid_utf8("caf\xc3\xa9"));
   EXPECT_FALSE(slamperf::is_valid_utf8("\xc0\xaf"));  // overlong '/'
+}
+
+TEST(Printable, ByteStringsForJsonKeepValidUtf8AndEscapeTheRestReversibly) {
+  EXPECT_EQ(slamperf::utf8_with_escaped_bytes("a\\b caf\xc3\xa9\n"), "a\\b caf\xc3\xa9\n");  // valid: as is
+  EXPECT_EQ(slamperf::utf8_with_escaped_bytes("a\\b\xff"), "a\\\\b\\xff");  // backslash doubled
+  nlohmann::json j = {{"path", "seq\xfe"}, {"list", {"ok", "x\xc3"}}};
+  j["k\xff"] = 1;
+  slamperf::escape_invalid_utf8(j);
+  EXPECT_EQ(j["path"], "seq\\xfe");
+  EXPECT_EQ(j["list"][1], "x\\xc3");
+  EXPECT_EQ(j["k\\xff"], 1);
+  EXPECT_NO_THROW((void)j.dump());
 }
 
 TEST(Printable, ErrorMessagesNeverCarryRawControlBytes) {

@@ -44,8 +44,8 @@ TEST(HostileStrings, InfoJsonAndTextSurviveNamesThatAreNotUtf8) {
   auto r = run_slamperf("info --json " + q(dir / "g.spseq"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
-  EXPECT_EQ(j["sensors"][0]["name"], "gt\xef\xbf\xbd\x1b[2J");  // U+FFFD for the invalid byte
-  EXPECT_EQ(j["metadata"]["note"], "caf\xc3\xa9 \xef\xbf\xbd");
+  EXPECT_EQ(j["sensors"][0]["name"], "gt\\xff\x1b[2J");  // the invalid byte escaped, as run records it
+  EXPECT_EQ(j["metadata"]["note"], "caf\xc3\xa9 \\xfe");
   r = run_slamperf("info " + q(dir / "g.spseq"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_THAT(r.out, HasSubstr("gt\\xff\\x1b[2J (gt-trajectory"));

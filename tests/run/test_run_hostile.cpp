@@ -1,5 +1,5 @@
 // `slamperf run` facing hostile inputs: bytes that are not UTF-8 in the dataset path and in a
-// -p value (the run goes on, result files hold U+FFFD), and ground truth that is NaN.
+// -p value (the run goes on, result files hold the byte escaped as \xNN), and ground truth that is NaN.
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -23,8 +23,8 @@ TEST(RunHostile, PathAndParameterBytesThatAreNotUtf8AreRecordedNotFatal) {
   EXPECT_EQ(r.err.find("internal error"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(tmp / "out/manifest.json.tmp"));
   const auto manifest = read_json(tmp / "out/manifest.json");
-  EXPECT_NE(manifest["dataset"]["path"].get<std::string>().find("seq\xef\xbf\xbd.spseq"), std::string::npos);
-  EXPECT_EQ(manifest["algorithms"][0]["parameters"]["tags"][0], "x\xef\xbf\xbd");
+  EXPECT_NE(manifest["dataset"]["path"].get<std::string>().find("seq\\xff.spseq"), std::string::npos);
+  EXPECT_EQ(manifest["algorithms"][0]["parameters"]["tags"][0], "x\\xfe");
   const auto summary = read_json(tmp / "out/summary.json");
   EXPECT_EQ(summary["status"], "ok");
 }
