@@ -9,6 +9,8 @@
 #include <cstring>
 #include <vector>
 
+#include "common/printable.h"
+
 namespace slamperf::summary {
 namespace {
 
@@ -33,8 +35,9 @@ std::string fmt(double v, int decimals, double scale = 1.0, bool significant = f
   return buf;
 }
 
+// Escaped for the terminal: names and messages may carry a dataset's control bytes.
 std::string text(const nlohmann::json& j, const char* key, const char* fallback = "-") {
-  return j.contains(key) && j[key].is_string() ? j[key].get<std::string>() : fallback;
+  return j.contains(key) && j[key].is_string() ? printable(j[key].get<std::string>()) : fallback;
 }
 
 // The messages of an algorithm's "warnings" entries.
@@ -73,7 +76,7 @@ std::string sensors_line(const nlohmann::json& algorithms) {
     if (!a.contains("sensors") || !a["sensors"].is_array() || a["sensors"].empty()) continue;
     std::string names, set;
     for (const auto& n : a["sensors"])
-      if (n.is_string()) names += (names.empty() ? "" : "+") + n.get<std::string>();
+      if (n.is_string()) names += (names.empty() ? "" : "+") + printable(n.get<std::string>());
     if (a.contains("sensor_set") && a["sensor_set"].is_array())
       for (const auto& n : a["sensor_set"])
         if (n.is_string()) set += (set.empty() ? "" : "+") + n.get<std::string>();
@@ -148,7 +151,7 @@ std::string render_table(const nlohmann::json& summary, const TableStyle& style)
     if (failed[i] && summary["algorithms"][i].contains("error") &&
         summary["algorithms"][i]["error"].is_string()) {
       std::string err = "  " + rows[i][0] + ": " +
-                        summary["algorithms"][i]["error"].get<std::string>() + "\n";
+                        printable(summary["algorithms"][i]["error"].get<std::string>()) + "\n";
       out += style.color ? "\033[31m" + err + "\033[0m" : err;
     }
     for (const auto& w : warnings[i]) {
@@ -160,7 +163,7 @@ std::string render_table(const nlohmann::json& summary, const TableStyle& style)
   // that failed), and a run that never finished.
   const std::string run_status = text(summary, "status", "");
   if (summary.contains("error") && summary["error"].is_string()) {
-    const std::string err = "run failed: " + summary["error"].get<std::string>() + "\n";
+    const std::string err = "run failed: " + printable(summary["error"].get<std::string>()) + "\n";
     out += style.color ? "\033[31m" + err + "\033[0m" : err;
   } else if (run_status == "running") {
     out += "(the run did not finish: still running, or its runner was killed)\n";

@@ -76,6 +76,17 @@ TEST(SummaryTable, FailuresInRedWithTheirError) {
   EXPECT_EQ(t.find("\033[31mfast"), std::string::npos) << t;
 }
 
+TEST(SummaryTable, ControlBytesFromTheDatasetAreEscaped) {
+  json s = two_algorithms(false);
+  s["algorithms"][0]["sensors"] = {"cam\x1b[2J0"};
+  s["algorithms"][1]["error"] = "dataset 'x\x1b]0;t\x07' is odd";
+  std::string t = slamperf::summary::render_table(s);
+  EXPECT_EQ(t.find("\x1b[2J"), std::string::npos) << t;  // no raw ESC
+  EXPECT_EQ(t.find('\x07'), std::string::npos) << t;
+  EXPECT_NE(t.find("cam\\x1b[2J0"), std::string::npos) << t;
+  EXPECT_NE(t.find("x\\x1b]0;t\\x07"), std::string::npos) << t;
+}
+
 TEST(SummaryTable, AWarningMarksTheRowAndIsShownUnderIt) {
   json s = two_algorithms(false);
   s["algorithms"][0]["warnings"] = {{{"code", "most_frames_lost"}, {"message", "210 of 211 frames lost"}}};
