@@ -12,15 +12,16 @@
 
 namespace fs = std::filesystem;
 
-TEST(HostileInputs, JsonWithBytesThatAreNotUtf8IsWrittenWithReplacementCharacters) {
+TEST(HostileInputs, JsonWithBytesThatAreNotUtf8IsWrittenWithThoseBytesEscaped) {
   slamperf::test::TempDir tmp;
-  const nlohmann::json value = {{"path", "/data/caf\xe9/seq"}, {"param", "\xff\xfe"}, {"ok", "caf\xc3\xa9"}};
+  const nlohmann::json value = {
+      {"path", "/data/caf\xe9/seq"}, {"param", "\xff\\\xfe"}, {"ok", "caf\xc3\xa9 a\\b"}};
   ASSERT_NO_THROW(slamperf::run::write_json_atomic(tmp / "manifest.json", value));
   EXPECT_FALSE(fs::exists(tmp / "manifest.json.tmp"));
   const auto back = nlohmann::json::parse(slamperf::test::read_file(tmp / "manifest.json"));
-  EXPECT_EQ(back["path"], "/data/caf\xef\xbf\xbd/seq");
-  EXPECT_EQ(back["param"], "\xef\xbf\xbd\xef\xbf\xbd");
-  EXPECT_EQ(back["ok"], "caf\xc3\xa9");
+  EXPECT_EQ(back["path"], "/data/caf\\xe9/seq");
+  EXPECT_EQ(back["param"], "\\xff\\\\\\xfe");  // the backslash doubled: \xNN is always an escape
+  EXPECT_EQ(back["ok"], "caf\xc3\xa9 a\\b");      // valid UTF-8: as it was
 }
 
 TEST(HostileInputs, ConversionCacheKeyCoversTheDirectoryItself) {
