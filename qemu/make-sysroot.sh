@@ -37,7 +37,7 @@ while IFS= read -r p; do
   case $p in
     libopencv-dev) DEFAULT_PACKAGES+=(libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev
                                       libopencv-calib3d-dev libopencv-features2d-dev) ;;
-    libopencv-contrib-dev|libclang-rt-*|libbenchmark-dev) ;;   # optional / host-only tools
+    libopencv-contrib-dev|libclang-rt-*|libbenchmark-dev|libpagmo-dev) ;;   # optional / desktop-only tools
     lib*-dev|*-opencl-dev|*-headers|nlohmann-json3-dev) DEFAULT_PACKAGES+=("$p") ;;
   esac
 done < <(host_packages)

@@ -16,6 +16,7 @@ HOST_PKGS=(
   python3 python3-matplotlib python3-numpy python3-jinja2
   chromium
   openssh-server openssh-client rsync patchelf
+  libpagmo-dev python3-optuna parallel slurm-wlm munge
 )
 
 missing=()
