@@ -1,6 +1,6 @@
 # Power, counters and pinning. One folder per sensor back-end; slamperf_power is the
-# library. The `slamperf run` measurement ("power") and the `power` command go into the
-# slamperf executable.
+# library. The `power` command goes into the slamperf executable; the measurement providers of
+# `slamperf run` that use this library live in runner/run/providers.
 add_library(slamperf_power STATIC
   sysfs/sysfs_file.cpp
   sensor/rail_sensor.cpp
@@ -51,12 +51,3 @@ endif()
 
 target_sources(slamperf PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/cli/cmd_power.cpp)
 target_link_libraries(slamperf PRIVATE slamperf::power)
-
-# The measurement needs the runner's FrameTable and registry (runner/run).
-if(TARGET slamperf_run)
-  add_library(slamperf_power_run STATIC measurement/board_measurement.cpp)
-  target_link_libraries(slamperf_power_run PUBLIC slamperf::power slamperf::boards slamperf_run)
-  slamperf_target_defaults(slamperf_power_run)
-  target_sources(slamperf PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/measurement/power_provider.cpp)
-  target_link_libraries(slamperf PRIVATE slamperf_power_run)
-endif()

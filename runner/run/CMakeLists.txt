@@ -3,7 +3,6 @@
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)  # SHA-256 of datasets and plugins (libssl-dev)
 
 add_library(slamperf_run STATIC
-  measurement_registry.cpp
   param_store.cpp
   plugin_library.cpp
   plugin_search.cpp
@@ -20,7 +19,7 @@ add_library(slamperf_run STATIC
   parent_death.cpp
   run_interrupt.cpp
   results_writer.cpp
-  frame_table_io.cpp
+  csv_cell.cpp
   run_plan.cpp
   run_accuracy.cpp
   final_cloud.cpp
@@ -39,9 +38,23 @@ target_link_libraries(slamperf_run PUBLIC
 target_compile_definitions(slamperf_run PRIVATE SLAMPERF_INSTALL_LIBDIR="${CMAKE_INSTALL_LIBDIR}")
 slamperf_target_defaults(slamperf_run)
 
+# The measurement providers of `run` (power, pinning, PAPI, GPIO marker, GPU memory) over one
+# board context: the run layer above power/ and boards/.
+add_library(slamperf_run_providers STATIC
+  providers/board_context.cpp
+  providers/frame_log.cpp
+  providers/pin_measurement.cpp
+  providers/power_measurement.cpp
+  providers/papi_measurement.cpp
+  providers/gpio_marker_measurement.cpp
+  providers/gpu_memory_measurement.cpp
+  providers/provider_table.cpp)
+target_link_libraries(slamperf_run_providers PUBLIC slamperf_run slamperf_boards slamperf_power)
+slamperf_target_defaults(slamperf_run_providers)
+
 target_sources(slamperf PRIVATE cmd_run.cpp cmd_list.cpp cmd_params.cpp)
 # The allocator interposer must live in the executable; sanitizers bring their own malloc.
 if(NOT SLAMPERF_SANITIZE)
   target_sources(slamperf PRIVATE heap_interpose.cpp)
 endif()
-target_link_libraries(slamperf PRIVATE slamperf_run)
+target_link_libraries(slamperf PRIVATE slamperf_run slamperf_run_providers)

@@ -74,7 +74,7 @@ class ChildRun {
       for (auto* m : measurements_) m->child_setup(spec_.alias);
       for (auto* m : measurements_) {
         counter_offsets_.push_back(counter_names_.size());
-        for (auto& c : m->counter_columns()) counter_names_.push_back(c);
+        for (auto& c : m->frame_columns()) counter_names_.push_back(c);
       }
       counter_offsets_.push_back(counter_names_.size());
 

@@ -36,7 +36,7 @@ void AlgorithmResult::add_frame(const FrameRecordWire& r, const int64_t* phase_n
   heap_peak = std::max(heap_peak, r.heap_peak_bytes);
   rss_peak = std::max(rss_peak, r.rss_bytes);
   gpu_peak = std::max(gpu_peak, r.gpu_bytes);
-  intervals.push_back({r.begin_ns, r.end_ns});
+  intervals.push_back({r.frame, r.begin_ns, r.end_ns});
   Eigen::Matrix4d m;
   for (int i = 0; i < 16; ++i) m(i / 4, i % 4) = r.T_world_body[i];
   Eigen::Isometry3d pose;

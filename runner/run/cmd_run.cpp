@@ -8,7 +8,7 @@
 
 #include "cli/command_registry.h"
 #include "common/error.h"
-#include "run/measurement.h"
+#include "run/providers/provider_table.h"
 #include "run/run_session.h"
 
 namespace po = boost::program_options;
@@ -57,10 +57,13 @@ int run_run(const slamperf::cli::Args& args) {
       ("output,o", po::value(&output)->value_name("dir"), "result directory (default: slamperf-results)")
       ("overwrite", po::bool_switch(&overwrite),
        "replace the result directory when it holds an earlier run (only one slamperf run wrote)");
+  po::options_description board_group("measurement: board");
+  run::BoardContext::add_options(board_group);
+  desc.add(board_group);
   for (const auto& provider : run::measurement_providers()) {
     po::options_description group(std::string("measurement: ") + provider.name);
     provider.add_options(group);
-    desc.add(group);
+    if (!group.options().empty()) desc.add(group);
   }
   auto argv = cli::to_argv(args);
   po::variables_map vm;
@@ -105,10 +108,7 @@ int run_run(const slamperf::cli::Args& args) {
                           {"frame_timeout_s", timeout},
                           {"log_frames", log_frames}};
 
-  std::vector<std::unique_ptr<run::Measurement>> measurements;
-  for (const auto& provider : run::measurement_providers())
-    if (auto m = provider.create(vm)) measurements.push_back(std::move(m));
-  return run::execute_run(request, std::move(measurements));
+  return run::execute_run(request, run::create_measurements(vm));
 }
 
 }  // namespace

@@ -9,7 +9,7 @@
 #include <cstdio>
 
 #include "common/error.h"
-#include "run/frame_table_io.h"
+#include "run/csv_cell.h"
 #include "run/plugin_host.h"
 
 namespace slamperf::run {
@@ -49,11 +49,16 @@ void rotation_to_quaternion(const double T[16], double q[4]) {
   q[3] = quat.w();
 }
 
-ResultsWriter::ResultsWriter(const std::filesystem::path& output_dir, bool log_frames, bool progress)
-    : dir_(output_dir), csv_path_(output_dir / "frames.csv"), log_frames_(log_frames),
-      progress_(progress) {
+ResultsWriter::ResultsWriter(const std::filesystem::path& output_dir, std::vector<std::string> measurement_columns,
+                             bool log_frames, bool progress)
+    : dir_(output_dir), csv_path_(output_dir / "frames.csv"), log_frames_(log_frames), progress_(progress),
+      measurement_cols_(std::move(measurement_columns)) {
   if (!csv_.open(csv_path_, true)) throw UserError(csv_.error());
   line_.reserve(1024);
+  std::vector<std::string> header = kBefore;
+  header.insert(header.end(), kAfter.begin(), kAfter.end());
+  header.insert(header.end(), measurement_cols_.begin(), measurement_cols_.end());
+  append_line(csv_, header);  // a fault here fails the run's first algorithm (error())
 }
 
 ResultsWriter::~ResultsWriter() = default;
@@ -62,83 +67,44 @@ void ResultsWriter::record_error(const std::string& message) {
   if (error_.empty()) error_ = message;
 }
 
-void ResultsWriter::close() {
-  if (csv_.is_open() && !csv_.close()) record_error(csv_.error());
+void ResultsWriter::append_line(AppendFile& file, const std::vector<std::string>& cells) {
+  line_.clear();
+  for (size_t i = 0; i < cells.size(); ++i) {
+    if (i) line_ += ',';
+    append_csv_cell(line_, cells[i]);
+  }
+  line_ += '\n';
+  if (!file.append(line_)) record_error(file.error());
 }
 
 std::filesystem::path ResultsWriter::trajectory_path(const std::string& alias) const {
   return dir_ / (alias + ".tum");
 }
 
-std::vector<std::string> ResultsWriter::header() const {
-  std::vector<std::string> h = kBefore;
-  for (const auto& p : phase_cols_) h.push_back("phase_" + p + "_s");
-  h.insert(h.end(), kAfter.begin(), kAfter.end());
-  h.insert(h.end(), counter_cols_.begin(), counter_cols_.end());
-  return h;
-}
-
-void ResultsWriter::write_header_or_widen() {
-  auto h = header();
-  if (!header_written_) {
-    line_.clear();
-    for (size_t i = 0; i < h.size(); ++i) {
-      if (i) line_ += ',';
-      append_csv_cell(line_, h[i]);
-    }
-    line_ += '\n';
-    if (!csv_.append(line_)) record_error(csv_.error());
-    header_written_ = true;
-    return;
-  }
-  // A later algorithm brought new columns: rewrite the file with the wider header.
-  try {
-    FrameTable old = load_frame_table(csv_path_);
-    FrameTable wide;
-    wide.header = h;
-    for (const auto& row : old.rows) {
-      std::vector<std::string> cells(h.size());
-      for (size_t c = 0; c < old.header.size(); ++c) {
-        auto it = std::find(h.begin(), h.end(), old.header[c]);
-        if (it != h.end()) cells[static_cast<size_t>(it - h.begin())] = row[c];
-      }
-      wide.rows.push_back(std::move(cells));
-    }
-    save_frame_table_atomic(wide, csv_path_);
-  } catch (const UserError& e) {
-    record_error(e.what());  // the narrower file is still whole
-    return;
-  }
-  if (!csv_.close()) record_error(csv_.error());
-  if (!csv_.open(csv_path_, false)) record_error(csv_.error());
+std::filesystem::path ResultsWriter::phases_path(const std::string& alias) const {
+  return dir_ / (alias + ".phases.csv");
 }
 
 void ResultsWriter::begin_algorithm(const std::string& alias, const std::vector<std::string>& phases,
                                     const std::vector<std::string>& counters, int64_t frames_in_window) {
-  if (error_.empty() && !csv_.is_open() && !csv_.open(csv_path_, false)) record_error(csv_.error());
-  bool widened = false;
-  for (const auto& p : phases)
-    if (std::find(phase_cols_.begin(), phase_cols_.end(), p) == phase_cols_.end()) {
-      phase_cols_.push_back(p);
-      widened = true;
-    }
-  for (const auto& c : counters)
-    if (std::find(counter_cols_.begin(), counter_cols_.end(), c) == counter_cols_.end()) {
-      counter_cols_.push_back(c);
-      widened = true;
-    }
-  if (error_.empty() && (!header_written_ || widened)) write_header_or_widen();
-  phase_map_.assign(phase_cols_.size(), -1);
-  for (size_t i = 0; i < phase_cols_.size(); ++i)
-    for (size_t k = 0; k < phases.size(); ++k)
-      if (phases[k] == phase_cols_[i]) phase_map_[i] = static_cast<int>(k);
-  counter_map_.assign(counter_cols_.size(), -1);
-  for (size_t i = 0; i < counter_cols_.size(); ++i)
+  counter_map_.assign(measurement_cols_.size(), -1);
+  for (size_t i = 0; i < measurement_cols_.size(); ++i)
     for (size_t k = 0; k < counters.size(); ++k)
-      if (counters[k] == counter_cols_[i]) counter_map_[i] = static_cast<int>(k);
+      if (counters[k] == measurement_cols_[i]) counter_map_[i] = static_cast<int>(k);
   alias_ = alias;
+  phase_count_ = phases.size();
   if (tum_.is_open() && !tum_.close()) record_error(tum_.error());
+  if (phases_.is_open() && !phases_.close()) record_error(phases_.error());
   if (error_.empty() && !tum_.open(trajectory_path(alias), true)) record_error(tum_.error());
+  if (error_.empty() && !phases.empty()) {
+    if (!phases_.open(phases_path(alias), true)) {
+      record_error(phases_.error());
+    } else {
+      std::vector<std::string> header = {"frame"};
+      for (const auto& p : phases) header.push_back("phase_" + p + "_s");
+      append_line(phases_, header);
+    }
+  }
   frames_in_window_ = frames_in_window;
   frames_done_ = 0;
   frames_written_ = 0;
@@ -171,10 +137,6 @@ void ResultsWriter::frame(const FrameRecordWire& r, std::span<const int64_t> pha
   add_num(line_, static_cast<double>(r.cpu_ns) / 1e9);
   line_ += ',';
   add_num(line_, static_cast<double>(r.thread_cpu_ns) / 1e9);
-  for (int k : phase_map_) {
-    line_ += ',';
-    if (k >= 0 && static_cast<size_t>(k) < phases.size()) add_num(line_, static_cast<double>(phases[k]) / 1e9);
-  }
   for (int64_t v : {r.heap_bytes, r.heap_peak_bytes, r.rss_bytes, r.gpu_bytes}) {
     line_ += ',';
     add_opt(line_, v);
@@ -190,19 +152,33 @@ void ResultsWriter::frame(const FrameRecordWire& r, std::span<const int64_t> pha
     if (k >= 0 && static_cast<size_t>(k) < counters.size() && counters[k] != -1) add_int(line_, counters[k]);
   }
   line_ += '\n';
-  // Both files get the frame, or neither: a failed trajectory line takes its CSV row back.
+  const size_t csv_end = line_.size();
+  if (phases_.is_open()) {
+    add_int(line_, r.frame);
+    for (size_t k = 0; k < phase_count_; ++k) {
+      line_ += ',';
+      if (k < phases.size()) add_num(line_, static_cast<double>(phases[k]) / 1e9);
+    }
+    line_ += '\n';
+  }
+  // Every file gets the frame, or none: a failed line takes the frame's earlier lines back.
   if (error_.empty()) {
-    const int64_t csv_before = csv_.size();
+    const int64_t csv_before = csv_.size(), tum_before = tum_.size();
     char tum_line[384];
     const int n = std::snprintf(tum_line, sizeof tum_line,
                                 "%" PRId64 ".%09" PRId64 " %.17g %.17g %.17g %.17g %.17g %.17g %.17g\n",
                                 r.timestamp_ns / 1000000000, r.timestamp_ns % 1000000000, t[0], t[1], t[2],
                                 q[0], q[1], q[2], q[3]);
-    if (!csv_.append(line_)) {
+    const std::string_view csv_row(line_.data(), csv_end), phases_row(line_.data() + csv_end, line_.size() - csv_end);
+    if (!csv_.append(csv_row)) {
       record_error(csv_.error());
     } else if (!tum_.append({tum_line, static_cast<size_t>(std::clamp(n, 0, static_cast<int>(sizeof tum_line) - 1))})) {
       record_error(tum_.error());
       csv_.truncate_to(csv_before);
+    } else if (phases_.is_open() && !phases_.append(phases_row)) {
+      record_error(phases_.error());
+      csv_.truncate_to(csv_before);
+      tum_.truncate_to(tum_before);
     } else {
       ++frames_written_;
     }
@@ -239,6 +215,7 @@ void ResultsWriter::progress(bool final) {
 
 void ResultsWriter::end_algorithm() {
   if (tum_.is_open() && !tum_.close()) record_error(tum_.error());
+  if (phases_.is_open() && !phases_.close()) record_error(phases_.error());
   if (alias_.size()) progress(true);
 }
 

@@ -1,8 +1,10 @@
-// The parent's incremental result files: frames.csv (one row per processed frame and
-// algorithm) and <alias>.tum, each line written as it arrives; plus the per-frame table of
-// --log-frames on stdout and the progress line on a terminal. A write fault (full disk, I/O
-// error) stops the writing, not the run: the files keep every complete row before it (a row is
-// in both files or in neither), and error() says which file failed and why.
+// The parent's reporters of frame records: frames.csv (one row per processed frame and
+// algorithm), <alias>.tum and <alias>.phases.csv, each line written once as it arrives; plus
+// the per-frame table of --log-frames on stdout and the progress line on a terminal.
+// frames.csv's columns are fixed when it is created (the measurements' columns are known
+// before the first frame), so no file is ever rewritten. A write fault (full disk, I/O error)
+// stops the writing, not the run: the files keep every complete row before it (a frame is in
+// all of its files or in none), and error() says which file failed and why.
 #pragma once
 
 #include <cstdint>
@@ -18,13 +20,15 @@ namespace slamperf::run {
 
 class ResultsWriter {
  public:
-  ResultsWriter(const std::filesystem::path& output_dir, bool log_frames, bool progress);
+  // Creates frames.csv with its header: the fixed columns, then `measurement_columns`.
+  ResultsWriter(const std::filesystem::path& output_dir, std::vector<std::string> measurement_columns,
+                bool log_frames, bool progress);
   ~ResultsWriter();
   ResultsWriter(const ResultsWriter&) = delete;
   ResultsWriter& operator=(const ResultsWriter&) = delete;
 
-  // Called when an algorithm's child reports its phases and counter columns. Widens (and
-  // atomically rewrites) frames.csv when they bring columns the header lacks.
+  // Called when an algorithm's child reports its phases and measurement columns: opens its
+  // <alias>.tum, and <alias>.phases.csv when it declared phases.
   void begin_algorithm(const std::string& alias, const std::vector<std::string>& phases,
                        const std::vector<std::string>& counters, int64_t frames_in_window);
   void frame(const FrameRecordWire& record, std::span<const int64_t> phases,
@@ -33,27 +37,24 @@ class ResultsWriter {
 
   const std::filesystem::path& frames_csv() const { return csv_path_; }
   std::filesystem::path trajectory_path(const std::string& alias) const;
-  // Closes frames.csv so that it can be rewritten (measurements' columns); a later
-  // begin_algorithm() reopens it for appending.
-  void close();
+  std::filesystem::path phases_path(const std::string& alias) const;
   // The first write fault ("cannot write 'out/frames.csv': No space left on device"), or empty.
   const std::string& error() const { return error_; }
   // Frames of the current (or last) algorithm that are in both files.
   int64_t frames_written() const { return frames_written_; }
 
  private:
-  std::vector<std::string> header() const;
-  void write_header_or_widen();
   void progress(bool final);
+  void append_line(AppendFile& file, const std::vector<std::string>& cells);
   void record_error(const std::string& message);
 
   std::filesystem::path dir_, csv_path_;
   bool log_frames_, progress_;
-  AppendFile csv_, tum_;
+  AppendFile csv_, tum_, phases_;
   std::string error_;
-  bool header_written_ = false;
-  std::vector<std::string> phase_cols_, counter_cols_;
-  std::vector<int> phase_map_, counter_map_;  // column -> index in this algorithm's arrays
+  std::vector<std::string> measurement_cols_;
+  std::vector<int> counter_map_;  // measurement column -> index in this algorithm's values
+  size_t phase_count_ = 0;
   std::string alias_, line_;
   int64_t frames_in_window_ = 0, frames_done_ = 0, frames_written_ = 0, started_ns_ = 0, last_progress_ns_ = 0;
 };

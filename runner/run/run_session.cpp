@@ -9,7 +9,6 @@
 #include "dataset/container.h"
 #include "run/algorithm_supervisor.h"
 #include "run/file_hash.h"
-#include "run/frame_table_io.h"
 #include "run/heap_counters.h"
 #include "run/host_info.h"
 #include "run/json_file.h"
@@ -130,7 +129,7 @@ int execute_run(const RunRequest& request, std::vector<std::unique_ptr<Measureme
   replace_output_dir(request.output_dir, keep);
 
   nlohmann::json manifest;
-  manifest["schema_version"] = 1;
+  manifest["schema_version"] = kManifestSchemaVersion;
   manifest["hash"] = "sha256";
   manifest["started_utc"] = utc_now_iso8601();
   manifest["finished_utc"] = nullptr;
@@ -175,7 +174,11 @@ int execute_run(const RunRequest& request, std::vector<std::unique_ptr<Measureme
     for (const auto& spec : plan.algorithms) info.aliases.push_back(spec.alias);
     for (auto* m : active) m->begin_run(info);
 
-    ResultsWriter writer(request.output_dir, request.log_frames, request.progress);
+    // Every measurement column is known now, so frames.csv is written once, row by row.
+    std::vector<std::string> measurement_columns;
+    for (auto* m : active)
+      for (auto& c : m->frame_columns()) measurement_columns.push_back(std::move(c));
+    ResultsWriter writer(request.output_dir, std::move(measurement_columns), request.log_frames, request.progress);
     bool all_ok = true;
     for (size_t i = 0; i < plan.algorithms.size(); ++i) {
       const AlgorithmSpec& spec = plan.algorithms[i];
@@ -211,15 +214,9 @@ int execute_run(const RunRequest& request, std::vector<std::unique_ptr<Measureme
       if (!writer.error().empty()) summary["error"] = writer.error();
       if (writer.error().empty()) write_json_atomic(summary_path, summary);
     }
-    writer.close();
     const bool write_fault = !writer.error().empty();
-
-    if (!active.empty() && !write_fault) {
-      FrameTable table = load_frame_table(writer.frames_csv());
-      const size_t columns = table.header.size();
-      for (auto* m : active) m->end_run(table, summary, manifest);
-      if (table.header.size() != columns) save_frame_table_atomic(table, writer.frames_csv());
-    }
+    if (!write_fault)
+      for (auto* m : active) m->end_run(summary, manifest);
     summary["harness"] = harness_total(summary["algorithms"]);
     const int stop_signal = interrupt_signal();
     if (write_fault) summary["error"] = writer.error();

@@ -31,7 +31,9 @@ struct RunRequest {
 };
 
 // summary.json's format version (docs/results-format.md).
-inline constexpr int kSummarySchemaVersion = 2;
+inline constexpr int kSummarySchemaVersion = 3;
+// manifest.json's format version.
+inline constexpr int kManifestSchemaVersion = 2;
 
 // What `slamperf run` writes, for check_output_dir: a folder with manifest.json or summary.json.
 OutputDirKind run_output_kind();

@@ -50,9 +50,9 @@ TEST(OpenCvRgbd, TracksTheGeneratedRoomWithEveryGeometricMethod) {
     EXPECT_EQ((*a)["ate"]["alignment"]["type"], "se3") << alias;
     EXPECT_TRUE((*a)["phases"].contains("tracking")) << alias;
   }
-  // Both phases the plugin declares are frames.csv columns.
+  // Both phases the plugin declares are columns of its phases file.
   std::string header;
-  std::getline(std::ifstream(out / "frames.csv") >> std::ws, header);
+  std::getline(std::ifstream(out / "rgbdicp.phases.csv") >> std::ws, header);
   EXPECT_NE(header.find("phase_preprocessing_s"), std::string::npos) << header;
   EXPECT_NE(header.find("phase_tracking_s"), std::string::npos) << header;
 }

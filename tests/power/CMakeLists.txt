@@ -10,9 +10,9 @@ slamperf_add_test(test_power_pinning SOURCES test_pinning.cpp LIBS slamperf::pow
 slamperf_add_test(test_power_import SOURCES test_import.cpp LIBS slamperf::power)
 add_dependencies(test_power_import slamperf)
 
-# The "power" measurement inside `slamperf run` (needs the runner and its test plugins).
-if(TARGET slamperf_power_run AND TARGET slamperf_generate)
+# The measurement providers inside `slamperf run` (need the runner and its test plugins).
+if(TARGET slamperf_run_providers AND TARGET slamperf_generate)
   slamperf_add_test(test_power_run SOURCES test_power_run.cpp ../run/run_test_data.cpp
-    LIBS slamperf_power_run slamperf_generate)
+    LIBS slamperf_run_providers slamperf_generate)
   add_dependencies(test_power_run slamperf test-noop)
 endif()

@@ -1,5 +1,6 @@
-// The "power" measurement of `slamperf run`: driven directly over a simulated board tree, and
-// end to end through the CLI with the no-op test plugin and `slamperf boards simulate`.
+// The measurement providers of `slamperf run` (power, pinning, PAPI): power driven directly over
+// a simulated board tree, and all of them end to end through the CLI with the no-op test
+// plugin and `slamperf boards simulate`.
 #include <gtest/gtest.h>
 
 #include <signal.h>
@@ -9,9 +10,9 @@
 #include <thread>
 
 #include "../run/run_test_data.h"
-#include "measurement/board_measurement.h"
 #include "power_fixtures.h"
 #include "profile/board_profile.h"
+#include "run/providers/power_measurement.h"
 #include "simulate/sensor_simulator.h"
 #include "support/test_support.h"
 
@@ -44,30 +45,21 @@ TEST(PowerMeasurement, EnergyBlockColumnsRawSamplesAndManifest) {
   TempDir dir;
   const auto root = copy_fixture("odroid-xu3-mainline", dir.path());
   SimulatedBoard sim("odroid-xu3", root, 0.5);
-  power::BoardMeasurementOptions o;
-  o.board = "auto";
-  o.sysfs_root = root;
-  o.power = true;
-  o.rate_hz = 500;
-  o.idle_baseline_s = 0.2;
-  power::BoardMeasurement m(o);
+  auto board = std::make_shared<run::BoardContext>("auto", root, true);
+  run::PowerMeasurement m({500, 0.2}, board);
   std::filesystem::create_directories(dir / "out");
   m.begin_run({dir / "out", {"alg"}});
   std::vector<run::FrameInterval> frames;
   for (int k = 0; k < 5; ++k) {
     const int64_t b = power::monotonic_ns();
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    frames.push_back({b, power::monotonic_ns()});
+    frames.push_back({k, b, power::monotonic_ns()});
   }
   nlohmann::json block;
   m.end_algorithm("alg", frames, block);
-  run::FrameTable table;
-  table.header = {"algorithm", "frame", "begin_ns", "end_ns"};
-  for (size_t k = 0; k < frames.size(); ++k)
-    table.rows.push_back({"alg", std::to_string(k), std::to_string(frames[k].begin_ns), std::to_string(frames[k].end_ns)});
   nlohmann::json summary = {{"algorithms", nlohmann::json::array({{{"alias", "alg"}, {"energy", block["energy"]}}})}};
   nlohmann::json manifest;
-  m.end_run(table, summary, manifest);
+  m.end_run(summary, manifest);
 
   // Half load on every rail: A15 3.075 + A7 0.325 + GPU 0.09 + MEM 0.285 W (profile waveform).
   const double watts = 3.775;
@@ -82,15 +74,20 @@ TEST(PowerMeasurement, EnergyBlockColumnsRawSamplesAndManifest) {
   EXPECT_FALSE(e["resolution_limited"].get<bool>());  // 50 ms frames, 4 ms sensor
   EXPECT_DOUBLE_EQ(e["sensor_period_s"].get<double>(), 0.004);
   EXPECT_GE(e["sampler_cpu_percent"].get<double>(), 0);
-  const int col = table.column("energy_A15_j");
-  ASSERT_GE(col, 0);
+  // Energy per frame: its own file, keyed by algorithm and frame.
+  const auto table = test::read_frames(dir / "out/frame_energy.csv");
+  EXPECT_EQ(table.header, (std::vector<std::string>{"algorithm", "frame", "energy_A15_j", "energy_A7_j", "energy_GPU_j",
+                                                    "energy_MEM_j", "energy_total_j", "energy_resolution_limited"}));
+  ASSERT_EQ(table.rows.size(), 5u);
+  EXPECT_EQ(table.rows[2][0], "alg");
+  EXPECT_EQ(table.rows[2][1], "2");
   // Expected from the frame's own measured duration (sleep_for(50 ms) overruns under load).
   const double frame2_s = static_cast<double>(frames[2].end_ns - frames[2].begin_ns) * 1e-9;
-  EXPECT_NEAR(std::stod(table.rows[2][static_cast<size_t>(col)]), 3.075 * frame2_s, 3.075 * frame2_s * 0.05);
-  EXPECT_GE(table.column("energy_total_j"), 0);
-  EXPECT_EQ(table.rows[0][static_cast<size_t>(table.column("energy_resolution_limited"))], "0");
+  EXPECT_NEAR(std::stod(table.rows[2][2]), 3.075 * frame2_s, 3.075 * frame2_s * 0.05);
+  EXPECT_EQ(table.rows[0][7], "0");
+  EXPECT_EQ(manifest["measurements"]["board"]["board"], "odroid-xu3");
   const auto& p = manifest["measurements"]["power"];
-  EXPECT_EQ(p["board"], "odroid-xu3");
+  EXPECT_EQ(p["energy_per_frame"], "frame_energy.csv");
   EXPECT_EQ(p["rails"].size(), 4u);
   EXPECT_EQ(p["rails"][0]["driver"], "ina231-hwmon");
   EXPECT_TRUE(p["rails"][0]["valid"].get<bool>());
@@ -122,20 +119,46 @@ TEST(PowerRun, EndToEndOnASimulatedXu3WithPinningAndPapi) {
   EXPECT_DOUBLE_EQ(e["sensor_period_s"].get<double>(), 0.263808);
   EXPECT_GT(e["scope_total"]["J_total"].get<double>(), 0);
   EXPECT_GT(e["idle_W"].get<double>(), 0.5);  // the enabled sensors publish the idle waveform
+  // frames.csv has the PAPI column from its first line; the energy per frame, known only
+  // after the run, is in frame_energy.csv, one row per frames.csv row.
   auto frames = test::read_frames(out / "frames.csv");
-  for (const char* c : {"papi_PAPI_TOT_CYC", "energy_A15_j", "energy_MEM_j", "energy_total_j", "energy_resolution_limited"})
-    EXPECT_GE(frames.column(c), 0) << c;
+  EXPECT_GE(frames.column("papi_PAPI_TOT_CYC"), 0);
+  EXPECT_LT(frames.column("energy_total_j"), 0);
+  auto energy = test::read_frames(out / "frame_energy.csv");
+  for (const char* c : {"algorithm", "frame", "energy_A15_j", "energy_MEM_j", "energy_total_j", "energy_resolution_limited"})
+    EXPECT_GE(energy.column(c), 0) << c;
+  ASSERT_EQ(energy.rows.size(), frames.rows.size());
+  EXPECT_EQ(energy.rows.back()[1], frames.rows.back()[static_cast<size_t>(frames.column("frame"))]);
+  EXPECT_FALSE(energy.rows.back()[static_cast<size_t>(energy.column("energy_total_j"))].empty());
   auto manifest = test::read_json(out / "manifest.json");
-  EXPECT_EQ(manifest["measurements"]["power"]["board"], "odroid-xu3");
+  EXPECT_EQ(manifest["measurements"]["board"]["board"], "odroid-xu3");
   EXPECT_EQ(manifest["measurements"]["power"]["rails"][0]["driver"], "ina231-vendor");
-  const auto& child = manifest["algorithms"][0]["measurements"]["power"];
-  EXPECT_EQ(child["binding"]["bound_cpus"], nlohmann::json::array({0})) << child.dump(1);
+  const auto& child = manifest["algorithms"][0]["measurements"];
+  EXPECT_EQ(child["pin"]["bound_cpus"], nlohmann::json::array({0})) << child.dump(1);
   EXPECT_TRUE(child["papi"].is_object());
   // On this PMU-less VM PAPI cannot count: a warning that names the reason; the run went on.
   if (!child["papi"]["counting"].get<bool>()) {
     EXPECT_NE(r.err.find("papi: warning"), std::string::npos) << r.err;
   }
   EXPECT_TRUE(std::filesystem::exists(out / "power.csv"));
+}
+
+// Each provider starts only with its own options: pinning alone resolves the board (for its
+// clusters) but samples no power, polls no GPU memory and writes no power files.
+TEST(PowerRun, PinAloneStartsNoPowerMachinery) {
+  TempDir dir;
+  const auto out = dir / "out";
+  auto r = test::run_slamperf("run -i '" + test::rgbd_sequence().string() + "' -a test-noop -o '" + out.string() +
+                              "' --pin cpus:0 --sysfs-root '" + test::fixture("odroid-xu4").string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto manifest = test::read_json(out / "manifest.json");
+  const auto& m = manifest["measurements"];
+  EXPECT_TRUE(m.contains("pin")) << m.dump(1);
+  EXPECT_FALSE(m.contains("power")) << m.dump(1);
+  EXPECT_FALSE(test::algorithm_block(test::read_json(out / "summary.json"), "test-noop").contains("energy"));
+  EXPECT_FALSE(std::filesystem::exists(out / "power.csv"));
+  EXPECT_FALSE(std::filesystem::exists(out / "frame_energy.csv"));
+  EXPECT_TRUE(manifest["algorithms"][0]["measurements"]["pin"].is_object()) << manifest["algorithms"][0].dump(1);
 }
 
 TEST(PowerRun, BadMeasurementOptionsAreClearErrors) {

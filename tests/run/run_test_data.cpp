@@ -5,10 +5,11 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdlib>
+#include <fstream>
+#include <stdexcept>
 #include <thread>
 
 #include "generate/generator.h"
-#include "run/frame_table_io.h"
 #include "support/test_support.h"
 
 namespace fs = std::filesystem;
@@ -76,9 +77,58 @@ CommandResult run_on(const fs::path& input, const TempDir& out, const std::strin
 
 nlohmann::json read_json(const fs::path& path) { return nlohmann::json::parse(read_file(path)); }
 
-run::FrameTable read_frames(const fs::path& path) { return run::load_frame_table(path); }
+int FrameTable::column(const std::string& name) const {
+  for (size_t i = 0; i < header.size(); ++i)
+    if (header[i] == name) return static_cast<int>(i);
+  return -1;
+}
 
-size_t rows_of(const run::FrameTable& table, const std::string& alias) {
+namespace {
+
+std::vector<std::string> parse_csv_line(const std::string& line, const std::string& where) {
+  std::vector<std::string> cells(1);
+  bool quoted = false;
+  for (size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (quoted && c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
+      cells.back() += '"';
+      ++i;
+    } else if (c == '"' && (quoted || cells.back().empty())) {
+      quoted = !quoted;
+    } else if (c == ',' && !quoted) {
+      cells.emplace_back();
+    } else {
+      cells.back() += c;
+    }
+  }
+  if (quoted) throw std::runtime_error(where + ": unterminated quote");
+  return cells;
+}
+
+}  // namespace
+
+FrameTable read_frames(const fs::path& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot read '" + path.string() + "'");
+  FrameTable table;
+  std::string line;
+  for (size_t line_no = 1; std::getline(in, line); ++line_no) {
+    if (line.empty()) continue;
+    const std::string where = path.string() + ":" + std::to_string(line_no);
+    auto cells = parse_csv_line(line, where);
+    if (table.header.empty()) {
+      table.header = std::move(cells);
+    } else if (cells.size() != table.header.size()) {
+      throw std::runtime_error(where + ": " + std::to_string(cells.size()) + " cells, header has " +
+                               std::to_string(table.header.size()));
+    } else {
+      table.rows.push_back(std::move(cells));
+    }
+  }
+  return table;
+}
+
+size_t rows_of(const FrameTable& table, const std::string& alias) {
   int col = table.column("algorithm");
   size_t n = 0;
   for (const auto& row : table.rows) n += row[static_cast<size_t>(col)] == alias ? 1 : 0;

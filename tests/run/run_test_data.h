@@ -6,8 +6,8 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
-#include "run/measurement.h"
 #include "support/test_support.h"
 
 namespace slamperf::test {
@@ -25,9 +25,18 @@ std::filesystem::path test_plugin(const std::string& name);
 CommandResult run_on(const std::filesystem::path& input, const TempDir& out, const std::string& args);
 
 nlohmann::json read_json(const std::filesystem::path& path);
-run::FrameTable read_frames(const std::filesystem::path& path);
+
+// A CSV result file read back as text cells (frames.csv, <alias>.phases.csv, frame_energy.csv).
+struct FrameTable {
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;
+  int column(const std::string& name) const;  // -1 if absent
+};
+// Fails the calling test (throws std::runtime_error naming the file and line) on a torn row
+// or bad quoting.
+FrameTable read_frames(const std::filesystem::path& path);
 // Rows of frames.csv belonging to one algorithm.
-size_t rows_of(const run::FrameTable& table, const std::string& alias);
+size_t rows_of(const FrameTable& table, const std::string& alias);
 // Waits (up to 20 s) until <dir>/frames.csv has at least `rows` data rows; returns the count seen.
 size_t wait_for_rows(const std::filesystem::path& dir, size_t rows);
 // The summary.json block of one alias.

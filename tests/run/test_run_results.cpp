@@ -1,5 +1,8 @@
 // `slamperf run` result files: frames.csv, <alias>.tum, summary.json, manifest.json.
 #include <regex>
+#include <sstream>
+#include <string>
+#include <vector>
 
 #include "run_test_data.h"
 #include "support/test_support.h"
@@ -37,7 +40,7 @@ TEST(RunResults, NoopWritesEveryFile) {
   EXPECT_TRUE(std::regex_search(tum, std::regex(R"(^0\.000000000 0 0 0 0 0 0 1\n)")));
 
   auto summary = read_json(out / "summary.json");
-  EXPECT_EQ(summary["schema_version"], 2);
+  EXPECT_EQ(summary["schema_version"], 3);
   EXPECT_EQ(summary["status"], "ok");
   EXPECT_TRUE(summary["error"].is_null());
   auto a = algorithm_block(summary, "test-noop");
@@ -82,20 +85,26 @@ TEST(RunResults, LogFramesPrintsOneLinePerFrame) {
   EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 2 + 4) << r.out;
 }
 
-TEST(RunResults, LaterAlgorithmWidensTheHeaderWithItsPhases) {
+const std::vector<std::string> kFrameColumns = {
+    "algorithm", "frame", "timestamp_ns", "begin_ns", "end_ns", "duration_s", "cpu_s", "thread_cpu_s",
+    "heap_bytes", "heap_peak_bytes", "rss_bytes", "gpu_bytes", "status", "tx", "ty", "tz", "qx", "qy", "qz", "qw"};
+
+TEST(RunResults, PhasesGoToTheAlgorithmsOwnFileAndFramesCsvKeepsItsColumns) {
   TempDir out;
   auto r = run_slamperf("run -i '" + rgbd_sequence().string() +
                         "' -a test-noop -a test-misbehave=m -p m.mode=fail -p m.at-frame=100 -o '" +
                         out.path().string() + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   auto frames = read_frames(out / "frames.csv");
-  int phase = frames.column("phase_work_s");
-  ASSERT_GE(phase, 0);
-  EXPECT_EQ(phase, frames.column("thread_cpu_s") + 1);
+  EXPECT_EQ(frames.header, kFrameColumns);
   EXPECT_EQ(rows_of(frames, "test-noop"), 12u);
   EXPECT_EQ(rows_of(frames, "m"), 12u);
-  EXPECT_EQ(frames.rows.front()[static_cast<size_t>(phase)], "");
-  EXPECT_GT(std::stod(frames.rows.back()[static_cast<size_t>(phase)]), 0);
+  EXPECT_FALSE(fs::exists(out / "test-noop.phases.csv")) << "test-noop declares no phase";
+  const auto phases = read_frames(out / "m.phases.csv");
+  EXPECT_EQ(phases.header, (std::vector<std::string>{"frame", "phase_work_s"}));
+  ASSERT_EQ(phases.rows.size(), 12u);
+  EXPECT_EQ(phases.rows.back()[0], frames.rows.back()[static_cast<size_t>(frames.column("frame"))]);
+  EXPECT_GT(std::stod(phases.rows.back()[1]), 0);
   // The walking pose of test-misbehave: x = 0.1 k, y = 0.01 k^2.
   EXPECT_DOUBLE_EQ(std::stod(frames.rows.back()[static_cast<size_t>(frames.column("tx"))]), 1.1);
   EXPECT_DOUBLE_EQ(std::stod(frames.rows.back()[static_cast<size_t>(frames.column("ty"))]), 1.21);
@@ -131,4 +140,28 @@ TEST(RunResults, AnAlgorithmThatLosesMostFramesIsWarnedAbout) {
   EXPECT_TRUE(std::regex_search(r.err, std::regex("\ngone +warning +3/9 "))) << r.err;
   EXPECT_NE(r.err.find("gone: warning: 9 of 12 frames lost"), std::string::npos) << r.err;
   EXPECT_TRUE(std::regex_search(r.err, std::regex("\nhalf +ok +7/5 "))) << r.err;
+}
+
+// frames.csv is created once with its final header and only appended to: a later algorithm
+// that brings phases does not rewrite it (same inode, and what was on disk early stays the
+// start of the file).
+TEST(RunResults, FramesCsvIsWrittenOnceWhileALaterAlgorithmBringsPhases) {
+  TempDir out;
+  const fs::path dir = out / "res", early = out / "early.csv";
+  const std::string csv = "'" + (dir / "frames.csv").string() + "'";
+  auto r = run_command("'" + slamperf_exe().string() + "' run -i '" + rgbd_sequence().string() +
+                       "' --realtime -a test-noop -a test-misbehave=m -p m.mode=fail -p m.at-frame=100 -o '" +
+                       dir.string() + "' 2>/dev/null & p=$!; i=0; "
+                       "while [ \"$(cat " + csv + " 2>/dev/null | wc -l)\" -lt 3 ] && [ $i -lt 2000 ]; do "
+                       "sleep 0.005; i=$((i+1)); done; stat -c %i " + csv + "; cp " + csv + " '" + early.string() +
+                       "'; wait $p; echo rc=$?; stat -c %i " + csv);
+  std::istringstream lines(r.out);
+  std::string inode_early, rc, inode_end;
+  lines >> inode_early >> rc >> inode_end;
+  ASSERT_EQ(rc, "rc=0") << r.out << r.err;
+  EXPECT_EQ(inode_early, inode_end) << "frames.csv was replaced during the run";
+  const std::string before = read_file(early), after = read_file(dir / "frames.csv");
+  EXPECT_LT(before.size(), after.size()) << "the early copy was taken after the run";
+  EXPECT_EQ(after.compare(0, before.size(), before), 0) << "frames.csv was rewritten, not appended to";
+  EXPECT_EQ(read_frames(dir / "frames.csv").rows.size(), 24u);
 }

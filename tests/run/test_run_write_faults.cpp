@@ -86,9 +86,9 @@ TEST(WriteFaults, AtomicWriteNamesTheFileAndKeepsTheOldOneOnAFullTmpfs) {
 TEST(WriteFaults, ResultsWriterReportsTheFileAndTheReason) {
   TempDir dir;
   fs::create_symlink("/dev/full", dir / "frames.csv");
-  slamperf::run::ResultsWriter writer(dir.path(), false, false);
-  writer.begin_algorithm("a", {}, {}, 1);
+  slamperf::run::ResultsWriter writer(dir.path(), {}, false, false);
   EXPECT_EQ(writer.error(), "cannot write '" + (dir / "frames.csv").string() + "': " + std::strerror(ENOSPC));
+  writer.begin_algorithm("a", {}, {}, 1);
   writer.end_algorithm();
 }
 
