@@ -208,6 +208,7 @@ def load_run(path: str, used_ids: set) -> RunData:
         if alias:
             run.algorithms[alias] = AlgorithmRun(alias, summary=block)
     _load_frames(run)
+    _load_keyed_frame_files(run)
     for alias, algo in run.algorithms.items():
         tum = os.path.join(path, f"{alias}.tum")
         if os.path.exists(tum):
@@ -256,6 +257,63 @@ def _load_frames(run: RunData) -> None:
                 algo.frames.setdefault(name, []).append(value)
         if bad:
             run.notes.append(f"frames.csv: {bad} incomplete row(s) skipped (interrupted run)")
+
+
+# Per-frame files beside frames.csv, keyed by algorithm and frame: energy per frame (--power),
+# board GPU memory (Tegra nvmap). Their columns join each algorithm's frames.csv columns.
+KEYED_FRAME_FILES = ("frame_energy.csv", "gpu_nvmap.csv")
+
+
+def _join_columns(run: RunData, algo: AlgorithmRun, header: List[str], rows, name: str) -> None:
+    """Adds the columns of `rows` (keyed by their `frame` cell) to `algo`'s frames."""
+    position = {f: i for i, f in enumerate(algo.frames.get("frame", []))}
+    key = header.index("frame")
+    for c, column in enumerate(header):
+        if column in ("algorithm", "frame"):
+            continue
+        values = algo.frames.setdefault(column, [""] * len(position))
+        for row in rows:
+            i = position.get(row[key])
+            if i is not None:
+                values[i] = row[c]
+        if column not in run.frame_header:
+            run.frame_header.append(column)
+    if rows and not position:
+        run.notes.append(f"{name}: no frames.csv rows of {algo.alias} to join")
+
+
+def _read_csv(path: str):
+    with open(path, newline="") as f:
+        reader = csv.reader(f)
+        header = next(reader)
+        return header, [row for row in reader if len(row) == len(header)]
+
+
+def _load_keyed_frame_files(run: RunData) -> None:
+    """Joins <alias>.phases.csv and the files of KEYED_FRAME_FILES into the algorithms' frames."""
+    for alias, algo in run.algorithms.items():
+        name = f"{alias}.phases.csv"
+        p = os.path.join(run.path, name)
+        if os.path.exists(p):
+            try:
+                header, rows = _read_csv(p)
+                _join_columns(run, algo, header, rows, name)
+            except (OSError, ValueError, StopIteration) as e:
+                run.notes.append(f"{name} unreadable ({e}); phase figures skipped")
+    for name in KEYED_FRAME_FILES:
+        p = os.path.join(run.path, name)
+        if not os.path.exists(p):
+            continue
+        try:
+            header, rows = _read_csv(p)
+            by_alias: Dict[str, list] = {}
+            for row in rows:
+                by_alias.setdefault(row[header.index("algorithm")], []).append(row)
+            for alias, mine in by_alias.items():
+                if alias in run.algorithms:
+                    _join_columns(run, run.algorithms[alias], header, mine, name)
+        except (OSError, ValueError, StopIteration) as e:
+            run.notes.append(f"{name} unreadable ({e}); its per-frame figures skipped")
 
 
 def load_runs(paths: List[str]):

@@ -22,24 +22,41 @@ from slamperf_report.page import build  # noqa: E402
 from slamperf_report.__main__ import main  # noqa: E402
 
 HEADER = ("algorithm,frame,timestamp_ns,begin_ns,end_ns,duration_s,cpu_s,thread_cpu_s,"
-          "phase_tracking_s,heap_bytes,heap_peak_bytes,rss_bytes,gpu_bytes,status,"
+          "heap_bytes,heap_peak_bytes,rss_bytes,gpu_bytes,status,"
           "tx,ty,tz,qx,qy,qz,qw")
 
 
 def make_run(root, name, alias="algo", n=20, ms=10.0, with_summary=True, crash_row=False,
-             power=False, rer_m=None):
+             power=False, rer_m=None, joined=False):
+    """A result folder as `slamperf run` writes it: phases in <alias>.phases.csv and energy per
+    frame in frame_energy.csv; with `joined`, both as frames.csv columns (schema_version 2)."""
     d = os.path.join(root, name)
     os.makedirs(d)
+    header = HEADER
+    if joined:
+        header = header.replace("thread_cpu_s,", "thread_cpu_s,phase_tracking_s,")
+        header += ",energy_total_j" if power else ""
     with open(os.path.join(d, "frames.csv"), "w") as f:
-        f.write(HEADER + ("," + "energy_total_j" if power else "") + "\n")
+        f.write(header + "\n")
         for i in range(n):
             b = 1_000_000_000 + i * 33_000_000
             e = b + int(ms * 1e6)
             f.write(f"{alias},{i},{i * 33_000_000},{b},{e},{ms / 1e3},{ms / 1e3},{ms / 1e3},"
-                    f"{ms / 2e3},1000,2000,{50 << 20},0,ok,{i * 0.01},0,0,0,0,0,1"
-                    + (f",{0.01 * ms}" if power else "") + "\n")
+                    + (f"{ms / 2e3}," if joined else "")
+                    + f"1000,2000,{50 << 20},0,ok,{i * 0.01},0,0,0,0,0,1"
+                    + (f",{0.01 * ms}" if power and joined else "") + "\n")
         if crash_row:
             f.write(f"{alias},{n},123,45")  # cut mid-row by a crash
+    if not joined:
+        with open(os.path.join(d, f"{alias}.phases.csv"), "w") as f:
+            f.write("frame,phase_tracking_s\n")
+            for i in range(n):
+                f.write(f"{i},{ms / 2e3}\n")
+        if power:
+            with open(os.path.join(d, "frame_energy.csv"), "w") as f:
+                f.write("algorithm,frame,energy_A15_j,energy_total_j,energy_resolution_limited\n")
+                for i in range(n):
+                    f.write(f"{alias},{i},{0.008 * ms},{0.01 * ms},0\n")
     with open(os.path.join(d, f"{alias}.tum"), "w") as f:
         for i in range(n):
             f.write(f"{i * 0.033:.9f} {i * 0.01} 0 0 0 0 0 1\n")
@@ -88,6 +105,23 @@ class LoaderTest(unittest.TestCase):
             text = " ".join(run.notes)
             self.assertIn("summary.json missing", text)
             self.assertIn("1 incomplete row", text)
+
+    def test_energy_and_phases_files_join_the_frames(self):
+        from slamperf_report.figures_compare import _energy_per_frame
+        with tempfile.TemporaryDirectory() as root:
+            (run,), _ = load_runs([make_run(root, "r", n=6, ms=10.0, power=True)])
+            algo = run.algorithms["algo"]
+            for column in ("phase_tracking_s", "energy_A15_j", "energy_total_j"):
+                self.assertIn(column, run.frame_header)
+            self.assertEqual(algo.column("phase_tracking_s"), [0.005] * 6)
+            self.assertEqual(list(_energy_per_frame(run, "algo")), [0.1] * 6)
+
+    def test_energy_and_phases_in_frames_csv_still_load(self):
+        from slamperf_report.figures_compare import _energy_per_frame
+        with tempfile.TemporaryDirectory() as root:
+            (run,), _ = load_runs([make_run(root, "r", n=6, ms=10.0, power=True, joined=True)])
+            self.assertEqual(run.algorithms["algo"].column("phase_tracking_s"), [0.005] * 6)
+            self.assertEqual(list(_energy_per_frame(run, "algo")), [0.1] * 6)
 
     def test_foreign_directory_is_skipped_with_reason(self):
         with tempfile.TemporaryDirectory() as root:
