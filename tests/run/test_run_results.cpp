@@ -149,12 +149,13 @@ TEST(RunResults, FramesCsvIsWrittenOnceWhileALaterAlgorithmBringsPhases) {
   TempDir out;
   const fs::path dir = out / "res", early = out / "early.csv";
   const std::string csv = "'" + (dir / "frames.csv").string() + "'";
-  auto r = run_command("'" + slamperf_exe().string() + "' run -i '" + rgbd_sequence().string() +
-                       "' --realtime -a test-noop -a test-misbehave=m -p m.mode=fail -p m.at-frame=100 -o '" +
-                       dir.string() + "' 2>/dev/null & p=$!; i=0; "
-                       "while [ \"$(cat " + csv + " 2>/dev/null | wc -l)\" -lt 3 ] && [ $i -lt 2000 ]; do "
-                       "sleep 0.005; i=$((i+1)); done; stat -c %i " + csv + "; cp " + csv + " '" + early.string() +
-                       "'; wait $p; echo rc=$?; stat -c %i " + csv);
+  // The run goes to the background (under the cross stage's emulator too); the shell polls.
+  auto r = run_slamperf("run -i '" + rgbd_sequence().string() +
+                        "' --realtime -a test-noop -a test-misbehave=m -p m.mode=fail -p m.at-frame=100 -o '" +
+                        dir.string() + "' 2>/dev/null & p=$!; i=0; "
+                        "while [ \"$(cat " + csv + " 2>/dev/null | wc -l)\" -lt 3 ] && [ $i -lt 2000 ]; do "
+                        "sleep 0.005; i=$((i+1)); done; stat -c %i " + csv + "; cp " + csv + " '" + early.string() +
+                        "'; wait $p; echo rc=$?; stat -c %i " + csv);
   std::istringstream lines(r.out);
   std::string inode_early, rc, inode_end;
   lines >> inode_early >> rc >> inode_end;
