@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <signal.h>
+#include <unistd.h>
 
 #include <atomic>
 #include <fstream>
@@ -12,6 +13,7 @@
 #include "../run/run_test_data.h"
 #include "power_fixtures.h"
 #include "profile/board_profile.h"
+#include "run/providers/gpu_memory_measurement.h"
 #include "run/providers/power_measurement.h"
 #include "simulate/sensor_simulator.h"
 #include "support/test_support.h"
@@ -96,6 +98,34 @@ TEST(PowerMeasurement, EnergyBlockColumnsRawSamplesAndManifest) {
   const auto csv = test::read_file(dir / "out/power.csv");
   EXPECT_EQ(csv.rfind("t_ns,rail,value,unit\n", 0), 0u);
   EXPECT_NE(csv.find(",MEM,"), std::string::npos);
+}
+
+// Board GPU memory (Tegra nvmap) of the running algorithm's process, polled beside the frames,
+// lands in gpu_nvmap.csv keyed by algorithm and frame: frames.csv is not touched.
+TEST(GpuMemoryMeasurement, NvmapBytesPerFrameGoToTheirOwnFile) {
+  TempDir dir;
+  const auto root = copy_fixture("jetson-nano-jp4", dir.path());
+  // This process plays the algorithm's child: its pid owns 64 MiB + 4 MiB.
+  const std::string pid = std::to_string(getpid());
+  std::ofstream(root / "sys/kernel/debug/nvmap/iovmm/maps")
+      << "CLIENT PROCESS PID SIZE\nuser slamperf " << pid << " 65536K\nuser slamperf " << pid << " 4096K\ntotal 69632K\n";
+  auto board = std::make_shared<run::BoardContext>("auto", root, true);
+  run::GpuMemoryMeasurement m(board);
+  std::filesystem::create_directories(dir / "out");
+  m.begin_run({dir / "out", {"alg"}});
+  m.child_setup("alg");
+  std::this_thread::sleep_for(std::chrono::milliseconds(250));  // the poller runs at 10 Hz
+  std::vector<run::FrameInterval> frames;
+  for (int k = 0; k < 3; ++k) frames.push_back({10 + k, power::monotonic_ns(), power::monotonic_ns()});
+  nlohmann::json block, summary, manifest;
+  m.end_algorithm("alg", frames, block);
+  m.end_run(summary, manifest);
+  const auto table = test::read_frames(dir / "out/gpu_nvmap.csv");
+  EXPECT_EQ(table.header, (std::vector<std::string>{"algorithm", "frame", "gpu_nvmap_bytes"}));
+  ASSERT_EQ(table.rows.size(), 3u);
+  EXPECT_EQ(table.rows[0], (std::vector<std::string>{"alg", "10", std::to_string(69632 * 1024)}));
+  EXPECT_EQ(manifest["measurements"]["gpu_memory"]["file"], "gpu_nvmap.csv") << manifest.dump(1);
+  EXPECT_EQ(manifest["measurements"]["board"]["board"], "jetson-nano");
 }
 
 TEST(PowerRun, EndToEndOnASimulatedXu3WithPinningAndPapi) {
