@@ -179,12 +179,13 @@ TEST(PowerRun, PinAloneStartsNoPowerMachinery) {
   TempDir dir;
   const auto out = dir / "out";
   auto r = test::run_slamperf("run -i '" + test::rgbd_sequence().string() + "' -a test-noop -o '" + out.string() +
-                              "' --pin cpus:0 --sysfs-root '" + test::fixture("odroid-xu4").string() + "'");
+                              "' --pin cpus:0");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto manifest = test::read_json(out / "manifest.json");
   const auto& m = manifest["measurements"];
   EXPECT_TRUE(m.contains("pin")) << m.dump(1);
   EXPECT_FALSE(m.contains("power")) << m.dump(1);
+  EXPECT_FALSE(m.contains("gpu_memory")) << m.dump(1);
   EXPECT_FALSE(test::algorithm_block(test::read_json(out / "summary.json"), "test-noop").contains("energy"));
   EXPECT_FALSE(std::filesystem::exists(out / "power.csv"));
   EXPECT_FALSE(std::filesystem::exists(out / "frame_energy.csv"));
