@@ -92,6 +92,27 @@ TEST(WriteFaults, ResultsWriterReportsTheFileAndTheReason) {
   writer.end_algorithm();
 }
 
+// A phases file that cannot be written fails the writing like frames.csv: the error names it,
+// and the frame goes into none of the files.
+TEST(WriteFaults, APhasesFileThatCannotBeWrittenKeepsTheFrameOutOfEveryFile) {
+  TempDir dir;
+  fs::create_symlink("/dev/full", dir / "a.phases.csv");
+  slamperf::run::ResultsWriter writer(dir.path(), {"papi_X"}, false, false);
+  const std::string header = read_file(dir / "frames.csv");
+  EXPECT_EQ(std::count(header.begin(), header.end(), '\n'), 1) << header;
+  EXPECT_NE(header.find(",qw,papi_X\n"), std::string::npos) << header;
+  writer.begin_algorithm("a", {"work"}, {"papi_X"}, 1);
+  EXPECT_EQ(writer.error(), "cannot write '" + (dir / "a.phases.csv").string() + "': " + std::strerror(ENOSPC));
+  slamperf::run::FrameRecordWire record{};
+  record.T_world_body[0] = record.T_world_body[5] = record.T_world_body[10] = record.T_world_body[15] = 1;
+  const int64_t values[2] = {1000, 7};
+  writer.frame(record, {values, 1}, {values + 1, 1});
+  writer.end_algorithm();
+  EXPECT_EQ(read_file(dir / "frames.csv"), header);
+  EXPECT_EQ(read_file(dir / "a.tum"), "");
+  EXPECT_EQ(writer.frames_written(), 0);
+}
+
 // A file-size limit (ulimit -f) stops frames.csv mid-run while manifest.json and summary.json
 // still fit: the run says which file failed and why, summary.json says "failed" with it, and
 // frames.csv and the trajectory hold the same complete rows.
