@@ -35,12 +35,11 @@ class ResultsWriter {
              std::span<const int64_t> counters);
   void end_algorithm();
 
-  const std::filesystem::path& frames_csv() const { return csv_path_; }
   std::filesystem::path trajectory_path(const std::string& alias) const;
   std::filesystem::path phases_path(const std::string& alias) const;
   // The first write fault ("cannot write 'out/frames.csv': No space left on device"), or empty.
   const std::string& error() const { return error_; }
-  // Frames of the current (or last) algorithm that are in both files.
+  // Frames of the current (or last) algorithm that are in all of its files.
   int64_t frames_written() const { return frames_written_; }
 
  private:
