@@ -5,9 +5,10 @@ add_library(slamperf_power STATIC
   sysfs/sysfs_file.cpp
   sensor/rail_sensor.cpp
   sensor/discovery.cpp
+  sensor/sensor_backends.cpp
   ina231/ina231_sensor.cpp
   ina231/ina231_vendor.cpp
-  hwmon/ina231_hwmon.cpp
+  ina231/ina231_hwmon.cpp
   hwmon/generic_hwmon.cpp
   ina3221/ina3221x_iio.cpp
   ina3221/ina3221_hwmon.cpp

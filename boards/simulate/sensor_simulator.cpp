@@ -1,12 +1,10 @@
 #include "simulate/sensor_simulator.h"
 
-#include <fcntl.h>
 #include <time.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <fstream>
 #include <sstream>
 
@@ -60,25 +58,9 @@ struct CpuClock {
   }
 };
 
-// Rewrites a value file in place (not rename: readers hold the old inode open).
-void write_value(const fs::path& path, const std::string& text) {
-  int fd = ::open(path.c_str(), O_WRONLY | O_TRUNC | O_CLOEXEC);
-  if (fd < 0) return;
-  ssize_t ignored = ::write(fd, text.data(), text.size());
-  (void)ignored;
-  ::close(fd);
-}
-
-std::string fixed6(double v) {  // the vendor INA231 format "%d.%06d\n"
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6f\n", std::max(0.0, v));
-  return buf;
-}
-
-std::string integer(double v) { return std::to_string(std::llround(std::max(0.0, v))) + "\n"; }
-
 struct SimulatedRail {
   power::RailSensor sensor;
+  const power::SensorBackend* backend = nullptr;
   fs::path dir;
   std::string channel;  // "" or the INA3221 channel number
   double idle_W = 0, max_W = 0;
@@ -91,33 +73,9 @@ struct SimulatedRail {
 };
 
 void publish(SimulatedRail& r, double watts, double seconds) {
-  const double mv = r.volts * 1000.0, ma = watts / r.volts * 1000.0;
-  const auto& d = r.dir;
-  const std::string& c = r.channel;
-  const std::string& driver = r.sensor.driver;
-  if (driver == "ina231-vendor") {
-    auto enabled = power::read_number(d / "enable");
-    if (!enabled || *enabled == 0) watts = 0;  // a disabled INA231 never refreshes
-    write_value(d / "sensor_V", fixed6(watts > 0 ? r.volts : 0));
-    write_value(d / "sensor_A", fixed6(watts / r.volts));
-    write_value(d / "sensor_W", fixed6(watts));
-  } else if (driver == "ina231-hwmon") {
-    write_value(d / "in1_input", integer(mv));
-    write_value(d / "curr1_input", integer(ma));
-    write_value(d / "power1_input", integer(watts * 1e6));
-  } else if (driver == "ina3221x-iio") {
-    write_value(d / ("in_voltage" + c + "_input"), integer(mv));
-    write_value(d / ("in_current" + c + "_input"), integer(ma));
-    write_value(d / ("in_power" + c + "_input"), integer(watts * 1000.0));
-  } else if (driver == "ina3221-hwmon") {
-    // No power file: readers compute V x I, so keep the current precise at a fixed voltage.
-    write_value(d / ("in" + c + "_input"), integer(mv));
-    write_value(d / ("curr" + c + "_input"), integer(ma));
-  } else if (driver == "powercap") {
-    r.energy_uj += watts * seconds * 1e6;
-    if (r.range_uj > 0) r.energy_uj = std::fmod(r.energy_uj, r.range_uj);
-    write_value(d / "energy_uj", integer(r.energy_uj));
-  }
+  r.energy_uj += watts * seconds * 1e6;
+  if (r.range_uj > 0) r.energy_uj = std::fmod(r.energy_uj, r.range_uj);
+  if (r.backend->publish) r.backend->publish(r.dir, r.channel, {r.volts, watts, r.energy_uj});
 }
 
 }  // namespace
@@ -159,6 +117,7 @@ SimulatorStats run_simulator(const BoardProfile& profile, const SimulatorOptions
     if (!r.channel.empty())
       for (const std::string& f : {"in_voltage" + r.channel + "_input", "in" + r.channel + "_input"})
         if (auto v = power::read_number(r.dir / f); v && *v > 0) r.volts = *v / 1000;
+    r.backend = power::find_sensor_backend(s.driver);
     r.last = CpuClock::now(options.pid);
     r.sensor = std::move(s);
     rails.push_back(std::move(r));

@@ -1,5 +1,5 @@
-// What the two INA231 back-ends (the vendor driver, power/ina231/, and mainline hwmon,
-// power/hwmon/) share once they have found a rail's directory: both drivers cache one power
+// What the two INA231 back-ends (the vendor driver, ina231_vendor.cpp, and the mainline
+// ina2xx hwmon driver, ina231_hwmon.cpp) share once they have found a rail's directory: both drivers cache one power
 // value that they refresh every period, so the sampler holds each reading back to the previous
 // refresh (docs/power.md, energy per frame).
 #pragma once

@@ -1,6 +1,8 @@
 // ODROID-XU3 INA231 through the Hardkernel vendor driver (3.4/3.10 kernels):
 // /sys/bus/i2c/drivers/INA231/<bus>-00<addr>/{sensor_W,enable,update_period,sensor_name}.
 // The sensors boot disabled (enable = 0): we write 1 before sampling.
+#include <algorithm>
+#include <cstdio>
 #include <fstream>
 
 #include "ina231/ina231_sensor.h"
@@ -18,6 +20,12 @@ bool enable_sensor(const fs::path& dir) {
   out << "1\n";
   out.flush();
   return static_cast<bool>(out);
+}
+
+std::string fixed6(double v) {  // the driver's "%d.%06d\n"
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6f\n", std::max(0.0, v));
+  return buf;
 }
 
 }  // namespace
@@ -45,6 +53,14 @@ int find_ina231_vendor(const fs::path& root, const SensorRule& rule, bool open,
   }
   why = "no INA231/*-" + i2c_address_digits(rule.address) + " with sensor_W";
   return 0;
+}
+
+void publish_ina231_vendor(const fs::path& dir, const std::string&, const SimulatedValue& value) {
+  const auto enabled = read_number(dir / "enable");
+  const double watts = enabled && *enabled != 0 ? value.watts : 0;  // a disabled INA231 never refreshes
+  rewrite_attribute(dir / "sensor_V", fixed6(watts > 0 ? value.volts : 0));
+  rewrite_attribute(dir / "sensor_A", fixed6(watts / value.volts));
+  rewrite_attribute(dir / "sensor_W", fixed6(watts));
 }
 
 }  // namespace slamperf::power

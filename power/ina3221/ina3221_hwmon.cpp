@@ -46,4 +46,12 @@ int find_ina3221_hwmon(const fs::path& root, const SensorRule& rule, bool open,
   return 0;
 }
 
+// No power file: readers compute V x I, so the simulator keeps the voltage fixed and the
+// current precise.
+void publish_ina3221_hwmon(const fs::path& dir, const std::string& channel, const SimulatedValue& value) {
+  rewrite_attribute(dir / ("in" + channel + "_input"), integer_attribute(value.volts * 1e3));
+  rewrite_attribute(dir / ("curr" + channel + "_input"),
+                    integer_attribute(value.watts / value.volts * 1e3));
+}
+
 }  // namespace slamperf::power

@@ -44,4 +44,11 @@ int find_ina3221x_iio(const fs::path& root, const SensorRule& rule, bool open,
   return 0;
 }
 
+void publish_ina3221x_iio(const fs::path& dir, const std::string& channel, const SimulatedValue& value) {
+  rewrite_attribute(dir / ("in_voltage" + channel + "_input"), integer_attribute(value.volts * 1e3));
+  rewrite_attribute(dir / ("in_current" + channel + "_input"),
+                    integer_attribute(value.watts / value.volts * 1e3));
+  rewrite_attribute(dir / ("in_power" + channel + "_input"), integer_attribute(value.watts * 1e3));
+}
+
 }  // namespace slamperf::power

@@ -61,4 +61,8 @@ int find_powercap(const fs::path& root, const SensorRule& rule, bool open,
   return n;
 }
 
+void publish_powercap(const fs::path& dir, const std::string&, const SimulatedValue& value) {
+  rewrite_attribute(dir / "energy_uj", integer_attribute(value.energy_uj));
+}
+
 }  // namespace slamperf::power

@@ -46,14 +46,9 @@ DiscoveryResult discover_sensors(const fs::path& root, const std::vector<SensorR
     if (!rule.rail.empty() && found.count(rule.rail)) continue;
     std::vector<RailSensor> got;
     std::string why;
-    int n = 0;
-    if (rule.driver == "ina231-vendor") n = find_ina231_vendor(root, rule, open_readers, got, why);
-    else if (rule.driver == "ina231-hwmon") n = find_ina231_hwmon(root, rule, open_readers, got, why);
-    else if (rule.driver == "ina3221x-iio") n = find_ina3221x_iio(root, rule, open_readers, got, why);
-    else if (rule.driver == "ina3221-hwmon") n = find_ina3221_hwmon(root, rule, open_readers, got, why);
-    else if (rule.driver == "powercap") n = find_powercap(root, rule, open_readers, got, why);
-    else if (rule.driver == "hwmon") n = find_hwmon(root, rule, open_readers, got, why);
-    else throw UserError("unknown sensor driver '" + rule.driver + "' for rail " + rule.rail);
+    const SensorBackend* backend = find_sensor_backend(rule.driver);
+    if (!backend) throw UserError("unknown sensor driver '" + rule.driver + "' for rail " + rule.rail);
+    const int n = backend->find(root, rule, open_readers, got, why);
     if (n == 0) {
       reasons.emplace_back(rule.rail.empty() ? rule.driver : rule.rail, why);
       continue;

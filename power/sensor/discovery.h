@@ -7,20 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "sensor/rail_sensor.h"
+#include "sensor/sensor_backend.h"
 
 namespace slamperf::power {
-
-// One way to find one rail (several rules may name the same rail: vendor and mainline).
-struct SensorRule {
-  std::string rail;     // name to report ("A15"); for powercap/hwmon: "" = every zone/chip
-  std::string driver;   // ina231-vendor | ina231-hwmon | ina3221x-iio | ina3221-hwmon |
-                        // powercap | hwmon
-  int address = -1;     // I2C address (0x40...), -1 = any
-  std::string label;    // channel label for INA3221 ("VDD_IN"); defaults to rail
-  std::string parent;   // parent rail, copied to the sensor
-  double period_s = 0;  // declared refresh period, used when sysfs does not say
-};
 
 struct DiscoveryResult {
   std::vector<RailSensor> sensors;   // one per rail found (first matching rule wins)
@@ -31,21 +20,7 @@ struct DiscoveryResult {
 DiscoveryResult discover_sensors(const std::filesystem::path& root,
                                  const std::vector<SensorRule>& rules, bool open_readers = true);
 
-// Per-driver finders (power/<driver>/); each appends what it found and returns the count.
-int find_ina231_vendor(const std::filesystem::path& root, const SensorRule& rule, bool open,
-                       std::vector<RailSensor>& out, std::string& why);
-int find_ina231_hwmon(const std::filesystem::path& root, const SensorRule& rule, bool open,
-                      std::vector<RailSensor>& out, std::string& why);
-int find_ina3221x_iio(const std::filesystem::path& root, const SensorRule& rule, bool open,
-                      std::vector<RailSensor>& out, std::string& why);
-int find_ina3221_hwmon(const std::filesystem::path& root, const SensorRule& rule, bool open,
-                       std::vector<RailSensor>& out, std::string& why);
-int find_powercap(const std::filesystem::path& root, const SensorRule& rule, bool open,
-                  std::vector<RailSensor>& out, std::string& why);
-int find_hwmon(const std::filesystem::path& root, const SensorRule& rule, bool open,
-               std::vector<RailSensor>& out, std::string& why);
-
-// Helpers shared by the finders.
+// Helpers shared by the back-ends.
 // I2C device directory name "<bus>-00<addr>" -> address, or -1.
 int i2c_address_of(const std::string& dirname);
 std::vector<std::filesystem::path> sorted_entries(const std::filesystem::path& dir);

@@ -41,7 +41,7 @@ class SysfsRailReader final : public RailReader {
 
 struct RailSensor {
   std::string rail;      // the board's own name: "A15", "VDD_IN", "package-0"
-  std::string driver;    // "ina231-vendor", "ina231-hwmon", "ina3221x-iio", "ina3221-hwmon", ...
+  std::string driver;    // the SensorBackend that found it: "ina231-vendor", "powercap", ...
   std::string location;  // sysfs directory it was found in (relative to the root)
   std::string parent;    // parent rail when it is a sub-rail ("" if none)
   ReadingKind kind = ReadingKind::power_w;

@@ -4,7 +4,9 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
+#include <cmath>
 #include <charconv>
 #include <cstring>
 #include <fstream>
@@ -42,6 +44,18 @@ std::optional<double> read_number(const std::filesystem::path& path) {
   double v = 0;
   if (!text || !parse_number(*text, v)) return std::nullopt;
   return v;
+}
+
+void rewrite_attribute(const std::filesystem::path& path, std::string_view text) {
+  int fd = ::open(path.c_str(), O_WRONLY | O_TRUNC | O_CLOEXEC);
+  if (fd < 0) return;
+  ssize_t ignored = ::write(fd, text.data(), text.size());
+  (void)ignored;
+  ::close(fd);
+}
+
+std::string integer_attribute(double value) {
+  return std::to_string(std::llround(std::max(0.0, value))) + "\n";
 }
 
 HeldFile::HeldFile(const std::filesystem::path& path) : path_(path) {

@@ -21,6 +21,13 @@ bool parse_number(std::string_view text, double& value);
 // Number from a file; nullopt if unreadable or not a number.
 std::optional<double> read_number(const std::filesystem::path& path);
 
+// Rewrites a value file in place (truncate and write, never rename: readers hold the inode
+// open), as a driver refreshes its attribute. Used by the sensor simulator; errors are ignored.
+void rewrite_attribute(const std::filesystem::path& path, std::string_view text);
+
+// A non-negative integer the way sysfs prints one ("1234\n"), rounded; negatives become 0.
+std::string integer_attribute(double value);
+
 // vanished: the file was deleted while held (its inode has no link left). sysfs itself fails
 // the read of a removed attribute (error), but a plain file keeps answering with its last
 // contents, so the link count is what tells.

@@ -26,4 +26,10 @@ int find_ina231_hwmon(const fs::path& root, const SensorRule& rule, bool open,
   return 0;
 }
 
+void publish_ina231_hwmon(const fs::path& dir, const std::string&, const SimulatedValue& value) {
+  rewrite_attribute(dir / "in1_input", integer_attribute(value.volts * 1e3));                  // mV
+  rewrite_attribute(dir / "curr1_input", integer_attribute(value.watts / value.volts * 1e3));  // mA
+  rewrite_attribute(dir / "power1_input", integer_attribute(value.watts * 1e6));               // uW
+}
+
 }  // namespace slamperf::power
