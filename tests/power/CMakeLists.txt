@@ -1,6 +1,8 @@
 # Power back-ends, energy attribution, sampler, PAPI, pinning, GPIO import.
 slamperf_add_test(test_power_attribution SOURCES test_attribution.cpp LIBS slamperf::power)
 slamperf_add_test(test_power_readers SOURCES test_readers.cpp LIBS slamperf::power)
+# Every back-end of the table against the board fixtures and the profiles' rules.
+slamperf_add_test(test_power_backends SOURCES test_power_backends.cpp LIBS slamperf::boards)
 slamperf_add_test(test_power_sampler SOURCES test_sampler.cpp LIBS slamperf::power)
 slamperf_add_test(test_power_papi SOURCES test_papi.cpp LIBS slamperf::power)
 if(TARGET slamperf_papi)
