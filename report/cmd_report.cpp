@@ -114,33 +114,19 @@ class TempFolder {
   fs::path path_;
 };
 
-int run_report(const slamperf::cli::Args& args) {
-  po::options_description opts("slamperf report <run-dir> [<run-dir> ...] -o <report-dir>");
+int run_report(slamperf::cli::Invocation& command) {
+  command.usage("<run-dir> [<run-dir> ...] -o <report-dir>");
   std::vector<std::string> runs;
   std::string output;
   double target_fps = 30;
   bool overwrite = false;
-  opts.add_options()("help,h", "this help")(
+  command.add_options()(
       "output,o", po::value(&output)->required(), "report directory to write")(
       "overwrite", po::bool_switch(&overwrite), "replace the report directory when it holds an earlier report")(
       "target-fps", po::value(&target_fps)->default_value(30),
-      "frame-rate target line in the time figures")(
-      "runs", po::value(&runs)->composing(), "result directories of slamperf run");
-  po::positional_options_description pos;
-  pos.add("runs", -1);
-  auto argv = slamperf::cli::to_argv(args);
-  po::variables_map vm;
-  po::store(po::command_line_parser(static_cast<int>(args.size()), argv.data())
-                .options(opts)
-                .positional(pos)
-                .run(),
-            vm);
-  if (vm.count("help")) {
-    std::printf("%s\n", (std::ostringstream() << opts).str().c_str());
-    return 0;
-  }
-  po::notify(vm);
-  if (runs.empty()) throw slamperf::UsageError("give at least one result directory");
+      "frame-rate target line in the time figures");
+  command.positional("run-dir", po::value(&runs)->composing()->required(), "result directories of slamperf run", -1);
+  if (!command.parse()) return 0;
   if (!(target_fps > 0)) throw slamperf::UsageError("--target-fps must be > 0");
 
   std::vector<fs::path> inputs(runs.begin(), runs.end());

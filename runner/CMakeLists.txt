@@ -17,8 +17,13 @@ target_link_libraries(slamperf_common PUBLIC slamperf::sdk Threads::Threads PRIV
 target_compile_definitions(slamperf_common PRIVATE SLAMPERF_INSTALL_LIBDIR="${CMAKE_INSTALL_LIBDIR}")
 slamperf_target_defaults(slamperf_common)
 
+# The command model every command is declared with: parsing, help, usage errors.
+add_library(slamperf_cli STATIC cli/invocation.cpp cli/option_errors.cpp)
+target_link_libraries(slamperf_cli PUBLIC slamperf::common Boost::program_options)
+slamperf_target_defaults(slamperf_cli)
+
 add_executable(slamperf cli/main.cpp cli/command_registry.cpp cli/cmd_version.cpp)
-target_link_libraries(slamperf PRIVATE slamperf::common Boost::program_options)
+target_link_libraries(slamperf PRIVATE slamperf::common slamperf_cli Boost::program_options)
 slamperf_target_defaults(slamperf)
 set_target_properties(slamperf PROPERTIES ENABLE_EXPORTS ON)
 install(TARGETS slamperf RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

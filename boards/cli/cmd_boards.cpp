@@ -4,7 +4,6 @@
 
 #include <csignal>
 #include <cstdio>
-#include <iostream>
 
 #include "cli/command_registry.h"
 #include "common/error.h"
@@ -19,15 +18,9 @@ namespace {
 using slamperf::UsageError;
 using namespace slamperf::boards;
 
-po::variables_map parse(const slamperf::cli::Args& args, size_t skip, const po::options_description& opts) {
-  std::vector<std::string> rest(args.begin() + static_cast<long>(skip), args.end());
-  po::variables_map vm;
-  po::store(po::command_line_parser(rest).options(opts).run(), vm);  // unknown options throw
-  po::notify(vm);
-  return vm;
-}
-
-int list_profiles() {
+int list_profiles(slamperf::cli::Invocation& command) {
+  command.usage("[list]");
+  if (!command.parse()) return 0;
   std::printf("%-18s %-9s %-6s %s\n", "board", "clusters", "rails", "description");
   for (const auto& p : builtin_profiles()) {
     std::string clusters;
@@ -41,16 +34,13 @@ int list_profiles() {
 
 std::string khz(long v) { return v < 0 ? "?" : std::to_string(v / 1000) + " MHz"; }
 
-int detect(const slamperf::cli::Args& args) {
-  po::options_description opts("slamperf boards detect [--sysfs-root DIR] [--board NAME]");
-  opts.add_options()("help,h", "this help")
+int detect(slamperf::cli::Invocation& command) {
+  command.usage("[--sysfs-root DIR] [--board NAME]");
+  command.add_options()
       ("sysfs-root", po::value<std::string>()->default_value("/"), "root of /sys and /proc (a fixture tree in tests)")
       ("board", po::value<std::string>()->default_value("auto"), "check a named profile instead of detecting");
-  auto vm = parse(args, 2, opts);
-  if (vm.count("help")) {
-    std::cout << opts;
-    return 0;
-  }
+  if (!command.parse()) return 0;
+  const auto& vm = command.vm();
   const auto d = detect_board(vm["sysfs-root"].as<std::string>(), vm["board"].as<std::string>());
   std::printf("board: %s (%s)\n", d.profile->name.c_str(), d.profile->description.c_str());
   std::printf("model: %s\n", d.model.empty() ? "(no device tree)" : d.model.c_str());
@@ -93,22 +83,16 @@ int detect(const slamperf::cli::Args& args) {
 std::atomic<bool> g_stop{false};
 void on_signal(int) { g_stop = true; }
 
-int simulate(const slamperf::cli::Args& args) {
-  po::options_description opts("slamperf boards simulate --board NAME --root DIR [options]");
-  opts.add_options()("help,h", "this help")
+int simulate(slamperf::cli::Invocation& command) {
+  command.usage("--board NAME --root DIR [options]");
+  command.add_options()
       ("board", po::value<std::string>()->required(), "board profile whose sensors to animate")
       ("root", po::value<std::string>()->required(), "a sysfs tree (copy of boards/fixtures/<tree>)")
       ("duration", po::value<double>()->default_value(0), "seconds to run (0: until SIGINT/SIGTERM)")
       ("pid", po::value<int>()->default_value(0), "follow this process's CPU load (0: whole machine)")
       ("load", po::value<double>()->default_value(-1), "fixed load 0..1 instead of measuring");
-  std::vector<std::string> rest(args.begin() + 2, args.end());
-  po::variables_map vm;
-  po::store(po::command_line_parser(rest).options(opts).run(), vm);
-  if (vm.count("help")) {
-    std::cout << opts;
-    return 0;
-  }
-  po::notify(vm);
+  if (!command.parse()) return 0;
+  const auto& vm = command.vm();
   SimulatorOptions o;
   o.root = vm["root"].as<std::string>();
   o.duration_s = vm["duration"].as<double>();
@@ -124,21 +108,9 @@ int simulate(const slamperf::cli::Args& args) {
   return 0;
 }
 
-int run_boards(const slamperf::cli::Args& args) {
-  if (args.size() < 2) return list_profiles();
-  const std::string& sub = args[1];
-  if (sub == "detect") return detect(args);
-  if (sub == "simulate") return simulate(args);
-  if (sub == "list") return list_profiles();
-  if (sub == "-h" || sub == "--help") {
-    std::printf("usage: slamperf boards [list]             list board profiles\n"
-                "       slamperf boards detect [--sysfs-root DIR] [--board NAME]\n"
-                "       slamperf boards simulate --board NAME --root DIR [--duration S] [--pid PID] [--load X]\n");
-    return 0;
-  }
-  throw UsageError("unknown boards sub-command '" + sub + "' (list, detect, simulate)");
-}
-
 }  // namespace
 
-SLAMPERF_COMMAND("boards", "list board profiles, detect this board, simulate a board's sensors", run_boards);
+SLAMPERF_COMMAND_GROUP("boards", "list board profiles, detect this board, simulate a board's sensors", list_profiles,
+                       {"list", "list the board profiles (the default)", list_profiles},
+                       {"detect", "identify this board (or a sysfs tree): clusters, rails, temperatures", detect},
+                       {"simulate", "keep a fixture tree's sensors changing, for demos and tests", simulate});

@@ -4,7 +4,6 @@
 
 #include <cmath>
 #include <cstdio>
-#include <iostream>
 #include <map>
 #include <sstream>
 #include <nlohmann/json.hpp>
@@ -19,21 +18,15 @@ namespace fs = std::filesystem;
 
 namespace {
 
-int import_trace(const slamperf::cli::Args& args) {
-  po::options_description opts("slamperf power import <trace.csv> --run <outdir>");
-  opts.add_options()("help,h", "this help")
-      ("trace", po::value<std::string>()->required(), "meter trace CSV (time, power or current+voltage, marker)")
+int import_trace(slamperf::cli::Invocation& command) {
+  command.usage("<trace.csv> --run <outdir>");
+  command.about("Attributes an external meter's trace to the frames of a run made with --gpio-marker.");
+  command.add_options()
       ("run", po::value<std::string>()->required(), "output directory of a `slamperf run --gpio-marker ...`");
-  po::positional_options_description pos;
-  pos.add("trace", 1);
-  std::vector<std::string> rest(args.begin() + 2, args.end());
-  po::variables_map vm;
-  po::store(po::command_line_parser(rest).options(opts).positional(pos).run(), vm);
-  if (vm.count("help")) {
-    std::cout << opts;
-    return 0;
-  }
-  po::notify(vm);
+  command.positional("trace", po::value<std::string>()->required(),
+                     "meter trace CSV (time, power or current+voltage, marker)");
+  if (!command.parse()) return 0;
+  const auto& vm = command.vm();
   const fs::path trace_path = vm["trace"].as<std::string>();
   const fs::path run = vm["run"].as<std::string>();
   const auto trace = slamperf::power::read_meter_trace(trace_path);
@@ -76,15 +69,7 @@ int import_trace(const slamperf::cli::Args& args) {
   return 0;
 }
 
-int run_power(const slamperf::cli::Args& args) {
-  if (args.size() >= 2 && args[1] == "import") return import_trace(args);
-  if (args.size() >= 2 && args[1] != "-h" && args[1] != "--help")
-    throw slamperf::UsageError("unknown power sub-command '" + args[1] + "' (import)");
-  std::printf("usage: slamperf power import <trace.csv> --run <outdir>\n"
-              "  attribute an external meter's trace to the frames of a run made with --gpio-marker\n");
-  return args.size() >= 2 ? 0 : 2;
-}
-
 }  // namespace
 
-SLAMPERF_COMMAND("power", "attribute an external power meter's trace to a run's frames", run_power);
+SLAMPERF_COMMAND_GROUP("power", "attribute an external power meter's trace to a run's frames", nullptr,
+                       {"import", "energy per frame from an external meter's trace (power import)", import_trace});

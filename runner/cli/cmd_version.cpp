@@ -6,7 +6,8 @@
 
 namespace {
 
-int run_version(const slamperf::cli::Args&) {
+int run_version(slamperf::cli::Invocation& command) {
+  if (!command.parse()) return 0;
   const auto& info = slamperf::build_info();
   std::printf("slamperf %s (git %s, %s)\n", info.version.c_str(), info.git_hash.c_str(),
               info.target_arch.c_str());

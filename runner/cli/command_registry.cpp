@@ -4,12 +4,22 @@
 #include <cstring>
 #include <iostream>
 
+#include "cli/option_errors.h"
+#include "common/error.h"
+
 namespace slamperf::cli {
 namespace {
+
 std::vector<Command>& registry() {
   static std::vector<Command> list;  // function-local: safe during static initialisation
   return list;
 }
+
+int require_subcommand(Invocation& command) {
+  if (!command.parse()) return 0;
+  command.missing_subcommand();
+}
+
 }  // namespace
 
 void register_command(const Command& command) {
@@ -27,29 +37,41 @@ const Command* find_command(const std::string& name) {
   return nullptr;
 }
 
-std::vector<const char*> to_argv(const Args& args) {
-  std::vector<const char*> argv;
-  argv.reserve(args.size() + 1);
-  for (const auto& a : args) argv.push_back(a.c_str());
-  argv.push_back(nullptr);
-  return argv;
+int run_command(const Command& command, const Args& args) {
+  if (command.parses_itself) return command.parses_itself(args);
+  const std::string name = command.name;
+  // A word that is not an option names the sub-command; options go to the command itself.
+  if (!command.subcommands.empty() && args.size() >= 2 && !args[1].empty() && args[1][0] != '-') {
+    std::string names;
+    for (const auto& sub : command.subcommands) {
+      if (args[1] == sub.name) {
+        Invocation invocation(name + " " + sub.name, Args(args.begin() + 1, args.end()));
+        return sub.run(invocation);
+      }
+      names += (names.empty() ? "" : ", ") + std::string(sub.name);
+    }
+    throw UsageError("unknown " + std::string(command.subcommand_noun) + " '" + args[1] + "' (" + names + ")" +
+                     help_hint(name));
+  }
+  Invocation invocation(name, args);
+  if (!command.subcommands.empty()) {
+    std::vector<std::pair<std::string, std::string>> subs;
+    for (const auto& sub : command.subcommands) subs.emplace_back(sub.name, sub.summary);
+    invocation.subcommands(command.subcommand_noun, std::move(subs));
+  }
+  return (command.run ? command.run : require_subcommand)(invocation);
 }
 
 bool parse_options(const Args& args, const boost::program_options::options_description& options,
                    const boost::program_options::positional_options_description& positional,
                    boost::program_options::variables_map& vm) {
-  namespace po = boost::program_options;
-  auto argv = to_argv(args);
-  po::store(po::command_line_parser(static_cast<int>(args.size()), argv.data())
-                .options(options)
-                .positional(positional)
-                .run(),
-            vm);
+  const std::string path = args.empty() ? "" : args.front();
+  parse_words(path, Args(args.empty() ? args.begin() : args.begin() + 1, args.end()), options, positional, vm);
   if (vm.count("help")) {
     std::cout << options << "\n";
     return false;
   }
-  po::notify(vm);
+  notify_words(path, vm);
   return true;
 }
 

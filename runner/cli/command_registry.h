@@ -1,38 +1,61 @@
-// Sub-commands of the `slamperf` executable. Each feature folder adds one source file to the
-// executable that registers its command with SLAMPERF_COMMAND, so main.cpp stays thin.
+// Commands of the `slamperf` executable. Each feature folder adds one source file to the
+// executable that registers its command, so main.cpp stays thin. A command is a handler that
+// declares its options on a cli::Invocation and calls parse() (cli/invocation.h); a command
+// with sub-commands (`boards detect`, `power import`) lists them, and the registry picks the
+// handler from the next word. Parsing, help and usage errors are the same for all of them.
 #pragma once
 #include <boost/program_options.hpp>
 
 #include <string>
 #include <vector>
 
+#include "cli/invocation.h"
+
 namespace slamperf::cli {
 
-// Arguments after the command name (argv[0] is the command name itself, for Boost).
-using Args = std::vector<std::string>;
-using CommandFn = int (*)(const Args& args);
+using Handler = int (*)(Invocation& command);
+// A command that still parses its own words (with parse_options below).
+using ArgsHandler = int (*)(const Args& args);
+
+struct SubCommand {
+  const char* name;     // "detect"
+  const char* summary;  // one line for the parent's --help
+  Handler run;
+};
 
 struct Command {
   const char* name;     // "convert", "run", ...
   const char* summary;  // one line for `slamperf --help`
-  CommandFn run;
+  // The command itself; for one with sub-commands, what runs when none is named (nullptr:
+  // naming one is required).
+  Handler run = nullptr;
+  std::vector<SubCommand> subcommands = {};
+  const char* subcommand_noun = "sub-command";  // "format" for convert
+  ArgsHandler parses_itself = nullptr;          // instead of run: gets the words as they are
 };
+
+inline Command make_command(const char* name, const char* summary, Handler run) { return {name, summary, run}; }
+inline Command make_command(const char* name, const char* summary, ArgsHandler run) {
+  Command command{name, summary};
+  command.parses_itself = run;
+  return command;
+}
 
 void register_command(const Command& command);
 const std::vector<Command>& commands();  // sorted by name
 const Command* find_command(const std::string& name);
 
+// Runs `command` with `args` (args[0] is its name): picks the sub-command, builds the
+// Invocation and calls the handler. Usage errors throw UsageError.
+int run_command(const Command& command, const Args& args);
+
 struct CommandRegistrar {
   explicit CommandRegistrar(const Command& command) { register_command(command); }
 };
 
-// Parses argv-style vectors with Boost.Program_options; throws UsageError on bad options,
-// unknown options and duplicates.
-std::vector<const char*> to_argv(const Args& args);
-
-// Parses `args` into `vm` (then notify()), with `positional` mapping bare arguments. On
-// --help/-h (an option named "help" in `options`) prints the help to stdout and returns false:
-// the command then exits 0. Boost errors propagate (main turns them into a usage error).
+// The former way for a command to parse its own words; now the same parser and wording as
+// Invocation::parse() (help on --help/-h: returns false). Prefer Invocation: it is what lets
+// `slamperf help` and remote know the command's options.
 bool parse_options(const Args& args, const boost::program_options::options_description& options,
                    const boost::program_options::positional_options_description& positional,
                    boost::program_options::variables_map& vm);
@@ -41,6 +64,11 @@ bool parse_options(const Args& args, const boost::program_options::options_descr
 
 #define SLAMPERF_CLI_CONCAT2(a, b) a##b
 #define SLAMPERF_CLI_CONCAT(a, b) SLAMPERF_CLI_CONCAT2(a, b)
-#define SLAMPERF_COMMAND(name, summary, fn)                                             \
+// SLAMPERF_COMMAND("name", "summary", handler): a command without sub-commands.
+#define SLAMPERF_COMMAND(name, summary, fn)                                                    \
   static const ::slamperf::cli::CommandRegistrar SLAMPERF_CLI_CONCAT(slamperf_cmd_, __LINE__)( \
-      ::slamperf::cli::Command{name, summary, fn})
+      ::slamperf::cli::make_command(name, summary, fn))
+// SLAMPERF_COMMAND_GROUP("name", "summary", handler or nullptr, {"sub", "summary", handler}, ...)
+#define SLAMPERF_COMMAND_GROUP(name, summary, fn, ...)                                         \
+  static const ::slamperf::cli::CommandRegistrar SLAMPERF_CLI_CONCAT(slamperf_cmd_, __LINE__)( \
+      ::slamperf::cli::Command{name, summary, fn, {__VA_ARGS__}})

@@ -7,7 +7,6 @@
 #include <charconv>
 #include <cstdio>
 #include <cstring>
-#include <iostream>
 
 #include "cli/command_registry.h"
 #include "cloud/ply_writer.h"
@@ -50,19 +49,13 @@ void write_trajectory(const Container& c, const SensorDesc& gt, const std::strin
               printable(gt.name).c_str(), printable(output).c_str());
 }
 
-int run_export_gt(const cli::Args& args) {
-  po::options_description options("slamperf export-gt <file> [-o <traj.tum>] [--cloud <model.ply>]");
-  options.add_options()("help,h", "show this help")("output,o", po::value<std::string>(),
-                                                      "TUM trajectory to write")(
-      "cloud", po::value<std::string>(), "PLY file to write the ground-truth point cloud to")(
-      "file", po::value<std::string>()->required(), "container file");
-  po::positional_options_description positional;
-  positional.add("file", 1);
-  po::variables_map vm;
-  if (!cli::parse_options(args, options, positional, vm)) return 0;
-  const std::string file = vm["file"].as<std::string>();
-  const std::string output = vm.count("output") ? vm["output"].as<std::string>() : "";
-  const std::string cloud_file = vm.count("cloud") ? vm["cloud"].as<std::string>() : "";
+int run_export_gt(cli::Invocation& command) {
+  command.usage("<file> [-o <traj.tum>] [--cloud <model.ply>]");
+  std::string file, output, cloud_file;
+  command.add_options()("output,o", po::value(&output), "TUM trajectory to write")(
+      "cloud", po::value(&cloud_file), "PLY file to write the ground-truth point cloud to");
+  command.positional("file", po::value(&file)->required(), "container file");
+  if (!command.parse()) return 0;
   if (output.empty() && cloud_file.empty())
     throw UsageError("nothing to export: give --output/-o <traj.tum> and/or --cloud <model.ply>");
 

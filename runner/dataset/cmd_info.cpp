@@ -112,16 +112,15 @@ void print_text(const Container& c, const std::vector<SensorStats>& stats, const
   }
 }
 
-int run_info(const cli::Args& args) {
-  po::options_description options("slamperf info <file> [--json]");
-  options.add_options()("help,h", "show this help")("json", "print JSON (keys documented in docs/dataset.md)")(
-      "file", po::value<std::string>()->required(), "container file");
-  po::positional_options_description positional;
-  positional.add("file", 1);
-  po::variables_map vm;
-  if (!cli::parse_options(args, options, positional, vm)) return 0;
+int run_info(cli::Invocation& command) {
+  std::string file;
+  bool json = false;
+  command.usage("<file> [--json]");
+  command.add_options()("json", po::bool_switch(&json), "print JSON (keys documented in docs/dataset.md)");
+  command.positional("file", po::value(&file)->required(), "container file");
+  if (!command.parse()) return 0;
 
-  const Container c = Container::open(vm["file"].as<std::string>());
+  const Container c = Container::open(file);
   std::vector<SensorStats> stats(c.sensors().size());
   uint64_t stored = 0, raw = 0;
   for (size_t i = 0; i < c.frame_count(); ++i) {
@@ -167,7 +166,7 @@ int run_info(const cli::Args& args) {
   for (const auto& [k, v] : c.metadata()) meta[k] = v;
   j["metadata"] = meta;
 
-  if (vm.count("json")) {
+  if (json) {
     escape_invalid_utf8(j);  // names are bytes: recorded as run's result files record them
     std::cout << j.dump(2, ' ', false, ordered_json::error_handler_t::replace) << "\n";
   } else {

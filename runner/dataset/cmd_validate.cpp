@@ -2,7 +2,6 @@
 // the first problem (file and offset). Exit 0 when all pass, 1 otherwise.
 #include <boost/program_options.hpp>
 #include <cstdio>
-#include <iostream>
 
 #include "cli/command_registry.h"
 #include "common/error.h"
@@ -18,20 +17,18 @@ void print_check(const ValidationCheck& c) {
   std::printf("  %-14s %-6s %s\n", c.name.c_str(), c.ok ? "ok" : "FAILED", printable(c.detail).c_str());
 }
 
-int run_validate(const cli::Args& args) {
-  po::options_description options("slamperf validate <file> [--stream]");
-  options.add_options()("help,h", "show this help")("stream", "read with pread() instead of mmap")(
-      "file", po::value<std::string>()->required(), "container file");
-  po::positional_options_description positional;
-  positional.add("file", 1);
-  po::variables_map vm;
-  if (!cli::parse_options(args, options, positional, vm)) return 0;
-  const std::string file = vm["file"].as<std::string>();
+int run_validate(cli::Invocation& command) {
+  std::string file;
+  bool stream = false;
+  command.usage("<file> [--stream]");
+  command.add_options()("stream", po::bool_switch(&stream), "read with pread() instead of mmap");
+  command.positional("file", po::value(&file)->required(), "container file");
+  if (!command.parse()) return 0;
 
   std::printf("%s:\n", printable(file).c_str());
   std::vector<ValidationCheck> checks;
   try {
-    const Container c = Container::open(file, vm.count("stream") ? ReadMode::Stream : ReadMode::Mmap);
+    const Container c = Container::open(file, stream ? ReadMode::Stream : ReadMode::Mmap);
     checks = validate(c);
   } catch (const UserError& e) {
     print_check({"structure", false, e.what()});

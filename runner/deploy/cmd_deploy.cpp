@@ -25,11 +25,11 @@ void build_step(const std::vector<std::string>& argv, const std::string& what) {
   if (code != 0) throw slamperf::UserError(what + " failed (exit " + std::to_string(code) + "); see the output above");
 }
 
-int run_deploy(const slamperf::cli::Args& args) {
-  po::options_description opts("slamperf deploy");
+int run_deploy(slamperf::cli::Invocation& command) {
+  command.usage("--board NAME --host user@host[:port] [options]");
   std::string board_name, host, identity, dest, build_dir, preset, bundle_dir, source;
   bool no_build = false;
-  opts.add_options()("help,h", "this help")
+  command.add_options()
       ("board", po::value(&board_name)->required(), "board profile (slamperf boards list): picks the architecture")
       ("host", po::value(&host)->required(), "the board: user@host[:port] (your ssh config, agent and ProxyJump apply)")
       ("identity", po::value(&identity), "ssh private key (default: agent / ssh config)")
@@ -39,8 +39,8 @@ int run_deploy(const slamperf::cli::Args& args) {
       ("no-build", po::bool_switch(&no_build), "do not (re)build; take the build folder as it is")
       ("bundle-dir", po::value(&bundle_dir), "where to assemble the bundle (default: <build>/bundle)")
       ("source", po::value(&source)->default_value(SLAMPERF_SOURCE_DIR), "the slamperf source tree to build");
-  po::variables_map vm;
-  if (!slamperf::cli::parse_options(args, opts, {}, vm)) return 0;
+  if (!command.parse()) return 0;
+  const auto& vm = command.vm();
   const auto& profile = slamperf::boards::find_profile(board_name);
   auto target = slamperf::deploy::parse_remote_target(host, identity);
   if (preset.empty()) preset = profile.arch.empty() ? "host" : profile.arch;

@@ -11,28 +11,45 @@
 #include "common/error.h"
 #include "deploy/remote_run.h"
 #include "deploy/remote_shell.h"
+#include "run/run_options.h"
 
 namespace po = boost::program_options;
 
 namespace {
 
-int run_remote_command(const slamperf::cli::Args& args) {
+// The board's `run` is checked here first, against run's own declarations, so that it accepts
+// and refuses the same words as a local run, before any dataset is copied. Returns false when
+// it asked for --help (printed here).
+bool check_forwarded_run(const slamperf::cli::Args& words) {
+  slamperf::run::RunOptions values;
+  slamperf::cli::Invocation run("run", words);
+  run.usage(slamperf::run::kRunUsage);
+  slamperf::run::declare_run_options(run.options(), values);
+  if (!run.parse()) return false;
+  slamperf::run::check_run_options(values, run.vm());
+  return true;
+}
+
+int run_remote_command(slamperf::cli::Invocation& command) {
+  const auto& args = command.args();
   auto sep = std::find(args.begin(), args.end(), "--");
-  slamperf::cli::Args own(args.begin(), sep);
-  po::options_description opts("slamperf remote [options] -- <command> [args]   (e.g. -- run -i room.spseq -a kfusion-cpp -o out)");
+  command.usage("--host user@board [options] -- <command> [args]   (e.g. -- run -i room.spseq -a kfusion-cpp -o out)");
   std::string host, identity, dest;
-  opts.add_options()("help,h", "this help")
+  std::vector<std::string> board_command;
+  command.add_options()
       ("host", po::value(&host)->required(), "the board: user@host[:port] (your ssh config, agent and ProxyJump apply)")
       ("identity", po::value(&identity), "ssh private key (default: agent / ssh config)")
       ("dest", po::value(&dest)->default_value("slamperf"), "the bundle's folder on the board (slamperf deploy --dest)");
-  po::variables_map vm;
-  if (!slamperf::cli::parse_options(own, opts, {}, vm)) return 0;
+  // Everything after "--" is the board's command line, not remote's options.
+  command.positional("command", po::value(&board_command), "the slamperf command to run on the board, after --", -1);
+  if (!command.parse()) return 0;
   if (sep == args.end() || sep + 1 == args.end())
     throw slamperf::UsageError("no command for the board: slamperf remote --host H -- run -i DATASET -a ALGO");
   slamperf::deploy::RemoteRunRequest request;
   request.board = slamperf::deploy::parse_remote_target(host, identity);
   request.dest = dest;
   request.command.assign(sep + 1, args.end());
+  if (request.command.front() == "run" && !check_forwarded_run(request.command)) return 0;
   request.progress = isatty(STDERR_FILENO);
   slamperf::deploy::SharedConnection connection(request.board);
   return slamperf::deploy::remote_run(request);

@@ -3,7 +3,6 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
-#include <iostream>
 #include <regex>
 
 #include "cli/command_registry.h"
@@ -28,15 +27,13 @@ void apply_size(const std::string& text, slamperf::generate::GeneratorOptions& o
   o.cy = (o.height - 1) / 2.0;
 }
 
-int run_generate(const slamperf::cli::Args& args) {
+int run_generate(slamperf::cli::Invocation& command) {
   slamperf::generate::GeneratorOptions o;
   std::string output, size = "640x480";
   int64_t seed = 1;
-  po::options_description desc(
-      "slamperf generate -o <file> [options]\n"
-      "Render the synthetic textured room (5 x 4 x 3 m) to an RGB-D sequence with exact ground truth");
-  desc.add_options()
-      ("help,h", "show this help")
+  command.usage("-o <file> [options]");
+  command.about("Render the synthetic textured room (5 x 4 x 3 m) to an RGB-D sequence with exact ground truth.");
+  command.add_options()
       ("output,o", po::value(&output)->required(), "output container file")
       ("frames", po::value(&o.frames)->default_value(o.frames), "number of camera frames")
       ("trajectory", po::value(&o.trajectory)->default_value(o.trajectory), "sweep (loop-free) or orbit (closes a loop)")
@@ -50,14 +47,7 @@ int run_generate(const slamperf::cli::Args& args) {
       ("compression", po::value(&o.compression)->default_value(o.compression), "image compression: none, lz4 or zstd")
       ("level", po::value(&o.compression_level)->default_value(0), "compression level (0: the codec's default)")
       ("threads", po::value(&o.threads)->default_value(0), "render threads (0: all cores)");
-  auto argv = slamperf::cli::to_argv(args);
-  po::variables_map vm;
-  po::store(po::command_line_parser(static_cast<int>(args.size()), argv.data()).options(desc).run(), vm);
-  if (vm.count("help")) {
-    std::cout << desc << "\n";
-    return 0;
-  }
-  po::notify(vm);
+  if (!command.parse()) return 0;
   if (seed < 0) throw slamperf::UsageError("--seed must not be negative");
   o.seed = static_cast<uint64_t>(seed);
   apply_size(size, o);

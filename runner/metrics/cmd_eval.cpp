@@ -1,8 +1,6 @@
 // `slamperf eval --ref <file> --est <file> [...]`: trajectory accuracy as evo computes it.
 #include <boost/program_options.hpp>
 #include <cstdio>
-#include <iostream>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -18,16 +16,15 @@ namespace po = boost::program_options;
 namespace slamperf::metrics {
 namespace {
 
-int run_eval(const cli::Args& args) {
-  po::options_description desc(
-      "usage: slamperf eval --ref <file> --est <file> [options]\n\n"
+int run_eval(cli::Invocation& command) {
+  command.usage("--ref <file> --est <file> [options]");
+  command.about(
       "Absolute (APE) and relative (RPE) pose error with evo's semantics; optionally the KITTI\n"
-      "devkit's segment errors. Formats: tum, kitti (12 or 13 columns), euroc (csv), log.\n\noptions");
+      "devkit's segment errors. Formats: tum, kitti (12 or 13 columns), euroc (csv), log.");
   std::string ref_path, est_path, ref_format, est_format, align = "se3", rpe_unit = "frames";
   EvalOptions options;
   bool json = false;
-  desc.add_options()
-      ("help,h", "this help")
+  command.add_options()
       ("ref", po::value(&ref_path)->required(), "reference (ground-truth) trajectory file")
       ("est", po::value(&est_path)->required(), "estimated trajectory file")
       ("ref-format", po::value(&ref_format), "tum|kitti|euroc|log (default: guessed)")
@@ -43,31 +40,7 @@ int run_eval(const cli::Args& args) {
       ("kitti-segments", po::bool_switch(&options.kitti_segments),
        "KITTI devkit t_rel [%] and r_rel [deg/100 m] over 100..800 m segments")
       ("json", po::bool_switch(&json), "print one JSON object instead of the table");
-  // Positional arguments are never valid: collect them to name the first one in the error.
-  std::vector<std::string> stray;
-  po::options_description hidden;
-  hidden.add_options()("unexpected", po::value(&stray));
-  po::options_description all;
-  all.add(desc).add(hidden);
-  po::positional_options_description positional;
-  positional.add("unexpected", -1);
-  const auto argv = cli::to_argv(args);
-  po::variables_map vm;
-  po::store(po::command_line_parser(static_cast<int>(args.size()), argv.data())
-                .options(all)
-                .positional(positional)
-                .run(),
-            vm);
-  if (!vm["unexpected"].empty())
-    throw slamperf::UsageError("unexpected argument '" + vm["unexpected"].as<std::vector<std::string>>()[0] +
-                     "'");
-  if (vm.count("help")) {
-    std::ostringstream text;
-    text << desc;
-    std::fputs(text.str().c_str(), stdout);
-    return 0;
-  }
-  po::notify(vm);
+  if (!command.parse()) return 0;
   options.align = parse_align(align);
   options.rpe_unit = parse_rpe_unit(rpe_unit);
   const TrajectoryFormat rf =

@@ -69,18 +69,17 @@ int evaluate_cloud(const std::string& ref_path, const std::string& est_path, con
   return 0;
 }
 
-int run_eval_cloud(const cli::Args& args) {
-  po::options_description desc(
-      "usage: slamperf eval-cloud --ref MODEL.ply --est CLOUD.ply [--align-from RUN_DIR [--alias A]] [--json]\n\n"
+int run_eval_cloud(cli::Invocation& command) {
+  command.usage("--ref MODEL.ply --est CLOUD.ply [--align-from RUN_DIR [--alias A]] [--json]");
+  command.about(
       "Reconstruction error: nearest-neighbour distances from the estimated cloud to the model (rer)\n"
       "and from the model to the estimate (completeness), after mapping the estimate with the\n"
       "trajectory alignment a `slamperf run` recorded (none without --align-from). Exit 0, or 2 with\n"
-      "one line on bad options or an unusable file.\n\noptions");
+      "one line on bad options or an unusable file.");
   std::string ref, est, run, alias;
   std::size_t max_points = ReconstructionOptions{}.max_query_points;
   bool json = false;
-  desc.add_options()
-      ("help,h", "this help")
+  command.add_options()
       ("ref", po::value(&ref)->required(), "ground-truth model, PLY (its vertices; ascii or binary little-endian)")
       ("est", po::value(&est)->required(), "estimated point cloud, PLY (e.g. a run's <alias>.ply)")
       ("align-from", po::value(&run), "result directory (or its summary.json) whose ATE alignment maps the estimate")
@@ -88,8 +87,7 @@ int run_eval_cloud(const cli::Args& args) {
       ("max-points", po::value(&max_points)->default_value(max_points),
        "query at most this many points of each cloud, evenly spaced (0: all)")
       ("json", po::bool_switch(&json), "print one JSON object instead of the table");
-  po::variables_map vm;
-  if (!cli::parse_options(args, desc, {}, vm)) return 0;
+  if (!command.parse()) return 0;
   if (!alias.empty() && run.empty()) throw UsageError("--alias needs --align-from");
   try {
     return evaluate_cloud(ref, est, run, alias, max_points, json);

@@ -39,7 +39,7 @@ target_link_libraries(slamperf_run PUBLIC
 target_compile_definitions(slamperf_run PRIVATE SLAMPERF_INSTALL_LIBDIR="${CMAKE_INSTALL_LIBDIR}")
 slamperf_target_defaults(slamperf_run)
 
-target_sources(slamperf PRIVATE cmd_run.cpp cmd_list.cpp cmd_params.cpp)
+target_sources(slamperf PRIVATE cmd_run.cpp run_options.cpp cmd_list.cpp cmd_params.cpp)
 # The allocator interposer must live in the executable; sanitizers bring their own malloc.
 if(NOT SLAMPERF_SANITIZE)
   target_sources(slamperf PRIVATE heap_interpose.cpp)

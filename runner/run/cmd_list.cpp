@@ -1,31 +1,19 @@
 // `slamperf list`: the plugins found on the plugin path, with their sensor sets.
-#include <boost/program_options.hpp>
 #include <cstdio>
 #include <exception>
-#include <iostream>
 
 #include "cli/command_registry.h"
 #include "common/error.h"
 #include "run/plugin_library.h"
 #include "run/plugin_search.h"
 
-namespace po = boost::program_options;
-
 namespace {
 
-int run_list(const slamperf::cli::Args& args) {
+int run_list(slamperf::cli::Invocation& command) {
   using namespace slamperf;
-  po::options_description desc("usage: slamperf list\n\nLists the plugins on the plugin path");
-  bool help = false;
-  desc.add_options()("help,h", po::bool_switch(&help), "show this help");
-  auto argv = cli::to_argv(args);
-  po::variables_map vm;
-  po::store(po::command_line_parser(static_cast<int>(args.size()), const_cast<char**>(argv.data())).options(desc).run(), vm);
-  po::notify(vm);
-  if (help) {
-    std::cout << desc << "\n";
-    return 0;
-  }
+  command.usage("");
+  command.about("Lists the plugins on the plugin path.");
+  if (!command.parse()) return 0;
   std::printf("plugin path:");
   for (const auto& d : run::plugin_search_path()) std::printf(" %s", d.c_str());
   std::printf("\n");

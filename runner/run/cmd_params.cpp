@@ -2,7 +2,6 @@
 // choices, description), as a table or JSON.
 #include <boost/program_options.hpp>
 #include <cstdio>
-#include <iostream>
 
 #include "cli/command_registry.h"
 #include "common/error.h"
@@ -20,26 +19,14 @@ std::string fmt(double v) {
   return buf;
 }
 
-int run_params(const slamperf::cli::Args& args) {
+int run_params(slamperf::cli::Invocation& command) {
   using namespace slamperf;
-  po::options_description desc("usage: slamperf params <algo> [--json]\n\noptions");
   std::string algo;
-  bool help = false, json = false;
-  desc.add_options()("help,h", po::bool_switch(&help), "show this help")(
-      "json", po::bool_switch(&json), "print the declarations as JSON")(
-      "algorithm", po::value(&algo), "plugin name or path to a .so");
-  po::positional_options_description pos;
-  pos.add("algorithm", 1);
-  auto argv = cli::to_argv(args);
-  po::variables_map vm;
-  po::store(po::command_line_parser(static_cast<int>(args.size()), const_cast<char**>(argv.data()))
-                .options(desc).positional(pos).run(), vm);
-  po::notify(vm);
-  if (help) {
-    std::cout << desc << "\n";
-    return 0;
-  }
-  if (algo.empty()) throw UsageError("no plugin given (slamperf params <algo>)");
+  bool json = false;
+  command.usage("<algo> [--json]");
+  command.add_options()("json", po::bool_switch(&json), "print the declarations as JSON");
+  command.positional("algo", po::value(&algo)->required(), "plugin name or path to a .so");
+  if (!command.parse()) return 0;
   auto lib = run::PluginLibrary::load(run::find_plugin(algo));
   auto store = run::probe_parameters(*lib);
   if (json) {

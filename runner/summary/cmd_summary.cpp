@@ -9,15 +9,12 @@
 
 namespace {
 
-int run_summary(const slamperf::cli::Args& args) {
-  if (args.size() != 2 || args[1] == "--help" || args[1] == "-h") {
-    if (args.size() == 2) {
-      std::printf("usage: slamperf summary <outdir>\n");
-      return 0;
-    }
-    throw slamperf::UsageError("usage: slamperf summary <outdir>");
-  }
-  const std::filesystem::path path = std::filesystem::path(args[1]) / "summary.json";
+int run_summary(slamperf::cli::Invocation& command) {
+  std::string outdir;
+  command.usage("<outdir>");
+  command.positional("outdir", boost::program_options::value(&outdir)->required(), "result directory of slamperf run");
+  if (!command.parse()) return 0;
+  const std::filesystem::path path = std::filesystem::path(outdir) / "summary.json";
   std::ifstream in(path);
   if (!in) throw slamperf::UserError(path.string() + ": cannot open (not a slamperf result?)");
   auto summary = nlohmann::json::parse(in, nullptr, false);
@@ -34,7 +31,7 @@ int run_summary(const slamperf::cli::Args& args) {
   std::fputs(slamperf::summary::render_table(summary, style).c_str(), stdout);
   // The same statuses as the run that wrote it: 0 ok, 3 failed or stopped, 1 never finished.
   if (status == "ok") return 0;
-  std::fprintf(stderr, "slamperf summary: %s: the run %s\n", args[1].c_str(),
+  std::fprintf(stderr, "slamperf summary: %s: the run %s\n", outdir.c_str(),
                status == "running" ? "did not finish" : status == "interrupted" ? "was interrupted" : "failed");
   return status == "running" ? 1 : 3;
 }

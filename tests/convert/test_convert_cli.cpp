@@ -98,17 +98,17 @@ TEST(ConvertCli, UsageErrorsExitTwoWithOneLine) {
     std::string args, expect;
   };
   const std::vector<Case> cases = {
-      {"convert tum " + q(tmp.path()) + out + " --bogus", "unrecognised option '--bogus'"},
-      {"convert tum " + q(tmp.path()) + out + " -o " + q(tmp / "y"), "cannot be specified more than once"},
-      {"convert tum " + q(tmp.path()) + " " + q(tmp.path()) + out, "too many positional options"},
-      {"convert tum " + q(tmp.path()), "the option '--output' is required"},
+      {"convert tum " + q(tmp.path()) + out + " --bogus", "unknown option '--bogus'"},
+      {"convert tum " + q(tmp.path()) + out + " -o " + q(tmp / "y"), "option '--output' given more than once"},
+      {"convert tum " + q(tmp.path()) + " " + q(tmp.path()) + out, "unexpected argument '" + tmp.path().string() + "'"},
+      {"convert tum " + q(tmp.path()), "missing required option '--output'"},
       {"convert lidar " + q(tmp.path()) + out, "unknown format 'lidar'"},
       {"convert euroc " + q(tmp.path()) + out + " --compression lzma", "lzma"},
       {"convert tum " + q(tmp.path()) + out + " --camera fr9", "unknown TUM camera 'fr9'"},
       {"convert rgbd-folder --color a --depth b --intrinsics 1,2,3 --depth-scale 1000" + out, "expected 4 values"},
       {"convert rgbd-folder --color a --depth b --intrinsics 1,2,3,4 --depth-scale 1000 --rate 30 --timestamps t" + out,
        "--rate and --timestamps exclude each other"},
-      {"convert rgbd-folder --color a --depth b --intrinsics 1,2,3,4" + out, "'--depth-scale' is required"},
+      {"convert rgbd-folder --color a --depth b --intrinsics 1,2,3,4" + out, "missing required option '--depth-scale'"},
       {"convert rgbd-folder --color a --depth b --intrinsics 1,2,3,4 --depth-scale 1 --groundtruth g --gt-format csv" + out,
        "csv"},
   };

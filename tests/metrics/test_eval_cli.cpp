@@ -102,12 +102,12 @@ TEST(EvalCli, BadInputs) {
   expect_one_line_error("--ref " + ok + " --est " + ok + " --align sim2", "unknown alignment 'sim2'", 2);
   expect_one_line_error("--ref " + ok + " --est " + ok + " --ref-format xyz", "unknown trajectory format 'xyz'", 2);
   expect_one_line_error("--ref " + ok + " --est " + ok + " --rpe-unit s", "unknown RPE unit 's'", 2);
-  expect_one_line_error("--ref " + ok + " --est " + ok + " --frobnicate", "unrecognised option '--frobnicate'", 2);
-  expect_one_line_error("--ref " + ok + " --est " + ok + " --ref " + ok, "cannot be specified more than once", 2);
-  expect_one_line_error("--ref " + ok, "the option '--est' is required", 2);
+  expect_one_line_error("--ref " + ok + " --est " + ok + " --frobnicate", "unknown option '--frobnicate'", 2);
+  expect_one_line_error("--ref " + ok + " --est " + ok + " --ref " + ok, "option '--ref' given more than once", 2);
+  expect_one_line_error("--ref " + ok, "missing required option '--est'", 2);
   expect_one_line_error("--ref " + ok + " --est " + ok + " --t-max-diff abc", "t-max-diff", 2);
   expect_one_line_error("--ref " + ok + " --est " + ok + " --rpe-delta 0", "--rpe-delta must be > 0", 2);
-  expect_one_line_error("--ref " + ok + " --est " + ok + " stray", "stray", 2);
+  expect_one_line_error("--ref " + ok + " --est " + ok + " stray", "unexpected argument 'stray'", 2);
   expect_one_line_error("--ref " + ok + " --est " + d + "good.kitti",
                         "cannot associate a trajectory with frame indices");
 }

@@ -121,7 +121,7 @@ TEST(EvalCloudCli, BadInputIsOneLineAndExitTwo) {
                         "no algorithm 'x' (algorithms: mapped, broken)");
   expect_one_line_error(model + " --est " + q(dir / "model.ply") + " --alias mapped", "--alias needs --align-from");
   expect_one_line_error(model, "est");
-  expect_one_line_error(model + " --est " + q(dir / "model.ply") + " stray", "too many positional options");
+  expect_one_line_error(model + " --est " + q(dir / "model.ply") + " stray", "unexpected argument 'stray'");
 }
 
 }  // namespace

@@ -38,11 +38,11 @@ TEST(RunOptions, BadParametersAreRejectedBeforeAnythingRuns) {
 }
 
 TEST(RunOptions, DuplicatesAndConflictsAreErrors) {
-  expect_usage_error("-a test-noop --frames 3 --frames 4", "cannot be specified more than once");
+  expect_usage_error("-a test-noop --frames 3 --frames 4", "option '--frames' given more than once");
   expect_usage_error("-a test-noop -a test-noop", "alias 'test-noop' is used twice");
   expect_usage_error("-a test-noop --frames 0", "--frames must be >= 1");
-  expect_usage_error("-a test-noop --no-such-option", "unrecognised option '--no-such-option'");
-  expect_usage_error("-a test-noop --realtime --realtime", "cannot be specified more than once");
+  expect_usage_error("-a test-noop --no-such-option", "unknown option '--no-such-option'");
+  expect_usage_error("-a test-noop --realtime --realtime", "option '--realtime' given more than once");
 }
 
 TEST(RunOptions, FrameTimeoutMustBeAFiniteNumberOfSeconds) {
