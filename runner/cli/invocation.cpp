@@ -66,7 +66,7 @@ bool Invocation::parse() {
   std::vector<std::string> names;
   for (const auto& [name, help] : positional_help_) names.push_back(name);
   const Args words(args_.empty() ? args_.begin() : args_.begin() + 1, args_.end());
-  parse_words(path_, words, all, positional, vm_, names);
+  parsed_ = parse_words(path_, words, all, positional, vm_, names).options;
   if (vm_.count("help")) {
     std::fputs(help().c_str(), stdout);
     return false;

@@ -48,6 +48,8 @@ class Invocation {
 
   const boost::program_options::variables_map& vm() const { return vm_; }
   const Args& args() const { return args_; }
+  // The options as parse() read them, in order (key, value, the words as typed).
+  const std::vector<boost::program_options::option>& parsed_options() const { return parsed_; }
   const std::string& path() const { return path_; }
   // The help text --help prints.
   std::string help() const;
@@ -66,6 +68,7 @@ class Invocation {
   std::string subcommand_noun_;
   std::vector<std::pair<std::string, std::string>> subcommands_;
   boost::program_options::variables_map vm_;
+  std::vector<boost::program_options::option> parsed_;
 };
 
 // Parses `words` (no program name) against `options` and `positional` into `vm`, without

@@ -10,6 +10,7 @@
 #include "cli/command_registry.h"
 #include "common/error.h"
 #include "deploy/remote_run.h"
+#include "deploy/remote_run_args.h"
 #include "deploy/remote_shell.h"
 #include "run/run_options.h"
 
@@ -17,16 +18,18 @@ namespace po = boost::program_options;
 
 namespace {
 
-// The board's `run` is checked here first, against run's own declarations, so that it accepts
-// and refuses the same words as a local run, before any dataset is copied. Returns false when
-// it asked for --help (printed here).
-bool check_forwarded_run(const slamperf::cli::Args& words) {
+// The board's `run` is read here first, by run's own declarations and checks, so that it
+// accepts and refuses the same words as a local run, before any dataset is copied; what the
+// board gets is those words with the inputs and output spelled in full, for their rewriting.
+// Returns false when it asked for --help (printed here).
+bool check_forwarded_run(std::vector<std::string>& words) {
   slamperf::run::RunOptions values;
   slamperf::cli::Invocation run("run", words);
   run.usage(slamperf::run::kRunUsage);
   slamperf::run::declare_run_options(run.options(), values);
   if (!run.parse()) return false;
   slamperf::run::check_run_options(values, run.vm());
+  words = slamperf::deploy::canonical_run_words(run.parsed_options());
   return true;
 }
 

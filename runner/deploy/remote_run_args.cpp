@@ -25,6 +25,20 @@ bool match(const std::string& arg, const char* s, const char* l, std::optional<s
 
 }  // namespace
 
+std::vector<std::string> canonical_run_words(const std::vector<boost::program_options::option>& parsed) {
+  std::vector<std::string> words = {"run"};
+  for (const auto& o : parsed) {
+    if (o.string_key == "input" || o.string_key == "output") {
+      for (const auto& value : o.value) words.insert(words.end(), {"--" + o.string_key, value});
+    } else if (o.string_key == "overwrite") {
+      words.push_back("--overwrite");
+    } else {
+      words.insert(words.end(), o.original_tokens.begin(), o.original_tokens.end());
+    }
+  }
+  return words;
+}
+
 RunArgs split_run_args(const std::vector<std::string>& args) {
   RunArgs r;
   for (size_t i = 0; i < args.size(); ++i) {

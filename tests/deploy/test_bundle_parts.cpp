@@ -4,6 +4,8 @@
 // deployed runner links.
 #include <gtest/gtest.h>
 
+#include <boost/program_options.hpp>
+
 #include <fstream>
 #include <set>
 #include <iterator>
@@ -38,6 +40,27 @@ TEST(RemoteRunArgs, InputsAreMarkedAndTheOutputIsTakenOut) {
   auto p = split_run_args({"run", "--", "-o", "x"});
   EXPECT_FALSE(p.output.has_value());
   EXPECT_EQ(p.args.size(), 4u);
+}
+
+// However the user spelled them, as run's parser reads them (abbreviated, glued, with "="),
+// the input and output reach split_run_args in full; the other options stay as typed.
+TEST(RemoteRunArgs, CanonicalWordsSpellInputAndOutputInFull) {
+  namespace po = boost::program_options;
+  po::options_description run;
+  std::string input, output;
+  std::vector<std::string> algorithms;
+  run.add_options()("input,i", po::value(&input))("output,o", po::value(&output))("overwrite", po::bool_switch())(
+      "algorithm,a", po::value(&algorithms)->composing());
+  const std::vector<std::string> typed = {"--inp", "a.spseq", "-akfusion-cpp", "--out=res", "--overw"};
+  const auto parsed = po::command_line_parser(typed).options(run).run();
+  const auto words = canonical_run_words(parsed.options);
+  EXPECT_EQ(words, (std::vector<std::string>{"run", "--input", "a.spseq", "-akfusion-cpp", "--output", "res",
+                                              "--overwrite"}));
+  const auto split = split_run_args(words);
+  ASSERT_EQ(split.input_slots.size(), 1u);
+  EXPECT_EQ(split.args[split.input_slots[0]], "a.spseq");
+  EXPECT_EQ(split.output.value_or(""), "res");
+  EXPECT_TRUE(split.overwrite);
 }
 
 TEST(RemoteRunArgs, OverwriteIsAboutTheLocalFolderAndNotForwarded) {
