@@ -18,11 +18,11 @@ target_compile_definitions(slamperf_common PRIVATE SLAMPERF_INSTALL_LIBDIR="${CM
 slamperf_target_defaults(slamperf_common)
 
 # The command model every command is declared with: parsing, help, usage errors.
-add_library(slamperf_cli STATIC cli/invocation.cpp cli/option_errors.cpp)
+add_library(slamperf_cli STATIC cli/command_registry.cpp cli/invocation.cpp cli/option_errors.cpp)
 target_link_libraries(slamperf_cli PUBLIC slamperf::common Boost::program_options)
 slamperf_target_defaults(slamperf_cli)
 
-add_executable(slamperf cli/main.cpp cli/command_registry.cpp cli/cmd_version.cpp)
+add_executable(slamperf cli/main.cpp cli/cmd_version.cpp)
 target_link_libraries(slamperf PRIVATE slamperf::common slamperf_cli Boost::program_options)
 slamperf_target_defaults(slamperf)
 set_target_properties(slamperf PROPERTIES ENABLE_EXPORTS ON)

@@ -17,7 +17,8 @@ if(CMAKE_CROSSCOMPILING_EMULATOR)
 endif()
 slamperf_target_defaults(slamperf_test_support)
 
-slamperf_add_test(test_cli SOURCES cli/test_cli.cpp cli/test_command_model.cpp)
+slamperf_add_test(test_cli SOURCES cli/test_cli.cpp cli/test_command_model.cpp cli/test_command_registry.cpp
+                  LIBS slamperf_cli)
 add_dependencies(test_cli slamperf)
 
 file(GLOB feature_dirs LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
