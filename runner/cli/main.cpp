@@ -44,6 +44,10 @@ int main(int argc, char** argv) {
   }
   if (args[0] == "help") {  // `slamperf help boards detect` is `slamperf boards detect --help`
     args.erase(args.begin());
+    if (args[0] == "help" || args[0].rfind('-', 0) == 0) {  // help help, help --help
+      print_usage(stdout);
+      return 0;
+    }
     args.push_back("--help");
   }
   if (args[0] == "--version") args[0] = "version";

@@ -9,6 +9,18 @@ TEST(Cli, HelpListsCommands) {
   EXPECT_NE(r.out.find("version"), std::string::npos);
 }
 
+TEST(Cli, HelpOfHelpIsTheCommandList) {
+  const auto list = run_slamperf("--help");
+  for (const char* args : {"help", "help help", "help --help", "-h"}) {
+    const auto r = run_slamperf(args);
+    EXPECT_EQ(r.exit_code, 0) << args;
+    EXPECT_EQ(r.out, list.out) << args;
+  }
+  const auto unknown = run_slamperf("help no-such-command");
+  EXPECT_EQ(unknown.exit_code, 2);
+  EXPECT_NE(unknown.err.find("unknown command 'no-such-command'"), std::string::npos) << unknown.err;
+}
+
 TEST(Cli, VersionNamesOptionalFeatures) {
   auto r = run_slamperf("--version");
   EXPECT_EQ(r.exit_code, 0);
