@@ -80,7 +80,7 @@ bool Invocation::parse() {
 
 std::string Invocation::help() const {
   std::ostringstream text;
-  text << "usage: slamperf " << path_ << " " << usage_ << "\n";
+  text << "usage: slamperf " << path_ << (usage_.empty() ? "" : " ") << usage_ << "\n";
   if (!about_.empty()) text << "\n" << about_ << (about_.back() == '\n' ? "" : "\n");
   if (!subcommands_.empty()) {
     text << "\n" << subcommand_noun_ << "s:\n";

@@ -69,7 +69,9 @@ TEST(CommandModel, HelpExitsZeroAndPrintsUsageAndOptions) {
     const auto& [path, r] = std::tie(paths[i], results[i]);
     EXPECT_EQ(r.exit_code, 0) << path << "\n" << r.err;
     EXPECT_EQ(r.err, "") << path;
-    EXPECT_EQ(r.out.rfind("usage: slamperf " + path + " ", 0), 0u) << path << "\n" << r.out;
+    const std::string usage = r.out.substr(0, r.out.find('\n'));
+    EXPECT_TRUE(usage == "usage: slamperf " + path || usage.rfind("usage: slamperf " + path + " ", 0) == 0)
+        << path << "\n" << r.out;
     EXPECT_NE(r.out.find("\noptions:\n  -h [ --help ]"), std::string::npos) << path << "\n" << r.out;
   }
   const std::string detect = run_slamperf("boards detect --help").out;
