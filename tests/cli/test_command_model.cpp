@@ -1,6 +1,7 @@
 // Every registered command and sub-command behaves the same on the command line: --help exits
 // 0 and prints its usage and options; an unknown option, an option without its value and a
 // missing argument exit 2 with one line in the one wording (docs/cli.md).
+#include <algorithm>
 #include <future>
 #include <regex>
 #include <set>
@@ -23,13 +24,17 @@ std::vector<std::string> command_paths() {
   return paths;
 }
 
-// `slamperf <path><suffix>` for every path, side by side: each test starts one process per
-// command, and they take no time to do their work.
+// `slamperf <path><suffix>` for every path, a few side by side: each test starts one process
+// per command, whose start-up is all the time it takes (and under qemu, all its memory).
 std::vector<slamperf::test::CommandResult> run_each(const std::vector<std::string>& paths, const std::string& suffix) {
-  std::vector<std::future<slamperf::test::CommandResult>> running;
-  for (const auto& path : paths) running.push_back(std::async(std::launch::async, run_slamperf, path + suffix));
+  constexpr size_t kSideBySide = 6;
   std::vector<slamperf::test::CommandResult> results;
-  for (auto& r : running) results.push_back(r.get());
+  for (size_t first = 0; first < paths.size(); first += kSideBySide) {
+    std::vector<std::future<slamperf::test::CommandResult>> running;
+    for (size_t i = first; i < std::min(paths.size(), first + kSideBySide); ++i)
+      running.push_back(std::async(std::launch::async, run_slamperf, paths[i] + suffix));
+    for (auto& r : running) results.push_back(r.get());
+  }
   return results;
 }
 
