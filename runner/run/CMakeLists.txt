@@ -52,7 +52,7 @@ add_library(slamperf_run_providers STATIC
 target_link_libraries(slamperf_run_providers PUBLIC slamperf_run slamperf_boards slamperf_power)
 slamperf_target_defaults(slamperf_run_providers)
 
-target_sources(slamperf PRIVATE cmd_run.cpp cmd_list.cpp cmd_params.cpp)
+target_sources(slamperf PRIVATE cmd_run.cpp run_options.cpp cmd_list.cpp cmd_params.cpp)
 # The allocator interposer must live in the executable; sanitizers bring their own malloc.
 if(NOT SLAMPERF_SANITIZE)
   target_sources(slamperf PRIVATE heap_interpose.cpp)
