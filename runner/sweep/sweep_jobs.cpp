@@ -1,0 +1,107 @@
+#include "sweep/sweep_jobs.h"
+
+#include "profile/board_profile.h"
+#include "common/error.h"
+#include "deploy/remote_shell.h"
+#include "run/plugin_search.h"
+
+namespace fs = std::filesystem;
+
+namespace slamperf::sweep {
+namespace {
+
+std::string at(const SweepPlan& plan, int line) { return plan.file.string() + ":" + std::to_string(line) + ": "; }
+
+void check_remote_board(const SweepPlan& plan, const PlanBoard& board) {
+  deploy::RemoteTarget target = deploy::parse_remote_target(board.host, board.identity);
+  const std::string where = at(plan, board.line) + "board " + board.name + ": ";
+  deploy::ProcessResult r;
+  try {
+    r = deploy::run_remote(target, "cat " + deploy::shell_quote(board.dest + "/BUNDLE.json"));
+  } catch (const UserError& e) {
+    throw UsageError(where + "no host serves it: " + e.what());
+  }
+  if (r.exit_code != 0)
+    throw UsageError(where + "no slamperf bundle in " + board.dest + " on " + target.display() +
+                     " (slamperf deploy --board " + board.profile + " --host " + board.host + " --dest " + board.dest + ")");
+  std::string deployed;
+  try {
+    deployed = nlohmann::json::parse(r.out).value("board", "");
+  } catch (const std::exception&) {
+    throw UsageError(where + board.dest + "/BUNDLE.json on " + target.display() + " is damaged; deploy again");
+  }
+  if (deployed != board.profile)
+    throw UsageError(where + "the bundle on " + target.display() + " was deployed for " +
+                     (deployed.empty() ? std::string("no board") : deployed) + ", not " + board.profile +
+                     " (a job for one profile never runs on another)");
+}
+
+}  // namespace
+
+fs::path engine_dir(const fs::path& out) { return out / ".sweep"; }
+
+void check_boards(const SweepPlan& plan) {
+  for (const PlanAlgorithm& algo : plan.algorithms) {
+    try {
+      run::find_plugin(algo.plugin);
+    } catch (const UserError& e) {
+      throw UsageError(at(plan, algo.line) + "algorithm " + algo.alias + ": " + e.what());
+    }
+  }
+  for (const PlanBoard& board : plan.boards) {
+    try {
+      boards::find_profile(board.profile);
+    } catch (const UserError& e) {
+      throw UsageError(at(plan, board.line) + "board " + board.name + ": " + e.what());
+    }
+    if (!board.local()) check_remote_board(plan, board);
+  }
+}
+
+JobBatch expand_jobs(const SweepPlan& plan, const fs::path& out) {
+  JobBatch batch;
+  batch.work_dir = fs::absolute(engine_dir(out)).lexically_normal();
+  for (const PlanBoard& board : plan.boards) batch.boards.push_back(board.name);
+  for (const PlanBoard& board : plan.boards)
+    for (const PlanDataset& ds : plan.datasets)
+      for (const PlanAlgorithm& algo : plan.algorithms)
+        for (int rep = 1; rep <= plan.repeats; ++rep) {
+          const std::string id = board.name + "/" + ds.name + "/" + algo.alias + "/" + std::to_string(rep);
+          Job job{id, board.name, {}, out / board.name / ds.name / algo.alias / std::to_string(rep)};
+          std::vector<std::string> run{"run", "-i", fs::absolute(ds.path).lexically_normal().string(), "-a",
+                                       algo.plugin + "=" + algo.alias};
+          for (const auto& [name, value] : algo.params) run.insert(run.end(), {"-p", algo.alias + "." + name + "=" + value});
+          run.insert(run.end(), {"--board", board.profile});
+          run.insert(run.end(), plan.run_options.begin(), plan.run_options.end());
+          run.insert(run.end(), {"-o", fs::absolute(job.result_dir).lexically_normal().string()});
+          if (!board.local()) {
+            job.argv = {"remote", "--host", board.host, "--dest", board.dest};
+            if (!board.identity.empty()) job.argv.insert(job.argv.end(), {"--identity", board.identity});
+            job.argv.push_back("--");
+          }
+          job.argv.insert(job.argv.end(), run.begin(), run.end());
+          batch.jobs.push_back(std::move(job));
+        }
+  return batch;
+}
+
+nlohmann::json sweep_record(const SweepPlan& plan, const JobBatch& batch, EngineKind engine) {
+  nlohmann::json j = {{"schema_version", 1}, {"plan", fs::absolute(plan.file).string()}, {"engine", to_string(engine)},
+                      {"repeats", plan.repeats}, {"run_options", plan.run_options}};
+  for (const PlanBoard& b : plan.boards) j["boards"].push_back({{"name", b.name}, {"profile", b.profile}, {"host", b.host}});
+  size_t n = 0;
+  for (const PlanBoard& board : plan.boards)
+    for (const PlanDataset& ds : plan.datasets)
+      for (const PlanAlgorithm& algo : plan.algorithms)
+        for (int rep = 1; rep <= plan.repeats; ++rep) {
+          nlohmann::json params = nlohmann::json::object();
+          for (const auto& [name, value] : algo.params) params[name] = value;
+          j["jobs"].push_back({{"id", batch.jobs[n].id}, {"board", board.name}, {"profile", board.profile},
+                               {"dataset", ds.name}, {"alias", algo.alias}, {"plugin", algo.plugin},
+                               {"params", params}, {"repeat", rep}, {"result_dir", batch.jobs[n].id}});
+          ++n;
+        }
+  return j;
+}
+
+}  // namespace slamperf::sweep

@@ -1,0 +1,29 @@
+// A plan expanded into jobs: one `slamperf run` per board x dataset x algorithm x repeat, with
+// its result folder DIR/<board>/<dataset>/<alias>/<repeat>/ (repeats count from 1), and the
+// checks that need the boards (profile, plugin, the deployed bundle) before anything runs.
+#pragma once
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "sweep/job_engine.h"
+#include "sweep/sweep_plan.h"
+
+namespace slamperf::sweep {
+
+// The engine's files inside the sweep folder.
+std::filesystem::path engine_dir(const std::filesystem::path& out);
+
+// Throws UsageError naming PLAN:line for an unknown profile or plugin, and for a remote board
+// that no host serves (unreachable, no bundle in dest, or a bundle deployed for another profile).
+void check_boards(const SweepPlan& plan);
+
+JobBatch expand_jobs(const SweepPlan& plan, const std::filesystem::path& out);
+
+// sweep.json: the plan's jobs with their board, profile, dataset, alias, plugin, params and
+// repeat (what `slamperf report` groups by), and the marker of a sweep folder.
+nlohmann::json sweep_record(const SweepPlan& plan, const JobBatch& batch, EngineKind engine);
+
+}  // namespace slamperf::sweep
