@@ -8,7 +8,9 @@
 // (SLAMPERF_SSH_CONFIG included) and honours SBATCH_PARTITION, SBATCH_ACCOUNT, ...
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
+#include <map>
 #include <set>
 #include <sstream>
 #include <thread>
@@ -42,6 +44,18 @@ std::set<std::string> queued_names(const std::string& prefix) {
   return names;
 }
 
+// Each board's first job, then each board's second, ...: a FIFO scheduler (sched/builtin)
+// stops at the first job whose licence is taken, so a board's queue must not block the others.
+std::vector<size_t> round_robin(const JobBatch& batch, const std::vector<size_t>& pending) {
+  std::map<std::string, size_t> seen;
+  std::vector<std::pair<size_t, size_t>> order;  // (position on its board, index)
+  for (size_t i : pending) order.emplace_back(seen[batch.jobs[i].board]++, i);
+  std::stable_sort(order.begin(), order.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<size_t> out;
+  for (const auto& [position, index] : order) out.push_back(index);
+  return out;
+}
+
 }  // namespace
 
 void check_slurm(const std::vector<std::string>& boards) {
@@ -68,7 +82,7 @@ void run_slurm(const JobBatch& batch, const std::vector<size_t>& pending) {
   const std::string prefix = job_name_prefix(batch);
   const std::set<std::string> already = queued_names(prefix);
   const std::string exe = self_exe().string(), file = batch_file(batch.work_dir).string();
-  for (size_t i : pending) {
+  for (size_t i : round_robin(batch, pending)) {
     const std::string name = prefix + std::to_string(i);
     if (already.count(name)) continue;  // submitted by the interrupted sweep: wait for it
     slurm_command({"sbatch", "--parsable", "--job-name=" + name, "--licenses=" + batch.jobs[i].board,
