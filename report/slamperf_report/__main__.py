@@ -8,6 +8,7 @@ import sys
 from . import output_dir
 from .loader import load_runs, read_tum
 from .page import build
+from . import sweep
 
 
 def main(argv=None) -> int:
@@ -27,6 +28,10 @@ def main(argv=None) -> int:
     except output_dir.OutputDirError as e:
         print(f"slamperf report: error: {e}", file=sys.stderr)
         return 2
+    if len(args.runs) == 1 and sweep.is_sweep_dir(args.runs[0]):  # a `slamperf sweep` folder
+        output_dir.replace(args.output)
+        print(sweep.build(args.runs[0], args.output))
+        return 0
     runs, skipped = load_runs(args.runs)
     gt_files = dict(g.split("=", 1) for g in args.gt if "=" in g)
     for run in runs:

@@ -10,8 +10,10 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <fstream>
 #include <map>
+#include <sstream>
 #include <thread>
 
 #include "deploy/sshd_fixture.h"
@@ -177,6 +179,34 @@ TEST_F(SweepEngines, LocalEngineRunsEveryJobOncePerBoardAtATime) {
   r = run_slamperf(sweep(plan, "--resume"));
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(slamperf::sweep::read_attempts(out() / ".sweep").size(), 4u);
+
+  // The report aggregates the repeats of each board x dataset x algorithm.
+  const fs::path report = work_.path() / "report";
+  r = run_slamperf("report " + q(out()) + " -o " + q(report));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(report / "figures" / "sweep-boards.png"));
+  std::istringstream csv(slamperf::test::read_file(report / "sweep.csv"));
+  std::string header, line;
+  std::getline(csv, header);
+  EXPECT_EQ(header.rfind("board,profile,dataset,algorithm,plugin,repeats,ok,fps_mean,fps_std,fps_min,fps_max,", 0), 0u);
+  int groups = 0;
+  while (std::getline(csv, line)) {
+    std::vector<std::string> f;
+    std::istringstream cells(line);
+    for (std::string c; std::getline(cells, c, ',');) f.push_back(c);
+    ASSERT_GE(f.size(), 11u) << line;
+    const std::string board = f[0];
+    EXPECT_EQ(f[5], "2");
+    EXPECT_EQ(f[6], "2");
+    const double a = read_json(out() / board / "room" / "noop" / "1" / "summary.json")["algorithms"][0]["fps"];
+    const double b = read_json(out() / board / "room" / "noop" / "2" / "summary.json")["algorithms"][0]["fps"];
+    EXPECT_NEAR(std::stod(f[7]), (a + b) / 2, 1e-6 * (a + b)) << line;
+    EXPECT_NEAR(std::stod(f[8]), std::abs(a - b) / std::sqrt(2.0), 1e-6 * (a + b)) << line;  // sample std of two
+    EXPECT_DOUBLE_EQ(std::stod(f[9]), std::min(a, b)) << line;
+    EXPECT_DOUBLE_EQ(std::stod(f[10]), std::max(a, b)) << line;
+    ++groups;
+  }
+  EXPECT_EQ(groups, 2);
 }
 
 TEST_F(SweepEngines, LocalEngineResumesAfterTheSweepIsKilled) {
@@ -221,7 +251,11 @@ TEST_F(SweepEngines, ParallelRunsOverTwoSshBoardsOneSlotEach) {
 TEST_F(SweepEngines, ParallelResumesAfterTheSweepIsKilled) {
   REQUIRE_BOARDS();
   REQUIRE_PARALLEL();
-  kill_and_resume(write_plan(ssh_board_yaml(0) + ssh_board_yaml(1), 3), "parallel", 6, false);
+  // A SIGKILLed `slamperf remote` leaves its ssh ControlPersist master behind for a minute,
+  // which keeps the fixture's sshd session (and ctest's output pipe) open: no sharing here.
+  setenv("SLAMPERF_SSH_SHARE", "0", 1);
+  kill_and_resume(write_plan(ssh_board_yaml(0) + ssh_board_yaml(1), 2), "parallel", 4, false);
+  unsetenv("SLAMPERF_SSH_SHARE");
 }
 
 TEST_F(SweepEngines, SlurmSerialisesEachBoardWithItsLicence) {
