@@ -25,6 +25,12 @@ class PlanReader {
   [[noreturn]] void fail_line(int line, const std::string& what) const {
     throw UsageError(file_.string() + (line > 0 ? ":" + std::to_string(line) : std::string()) + ": " + what);
   }
+  // A required, non-empty list under `key`.
+  YAML::Node list(const YAML::Node& root, const std::string& key, const std::string& of) const {
+    const YAML::Node n = root[key];
+    if (!n || !n.IsSequence() || n.size() == 0) fail(n ? n : root, "'" + key + "' must be a non-empty list of " + of);
+    return n;
+  }
   static int line_of(const YAML::Node& n) { return n.Mark().line + 1; }
 
   void only_keys(const YAML::Node& map, const std::set<std::string>& known, const std::string& where) const {
@@ -78,9 +84,7 @@ SweepPlan parse_plan_text(const std::string& yaml, const fs::path& file) {
   r.only_keys(root, {"datasets", "algorithms", "boards", "repeats", "run_options"}, "the plan");
   const fs::path base = file.parent_path();
 
-  const YAML::Node datasets = root["datasets"];
-  if (!datasets || !datasets.IsSequence() || datasets.size() == 0)
-    r.fail(datasets ? datasets : root, "'datasets' must be a non-empty list of dataset files or folders");
+  const YAML::Node datasets = r.list(root, "datasets", "dataset files or folders");
   std::set<std::string> dataset_names;
   for (const auto& d : datasets) {
     if (!d.IsScalar() || d.Scalar().empty()) r.fail(d, "a dataset must be a path");
@@ -92,9 +96,7 @@ SweepPlan parse_plan_text(const std::string& yaml, const fs::path& file) {
     plan.datasets.push_back(ds);
   }
 
-  const YAML::Node algorithms = root["algorithms"];
-  if (!algorithms || !algorithms.IsSequence() || algorithms.size() == 0)
-    r.fail(algorithms ? algorithms : root, "'algorithms' must be a non-empty list of {alias, plugin, params}");
+  const YAML::Node algorithms = r.list(root, "algorithms", "{alias, plugin, params}");
   std::set<std::string> aliases;
   for (const auto& a : algorithms) {
     r.only_keys(a, {"alias", "plugin", "params"}, "an algorithm");
@@ -125,9 +127,7 @@ SweepPlan parse_plan_text(const std::string& yaml, const fs::path& file) {
     plan.algorithms.push_back(algo);
   }
 
-  const YAML::Node boards = root["boards"];
-  if (!boards || !boards.IsSequence() || boards.size() == 0)
-    r.fail(boards ? boards : root, "'boards' must be a non-empty list of {name, profile, host[, dest, identity]}");
+  const YAML::Node boards = r.list(root, "boards", "{name, profile, host[, dest, identity]}");
   std::set<std::string> board_names;
   for (const auto& b : boards) {
     r.only_keys(b, {"name", "profile", "host", "dest", "identity"}, "a board");
