@@ -80,8 +80,13 @@ int run_sweep(const slamperf::cli::Args& args) {
   if (resume) {
     check_resumable(out, record);
   } else {
-    slamperf::check_output_dir(out, vm["overwrite"].as<bool>(),
-                               slamperf::output_kind_marked_by("slamperf sweep", {"sweep.json"}), inputs);
+    try {
+      slamperf::check_output_dir(out, vm["overwrite"].as<bool>(),
+                                 slamperf::output_kind_marked_by("slamperf sweep", {"sweep.json"}), inputs);
+    } catch (const UsageError& e) {
+      if (!fs::exists(out / "sweep.json")) throw;
+      throw UsageError(std::string(e.what()) + ", or --resume to continue the sweep in it");
+    }
   }
   check_engine(engine, batch.boards);
   check_boards(plan);

@@ -11,7 +11,7 @@ namespace slamperf::sweep {
 void run_local(const JobBatch& batch, const std::vector<size_t>& pending) {
   std::map<std::string, std::vector<size_t>> by_board;
   for (size_t i : pending) by_board[batch.jobs[i].board].push_back(i);
-  const std::string exe = self_exe().string(), file = batch_file(batch.work_dir).string();
+  const std::string exe = self_exe().string(), file = batch_file(batch).string();
   std::vector<std::thread> boards;
   for (const auto& [board, jobs] : by_board)
     boards.emplace_back([&, jobs = jobs] {

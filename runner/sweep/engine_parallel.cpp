@@ -55,7 +55,7 @@ void run_parallel(const JobBatch& batch, const std::vector<size_t>& pending) {
   std::vector<std::string> argv{"parallel", "--will-cite", "--sshloginfile", (dir / "sshlogins").string(),
                                 "--ssh", deploy::shell_quote(shell.string()), "--hostgroups", "-j1", "--joblog", joblog.string()};
   if (resume) argv.push_back("--resume-failed");
-  argv.push_back(deploy::shell_join({self_exe().string(), "sweep", "--exec-job", batch_file(dir).string(), "--job"}) + " {}");
+  argv.push_back(deploy::shell_join({self_exe().string(), "sweep", "--exec-job", batch_file(batch).string(), "--job"}) + " {}");
   argv.insert(argv.end(), {"::::", input.string()});
   // parallel's exit status counts the failed jobs; run_batch reports what is unfinished.
   run_child(argv);

@@ -1,7 +1,7 @@
 // --engine slurm: every unfinished job becomes one `sbatch --wrap` job on an existing cluster,
 // holding the Slurm licence named after its board (slurm.conf: Licenses=xu4-a:1,nano-1:1), so
-// Slurm itself never runs two jobs of one board at once. Job names carry a hash of the work
-// folder and the job's index: a resumed sweep finds its jobs still pending or running in
+// Slurm itself never runs two jobs of one board at once. Job names carry a hash of the batch
+// file and the job's index: a resumed sweep finds its jobs still pending or running in
 // squeue, waits for them instead of submitting them again, and submits only the rest. The
 // jobs run wherever Slurm puts them and need this folder and the plan's datasets at the same
 // paths (a shared file system), as any batch job does; sbatch exports our environment
@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <map>
 #include <set>
 #include <sstream>
@@ -26,7 +27,7 @@ namespace slamperf::sweep {
 namespace {
 
 std::string job_name_prefix(const JobBatch& batch) {
-  return "slamperf-" + stable_hash(fs::absolute(batch.work_dir).lexically_normal().string()) + "-";
+  return "slamperf-" + stable_hash((fs::absolute(batch.work_dir).lexically_normal() / batch.name).string()) + "-";
 }
 
 deploy::ProcessResult slurm_command(const std::vector<std::string>& argv) {
@@ -36,12 +37,16 @@ deploy::ProcessResult slurm_command(const std::vector<std::string>& argv) {
   return r;
 }
 
-// Names of our jobs that Slurm still has (pending, running, completing).
-std::set<std::string> queued_names(const std::string& prefix) {
-  std::set<std::string> names;
-  for (const std::string& name : deploy::split_lines(slurm_command({"squeue", "--noheader", "--me", "--format=%j"}).out))
-    if (name.rfind(prefix, 0) == 0) names.insert(name);
-  return names;
+// Our jobs that Slurm still has (pending, running, completing), by name, with the reason
+// squeue gives for a pending one.
+std::map<std::string, std::string> queued_jobs(const std::string& prefix) {
+  std::map<std::string, std::string> jobs;
+  for (const std::string& line :
+       deploy::split_lines(slurm_command({"squeue", "--noheader", "--me", "--format=%j|%T %r"}).out)) {
+    const size_t bar = line.find('|');
+    if (bar != std::string::npos && line.rfind(prefix, 0) == 0) jobs[line.substr(0, bar)] = line.substr(bar + 1);
+  }
+  return jobs;
 }
 
 // Each board's first job, then each board's second, ...: a FIFO scheduler (sched/builtin)
@@ -80,8 +85,8 @@ void check_slurm(const std::vector<std::string>& boards) {
 
 void run_slurm(const JobBatch& batch, const std::vector<size_t>& pending) {
   const std::string prefix = job_name_prefix(batch);
-  const std::set<std::string> already = queued_names(prefix);
-  const std::string exe = self_exe().string(), file = batch_file(batch.work_dir).string();
+  const std::map<std::string, std::string> already = queued_jobs(prefix);
+  const std::string exe = self_exe().string(), file = batch_file(batch).string();
   for (size_t i : round_robin(batch, pending)) {
     const std::string name = prefix + std::to_string(i);
     if (already.count(name)) continue;  // submitted by the interrupted sweep: wait for it
@@ -92,7 +97,14 @@ void run_slurm(const JobBatch& batch, const std::vector<size_t>& pending) {
                                                         std::to_string(i)})});
   }
   std::fprintf(stderr, "slamperf sweep: %zu jobs in Slurm (squeue --me --name %s<n>)\n", pending.size(), prefix.c_str());
-  while (!queued_names(prefix).empty()) std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  std::set<std::string> warned;
+  for (auto queued = queued_jobs(prefix); !queued.empty(); queued = queued_jobs(prefix)) {
+    for (const auto& [name, state] : queued)  // a held job waits for a person, not for a board
+      if (state.find("held") != std::string::npos && warned.insert(name).second)
+        std::fprintf(stderr, "slamperf sweep: Slurm holds %s (%s): `scontrol release` or `scancel` it\n", name.c_str(),
+                     state.c_str());
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  }
 }
 
 }  // namespace slamperf::sweep

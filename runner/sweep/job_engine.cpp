@@ -74,14 +74,14 @@ void check_engine(EngineKind engine, const std::vector<std::string>& boards) {
 
 fs::path self_exe() { return fs::read_symlink("/proc/self/exe"); }
 
-fs::path batch_file(const fs::path& work_dir) { return work_dir / "batch.json"; }
+fs::path batch_file(const JobBatch& batch) { return batch.work_dir / (batch.name + ".json"); }
 
 void write_batch(const JobBatch& batch) {
   nlohmann::json j = {{"boards", batch.boards}, {"jobs", nlohmann::json::array()}};
   for (const Job& job : batch.jobs)
     j["jobs"].push_back({{"id", job.id}, {"board", job.board}, {"argv", job.argv}, {"result_dir", job.result_dir.string()}});
   fs::create_directories(batch.work_dir / "logs");
-  const fs::path file = batch_file(batch.work_dir), tmp = file.string() + ".tmp";
+  const fs::path file = batch_file(batch), tmp = file.string() + ".tmp";
   {
     std::ofstream out(tmp);
     out << j.dump(1) << "\n";
@@ -95,6 +95,7 @@ JobBatch read_batch(const fs::path& file) {
   if (!in) throw UserError("cannot read " + file.string());
   JobBatch batch;
   batch.work_dir = file.parent_path();
+  batch.name = file.stem().string();
   try {
     const auto j = nlohmann::json::parse(in);
     batch.boards = j.at("boards").get<std::vector<std::string>>();

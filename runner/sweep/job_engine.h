@@ -23,7 +23,11 @@ struct Job {
 };
 
 struct JobBatch {
-  std::filesystem::path work_dir;          // the engine's files: batch.json, attempts.tsv, logs, joblog
+  std::filesystem::path work_dir;          // the engine's files: <name>.json, attempts.tsv, logs, joblog
+  // Names the batch file and the Slurm jobs: several batches in one work_dir (explore's
+  // generations) need names of their own, so that a job still queued from an interrupted
+  // batch never runs a job of the next one.
+  std::string name = "batch";
   std::vector<std::string> boards;         // every board a job may name; each runs one job at a time
   std::vector<Job> jobs;
 };
@@ -37,8 +41,8 @@ bool job_finished(const std::filesystem::path& result_dir);
 // missing (parallel, sbatch), UserError when the engine itself fails.
 int run_batch(EngineKind engine, const JobBatch& batch);
 
-// The batch file the engines hand to exec_job (work_dir/batch.json).
-std::filesystem::path batch_file(const std::filesystem::path& work_dir);
+// The batch file the engines hand to exec_job (work_dir/<name>.json).
+std::filesystem::path batch_file(const JobBatch& batch);
 void write_batch(const JobBatch& batch);
 JobBatch read_batch(const std::filesystem::path& file);
 

@@ -175,7 +175,7 @@ TEST_F(SweepEngines, LocalEngineRunsEveryJobOncePerBoardAtATime) {
   // A second sweep into the same folder follows the output-folder rule; --resume has nothing to do.
   r = run_slamperf(sweep(plan, ""));
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("--overwrite"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("pass --overwrite to replace it, or --resume to continue the sweep in it"), std::string::npos) << r.err;
   r = run_slamperf(sweep(plan, "--resume"));
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(slamperf::sweep::read_attempts(out() / ".sweep").size(), 4u);
