@@ -249,13 +249,9 @@ TEST_F(SweepEngines, ParallelRunsOverTwoSshBoardsOneSlotEach) {
 }
 
 TEST_F(SweepEngines, ParallelResumesAfterTheSweepIsKilled) {
-  REQUIRE_BOARDS();
   REQUIRE_PARALLEL();
-  // A SIGKILLed `slamperf remote` leaves its ssh ControlPersist master behind for a minute,
-  // which keeps the fixture's sshd session (and ctest's output pipe) open: no sharing here.
-  setenv("SLAMPERF_SSH_SHARE", "0", 1);
-  kill_and_resume(write_plan(ssh_board_yaml(0) + ssh_board_yaml(1), 2), "parallel", 4, false);
-  unsetenv("SLAMPERF_SSH_SHARE");
+  // Boards on this machine: the joblog's resume is under test here, the ssh path above.
+  kill_and_resume(write_plan(local_boards_yaml(), 3), "parallel", 6, false);
 }
 
 TEST_F(SweepEngines, SlurmSerialisesEachBoardWithItsLicence) {
