@@ -179,6 +179,10 @@ TEST_F(SweepEngines, LocalEngineRunsEveryJobOncePerBoardAtATime) {
   r = run_slamperf(sweep(plan, "--resume"));
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(slamperf::sweep::read_attempts(out() / ".sweep").size(), 4u);
+  r = run_slamperf(sweep(write_plan(local_boards_yaml(), 3), "--resume"));  // other jobs: refused
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--resume: the plan's jobs differ"), std::string::npos) << r.err;
+  write_plan(local_boards_yaml(), 2);
 
   // The report aggregates the repeats of each board x dataset x algorithm.
   const fs::path report = work_.path() / "report";
