@@ -44,22 +44,20 @@ void check_resumable(const fs::path& out, const nlohmann::json& record) {
                      " (same datasets, algorithms, boards and repeats needed; or start a new -o)");
 }
 
-int run_sweep(const slamperf::cli::Args& args) {
-  po::options_description opts("slamperf sweep PLAN.yaml [--engine local|parallel|slurm] [--resume] -o DIR");
+int run_sweep(slamperf::cli::Invocation& command) {
   std::string plan_file, engine_name, out_text, exec_batch;
   size_t exec_index = 0;
-  opts.add_options()("help,h", "this help")
-      ("plan", po::value(&plan_file), "the plan (YAML: datasets, algorithms, boards, repeats, run_options)")
+  command.usage("PLAN.yaml [--engine local|parallel|slurm] [--resume] -o DIR");
+  command.add_options()
       ("engine", po::value(&engine_name)->default_value("local"), "local (this process), parallel (GNU parallel) or slurm")
       ("resume", po::bool_switch(), "continue the interrupted sweep in -o: finished jobs are kept, the others run")
       ("output,o", po::value(&out_text), "the sweep folder: DIR/<board>/<dataset>/<alias>/<repeat>/")
       ("overwrite", po::bool_switch(), "replace a folder that holds an earlier sweep")
       ("exec-job", po::value(&exec_batch), "(used by the engines) run one job of this batch file")
       ("job", po::value(&exec_index), "(with --exec-job) the job's index");
-  po::positional_options_description positional;
-  positional.add("plan", 1);
-  po::variables_map vm;
-  if (!slamperf::cli::parse_options(args, opts, positional, vm)) return 0;
+  command.positional("plan", po::value(&plan_file), "the plan (YAML: datasets, algorithms, boards, repeats, run_options)");
+  if (!command.parse()) return 0;
+  const auto& vm = command.vm();
   if (!exec_batch.empty()) {
     if (!vm.count("job")) throw UsageError("--exec-job needs --job N");
     return exec_job(exec_batch, exec_index);
