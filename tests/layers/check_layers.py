@@ -38,7 +38,6 @@ LAYERS = {
     "power/pinning": "power",
     "power/gpio": "power",
     "power/gpumem": "power",
-    "power/measurement": "power",
     "power/cli": "commands",
     "boards/profile": "boards",
     "boards/detect": "boards",
@@ -47,6 +46,8 @@ LAYERS = {
     "runner/run": "run",
     "runner/cli": "commands",
     "runner/deploy": "commands",
+    "runner/sweep": "commands",
+    "runner/explore": "commands",
     "runner/*/cmd_*.cpp": "commands",
     "report/*.cpp": "commands",
     "algorithms/*": "plugin",
@@ -61,11 +62,7 @@ RANK = {name: i for i, name in enumerate(ORDER)}
 RANK["test-support"] = RANK["common"]
 
 # Files allowed to include upward, each until it moves to its own layer.
-UPWARD_ALLOWED = [
-    "power/measurement/board_measurement.h",
-    "power/measurement/board_measurement.cpp",
-    "power/measurement/power_provider.cpp",
-]
+UPWARD_ALLOWED = []
 
 # Include roots besides the repository root. The folder-relative roots of the old layout stay
 # here until every include names its top folder; then this list is empty and a bare include
