@@ -24,7 +24,7 @@ set_target_properties(slamperf PROPERTIES ENABLE_EXPORTS ON)
 install(TARGETS slamperf RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # Feature folders, in dependency order. A folder is built when it has a CMakeLists.txt.
-foreach(feature cloud dataset trajectory metrics convert generate summary run deploy)
+foreach(feature cloud dataset trajectory metrics convert generate summary run deploy explore)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${feature}/CMakeLists.txt")
     add_subdirectory(${feature})
   endif()

@@ -1,0 +1,125 @@
+// `slamperf explore`: design-space exploration of one algorithm's parameters on one dataset,
+// each trial an ordinary `slamperf run`; the Pareto front of the chosen objectives. docs/explore.md.
+#include <boost/program_options.hpp>
+
+#include <algorithm>
+#include <cstdio>
+#include <set>
+
+#include "cli/command_registry.h"
+#include "common/error.h"
+#include "common/printable.h"
+#include "dataset/container.h"
+#include "explore/campaign.h"
+#include "run/plugin_library.h"
+#include "run/plugin_search.h"
+#include "run/run_plan.h"
+#include "run/run_session.h"
+
+namespace po = boost::program_options;
+namespace fs = std::filesystem;
+
+namespace {
+
+using namespace slamperf;
+
+explore::Measurable measurable(const std::string& input, const fs::path& dir,
+                               const std::vector<std::string>& run_options) {
+  explore::Measurable m;
+  nlohmann::json provenance;
+  const fs::path container_path = run::resolve_input(input, dir, provenance);
+  auto container = dataset::Container::open(container_path);
+  m.ground_truth = container.find_sensor(dataset::SensorType::GtTrajectory) != nullptr;
+  m.gt_cloud = container.find_sensor(dataset::SensorType::GtPointCloud) != nullptr;
+  m.power = std::find(run_options.begin(), run_options.end(), "--power") != run_options.end();
+  return m;
+}
+
+int run_explore(const cli::Args& args) {
+  const auto separator = std::find(args.begin(), args.end(), "--");
+  const cli::Args own(args.begin(), separator);
+  std::vector<std::string> run_options;
+  if (separator != args.end()) run_options.assign(separator + 1, args.end());
+
+  po::options_description desc(
+      "usage: slamperf explore -i DATA -a ALGO[=alias] [-p alias.param=v ...] [--space NAME=LO:HI[:int|:log] | "
+      "NAME=a|b|c ...] --objectives fps,ate[,energy,rer,heap] [--constraint 'ate<=0.05'] --budget N [--seed S] "
+      "[--optimizer nsga2|random] [--engine local] [--jobs N] -o DIR [-- run options]\n"
+      "(re-run with the same -o DIR to resume)\n\noptions");
+  std::string input, algorithm, objectives_arg, optimizer = "nsga2", engine = "local", output;
+  std::vector<std::string> params, space, constraints;
+  int64_t budget = 0, jobs = 1;
+  uint64_t seed = 1;
+  desc.add_options()("help,h", "show this help")
+      ("input,i", po::value(&input)->value_name("file|dir"), "dataset (as for slamperf run)")
+      ("algorithm,a", po::value(&algorithm)->value_name("name[=alias]"), "the plugin to explore")
+      ("param,p", po::value(&params)->composing()->value_name("alias.name=value"), "a parameter fixed in every trial")
+      ("space", po::value(&space)->composing()->value_name("NAME=LO:HI[:int|:log] | NAME=a|b|c"),
+       "a parameter to explore and its range or choices (default: every declared range or choice list)")
+      ("objectives", po::value(&objectives_arg)->value_name("fps,ate,..."),
+       "what to optimise: fps (maximised), ate (m), energy (J/frame), rer (m), heap (bytes)")
+      ("constraint", po::value(&constraints)->composing()->value_name("NAME<=V"),
+       "a trial breaking it is infeasible, e.g. 'ate<=0.05'")
+      ("budget", po::value(&budget)->value_name("N"), "number of trials, the defaults (trial 0) included")
+      ("seed", po::value(&seed)->value_name("S"), "optimiser seed (default 1)")
+      ("optimizer", po::value(&optimizer)->value_name("name"), "nsga2 (pagmo2, default) or random")
+      ("engine", po::value(&engine)->value_name("name"), "where trials run: local (default)")
+      ("jobs", po::value(&jobs)->value_name("N"), "local engine: trials run at once (default 1; timings share the CPU)")
+      ("output,o", po::value(&output)->value_name("DIR"), "campaign folder (a new or empty one, or this campaign's to resume)");
+  po::variables_map vm;
+  if (!cli::parse_options(own, desc, {}, vm)) return 0;
+
+  if (input.empty()) throw UsageError("no input given (-i DATA)");
+  if (algorithm.empty()) throw UsageError("no algorithm given (-a ALGO)");
+  if (output.empty()) throw UsageError("no campaign folder given (-o DIR)");
+  if (objectives_arg.empty()) throw UsageError("no objectives given (--objectives fps,ate)");
+  if (!vm.count("budget")) throw UsageError("no budget given (--budget N)");
+  if (budget < 1) throw UsageError("--budget must be at least 1 (got " + std::to_string(budget) + ")");
+  if (jobs < 1) throw UsageError("--jobs must be at least 1 (got " + std::to_string(jobs) + ")");
+  if (optimizer != "nsga2" && optimizer != "random")
+    throw UsageError("--optimizer: '" + optimizer + "' is not available (valid: nsga2, random)");
+  if (engine == "parallel" || engine == "slurm")
+    throw UsageError("--engine " + engine + ": not available to explore yet (use --engine local)");
+  if (engine != "local") throw UsageError("--engine: unknown engine '" + engine + "' (valid: local)");
+
+  explore::CampaignSpec spec;
+  spec.dir = output;
+  spec.objectives = explore::parse_objectives(objectives_arg);
+  for (const auto& c : constraints) spec.constraints.push_back(explore::parse_constraint(c));
+  const auto m = measurable(input, spec.dir, run_options);
+  for (const auto& o : spec.objectives) explore::require_measurable(o.name, o.metric, m, "--objectives");
+  for (const auto& c : spec.constraints) explore::require_measurable(c.name, c.metric, m, "--constraint " + c.text);
+
+  const auto request = run::parse_algorithm_arg(algorithm);
+  auto library = run::PluginLibrary::load(run::find_plugin(request.plugin));
+  auto declared = run::probe_parameters(*library);
+  spec.alias = request.alias.empty() ? library->name() : request.alias;
+  std::vector<std::string> fixed;
+  for (const auto& p : params) {
+    const auto r = run::parse_param_arg(p);
+    if (r.alias != spec.alias) throw UsageError("-p " + p + ": no algorithm '" + r.alias + "' (it is " + spec.alias + ")");
+    declared.set(r.name, r.value, "-p " + p);
+    fixed.push_back(r.name);
+  }
+  spec.space = explore::SearchSpace::build(declared, space, fixed);
+  for (const auto& p : spec.space.params()) spec.defaults[p.name] = declared.find(p.name)->decl.default_value;
+
+  spec.slamperf = fs::read_symlink("/proc/self/exe");
+  spec.input = fs::absolute(input).lexically_normal().string();
+  spec.algorithm = algorithm;
+  spec.fixed_params = params;
+  spec.run_options = run_options;
+  spec.space_specs = space;
+  spec.budget = budget;
+  spec.seed = seed;
+  spec.optimizer = optimizer;
+  spec.batch = static_cast<size_t>(jobs);
+  explore::check_campaign_dir(spec);
+  auto executor = explore::make_local_executor(static_cast<int>(jobs));
+  return explore::run_campaign(spec, *executor);
+}
+
+}  // namespace
+
+SLAMPERF_COMMAND("explore", "search an algorithm's parameters for the Pareto front of speed, accuracy, energy",
+                 run_explore);
