@@ -1,0 +1,82 @@
+#include "explore_test_data.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <sstream>
+
+#include "explore/trials_table.h"
+#include "generate/generator.h"
+
+namespace fs = std::filesystem;
+
+namespace slamperf::test {
+namespace {
+
+struct GeneratedFile {
+  fs::path path;
+  ~GeneratedFile() {
+    std::error_code ec;
+    if (!path.empty()) fs::remove(path, ec);
+  }
+};
+
+fs::path generate(const std::string& name, int gt_points) {
+  const char* bin = std::getenv("SLAMPERF_BINARY_DIR");
+  fs::path dir = fs::path(bin ? bin : ".") / "test-tmp";
+  fs::create_directories(dir);
+  fs::path out = dir / (name + "-" + std::to_string(getpid()) + ".spseq");
+  generate::GeneratorOptions options;
+  options.frames = 600;
+  options.width = 32;
+  options.height = 24;
+  options.fx = options.fy = 25;
+  options.cx = 15.5;
+  options.cy = 11.5;
+  options.gt_points = gt_points;
+  options.compression = "none";
+  options.threads = 1;
+  generate::generate_sequence(options, out);
+  return out;
+}
+
+}  // namespace
+
+const fs::path& explore_sequence() {
+  static GeneratedFile file;
+  if (file.path.empty()) file.path = generate("explore", 300);
+  return file.path;
+}
+
+const fs::path& explore_sequence_without_cloud() {
+  static GeneratedFile file;
+  if (file.path.empty()) file.path = generate("explore-nocloud", 0);
+  return file.path;
+}
+
+std::string explore_args(const fs::path& dir, const std::string& args) {
+  const char* plugins = std::getenv("SLAMPERF_PLUGIN_PATH");
+  const fs::path plugin = fs::path(plugins ? plugins : ".") / "libtest-tradeoff.so";
+  return "explore -i '" + explore_sequence().string() + "' -a '" + plugin.string() + "' -o '" + dir.string() + "' " +
+         args + (args.find(" -- ") == std::string::npos ? " -- --frames 12" : "");
+}
+
+CommandResult explore(const fs::path& dir, const std::string& args) { return run_slamperf(explore_args(dir, args)); }
+
+std::vector<std::vector<std::string>> read_trials(const fs::path& dir) {
+  std::vector<std::vector<std::string>> rows;
+  std::stringstream in(read_file(dir / "trials.csv"));
+  std::string line;
+  while (std::getline(in, line)) rows.push_back(explore::split_csv_line(line, "trials.csv"));
+  return rows;
+}
+
+std::string field(const std::vector<std::vector<std::string>>& table, size_t row, const std::string& name) {
+  const auto& header = table.at(0);
+  const auto it = std::find(header.begin(), header.end(), name);
+  if (it == header.end()) return "<no column " + name + ">";
+  return table.at(row).at(static_cast<size_t>(it - header.begin()));
+}
+
+}  // namespace slamperf::test
