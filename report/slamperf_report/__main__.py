@@ -5,7 +5,7 @@ from __future__ import annotations
 import argparse
 import sys
 
-from . import output_dir
+from . import explore, output_dir
 from .loader import load_runs, read_tum
 from .page import build
 
@@ -27,6 +27,10 @@ def main(argv=None) -> int:
     except output_dir.OutputDirError as e:
         print(f"slamperf report: error: {e}", file=sys.stderr)
         return 2
+    if explore.campaign_dirs(args.runs):
+        output_dir.replace(args.output)
+        print(explore.build(args.runs, args.output))
+        return 0
     runs, skipped = load_runs(args.runs)
     gt_files = dict(g.split("=", 1) for g in args.gt if "=" in g)
     for run in runs:

@@ -1,4 +1,12 @@
-# Tests of `slamperf explore` (left out with the command when pagmo2 is missing).
+# Tests of `slamperf explore` (left out with the command when pagmo2 is missing) and of the
+# report's explore page.
+add_test(NAME report.explore
+  COMMAND ${SLAMPERF_PYTHON} -m unittest -v test_report_explore
+  WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(report.explore PROPERTIES
+  ENVIRONMENT "SLAMPERF_REPORT_DIR=${PROJECT_SOURCE_DIR}/report;MPLBACKEND=Agg;PYTHONDONTWRITEBYTECODE=1"
+  TIMEOUT 120)
+
 if(NOT TARGET slamperf_explore)
   return()
 endif()
