@@ -1,4 +1,4 @@
-# bench_explore: NSGA-II against random search at equal budget on a generated sequence, with
+# bench_explore: NSGA-II and TPE against random search at equal budget on a generated sequence, with
 # the test-tradeoff plugin (per-frame work against trajectory error, over int, log, choice and
 # vector parameters); hypervolume ratio printed. One command: build/host/bin/bench_explore
 if(NOT TARGET slamperf_explore)

@@ -1,5 +1,5 @@
-// bench_explore: `slamperf explore --optimizer nsga2` against `--optimizer random` at the same
-// budget (40 trials) and seed, on a generated sequence with the test-tradeoff plugin. Each
+// bench_explore: `slamperf explore --optimizer nsga2` and `--optimizer tpe` against
+// `--optimizer random` at the same budget (40 trials) and seed, on a generated sequence with the test-tradeoff plugin. Each
 // pair's hypervolumes share one normalisation (the ideal and nadir of both campaigns'
 // feasible trials), so their ratio compares the fronts, not the scales.
 #include <unistd.h>
@@ -68,12 +68,13 @@ int main(int argc, char** argv) {
   const std::string space =
       " --space work=20:2000 --space scale=0.01:100:log --space 'mode=plain|precise|fast' --space pyramid=1:4";
   std::printf("bench_explore: test-tradeoff, objectives fps,ate, %d trials per campaign\n", budget);
-  std::printf("%-6s %12s %12s %8s\n", "seed", "HV nsga2", "HV random", "ratio");
-  double log_sum = 0;
+  std::printf("%-6s %10s %10s %10s %12s %10s\n", "seed", "HV nsga2", "HV tpe", "HV random", "nsga2/random",
+              "tpe/random");
+  double log_nsga2 = 0, log_tpe = 0;
   for (int seed = 1; seed <= seeds; ++seed) {
     std::vector<std::vector<double>> all;
     std::vector<std::vector<std::vector<double>>> sets;
-    for (const char* optimizer : {"nsga2", "random"}) {
+    for (const char* optimizer : {"nsga2", "tpe", "random"}) {
       const fs::path dir = work / (std::string(optimizer) + "-" + std::to_string(seed));
       const std::string command = "'" + slamperf.string() + "' explore -i '" + seq.string() + "' -a '" + plugin.string() +
                                   "'" + space + " --objectives fps,ate --budget " + std::to_string(budget) +
@@ -88,11 +89,15 @@ int main(int argc, char** argv) {
     }
     const auto n = slamperf::explore::normalisation_of(all);
     const double hv_nsga2 = slamperf::explore::hypervolume(sets[0], n);
-    const double hv_random = slamperf::explore::hypervolume(sets[1], n);
-    std::printf("%-6d %12.4f %12.4f %7.2fx\n", seed, hv_nsga2, hv_random, hv_nsga2 / hv_random);
-    log_sum += std::log(hv_nsga2 / hv_random);
+    const double hv_tpe = slamperf::explore::hypervolume(sets[1], n);
+    const double hv_random = slamperf::explore::hypervolume(sets[2], n);
+    std::printf("%-6d %10.4f %10.4f %10.4f %11.2fx %9.2fx\n", seed, hv_nsga2, hv_tpe, hv_random, hv_nsga2 / hv_random,
+                hv_tpe / hv_random);
+    log_nsga2 += std::log(hv_nsga2 / hv_random);
+    log_tpe += std::log(hv_tpe / hv_random);
   }
-  std::printf("geometric mean ratio NSGA-II / random: %.2fx (goal >= 1.2x)\n", std::exp(log_sum / seeds));
+  std::printf("geometric mean hypervolume ratio: NSGA-II / random %.2fx, TPE / random %.2fx (goal >= 1.2x)\n",
+              std::exp(log_nsga2 / seeds), std::exp(log_tpe / seeds));
   if (keep.empty()) fs::remove_all(work);
   return 0;
 }

@@ -27,14 +27,23 @@ add_library(slamperf_explore STATIC
   random_search.cpp
   pagmo_module.cpp
   nsga2.cpp
+  tpe.cpp
   pareto_front.cpp
   campaign.cpp)
 add_library(slamperf::explore ALIAS slamperf_explore)
 target_include_directories(slamperf_explore PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(slamperf_explore PUBLIC slamperf::common slamperf::run nlohmann_json::nlohmann_json
   PRIVATE ${CMAKE_DL_LIBS})
+# --optimizer tpe: Optuna (python3-optuna) in a python3 helper beside the runtime modules.
+find_program(SLAMPERF_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT SLAMPERF_PYTHON)
+  find_program(SLAMPERF_PYTHON NAMES python3)
+endif()
+configure_file(optuna/explore_tpe.py ${CMAKE_BINARY_DIR}/${SLAMPERF_RUNTIME_MODULE_DIR}/explore_tpe.py COPYONLY)
+install(FILES optuna/explore_tpe.py DESTINATION ${SLAMPERF_RUNTIME_MODULE_DIR})
 target_compile_definitions(slamperf_explore PRIVATE
-  SLAMPERF_EXPLORE_PAGMO_MODULE_FILE="${SLAMPERF_EXPLORE_PAGMO_MODULE_FILE}")
+  SLAMPERF_EXPLORE_PAGMO_MODULE_FILE="${SLAMPERF_EXPLORE_PAGMO_MODULE_FILE}"
+  SLAMPERF_EXPLORE_PYTHON="${SLAMPERF_PYTHON}")
 slamperf_target_defaults(slamperf_explore)
 add_dependencies(slamperf_explore slamperf_explore_pagmo)
 

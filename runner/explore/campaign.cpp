@@ -18,9 +18,6 @@ namespace fs = std::filesystem;
 namespace slamperf::explore {
 namespace {
 
-// What NSGA-II is told for an infeasible trial: worse than anything a run measures.
-constexpr double kInfeasiblePenalty = 1e30;
-
 std::string trial_name(int64_t trial) {
   char text[24];
   std::snprintf(text, sizeof text, "%04lld", static_cast<long long>(trial));
@@ -55,6 +52,7 @@ class Campaign {
         return evaluate(xs, fs);
       };
       if (spec_.optimizer == "nsga2") run_nsga2(setup, evaluate_fn);
+      else if (spec_.optimizer == "tpe") run_tpe(setup, evaluate_fn);
       else run_random_search(setup, evaluate_fn);
     }
     write_front(spec_.dir, table_, spec_.objectives, param_names());

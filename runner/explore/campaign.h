@@ -33,7 +33,7 @@ struct CampaignSpec {
   std::vector<Constraint> constraints;
   int64_t budget = 0;
   uint64_t seed = 1;
-  std::string optimizer;                  // nsga2 | random
+  std::string optimizer;                  // tpe | nsga2 | random
   size_t batch = 1;                       // trials handed to the executor at once (random search)
 
   // What must not change between a campaign and its resume (everything but the budget, the

@@ -44,9 +44,9 @@ int run_explore(const cli::Args& args) {
   po::options_description desc(
       "usage: slamperf explore -i DATA -a ALGO[=alias] [-p alias.param=v ...] [--space NAME=LO:HI[:int|:log] | "
       "NAME=a|b|c ...] --objectives fps,ate[,energy,rer,heap] [--constraint 'ate<=0.05'] --budget N [--seed S] "
-      "[--optimizer nsga2|random] [--engine local] [--jobs N] -o DIR [-- run options]\n"
+      "[--optimizer nsga2|tpe|random] [--engine local] [--jobs N] -o DIR [-- run options]\n"
       "(re-run with the same -o DIR to resume)\n\noptions");
-  std::string input, algorithm, objectives_arg, optimizer = "nsga2", engine = "local", output;
+  std::string input, algorithm, objectives_arg, optimizer = "tpe", engine = "local", output;
   std::vector<std::string> params, space, constraints;
   int64_t budget = 0, jobs = 1;
   uint64_t seed = 1;
@@ -62,7 +62,7 @@ int run_explore(const cli::Args& args) {
        "a trial breaking it is infeasible, e.g. 'ate<=0.05'")
       ("budget", po::value(&budget)->value_name("N"), "number of trials, the defaults (trial 0) included")
       ("seed", po::value(&seed)->value_name("S"), "optimiser seed (default 1)")
-      ("optimizer", po::value(&optimizer)->value_name("name"), "nsga2 (pagmo2, default) or random")
+      ("optimizer", po::value(&optimizer)->value_name("name"), "tpe (Optuna, default), nsga2 (pagmo2) or random")
       ("engine", po::value(&engine)->value_name("name"), "where trials run: local (default)")
       ("jobs", po::value(&jobs)->value_name("N"), "local engine: trials run at once (default 1; timings share the CPU)")
       ("output,o", po::value(&output)->value_name("DIR"), "campaign folder (a new or empty one, or this campaign's to resume)");
@@ -76,8 +76,8 @@ int run_explore(const cli::Args& args) {
   if (!vm.count("budget")) throw UsageError("no budget given (--budget N)");
   if (budget < 1) throw UsageError("--budget must be at least 1 (got " + std::to_string(budget) + ")");
   if (jobs < 1) throw UsageError("--jobs must be at least 1 (got " + std::to_string(jobs) + ")");
-  if (optimizer != "nsga2" && optimizer != "random")
-    throw UsageError("--optimizer: '" + optimizer + "' is not available (valid: nsga2, random)");
+  if (optimizer != "nsga2" && optimizer != "tpe" && optimizer != "random")
+    throw UsageError("--optimizer: '" + optimizer + "' is not available (valid: nsga2, tpe, random)");
   if (engine == "parallel" || engine == "slurm")
     throw UsageError("--engine " + engine + ": not available to explore yet (use --engine local)");
   if (engine != "local") throw UsageError("--engine: unknown engine '" + engine + "' (valid: local)");

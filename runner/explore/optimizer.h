@@ -37,4 +37,12 @@ void run_nsga2(const OptimizerSetup& setup, const EvaluateBatch& evaluate);
 
 inline constexpr size_t kNsga2Population = 8;
 
+// Optuna's multi-objective TPE (10 random start-up trials, multivariate), run by python3 over
+// pipes (explore_tpe.py beside the runtime modules); infeasible trials are told as failed.
+// Throws UserError when python3 or Optuna is missing.
+void run_tpe(const OptimizerSetup& setup, const EvaluateBatch& evaluate);
+
+// The fitness an infeasible trial is given: worse than anything a run measures.
+inline constexpr double kInfeasiblePenalty = 1e30;
+
 }  // namespace slamperf::explore

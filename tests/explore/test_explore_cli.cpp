@@ -169,6 +169,24 @@ TEST(ExploreCli, Nsga2GoesOnPastTheFirstGeneration) {
   EXPECT_EQ(field(t, 12, "trial"), "11");
 }
 
+TEST(ExploreCli, TpeIsSeededAndResumesByReplay) {
+  if (run_command("${SLAMPERF_PYTHON:-/usr/bin/python3} -c 'import optuna'").exit_code != 0)
+    GTEST_SKIP() << "python3-optuna is not installed; skipping --optimizer tpe";
+  TempDir dir;
+  const std::string args = kMixed + "--objectives fps,ate --budget 3 --optimizer tpe --seed 3";
+  auto r = explore(dir / "a", args);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  auto a = read_trials(dir / "a");
+  ASSERT_EQ(a.size(), 4u);
+  // Raising the budget replays the recorded trials through the seeded sampler (a proposal that
+  // differed from a recorded trial would be refused) and runs only the new one.
+  auto more = explore(dir / "a", kMixed + "--objectives fps,ate --budget 4 --optimizer tpe --seed 3");
+  ASSERT_EQ(more.exit_code, 0) << more.err;
+  auto t = read_trials(dir / "a");
+  ASSERT_EQ(t.size(), 5u);
+  for (size_t row = 1; row < a.size(); ++row) EXPECT_EQ(t[row], a[row]);
+}
+
 // Starts `slamperf explore` in the background; returns its pid.
 pid_t start_explore(const std::string& args) {
   const pid_t pid = fork();
@@ -287,7 +305,7 @@ TEST(ExploreCli, BadInputIsOneLineAndExit2BeforeAnythingRuns) {
       {"--space work=20:2000 --objectives fps,ate --constraint 'size<=1' --budget 2", "unknown quantity 'size'"},
       {"--space work=20:2000 --objectives fps,ate --budget 0", "--budget must be at least 1"},
       {"--space work=20:2000 --objectives fps,ate", "no budget given"},
-      {"--space work=20:2000 --objectives fps,ate --budget 2 --optimizer annealing", "'annealing' is not available"},
+      {"--space work=20:2000 --objectives fps,ate --budget 2 --optimizer annealing", "'annealing' is not available (valid: nsga2, tpe, random)"},
       {"--space work=20:2000 --objectives fps,ate --budget 2 --engine slurm", "not available to explore yet"},
       {"-p test-tradeoff.work=30 --space work=20:2000 --objectives fps,ate --budget 2", "fixed with -p"},
   };
