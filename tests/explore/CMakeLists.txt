@@ -13,5 +13,5 @@ endif()
 slamperf_add_plugin(test-tradeoff SOURCES plugins/test_tradeoff.cpp)
 slamperf_add_test(test_explore
   SOURCES explore_test_data.cpp test_explore_space.cpp test_explore_cli.cpp
-  LIBS slamperf_explore slamperf_generate)
+  LIBS slamperf_explore)
 add_dependencies(test_explore slamperf test-tradeoff)

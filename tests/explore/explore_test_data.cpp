@@ -7,7 +7,6 @@
 #include <sstream>
 
 #include "explore/trials_table.h"
-#include "generate/generator.h"
 
 namespace fs = std::filesystem;
 
@@ -22,22 +21,15 @@ struct GeneratedFile {
   }
 };
 
+// Made once per test binary with `slamperf generate` (removed at exit).
 fs::path generate(const std::string& name, int gt_points) {
   const char* bin = std::getenv("SLAMPERF_BINARY_DIR");
   fs::path dir = fs::path(bin ? bin : ".") / "test-tmp";
   fs::create_directories(dir);
   fs::path out = dir / (name + "-" + std::to_string(getpid()) + ".spseq");
-  generate::GeneratorOptions options;
-  options.frames = 600;
-  options.width = 32;
-  options.height = 24;
-  options.fx = options.fy = 25;
-  options.cx = 15.5;
-  options.cy = 11.5;
-  options.gt_points = gt_points;
-  options.compression = "none";
-  options.threads = 1;
-  generate::generate_sequence(options, out);
+  auto r = run_slamperf("generate -o '" + out.string() + "' --frames 600 --size 32x24 --compression none --threads 1 "
+                        "--gt-points " + std::to_string(gt_points));
+  EXPECT_EQ(r.exit_code, 0) << r.err;
   return out;
 }
 

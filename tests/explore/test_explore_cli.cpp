@@ -319,6 +319,14 @@ TEST(ExploreCli, BadInputIsOneLineAndExit2BeforeAnythingRuns) {
   }
 }
 
+TEST(ExploreCli, RunOptionsTheRunRefusesStopTheCampaignUnrecorded) {
+  TempDir dir;
+  auto r = explore(dir / "c", "--space work=20:2000 --objectives fps,ate --budget 3 --optimizer random -- --frames 0");
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("--frames must be >= 1"), std::string::npos) << r.err;
+  EXPECT_EQ(read_trials(dir / "c").size(), 1u);  // the header only: nothing recorded as infeasible
+}
+
 TEST(ExploreCli, RerNeedsAGroundTruthCloud) {
   TempDir dir;
   const char* plugins = std::getenv("SLAMPERF_PLUGIN_PATH");
