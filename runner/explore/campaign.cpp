@@ -98,10 +98,7 @@ class Campaign {
     // Not the trial's result but explore's problem: the run could not start (127), or refused
     // the run options after -- (2). Stop without recording it; a re-run tries it again.
     if ((exit_code == 127 || exit_code == 2) && !fs::exists(run_dir / "summary.json")) {
-      std::ifstream log(spec_.dir / "trials" / (trial_name(trial) + ".log"));
-      std::string line, last;
-      while (std::getline(log, line))
-        if (!line.empty()) last = line;
+      const std::string last = last_log_line(spec_.dir / "trials" / (trial_name(trial) + ".log"));
       const std::string why = "trial " + std::to_string(trial) + ": " + (last.empty() ? "slamperf run failed" : last);
       if (exit_code == 2) throw UsageError(why);
       throw UserError(why);

@@ -75,6 +75,8 @@ std::string why_missing(const nlohmann::json& algorithm, Metric metric) {
   return "not in summary.json";
 }
 
+}  // namespace
+
 std::string last_log_line(const fs::path& log) {
   std::ifstream in(log);
   std::string line, last;
@@ -82,8 +84,6 @@ std::string last_log_line(const fs::path& log) {
     if (!line.empty()) last = line;
   return last;
 }
-
-}  // namespace
 
 bool Constraint::holds(double value) const {
   if (op == "<=") return value <= bound;

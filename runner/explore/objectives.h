@@ -51,6 +51,9 @@ struct TrialScore {
 // one that was still running or was interrupted, which is run again.
 bool run_finished(const std::filesystem::path& run_dir);
 
+// The last non-empty line of a run's log (its error, when it failed before summary.json).
+std::string last_log_line(const std::filesystem::path& log);
+
 // Scores a finished run. `exit_code` of the run (-1: unknown, read back on resume); `log`:
 // the run's output, whose last line explains a run without summary.json.
 TrialScore score_run(const std::filesystem::path& run_dir, int exit_code, const std::filesystem::path& log,
