@@ -5,10 +5,9 @@ from __future__ import annotations
 import argparse
 import sys
 
-from . import output_dir
+from . import explore, output_dir, sweep
 from .loader import load_runs, read_tum
 from .page import build
-from . import sweep
 
 
 def main(argv=None) -> int:
@@ -31,6 +30,10 @@ def main(argv=None) -> int:
     if len(args.runs) == 1 and sweep.is_sweep_dir(args.runs[0]):  # a `slamperf sweep` folder
         output_dir.replace(args.output)
         print(sweep.build(args.runs[0], args.output))
+        return 0
+    if explore.campaign_dirs(args.runs):
+        output_dir.replace(args.output)
+        print(explore.build(args.runs, args.output))
         return 0
     runs, skipped = load_runs(args.runs)
     gt_files = dict(g.split("=", 1) for g in args.gt if "=" in g)
