@@ -1,5 +1,6 @@
 #include "orb_extractor.h"
 
+#include "fast_grid.h"
 #include "quadtree.h"
 #include "rotated_brief.h"
 
@@ -12,12 +13,6 @@
 #include <string>
 
 namespace slamperf::sparse_orb {
-namespace {
-
-constexpr int kCellSize = 30;     // FAST grid cell (pixels of the level)
-constexpr int kFastRadius = 3;    // FAST's circle: detections keep this far from a cell's image
-
-}  // namespace
 
 OrbExtractor::OrbExtractor(const ExtractorConfig& config, int width, int height)
     : config_(config), levels_(config.levels, config.scale_factor) {
@@ -55,32 +50,8 @@ std::string OrbExtractor::describe() const {
 
 void OrbExtractor::detect(int level) {
   const cv::Mat& img = pyramid_[static_cast<size_t>(level)];
-  // FAST runs on [lo, hi) and so finds corners in [lo + 3, hi - 3) = [kEdgeThreshold, size - kEdgeThreshold).
-  const int lo = kEdgeThreshold - kFastRadius;
-  const int hi_x = img.cols - kEdgeThreshold + kFastRadius, hi_y = img.rows - kEdgeThreshold + kFastRadius;
-  const int span_x = hi_x - lo - 2 * kFastRadius, span_y = hi_y - lo - 2 * kFastRadius;
-  const int cols = std::max(1, span_x / kCellSize), rows = std::max(1, span_y / kCellSize);
-  const int cell_w = (span_x + cols - 1) / cols, cell_h = (span_y + rows - 1) / rows;
   candidates_.clear();
-  for (int r = 0; r < rows; ++r) {
-    const int y0 = lo + r * cell_h;
-    if (y0 + 2 * kFastRadius >= hi_y) break;
-    const int y1 = std::min(y0 + cell_h + 2 * kFastRadius, hi_y);
-    for (int c = 0; c < cols; ++c) {
-      const int x0 = lo + c * cell_w;
-      if (x0 + 2 * kFastRadius >= hi_x) break;
-      const int x1 = std::min(x0 + cell_w + 2 * kFastRadius, hi_x);
-      const cv::Mat cell = img(cv::Range(y0, y1), cv::Range(x0, x1));
-      cell_keys_.clear();
-      cv::FAST(cell, cell_keys_, config_.fast_threshold, true);
-      if (cell_keys_.empty()) cv::FAST(cell, cell_keys_, config_.fast_min_threshold, true);
-      for (cv::KeyPoint& k : cell_keys_) {
-        k.pt.x += static_cast<float>(x0);
-        k.pt.y += static_cast<float>(y0);
-        candidates_.push_back(k);
-      }
-    }
-  }
+  fast_.detect(img, kEdgeThreshold, config_.fast_threshold, config_.fast_min_threshold, candidates_);
   const Area area{static_cast<float>(kEdgeThreshold), static_cast<float>(kEdgeThreshold),
                   static_cast<float>(img.cols - kEdgeThreshold), static_cast<float>(img.rows - kEdgeThreshold)};
   level_keys_[static_cast<size_t>(level)] =

@@ -4,6 +4,7 @@
 // orientation and a rotated BRIEF descriptor on the smoothed level.
 #pragma once
 
+#include "fast_grid.h"
 #include "feature_set.h"
 #include "sparse_config.h"
 
@@ -35,7 +36,8 @@ class OrbExtractor final : public FeatureExtractor {
   ScaleLevels levels_;
   std::vector<int> per_level_;
   std::vector<cv::Mat> pyramid_, smoothed_;
-  std::vector<cv::KeyPoint> candidates_, cell_keys_;
+  FastGrid fast_;
+  std::vector<cv::KeyPoint> candidates_;
   std::vector<std::vector<cv::KeyPoint>> level_keys_;
 };
 

@@ -45,9 +45,25 @@ std::array<TestPair, 256> make_pattern() {
   return pattern;
 }
 
-const std::array<TestPair, 256>& pattern() {
-  static const std::array<TestPair, 256> p = make_pattern();
-  return p;
+// The pattern's points as floats, both points of test i at 2i and 2i + 1, for the rotation's
+// lane loop.
+struct PatternPoints {
+  std::array<float, 512> x, y;
+};
+
+const PatternPoints& pattern_points() {
+  static const PatternPoints points = [] {
+    PatternPoints p{};
+    const std::array<TestPair, 256> tests = make_pattern();
+    for (size_t i = 0; i < tests.size(); ++i) {
+      p.x[2 * i] = tests[i].x1;
+      p.y[2 * i] = tests[i].y1;
+      p.x[2 * i + 1] = tests[i].x2;
+      p.y[2 * i + 1] = tests[i].y2;
+    }
+    return p;
+  }();
+  return points;
 }
 
 // Half-width of the circular patch on each row.
@@ -89,21 +105,30 @@ void rotated_brief(const cv::Mat& image, int x, int y, float angle_deg, Descript
   const float c = static_cast<float>(std::cos(a)), s = static_cast<float>(std::sin(a));
   const uint8_t* centre = image.ptr<uint8_t>(y) + x;
   const int step = static_cast<int>(image.step1());
-  // Rounding half away from zero by hand: std::lround is a library call per test point.
-  const auto nearest = [](float v) { return static_cast<int>(v + (v >= 0 ? 0.5f : -0.5f)); };
-  const auto at = [&](int px, int py) {
-    const float fx = static_cast<float>(px), fy = static_cast<float>(py);
-    return centre[nearest(s * fx + c * fy) * step + nearest(c * fx - s * fy)];
-  };
-  const auto& tests = pattern();
-  for (size_t byte = 0; byte < out.size(); ++byte) {
-    uint8_t bits = 0;
-    for (size_t bit = 0; bit < 8; ++bit) {
-      const TestPair& t = tests[byte * 8 + bit];
-      if (at(t.x1, t.y1) < at(t.x2, t.y2)) bits = static_cast<uint8_t>(bits | (1u << bit));
-    }
-    out[byte] = bits;
+  // Every test point's offset first, in a loop without calls or branches that vectorises;
+  // rounding half away from zero by hand (std::lround is a library call).
+  const PatternPoints& p = pattern_points();
+  std::array<int, 512> offset;
+  for (size_t i = 0; i < offset.size(); ++i) {
+    const float row = s * p.x[i] + c * p.y[i], col = c * p.x[i] - s * p.y[i];
+    offset[i] = static_cast<int>(row + (row >= 0 ? 0.5f : -0.5f)) * step +
+                static_cast<int>(col + (col >= 0 ? 0.5f : -0.5f));
   }
+  for (size_t byte = 0; byte < out.size(); ++byte) {
+    unsigned bits = 0;
+    for (size_t bit = 0; bit < 8; ++bit) {
+      const size_t i = 2 * (byte * 8 + bit);
+      bits |= static_cast<unsigned>(centre[offset[i]] < centre[offset[i + 1]]) << bit;
+    }
+    out[byte] = static_cast<uint8_t>(bits);
+  }
+}
+
+std::vector<cv::Point> brief_pattern() {
+  const PatternPoints& p = pattern_points();
+  std::vector<cv::Point> points;
+  for (size_t i = 0; i < p.x.size(); ++i) points.emplace_back(static_cast<int>(p.x[i]), static_cast<int>(p.y[i]));
+  return points;
 }
 
 }  // namespace slamperf::sparse_orb

@@ -9,6 +9,8 @@
 
 #include <opencv2/core.hpp>
 
+#include <vector>
+
 namespace slamperf::sparse_orb {
 
 inline constexpr int kPatchRadius = 15;
@@ -21,5 +23,9 @@ float intensity_centroid_angle(const cv::Mat& image, int x, int y);
 // Descriptor of the patch centred on (x, y) of the smoothed `image`, the pattern rotated by
 // `angle_deg`; (x, y) must lie at least kPatchRadius + 1 pixels inside the image.
 void rotated_brief(const cv::Mat& image, int x, int y, float angle_deg, Descriptor& out);
+
+// The pattern's 512 points (x, y): test i compares point 2i with point 2i + 1 (bit i % 8 of
+// byte i / 8 is set when the first is darker); for the OpenCL back-end and the tests.
+std::vector<cv::Point> brief_pattern();
 
 }  // namespace slamperf::sparse_orb
