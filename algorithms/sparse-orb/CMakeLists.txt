@@ -16,7 +16,7 @@ target_compile_options(sparse_orb_core PRIVATE -O2)
 slamperf_target_defaults(sparse_orb_core)
 set_target_properties(sparse_orb_core PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 
-add_library(sparse_orb_cpu STATIC cpu/fast_grid.cpp cpu/orb_extractor.cpp cpu/quadtree.cpp cpu/rotated_brief.cpp)
+add_library(sparse_orb_cpu STATIC cpu/fast_grid.cpp cpu/orb_extractor.cpp cpu/orb_levels.cpp cpu/quadtree.cpp cpu/rotated_brief.cpp)
 target_include_directories(sparse_orb_cpu PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cpu)
 target_link_libraries(sparse_orb_cpu PUBLIC sparse_orb_core opencv_features2d opencv_imgproc opencv_core)
 target_compile_options(sparse_orb_cpu PRIVATE -O2)

@@ -130,10 +130,15 @@ void FastGrid::score_area(const cv::Mat& image, int border, int min_threshold) {
 void FastGrid::detect(const cv::Mat& image, int border, int threshold, int min_threshold,
                       std::vector<cv::KeyPoint>& out) {
   score_area(image, border, min_threshold);
+  collect_cell_corners(score_, peak_, border, threshold, min_threshold, out);
+}
+
+void collect_cell_corners(const cv::Mat& scores, const cv::Mat& peaks, int border, int threshold, int min_threshold,
+                          std::vector<cv::KeyPoint>& out) {
   // The cells as ORB-SLAM2 lays them out: FAST runs on [lo, hi) of each cell widened by the
   // circle's radius, and finds corners in its interior; the interiors tile the area.
   const int lo = border - kFastRadius;
-  const int hi_x = image.cols - border + kFastRadius, hi_y = image.rows - border + kFastRadius;
+  const int hi_x = scores.cols - border + kFastRadius, hi_y = scores.rows - border + kFastRadius;
   const int span_x = hi_x - lo - 2 * kFastRadius, span_y = hi_y - lo - 2 * kFastRadius;
   const int cols = std::max(1, span_x / kFastCellSize), rows = std::max(1, span_y / kFastCellSize);
   const int cell_w = (span_x + cols - 1) / cols, cell_h = (span_y + rows - 1) / rows;
@@ -145,7 +150,7 @@ void FastGrid::detect(const cv::Mat& image, int border, int threshold, int min_t
     const auto beats_cell_neighbours = [&](int x, int y, int score) {
       for (int v = std::max(y - 1, ya); v <= std::min(y + 1, yb - 1); ++v)
         for (int u = std::max(x - 1, xa); u <= std::min(x + 1, xb - 1); ++u)
-          if ((u != x || v != y) && score_.ptr<uint8_t>(v)[u] >= score) return false;
+          if ((u != x || v != y) && scores.ptr<uint8_t>(v)[u] >= score) return false;
       return true;
     };
     size_t found = 0;
@@ -154,14 +159,14 @@ void FastGrid::detect(const cv::Mat& image, int border, int threshold, int min_t
       ++found;
     };
     for (int y = ya; y < yb; ++y) {
-      const uint8_t* sc = score_.ptr<uint8_t>(y);
+      const uint8_t* sc = scores.ptr<uint8_t>(y);
       if (y == ya || y == yb - 1) {
         for (int x = xa; x < xb; ++x)
           if (sc[x] >= t && beats_cell_neighbours(x, y, sc[x])) keep(x, y, sc[x]);
         continue;
       }
       if (sc[xa] >= t && beats_cell_neighbours(xa, y, sc[xa])) keep(xa, y, sc[xa]);
-      const uint8_t* peak = peak_.ptr<uint8_t>(y);
+      const uint8_t* peak = peaks.ptr<uint8_t>(y);
       for (int x = xa + 1; x < xb - 1; ++x) {
         if (x + 8 <= xb - 1) {  // skip runs without a peak 8 at a time
           uint64_t eight;

@@ -25,11 +25,18 @@ class FastGrid {
   // FAST's corner score of every pixel of the area (cv::FAST's: the largest threshold at which
   // the pixel is a corner), 0 where it is below `min_threshold`; outside the area 0.
   const cv::Mat& scores() const { return score_; }
+  // The scores where they are above all 8 neighbours', else 0.
+  const cv::Mat& peaks() const { return peak_; }
 
  private:
   void score_area(const cv::Mat& image, int border, int min_threshold);
 
-  cv::Mat score_, peak_;  // peak: the score where it is above all 8 neighbours', else 0
+  cv::Mat score_, peak_;
 };
+
+// FastGrid::detect's second half, for a back-end that scores elsewhere (the OpenCL one): the
+// cells' corners from the area's scores and peaks (CV_8UC1 images of the level's size).
+void collect_cell_corners(const cv::Mat& scores, const cv::Mat& peaks, int border, int threshold, int min_threshold,
+                          std::vector<cv::KeyPoint>& out);
 
 }  // namespace slamperf::sparse_orb

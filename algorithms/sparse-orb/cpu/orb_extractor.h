@@ -6,6 +6,7 @@
 
 #include "fast_grid.h"
 #include "feature_set.h"
+#include "orb_levels.h"
 #include "sparse_config.h"
 
 #include <opencv2/core.hpp>
@@ -14,31 +15,23 @@
 
 namespace slamperf::sparse_orb {
 
-// Keypoints keep this far (pixels of their level) from the level's border, room for the
-// descriptor's rotated patch.
-inline constexpr int kEdgeThreshold = 19;
-
 class OrbExtractor final : public FeatureExtractor {
  public:
   OrbExtractor(const ExtractorConfig& config, int width, int height);
   std::string describe() const override;
   void extract(const cv::Mat& grey, Features& out) override;
 
-  const ScaleLevels& levels() const { return levels_; }
+  const ScaleLevels& levels() const { return levels_.scales(); }
   // Features wanted at each level (geometric in the level's area, summing to the total).
-  const std::vector<int>& features_per_level() const { return per_level_; }
+  const std::vector<int>& features_per_level() const { return levels_.features_per_level(); }
   const cv::Mat& level_image(int level) const { return pyramid_[static_cast<size_t>(level)]; }
 
  private:
-  void detect(int level);
-
   ExtractorConfig config_;
-  ScaleLevels levels_;
-  std::vector<int> per_level_;
+  OrbLevels levels_;
   std::vector<cv::Mat> pyramid_, smoothed_;
   FastGrid fast_;
-  std::vector<cv::KeyPoint> candidates_;
-  std::vector<std::vector<cv::KeyPoint>> level_keys_;
+  std::vector<cv::KeyPoint> corners_, kept_;
 };
 
 }  // namespace slamperf::sparse_orb
