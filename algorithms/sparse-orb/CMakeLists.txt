@@ -25,3 +25,7 @@ set_source_files_properties(cpu/fast_grid.cpp cpu/rotated_brief.cpp PROPERTIES C
 slamperf_target_defaults(sparse_orb_cpu)
 set_target_properties(sparse_orb_cpu PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 slamperf_add_plugin(sparse-orb SOURCES cpu/sparse_orb_plugin.cpp LIBS sparse_orb_cpu)
+
+if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/opencl/CMakeLists.txt")
+  add_subdirectory(opencl)
+endif()

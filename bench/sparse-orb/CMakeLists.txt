@@ -10,3 +10,7 @@ target_include_directories(sparse_orb_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/
 target_link_libraries(sparse_orb_bench PRIVATE sparse_orb_cpu opencv_features2d opencv_imgcodecs opencv_imgproc opencv_core)
 slamperf_target_defaults(sparse_orb_bench)
 add_custom_target(bench_sparse_orb COMMAND sparse_orb_bench USES_TERMINAL DEPENDS sparse_orb_bench)
+if(TARGET sparse_orb_opencl)
+  target_link_libraries(sparse_orb_bench PRIVATE sparse_orb_opencl)
+  target_compile_definitions(sparse_orb_bench PRIVATE SLAMPERF_BENCH_HAVE_OPENCL)
+endif()

@@ -104,7 +104,7 @@ int main(int argc, char** argv) {
                         }, {}, {}, 0});
 #ifdef SLAMPERF_BENCH_HAVE_OPENCL
   try {
-    auto cl = std::make_shared<OpenclExtractor>(config, 640, 480, OpenclChoice{});
+    auto cl = std::make_shared<OpenclExtractor>(config, 640, 480, slamperf::kfusion::cl::DeviceChoice{});
     auto cl_out = std::make_shared<Features>();
     std::printf("OpenCL device: %s\n", cl->describe().c_str());
     candidates.push_back({"sparse-orb-opencl", [cl, cl_out](const cv::Mat& img) {

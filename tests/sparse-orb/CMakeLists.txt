@@ -14,3 +14,8 @@ slamperf_add_test(test_sparse_orb_pose SOURCES test_sparse_orb_pose.cpp LIBS spa
 slamperf_add_test(test_sparse_orb_run SOURCES test_sparse_orb_run.cpp LIBS nlohmann_json::nlohmann_json
                   LABELS slow TIMEOUT 600)
 add_dependencies(test_sparse_orb_run slamperf sparse-orb)
+# sparse-orb-opencl's extractor against the CPU one (skips without an OpenCL device).
+if(TARGET sparse_orb_opencl)
+  slamperf_add_test(test_sparse_orb_opencl SOURCES test_sparse_orb_opencl.cpp textured_image.cpp
+                    LIBS sparse_orb_opencl opencv_core)
+endif()

@@ -122,7 +122,7 @@ Runtime::Runtime(const SelectedDevice& device, const std::string& source, const 
     clGetProgramBuildInfo(program_, device_, CL_PROGRAM_BUILD_LOG, 0, nullptr, &n);
     std::string log(n, '\0');
     clGetProgramBuildInfo(program_, device_, CL_PROGRAM_BUILD_LOG, n, log.data(), nullptr);
-    throw std::runtime_error("building the kfusion OpenCL kernels failed (" + std::string(error_name(err)) +
+    throw std::runtime_error("building the OpenCL kernels failed (" + std::string(error_name(err)) +
                              "); build log:\n" + log);
   }
 }

@@ -1,4 +1,4 @@
-// OpenCL plumbing for kfusion-opencl: platform/device selection by index or name substring,
+// OpenCL plumbing for kfusion-opencl and sparse-orb-opencl: platform/device selection by index or name substring,
 // program build with the build log on failure, and owning handles for buffers and kernels.
 #pragma once
 
