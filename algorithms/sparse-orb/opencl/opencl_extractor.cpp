@@ -74,12 +74,17 @@ OpenclExtractor::OpenclExtractor(const ExtractorConfig& config, int width, int h
   local1d_ = std::min(local1d_, limit);
 
   std::vector<cl_int2> info;
+  std::vector<cl_int4> rows;
   for (int l = 0; l < levels_.count(); ++l) {
     const cv::Size s = levels_.size(l);
     offset_.push_back(total_);
     info.push_back({{static_cast<cl_int>(total_), s.width}});
+    for (int y = 0; y < s.height; ++y) rows.push_back({{static_cast<cl_int>(total_), s.width, s.height, y}});
     total_ += static_cast<size_t>(s.area());
   }
+  // Padding rows (no columns) up to the launches' padded height: they do nothing.
+  total_rows_ = cl::padded(rows.size(), local2d_[1]);
+  rows.resize(total_rows_, cl_int4{{0, 0, 0, 0}});
   pyramid_ = buffer(total_);
   smoothed_ = buffer(total_);
   scores_ = buffer(total_);
@@ -102,6 +107,7 @@ OpenclExtractor::OpenclExtractor(const ExtractorConfig& config, int width, int h
     y_taps_.push_back(upload(yt.data(), yt.size() * sizeof yt[0]));
   }
   level_info_ = upload(info.data(), info.size() * sizeof info[0]);
+  row_table_ = upload(rows.data(), rows.size() * sizeof rows[0]);
   const std::vector<cl_int> w = gaussian_weights();
   blur_weights_ = upload(w.data(), w.size() * sizeof w[0]);
   std::vector<cl_int> extent;
@@ -190,42 +196,32 @@ void OpenclExtractor::enqueue_levels(const cv::Mat& grey) {
     set_arg(k_resize_, 6, static_cast<cl_int>(s.height));
     set_arg(k_resize_, 7, x_taps_[li - 1]);
     set_arg(k_resize_, 8, y_taps_[li - 1]);
-    run2d(k_resize_, static_cast<size_t>(s.width), static_cast<size_t>(s.height));
+    run2d(k_resize_, static_cast<size_t>(s.width + 15) / 16, static_cast<size_t>(s.height));
   }
-  for (int l = 0; l < levels_.count(); ++l) {
-    const cl_int off = static_cast<cl_int>(offset_[static_cast<size_t>(l)]);
-    const cl_int cols = levels_.size(l).width, rows = levels_.size(l).height, border = kEdgeThreshold;
-    const size_t n = static_cast<size_t>(cols - 2 * border), area_rows = static_cast<size_t>(rows - 2 * border);
-    set_arg(k_scores_, 0, pyramid_);
-    set_arg(k_scores_, 1, off);
-    set_arg(k_scores_, 2, cols);
-    set_arg(k_scores_, 3, rows);
-    set_arg(k_scores_, 4, border);
-    set_arg(k_scores_, 5, static_cast<cl_int>(config_.fast_min_threshold));
-    set_arg(k_scores_, 6, scores_);
-    run2d(k_scores_, (n + 15) / 16, area_rows);
-    set_arg(k_peaks_, 0, scores_);
-    set_arg(k_peaks_, 1, off);
-    set_arg(k_peaks_, 2, cols);
-    set_arg(k_peaks_, 3, rows);
-    set_arg(k_peaks_, 4, border);
-    set_arg(k_peaks_, 5, peaks_);
-    run2d(k_peaks_, (n + 15) / 16, area_rows);
-    set_arg(k_blur_rows_, 0, pyramid_);
-    set_arg(k_blur_rows_, 1, off);
-    set_arg(k_blur_rows_, 2, cols);
-    set_arg(k_blur_rows_, 3, rows);
-    set_arg(k_blur_rows_, 4, blur_weights_);
-    set_arg(k_blur_rows_, 5, blur_tmp_);
-    run2d(k_blur_rows_, static_cast<size_t>(cols), static_cast<size_t>(rows));
-    set_arg(k_blur_columns_, 0, blur_tmp_);
-    set_arg(k_blur_columns_, 1, off);
-    set_arg(k_blur_columns_, 2, cols);
-    set_arg(k_blur_columns_, 3, rows);
-    set_arg(k_blur_columns_, 4, blur_weights_);
-    set_arg(k_blur_columns_, 5, smoothed_);
-    run2d(k_blur_columns_, static_cast<size_t>(cols), static_cast<size_t>(rows));
-  }
+  // Every level's rows at once (a work-item per 16 pixels of a row of the widest level).
+  const size_t blocks = static_cast<size_t>(levels_.size(0).width + 15) / 16;
+  const cl_int border = kEdgeThreshold;
+  set_arg(k_scores_, 0, pyramid_);
+  set_arg(k_scores_, 1, row_table_);
+  set_arg(k_scores_, 2, border);
+  set_arg(k_scores_, 3, static_cast<cl_int>(config_.fast_min_threshold));
+  set_arg(k_scores_, 4, scores_);
+  run2d(k_scores_, blocks, total_rows_);
+  set_arg(k_peaks_, 0, scores_);
+  set_arg(k_peaks_, 1, row_table_);
+  set_arg(k_peaks_, 2, border);
+  set_arg(k_peaks_, 3, peaks_);
+  run2d(k_peaks_, blocks, total_rows_);
+  set_arg(k_blur_rows_, 0, pyramid_);
+  set_arg(k_blur_rows_, 1, row_table_);
+  set_arg(k_blur_rows_, 2, blur_weights_);
+  set_arg(k_blur_rows_, 3, blur_tmp_);
+  run2d(k_blur_rows_, blocks, total_rows_);
+  set_arg(k_blur_columns_, 0, blur_tmp_);
+  set_arg(k_blur_columns_, 1, row_table_);
+  set_arg(k_blur_columns_, 2, blur_weights_);
+  set_arg(k_blur_columns_, 3, smoothed_);
+  run2d(k_blur_columns_, blocks, total_rows_);
 }
 
 void OpenclExtractor::extract(const cv::Mat& grey, Features& out) {

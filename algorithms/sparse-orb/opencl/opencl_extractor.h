@@ -50,6 +50,8 @@ class OpenclExtractor final : public FeatureExtractor {
   std::vector<std::pair<cl_mem, size_t>> buffers_;
   std::vector<size_t> offset_;  // each level's first byte in the level buffers
   size_t total_ = 0;            // bytes of all levels
+  size_t total_rows_ = 0;       // rows of all levels
+  cl_mem row_table_ = nullptr;  // per row of all levels: (level offset, cols, rows, y)
   cl_mem pyramid_ = nullptr, smoothed_ = nullptr, scores_ = nullptr, peaks_ = nullptr, blur_tmp_ = nullptr;
   std::vector<cl_mem> x_taps_, y_taps_;  // resize_level's tables, per level from 1
   cl_mem level_info_ = nullptr, blur_weights_ = nullptr, extent_ = nullptr, pattern_ = nullptr;
@@ -57,7 +59,7 @@ class OpenclExtractor final : public FeatureExtractor {
   size_t key_capacity_ = 0;
   cl_kernel k_resize_ = nullptr, k_scores_ = nullptr, k_peaks_ = nullptr, k_blur_rows_ = nullptr,
             k_blur_columns_ = nullptr, k_describe_ = nullptr;
-  size_t local2d_[2] = {16, 8};
+  size_t local2d_[2] = {8, 16};
   size_t local1d_ = 64;
   cv::Mat grey_copy_;  // a continuous copy where the input is a view
   std::vector<uint8_t> scores_host_, peaks_host_;

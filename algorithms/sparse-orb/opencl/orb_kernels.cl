@@ -1,6 +1,7 @@
 // ORB extraction kernels (OpenCL C 1.2): pyramid, FAST scores and peaks, Gaussian blur,
 // orientation and rotated BRIEF. Every level lives in one buffer at its own offset with a row
-// step equal to its width. The integer kernels (pyramid, FAST, blur) compute the CPU back-end's
+// step equal to its width; the per-pixel kernels run over all levels' rows in one launch, a
+// row table giving each global row's (level offset, cols, rows, row in the level). The integer kernels (pyramid, FAST, blur) compute the CPU back-end's
 // values exactly; orientation and descriptor use float where the CPU uses double.
 #pragma OPENCL FP_CONTRACT OFF
 
@@ -10,15 +11,20 @@
 __kernel void resize_level(__global const uchar* src_base, int src_offset, int src_cols,
                            __global uchar* dst_base, int dst_offset, int dst_cols, int dst_rows,
                            __global const int4* x_taps, __global const int4* y_taps) {
-  const int x = get_global_id(0), y = get_global_id(1);
-  if (x >= dst_cols || y >= dst_rows) return;
-  const int4 tx = x_taps[x], ty = y_taps[y];
+  const int x0 = get_global_id(0) * 16, y = get_global_id(1);
+  if (x0 >= dst_cols || y >= dst_rows) return;
+  const int4 ty = y_taps[y];
   __global const uchar* r0 = src_base + src_offset + ty.x * src_cols;
   __global const uchar* r1 = src_base + src_offset + ty.y * src_cols;
-  const int h0 = r0[tx.x] * tx.z + r0[tx.y] * tx.w;
-  const int h1 = r1[tx.x] * tx.z + r1[tx.y] * tx.w;
-  const int v = (((h0 >> 4) * ty.z) >> 16) + (((h1 >> 4) * ty.w) >> 16);
-  dst_base[dst_offset + y * dst_cols + x] = convert_uchar_sat((v + 2) >> 2);
+  __global uchar* out = dst_base + dst_offset + y * dst_cols;
+  const int x1 = min(x0 + 16, dst_cols);
+  for (int x = x0; x < x1; ++x) {
+    const int4 tx = x_taps[x];
+    const int h0 = r0[tx.x] * tx.z + r0[tx.y] * tx.w;
+    const int h1 = r1[tx.x] * tx.z + r1[tx.y] * tx.w;
+    const int v = (((h0 >> 4) * ty.z) >> 16) + (((h1 >> 4) * ty.w) >> 16);
+    out[x] = convert_uchar_sat((v + 2) >> 2);
+  }
 }
 
 // FAST's score (cv::FAST's corner score: the largest threshold at which 9 contiguous pixels of
@@ -26,7 +32,7 @@ __kernel void resize_level(__global const uchar* src_base, int src_offset, int s
 #define ARC_BEST(T, x, best)                                                   \
   {                                                                            \
     T m2[16], m4[16];                                                          \
-    for (int k = 0; k < 16; ++k) m2[k] = min(x[k], x[(k + 1) & 15]);           \
+    _Pragma("unroll") for (int k = 0; k < 16; ++k) m2[k] = min(x[k], x[(k + 1) & 15]);           \
     for (int k = 0; k < 16; ++k) m4[k] = min(m2[k], m2[(k + 2) & 15]);         \
     best = (T)(0);                                                             \
     for (int k = 0; k < 16; ++k)                                               \
@@ -71,11 +77,13 @@ uchar score1(__global const uchar* c, int step, uchar min_t) {
 // A work-item per 16 pixels of a row of the area [border, cols - border) x [border, rows -
 // border) (the row's last block moved back to end at the area's edge); areas narrower than 16
 // pixels one pixel at a time.
-__kernel void fast_scores(__global const uchar* base, int offset, int cols, int rows, int border, int min_t,
+__kernel void fast_scores(__global const uchar* base, __global const int4* row_table, int border, int min_t,
                           __global uchar* score_base) {
+  const int4 r = row_table[get_global_id(1)];
+  const int offset = r.x, cols = r.y, rows = r.z, y = r.w;
   const int n = cols - 2 * border;
-  const int block = get_global_id(0), y = border + get_global_id(1);
-  if (block * 16 >= n || y >= rows - border) return;
+  const int block = get_global_id(0);
+  if (block * 16 >= n || y < border || y >= rows - border) return;
   __global const uchar* row = base + offset + y * cols + border;
   __global uchar* out = score_base + offset + y * cols + border;
   if (n < 16) {
@@ -87,11 +95,13 @@ __kernel void fast_scores(__global const uchar* base, int offset, int cols, int 
 }
 
 // Peaks: the score where it is above all 8 neighbours' (outside the area the scores are 0).
-__kernel void fast_peaks(__global const uchar* score_base, int offset, int cols, int rows, int border,
+__kernel void fast_peaks(__global const uchar* score_base, __global const int4* row_table, int border,
                          __global uchar* peak_base) {
+  const int4 r = row_table[get_global_id(1)];
+  const int offset = r.x, cols = r.y, rows = r.z, y = r.w;
   const int n = cols - 2 * border;
-  const int block = get_global_id(0), y = border + get_global_id(1);
-  if (block * 16 >= n || y >= rows - border) return;
+  const int block = get_global_id(0);
+  if (block * 16 >= n || y < border || y >= rows - border) return;
   __global const uchar* s = score_base + offset + y * cols + border;
   __global uchar* out = peak_base + offset + y * cols + border;
   const int x0 = n < 16 ? 0 : min(block * 16, n - 16);
@@ -113,23 +123,50 @@ int reflect101(int i, int n) {
 
 // The 7x7 Gaussian as OpenCV's 8-bit blur computes it: 8-bit fixed-point weights `w` (summing
 // to 256), rows first into 16 bits, then columns, rounded.
-__kernel void blur_rows(__global const uchar* base, int offset, int cols, int rows, __constant int* w,
+// A work-item per 16 pixels of a row: vector loads where the taps stay inside the row, each
+// pixel with reflected taps at the row's ends.
+__kernel void blur_rows(__global const uchar* base, __global const int4* row_table, __constant int* w,
                         __global ushort* tmp) {
-  const int x = get_global_id(0), y = get_global_id(1);
-  if (x >= cols || y >= rows) return;
+  const int4 r = row_table[get_global_id(1)];
+  const int offset = r.x, cols = r.y, y = r.w;
+  const int x0 = get_global_id(0) * 16;
+  if (x0 >= cols) return;
   __global const uchar* row = base + offset + y * cols;
-  uint sum = 0;
-  for (int i = 0; i < 7; ++i) sum += (uint)w[i] * row[reflect101(x + i - 3, cols)];
-  tmp[offset + y * cols + x] = (ushort)sum;
+  __global ushort* out = tmp + offset + y * cols;
+  if (x0 >= 3 && x0 + 16 + 3 <= cols) {
+    uint16 sum = (uint16)(0);
+#pragma unroll
+    for (int i = 0; i < 7; ++i) sum += (uint)w[i] * convert_uint16(vload16(0, row + x0 + i - 3));
+    vstore16(convert_ushort16(sum), 0, out + x0);
+    return;
+  }
+  for (int x = x0; x < min(x0 + 16, cols); ++x) {
+    uint sum = 0;
+    for (int i = 0; i < 7; ++i) sum += (uint)w[i] * row[reflect101(x + i - 3, cols)];
+    out[x] = (ushort)sum;
+  }
 }
 
-__kernel void blur_columns(__global const ushort* tmp, int offset, int cols, int rows, __constant int* w,
+__kernel void blur_columns(__global const ushort* tmp, __global const int4* row_table, __constant int* w,
                            __global uchar* out_base) {
-  const int x = get_global_id(0), y = get_global_id(1);
-  if (x >= cols || y >= rows) return;
-  uint sum = 0;
-  for (int j = 0; j < 7; ++j) sum += (uint)w[j] * tmp[offset + reflect101(y + j - 3, rows) * cols + x];
-  out_base[offset + y * cols + x] = convert_uchar_sat((sum + 32768u) >> 16);
+  const int4 r = row_table[get_global_id(1)];
+  const int offset = r.x, cols = r.y, rows = r.z, y = r.w;
+  const int x0 = get_global_id(0) * 16;
+  if (x0 >= cols) return;
+  __global uchar* out = out_base + offset + y * cols;
+  if (x0 + 16 <= cols) {
+    uint16 sum = (uint16)(0);
+#pragma unroll
+    for (int j = 0; j < 7; ++j)
+      sum += (uint)w[j] * convert_uint16(vload16(0, tmp + offset + reflect101(y + j - 3, rows) * cols + x0));
+    vstore16(convert_uchar16_sat((sum + (uint16)(32768u)) >> 16), 0, out + x0);
+    return;
+  }
+  for (int x = x0; x < cols; ++x) {
+    uint sum = 0;
+    for (int j = 0; j < 7; ++j) sum += (uint)w[j] * tmp[offset + reflect101(y + j - 3, rows) * cols + x];
+    out[x] = convert_uchar_sat((sum + 32768u) >> 16);
+  }
 }
 
 // Per keypoint (x, y, level): the intensity-centroid angle over the radius-15 disc of the level
