@@ -13,7 +13,7 @@ slamperf=build/host/bin/slamperf
 mkdir -p "$out"
 [ -f "$out/room.spseq" ] || "$slamperf" generate -o "$out/room.spseq" --frames 300
 algos=()
-for a in opencv-rgbd kfusion-cpp kfusion-opencl sparse-orb; do
+for a in opencv-rgbd kfusion-cpp kfusion-opencl sparse-orb sparse-orb-opencl; do
   [ -f "build/host/plugins/lib$a.so" ] && algos+=(-a "$a")
 done
 # --overwrite: a second demo replaces the first one's results and report whole.

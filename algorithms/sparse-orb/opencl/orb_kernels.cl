@@ -104,9 +104,16 @@ __kernel void fast_peaks(__global const uchar* score_base, __global const int4* 
   if (block * 16 >= n || y < border || y >= rows - border) return;
   __global const uchar* s = score_base + offset + y * cols + border;
   __global uchar* out = peak_base + offset + y * cols + border;
-  const int x0 = n < 16 ? 0 : min(block * 16, n - 16);
-  const int x1 = n < 16 ? n : x0 + 16;
-  for (int x = x0; x < x1; ++x) {
+  if (n >= 16) {
+    __global const uchar* c = s + min(block * 16, n - 16);
+    const uchar16 v = vload16(0, c);
+    const uchar16 around =
+        max(max(max(vload16(0, c - cols - 1), vload16(0, c - cols)), max(vload16(0, c - cols + 1), vload16(0, c - 1))),
+            max(max(vload16(0, c + 1), vload16(0, c + cols - 1)), max(vload16(0, c + cols), vload16(0, c + cols + 1))));
+    vstore16(select((uchar16)(0), v, v > around), 0, out + (c - s));
+    return;
+  }
+  for (int x = 0; x < n; ++x) {
     __global const uchar* c = s + x;
     const uchar v = c[0];
     const uchar around = max(max(max(c[-cols - 1], c[-cols]), max(c[-cols + 1], c[-1])),
