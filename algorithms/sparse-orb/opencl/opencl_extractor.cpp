@@ -167,9 +167,11 @@ void OpenclExtractor::run1d(cl_kernel k, size_t n) {
 
 namespace {
 
-template <class T>
-void set_arg(cl_kernel k, cl_uint i, const T& v) {
-  cl::check(clSetKernelArg(k, i, sizeof(T), &v), "clSetKernelArg");
+// Sets the kernel's arguments in order.
+template <class... Args>
+void set_args(cl_kernel k, const Args&... args) {
+  cl_uint i = 0;
+  (cl::check(clSetKernelArg(k, i++, sizeof(Args), &args), "clSetKernelArg"), ...);
 }
 
 }  // namespace
@@ -187,40 +189,21 @@ void OpenclExtractor::enqueue_levels(const cv::Mat& grey) {
   for (int l = 1; l < levels_.count(); ++l) {
     const size_t li = static_cast<size_t>(l);
     const cv::Size s = levels_.size(l);
-    set_arg(k_resize_, 0, pyramid_);
-    set_arg(k_resize_, 1, static_cast<cl_int>(offset_[li - 1]));
-    set_arg(k_resize_, 2, static_cast<cl_int>(levels_.size(l - 1).width));
-    set_arg(k_resize_, 3, pyramid_);
-    set_arg(k_resize_, 4, static_cast<cl_int>(offset_[li]));
-    set_arg(k_resize_, 5, static_cast<cl_int>(s.width));
-    set_arg(k_resize_, 6, static_cast<cl_int>(s.height));
-    set_arg(k_resize_, 7, x_taps_[li - 1]);
-    set_arg(k_resize_, 8, y_taps_[li - 1]);
+    set_args(k_resize_, pyramid_, static_cast<cl_int>(offset_[li - 1]), static_cast<cl_int>(levels_.size(l - 1).width),
+             pyramid_, static_cast<cl_int>(offset_[li]), static_cast<cl_int>(s.width), static_cast<cl_int>(s.height),
+             x_taps_[li - 1], y_taps_[li - 1]);
     run2d(k_resize_, static_cast<size_t>(s.width + 15) / 16, static_cast<size_t>(s.height));
   }
   // Every level's rows at once (a work-item per 16 pixels of a row of the widest level).
   const size_t blocks = static_cast<size_t>(levels_.size(0).width + 15) / 16;
   const cl_int border = kEdgeThreshold;
-  set_arg(k_scores_, 0, pyramid_);
-  set_arg(k_scores_, 1, row_table_);
-  set_arg(k_scores_, 2, border);
-  set_arg(k_scores_, 3, static_cast<cl_int>(config_.fast_min_threshold));
-  set_arg(k_scores_, 4, scores_);
+  set_args(k_scores_, pyramid_, row_table_, border, static_cast<cl_int>(config_.fast_min_threshold), scores_);
   run2d(k_scores_, blocks, total_rows_);
-  set_arg(k_peaks_, 0, scores_);
-  set_arg(k_peaks_, 1, row_table_);
-  set_arg(k_peaks_, 2, border);
-  set_arg(k_peaks_, 3, peaks_);
+  set_args(k_peaks_, scores_, row_table_, border, peaks_);
   run2d(k_peaks_, blocks, total_rows_);
-  set_arg(k_blur_rows_, 0, pyramid_);
-  set_arg(k_blur_rows_, 1, row_table_);
-  set_arg(k_blur_rows_, 2, blur_weights_);
-  set_arg(k_blur_rows_, 3, blur_tmp_);
+  set_args(k_blur_rows_, pyramid_, row_table_, blur_weights_, blur_tmp_);
   run2d(k_blur_rows_, blocks, total_rows_);
-  set_arg(k_blur_columns_, 0, blur_tmp_);
-  set_arg(k_blur_columns_, 1, row_table_);
-  set_arg(k_blur_columns_, 2, blur_weights_);
-  set_arg(k_blur_columns_, 3, smoothed_);
+  set_args(k_blur_columns_, blur_tmp_, row_table_, blur_weights_, smoothed_);
   run2d(k_blur_columns_, blocks, total_rows_);
 }
 
@@ -265,15 +248,8 @@ void OpenclExtractor::extract(const cv::Mat& grey, Features& out) {
   cl::check(clEnqueueWriteBuffer(q, keys_, CL_FALSE, 0, count * sizeof(cl_int4), keys_host_.data(), 0, nullptr,
                                  nullptr),
             "clEnqueueWriteBuffer");
-  set_arg(k_describe_, 0, pyramid_);
-  set_arg(k_describe_, 1, smoothed_);
-  set_arg(k_describe_, 2, level_info_);
-  set_arg(k_describe_, 3, keys_);
-  set_arg(k_describe_, 4, static_cast<cl_int>(count));
-  set_arg(k_describe_, 5, extent_);
-  set_arg(k_describe_, 6, pattern_);
-  set_arg(k_describe_, 7, angles_);
-  set_arg(k_describe_, 8, descriptors_);
+  set_args(k_describe_, pyramid_, smoothed_, level_info_, keys_, static_cast<cl_int>(count), extent_, pattern_, angles_,
+           descriptors_);
   run1d(k_describe_, count);
   angles_host_.resize(count);
   descriptors_host_.resize(count);
