@@ -18,4 +18,8 @@ add_dependencies(test_sparse_orb_run slamperf sparse-orb)
 if(TARGET sparse_orb_opencl)
   slamperf_add_test(test_sparse_orb_opencl SOURCES test_sparse_orb_opencl.cpp textured_image.cpp
                     LIBS sparse_orb_opencl opencv_core)
+  # Both plugins through the CLI on one generated room: the same trajectory.
+  slamperf_add_test(test_sparse_orb_opencl_run SOURCES test_sparse_orb_opencl_run.cpp LIBS nlohmann_json::nlohmann_json
+                    LABELS slow TIMEOUT 600)
+  add_dependencies(test_sparse_orb_opencl_run slamperf sparse-orb sparse-orb-opencl)
 endif()
