@@ -35,12 +35,11 @@ OrbLevels::OrbLevels(const ExtractorConfig& config, int width, int height)
   per_level_.push_back(std::max(config.features - assigned, 0));
 }
 
-void OrbLevels::distribute(int level, const std::vector<cv::KeyPoint>& corners, std::vector<cv::KeyPoint>& out) const {
+void OrbLevels::distribute(int level, const std::vector<cv::KeyPoint>& corners, std::vector<cv::KeyPoint>& out) {
   const cv::Size s = size(level);
   const Area area{static_cast<float>(kEdgeThreshold), static_cast<float>(kEdgeThreshold),
                   static_cast<float>(s.width - kEdgeThreshold), static_cast<float>(s.height - kEdgeThreshold)};
-  const std::vector<cv::KeyPoint> kept = distribute_quadtree(corners, area, per_level_[static_cast<size_t>(level)]);
-  out.insert(out.end(), kept.begin(), kept.end());
+  quadtree_.distribute(corners, area, per_level_[static_cast<size_t>(level)], out);
 }
 
 cv::KeyPoint OrbLevels::to_image(const cv::KeyPoint& at_level, int level, float angle) const {

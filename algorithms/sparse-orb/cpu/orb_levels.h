@@ -4,6 +4,7 @@
 #pragma once
 
 #include "feature_set.h"
+#include "quadtree.h"
 #include "sparse_config.h"
 
 #include <opencv2/core.hpp>
@@ -29,7 +30,7 @@ class OrbLevels {
 
   // ORB-SLAM2's quadtree spreading of a level's corners (all kEdgeThreshold inside the level)
   // to the level's share; appends to `out`.
-  void distribute(int level, const std::vector<cv::KeyPoint>& corners, std::vector<cv::KeyPoint>& out) const;
+  void distribute(int level, const std::vector<cv::KeyPoint>& corners, std::vector<cv::KeyPoint>& out);
   // A keypoint at integer pixel (x, y) of `level` in the finest level's coordinates, with its
   // octave, patch size and angle.
   cv::KeyPoint to_image(const cv::KeyPoint& at_level, int level, float angle) const;
@@ -38,6 +39,7 @@ class OrbLevels {
   ScaleLevels scales_;
   std::vector<cv::Size> sizes_;
   std::vector<int> per_level_;
+  Quadtree quadtree_;
 };
 
 }  // namespace slamperf::sparse_orb

@@ -15,7 +15,30 @@ struct Area {
   float x0, y0, x1, y1;  // [x0, x1) x [y0, y1)
 };
 
-// At most `target` of `keys` (all inside `area`), the strongest (response) of each final cell.
+// The spreading with its working memory kept from call to call (no allocation once it has
+// grown to the largest input).
+class Quadtree {
+ public:
+  // Appends to `out` at most `target` of `keys` (all inside `area`), the strongest (response)
+  // of each final cell.
+  void distribute(const std::vector<cv::KeyPoint>& keys, const Area& area, int target, std::vector<cv::KeyPoint>& out);
+
+ private:
+  struct Node {
+    Area area;
+    int begin, end;  // members: indices into the keys, index_[begin, end)
+    int order;       // position before the last round's sort (ties keep it)
+    int size() const { return end - begin; }
+  };
+  bool can_split(const Node& n) const;
+  // Appends the non-empty quadrants of `n` to `children`, their members to next_index_.
+  void split(const Node& n, const std::vector<cv::KeyPoint>& keys, std::vector<Node>& children);
+
+  std::vector<int> index_, next_index_;
+  std::vector<Node> nodes_, next_, children_;
+};
+
+// The same, returning a new vector.
 std::vector<cv::KeyPoint> distribute_quadtree(const std::vector<cv::KeyPoint>& keys, const Area& area, int target);
 
 }  // namespace slamperf::sparse_orb
