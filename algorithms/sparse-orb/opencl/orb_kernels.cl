@@ -77,15 +77,23 @@ uchar score1(__global const uchar* c, int step, uchar min_t) {
 // A work-item per 16 pixels of a row of the area [border, cols - border) x [border, rows -
 // border) (the row's last block moved back to end at the area's edge); areas narrower than 16
 // pixels one pixel at a time.
+// The area row of this work-item's block (start: first pixel of the area's row in the level
+// buffers, cols: the level's width, n: the area's width); false where the block has none.
+bool area_block(__global const int4* row_table, int border, int* start, int* cols, int* n) {
+  const int4 r = row_table[get_global_id(1)];
+  *cols = r.y;
+  *n = r.y - 2 * border;
+  *start = r.x + r.w * r.y + border;
+  return (int)get_global_id(0) * 16 < *n && r.w >= border && r.w < r.z - border;
+}
+
 __kernel void fast_scores(__global const uchar* base, __global const int4* row_table, int border, int min_t,
                           __global uchar* score_base) {
-  const int4 r = row_table[get_global_id(1)];
-  const int offset = r.x, cols = r.y, rows = r.z, y = r.w;
-  const int n = cols - 2 * border;
+  int start, cols, n;
+  if (!area_block(row_table, border, &start, &cols, &n)) return;
   const int block = get_global_id(0);
-  if (block * 16 >= n || y < border || y >= rows - border) return;
-  __global const uchar* row = base + offset + y * cols + border;
-  __global uchar* out = score_base + offset + y * cols + border;
+  __global const uchar* row = base + start;
+  __global uchar* out = score_base + start;
   if (n < 16) {
     for (int x = 0; x < n; ++x) out[x] = score1(row + x, cols, (uchar)min_t);
     return;
@@ -97,13 +105,11 @@ __kernel void fast_scores(__global const uchar* base, __global const int4* row_t
 // Peaks: the score where it is above all 8 neighbours' (outside the area the scores are 0).
 __kernel void fast_peaks(__global const uchar* score_base, __global const int4* row_table, int border,
                          __global uchar* peak_base) {
-  const int4 r = row_table[get_global_id(1)];
-  const int offset = r.x, cols = r.y, rows = r.z, y = r.w;
-  const int n = cols - 2 * border;
+  int start, cols, n;
+  if (!area_block(row_table, border, &start, &cols, &n)) return;
   const int block = get_global_id(0);
-  if (block * 16 >= n || y < border || y >= rows - border) return;
-  __global const uchar* s = score_base + offset + y * cols + border;
-  __global uchar* out = peak_base + offset + y * cols + border;
+  __global const uchar* s = score_base + start;
+  __global uchar* out = peak_base + start;
   if (n >= 16) {
     __global const uchar* c = s + min(block * 16, n - 16);
     const uchar16 v = vload16(0, c);
