@@ -2,6 +2,7 @@
 # (core/) and extraction back-ends, each its own plugin: sparse-orb (ORB on the CPU, cpu/).
 add_library(sparse_orb_core STATIC
   core/camera.cpp
+  core/camera_model.cpp
   core/frame.cpp
   core/map.cpp
   core/pose_optimizer.cpp
@@ -9,6 +10,8 @@ add_library(sparse_orb_core STATIC
   core/scale_levels.cpp
   core/sparse_algorithm.cpp
   core/sparse_config.cpp
+  core/stereo_matcher.cpp
+  core/stereo_rectifier.cpp
   core/tracker.cpp)
 target_include_directories(sparse_orb_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/core)
 target_link_libraries(sparse_orb_core PUBLIC slamperf::sdk Eigen3::Eigen opencv_calib3d opencv_imgproc opencv_core)

@@ -2,6 +2,8 @@
 // use) plus the stereo baseline, real or the virtual one RGB-D depth is expressed with.
 #pragma once
 
+#include "camera_model.h"
+
 #include <opencv2/core.hpp>
 
 #include <Eigen/Core>
@@ -16,12 +18,11 @@ struct Camera {
   double fx = 0, fy = 0, cx = 0, cy = 0;
   double baseline = 0;  // metres
   double bf = 0;        // fx * baseline: disparity (px) times depth (m)
-  std::array<double, 5> distortion{};  // radial-tangential k1 k2 p1 p2 k3; all zero = pinhole
-  bool distorted = false;
+  LensModel lens;  // of the images keypoints are detected in; none once rectified
 
   Camera() = default;
   Camera(int w, int h, double fx_, double fy_, double cx_, double cy_, double baseline_m,
-         const std::array<double, 5>& radtan = {});
+         const LensModel& lens_model = {});
 
   Eigen::Vector2d project(const Eigen::Vector3d& p_c) const {
     return {fx * p_c.x() / p_c.z() + cx, fy * p_c.y() / p_c.z() + cy};
@@ -31,7 +32,8 @@ struct Camera {
   }
   bool in_image(double u, double v) const { return u >= 0 && v >= 0 && u < width && v < height; }
 
-  // Pinhole coordinates of distorted pixel positions (a copy when there is no distortion).
+  // Pinhole coordinates of distorted pixel positions (a copy when there is no distortion); a
+  // position the lens model cannot invert becomes (-1, -1), outside every image.
   void undistort(const std::vector<cv::KeyPoint>& keys, std::vector<cv::Point2f>& out) const;
 };
 

@@ -2,6 +2,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 
@@ -30,6 +31,20 @@ void copy_image(const slamperf_frame& f, int width, int height, int type, uint32
   cv::Mat(height, width, type, const_cast<void*>(f.data), f.stride_bytes).copyTo(out);
 }
 
+CameraCalibration calibration(const slamperf_sensor_info& s) {
+  CameraCalibration c;
+  c.name = sensor_name(s, "camera");
+  c.width = static_cast<int>(s.camera.width);
+  c.height = static_cast<int>(s.camera.height);
+  c.fx = s.camera.fx;
+  c.fy = s.camera.fy;
+  c.cx = s.camera.cx;
+  c.cy = s.camera.cy;
+  c.lens = lens_model(s.camera, c.name);
+  for (int i = 0; i < 16; ++i) c.T_body_sensor(i / 4, i % 4) = s.T_body_sensor[i];
+  return c;
+}
+
 }  // namespace
 
 SparseAlgorithm::SparseAlgorithm(Host host) : Algorithm(host) { declare_parameters(host); }
@@ -38,35 +53,26 @@ bool SparseAlgorithm::init(std::span<const slamperf_sensor_info> sensors) {
   config_ = read_config(host());
   const slamperf_sensor_info* rgb = nullptr;
   const slamperf_sensor_info* depth = nullptr;
+  std::vector<const slamperf_sensor_info*> grey;
   for (const auto& s : sensors) {
     if (s.type == SLAMPERF_SENSOR_RGB && !rgb) rgb = &s;
     if (s.type == SLAMPERF_SENSOR_DEPTH && !depth) depth = &s;
+    if (s.type == SLAMPERF_SENSOR_GREY) grey.push_back(&s);
   }
-  if (!rgb || !depth) throw std::invalid_argument("sparse feature SLAM needs an RGB and a depth camera");
-  const slamperf_camera_info& c = rgb->camera;
-  if (c.pixel_format != SLAMPERF_PIXEL_RGB8)
-    throw std::invalid_argument("camera '" + sensor_name(*rgb, "rgb") + "' is not RGB8");
-  if (depth->camera.pixel_format != SLAMPERF_PIXEL_DEPTH_U16 || !(depth->camera.depth_scale > 0))
-    throw std::invalid_argument("depth sensor '" + sensor_name(*depth, "depth") +
-                                "' is not DEPTH_U16 with a positive depth_scale");
-  if (depth->camera.width != c.width || depth->camera.height != c.height)
-    throw std::invalid_argument("depth must be registered to the RGB image (same size)");
-  if (!(c.fx > 0 && c.fy > 0)) throw std::invalid_argument("camera '" + sensor_name(*rgb, "rgb") + "' needs positive focal lengths");
-  std::array<double, 5> radtan{};
-  if (c.distortion_model == SLAMPERF_DISTORTION_RADTAN)
-    for (size_t i = 0; i < radtan.size(); ++i) radtan[i] = c.distortion[i];
-  else if (c.distortion_model != SLAMPERF_DISTORTION_NONE)
-    throw std::invalid_argument("camera '" + sensor_name(*rgb, "rgb") + "': only radial-tangential distortion is supported");
-  const int w = static_cast<int>(c.width), h = static_cast<int>(c.height);
-  camera_ = Camera(w, h, c.fx, c.fy, c.cx, c.cy, config_.tracking.virtual_baseline, radtan);
-  rgb_id_ = rgb->id;
-  depth_id_ = depth->id;
-  metres_per_unit_ = 1.0 / depth->camera.depth_scale;
-  T_body_camera_ = to_isometry(rgb->T_body_sensor);
-  extractor_ = make_extractor(config_.extractor, w, h);
+  if (grey.size() >= 2) {
+    init_stereo(*grey[0], *grey[1]);
+  } else if (rgb && depth) {
+    init_rgbd(*rgb, *depth);
+  } else {
+    std::string missing = !rgb && !depth ? "an RGB and a depth camera"
+                          : !rgb         ? "an RGB camera beside the depth camera"
+                                         : "a depth camera beside the RGB camera";
+    throw std::invalid_argument("sparse feature SLAM needs two grey cameras (stereo) or an RGB and a depth "
+                                "camera; the sensors given have " + std::to_string(grey.size()) +
+                                " grey camera(s) and lack " + missing);
+  }
   tracker_ = std::make_unique<Tracker>(config_.tracking, camera_,
                                        ScaleLevels(config_.extractor.levels, config_.extractor.scale_factor));
-  host().log(SLAMPERF_LOG_INFO, "sparse SLAM, RGB-D as virtual stereo; " + extractor_->describe());
   const char* names[kPhaseCount] = {"extraction", "stereo-matching", "tracking", "local-mapping"};
   for (int p = 0; p < kPhaseCount; ++p) {
     phase_ids_[p] = host().add_phase(names[p]);
@@ -75,7 +81,65 @@ bool SparseAlgorithm::init(std::span<const slamperf_sensor_info> sensors) {
   return true;
 }
 
+void SparseAlgorithm::init_rgbd(const slamperf_sensor_info& rgb, const slamperf_sensor_info& depth) {
+  const slamperf_camera_info& c = rgb.camera;
+  if (c.pixel_format != SLAMPERF_PIXEL_RGB8)
+    throw std::invalid_argument("camera '" + sensor_name(rgb, "rgb") + "' is not RGB8");
+  if (depth.camera.pixel_format != SLAMPERF_PIXEL_DEPTH_U16 || !(depth.camera.depth_scale > 0))
+    throw std::invalid_argument("depth sensor '" + sensor_name(depth, "depth") +
+                                "' is not DEPTH_U16 with a positive depth_scale");
+  if (depth.camera.width != c.width || depth.camera.height != c.height)
+    throw std::invalid_argument("depth must be registered to the RGB image (same size)");
+  if (!(c.fx > 0 && c.fy > 0)) throw std::invalid_argument("camera '" + sensor_name(rgb, "rgb") + "' needs positive focal lengths");
+  const int w = static_cast<int>(c.width), h = static_cast<int>(c.height);
+  camera_ = Camera(w, h, c.fx, c.fy, c.cx, c.cy, config_.tracking.virtual_baseline,
+                   lens_model(c, sensor_name(rgb, "rgb")));
+  rgb_id_ = rgb.id;
+  depth_id_ = depth.id;
+  metres_per_unit_ = 1.0 / depth.camera.depth_scale;
+  T_body_camera_ = to_isometry(rgb.T_body_sensor);
+  extractor_ = make_extractor(config_.extractor, w, h);
+  host().log(SLAMPERF_LOG_INFO, "sparse SLAM, RGB-D as virtual stereo; " + extractor_->describe());
+}
+
+void SparseAlgorithm::init_stereo(const slamperf_sensor_info& left, const slamperf_sensor_info& right) {
+  for (const slamperf_sensor_info* s : {&left, &right})
+    if (s->camera.pixel_format != SLAMPERF_PIXEL_GREY8)
+      throw std::invalid_argument("camera '" + sensor_name(*s, "grey") + "' is not GREY8");
+  stereo_ = true;
+  rectifier_ = std::make_unique<StereoRectifier>(calibration(left), calibration(right));
+  camera_ = rectifier_->camera();
+  stereo_matcher_ = std::make_unique<StereoMatcher>(
+      config_.stereo, camera_, ScaleLevels(config_.extractor.levels, config_.extractor.scale_factor));
+  rgb_id_ = left.id;
+  depth_id_ = right.id;
+  raw_size_[0] = {static_cast<int>(left.camera.width), static_cast<int>(left.camera.height)};
+  raw_size_[1] = {static_cast<int>(right.camera.width), static_cast<int>(right.camera.height)};
+  T_body_camera_ = rectifier_->T_body_rectified();
+  extractor_ = make_extractor(config_.extractor, camera_.width, camera_.height);
+  right_extractor_ = make_extractor(config_.extractor, camera_.width, camera_.height);
+  char line[256];
+  std::snprintf(line, sizeof line, "sparse SLAM, stereo '%s' + '%s' rectified to f %.2f px, c (%.2f, %.2f), "
+                "baseline %.4f m; ", sensor_name(left, "left").c_str(), sensor_name(right, "right").c_str(),
+                camera_.fx, camera_.cx, camera_.cy, camera_.baseline);
+  host().log(SLAMPERF_LOG_INFO, line + extractor_->describe());
+}
+
 bool SparseAlgorithm::update_frame(const slamperf_frame& f) {
+  if (stereo_) {
+    // Left and right images of one time step; the pose belongs to the left one's time.
+    if (f.sensor_id == rgb_id_) {
+      copy_image(f, raw_size_[0].width, raw_size_[0].height, CV_8UC1, SLAMPERF_PIXEL_GREY8, "left", grey_raw_);
+      have_rgb_ = true;
+      timestamp_ns_ = f.timestamp_ns;
+    } else if (f.sensor_id == depth_id_) {
+      copy_image(f, raw_size_[1].width, raw_size_[1].height, CV_8UC1, SLAMPERF_PIXEL_GREY8, "right", raw_right_);
+      have_depth_ = true;
+    } else {
+      return false;
+    }
+    return have_rgb_ && have_depth_;
+  }
   if (f.sensor_id == rgb_id_) {
     copy_image(f, camera_.width, camera_.height, CV_8UC3, SLAMPERF_PIXEL_RGB8, "RGB", rgb_);
     have_rgb_ = true;
@@ -94,14 +158,24 @@ bool SparseAlgorithm::process_once() {
   frame_.timestamp_ns = timestamp_ns_;
   {
     ScopedPhase phase(host(), phase_ids_[kExtraction]);
-    cv::cvtColor(rgb_, grey_, cv::COLOR_RGB2GRAY);
-    extractor_->extract(grey_, frame_.features);
+    if (stereo_) {
+      rectifier_->rectify_image(0, grey_raw_, grey_);
+      rectifier_->rectify_image(1, raw_right_, right_grey_);
+      extractor_->extract(grey_, frame_.features);
+      right_extractor_->extract(right_grey_, right_features_);
+    } else {
+      cv::cvtColor(rgb_, grey_, cv::COLOR_RGB2GRAY);
+      extractor_->extract(grey_, frame_.features);
+    }
   }
   {
     ScopedPhase phase(host(), phase_ids_[kStereoMatching]);
-    camera_.undistort(frame_.features.keys, frame_.points);
+    camera_.undistort(frame_.features.keys, frame_.points);  // a copy once rectified
     frame_.index(camera_);
-    attach_depth(frame_, camera_, depth_, metres_per_unit_);
+    if (stereo_)
+      stereo_matcher_->match(right_features_, grey_, right_grey_, frame_);
+    else
+      attach_depth(frame_, camera_, depth_, metres_per_unit_);
   }
   {
     ScopedPhase phase(host(), phase_ids_[kTracking]);

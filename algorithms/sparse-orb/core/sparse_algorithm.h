@@ -1,11 +1,14 @@
 // The slamperf plugin side of the sparse feature SLAM, shared by every extraction back-end:
-// sensor checks, RGB-D frame pairs, phases, outputs (pose, status, the sparse map as cloud).
+// sensor checks, stereo (rectified, matched along rows) or RGB-D frame pairs, phases, outputs
+// (pose, status, the sparse map as cloud).
 #pragma once
 
 #include "camera.h"
 #include "feature_set.h"
 #include "frame.h"
 #include "sparse_config.h"
+#include "stereo_matcher.h"
+#include "stereo_rectifier.h"
 #include "tracker.h"
 
 #include <slamperf/plugin.hpp>
@@ -35,14 +38,23 @@ class SparseAlgorithm : public Algorithm {
  private:
   enum Phase { kExtraction, kStereoMatching, kTracking, kLocalMapping, kPhaseCount };
 
+  void init_rgbd(const slamperf_sensor_info& rgb, const slamperf_sensor_info& depth);
+  void init_stereo(const slamperf_sensor_info& left, const slamperf_sensor_info& right);
+
   Config config_;
+  bool stereo_ = false;
   Camera camera_;
-  std::unique_ptr<FeatureExtractor> extractor_;
+  std::unique_ptr<FeatureExtractor> extractor_, right_extractor_;
+  std::unique_ptr<StereoRectifier> rectifier_;
+  std::unique_ptr<StereoMatcher> stereo_matcher_;
   std::unique_ptr<Tracker> tracker_;
+  // RGB-D: colour and depth; stereo: left and right grey.
   uint32_t rgb_id_ = 0, depth_id_ = 0;
   double metres_per_unit_ = 0;
   Eigen::Isometry3d T_body_camera_ = Eigen::Isometry3d::Identity();
-  cv::Mat rgb_, depth_, grey_;
+  cv::Mat rgb_, depth_, grey_, grey_raw_, raw_right_, right_grey_;
+  cv::Size raw_size_[2];
+  Features right_features_;
   bool have_rgb_ = false, have_depth_ = false;
   int64_t timestamp_ns_ = 0;
   Frame frame_;

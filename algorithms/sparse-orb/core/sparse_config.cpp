@@ -25,6 +25,9 @@ void declare_parameters(const Host& host) {
   host.declare_int("local-window", "keyframes (the newest) whose points form the local map", 10, 1, 1000);
   host.declare_int("pose-iterations", "Levenberg-Marquardt iterations per round of the motion-only BA", 10, 1, 100);
   host.declare_double("virtual-baseline", "baseline of the RGB-D virtual stereo pair [m]", "0.08", 0.001, 10);
+  host.declare_int("stereo-match-distance", "stereo: largest Hamming distance of a left-right match", 75, 0, 256);
+  host.declare_double("stereo-max-disparity", "stereo: largest disparity searched [px]; 0: the focal length "
+                      "(depth down to one baseline)", "0", 0, 10000);
   host.declare_double("depth-threshold", "close points are nearer than this many baselines", "40", 1, 10000);
 }
 
@@ -50,6 +53,8 @@ Config read_config(const Host& host) {
   t.pose_iterations = static_cast<int>(host.get_int("pose-iterations"));
   t.virtual_baseline = host.get_double("virtual-baseline");
   t.depth_threshold = host.get_double("depth-threshold");
+  c.stereo.max_distance = static_cast<int>(host.get_int("stereo-match-distance"));
+  c.stereo.max_disparity = host.get_double("stereo-max-disparity");
   return c;
 }
 

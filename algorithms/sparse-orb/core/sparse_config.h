@@ -3,6 +3,8 @@
 // falling back to 7, Hamming 100 for projection matches).
 #pragma once
 
+#include "stereo_matcher.h"
+
 #include <slamperf/plugin.hpp>
 
 namespace slamperf::sparse_orb {
@@ -31,6 +33,7 @@ struct TrackingConfig {
 struct Config {
   ExtractorConfig extractor;
   TrackingConfig tracking;
+  StereoMatchSettings stereo;
 };
 
 // Declares every parameter (the plugin's configure call).

@@ -1,0 +1,137 @@
+#include "stereo_matcher.h"
+
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+
+namespace slamperf::sparse_orb {
+namespace {
+
+constexpr int kPatchHalf = 5;    // 11x11 patch
+constexpr int kSearchHalf = 5;   // +-5 px at the feature's level around the descriptor match
+constexpr double kBandSigmas = 2;  // row band: +-2 px x the right feature's scale
+constexpr double kCostOutlierFactor = 1.5 * 1.4;  // times the median patch cost
+
+// Sum of absolute differences of the patches centred at (ul, v) and (ur, v), each taken
+// relative to its centre pixel so that a brightness offset between the cameras cancels.
+int patch_cost(const cv::Mat& left, const cv::Mat& right, int ul, int ur, int v) {
+  const int centre_l = left.at<uint8_t>(v, ul), centre_r = right.at<uint8_t>(v, ur);
+  int cost = 0;
+  for (int dy = -kPatchHalf; dy <= kPatchHalf; ++dy) {
+    const uint8_t* l = left.ptr<uint8_t>(v + dy) + ul;
+    const uint8_t* r = right.ptr<uint8_t>(v + dy) + ur;
+    for (int dx = -kPatchHalf; dx <= kPatchHalf; ++dx)
+      cost += std::abs((l[dx] - centre_l) - (r[dx] - centre_r));
+  }
+  return cost;
+}
+
+}  // namespace
+
+StereoMatcher::StereoMatcher(const StereoMatchSettings& settings, const Camera& rectified, const ScaleLevels& levels)
+    : settings_(settings), camera_(rectified), levels_(levels),
+      max_disparity_(settings.max_disparity > 0 ? settings.max_disparity : rectified.fx) {
+  rows_.resize(static_cast<size_t>(rectified.height));
+}
+
+void StereoMatcher::build_pyramid(const cv::Mat& image, std::vector<cv::Mat>& pyramid) const {
+  pyramid.resize(static_cast<size_t>(levels_.count()));
+  image.copyTo(pyramid[0]);
+  for (int l = 1; l < levels_.count(); ++l) {
+    const double s = levels_.inv_scale[static_cast<size_t>(l)];
+    const cv::Size size(cvRound(image.cols * s), cvRound(image.rows * s));
+    cv::resize(pyramid[static_cast<size_t>(l - 1)], pyramid[static_cast<size_t>(l)], size, 0, 0, cv::INTER_LINEAR);
+  }
+}
+
+int StereoMatcher::match(const Features& right_features, const cv::Mat& left, const cv::Mat& right, Frame& frame) {
+  const size_t n = frame.size();
+  frame.depth.assign(n, -1.f);
+  frame.u_right.assign(n, -1.f);
+  for (auto& row : rows_) row.clear();
+  const int height = camera_.height;
+  for (size_t j = 0; j < right_features.keys.size(); ++j) {
+    const cv::KeyPoint& k = right_features.keys[j];
+    const double r = kBandSigmas * levels_.scale[static_cast<size_t>(k.octave)];
+    const int y0 = std::max(0, static_cast<int>(std::ceil(k.pt.y - r)));
+    const int y1 = std::min(height - 1, static_cast<int>(std::floor(k.pt.y + r)));
+    for (int y = y0; y <= y1; ++y) rows_[static_cast<size_t>(y)].push_back(static_cast<int>(j));
+  }
+  build_pyramid(left, left_pyramid_);
+  build_pyramid(right, right_pyramid_);
+  costs_.clear();
+
+  for (size_t i = 0; i < n; ++i) {
+    const cv::KeyPoint& kl = frame.features.keys[i];
+    const int row = static_cast<int>(std::lround(kl.pt.y));
+    if (row < 0 || row >= height) continue;
+    const double ul = kl.pt.x;
+    const double min_u = ul - max_disparity_, max_u = ul;
+    int best = settings_.max_distance + 1, best_j = -1;
+    for (int j : rows_[static_cast<size_t>(row)]) {
+      const cv::KeyPoint& kr = right_features.keys[static_cast<size_t>(j)];
+      if (kr.octave < kl.octave - 1 || kr.octave > kl.octave + 1) continue;
+      if (kr.pt.x < min_u || kr.pt.x > max_u) continue;
+      const int d = hamming(frame.features.descriptors[i], right_features.descriptors[static_cast<size_t>(j)]);
+      if (d < best) {
+        best = d;
+        best_j = j;
+      }
+    }
+    if (best_j < 0) continue;
+
+    // Sub-pixel refinement at the left feature's level.
+    const size_t level = static_cast<size_t>(kl.octave);
+    const double inv_scale = levels_.inv_scale[level];
+    const cv::Mat& L = left_pyramid_[level];
+    const cv::Mat& R = right_pyramid_[level];
+    const int sul = static_cast<int>(std::lround(ul * inv_scale));
+    const int sv = static_cast<int>(std::lround(kl.pt.y * inv_scale));
+    const int sur0 = static_cast<int>(std::lround(right_features.keys[static_cast<size_t>(best_j)].pt.x * inv_scale));
+    const int margin = kPatchHalf;
+    if (sv - margin < 0 || sv + margin >= L.rows || sul - margin < 0 || sul + margin >= L.cols) continue;
+    if (sur0 - kSearchHalf - margin < 0 || sur0 + kSearchHalf + margin >= R.cols) continue;
+    int costs[2 * kSearchHalf + 1];
+    int best_cost = -1, best_step = 0;
+    for (int step = -kSearchHalf; step <= kSearchHalf; ++step) {
+      const int c = patch_cost(L, R, sul, sur0 + step, sv);
+      costs[step + kSearchHalf] = c;
+      if (best_cost < 0 || c < best_cost) {
+        best_cost = c;
+        best_step = step;
+      }
+    }
+    if (best_step == -kSearchHalf || best_step == kSearchHalf) continue;  // minimum not bracketed
+    const double c1 = costs[best_step + kSearchHalf - 1], c2 = costs[best_step + kSearchHalf],
+                 c3 = costs[best_step + kSearchHalf + 1];
+    const double curvature = c1 + c3 - 2 * c2;
+    if (!(curvature > 0)) continue;
+    const double delta = (c1 - c3) / (2 * curvature);
+    if (delta < -1 || delta > 1) continue;
+    const double ur = levels_.scale[level] * (sur0 + best_step + delta);
+    double disparity = ul - ur;
+    if (disparity < 0 || disparity >= max_disparity_) continue;
+    if (disparity <= 0) disparity = 0.01;
+    frame.depth[i] = static_cast<float>(camera_.bf / disparity);
+    frame.u_right[i] = static_cast<float>(ul - disparity);
+    costs_.emplace_back(best_cost, static_cast<int>(i));
+  }
+  if (costs_.empty()) return 0;
+  std::vector<std::pair<int, int>>::iterator mid = costs_.begin() + static_cast<std::ptrdiff_t>(costs_.size() / 2);
+  std::nth_element(costs_.begin(), mid, costs_.end());
+  const double limit = kCostOutlierFactor * mid->first;
+  int kept = 0;
+  for (const auto& [cost, i] : costs_) {
+    if (cost > limit) {
+      frame.depth[static_cast<size_t>(i)] = -1.f;
+      frame.u_right[static_cast<size_t>(i)] = -1.f;
+    } else {
+      ++kept;
+    }
+  }
+  return kept;
+}
+
+}  // namespace slamperf::sparse_orb
