@@ -11,3 +11,5 @@ slamperf_add_test(test_sparse_orb_pose SOURCES test_sparse_orb_pose.cpp LIBS spa
 slamperf_add_test(test_sparse_orb_run SOURCES test_sparse_orb_run.cpp LIBS nlohmann_json::nlohmann_json
                   LABELS slow TIMEOUT 600)
 add_dependencies(test_sparse_orb_run slamperf sparse-orb)
+slamperf_add_test(test_sparse_orb_stereo SOURCES test_sparse_orb_stereo.cpp textured_image.cpp
+                  LIBS sparse_orb_cpu opencv_calib3d opencv_imgproc opencv_core)

@@ -15,15 +15,25 @@ constexpr double kBandSigmas = 2;  // row band: +-2 px x the right feature's sca
 constexpr double kCostOutlierFactor = 1.5 * 1.4;  // times the median patch cost
 
 // Sum of absolute differences of the patches centred at (ul, v) and (ur, v), each taken
-// relative to its centre pixel so that a brightness offset between the cameras cancels.
+// relative to its mean so that a brightness offset between the cameras cancels.
+int patch_sum(const cv::Mat& image, int u, int v) {
+  int sum = 0;
+  for (int dy = -kPatchHalf; dy <= kPatchHalf; ++dy) {
+    const uint8_t* p = image.ptr<uint8_t>(v + dy) + u;
+    for (int dx = -kPatchHalf; dx <= kPatchHalf; ++dx) sum += p[dx];
+  }
+  return sum;
+}
+
 int patch_cost(const cv::Mat& left, const cv::Mat& right, int ul, int ur, int v) {
-  const int centre_l = left.at<uint8_t>(v, ul), centre_r = right.at<uint8_t>(v, ur);
+  constexpr int kArea = (2 * kPatchHalf + 1) * (2 * kPatchHalf + 1);
+  // Differences in units of 1/kArea grey levels: integer arithmetic without rounding.
+  const int offset = patch_sum(left, ul, v) - patch_sum(right, ur, v);
   int cost = 0;
   for (int dy = -kPatchHalf; dy <= kPatchHalf; ++dy) {
     const uint8_t* l = left.ptr<uint8_t>(v + dy) + ul;
     const uint8_t* r = right.ptr<uint8_t>(v + dy) + ur;
-    for (int dx = -kPatchHalf; dx <= kPatchHalf; ++dx)
-      cost += std::abs((l[dx] - centre_l) - (r[dx] - centre_r));
+    for (int dx = -kPatchHalf; dx <= kPatchHalf; ++dx) cost += std::abs((l[dx] - r[dx]) * kArea - offset);
   }
   return cost;
 }
@@ -87,9 +97,11 @@ int StereoMatcher::match(const Features& right_features, const cv::Mat& left, co
     const double inv_scale = levels_.inv_scale[level];
     const cv::Mat& L = left_pyramid_[level];
     const cv::Mat& R = right_pyramid_[level];
-    const int sul = static_cast<int>(std::lround(ul * inv_scale));
-    const int sv = static_cast<int>(std::lround(kl.pt.y * inv_scale));
-    const int sur0 = static_cast<int>(std::lround(right_features.keys[static_cast<size_t>(best_j)].pt.x * inv_scale));
+    // Level coordinates of a finest-level position (pixel centres map as the pyramid's
+    // resampling maps them).
+    const auto to_level = [inv_scale](double x) { return static_cast<int>(std::lround((x + 0.5) * inv_scale - 0.5)); };
+    const int sul = to_level(ul), sv = to_level(kl.pt.y);
+    const int sur0 = to_level(right_features.keys[static_cast<size_t>(best_j)].pt.x);
     const int margin = kPatchHalf;
     if (sv - margin < 0 || sv + margin >= L.rows || sul - margin < 0 || sul + margin >= L.cols) continue;
     if (sur0 - kSearchHalf - margin < 0 || sur0 + kSearchHalf + margin >= R.cols) continue;
@@ -106,12 +118,15 @@ int StereoMatcher::match(const Features& right_features, const cv::Mat& left, co
     if (best_step == -kSearchHalf || best_step == kSearchHalf) continue;  // minimum not bracketed
     const double c1 = costs[best_step + kSearchHalf - 1], c2 = costs[best_step + kSearchHalf],
                  c3 = costs[best_step + kSearchHalf + 1];
-    const double curvature = c1 + c3 - 2 * c2;
-    if (!(curvature > 0)) continue;
-    const double delta = (c1 - c3) / (2 * curvature);
+    // Sums of absolute differences grow linearly off the minimum: fit a symmetric V (a
+    // parabola through them is biased towards whole pixels).
+    const double rise = std::max(c1, c3) - c2;
+    if (!(rise > 0)) continue;
+    const double delta = (c1 - c3) / (2 * rise);
     if (delta < -1 || delta > 1) continue;
-    const double ur = levels_.scale[level] * (sur0 + best_step + delta);
-    double disparity = ul - ur;
+    // The disparity of the patches at this level, scaled to the finest: it does not depend on
+    // how level and finest coordinates are offset against each other.
+    double disparity = levels_.scale[level] * (sul - (sur0 + best_step + delta));
     if (disparity < 0 || disparity >= max_disparity_) continue;
     if (disparity <= 0) disparity = 0.01;
     frame.depth[i] = static_cast<float>(camera_.bf / disparity);
