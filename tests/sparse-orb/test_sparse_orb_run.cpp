@@ -1,7 +1,9 @@
 // sparse-orb end to end through the CLI: `slamperf generate` (the room with Kinect noise, 60
 // frames: the whole sweep, up to 8 cm and 4.6 degrees a frame) -> `slamperf run` at default
-// parameters -> no lost frame, ATE and phases from summary.json; and a parameter combination
-// the extractor cannot run with, refused at init.
+// parameters -> no lost frame, ATE and phases from summary.json; the same room seen by the
+// generator's stereo pair (30 frames); the real EuRoC V1_01 excerpt converted and run stereo
+// (skipped without the shared sample data); and a parameter combination the extractor cannot
+// run with, refused at init.
 #include <nlohmann/json.hpp>
 
 #include <cstdio>
@@ -34,7 +36,61 @@ fs::path generate_room(const TempDir& dir) {
   return seq;
 }
 
+// Runs sparse-orb alone on `seq` and returns its summary.json entry; checks no frame was
+// lost or initialising and that the four phases were reported.
+nlohmann::json run_tracked(const TempDir& dir, const fs::path& seq, int frames) {
+  const fs::path out = dir / "results";
+  const auto r = run_slamperf("run -i " + q(seq) + " -a sparse-orb --frame-timeout 600 -o " + q(out));
+  EXPECT_EQ(r.exit_code, 0) << r.err << r.out;
+  std::ifstream in(out / "summary.json");
+  const auto summary = nlohmann::json::parse(in);
+  const auto* a = algorithm(summary, "sparse-orb");
+  if (!a) {
+    ADD_FAILURE() << "no sparse-orb in the summary";
+    return {};
+  }
+  EXPECT_EQ((*a)["status"], "ok") << (*a)["error"];
+  EXPECT_EQ((*a)["frames"]["processed"], frames);
+  EXPECT_EQ((*a)["frames"]["lost"], 0);
+  EXPECT_EQ((*a)["frames"]["initialising"], 0);
+  for (const char* phase : {"extraction", "stereo-matching", "tracking", "local-mapping"})
+    EXPECT_TRUE((*a)["phases"].contains(phase)) << phase;
+  return *a;
+}
+
 }  // namespace
+
+TEST(SparseOrbRun, TracksTheGeneratedStereoPairToASubCentimetreAte) {
+  constexpr int kStereoFrames = 30;  // the whole sweep, twice as fast as the RGB-D test's
+  TempDir dir;
+  const fs::path seq = dir / "stereo.spseq";
+  const auto g = run_slamperf("generate -o " + q(seq) + " --frames " + std::to_string(kStereoFrames) +
+                              " --gt-points 0 --noise kinect --stereo");
+  ASSERT_EQ(g.exit_code, 0) << g.err;
+  const auto a = run_tracked(dir, seq, kStereoFrames);
+  ASSERT_TRUE(a.contains("ate")) << a.dump();
+  // The stereo set is preferred over RGB-D, which the sequence offers too.
+  EXPECT_EQ(a["sensor_set"], nlohmann::json({"grey", "stereo"}));
+  EXPECT_EQ(a["sensors"], nlohmann::json({"cam0", "cam1"}));
+  const double ate = a["ate"]["rmse"].get<double>();
+  EXPECT_LE(ate, 0.01);
+  std::printf("[ sparse-orb ] generated stereo, %d frames: ATE RMSE %.3f mm\n", kStereoFrames, ate * 1e3);
+}
+
+TEST(SparseOrbRun, TracksTheEurocExcerptInStereoWithoutLosingAFrame) {
+  SLAMPERF_REQUIRE_SHARED_DATA("euroc_micro_v101");
+  TempDir dir;
+  const fs::path seq = dir / "euroc.spseq";
+  const auto c = run_slamperf("convert euroc " + q(slamperf::test::shared_data() / "euroc_micro_v101") + " -o " +
+                              q(seq) + " --compression none");
+  ASSERT_EQ(c.exit_code, 0) << c.err;
+  const auto a = run_tracked(dir, seq, 95);
+  ASSERT_TRUE(a.contains("ate")) << a.dump();
+  EXPECT_EQ(a["sensor_set"], nlohmann::json({"grey", "stereo"}));
+  const double ate = a["ate"]["rmse"].get<double>();
+  EXPECT_LE(ate, 0.05);
+  std::printf("[ sparse-orb ] EuRoC V1_01 excerpt, 95 frames: ATE RMSE %.3f mm\n", ate * 1e3);
+}
 
 TEST(SparseOrbRun, TracksTheRoomWithKinectNoiseToASubCentimetreAteWithoutLosingAFrame) {
   TempDir dir;
