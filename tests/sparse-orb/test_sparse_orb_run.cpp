@@ -92,6 +92,35 @@ TEST(SparseOrbRun, TracksTheEurocExcerptInStereoWithoutLosingAFrame) {
   std::printf("[ sparse-orb ] EuRoC V1_01 excerpt, 95 frames: ATE RMSE %.3f mm\n", ate * 1e3);
 }
 
+TEST(SparseOrbRun, AStereoPairAtOnePositionIsRefusedAtInitNamingBothCameras) {
+  // The EuRoC excerpt with cam1's calibration file replaced by cam0's: two cameras in one
+  // place (zero baseline). The images are linked, not copied.
+  SLAMPERF_REQUIRE_SHARED_DATA("euroc_micro_v101");
+  TempDir dir;
+  const fs::path src = slamperf::test::shared_data() / "euroc_micro_v101/mav0";
+  const fs::path mav0 = dir / "mav0";
+  fs::create_directories(mav0 / "cam1");
+  for (const char* entry : {"cam0", "imu0", "state_groundtruth_estimate0", "body.yaml"})
+    if (fs::exists(src / entry)) fs::create_symlink(src / entry, mav0 / entry);
+  fs::create_directory_symlink(src / "cam1/data", mav0 / "cam1/data");
+  fs::create_symlink(src / "cam1/data.csv", mav0 / "cam1/data.csv");
+  fs::copy_file(src / "cam0/sensor.yaml", mav0 / "cam1/sensor.yaml");
+  const fs::path seq = dir / "coincident.spseq";
+  auto r = run_slamperf("convert euroc " + q(mav0) + " -o " + q(seq) + " --compression none");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const fs::path out = dir / "results";
+  r = run_slamperf("run -i " + q(seq) + " -a sparse-orb --frames 2 -o " + q(out));
+  EXPECT_EQ(r.exit_code, 3) << r.err << r.out;
+  std::ifstream in(out / "summary.json");
+  const auto summary = nlohmann::json::parse(in);
+  const auto* a = algorithm(summary, "sparse-orb");
+  ASSERT_NE(a, nullptr);
+  EXPECT_NE((*a)["status"], "ok");
+  const std::string error = (*a)["error"].dump();
+  EXPECT_NE(error.find("stereo rectification impossible"), std::string::npos) << error;
+  EXPECT_NE(error.find("'cam0' and 'cam1' are at the same position"), std::string::npos) << error;
+}
+
 TEST(SparseOrbRun, TracksTheRoomWithKinectNoiseToASubCentimetreAteWithoutLosingAFrame) {
   TempDir dir;
   const fs::path seq = generate_room(dir);

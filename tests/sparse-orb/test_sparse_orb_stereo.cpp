@@ -16,6 +16,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <limits>
 #include <random>
 #include <string>
@@ -266,7 +267,7 @@ TEST(StereoRectifier, CalibrationsThatCannotBeRectifiedAreRefusedWithTheReason) 
   expect_refused(euroc_left(), forward, "within 30 degrees of the viewing direction");
   CameraCalibration apart = euroc_right();  // turned 90 degrees about its y axis
   apart.T_body_sensor.topLeftCorner<3, 3>() =
-      apart.T_body_sensor.topLeftCorner<3, 3>() * Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();
+      apart.T_body_sensor.topLeftCorner<3, 3>() * Eigen::AngleAxisd(std::numbers::pi / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();
   expect_refused(euroc_left(), apart, "degrees apart");
 }
 

@@ -1,6 +1,7 @@
 #include "camera_model.h"
 
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 
 namespace slamperf::sparse_orb {
@@ -75,7 +76,7 @@ bool LensModel::undistort(const Eigen::Vector2d& d, Eigen::Vector2d& p) const {
       theta -= step;
       if (std::abs(step) < kTolerance) break;
     }
-    if (!(theta >= 0 && theta < M_PI / 2) || std::abs(theta_d(k, theta) - rd) > 1e-9) return false;
+    if (!(theta >= 0 && theta < std::numbers::pi / 2) || std::abs(theta_d(k, theta) - rd) > 1e-9) return false;
     p = d * (std::tan(theta) / rd);
     return true;
   }

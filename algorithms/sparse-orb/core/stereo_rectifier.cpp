@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <limits>
 #include <stdexcept>
 
@@ -60,7 +61,7 @@ StereoRectifier::StereoRectifier(const CameraCalibration& left, const CameraCali
     refuse("cameras '" + left.name + "' and '" + right.name + "' are at the same position (baseline " +
            std::to_string(baseline) + " m)");
   const Eigen::Vector3d z0(0, 0, 1), z1 = T_01.linear() * Eigen::Vector3d(0, 0, 1);
-  const double axes_deg = std::acos(std::clamp(z0.dot(z1), -1.0, 1.0)) * 180 / M_PI;
+  const double axes_deg = std::acos(std::clamp(z0.dot(z1), -1.0, 1.0)) * 180 / std::numbers::pi;
   if (axes_deg > kMaxAxesAngleDeg)
     refuse("the optical axes of '" + left.name + "' and '" + right.name + "' are " + std::to_string(axes_deg) +
            " degrees apart (at most 45)");
