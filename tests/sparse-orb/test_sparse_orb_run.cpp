@@ -36,26 +36,38 @@ fs::path generate_room(const TempDir& dir) {
   return seq;
 }
 
-// Runs sparse-orb alone on `seq` and returns its summary.json entry; checks no frame was
-// lost or initialising and that the four phases were reported.
-nlohmann::json run_tracked(const TempDir& dir, const fs::path& seq, int frames) {
+// Runs sparse-orb alone on `seq` with `options`, expects `exit_code`, and returns its
+// summary.json entry (null when there is none).
+nlohmann::json run_entry(const TempDir& dir, const fs::path& seq, const std::string& options, int exit_code) {
   const fs::path out = dir / "results";
-  const auto r = run_slamperf("run -i " + q(seq) + " -a sparse-orb --frame-timeout 600 -o " + q(out));
-  EXPECT_EQ(r.exit_code, 0) << r.err << r.out;
+  const auto r = run_slamperf("run -i " + q(seq) + " -a sparse-orb " + options + " -o " + q(out));
+  EXPECT_EQ(r.exit_code, exit_code) << r.err << r.out;
   std::ifstream in(out / "summary.json");
   const auto summary = nlohmann::json::parse(in);
   const auto* a = algorithm(summary, "sparse-orb");
-  if (!a) {
-    ADD_FAILURE() << "no sparse-orb in the summary";
-    return {};
-  }
-  EXPECT_EQ((*a)["status"], "ok") << (*a)["error"];
-  EXPECT_EQ((*a)["frames"]["processed"], frames);
-  EXPECT_EQ((*a)["frames"]["lost"], 0);
-  EXPECT_EQ((*a)["frames"]["initialising"], 0);
+  if (!a) ADD_FAILURE() << "no sparse-orb in the summary";
+  return a ? *a : nlohmann::json();
+}
+
+// Tracks `seq`; checks no frame was lost or initialising and that the four phases were reported.
+nlohmann::json run_tracked(const TempDir& dir, const fs::path& seq, int frames) {
+  const auto a = run_entry(dir, seq, "--frame-timeout 600", 0);
+  if (a.is_null()) return a;
+  EXPECT_EQ(a["status"], "ok") << a["error"];
+  EXPECT_EQ(a["frames"]["processed"], frames);
+  EXPECT_EQ(a["frames"]["lost"], 0);
+  EXPECT_EQ(a["frames"]["initialising"], 0);
   for (const char* phase : {"extraction", "stereo-matching", "tracking", "local-mapping"})
-    EXPECT_TRUE((*a)["phases"].contains(phase)) << phase;
-  return *a;
+    EXPECT_TRUE(a["phases"].contains(phase)) << phase;
+  return a;
+}
+
+// Expects sparse-orb to fail at init (exit status 3) and returns its error.
+std::string init_error(const TempDir& dir, const fs::path& seq, const std::string& options) {
+  const auto a = run_entry(dir, seq, options, 3);
+  if (a.is_null()) return {};
+  EXPECT_NE(a["status"], "ok");
+  return a["error"].dump();
 }
 
 }  // namespace
@@ -106,17 +118,9 @@ TEST(SparseOrbRun, AStereoPairAtOnePositionIsRefusedAtInitNamingBothCameras) {
   fs::create_symlink(src / "cam1/data.csv", mav0 / "cam1/data.csv");
   fs::copy_file(src / "cam0/sensor.yaml", mav0 / "cam1/sensor.yaml");
   const fs::path seq = dir / "coincident.spseq";
-  auto r = run_slamperf("convert euroc " + q(mav0) + " -o " + q(seq) + " --compression none");
+  const auto r = run_slamperf("convert euroc " + q(mav0) + " -o " + q(seq) + " --compression none");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const fs::path out = dir / "results";
-  r = run_slamperf("run -i " + q(seq) + " -a sparse-orb --frames 2 -o " + q(out));
-  EXPECT_EQ(r.exit_code, 3) << r.err << r.out;
-  std::ifstream in(out / "summary.json");
-  const auto summary = nlohmann::json::parse(in);
-  const auto* a = algorithm(summary, "sparse-orb");
-  ASSERT_NE(a, nullptr);
-  EXPECT_NE((*a)["status"], "ok");
-  const std::string error = (*a)["error"].dump();
+  const std::string error = init_error(dir, seq, "--frames 2");
   EXPECT_NE(error.find("stereo rectification impossible"), std::string::npos) << error;
   EXPECT_NE(error.find("'cam0' and 'cam1' are at the same position"), std::string::npos) << error;
 }
@@ -148,18 +152,10 @@ TEST(SparseOrbRun, TracksTheRoomWithKinectNoiseToASubCentimetreAteWithoutLosingA
 TEST(SparseOrbRun, AFallbackThresholdAboveTheThresholdFailsAtInitNamingBoth) {
   TempDir dir;
   const fs::path seq = dir / "tiny.spseq";
-  auto r = run_slamperf("generate -o " + q(seq) + " --frames 2 --size 320x240 --gt-points 0");
+  const auto r = run_slamperf("generate -o " + q(seq) + " --frames 2 --size 320x240 --gt-points 0");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const fs::path out = dir / "results";
-  r = run_slamperf("run -i " + q(seq) + " -a sparse-orb -p sparse-orb.fast-threshold=10 "
-                   "-p sparse-orb.fast-min-threshold=12 -o " + q(out));
-  EXPECT_EQ(r.exit_code, 3) << r.err << r.out;
-  std::ifstream in(out / "summary.json");
-  const auto summary = nlohmann::json::parse(in);
-  const auto* a = algorithm(summary, "sparse-orb");
-  ASSERT_NE(a, nullptr);
-  EXPECT_NE((*a)["status"], "ok");
-  const std::string error = (*a)["error"].dump();
+  const std::string error =
+      init_error(dir, seq, "-p sparse-orb.fast-threshold=10 -p sparse-orb.fast-min-threshold=12");
   EXPECT_NE(error.find("fast-min-threshold"), std::string::npos) << error;
   EXPECT_NE(error.find("fast-threshold"), std::string::npos) << error;
 }

@@ -59,13 +59,15 @@ TEST(LensModel, RadialTangentialUndistortionInvertsDistortion) { expect_inverse(
 
 TEST(LensModel, EquidistantUndistortionInvertsDistortion) { expect_inverse(equidistant_lens()); }
 
-TEST(LensModel, RadialTangentialDistortionIsOpenCvsProjection) {
-  const LensModel lens = radtan_lens();
+// The grid's points distorted by `lens` against the same through OpenCV's projection of the
+// model (`project`: rays -> normalised image points).
+template <class Project>
+void expect_opencv_projection(const LensModel& lens, Project project) {
   std::vector<cv::Point3d> rays;
   for (const Eigen::Vector2d& p : pinhole_grid()) rays.emplace_back(p.x(), p.y(), 1);
   std::vector<cv::Point2d> projected;
-  cv::projectPoints(rays, cv::Vec3d(0, 0, 0), cv::Vec3d(0, 0, 0), cv::Matx33d::eye(),
-                    std::vector<double>(lens.k.begin(), lens.k.end()), projected);
+  project(rays, projected);
+  ASSERT_EQ(projected.size(), rays.size());
   for (size_t i = 0; i < rays.size(); ++i) {
     const Eigen::Vector2d d = lens.distort({rays[i].x, rays[i].y});
     EXPECT_NEAR(d.x(), projected[i].x, 1e-12);
@@ -73,20 +75,26 @@ TEST(LensModel, RadialTangentialDistortionIsOpenCvsProjection) {
   }
 }
 
-TEST(LensModel, EquidistantDistortionIsOpenCvsFisheyeProjectionAndAtanWithoutCoefficients) {
+TEST(LensModel, RadialTangentialDistortionIsOpenCvsProjection) {
+  const LensModel lens = radtan_lens();
+  expect_opencv_projection(lens, [&](const std::vector<cv::Point3d>& rays, std::vector<cv::Point2d>& out) {
+    cv::projectPoints(rays, cv::Vec3d(0, 0, 0), cv::Vec3d(0, 0, 0), cv::Matx33d::eye(),
+                      std::vector<double>(lens.k.begin(), lens.k.end()), out);
+  });
+}
+
+TEST(LensModel, EquidistantDistortionIsOpenCvsFisheyeProjection) {
   const LensModel lens = equidistant_lens();
-  std::vector<cv::Point3d> rays;
-  for (const Eigen::Vector2d& p : pinhole_grid()) rays.emplace_back(p.x(), p.y(), 1);
-  std::vector<cv::Point2d> projected;
-  cv::fisheye::projectPoints(rays, projected, cv::Vec3d(0, 0, 0), cv::Vec3d(0, 0, 0), cv::Matx33d::eye(),
-                             cv::Vec4d(lens.k[0], lens.k[1], lens.k[2], lens.k[3]));
+  expect_opencv_projection(lens, [&](const std::vector<cv::Point3d>& rays, std::vector<cv::Point2d>& out) {
+    cv::fisheye::projectPoints(rays, out, cv::Vec3d(0, 0, 0), cv::Vec3d(0, 0, 0), cv::Matx33d::eye(),
+                               cv::Vec4d(lens.k[0], lens.k[1], lens.k[2], lens.k[3]));
+  });
+}
+
+TEST(LensModel, EquidistantWithoutCoefficientsImagesTheAngleOffTheAxis) {
   LensModel plain;
   plain.model = SLAMPERF_DISTORTION_EQUIDISTANT;
-  for (size_t i = 0; i < rays.size(); ++i) {
-    const Eigen::Vector2d p(rays[i].x, rays[i].y);
-    const Eigen::Vector2d d = lens.distort(p);
-    EXPECT_NEAR(d.x(), projected[i].x, 1e-12);
-    EXPECT_NEAR(d.y(), projected[i].y, 1e-12);
+  for (const Eigen::Vector2d& p : pinhole_grid()) {
     const double r = p.norm();
     if (r > 0) {
       EXPECT_LT((plain.distort(p) - p * std::atan(r) / r).norm(), 1e-15);
@@ -271,6 +279,15 @@ TEST(StereoRectifier, CalibrationsThatCannotBeRectifiedAreRefusedWithTheReason) 
   expect_refused(euroc_left(), apart, "degrees apart");
 }
 
+// ORB features (default extractor) of a rectified pair: the left ones in `frame`, indexed.
+void extract_pair(const cv::Mat& left, const cv::Mat& right, const Camera& camera, Frame& frame, Features& right_features) {
+  OrbExtractor orb_left({}, left.cols, left.rows), orb_right({}, right.cols, right.rows);
+  orb_left.extract(left, frame.features);
+  orb_right.extract(right, right_features);
+  camera.undistort(frame.features.keys, frame.points);
+  frame.index(camera);
+}
+
 // A textured scene seen by a rectified pair with a known disparity: both images are the same
 // 4x-resolution picture averaged down, the right one from a window shifted by `shift4` fine
 // pixels, so the disparity is shift4 / 4 px exactly and neither image is resampled more than
@@ -286,15 +303,11 @@ void expect_sub_pixel_disparity(int brightness) {
   // A point at left column u is at right column u - 12.25.
   const double disparity = static_cast<double>(kShift4) / kFine;
   const Camera camera(kW, kH, 500, 500, 319.5, 239.5, 0.1);
-  ExtractorConfig extractor;
-  OrbExtractor orb_left(extractor, kW, kH), orb_right(extractor, kW, kH);
+  const ScaleLevels levels(ExtractorConfig{}.levels, ExtractorConfig{}.scale_factor);
   Frame frame;
   Features right_features;
-  orb_left.extract(left, frame.features);
-  orb_right.extract(right, right_features);
-  camera.undistort(frame.features.keys, frame.points);
-  frame.index(camera);
-  StereoMatcher matcher({}, camera, orb_left.levels());
+  extract_pair(left, right, camera, frame, right_features);
+  StereoMatcher matcher({}, camera, levels);
   const int matched = matcher.match(right_features, left, right, frame);
   EXPECT_GT(matched, static_cast<int>(frame.size() * 2 / 5));
   std::vector<double> errors;
@@ -322,19 +335,15 @@ TEST(StereoMatcher, NoMatchBeyondTheLargestDisparity) {
   const cv::Mat base = test::textured_image(kW + 64, kH, 9);
   const cv::Mat left = base(cv::Rect(0, 0, kW, kH)).clone(), right = base(cv::Rect(40, 0, kW, kH)).clone();
   const Camera camera(kW, kH, 500, 500, 319.5, 239.5, 0.1);
-  ExtractorConfig extractor;
-  OrbExtractor orb_left(extractor, kW, kH), orb_right(extractor, kW, kH);
+  const ScaleLevels levels(ExtractorConfig{}.levels, ExtractorConfig{}.scale_factor);
   Frame frame;
   Features right_features;
-  orb_left.extract(left, frame.features);
-  orb_right.extract(right, right_features);
-  camera.undistort(frame.features.keys, frame.points);
-  frame.index(camera);
+  extract_pair(left, right, camera, frame, right_features);
   StereoMatchSettings narrow;
   narrow.max_disparity = 30;  // the true disparity is 40
-  StereoMatcher limited(narrow, camera, orb_left.levels());
+  StereoMatcher limited(narrow, camera, levels);
   const int within = limited.match(right_features, left, right, frame);
-  StereoMatcher wide({}, camera, orb_left.levels());
+  StereoMatcher wide({}, camera, levels);
   const int all = wide.match(right_features, left, right, frame);
   EXPECT_GT(all, static_cast<int>(frame.size() / 2));
   EXPECT_LT(within, all / 10);
