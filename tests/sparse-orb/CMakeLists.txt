@@ -13,3 +13,9 @@ slamperf_add_test(test_sparse_orb_run SOURCES test_sparse_orb_run.cpp LIBS nlohm
 add_dependencies(test_sparse_orb_run slamperf sparse-orb)
 slamperf_add_test(test_sparse_orb_stereo SOURCES test_sparse_orb_stereo.cpp textured_image.cpp
                   LIBS sparse_orb_cpu opencv_calib3d opencv_imgproc opencv_core)
+# Through the C ABI with the kfusion tests' dlopen host.
+if(TARGET kfusion_test_harness)
+  slamperf_add_test(test_sparse_orb_plugin SOURCES test_sparse_orb_plugin.cpp textured_image.cpp
+                    LIBS kfusion_test_harness opencv_imgproc opencv_core)
+  add_dependencies(test_sparse_orb_plugin sparse-orb)
+endif()

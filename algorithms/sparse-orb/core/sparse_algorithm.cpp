@@ -3,11 +3,15 @@
 #include <opencv2/imgproc.hpp>
 
 #include <cstdio>
+#include <cstdlib>
 #include <stdexcept>
 #include <string>
 
 namespace slamperf::sparse_orb {
 namespace {
+
+// Left and right images further apart in time than this are not one stereo pair.
+constexpr int64_t kMaxStereoSkewNs = 5'000'000;
 
 std::string sensor_name(const slamperf_sensor_info& s, const char* fallback) { return s.name ? s.name : fallback; }
 
@@ -127,7 +131,8 @@ void SparseAlgorithm::init_stereo(const slamperf_sensor_info& left, const slampe
 
 bool SparseAlgorithm::update_frame(const slamperf_frame& f) {
   if (stereo_) {
-    // Left and right images of one time step; the pose belongs to the left one's time.
+    // Left and right images of one time step; the pose belongs to the left one's time. An
+    // image whose partner is missing waits until one of its own time replaces it.
     if (f.sensor_id == rgb_id_) {
       copy_image(f, raw_size_[0].width, raw_size_[0].height, CV_8UC1, SLAMPERF_PIXEL_GREY8, "left", grey_raw_);
       have_rgb_ = true;
@@ -135,10 +140,11 @@ bool SparseAlgorithm::update_frame(const slamperf_frame& f) {
     } else if (f.sensor_id == depth_id_) {
       copy_image(f, raw_size_[1].width, raw_size_[1].height, CV_8UC1, SLAMPERF_PIXEL_GREY8, "right", raw_right_);
       have_depth_ = true;
+      right_timestamp_ns_ = f.timestamp_ns;
     } else {
       return false;
     }
-    return have_rgb_ && have_depth_;
+    return have_rgb_ && have_depth_ && std::abs(timestamp_ns_ - right_timestamp_ns_) <= kMaxStereoSkewNs;
   }
   if (f.sensor_id == rgb_id_) {
     copy_image(f, camera_.width, camera_.height, CV_8UC3, SLAMPERF_PIXEL_RGB8, "RGB", rgb_);

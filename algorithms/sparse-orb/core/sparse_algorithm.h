@@ -56,7 +56,7 @@ class SparseAlgorithm : public Algorithm {
   cv::Size raw_size_[2];
   Features right_features_;
   bool have_rgb_ = false, have_depth_ = false;
-  int64_t timestamp_ns_ = 0;
+  int64_t timestamp_ns_ = 0, right_timestamp_ns_ = 0;
   Frame frame_;
   Eigen::Isometry3d T_cw_ = Eigen::Isometry3d::Identity();
   slamperf_tracking_status status_ = SLAMPERF_TRACKING_INITIALISING;
