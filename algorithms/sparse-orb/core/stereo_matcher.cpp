@@ -94,6 +94,7 @@ int StereoMatcher::match(const Features& right_features, const cv::Mat& left, co
 
     // Sub-pixel refinement at the left feature's level.
     const size_t level = static_cast<size_t>(kl.octave);
+    if (level >= left_pyramid_.size()) continue;
     const double inv_scale = levels_.inv_scale[level];
     const cv::Mat& L = left_pyramid_[level];
     const cv::Mat& R = right_pyramid_[level];
@@ -102,9 +103,8 @@ int StereoMatcher::match(const Features& right_features, const cv::Mat& left, co
     const auto to_level = [inv_scale](double x) { return static_cast<int>(std::lround((x + 0.5) * inv_scale - 0.5)); };
     const int sul = to_level(ul), sv = to_level(kl.pt.y);
     const int sur0 = to_level(right_features.keys[static_cast<size_t>(best_j)].pt.x);
-    const int margin = kPatchHalf;
-    if (sv - margin < 0 || sv + margin >= L.rows || sul - margin < 0 || sul + margin >= L.cols) continue;
-    if (sur0 - kSearchHalf - margin < 0 || sur0 + kSearchHalf + margin >= R.cols) continue;
+    if (sv - kPatchHalf < 0 || sv + kPatchHalf >= L.rows || sul - kPatchHalf < 0 || sul + kPatchHalf >= L.cols) continue;
+    if (sur0 - kSearchHalf - kPatchHalf < 0 || sur0 + kSearchHalf + kPatchHalf >= R.cols) continue;
     int costs[2 * kSearchHalf + 1];
     int best_cost = -1, best_step = 0;
     for (int step = -kSearchHalf; step <= kSearchHalf; ++step) {
@@ -126,15 +126,15 @@ int StereoMatcher::match(const Features& right_features, const cv::Mat& left, co
     if (delta < -1 || delta > 1) continue;
     // The disparity of the patches at this level, scaled to the finest: it does not depend on
     // how level and finest coordinates are offset against each other.
-    double disparity = levels_.scale[level] * (sul - (sur0 + best_step + delta));
-    if (disparity < 0 || disparity >= max_disparity_) continue;
-    if (disparity <= 0) disparity = 0.01;
+    // A point at (or beyond) infinity has no depth to give.
+    const double disparity = levels_.scale[level] * (sul - (sur0 + best_step + delta));
+    if (!(disparity > 0) || disparity >= max_disparity_) continue;
     frame.depth[i] = static_cast<float>(camera_.bf / disparity);
     frame.u_right[i] = static_cast<float>(ul - disparity);
     costs_.emplace_back(best_cost, static_cast<int>(i));
   }
   if (costs_.empty()) return 0;
-  std::vector<std::pair<int, int>>::iterator mid = costs_.begin() + static_cast<std::ptrdiff_t>(costs_.size() / 2);
+  const auto mid = costs_.begin() + static_cast<std::ptrdiff_t>(costs_.size() / 2);
   std::nth_element(costs_.begin(), mid, costs_.end());
   const double limit = kCostOutlierFactor * mid->first;
   int kept = 0;
