@@ -75,6 +75,29 @@ void expect_opencv_projection(const LensModel& lens, Project project) {
   }
 }
 
+TEST(LensModel, TumsStrongRadialTangentialLensIsUndistortedOverTheWholeImageAsOpenCvDoes) {
+  // TUM RGB-D fr1 (k3 = 1.16): every pixel of the 640x480 image, against OpenCV's iterative
+  // undistortion run to convergence.
+  const Camera camera(640, 480, 517.306408, 516.469215, 318.643040, 255.313989, 0.08,
+                      LensModel{SLAMPERF_DISTORTION_RADTAN, {0.262383, -0.953104, -0.005358, 0.002628, 1.163314}});
+  std::vector<cv::KeyPoint> keys;
+  for (float u = 0; u < 640; u += 8)
+    for (float v = 0; v < 480; v += 8) keys.emplace_back(cv::Point2f(u, v), 31.f);
+  keys.emplace_back(cv::Point2f(639, 479), 31.f);
+  std::vector<cv::Point2f> ours, reference;
+  camera.undistort(keys, ours);
+  std::vector<cv::Point2f> distorted;
+  for (const auto& k : keys) distorted.push_back(k.pt);
+  const cv::Matx33d K(camera.fx, 0, camera.cx, 0, camera.fy, camera.cy, 0, 0, 1);
+  cv::undistortPoints(distorted, reference, K, std::vector<double>(camera.lens.k.begin(), camera.lens.k.end()),
+                      cv::noArray(), K, cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 100, 1e-12));
+  for (size_t i = 0; i < keys.size(); ++i) {
+    ASSERT_GE(ours[i].x, -1000) << keys[i].pt;  // inverted
+    EXPECT_NEAR(ours[i].x, reference[i].x, 1e-3) << keys[i].pt;
+    EXPECT_NEAR(ours[i].y, reference[i].y, 1e-3) << keys[i].pt;
+  }
+}
+
 TEST(LensModel, RadialTangentialDistortionIsOpenCvsProjection) {
   const LensModel lens = radtan_lens();
   expect_opencv_projection(lens, [&](const std::vector<cv::Point3d>& rays, std::vector<cv::Point2d>& out) {
