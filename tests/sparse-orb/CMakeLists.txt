@@ -23,3 +23,11 @@ if(TARGET sparse_orb_opencl)
                     LABELS slow TIMEOUT 600)
   add_dependencies(test_sparse_orb_opencl_run slamperf sparse-orb sparse-orb-opencl)
 endif()
+slamperf_add_test(test_sparse_orb_stereo SOURCES test_sparse_orb_stereo.cpp textured_image.cpp
+                  LIBS sparse_orb_cpu opencv_calib3d opencv_imgproc opencv_core)
+# Through the C ABI with the kfusion tests' dlopen host.
+if(TARGET kfusion_test_harness)
+  slamperf_add_test(test_sparse_orb_plugin SOURCES test_sparse_orb_plugin.cpp textured_image.cpp
+                    LIBS kfusion_test_harness opencv_imgproc opencv_core)
+  add_dependencies(test_sparse_orb_plugin sparse-orb)
+endif()

@@ -1,7 +1,9 @@
 // sparse-orb end to end through the CLI: `slamperf generate` (the room with Kinect noise, 60
 // frames: the whole sweep, up to 8 cm and 4.6 degrees a frame) -> `slamperf run` at default
-// parameters -> no lost frame, ATE and phases from summary.json; and a parameter combination
-// the extractor cannot run with, refused at init.
+// parameters -> no lost frame, ATE and phases from summary.json; the same room seen by the
+// generator's stereo pair (30 frames); the real EuRoC V1_01 excerpt converted and run stereo
+// (skipped without the shared sample data); and a parameter combination the extractor cannot
+// run with, refused at init.
 #include <nlohmann/json.hpp>
 
 #include <cstdio>
@@ -34,7 +36,94 @@ fs::path generate_room(const TempDir& dir) {
   return seq;
 }
 
+// Runs sparse-orb alone on `seq` with `options`, expects `exit_code`, and returns its
+// summary.json entry (null when there is none).
+nlohmann::json run_entry(const TempDir& dir, const fs::path& seq, const std::string& options, int exit_code) {
+  const fs::path out = dir / "results";
+  const auto r = run_slamperf("run -i " + q(seq) + " -a sparse-orb " + options + " -o " + q(out));
+  EXPECT_EQ(r.exit_code, exit_code) << r.err << r.out;
+  std::ifstream in(out / "summary.json");
+  const auto summary = nlohmann::json::parse(in);
+  const auto* a = algorithm(summary, "sparse-orb");
+  if (!a) ADD_FAILURE() << "no sparse-orb in the summary";
+  return a ? *a : nlohmann::json();
+}
+
+// Tracks `seq`; checks no frame was lost or initialising and that the four phases were reported.
+nlohmann::json run_tracked(const TempDir& dir, const fs::path& seq, int frames) {
+  const auto a = run_entry(dir, seq, "--frame-timeout 600", 0);
+  if (a.is_null()) return a;
+  EXPECT_EQ(a["status"], "ok") << a["error"];
+  EXPECT_EQ(a["frames"]["processed"], frames);
+  EXPECT_EQ(a["frames"]["lost"], 0);
+  EXPECT_EQ(a["frames"]["initialising"], 0);
+  for (const char* phase : {"extraction", "stereo-matching", "tracking", "local-mapping"})
+    EXPECT_TRUE(a["phases"].contains(phase)) << phase;
+  return a;
+}
+
+// Expects sparse-orb to fail at init (exit status 3) and returns its error.
+std::string init_error(const TempDir& dir, const fs::path& seq, const std::string& options) {
+  const auto a = run_entry(dir, seq, options, 3);
+  if (a.is_null()) return {};
+  EXPECT_NE(a["status"], "ok");
+  return a["error"].dump();
+}
+
 }  // namespace
+
+TEST(SparseOrbRun, TracksTheGeneratedStereoPairToASubCentimetreAte) {
+  constexpr int kStereoFrames = 30;  // the whole sweep, twice as fast as the RGB-D test's
+  TempDir dir;
+  const fs::path seq = dir / "stereo.spseq";
+  const auto g = run_slamperf("generate -o " + q(seq) + " --frames " + std::to_string(kStereoFrames) +
+                              " --gt-points 0 --noise kinect --stereo");
+  ASSERT_EQ(g.exit_code, 0) << g.err;
+  const auto a = run_tracked(dir, seq, kStereoFrames);
+  ASSERT_TRUE(a.contains("ate")) << a.dump();
+  // The stereo set is preferred over RGB-D, which the sequence offers too.
+  EXPECT_EQ(a["sensor_set"], nlohmann::json({"grey", "stereo"}));
+  EXPECT_EQ(a["sensors"], nlohmann::json({"cam0", "cam1"}));
+  const double ate = a["ate"]["rmse"].get<double>();
+  EXPECT_LE(ate, 0.01);
+  std::printf("[ sparse-orb ] generated stereo, %d frames: ATE RMSE %.3f mm\n", kStereoFrames, ate * 1e3);
+}
+
+TEST(SparseOrbRun, TracksTheEurocExcerptInStereoWithoutLosingAFrame) {
+  SLAMPERF_REQUIRE_SHARED_DATA("euroc_micro_v101");
+  TempDir dir;
+  const fs::path seq = dir / "euroc.spseq";
+  const auto c = run_slamperf("convert euroc " + q(slamperf::test::shared_data() / "euroc_micro_v101") + " -o " +
+                              q(seq) + " --compression none");
+  ASSERT_EQ(c.exit_code, 0) << c.err;
+  const auto a = run_tracked(dir, seq, 95);
+  ASSERT_TRUE(a.contains("ate")) << a.dump();
+  EXPECT_EQ(a["sensor_set"], nlohmann::json({"grey", "stereo"}));
+  const double ate = a["ate"]["rmse"].get<double>();
+  EXPECT_LE(ate, 0.05);
+  std::printf("[ sparse-orb ] EuRoC V1_01 excerpt, 95 frames: ATE RMSE %.3f mm\n", ate * 1e3);
+}
+
+TEST(SparseOrbRun, AStereoPairAtOnePositionIsRefusedAtInitNamingBothCameras) {
+  // The EuRoC excerpt with cam1's calibration file replaced by cam0's: two cameras in one
+  // place (zero baseline). The images are linked, not copied.
+  SLAMPERF_REQUIRE_SHARED_DATA("euroc_micro_v101");
+  TempDir dir;
+  const fs::path src = slamperf::test::shared_data() / "euroc_micro_v101/mav0";
+  const fs::path mav0 = dir / "mav0";
+  fs::create_directories(mav0 / "cam1");
+  for (const char* entry : {"cam0", "imu0", "state_groundtruth_estimate0", "body.yaml"})
+    if (fs::exists(src / entry)) fs::create_symlink(src / entry, mav0 / entry);
+  fs::create_directory_symlink(src / "cam1/data", mav0 / "cam1/data");
+  fs::create_symlink(src / "cam1/data.csv", mav0 / "cam1/data.csv");
+  fs::copy_file(src / "cam0/sensor.yaml", mav0 / "cam1/sensor.yaml");
+  const fs::path seq = dir / "coincident.spseq";
+  const auto r = run_slamperf("convert euroc " + q(mav0) + " -o " + q(seq) + " --compression none");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string error = init_error(dir, seq, "--frames 2");
+  EXPECT_NE(error.find("stereo rectification impossible"), std::string::npos) << error;
+  EXPECT_NE(error.find("'cam0' and 'cam1' are at the same position"), std::string::npos) << error;
+}
 
 TEST(SparseOrbRun, TracksTheRoomWithKinectNoiseToASubCentimetreAteWithoutLosingAFrame) {
   TempDir dir;
@@ -63,18 +152,10 @@ TEST(SparseOrbRun, TracksTheRoomWithKinectNoiseToASubCentimetreAteWithoutLosingA
 TEST(SparseOrbRun, AFallbackThresholdAboveTheThresholdFailsAtInitNamingBoth) {
   TempDir dir;
   const fs::path seq = dir / "tiny.spseq";
-  auto r = run_slamperf("generate -o " + q(seq) + " --frames 2 --size 320x240 --gt-points 0");
+  const auto r = run_slamperf("generate -o " + q(seq) + " --frames 2 --size 320x240 --gt-points 0");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const fs::path out = dir / "results";
-  r = run_slamperf("run -i " + q(seq) + " -a sparse-orb -p sparse-orb.fast-threshold=10 "
-                   "-p sparse-orb.fast-min-threshold=12 -o " + q(out));
-  EXPECT_EQ(r.exit_code, 3) << r.err << r.out;
-  std::ifstream in(out / "summary.json");
-  const auto summary = nlohmann::json::parse(in);
-  const auto* a = algorithm(summary, "sparse-orb");
-  ASSERT_NE(a, nullptr);
-  EXPECT_NE((*a)["status"], "ok");
-  const std::string error = (*a)["error"].dump();
+  const std::string error =
+      init_error(dir, seq, "-p sparse-orb.fast-threshold=10 -p sparse-orb.fast-min-threshold=12");
   EXPECT_NE(error.find("fast-min-threshold"), std::string::npos) << error;
   EXPECT_NE(error.find("fast-threshold"), std::string::npos) << error;
 }

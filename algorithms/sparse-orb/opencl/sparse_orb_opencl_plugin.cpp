@@ -30,6 +30,7 @@ class SparseOrbOpencl final : public SparseAlgorithm {
 }  // namespace slamperf::sparse_orb
 
 SLAMPERF_PLUGIN(slamperf::sparse_orb::SparseOrbOpencl, "sparse-orb-opencl", "0.1",
-                "Sparse ORB feature SLAM (ORB-SLAM2-style tracking against a local map), RGB-D as virtual "
-                "stereo, ORB extraction as OpenCL 1.2 kernels",
+                "Sparse ORB feature SLAM (ORB-SLAM2-style tracking against a local map), stereo or RGB-D "
+                "as virtual stereo, ORB extraction as OpenCL 1.2 kernels",
+                SLAMPERF_SENSOR_BIT(SLAMPERF_SENSOR_GREY) | SLAMPERF_SENSOR_BIT_STEREO,
                 SLAMPERF_SENSOR_BIT(SLAMPERF_SENSOR_RGB) | SLAMPERF_SENSOR_BIT(SLAMPERF_SENSOR_DEPTH))
