@@ -42,3 +42,7 @@ foreach(opt HWLOC PAPI GPIOD OPENCL OPENCV_RGBD)
   endif()
   message(STATUS "slamperf: ${opt} support: ${SLAMPERF_HAVE_${opt}}")
 endforeach()
+
+include(SlamperfStaticDeps)
+slamperf_prefer_static_archives(yaml-cpp Boost::program_options PkgConfig::LZ4 PkgConfig::ZSTD PkgConfig::LIBPNG
+                                PkgConfig::LIBJPEG PkgConfig::HWLOC PkgConfig::GPIOD)

@@ -29,3 +29,4 @@ foreach(feature cloud dataset trajectory metrics convert generate summary run de
     add_subdirectory(${feature})
   endif()
 endforeach()
+slamperf_lean_executable(slamperf)  # cmake/SlamperfStaticDeps.cmake

@@ -1,6 +1,7 @@
 # slamperf_run: the benchmark runner behind `slamperf run`, `slamperf list`, `slamperf params`:
 # plugin loading and parameters, the isolated frame loop, result files (docs/results-format.md).
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)  # SHA-256 of datasets and plugins (libssl-dev)
+slamperf_prefer_static_archives(OpenSSL::Crypto)
 
 add_library(slamperf_run STATIC
   measurement_registry.cpp

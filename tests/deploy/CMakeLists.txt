@@ -19,5 +19,6 @@ if(NOT CMAKE_CROSSCOMPILING)
 endif()
 slamperf_add_test(test_bundle_parts SOURCES test_bundle_parts.cpp LIBS slamperf::deploy)
 target_compile_definitions(test_bundle_parts PRIVATE SLAMPERF_TEST_TRIPLET="${CMAKE_LIBRARY_ARCHITECTURE}"
-                           SLAMPERF_TEST_SYSROOT="${CMAKE_SYSROOT}")
+                           SLAMPERF_TEST_SYSROOT="${CMAKE_SYSROOT}"
+                           SLAMPERF_TEST_STATIC_DEPS=$<BOOL:${SLAMPERF_STATIC_DEPS}>)
 add_dependencies(test_bundle_parts slamperf test-noop)

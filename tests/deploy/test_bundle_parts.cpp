@@ -166,3 +166,13 @@ TEST(DeployedRunner, LinksNoOpenCvAndFewLibraries) {
   for (const char* heavy : {"libgdal", "libpoppler", "libhdf5", "libmariadb", "libX11", "libtiff"})
     EXPECT_EQ(all.find(heavy), std::string::npos) << all;
 }
+
+// The runner's small third-party libraries are linked from their archives (SLAMPERF_STATIC_DEPS):
+// each shared object would cost every `slamperf` process its loading and relocation.
+TEST(DeployedRunner, LinksItsSmallLibrariesStatically) {
+  if (!SLAMPERF_TEST_STATIC_DEPS) GTEST_SKIP() << "built with SLAMPERF_STATIC_DEPS=OFF";
+  for (const std::string& soname : elf_needed(slamperf::test::slamperf_exe()))
+    for (const char* lib : {"libyaml-cpp", "libboost", "libcrypto", "liblz4", "libzstd", "libpng", "libjpeg", "libgpiod",
+                            "libhwloc", "libz."})
+      EXPECT_NE(soname.rfind(lib, 0), 0u) << soname << " is a shared dependency of the runner";
+}
