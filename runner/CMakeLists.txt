@@ -5,6 +5,7 @@ configure_file(common/build_info.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/slam
 add_library(slamperf_common STATIC
   common/error.cpp
   common/build_info.cpp
+  common/bulk_heap.cpp
   common/checked_file.cpp
   common/output_dir.cpp
   common/output_guard.cpp

@@ -1,12 +1,14 @@
 // `slamperf eval --ref <file> --est <file> [...]`: trajectory accuracy as evo computes it.
 #include <boost/program_options.hpp>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "cli/command_registry.h"
+#include "common/bulk_heap.h"
 #include "common/error.h"
 #include "common/printable.h"
 #include "metrics/eval_table.h"
@@ -17,6 +19,17 @@ namespace po = boost::program_options;
 
 namespace slamperf::metrics {
 namespace {
+
+// The texts, their poses (128 bytes per pose of ~160 bytes of text) and the evaluation's copies.
+std::size_t eval_heap_bytes(const std::string& ref_path, const std::string& est_path) {
+  std::size_t text = 0;
+  for (const std::string& path : {ref_path, est_path}) {
+    std::error_code ec;
+    const auto size = std::filesystem::file_size(path, ec);
+    if (!ec) text += static_cast<std::size_t>(size);
+  }
+  return 8 * text;
+}
 
 int run_eval(const cli::Args& args) {
   po::options_description desc(
@@ -74,6 +87,7 @@ int run_eval(const cli::Args& args) {
       ref_format.empty() ? guess_trajectory_format(ref_path) : parse_trajectory_format(ref_format);
   const TrajectoryFormat ef =
       est_format.empty() ? guess_trajectory_format(est_path) : parse_trajectory_format(est_format);
+  reserve_bulk_heap(eval_heap_bytes(ref_path, est_path));
   const Trajectory ref = read_trajectory(ref_path, rf);
   const Trajectory est = read_trajectory(est_path, ef);
   for (const auto& [trajectory, path] : {std::pair{&ref, &ref_path}, std::pair{&est, &est_path}})

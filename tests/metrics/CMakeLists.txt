@@ -1,6 +1,6 @@
 slamperf_add_test(test_metrics
   SOURCES test_statistics.cpp test_association.cpp test_umeyama.cpp test_evo_reference.cpp
-          test_rpe.cpp test_kitti_segments.cpp test_evaluate.cpp
+          test_rpe.cpp test_kitti_segments.cpp test_evaluate.cpp test_bulk_heap.cpp
   LIBS slamperf::metrics)
 target_include_directories(test_metrics PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 
