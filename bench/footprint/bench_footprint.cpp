@@ -5,8 +5,14 @@
 //     not installed here, so that figure is a stated reference, not measured in this run);
 //   * the shared libraries the runner loads (`ldd`), goal <= 20;
 //   * the runner's own peak RSS during `run -a test-noop`, goal <= 16 MiB beyond the frames in
-//     flight (the prefetch ring of 4 frames, docs/run.md).
-// One command: build/host/bin/bench_footprint [--repeat N]
+//     flight (the prefetch ring of 4 frames, docs/run.md);
+//   * with --bundle-build <dir> (a configured cross build, e.g. build/aarch64, with its
+//     `bundle-contents` built): the `slamperf deploy` bundle of that build, assembled as deploy
+//     does into a scratch folder, without opencv-rgbd (goal <= 40 MiB) and with every bundled
+//     plugin (goal <= 120 MiB).
+// One command: build/host/bin/bench_footprint [--repeat N] [--bundle-build DIR]
+#include <fcntl.h>
+#include <spawn.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -15,11 +21,15 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <string>
 #include <thread>
 #include <vector>
+
+#include "common/error.h"
+#include "deploy/bundle_assembler.h"
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
@@ -35,17 +45,26 @@ double median(std::vector<double> v) {
 }
 
 // stdout goes to /dev/null; so does stderr with `env_assignment` (the run's end-of-run table).
+// posix_spawn (vfork-like): the child does not copy this process's page tables, a cost that
+// would be counted in the child's CPU time.
 pid_t spawn(const std::vector<std::string>& argv, const char* env_assignment = nullptr) {
   std::vector<char*> args;
   for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
   args.push_back(nullptr);
-  const pid_t pid = fork();
-  if (pid == 0) {
-    if (!std::freopen("/dev/null", "w", stdout)) _exit(126);
-    if (env_assignment && (putenv(const_cast<char*>(env_assignment)) != 0 || !std::freopen("/dev/null", "w", stderr)))
-      _exit(126);
-    execv(args[0], args.data());
-    _exit(127);
+  std::vector<char*> env;
+  for (char** e = environ; *e; ++e) env.push_back(*e);
+  if (env_assignment) env.push_back(const_cast<char*>(env_assignment));
+  env.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
+  if (env_assignment) posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, "/dev/null", O_WRONLY, 0);
+  pid_t pid = -1;
+  const int error = posix_spawn(&pid, args[0], &actions, nullptr, args.data(), env.data());
+  posix_spawn_file_actions_destroy(&actions);
+  if (error != 0) {
+    std::fprintf(stderr, "bench_footprint: cannot start %s: %s\n", args[0], std::strerror(error));
+    std::exit(1);
   }
   return pid;
 }
@@ -130,12 +149,54 @@ void write_drifting_copy(const fs::path& gt, const fs::path& est) {
 
 const char* verdict(bool met) { return met ? "met" : "NOT met"; }
 
+double mib(uint64_t bytes) { return static_cast<double>(bytes) / (1 << 20); }
+
+// The bundle `slamperf deploy` would copy for the build in `build_dir`, with all its plugins and
+// without opencv-rgbd (which brings OpenCV's contrib modules).
+void bundle_sizes(const fs::path& build_dir, const fs::path& work) {
+  namespace deploy = slamperf::deploy;
+  deploy::BuildOutputs all;
+  try {
+    all = deploy::read_build_outputs(build_dir);
+  } catch (const slamperf::UserError& e) {
+    std::printf("  bundle                            skipped: %s\n", e.what());
+    return;
+  }
+  std::string names;
+  for (const auto& p : all.plugins) names += (names.empty() ? "" : ", ") + p.stem().string().substr(3);
+  std::printf("  %s bundle of %s (plugins: %s)\n", all.architecture.c_str(), build_dir.c_str(), names.c_str());
+  deploy::BuildOutputs lean = all;
+  std::erase_if(lean.plugins, [](const fs::path& p) { return p.filename() == "libopencv-rgbd.so"; });
+  const bool has_rgbd = lean.plugins.size() != all.plugins.size();
+  for (const auto& [outputs, what, goal] :
+       {std::tuple{&lean, "without opencv-rgbd", 40.0}, std::tuple{&all, "with every plugin  ", 120.0}}) {
+    if (outputs == &all && !has_rgbd) {
+      std::printf("  -> with every plugin: opencv-rgbd is not in this build, not measured\n");
+      continue;
+    }
+    const deploy::Bundle b = deploy::assemble_bundle(*outputs, work / ("bundle-" + std::to_string(outputs == &all)), "");
+    std::printf("  -> %s %7.1f MiB in %zu files (goal <= %.0f MiB: %s); debug bundle beside it %.1f MiB\n", what,
+                mib(b.bytes), b.files, goal, verdict(mib(b.bytes) <= goal), mib(b.debug_bytes));
+    std::vector<std::pair<uint64_t, std::string>> largest;
+    for (const auto& e : fs::recursive_directory_iterator(b.dir))
+      if (e.is_regular_file()) largest.emplace_back(e.file_size(), fs::relative(e.path(), b.dir).string());
+    std::sort(largest.rbegin(), largest.rend());
+    largest.resize(std::min<std::size_t>(largest.size(), 6));
+    std::string text;
+    for (const auto& [bytes, name] : largest) text += "  " + name + " " + std::to_string(bytes >> 20) + " MiB";
+    std::printf("     largest:%s\n", text.c_str());
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   int repeat = 10;
-  for (int i = 1; i + 1 < argc; ++i)
+  fs::path bundle_build;
+  for (int i = 1; i + 1 < argc; ++i) {
     if (std::string(argv[i]) == "--repeat") repeat = std::max(1, std::atoi(argv[i + 1]));
+    if (std::string(argv[i]) == "--bundle-build") bundle_build = argv[i + 1];
+  }
   const std::string exe = SLAMPERF_EXE;
   const char* data_env = std::getenv("SLAMPERF_SHARED_DATA");
   const fs::path data = data_env ? data_env : SLAMPERF_DEFAULT_SHARED_DATA;
@@ -145,6 +206,10 @@ int main(int argc, char** argv) {
   fs::create_directories(work);
   std::printf("runner footprint: %s\n", exe.c_str());
 
+  // What any process costs here (the machine's floor, which a loaded machine raises).
+  const ProcessTime floor = process_time({"/bin/true", "true"}, 2 * repeat);
+  std::printf("  `/bin/true` process (the floor)    %7.1f ms wall, %5.1f ms CPU, medians of %d\n", floor.wall * 1e3,
+              floor.cpu * 1e3, 2 * repeat);
   const ProcessTime version = process_time({exe, "version"}, 2 * repeat);
   std::printf("  `slamperf version` process        %7.1f ms wall, %5.1f ms CPU, medians of %d (goal <= 5 ms: %s wall, %s CPU)\n",
               version.wall * 1e3, version.cpu * 1e3, 2 * repeat, verdict(version.wall <= 0.005), verdict(version.cpu <= 0.005));
@@ -186,6 +251,7 @@ int main(int argc, char** argv) {
                 static_cast<double>(kib) / 1024, frames, in_flight_mib);
     std::printf("  -> %.1f MiB beyond the frames in flight   (goal <= 16 MiB: %s)\n", beyond, verdict(beyond <= 16));
   }
+  if (!bundle_build.empty()) bundle_sizes(bundle_build, work);
   fs::remove_all(work);
   return 0;
 }
