@@ -28,19 +28,23 @@ done
 
 # The target's -dev packages: every library/header package of scripts/install-deps.sh (so a
 # dependency another part of the project adds there reaches the cross builds too), with
-# libopencv-dev replaced by the modules we use (the meta package pulls VTK, Qt and GDAL).
+# libopencv-dev replaced by the modules we use (the meta package pulls VTK, Qt and GDAL), and
+# libopencv-contrib-dev by the one contrib module the opencv-rgbd plugin uses (below).
 host_packages() {
   sed -n '/^HOST_PKGS=(/,/^)/p' "$here/../scripts/install-deps.sh" | sed '1d;$d' | tr -s ' \t' '\n' | sed '/^$/d'
 }
 DEFAULT_PACKAGES=(libc6-dev libstdc++-12-dev)
+want_rgbd=0
 while IFS= read -r p; do
   case $p in
     libopencv-dev) DEFAULT_PACKAGES+=(libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev
                                       libopencv-calib3d-dev libopencv-features2d-dev) ;;
-    libopencv-contrib-dev|libclang-rt-*|libbenchmark-dev|libpagmo-dev) ;;   # optional / desktop-only tools
+    libopencv-contrib-dev) want_rgbd=1 ;;
+    libclang-rt-*|libbenchmark-dev|libpagmo-dev) ;;   # optional / desktop-only tools
     lib*-dev|*-opencl-dev|*-headers|nlohmann-json3-dev) DEFAULT_PACKAGES+=("$p") ;;
   esac
 done < <(host_packages)
+if [ -n "$packages" ]; then want_rgbd=0; fi   # an explicit list is taken as it is
 if [ -z "$packages" ]; then packages=$(IFS=,; echo "${DEFAULT_PACKAGES[*]}"); fi
 if [ $list_only -eq 1 ]; then echo "$packages"; exit 0; fi
 stamp="$dir/.slamperf-sysroot"
@@ -59,14 +63,54 @@ provide_alternatives() {
     done
   done
 }
-if [ -f "$stamp" ] && [ "$(cat "$stamp")" = "$want" ]; then provide_alternatives "$dir"; echo "$dir"; exit 0; fi
-
-command -v mmdebstrap >/dev/null || { echo "$0: mmdebstrap not found (run scripts/install-cross-deps.sh)" >&2; exit 127; }
 mirror=${SLAMPERF_DEBIAN_MIRROR:-http://deb.debian.org/debian}
 sources=("deb $mirror $suite main")
 case $suite in
   bookworm|trixie) sources+=("deb ${mirror%/debian}/debian-security $suite-security main") ;;
 esac
+
+# OpenCV's contrib modules come in one Debian package (libopencv-contrib406, ~40 libraries
+# needing Qt, HDF5, Tesseract; its -dev package pulls viz -> VTK). The opencv-rgbd plugin uses
+# only cv::rgbd, whose library needs core, imgproc, calib3d and flann, already here: take just
+# libopencv_rgbd and its headers out of the two packages, downloaded by apt for the target
+# architecture with a configuration of its own (nothing of the host's apt state changes).
+# Idempotent, like provide_alternatives: also completes a sysroot unpacked before this step.
+provide_opencv_rgbd() {
+  local root=$1 libdir apt_dir rc=0
+  libdir=$(echo "$root"/usr/lib/*-linux-gnu*)
+  [ -e "$libdir/libopencv_core.so.406" ] || return 0
+  [ ! -e "$libdir/libopencv_rgbd.so.406" ] || [ ! -e "$root/usr/include/opencv4/opencv2/rgbd.hpp" ] || return 0
+  apt_dir=$(mktemp -d)
+  mkdir -p "$apt_dir/lists/partial" "$apt_dir/cache/archives/partial" "$apt_dir/debs"
+  touch "$apt_dir/status"
+  printf '%s\n' "${sources[@]}" | sed "s/^deb /deb [arch=$arch] /" >"$apt_dir/sources.list"
+  local opts=(-o Dir::Etc::SourceList="$apt_dir/sources.list" -o Dir::Etc::SourceParts=/dev/null
+              -o Dir::State::Lists="$apt_dir/lists" -o Dir::State::status="$apt_dir/status"
+              -o Dir::Cache="$apt_dir/cache" -o APT::Architecture="$arch" -o APT::Architectures="$arch"
+              -o Debug::NoLocking=1 -o APT::Sandbox::User=root -qq)
+  echo "make-sysroot: adding OpenCV's rgbd module to $root ..." >&2
+  if apt-get "${opts[@]}" update >&2 &&
+     (cd "$apt_dir/debs" && apt-get "${opts[@]}" download "libopencv-contrib406:$arch" "libopencv-contrib-dev:$arch" >&2); then
+    for deb in "$apt_dir"/debs/*.deb; do
+      dpkg-deb --fsys-tarfile "$deb" | tar -x -C "$root" --wildcards --no-wildcards-match-slash \
+        './usr/lib/*/libopencv_rgbd.so*' './usr/include/opencv4/opencv2/rgbd.hpp' './usr/include/opencv4/opencv2/rgbd' \
+        './usr/include/opencv4/opencv2/rgbd/*' 2>/dev/null || true
+    done
+    [ -e "$libdir/libopencv_rgbd.so.406" ] || { echo "make-sysroot: libopencv_rgbd.so.406 not in the packages" >&2; rc=1; }
+  else
+    echo "make-sysroot: could not download OpenCV's contrib packages for $arch" >&2; rc=1
+  fi
+  rm -rf "$apt_dir"
+  return $rc
+}
+
+if [ -f "$stamp" ] && [ "$(cat "$stamp")" = "$want" ]; then
+  provide_alternatives "$dir"
+  if [ $want_rgbd -eq 1 ]; then provide_opencv_rgbd "$dir"; fi
+  echo "$dir"; exit 0
+fi
+
+command -v mmdebstrap >/dev/null || { echo "$0: mmdebstrap not found (run scripts/install-cross-deps.sh)" >&2; exit 127; }
 tmp="$dir.tmp.$$"
 rm -rf "$tmp"
 mkdir -p "$(dirname "$dir")"
@@ -74,6 +118,7 @@ echo "make-sysroot: unpacking Debian $suite $arch into $dir ..." >&2
 mmdebstrap --quiet --mode=root --variant=extract --architectures="$arch" --include="$packages" \
   "$suite" "$tmp" "${sources[@]}" >&2
 rm -f "$tmp"/var/cache/apt/archives/*.deb   # the unpacked files are all we need
+if [ $want_rgbd -eq 1 ]; then provide_opencv_rgbd "$tmp"; fi
 "$here/relative-symlinks.sh" "$tmp" >&2
 provide_alternatives "$tmp"
 rm -rf "$dir"

@@ -37,7 +37,7 @@ foreach(_m IN LISTS _ocv_modules)
   endif()
 endforeach()
 # Module dependencies the per-module libraries need at link time.
-foreach(_pair "imgproc;core" "imgcodecs;imgproc" "features2d;flann" "calib3d;features2d")
+foreach(_pair "imgproc;core" "imgcodecs;imgproc" "features2d;flann" "calib3d;features2d" "rgbd;calib3d")
   list(GET _pair 0 _a)
   list(GET _pair 1 _b)
   if(TARGET opencv_${_a} AND TARGET opencv_${_b})
