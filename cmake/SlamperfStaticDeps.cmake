@@ -20,9 +20,13 @@ function(_slamperf_archive_of out file)
   endif()
 endfunction()
 
+# An archive's symbols are kept out of every executable's export list (ld exports a symbol that
+# a linked shared object references): exported, they would interpose on the same library loaded
+# as a shared object by OpenCV, a plugin or a runtime module, mixing two copies of it.
 function(_slamperf_note_archive archive)
   get_filename_component(name "${archive}" NAME)
   set_property(GLOBAL APPEND PROPERTY SLAMPERF_STATIC_ARCHIVES "${name}")
+  add_link_options("$<$<STREQUAL:$<TARGET_PROPERTY:TYPE>,EXECUTABLE>:LINKER:--exclude-libs=${name}>")
 endfunction()
 
 # slamperf_prefer_static_archives(<imported target>...): each target's shared library replaced
@@ -123,9 +127,8 @@ endfunction()
 # starts with little work for the loader:
 #  * not position-independent: a PIE runner has ~19,000 relative relocations, each a write to a
 #    page of its own data (.data.rel.ro: vtables, type info) that every process faults in;
-#  * the archives' symbols not exported (the runner exports its own for its malloc interposition
-#    and modules): exported, they would interpose on the same library that a plugin or runtime
-#    module loads as a shared object.
+#  * the archives' symbols not exported, also those found in a sub-folder's scope (the runner
+#    exports its own symbols, ENABLE_EXPORTS, for its malloc interposition).
 function(slamperf_lean_executable target)
   if(NOT SLAMPERF_SANITIZE)
     target_link_options(${target} PRIVATE -no-pie)
