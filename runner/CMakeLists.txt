@@ -5,6 +5,7 @@ configure_file(common/build_info.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/slam
 add_library(slamperf_common STATIC
   common/error.cpp
   common/build_info.cpp
+  common/bulk_heap.cpp
   common/checked_file.cpp
   common/output_dir.cpp
   common/output_guard.cpp
@@ -34,3 +35,4 @@ foreach(feature cloud dataset trajectory metrics convert generate summary run de
     add_subdirectory(${feature})
   endif()
 endforeach()
+slamperf_lean_executable(slamperf)  # cmake/SlamperfStaticDeps.cmake
