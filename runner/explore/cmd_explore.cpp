@@ -35,22 +35,24 @@ explore::Measurable measurable(const std::string& input, const fs::path& dir,
   return m;
 }
 
-int run_explore(const cli::Args& args) {
+int run_explore(cli::Invocation& command) {
+  // The words after "--" are the trials' run options, not explore's: explore's own words are
+  // parsed on their own, so that a stray word before "--" is refused like anywhere else.
+  const cli::Args& args = command.args();
   const auto separator = std::find(args.begin(), args.end(), "--");
-  const cli::Args own(args.begin(), separator);
   std::vector<std::string> run_options;
   if (separator != args.end()) run_options.assign(separator + 1, args.end());
-
-  po::options_description desc(
-      "usage: slamperf explore -i DATA -a ALGO[=alias] [-p alias.param=v ...] [--space NAME=LO:HI[:int|:log] | "
-      "NAME=a|b|c ...] --objectives fps,ate[,energy,rer,heap] [--constraint 'ate<=0.05'] --budget N [--seed S] "
-      "[--optimizer nsga2|tpe|random] [--engine local] [--jobs N] -o DIR [-- run options]\n"
-      "(re-run with the same -o DIR to resume)\n\noptions");
+  cli::Invocation own(command.path(), cli::Args(args.begin(), separator));
+  own.usage(
+      "-i DATA -a ALGO[=alias] [-p alias.param=v ...] [--space NAME=LO:HI[:int|:log] | NAME=a|b|c ...] "
+      "--objectives fps,ate[,energy,rer,heap] [--constraint 'ate<=0.05'] --budget N [--seed S] "
+      "[--optimizer nsga2|tpe|random] [--engine local] [--jobs N] -o DIR [-- run options]");
+  own.about("Re-run with the same -o DIR to resume.");
   std::string input, algorithm, objectives_arg, optimizer = "tpe", engine = "local", output;
   std::vector<std::string> params, space, constraints;
   int64_t budget = 0, jobs = 1;
   uint64_t seed = 1;
-  desc.add_options()("help,h", "show this help")
+  own.add_options()
       ("input,i", po::value(&input)->value_name("file|dir"), "dataset (as for slamperf run)")
       ("algorithm,a", po::value(&algorithm)->value_name("name[=alias]"), "the plugin to explore")
       ("param,p", po::value(&params)->composing()->value_name("alias.name=value"), "a parameter fixed in every trial")
@@ -66,8 +68,8 @@ int run_explore(const cli::Args& args) {
       ("engine", po::value(&engine)->value_name("name"), "where trials run: local (default)")
       ("jobs", po::value(&jobs)->value_name("N"), "local engine: trials run at once (default 1; timings share the CPU)")
       ("output,o", po::value(&output)->value_name("DIR"), "campaign folder (a new or empty one, or this campaign's to resume)");
-  po::variables_map vm;
-  if (!cli::parse_options(own, desc, {}, vm)) return 0;
+  if (!own.parse()) return 0;
+  const auto& vm = own.vm();
 
   if (input.empty()) throw UsageError("no input given (-i DATA)");
   if (algorithm.empty()) throw UsageError("no algorithm given (-a ALGO)");

@@ -308,6 +308,7 @@ TEST(ExploreCli, BadInputIsOneLineAndExit2BeforeAnythingRuns) {
       {"--space work=20:2000 --objectives fps,ate --budget 2 --optimizer annealing", "'annealing' is not available (valid: nsga2, tpe, random)"},
       {"--space work=20:2000 --objectives fps,ate --budget 2 --engine slurm", "not available to explore yet"},
       {"-p test-tradeoff.work=30 --space work=20:2000 --objectives fps,ate --budget 2", "fixed with -p"},
+      {"stray --space work=20:2000 --objectives fps,ate --budget 2", "unexpected argument 'stray'"},
   };
   for (const auto& c : cases) {
     TempDir dir;
