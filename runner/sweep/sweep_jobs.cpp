@@ -10,11 +10,11 @@ namespace fs = std::filesystem;
 namespace slamperf::sweep {
 namespace {
 
-std::string at(const SweepPlan& plan, int line) { return plan.file.string() + ":" + std::to_string(line) + ": "; }
+std::string at(const fs::path& file, int line) { return file.string() + ":" + std::to_string(line) + ": "; }
 
-void check_remote_board(const SweepPlan& plan, const PlanBoard& board) {
+void check_remote_board(const fs::path& file, const PlanBoard& board) {
   deploy::RemoteTarget target = deploy::parse_remote_target(board.host, board.identity);
-  const std::string where = at(plan, board.line) + "board " + board.name + ": ";
+  const std::string where = at(file, board.line) + "board " + board.name + ": ";
   deploy::ProcessResult r;
   try {
     r = deploy::run_remote(target, "cat " + deploy::shell_quote(board.dest + "/BUNDLE.json"));
@@ -45,16 +45,20 @@ void check_boards(const SweepPlan& plan) {
     try {
       run::find_plugin(algo.plugin);
     } catch (const UserError& e) {
-      throw UsageError(at(plan, algo.line) + "algorithm " + algo.alias + ": " + e.what());
+      throw UsageError(at(plan.file, algo.line) + "algorithm " + algo.alias + ": " + e.what());
     }
   }
-  for (const PlanBoard& board : plan.boards) {
+  check_board_list(plan.file, plan.boards);
+}
+
+void check_board_list(const fs::path& file, const std::vector<PlanBoard>& boards) {
+  for (const PlanBoard& board : boards) {
     try {
       boards::find_profile(board.profile);
     } catch (const UserError& e) {
-      throw UsageError(at(plan, board.line) + "board " + board.name + ": " + e.what());
+      throw UsageError(at(file, board.line) + "board " + board.name + ": " + e.what());
     }
-    if (!board.local()) check_remote_board(plan, board);
+    if (!board.local()) check_remote_board(file, board);
   }
 }
 

@@ -19,6 +19,8 @@ std::filesystem::path engine_dir(const std::filesystem::path& out);
 // Throws UsageError naming PLAN:line for an unknown profile or plugin, and for a remote board
 // that no host serves (unreachable, no bundle in dest, or a bundle deployed for another profile).
 void check_boards(const SweepPlan& plan);
+// The board part of check_boards, for the boards listed in `file` (a plan or explore's --boards).
+void check_board_list(const std::filesystem::path& file, const std::vector<PlanBoard>& boards);
 
 JobBatch expand_jobs(const SweepPlan& plan, const std::filesystem::path& out);
 

@@ -68,16 +68,55 @@ std::string dataset_name(const fs::path& p) {
   return name.extension() == ".spseq" ? name.stem().string() : name.string();
 }
 
+std::string read_text(const fs::path& file, const std::string& what) {
+  std::ifstream in(file);
+  if (!in) throw UsageError(file.string() + ": cannot read the " + what);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+YAML::Node load(const PlanReader& r, const std::string& yaml) {
+  try {
+    return YAML::Load(yaml);
+  } catch (const YAML::Exception& e) {
+    r.fail_line(e.mark.line + 1, "malformed YAML (" + e.msg + ")");
+  }
+}
+
+// The `boards:` list of a plan (or of any YAML mapping holding one).
+std::vector<PlanBoard> read_boards(const PlanReader& r, const YAML::Node& root) {
+  std::vector<PlanBoard> out;
+  const YAML::Node boards = r.list(root, "boards", "{name, profile, host[, dest, identity]}");
+  std::set<std::string> board_names;
+  for (const auto& b : boards) {
+    r.only_keys(b, {"name", "profile", "host", "dest", "identity"}, "a board");
+    PlanBoard board;
+    board.name = r.scalar(b, "name", "a board", true);
+    board.profile = r.scalar(b, "profile", "board " + board.name, true);
+    board.host = r.scalar(b, "host", "board " + board.name, true);
+    if (const std::string dest = r.scalar(b, "dest", "board " + board.name, false); !dest.empty()) board.dest = dest;
+    board.identity = r.scalar(b, "identity", "board " + board.name, false);
+    board.line = PlanReader::line_of(b);
+    r.name_like(b, board.name, "board name");
+    if (!board_names.insert(board.name).second) r.fail(b, "two boards are named '" + board.name + "'");
+    if (!board.local()) {
+      try {
+        deploy::parse_remote_target(board.host, board.identity);
+      } catch (const UserError& e) {
+        r.fail(b["host"], "board " + board.name + ": " + e.what());
+      }
+    }
+    out.push_back(board);
+  }
+  return out;
+}
+
 }  // namespace
 
 SweepPlan parse_plan_text(const std::string& yaml, const fs::path& file) {
   PlanReader r(file);
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml);
-  } catch (const YAML::Exception& e) {
-    r.fail_line(e.mark.line + 1, "malformed YAML (" + e.msg + ")");
-  }
+  const YAML::Node root = load(r, yaml);
   SweepPlan plan;
   plan.file = file;
   if (!root.IsMap()) r.fail_line(1, "the plan must be a mapping with datasets, algorithms and boards");
@@ -127,28 +166,7 @@ SweepPlan parse_plan_text(const std::string& yaml, const fs::path& file) {
     plan.algorithms.push_back(algo);
   }
 
-  const YAML::Node boards = r.list(root, "boards", "{name, profile, host[, dest, identity]}");
-  std::set<std::string> board_names;
-  for (const auto& b : boards) {
-    r.only_keys(b, {"name", "profile", "host", "dest", "identity"}, "a board");
-    PlanBoard board;
-    board.name = r.scalar(b, "name", "a board", true);
-    board.profile = r.scalar(b, "profile", "board " + board.name, true);
-    board.host = r.scalar(b, "host", "board " + board.name, true);
-    if (const std::string dest = r.scalar(b, "dest", "board " + board.name, false); !dest.empty()) board.dest = dest;
-    board.identity = r.scalar(b, "identity", "board " + board.name, false);
-    board.line = PlanReader::line_of(b);
-    r.name_like(b, board.name, "board name");
-    if (!board_names.insert(board.name).second) r.fail(b, "two boards are named '" + board.name + "'");
-    if (!board.local()) {
-      try {
-        deploy::parse_remote_target(board.host, board.identity);
-      } catch (const UserError& e) {
-        r.fail(b["host"], "board " + board.name + ": " + e.what());
-      }
-    }
-    plan.boards.push_back(board);
-  }
+  plan.boards = read_boards(r, root);
 
   if (const YAML::Node repeats = root["repeats"]) {
     int n = 0;
@@ -175,12 +193,17 @@ SweepPlan parse_plan_text(const std::string& yaml, const fs::path& file) {
   return plan;
 }
 
-SweepPlan parse_plan(const fs::path& file) {
-  std::ifstream in(file);
-  if (!in) throw UsageError(file.string() + ": cannot read the plan");
-  std::stringstream text;
-  text << in.rdbuf();
-  return parse_plan_text(text.str(), file);
+SweepPlan parse_plan(const fs::path& file) { return parse_plan_text(read_text(file, "plan"), file); }
+
+std::vector<PlanBoard> parse_boards_text(const std::string& yaml, const fs::path& file) {
+  PlanReader r(file);
+  const YAML::Node root = load(r, yaml);
+  if (!root.IsMap()) r.fail_line(1, "the boards file must be a mapping with a 'boards' list");
+  return read_boards(r, root);
+}
+
+std::vector<PlanBoard> parse_boards_file(const fs::path& file) {
+  return parse_boards_text(read_text(file, "boards file"), file);
 }
 
 }  // namespace slamperf::sweep

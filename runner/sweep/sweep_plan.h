@@ -42,4 +42,9 @@ struct SweepPlan {
 SweepPlan parse_plan(const std::filesystem::path& file);
 SweepPlan parse_plan_text(const std::string& yaml, const std::filesystem::path& file);
 
+// The `boards:` list of a YAML file, checked as in a plan (`explore --boards`): a plan itself
+// serves, its other keys ignored.
+std::vector<PlanBoard> parse_boards_file(const std::filesystem::path& file);
+std::vector<PlanBoard> parse_boards_text(const std::string& yaml, const std::filesystem::path& file);
+
 }  // namespace slamperf::sweep

@@ -97,3 +97,31 @@ TEST_F(SweepPlan, EachMistakeIsOneLineNamingTheFileLineAndKey) {
   EXPECT_NE(error_of("datasets: []\nalgorithms: []\nboards: []\n").find(":1: 'datasets' must be a non-empty list"),
             std::string::npos);
 }
+
+// explore --boards: the boards of a plan (its other keys ignored) or of a file with only them,
+// checked as in a plan.
+TEST_F(SweepPlan, ABoardsFileIsReadLikeThePlansBoards) {
+  const fs::path file = tmp_ / "boards.yaml";
+  auto boards = slamperf::sweep::parse_boards_text(kGood, file);
+  ASSERT_EQ(boards.size(), 2u);
+  EXPECT_EQ(boards[0].name, "xu4-a");
+  EXPECT_EQ(boards[0].host, "odroid@10.0.0.7");
+  EXPECT_EQ(boards[1].profile, "linux-host");
+  EXPECT_TRUE(boards[1].local());
+  boards = slamperf::sweep::parse_boards_text("boards:\n  - {name: a, profile: linux-host, host: local}\n", file);
+  ASSERT_EQ(boards.size(), 1u);
+  EXPECT_EQ(boards[0].line, 2);
+  const auto error_of_boards = [&](const std::string& yaml) -> std::string {
+    try {
+      slamperf::sweep::parse_boards_text(yaml, file);
+    } catch (const slamperf::UsageError& e) {
+      return e.what();
+    }
+    return "(accepted)";
+  };
+  EXPECT_EQ(error_of_boards("datasets: [x]\n"), file.string() + ":1: 'boards' must be a non-empty list of {name, profile, host[, dest, identity]}");
+  EXPECT_EQ(error_of_boards("- a\n"), file.string() + ":1: the boards file must be a mapping with a 'boards' list");
+  EXPECT_EQ(error_of_boards("boards:\n  - {name: a, profile: p, host: local}\n  - {name: a, profile: p, host: local}\n"),
+            file.string() + ":3: two boards are named 'a'");
+  EXPECT_EQ(error_of_boards("boards: [{name: a, host: local}]\n"), file.string() + ":1: board a has no 'profile'");
+}
