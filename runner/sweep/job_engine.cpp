@@ -76,10 +76,17 @@ fs::path self_exe() { return fs::read_symlink("/proc/self/exe"); }
 
 fs::path batch_file(const JobBatch& batch) { return batch.work_dir / (batch.name + ".json"); }
 
+fs::path job_log(const JobBatch& batch, size_t index) {
+  const fs::path& log = batch.jobs.at(index).log;
+  return log.empty() ? batch.work_dir / "logs" / (std::to_string(index) + ".log") : log;
+}
+
 void write_batch(const JobBatch& batch) {
   nlohmann::json j = {{"boards", batch.boards}, {"jobs", nlohmann::json::array()}};
-  for (const Job& job : batch.jobs)
+  for (const Job& job : batch.jobs) {
     j["jobs"].push_back({{"id", job.id}, {"board", job.board}, {"argv", job.argv}, {"result_dir", job.result_dir.string()}});
+    if (!job.log.empty()) j["jobs"].back()["log"] = job.log.string();
+  }
   fs::create_directories(batch.work_dir / "logs");
   const fs::path file = batch_file(batch), tmp = file.string() + ".tmp";
   {
@@ -101,7 +108,8 @@ JobBatch read_batch(const fs::path& file) {
     batch.boards = j.at("boards").get<std::vector<std::string>>();
     for (const auto& job : j.at("jobs"))
       batch.jobs.push_back({job.at("id").get<std::string>(), job.at("board").get<std::string>(),
-                            job.at("argv").get<std::vector<std::string>>(), job.at("result_dir").get<std::string>()});
+                            job.at("argv").get<std::vector<std::string>>(), job.at("result_dir").get<std::string>(),
+                            job.value("log", std::string())});
   } catch (const nlohmann::json::exception& e) {
     throw UserError(file.string() + " is damaged (" + e.what() + ")");
   }
@@ -142,13 +150,14 @@ int exec_job(const fs::path& batch_path, size_t index) {
   append_attempt(batch.work_dir, "begin\t" + key + std::to_string(now_ns()));
   std::vector<std::string> argv{self_exe().string()};
   argv.insert(argv.end(), job.argv.begin(), job.argv.end());
-  fs::create_directories(batch.work_dir / "logs");
-  const int code = run_child(argv, batch.work_dir / "logs" / (std::to_string(index) + ".log"));
+  const fs::path log = job_log(batch, index);
+  fs::create_directories(log.parent_path());
+  const int code = run_child(argv, log);
   append_attempt(batch.work_dir, "end\t" + key + std::to_string(now_ns()) + "\t" + std::to_string(code));
   const bool finished = job_finished(job.result_dir);
   std::fprintf(stderr, "slamperf sweep: %s on %s: %s\n", job.id.c_str(), job.board.c_str(),
                finished ? "done" : ("unfinished (exit " + std::to_string(code) + ", log " +
-                                    (batch.work_dir / "logs" / (std::to_string(index) + ".log")).string() + ")").c_str());
+                                    log.string() + ")").c_str());
   if (finished) return 0;
   return code == 0 ? 1 : code;
 }

@@ -20,6 +20,7 @@ struct Job {
   std::string board;                       // a name from JobBatch::boards
   std::vector<std::string> argv;           // slamperf's arguments: {"run", ...} or {"remote", ..., "--", "run", ...}
   std::filesystem::path result_dir;        // where the run writes (its -o)
+  std::filesystem::path log = {};          // its output; empty: work_dir/logs/<index>.log (job_log)
 };
 
 struct JobBatch {
@@ -41,6 +42,9 @@ bool job_finished(const std::filesystem::path& result_dir);
 // missing (parallel, sbatch), UserError when the engine itself fails.
 int run_batch(EngineKind engine, const JobBatch& batch);
 
+// Where job `index` of `batch` writes its output (appended to: every attempt's).
+std::filesystem::path job_log(const JobBatch& batch, size_t index);
+
 // The batch file the engines hand to exec_job (work_dir/<name>.json).
 std::filesystem::path batch_file(const JobBatch& batch);
 void write_batch(const JobBatch& batch);
@@ -48,7 +52,7 @@ JobBatch read_batch(const std::filesystem::path& file);
 
 // One job, as every engine starts it: skips a finished result, removes a half-written one,
 // appends "begin" and "end" records (CLOCK_REALTIME ns) to work_dir/attempts.tsv, runs
-// `slamperf <argv>` with its output in work_dir/logs/<n>.log. Returns 0 when the job's result
+// `slamperf <argv>` with its output in job_log(). Returns 0 when the job's result
 // is finished, else the run's exit status (or 1).
 int exec_job(const std::filesystem::path& batch, size_t index);
 

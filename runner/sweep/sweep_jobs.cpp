@@ -62,6 +62,15 @@ void check_board_list(const fs::path& file, const std::vector<PlanBoard>& boards
   }
 }
 
+std::vector<std::string> board_job_argv(const PlanBoard& board, const std::vector<std::string>& run) {
+  if (board.local()) return run;
+  std::vector<std::string> argv{"remote", "--host", board.host, "--dest", board.dest};
+  if (!board.identity.empty()) argv.insert(argv.end(), {"--identity", board.identity});
+  argv.push_back("--");
+  argv.insert(argv.end(), run.begin(), run.end());
+  return argv;
+}
+
 JobBatch expand_jobs(const SweepPlan& plan, const fs::path& out) {
   JobBatch batch;
   batch.work_dir = fs::absolute(engine_dir(out)).lexically_normal();
@@ -78,12 +87,7 @@ JobBatch expand_jobs(const SweepPlan& plan, const fs::path& out) {
           run.insert(run.end(), {"--board", board.profile});
           run.insert(run.end(), plan.run_options.begin(), plan.run_options.end());
           run.insert(run.end(), {"-o", fs::absolute(job.result_dir).lexically_normal().string()});
-          if (!board.local()) {
-            job.argv = {"remote", "--host", board.host, "--dest", board.dest};
-            if (!board.identity.empty()) job.argv.insert(job.argv.end(), {"--identity", board.identity});
-            job.argv.push_back("--");
-          }
-          job.argv.insert(job.argv.end(), run.begin(), run.end());
+          job.argv = board_job_argv(board, run);
           batch.jobs.push_back(std::move(job));
         }
   return batch;

@@ -22,6 +22,10 @@ void check_boards(const SweepPlan& plan);
 // The board part of check_boards, for the boards listed in `file` (a plan or explore's --boards).
 void check_board_list(const std::filesystem::path& file, const std::vector<PlanBoard>& boards);
 
+// A job's argv for `board`: `run` itself on a `host: local` board, else `run` through
+// `slamperf remote` with the board's host, dest and identity.
+std::vector<std::string> board_job_argv(const PlanBoard& board, const std::vector<std::string>& run);
+
 JobBatch expand_jobs(const SweepPlan& plan, const std::filesystem::path& out);
 
 // sweep.json: the plan's jobs with their board, profile, dataset, alias, plugin, params and
