@@ -24,6 +24,7 @@ add_library(slamperf_explore STATIC
   objectives.cpp
   trials_table.cpp
   local_executor.cpp
+  engine_executor.cpp
   random_search.cpp
   pagmo_module.cpp
   nsga2.cpp
@@ -32,7 +33,7 @@ add_library(slamperf_explore STATIC
   campaign.cpp)
 add_library(slamperf::explore ALIAS slamperf_explore)
 target_include_directories(slamperf_explore PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(slamperf_explore PUBLIC slamperf::common slamperf::run nlohmann_json::nlohmann_json
+target_link_libraries(slamperf_explore PUBLIC slamperf::common slamperf::run slamperf::sweep nlohmann_json::nlohmann_json
   PRIVATE ${CMAKE_DL_LIBS})
 # --optimizer tpe: Optuna (python3-optuna) in a python3 helper beside the runtime modules.
 find_program(SLAMPERF_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)

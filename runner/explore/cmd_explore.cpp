@@ -11,10 +11,13 @@
 #include "common/printable.h"
 #include "dataset/container.h"
 #include "explore/campaign.h"
+#include "explore/engine_executor.h"
 #include "run/plugin_library.h"
 #include "run/plugin_search.h"
 #include "run/run_plan.h"
 #include "run/run_session.h"
+#include "sweep/job_engine.h"
+#include "sweep/sweep_plan.h"
 
 namespace po = boost::program_options;
 namespace fs = std::filesystem;
@@ -46,9 +49,10 @@ int run_explore(cli::Invocation& command) {
   own.usage(
       "-i DATA -a ALGO[=alias] [-p alias.param=v ...] [--space NAME=LO:HI[:int|:log] | NAME=a|b|c ...] "
       "--objectives fps,ate[,energy,rer,heap] [--constraint 'ate<=0.05'] --budget N [--seed S] "
-      "[--optimizer nsga2|tpe|random] [--engine local] [--jobs N] -o DIR [-- run options]");
+      "[--optimizer nsga2|tpe|random] [--engine local|parallel|slurm [--boards FILE]] [--jobs N] -o DIR "
+      "[-- run options]");
   own.about("Re-run with the same -o DIR to resume.");
-  std::string input, algorithm, objectives_arg, optimizer = "tpe", engine = "local", output;
+  std::string input, algorithm, objectives_arg, optimizer = "tpe", engine_name = "local", boards_file, output;
   std::vector<std::string> params, space, constraints;
   int64_t budget = 0, jobs = 1;
   uint64_t seed = 1;
@@ -65,8 +69,12 @@ int run_explore(cli::Invocation& command) {
       ("budget", po::value(&budget)->value_name("N"), "number of trials, the defaults (trial 0) included")
       ("seed", po::value(&seed)->value_name("S"), "optimiser seed (default 1)")
       ("optimizer", po::value(&optimizer)->value_name("name"), "tpe (Optuna, default), nsga2 (pagmo2) or random")
-      ("engine", po::value(&engine)->value_name("name"), "where trials run: local (default)")
-      ("jobs", po::value(&jobs)->value_name("N"), "local engine: trials run at once (default 1; timings share the CPU)")
+      ("engine", po::value(&engine_name)->value_name("name"),
+       "where trials run: local (default), parallel (GNU parallel) or slurm, over the --boards")
+      ("boards", po::value(&boards_file)->value_name("FILE"),
+       "with --engine parallel|slurm: the boards (a YAML 'boards:' list as in a sweep plan), one trial per board at a time")
+      ("jobs", po::value(&jobs)->value_name("N"),
+       "trials run at once (local: default 1, timings share the CPU; parallel|slurm: default one per board)")
       ("output,o", po::value(&output)->value_name("DIR"), "campaign folder (a new or empty one, or this campaign's to resume)");
   if (!own.parse()) return 0;
   const auto& vm = own.vm();
@@ -80,9 +88,19 @@ int run_explore(cli::Invocation& command) {
   if (jobs < 1) throw UsageError("--jobs must be at least 1 (got " + std::to_string(jobs) + ")");
   if (optimizer != "nsga2" && optimizer != "tpe" && optimizer != "random")
     throw UsageError("--optimizer: '" + optimizer + "' is not available (valid: nsga2, tpe, random)");
-  if (engine == "parallel" || engine == "slurm")
-    throw UsageError("--engine " + engine + ": not available to explore yet (use --engine local)");
-  if (engine != "local") throw UsageError("--engine: unknown engine '" + engine + "' (valid: local)");
+  const sweep::EngineKind engine = sweep::parse_engine(engine_name);
+  std::vector<sweep::PlanBoard> boards;
+  if (engine == sweep::EngineKind::local) {
+    if (!boards_file.empty()) throw UsageError("--boards needs --engine parallel or slurm (local runs on this machine)");
+  } else {
+    if (boards_file.empty())
+      throw UsageError("--engine " + engine_name + " needs --boards FILE (a YAML 'boards:' list, as in a sweep plan)");
+    if (std::any_of(run_options.begin(), run_options.end(),
+                    [](const std::string& w) { return w == "--board" || w.rfind("--board=", 0) == 0; }))
+      throw UsageError("run option --board: with --boards each trial's board profile comes from the boards file");
+    boards = sweep::parse_boards_file(boards_file);
+    if (!vm.count("jobs")) jobs = static_cast<int64_t>(boards.size());
+  }
 
   explore::CampaignSpec spec;
   spec.dir = output;
@@ -117,7 +135,9 @@ int run_explore(cli::Invocation& command) {
   spec.optimizer = optimizer;
   spec.batch = static_cast<size_t>(jobs);
   explore::check_campaign_dir(spec);
-  auto executor = explore::make_local_executor(static_cast<int>(jobs));
+  auto executor = engine == sweep::EngineKind::local
+                      ? explore::make_local_executor(static_cast<int>(jobs))
+                      : explore::make_engine_executor(engine, boards_file, boards, spec.dir);
   return explore::run_campaign(spec, *executor);
 }
 

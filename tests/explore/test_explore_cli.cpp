@@ -306,7 +306,7 @@ TEST(ExploreCli, BadInputIsOneLineAndExit2BeforeAnythingRuns) {
       {"--space work=20:2000 --objectives fps,ate --budget 0", "--budget must be at least 1"},
       {"--space work=20:2000 --objectives fps,ate", "no budget given"},
       {"--space work=20:2000 --objectives fps,ate --budget 2 --optimizer annealing", "'annealing' is not available (valid: nsga2, tpe, random)"},
-      {"--space work=20:2000 --objectives fps,ate --budget 2 --engine slurm", "not available to explore yet"},
+      {"--space work=20:2000 --objectives fps,ate --budget 2 --engine slurm", "--engine slurm needs --boards FILE"},
       {"-p test-tradeoff.work=30 --space work=20:2000 --objectives fps,ate --budget 2", "fixed with -p"},
       {"stray --space work=20:2000 --objectives fps,ate --budget 2", "unexpected argument 'stray'"},
   };
