@@ -13,6 +13,7 @@
 #include <set>
 #include <thread>
 
+#include "deploy/sshd_fixture.h"
 #include "explore_test_data.h"
 #include "sweep/job_engine.h"
 #include "sweep/slurm_fixture.h"
@@ -139,6 +140,40 @@ TEST(ExploreEngines, ParallelResumesAfterExploreIsKilled) {
   // The same trials as a campaign that was never interrupted.
   ASSERT_EQ(explore(dir / "fresh", kSpace + "--budget 6 --jobs 2").exit_code, 0);
   EXPECT_EQ(by_trial(t, "param.work"), by_trial(read_trials(dir / "fresh"), "param.work"));
+}
+
+// A board behind ssh (a throwaway sshd with a bundle as `slamperf deploy` leaves it): its trials
+// run through `slamperf remote`; a bundle deployed for another profile is refused before any.
+TEST(ExploreEngines, ParallelReachesARemoteBoardThroughRemote) {
+  REQUIRE_PARALLEL();
+  SshdFixture board;
+  if (!board.available()) GTEST_SKIP() << "no throwaway sshd: " << board.why_unavailable();
+  setenv("SLAMPERF_SSH_CONFIG", board.ssh_config().c_str(), 1);
+  const fs::path dest = board.dir() / "slamperf";
+  fs::create_directories(dest / "bin");
+  std::ofstream(dest / "BUNDLE.json") << R"({"board": "linux-host", "architecture": "x86_64"})";
+  std::ofstream(dest / "bin" / "slamperf") << "#!/bin/sh\nexec '" << slamperf_exe().string() << "' \"$@\"\n";
+  fs::permissions(dest / "bin" / "slamperf", fs::perms::owner_all);
+  TempDir dir;
+  const auto boards = [&](const std::string& profile) {
+    const fs::path file = dir / ("boards-" + profile + ".yaml");
+    std::ofstream(file) << "boards:\n  - {name: here, profile: linux-host, host: local}\n"
+                        << "  - {name: there, profile: " << profile << ", host: '" << board.host() << "', identity: '"
+                        << board.identity().string() << "', dest: '" << dest.string() << "'}\n";
+    return file;
+  };
+  auto r = explore(dir / "c", kSpace + "--budget 3 --engine parallel " + boards_arg(boards("linux-host")));
+  ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
+  check_campaign(dir / "c", 3);
+  // Trial 1 is the first of its batch of two: the second board's (the boards in turn).
+  const auto manifest = nlohmann::json::parse(read_file(dir / "c" / "trials" / "0001" / "manifest.json"));
+  EXPECT_EQ(manifest["remote"].value("host", ""), board.host()) << manifest.dump(1);
+
+  r = explore(dir / "d", kSpace + "--budget 3 --engine parallel " + boards_arg(boards("odroid-xu4")));
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("board there: the bundle on"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("was deployed for linux-host, not odroid-xu4"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "d"));
 }
 
 TEST(ExploreEngines, SlurmRunsOneTrialPerBoard) {
