@@ -3,7 +3,7 @@
 // extractor (where built and a device exists) against the CPU one, all on the same images in
 // the same run, taking turns so that a slower minute of the machine hits all of them.
 #include "orb_extractor.h"
-#include "textured_image.h"
+#include "tests/sparse-orb/textured_image.h"
 #ifdef SLAMPERF_BENCH_HAVE_OPENCL
 #include "opencl_extractor.h"
 #endif
@@ -104,7 +104,7 @@ int main(int argc, char** argv) {
                         }, {}, {}, 0});
 #ifdef SLAMPERF_BENCH_HAVE_OPENCL
   try {
-    auto cl = std::make_shared<OpenclExtractor>(config, 640, 480, slamperf::kfusion::cl::DeviceChoice{});
+    auto cl = std::make_shared<OpenclExtractor>(config, 640, 480, slamperf::opencl::DeviceChoice{});
     auto cl_out = std::make_shared<Features>();
     std::printf("OpenCL device: %s\n", cl->describe().c_str());
     candidates.push_back({"sparse-orb-opencl", [cl, cl_out](const cv::Mat& img) {

@@ -4,9 +4,9 @@
 Layers, lowest first: sdk -> common -> data (dataset, trajectory, metrics, ...) -> power ->
 boards -> run -> commands. A file may include its own layer and the layers below it. Every
 folder under runner/, power/ and boards/ is placed in LAYERS; a folder missing there fails, so
-a new folder has to be placed before it builds. Plugins (algorithms/<name>/) see only the SDK
-and their own code; tests and benchmarks may include anything except another plugin's code
-from product code.
+a new folder has to be placed before it builds. Plugins (algorithms/<name>/) see only the SDK,
+the code plugins share (algorithms/common/) and their own code; tests and benchmarks may
+include anything, product code no test or plugin code.
 
 Usage: check_layers.py <source dir>. Prints one line per violation; exit status 1 if any.
 """
@@ -50,6 +50,7 @@ LAYERS = {
     "runner/explore": "commands",
     "runner/*/cmd_*.cpp": "commands",
     "report/*.cpp": "commands",
+    "algorithms/common": "plugin-common",
     "algorithms/*": "plugin",
     "tests/support": "test-support",
     "tests/*": "test",
@@ -60,9 +61,6 @@ LAYERS = {
 ORDER = ["sdk", "common", "data", "power", "boards", "run", "commands"]
 RANK = {name: i for i, name in enumerate(ORDER)}
 RANK["test-support"] = RANK["common"]
-
-# Files allowed to include upward, each until it moves to its own layer.
-UPWARD_ALLOWED = []
 
 # Include roots besides the repository root. The folder-relative roots of the old layout stay
 # here until every include names its top folder; then this list is empty and a bare include
@@ -77,6 +75,7 @@ OLD_LAYOUT_ROOTS = ["runner", "power", "boards", "tests"]
 GENERATED = {
     "slamperf/build_info.h": "runner/common",
     "kfusion_kernels_source.h": "algorithms/kfusion",
+    "orb_kernels_source.h": "algorithms/sparse-orb",
 }
 
 CHECKED_TOPS = ["include", "runner", "power", "boards", "report", "algorithms", "tests", "bench"]
@@ -164,10 +163,6 @@ def resolve(src, rel, name, quoted, cache):
 def check(src):
     problems = []
     cache = {}
-    for entry in UPWARD_ALLOWED:
-        if not os.path.isfile(os.path.join(src, entry)):
-            problems.append(f"{entry}: allowed to include upward but no longer exists; "
-                            "remove it from UPWARD_ALLOWED")
     for top in CHECKED_TOPS:
         for dirpath, dirnames, filenames in os.walk(os.path.join(src, top)):
             dirnames[:] = sorted(d for d in dirnames if d != "fixtures")
@@ -212,10 +207,14 @@ def check_edge(rel, layer, target, where):
     if target_layer is None:
         return []  # reported for the target file itself
     if layer == "plugin":
-        if target_layer == "sdk" or plugin_of(target) == plugin_of(rel):
+        if target_layer in ("sdk", "plugin-common") or plugin_of(target) == plugin_of(rel):
             return []
         return [f"{where}: plugin includes {target}; plugins see only include/slamperf and "
                 "their own folder"]
+    if layer == "plugin-common":
+        if target_layer == "sdk" or plugin_of(target) == plugin_of(rel):
+            return []
+        return [f"{where}: plugins' common code includes {target}; it sees only include/slamperf and itself"]
     if layer == "test":
         return []
     if layer == "test-support":
@@ -224,9 +223,9 @@ def check_edge(rel, layer, target, where):
         return [f"{where}: test support (linked into every test) includes {target}"]
     if target_layer in ("test", "test-support"):
         return [f"{where}: product code includes test code {target}"]
-    if target_layer == "plugin":
+    if target_layer in ("plugin", "plugin-common"):
         return [f"{where}: includes plugin code {target}"]
-    if RANK[target_layer] > RANK[layer] and rel not in UPWARD_ALLOWED:
+    if RANK[target_layer] > RANK[layer]:
         return [f"{where}: {layer} layer includes {target} from the {target_layer} layer above it"]
     return []
 

@@ -16,8 +16,6 @@ class LayerCheckTest(unittest.TestCase):
         self.write("include/slamperf/plugin.h", "")
         self.write("algorithms/demo/core/demo.h", '#include <slamperf/plugin.h>\n')
         self.write("algorithms/demo/demo.cpp", '#include "demo.h"\n')
-        for entry in check_layers.UPWARD_ALLOWED:
-            self.write(entry, "")
         # Both include forms resolve, whichever the tree uses today; the strict case empties it.
         self.saved_legacy = list(check_layers.LEGACY_INCLUDE_ROOTS)
         check_layers.LEGACY_INCLUDE_ROOTS[:] = ["runner", "power", "boards", "tests"]
@@ -47,19 +45,20 @@ class LayerCheckTest(unittest.TestCase):
         self.write("power/sampler/sampler.cpp", '#include "runner/run/measurement.h"\n')
         self.assertEqual(len(self.problems()), 1)
 
-    def test_allowed_file_may_include_upward(self):
-        self.write(check_layers.UPWARD_ALLOWED[0], '#include "run/measurement.h"\n')
-        self.assertEqual(self.problems(), [])
-
-    def test_stale_allowance_fails(self):
-        os.remove(os.path.join(self.src, check_layers.UPWARD_ALLOWED[0]))
-        [p] = self.problems()
-        self.assertIn("no longer exists", p)
-
     def test_unplaced_folder_fails(self):
         self.write("power/newsensor/x.cpp", "")
         [p] = self.problems()
         self.assertIn("folder power/newsensor has no layer", p)
+
+    def test_plugin_may_include_the_plugins_common_code(self):
+        self.write("algorithms/common/opencl/cl_runtime.h", "")
+        self.write("algorithms/demo/cpu/backend.cpp", '#include "algorithms/common/opencl/cl_runtime.h"\n')
+        self.assertEqual(self.problems(), [])
+
+    def test_plugins_common_code_sees_only_the_sdk(self):
+        self.write("algorithms/common/opencl/cl_runtime.h", '#include "common/error.h"\n')
+        [p] = self.problems()
+        self.assertIn("plugins' common code includes runner/common/error.h", p)
 
     def test_plugin_sees_only_itself_and_sdk(self):
         self.write("algorithms/demo/cpu/backend.cpp", '#include "common/error.h"\n#include "demo.h"\n')

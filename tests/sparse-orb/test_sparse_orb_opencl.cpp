@@ -19,7 +19,7 @@ namespace {
 
 std::unique_ptr<OpenclExtractor> make_opencl(const ExtractorConfig& c, int w, int h, std::string& why) {
   try {
-    return std::make_unique<OpenclExtractor>(c, w, h, kfusion::cl::DeviceChoice{});
+    return std::make_unique<OpenclExtractor>(c, w, h, ::slamperf::opencl::DeviceChoice{});
   } catch (const std::runtime_error& e) {
     why = e.what();
     return nullptr;
@@ -112,7 +112,7 @@ TEST(OpenclExtractor, RefusesAnImageOfAnotherSize) {
 
 TEST(OpenclExtractor, ADeviceChoiceMatchingNothingListsTheDevices) {
   try {
-    OpenclExtractor e(ExtractorConfig{}, 320, 240, kfusion::cl::DeviceChoice{"", "no-such-device"});
+    OpenclExtractor e(ExtractorConfig{}, 320, 240, ::slamperf::opencl::DeviceChoice{"", "no-such-device"});
     FAIL() << "a device named no-such-device was found";
   } catch (const std::runtime_error& e) {
     const std::string what = e.what();

@@ -11,13 +11,6 @@ add_custom_command(OUTPUT ${kernel_h}
   COMMAND ${CMAKE_COMMAND} -DIN=${kernel_cl} -DOUT=${kernel_h} -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_kernels.cmake
   DEPENDS ${kernel_cl} ${CMAKE_CURRENT_SOURCE_DIR}/embed_kernels.cmake
   COMMENT "Embedding kfusion_kernels.cl")
-# The OpenCL plumbing (device selection, program build, error names), shared with sparse-orb-opencl.
-add_library(slamperf_cl_runtime STATIC cl_runtime.cpp)
-target_include_directories(slamperf_cl_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(slamperf_cl_runtime PUBLIC CL_TARGET_OPENCL_VERSION=120)
-target_link_libraries(slamperf_cl_runtime PUBLIC OpenCL::OpenCL)
-slamperf_target_defaults(slamperf_cl_runtime)
-set_target_properties(slamperf_cl_runtime PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 add_library(kfusion_opencl_backend STATIC opencl_backend.cpp ${kernel_h})
 target_include_directories(kfusion_opencl_backend PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
                            PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)

@@ -4,13 +4,15 @@
 
 #include "backend.h"
 #include "block_reach.h"
-#include "cl_runtime.h"
+#include "algorithms/common/opencl/cl_runtime.h"
 
 #include <functional>
 #include <memory>
 #include <vector>
 
 namespace slamperf::kfusion {
+
+namespace cl = ::slamperf::opencl;
 
 struct OpenclStartup {
   double build_seconds = 0;         // clBuildProgram

@@ -12,7 +12,7 @@
 #include <stdexcept>
 
 namespace slamperf::sparse_orb {
-namespace cl = kfusion::cl;
+namespace cl = ::slamperf::opencl;
 namespace {
 
 // resize_level's taps for one axis: per destination index (o0, o1, c0, c1), as OpenCV's

@@ -5,7 +5,7 @@
 // frame.
 #pragma once
 
-#include "cl_runtime.h"
+#include "algorithms/common/opencl/cl_runtime.h"
 #include "feature_set.h"
 #include "orb_levels.h"
 #include "sparse_config.h"
@@ -22,7 +22,7 @@ namespace slamperf::sparse_orb {
 class OpenclExtractor final : public FeatureExtractor {
  public:
   // `gpu_memory` receives +bytes for the device buffers (and -bytes when they are released).
-  OpenclExtractor(const ExtractorConfig& config, int width, int height, const kfusion::cl::DeviceChoice& choice,
+  OpenclExtractor(const ExtractorConfig& config, int width, int height, const ::slamperf::opencl::DeviceChoice& choice,
                   std::function<void(int64_t)> gpu_memory = {});
   ~OpenclExtractor() override;
   OpenclExtractor(const OpenclExtractor&) = delete;
@@ -44,8 +44,8 @@ class OpenclExtractor final : public FeatureExtractor {
 
   ExtractorConfig config_;
   OrbLevels levels_;
-  kfusion::cl::SelectedDevice device_;
-  std::unique_ptr<kfusion::cl::Runtime> rt_;
+  ::slamperf::opencl::SelectedDevice device_;
+  std::unique_ptr<::slamperf::opencl::Runtime> rt_;
   std::function<void(int64_t)> gpu_memory_;
   std::vector<std::pair<cl_mem, size_t>> buffers_;
   std::vector<size_t> offset_;  // each level's first byte in the level buffers

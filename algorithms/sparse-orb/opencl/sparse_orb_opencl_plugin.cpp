@@ -16,7 +16,7 @@ class SparseOrbOpencl final : public SparseAlgorithm {
  protected:
   std::unique_ptr<FeatureExtractor> make_extractor(const ExtractorConfig& config, int width, int height) override {
     const Host h = host();
-    const kfusion::cl::DeviceChoice choice{h.get_string("opencl-platform"), h.get_string("opencl-device")};
+    const ::slamperf::opencl::DeviceChoice choice{h.get_string("opencl-platform"), h.get_string("opencl-device")};
     auto extractor =
         std::make_unique<OpenclExtractor>(config, width, height, choice, [h](int64_t bytes) { h.gpu_memory(bytes); });
     char msg[200];

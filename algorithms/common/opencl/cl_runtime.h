@@ -1,4 +1,4 @@
-// OpenCL plumbing for kfusion-opencl and sparse-orb-opencl: platform/device selection by index or name substring,
+// OpenCL plumbing shared by the OpenCL plugins: platform/device selection by index or name substring,
 // program build with the build log on failure, and owning handles for buffers and kernels.
 #pragma once
 
@@ -15,7 +15,7 @@
 #include <cstddef>
 #include <string>
 
-namespace slamperf::kfusion::cl {
+namespace slamperf::opencl {
 
 // Throws std::runtime_error("<what>: <CL error name> (<code>)") unless err == CL_SUCCESS.
 void check(cl_int err, const char* what);
@@ -63,4 +63,4 @@ class Runtime {
 // Global size rounded up to a multiple of the work-group size (no non-uniform groups).
 inline size_t padded(size_t global, size_t local) { return (global + local - 1) / local * local; }
 
-}  // namespace slamperf::kfusion::cl
+}  // namespace slamperf::opencl

@@ -1,4 +1,4 @@
-#include "cl_runtime.h"
+#include "algorithms/common/opencl/cl_runtime.h"
 
 #include <algorithm>
 #include <cctype>
@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <vector>
 
-namespace slamperf::kfusion::cl {
+namespace slamperf::opencl {
 
 namespace {
 
@@ -147,4 +147,4 @@ cl_mem Runtime::create_buffer(size_t bytes, cl_mem_flags flags) const {
   return m;
 }
 
-}  // namespace slamperf::kfusion::cl
+}  // namespace slamperf::opencl

@@ -1,0 +1,5 @@
+# Code shared by several plugins (not a plugin itself): the OpenCL plumbing of kfusion-opencl
+# and sparse-orb-opencl. Plugins include it as "algorithms/common/...".
+if(SLAMPERF_HAVE_OPENCL)
+  add_subdirectory(opencl)
+endif()
