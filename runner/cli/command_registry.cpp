@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cstring>
-#include <iostream>
 
 #include "cli/option_errors.h"
 #include "common/error.h"
@@ -38,7 +37,6 @@ const Command* find_command(const std::string& name) {
 }
 
 int run_command(const Command& command, const Args& args) {
-  if (command.parses_itself) return command.parses_itself(args);
   const std::string name = command.name;
   // A word that is not an option names the sub-command; options go to the command itself.
   if (!command.subcommands.empty() && args.size() >= 2 && !args[1].empty() && args[1][0] != '-') {
@@ -60,19 +58,6 @@ int run_command(const Command& command, const Args& args) {
     invocation.subcommands(command.subcommand_noun, std::move(subs));
   }
   return (command.run ? command.run : require_subcommand)(invocation);
-}
-
-bool parse_options(const Args& args, const boost::program_options::options_description& options,
-                   const boost::program_options::positional_options_description& positional,
-                   boost::program_options::variables_map& vm) {
-  const std::string path = args.empty() ? "" : args.front();
-  parse_words(path, Args(args.empty() ? args.begin() : args.begin() + 1, args.end()), options, positional, vm);
-  if (vm.count("help")) {
-    std::cout << options << "\n";
-    return false;
-  }
-  notify_words(path, vm);
-  return true;
 }
 
 }  // namespace slamperf::cli

@@ -14,8 +14,6 @@
 namespace slamperf::cli {
 
 using Handler = int (*)(Invocation& command);
-// A command that still parses its own words (with parse_options below).
-using ArgsHandler = int (*)(const Args& args);
 
 struct SubCommand {
   const char* name;     // "detect"
@@ -31,15 +29,9 @@ struct Command {
   Handler run = nullptr;
   std::vector<SubCommand> subcommands = {};
   const char* subcommand_noun = "sub-command";  // "format" for convert
-  ArgsHandler parses_itself = nullptr;          // instead of run: gets the words as they are
 };
 
 inline Command make_command(const char* name, const char* summary, Handler run) { return {name, summary, run}; }
-inline Command make_command(const char* name, const char* summary, ArgsHandler run) {
-  Command command{name, summary};
-  command.parses_itself = run;
-  return command;
-}
 
 void register_command(const Command& command);
 const std::vector<Command>& commands();  // sorted by name
@@ -52,13 +44,6 @@ int run_command(const Command& command, const Args& args);
 struct CommandRegistrar {
   explicit CommandRegistrar(const Command& command) { register_command(command); }
 };
-
-// The former way for a command to parse its own words; now the same parser and wording as
-// Invocation::parse() (help on --help/-h: returns false). Prefer Invocation: it is what lets
-// `slamperf help` and remote know the command's options.
-bool parse_options(const Args& args, const boost::program_options::options_description& options,
-                   const boost::program_options::positional_options_description& positional,
-                   boost::program_options::variables_map& vm);
 
 }  // namespace slamperf::cli
 

@@ -1,5 +1,4 @@
-// The registry in-process: sub-command dispatch, the Invocation a handler gets, and commands
-// that still parse their own words (cli::parse_options) getting the same wording.
+// The registry in-process: sub-command dispatch and the Invocation a handler gets.
 #include <gtest/gtest.h>
 
 #include "cli/command_registry.h"
@@ -22,18 +21,7 @@ int record(Invocation& command) {
   return 7;
 }
 
-int parses_itself(const Args& args) {
-  po::options_description options;
-  std::string output;
-  options.add_options()("help,h", "this help")("output,o", po::value(&output)->required(), "a file");
-  po::variables_map vm;
-  if (!slamperf::cli::parse_options(args, options, {}, vm)) return 0;
-  seen_output = output;
-  return 5;
-}
-
 const slamperf::cli::Command kGroup{"group", "a test group", nullptr, {{"sub", "a sub-command", record}}};
-const slamperf::cli::Command kOwn = slamperf::cli::make_command("own", "parses its words itself", parses_itself);
 
 std::string usage_error(const slamperf::cli::Command& command, const Args& args) {
   try {
@@ -53,12 +41,4 @@ TEST(CommandRegistry, ASubCommandGetsItsOwnWordsAndPath) {
   EXPECT_EQ(usage_error(kGroup, {"group", "sub"}), "missing required option '--output' (see slamperf group sub --help)");
   EXPECT_EQ(usage_error(kGroup, {"group"}), "missing sub-command (sub) (see slamperf group --help)");
   EXPECT_EQ(usage_error(kGroup, {"group", "nope"}), "unknown sub-command 'nope' (sub) (see slamperf group --help)");
-}
-
-TEST(CommandRegistry, ACommandParsingItsOwnWordsGetsTheSameWording) {
-  EXPECT_EQ(slamperf::cli::run_command(kOwn, {"own", "--output=y"}), 5);
-  EXPECT_EQ(seen_output, "y");
-  EXPECT_EQ(usage_error(kOwn, {"own", "--bogus"}), "unknown option '--bogus' (see slamperf own --help)");
-  EXPECT_EQ(usage_error(kOwn, {"own", "-o"}), "missing argument for '--output' (see slamperf own --help)");
-  EXPECT_EQ(usage_error(kOwn, {"own"}), "missing required option '--output' (see slamperf own --help)");
 }
