@@ -20,7 +20,7 @@ add_library(slamperf_boards STATIC
   simulate/sensor_simulator.cpp
   ${embedded})
 add_library(slamperf::boards ALIAS slamperf_boards)
-target_include_directories(slamperf_boards PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(slamperf_boards PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(slamperf_boards PUBLIC slamperf::power yaml-cpp)
 slamperf_target_defaults(slamperf_boards)
 

@@ -24,7 +24,7 @@ add_library(slamperf_power STATIC
   gpio/trace_import.cpp
   gpumem/nvmap.cpp)
 add_library(slamperf::power ALIAS slamperf_power)
-target_include_directories(slamperf_power PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(slamperf_power PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(slamperf_power PUBLIC slamperf::common nlohmann_json::nlohmann_json Threads::Threads)
 # Optional libraries degrade to a clear message at run time, so one build serves every board.
 foreach(opt PAPI GPIOD HWLOC)
@@ -39,7 +39,7 @@ slamperf_target_defaults(slamperf_power)
 # carry it (cmake/SlamperfBundle.cmake).
 if(SLAMPERF_HAVE_PAPI)
   add_library(slamperf_papi MODULE papi/papi_module.cpp)
-  target_include_directories(slamperf_papi PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_include_directories(slamperf_papi PRIVATE ${PROJECT_SOURCE_DIR})
   target_link_libraries(slamperf_papi PRIVATE PkgConfig::PAPI)
   set_target_properties(slamperf_papi PROPERTIES
     CXX_VISIBILITY_PRESET hidden

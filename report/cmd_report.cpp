@@ -18,9 +18,9 @@
 #include <string>
 #include <vector>
 
-#include "cli/command_registry.h"
-#include "common/error.h"
-#include "common/output_dir.h"
+#include "runner/cli/command_registry.h"
+#include "runner/common/error.h"
+#include "runner/common/output_dir.h"
 
 namespace fs = std::filesystem;
 namespace po = boost::program_options;

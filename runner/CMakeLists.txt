@@ -13,7 +13,7 @@ add_library(slamperf_common STATIC
   common/runtime_module.cpp)
 add_library(slamperf::common ALIAS slamperf_common)
 target_include_directories(slamperf_common PUBLIC
-  ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
+  ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(slamperf_common PUBLIC slamperf::sdk Threads::Threads PRIVATE ${CMAKE_DL_LIBS})
 target_compile_definitions(slamperf_common PRIVATE SLAMPERF_INSTALL_LIBDIR="${CMAKE_INSTALL_LIBDIR}")
 slamperf_target_defaults(slamperf_common)

@@ -1,7 +1,7 @@
 # Unit, integration and end-to-end tests, one folder per feature (GoogleTest + CTest).
 # Tests that need ../shared/data skip with a clear message when it is absent.
 add_library(slamperf_test_support STATIC support/test_support.cpp support/test_main.cpp)
-target_include_directories(slamperf_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(slamperf_test_support PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(slamperf_test_support PUBLIC GTest::gtest slamperf::common)
 target_compile_definitions(slamperf_test_support PRIVATE
   SLAMPERF_DEFAULT_SHARED_DATA="${SLAMPERF_SHARED_DATA}"

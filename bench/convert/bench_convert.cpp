@@ -26,9 +26,9 @@
 
 #include <unistd.h>
 
-#include "common/error.h"
-#include "convert/euroc_converter.h"
-#include "convert/tum_converter.h"
+#include "runner/common/error.h"
+#include "runner/convert/euroc_converter.h"
+#include "runner/convert/tum_converter.h"
 
 namespace fs = std::filesystem;
 namespace po = boost::program_options;

@@ -19,8 +19,8 @@
 #include <string>
 #include <vector>
 
-#include "bench_frames.h"
-#include "dataset/container.h"
+#include "bench/dataset/bench_frames.h"
+#include "runner/dataset/container.h"
 
 namespace po = boost::program_options;
 namespace ds = slamperf::dataset;

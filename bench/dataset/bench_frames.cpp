@@ -1,4 +1,4 @@
-#include "bench_frames.h"
+#include "bench/dataset/bench_frames.h"
 
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>

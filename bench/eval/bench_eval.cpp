@@ -14,10 +14,10 @@
 #include <string>
 #include <vector>
 
-#include "common/error.h"
-#include "metrics/evaluate.h"
-#include "reference_metrics.h"
-#include "trajectory/trajectory_io.h"
+#include "runner/common/error.h"
+#include "runner/metrics/evaluate.h"
+#include "runner/trajectory/trajectory_io.h"
+#include "tests/metrics/reference_metrics.h"
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;

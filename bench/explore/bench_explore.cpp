@@ -15,8 +15,8 @@
 #include <string>
 #include <vector>
 
-#include "explore/pareto_front.h"
-#include "explore/trials_table.h"
+#include "runner/explore/pareto_front.h"
+#include "runner/explore/trials_table.h"
 
 namespace fs = std::filesystem;
 namespace po = boost::program_options;

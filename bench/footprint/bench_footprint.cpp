@@ -28,8 +28,8 @@
 #include <thread>
 #include <vector>
 
-#include "common/error.h"
-#include "deploy/bundle_assembler.h"
+#include "runner/common/error.h"
+#include "runner/deploy/bundle_assembler.h"
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;

@@ -20,7 +20,7 @@
 
 #include <slamperf/plugin.h>
 
-#include "dataset/container.h"
+#include "runner/dataset/container.h"
 
 namespace fs = std::filesystem;
 

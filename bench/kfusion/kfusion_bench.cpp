@@ -8,8 +8,8 @@
 //   (--only kernels: no plugin runs; --rounds: runs per plugin, taking turns, median shown; 3)
 #include "cpu_backend.h"
 #include "pose_math.h"
-#include "scene_backend_setup.h"
-#include "sequence_run.h"
+#include "tests/kfusion/scene_backend_setup.h"
+#include "tests/kfusion/sequence_run.h"
 
 #include <algorithm>
 #include <bit>

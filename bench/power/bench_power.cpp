@@ -18,8 +18,8 @@
 #include <string>
 #include <thread>
 
-#include "sampler/power_sampler.h"
-#include "sensor/discovery.h"
+#include "power/sampler/power_sampler.h"
+#include "power/sensor/discovery.h"
 
 namespace fs = std::filesystem;
 using namespace slamperf::power;

@@ -5,11 +5,11 @@
 #include <csignal>
 #include <cstdio>
 
-#include "cli/command_registry.h"
-#include "common/error.h"
-#include "detect/board_detect.h"
-#include "profile/board_profile.h"
-#include "simulate/sensor_simulator.h"
+#include "boards/detect/board_detect.h"
+#include "boards/profile/board_profile.h"
+#include "boards/simulate/sensor_simulator.h"
+#include "runner/cli/command_registry.h"
+#include "runner/common/error.h"
 
 namespace po = boost::program_options;
 

@@ -1,12 +1,12 @@
-#include "detect/board_detect.h"
+#include "boards/detect/board_detect.h"
 
 #include <algorithm>
 #include <cctype>
 #include <regex>
 #include <sstream>
 
-#include "common/error.h"
-#include "sysfs/sysfs_file.h"
+#include "power/sysfs/sysfs_file.h"
+#include "runner/common/error.h"
 
 namespace slamperf::boards {
 

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "profile/board_profile.h"
-#include "sensor/discovery.h"
+#include "boards/profile/board_profile.h"
+#include "power/sensor/discovery.h"
 
 namespace slamperf::boards {
 

@@ -1,4 +1,4 @@
-#include "profile/board_profile.h"
+#include "boards/profile/board_profile.h"
 
 #include <yaml-cpp/yaml.h>
 
@@ -6,7 +6,7 @@
 #include <map>
 #include <set>
 
-#include "common/error.h"
+#include "runner/common/error.h"
 
 namespace slamperf::boards {
 

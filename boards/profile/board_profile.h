@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "sensor/discovery.h"
+#include "power/sensor/discovery.h"
 
 namespace slamperf::boards {
 

@@ -1,4 +1,4 @@
-#include "simulate/sensor_simulator.h"
+#include "boards/simulate/sensor_simulator.h"
 
 #include <time.h>
 #include <unistd.h>
@@ -8,10 +8,10 @@
 #include <fstream>
 #include <sstream>
 
-#include "common/error.h"
-#include "sampler/power_sampler.h"
-#include "sensor/discovery.h"
-#include "sysfs/sysfs_file.h"
+#include "power/sampler/power_sampler.h"
+#include "power/sensor/discovery.h"
+#include "power/sysfs/sysfs_file.h"
+#include "runner/common/error.h"
 
 namespace slamperf::boards {
 

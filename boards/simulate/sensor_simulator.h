@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "profile/board_profile.h"
+#include "boards/profile/board_profile.h"
 
 namespace slamperf::boards {
 

@@ -1,4 +1,4 @@
-#include "attribution/energy_curve.h"
+#include "power/attribution/energy_curve.h"
 
 #include <algorithm>
 

@@ -7,7 +7,7 @@
 #include <span>
 #include <vector>
 
-#include "sensor/rail_sensor.h"
+#include "power/sensor/rail_sensor.h"
 
 namespace slamperf::power {
 

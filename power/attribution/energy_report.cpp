@@ -1,4 +1,4 @@
-#include "attribution/energy_report.h"
+#include "power/attribution/energy_report.h"
 
 #include <cmath>
 #include <cstdio>

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "attribution/frame_energy.h"
+#include "power/attribution/frame_energy.h"
 
 namespace slamperf::power {
 

@@ -1,4 +1,4 @@
-#include "attribution/frame_energy.h"
+#include "power/attribution/frame_energy.h"
 
 #include <algorithm>
 #include <cmath>

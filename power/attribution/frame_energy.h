@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "attribution/energy_curve.h"
+#include "power/attribution/energy_curve.h"
 
 namespace slamperf::power {
 

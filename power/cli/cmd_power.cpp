@@ -8,10 +8,10 @@
 #include <sstream>
 #include <nlohmann/json.hpp>
 
-#include "cli/command_registry.h"
-#include "common/checked_file.h"
-#include "common/error.h"
-#include "gpio/trace_import.h"
+#include "power/gpio/trace_import.h"
+#include "runner/cli/command_registry.h"
+#include "runner/common/checked_file.h"
+#include "runner/common/error.h"
 
 namespace po = boost::program_options;
 namespace fs = std::filesystem;

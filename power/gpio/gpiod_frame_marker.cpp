@@ -2,8 +2,8 @@
 #include <cerrno>
 #include <cstring>
 
-#include "common/error.h"
-#include "gpio/frame_marker.h"
+#include "power/gpio/frame_marker.h"
+#include "runner/common/error.h"
 
 #if SLAMPERF_HAVE_GPIOD
 #include <gpiod.h>

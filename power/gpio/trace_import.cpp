@@ -1,4 +1,4 @@
-#include "gpio/trace_import.h"
+#include "power/gpio/trace_import.h"
 
 #include <algorithm>
 #include <cctype>
@@ -6,8 +6,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "attribution/energy_curve.h"
-#include "common/error.h"
+#include "power/attribution/energy_curve.h"
+#include "runner/common/error.h"
 
 namespace slamperf::power {
 

@@ -1,9 +1,9 @@
-#include "gpumem/nvmap.h"
+#include "power/gpumem/nvmap.h"
 
 #include <regex>
 #include <sstream>
 
-#include "sysfs/sysfs_file.h"
+#include "power/sysfs/sysfs_file.h"
 
 namespace slamperf::power {
 

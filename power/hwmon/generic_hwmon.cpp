@@ -2,7 +2,7 @@
 // /sys/class/hwmon/hwmonN/{name,powerK_input (uW),energyK_input (uJ, cumulative),*_label}.
 #include <regex>
 
-#include "sensor/discovery.h"
+#include "power/sensor/discovery.h"
 
 namespace slamperf::power {
 

@@ -1,7 +1,7 @@
 // ODROID-XU3 INA231 on mainline kernels: the upstream ina2xx hwmon driver,
 // /sys/bus/i2c/devices/<bus>-00<addr>/hwmon/hwmonN/{name,power1_input (uW),update_interval (ms)}.
 // Matched on the I2C address; hwmonN numbering is not stable across boots.
-#include "ina231/ina231_sensor.h"
+#include "power/ina231/ina231_sensor.h"
 
 namespace slamperf::power {
 

@@ -1,4 +1,4 @@
-#include "ina231/ina231_sensor.h"
+#include "power/ina231/ina231_sensor.h"
 
 #include <cstdio>
 

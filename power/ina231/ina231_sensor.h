@@ -8,7 +8,7 @@
 #include <optional>
 #include <string>
 
-#include "sensor/discovery.h"
+#include "power/sensor/discovery.h"
 
 namespace slamperf::power {
 

@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <fstream>
 
-#include "ina231/ina231_sensor.h"
+#include "power/ina231/ina231_sensor.h"
 
 namespace slamperf::power {
 

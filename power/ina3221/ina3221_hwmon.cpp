@@ -2,7 +2,7 @@
 // /sys/bus/i2c/drivers/ina3221/<bus>-00<addr>/hwmon/hwmonN/{in<ch>_label,in<ch>_input (mV),
 // curr<ch>_input (mA),update_interval (ms)}, ch = 1..3. There is no power file: P = V x I.
 // Label "NC" = not connected; in7 is the sum of shunt voltages, never a rail.
-#include "sensor/discovery.h"
+#include "power/sensor/discovery.h"
 
 namespace slamperf::power {
 

@@ -2,7 +2,7 @@
 // /sys/bus/i2c/drivers/ina3221x/<bus>-00<addr>/iio:deviceN/{rail_name_<ch>,in_power<ch>_input (mW)}.
 // Channels are matched on rail_name, so bus and iio numbers may change; a channel without a
 // readable rail_name is not connected.
-#include "sensor/discovery.h"
+#include "power/sensor/discovery.h"
 
 namespace slamperf::power {
 

@@ -1,6 +1,6 @@
-#include "papi/frame_counters.h"
+#include "power/papi/frame_counters.h"
 
-#include "sysfs/sysfs_file.h"
+#include "power/sysfs/sysfs_file.h"
 
 namespace slamperf::power {
 

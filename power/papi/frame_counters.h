@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "papi/papi_api.h"
+#include "power/papi/papi_api.h"
 
 namespace slamperf::power {
 

@@ -3,7 +3,7 @@
 // libpfm (tens of thousands of relocations) are not loaded by every command.
 #include <papi.h>
 
-#include "papi/papi_api.h"
+#include "power/papi/papi_api.h"
 
 namespace slamperf::power {
 namespace {

@@ -2,8 +2,8 @@
 // first use.
 #include <dlfcn.h>
 
-#include "common/runtime_module.h"
-#include "papi/papi_api.h"
+#include "power/papi/papi_api.h"
+#include "runner/common/runtime_module.h"
 
 namespace slamperf::power {
 

@@ -1,4 +1,4 @@
-#include "pinning/cpu_topology.h"
+#include "power/pinning/cpu_topology.h"
 
 #if SLAMPERF_HAVE_HWLOC
 #include <hwloc.h>
@@ -9,7 +9,7 @@
 #include <cstring>
 #include <set>
 
-#include "common/error.h"
+#include "runner/common/error.h"
 
 namespace slamperf::power {
 

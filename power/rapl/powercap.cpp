@@ -7,7 +7,7 @@
 #include <cstring>
 #include <fcntl.h>
 
-#include "sensor/discovery.h"
+#include "power/sensor/discovery.h"
 
 namespace slamperf::power {
 

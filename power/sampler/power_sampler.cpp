@@ -1,4 +1,4 @@
-#include "sampler/power_sampler.h"
+#include "power/sampler/power_sampler.h"
 
 #include <pthread.h>
 #include <sched.h>
@@ -8,8 +8,8 @@
 #include <cmath>
 #include <sstream>
 
-#include "common/checked_file.h"
-#include "common/error.h"
+#include "runner/common/checked_file.h"
+#include "runner/common/error.h"
 
 namespace slamperf::power {
 

@@ -10,8 +10,8 @@
 #include <thread>
 #include <vector>
 
-#include "attribution/frame_energy.h"
-#include "sensor/rail_sensor.h"
+#include "power/attribution/frame_energy.h"
+#include "power/sensor/rail_sensor.h"
 
 namespace slamperf::power {
 

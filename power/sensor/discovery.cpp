@@ -1,9 +1,9 @@
-#include "sensor/discovery.h"
+#include "power/sensor/discovery.h"
 
 #include <algorithm>
 #include <set>
 
-#include "common/error.h"
+#include "runner/common/error.h"
 
 namespace slamperf::power {
 

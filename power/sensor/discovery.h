@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "sensor/sensor_backend.h"
+#include "power/sensor/sensor_backend.h"
 
 namespace slamperf::power {
 

@@ -1,4 +1,4 @@
-#include "sensor/rail_sensor.h"
+#include "power/sensor/rail_sensor.h"
 
 namespace slamperf::power {
 

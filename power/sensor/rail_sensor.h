@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "sysfs/sysfs_file.h"
+#include "power/sysfs/sysfs_file.h"
 
 namespace slamperf::power {
 

@@ -9,7 +9,7 @@
 #include <string_view>
 #include <vector>
 
-#include "sensor/rail_sensor.h"
+#include "power/sensor/rail_sensor.h"
 
 namespace slamperf::power {
 

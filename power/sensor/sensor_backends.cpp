@@ -1,4 +1,4 @@
-#include "sensor/sensor_backend.h"
+#include "power/sensor/sensor_backend.h"
 
 #include <algorithm>
 #include <iterator>

@@ -1,4 +1,4 @@
-#include "sysfs/sysfs_file.h"
+#include "power/sysfs/sysfs_file.h"
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -12,7 +12,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "common/error.h"
+#include "runner/common/error.h"
 
 namespace slamperf::power {
 

@@ -1,8 +1,8 @@
 // `slamperf version` / `slamperf --version`: version, git hash and optional features.
 #include <cstdio>
 
-#include "cli/command_registry.h"
-#include "common/build_info.h"
+#include "runner/cli/command_registry.h"
+#include "runner/common/build_info.h"
 
 namespace {
 

@@ -1,10 +1,10 @@
-#include "cli/command_registry.h"
+#include "runner/cli/command_registry.h"
 
 #include <algorithm>
 #include <cstring>
 
-#include "cli/option_errors.h"
-#include "common/error.h"
+#include "runner/cli/option_errors.h"
+#include "runner/common/error.h"
 
 namespace slamperf::cli {
 namespace {

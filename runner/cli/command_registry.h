@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "cli/invocation.h"
+#include "runner/cli/invocation.h"
 
 namespace slamperf::cli {
 

@@ -1,10 +1,10 @@
-#include "cli/invocation.h"
+#include "runner/cli/invocation.h"
 
 #include <cstdio>
 #include <sstream>
 
-#include "cli/option_errors.h"
-#include "common/error.h"
+#include "runner/cli/option_errors.h"
+#include "runner/common/error.h"
 
 namespace slamperf::cli {
 namespace po = boost::program_options;

@@ -5,10 +5,10 @@
 #include <exception>
 #include <string>
 
-#include "cli/command_registry.h"
-#include "cli/option_errors.h"
-#include "common/error.h"
-#include "common/printable.h"
+#include "runner/cli/command_registry.h"
+#include "runner/cli/option_errors.h"
+#include "runner/common/error.h"
+#include "runner/common/printable.h"
 
 namespace {
 

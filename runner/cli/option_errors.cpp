@@ -1,4 +1,4 @@
-#include "cli/option_errors.h"
+#include "runner/cli/option_errors.h"
 
 #include <algorithm>
 

@@ -1,4 +1,4 @@
-#include "cloud/ply_reader.h"
+#include "runner/cloud/ply_reader.h"
 
 #include <bit>
 #include <charconv>
@@ -7,7 +7,7 @@
 #include <sstream>
 #include <string>
 
-#include "common/error.h"
+#include "runner/common/error.h"
 
 namespace slamperf::cloud {
 namespace fs = std::filesystem;

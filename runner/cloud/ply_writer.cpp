@@ -1,4 +1,4 @@
-#include "cloud/ply_writer.h"
+#include "runner/cloud/ply_writer.h"
 
 #include <bit>
 #include <cerrno>
@@ -6,7 +6,7 @@
 #include <cstring>
 #include <string>
 
-#include "common/error.h"
+#include "runner/common/error.h"
 
 namespace slamperf::cloud {
 

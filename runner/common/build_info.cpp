@@ -1,4 +1,4 @@
-#include "common/build_info.h"
+#include "runner/common/build_info.h"
 
 #include <slamperf/build_info.h>
 

@@ -1,4 +1,4 @@
-#include "common/bulk_heap.h"
+#include "runner/common/bulk_heap.h"
 
 #include <algorithm>
 #include <cstdint>

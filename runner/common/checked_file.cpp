@@ -1,4 +1,4 @@
-#include "common/checked_file.h"
+#include "runner/common/checked_file.h"
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -7,7 +7,7 @@
 #include <cerrno>
 #include <cstring>
 
-#include "common/error.h"
+#include "runner/common/error.h"
 
 namespace slamperf {
 namespace {

@@ -1,4 +1,4 @@
-#include "common/error.h"
+#include "runner/common/error.h"
 
 #include <cstdio>
 #include <cstdlib>

@@ -1,9 +1,9 @@
-#include "common/output_dir.h"
+#include "runner/common/output_dir.h"
 
 #include <system_error>
 #include <vector>
 
-#include "common/error.h"
+#include "runner/common/error.h"
 
 namespace fs = std::filesystem;
 

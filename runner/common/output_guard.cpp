@@ -1,9 +1,9 @@
-#include "common/output_guard.h"
+#include "runner/common/output_guard.h"
 
 #include <sys/stat.h>
 
-#include "common/error.h"
-#include "common/printable.h"
+#include "runner/common/error.h"
+#include "runner/common/printable.h"
 
 namespace slamperf {
 

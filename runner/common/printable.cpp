@@ -1,4 +1,4 @@
-#include "common/printable.h"
+#include "runner/common/printable.h"
 
 #include <cstdint>
 

@@ -1,4 +1,4 @@
-#include "common/runtime_module.h"
+#include "runner/common/runtime_module.h"
 
 #include <dlfcn.h>
 

@@ -26,7 +26,7 @@ slamperf_target_defaults(slamperf_convert)
 # The optional codec module for the formats other than PNG and JPEG, loaded only by `convert`
 # (image_codec_module.cpp), so OpenCV's codec stack never loads into the runner otherwise.
 add_library(slamperf_opencv_codecs MODULE opencv_codecs/opencv_codecs.cpp)
-target_include_directories(slamperf_opencv_codecs PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_include_directories(slamperf_opencv_codecs PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(slamperf_opencv_codecs PRIVATE opencv_core opencv_imgcodecs)
 set_target_properties(slamperf_opencv_codecs PROPERTIES
   CXX_VISIBILITY_PRESET hidden

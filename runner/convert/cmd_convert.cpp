@@ -8,13 +8,13 @@
 #include <cstdio>
 #include <sstream>
 
-#include "cli/command_registry.h"
-#include "common/error.h"
-#include "convert/convert_options.h"
-#include "convert/euroc_converter.h"
-#include "convert/iclnuim_converter.h"
-#include "convert/rgbd_folder_converter.h"
-#include "convert/tum_converter.h"
+#include "runner/cli/command_registry.h"
+#include "runner/common/error.h"
+#include "runner/convert/convert_options.h"
+#include "runner/convert/euroc_converter.h"
+#include "runner/convert/iclnuim_converter.h"
+#include "runner/convert/rgbd_folder_converter.h"
+#include "runner/convert/tum_converter.h"
 
 namespace po = boost::program_options;
 namespace fs = std::filesystem;

@@ -1,9 +1,9 @@
-#include "convert/convert_directory.h"
+#include "runner/convert/convert_directory.h"
 
-#include "common/error.h"
-#include "convert/euroc_converter.h"
-#include "convert/iclnuim_converter.h"
-#include "convert/tum_converter.h"
+#include "runner/common/error.h"
+#include "runner/convert/euroc_converter.h"
+#include "runner/convert/iclnuim_converter.h"
+#include "runner/convert/tum_converter.h"
 
 namespace slamperf::convert {
 namespace fs = std::filesystem;

@@ -4,7 +4,7 @@
 
 #include <filesystem>
 
-#include "convert/convert_options.h"
+#include "runner/convert/convert_options.h"
 
 namespace slamperf::convert {
 

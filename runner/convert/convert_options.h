@@ -8,7 +8,7 @@
 #include <map>
 #include <string>
 
-#include "dataset/container.h"
+#include "runner/dataset/container.h"
 
 namespace slamperf::convert {
 

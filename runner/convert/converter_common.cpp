@@ -1,11 +1,11 @@
-#include "convert/converter_common.h"
+#include "runner/convert/converter_common.h"
 
 #include <cstdio>
 
-#include "common/error.h"
-#include "common/output_guard.h"
-#include "common/printable.h"
-#include "convert/text_table.h"
+#include "runner/common/error.h"
+#include "runner/common/output_guard.h"
+#include "runner/common/printable.h"
+#include "runner/convert/text_table.h"
 
 namespace slamperf::convert {
 namespace fs = std::filesystem;

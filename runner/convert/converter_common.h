@@ -10,10 +10,10 @@
 
 #include <Eigen/Geometry>
 
-#include "convert/convert_options.h"
-#include "convert/image_pipeline.h"
-#include "dataset/container.h"
-#include "trajectory/trajectory.h"
+#include "runner/convert/convert_options.h"
+#include "runner/convert/image_pipeline.h"
+#include "runner/dataset/container.h"
+#include "runner/trajectory/trajectory.h"
 
 namespace slamperf::convert {
 

@@ -1,12 +1,12 @@
-#include "convert/euroc_converter.h"
+#include "runner/convert/euroc_converter.h"
 
 #include <algorithm>
 
-#include "common/error.h"
-#include "convert/converter_common.h"
-#include "convert/euroc_sensor_yaml.h"
-#include "convert/text_table.h"
-#include "trajectory/trajectory_io.h"
+#include "runner/common/error.h"
+#include "runner/convert/converter_common.h"
+#include "runner/convert/euroc_sensor_yaml.h"
+#include "runner/convert/text_table.h"
+#include "runner/trajectory/trajectory_io.h"
 
 namespace slamperf::convert {
 namespace fs = std::filesystem;

@@ -1,11 +1,11 @@
-#include "convert/euroc_sensor_yaml.h"
+#include "runner/convert/euroc_sensor_yaml.h"
 
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
 #include <vector>
 
-#include "common/error.h"
+#include "runner/common/error.h"
 
 namespace slamperf::convert {
 namespace fs = std::filesystem;

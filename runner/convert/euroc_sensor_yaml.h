@@ -3,7 +3,7 @@
 
 #include <filesystem>
 
-#include "dataset/sensor.h"
+#include "runner/dataset/sensor.h"
 
 namespace slamperf::convert {
 

@@ -1,8 +1,8 @@
-#include "convert/freiburg_camera.h"
+#include "runner/convert/freiburg_camera.h"
 
 #include <regex>
 
-#include "common/error.h"
+#include "runner/common/error.h"
 
 namespace slamperf::convert {
 

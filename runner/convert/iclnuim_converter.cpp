@@ -1,13 +1,13 @@
-#include "convert/iclnuim_converter.h"
+#include "runner/convert/iclnuim_converter.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "cloud/ply_reader.h"
-#include "common/error.h"
-#include "convert/converter_common.h"
-#include "convert/text_table.h"
-#include "trajectory/trajectory_io.h"
+#include "runner/cloud/ply_reader.h"
+#include "runner/common/error.h"
+#include "runner/convert/converter_common.h"
+#include "runner/convert/text_table.h"
+#include "runner/trajectory/trajectory_io.h"
 
 namespace slamperf::convert {
 namespace fs = std::filesystem;

@@ -18,7 +18,7 @@
 
 #include <Eigen/Geometry>
 
-#include "convert/convert_options.h"
+#include "runner/convert/convert_options.h"
 
 namespace slamperf::convert {
 

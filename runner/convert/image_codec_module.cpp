@@ -1,13 +1,13 @@
-#include "convert/image_codec_module.h"
+#include "runner/convert/image_codec_module.h"
 
 #include <dlfcn.h>
 
 #include <algorithm>
 
-#include "common/error.h"
-#include "common/runtime_module.h"
-#include "convert/image_codec_module_abi.h"
-#include "convert/pixel_rows.h"
+#include "runner/common/error.h"
+#include "runner/common/runtime_module.h"
+#include "runner/convert/image_codec_module_abi.h"
+#include "runner/convert/pixel_rows.h"
 
 namespace fs = std::filesystem;
 

@@ -8,7 +8,7 @@
 #include <memory>
 #include <string>
 
-#include "convert/image_source.h"
+#include "runner/convert/image_source.h"
 
 namespace slamperf::convert {
 

@@ -1,12 +1,12 @@
-#include "convert/image_decoder.h"
+#include "runner/convert/image_decoder.h"
 
 #include <array>
 #include <cstring>
 #include <fstream>
 
-#include "common/error.h"
-#include "convert/image_codec_module.h"
-#include "convert/image_source.h"
+#include "runner/common/error.h"
+#include "runner/convert/image_codec_module.h"
+#include "runner/convert/image_source.h"
 
 namespace slamperf::convert {
 namespace {

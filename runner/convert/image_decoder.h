@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "dataset/sensor.h"
+#include "runner/dataset/sensor.h"
 
 namespace slamperf::convert {
 

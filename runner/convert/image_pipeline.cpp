@@ -1,4 +1,4 @@
-#include "convert/image_pipeline.h"
+#include "runner/convert/image_pipeline.h"
 
 #include <algorithm>
 #include <condition_variable>

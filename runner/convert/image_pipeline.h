@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "convert/image_decoder.h"
+#include "runner/convert/image_decoder.h"
 
 namespace slamperf::convert {
 

@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <memory>
 
-#include "dataset/sensor.h"
+#include "runner/dataset/sensor.h"
 
 namespace slamperf::convert {
 

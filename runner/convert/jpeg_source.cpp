@@ -8,8 +8,8 @@
 // jpeglib.h needs size_t and FILE declared first.
 #include <jpeglib.h>
 
-#include "convert/image_source.h"
-#include "convert/pixel_rows.h"
+#include "runner/convert/image_source.h"
+#include "runner/convert/pixel_rows.h"
 
 namespace slamperf::convert {
 namespace {

@@ -1,8 +1,8 @@
-#include "convert/pixel_rows.h"
+#include "runner/convert/pixel_rows.h"
 
 #include <cstring>
 
-#include "common/error.h"
+#include "runner/common/error.h"
 
 namespace slamperf::convert {
 namespace {

@@ -5,7 +5,7 @@
 
 #include <cstdint>
 
-#include "dataset/sensor.h"
+#include "runner/dataset/sensor.h"
 
 namespace slamperf::convert {
 

@@ -6,8 +6,8 @@
 #include <cstdio>
 #include <vector>
 
-#include "convert/image_source.h"
-#include "convert/pixel_rows.h"
+#include "runner/convert/image_source.h"
+#include "runner/convert/pixel_rows.h"
 
 namespace slamperf::convert {
 namespace {

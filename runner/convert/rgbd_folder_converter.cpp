@@ -1,13 +1,13 @@
-#include "convert/rgbd_folder_converter.h"
+#include "runner/convert/rgbd_folder_converter.h"
 
 #include <algorithm>
 #include <cctype>
 #include <cmath>
 
-#include "common/error.h"
-#include "convert/converter_common.h"
-#include "convert/text_table.h"
-#include "trajectory/trajectory_io.h"
+#include "runner/common/error.h"
+#include "runner/convert/converter_common.h"
+#include "runner/convert/text_table.h"
+#include "runner/trajectory/trajectory_io.h"
 
 namespace slamperf::convert {
 namespace fs = std::filesystem;

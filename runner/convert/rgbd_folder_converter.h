@@ -6,8 +6,8 @@
 #include <filesystem>
 #include <optional>
 
-#include "convert/convert_options.h"
-#include "trajectory/trajectory_format.h"
+#include "runner/convert/convert_options.h"
+#include "runner/trajectory/trajectory_format.h"
 
 namespace slamperf::convert {
 

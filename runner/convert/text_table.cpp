@@ -1,11 +1,11 @@
-#include "convert/text_table.h"
+#include "runner/convert/text_table.h"
 
 #include <charconv>
 #include <cmath>
 #include <fstream>
 #include <limits>
 
-#include "common/error.h"
+#include "runner/common/error.h"
 
 namespace slamperf::convert {
 namespace fs = std::filesystem;

@@ -1,4 +1,4 @@
-#include "convert/tum_association.h"
+#include "runner/convert/tum_association.h"
 
 #include <algorithm>
 #include <tuple>

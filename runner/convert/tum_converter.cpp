@@ -1,14 +1,14 @@
-#include "convert/tum_converter.h"
+#include "runner/convert/tum_converter.h"
 
 #include <cmath>
 #include <limits>
 
-#include "common/error.h"
-#include "convert/converter_common.h"
-#include "convert/freiburg_camera.h"
-#include "convert/text_table.h"
-#include "convert/tum_association.h"
-#include "trajectory/trajectory_io.h"
+#include "runner/common/error.h"
+#include "runner/convert/converter_common.h"
+#include "runner/convert/freiburg_camera.h"
+#include "runner/convert/text_table.h"
+#include "runner/convert/tum_association.h"
+#include "runner/trajectory/trajectory_io.h"
 
 namespace slamperf::convert {
 namespace fs = std::filesystem;

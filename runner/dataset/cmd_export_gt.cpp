@@ -8,13 +8,13 @@
 #include <cstdio>
 #include <cstring>
 
-#include "cli/command_registry.h"
-#include "cloud/ply_writer.h"
-#include "common/error.h"
-#include "common/output_guard.h"
-#include "common/printable.h"
-#include "dataset/container.h"
-#include "dataset/tum_time.h"
+#include "runner/cli/command_registry.h"
+#include "runner/cloud/ply_writer.h"
+#include "runner/common/error.h"
+#include "runner/common/output_guard.h"
+#include "runner/common/printable.h"
+#include "runner/dataset/container.h"
+#include "runner/dataset/tum_time.h"
 
 namespace po = boost::program_options;
 

@@ -5,11 +5,11 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
-#include "cli/command_registry.h"
-#include "common/error.h"
-#include "common/printable.h"
-#include "dataset/container.h"
-#include "dataset/format.h"
+#include "runner/cli/command_registry.h"
+#include "runner/common/error.h"
+#include "runner/common/printable.h"
+#include "runner/dataset/container.h"
+#include "runner/dataset/format.h"
 
 namespace po = boost::program_options;
 using nlohmann::ordered_json;

@@ -3,10 +3,10 @@
 #include <boost/program_options.hpp>
 #include <cstdio>
 
-#include "cli/command_registry.h"
-#include "common/error.h"
-#include "common/printable.h"
-#include "dataset/container.h"
+#include "runner/cli/command_registry.h"
+#include "runner/common/error.h"
+#include "runner/common/printable.h"
+#include "runner/dataset/container.h"
 
 namespace po = boost::program_options;
 

@@ -1,4 +1,4 @@
-#include "dataset/codec.h"
+#include "runner/dataset/codec.h"
 
 #include <lz4.h>
 #include <lz4hc.h>
@@ -9,7 +9,7 @@
 #include <memory>
 #include <string>
 
-#include "common/error.h"
+#include "runner/common/error.h"
 
 namespace slamperf::dataset {
 namespace {

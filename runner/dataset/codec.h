@@ -5,7 +5,7 @@
 #include <span>
 #include <vector>
 
-#include "dataset/container.h"
+#include "runner/dataset/container.h"
 
 namespace slamperf::dataset {
 

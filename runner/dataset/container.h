@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-#include "dataset/sensor.h"
+#include "runner/dataset/sensor.h"
 
 namespace slamperf::dataset {
 

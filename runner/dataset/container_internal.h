@@ -3,9 +3,9 @@
 
 #include <vector>
 
-#include "dataset/container.h"
-#include "dataset/file_source.h"
-#include "dataset/sensor_table.h"
+#include "runner/dataset/container.h"
+#include "runner/dataset/file_source.h"
+#include "runner/dataset/sensor_table.h"
 
 namespace slamperf::dataset {
 

@@ -2,7 +2,7 @@
 // Computation for Generic Polynomials Using PCLMULQDQ", 2009; constants as in Linux
 // arch/x86/crypto/crc32-pclmul_asm.S), far faster than tables. Elsewhere, and for the tail:
 // slicing-by-8, eight table lookups per 8 bytes.
-#include "dataset/crc32.h"
+#include "runner/dataset/crc32.h"
 
 #include <array>
 

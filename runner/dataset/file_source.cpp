@@ -1,4 +1,4 @@
-#include "dataset/file_source.h"
+#include "runner/dataset/file_source.h"
 
 #include <fcntl.h>
 #include <sys/mman.h>
@@ -8,8 +8,8 @@
 #include <cerrno>
 #include <cstring>
 
-#include "common/error.h"
-#include "dataset/little_endian.h"
+#include "runner/common/error.h"
+#include "runner/dataset/little_endian.h"
 
 namespace slamperf::dataset {
 namespace {

@@ -1,4 +1,4 @@
-#include "dataset/format.h"
+#include "runner/dataset/format.h"
 
 namespace slamperf::dataset::format {
 

@@ -5,7 +5,7 @@
 #include <array>
 #include <cstdint>
 
-#include "dataset/sensor.h"
+#include "runner/dataset/sensor.h"
 
 namespace slamperf::dataset::format {
 

@@ -1,10 +1,10 @@
-#include "dataset/frame_record.h"
+#include "runner/dataset/frame_record.h"
 
 #include <algorithm>
 #include <cstdio>
 
-#include "dataset/crc32.h"
-#include "dataset/format.h"
+#include "runner/dataset/crc32.h"
+#include "runner/dataset/format.h"
 
 namespace slamperf::dataset {
 namespace {

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "dataset/container.h"
-#include "dataset/little_endian.h"
+#include "runner/dataset/container.h"
+#include "runner/dataset/little_endian.h"
 
 namespace slamperf::dataset {
 

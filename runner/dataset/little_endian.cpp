@@ -1,6 +1,6 @@
-#include "dataset/little_endian.h"
+#include "runner/dataset/little_endian.h"
 
-#include "common/error.h"
+#include "runner/common/error.h"
 
 namespace slamperf::dataset {
 

@@ -1,4 +1,4 @@
-#include "dataset/payload_layout.h"
+#include "runner/dataset/payload_layout.h"
 
 namespace slamperf::dataset {
 

@@ -1,11 +1,11 @@
 // Names of the enums in sensor.h and container.h, as printed by `slamperf info` and accepted
 // by --compression options.
-#include "dataset/sensor.h"
+#include "runner/dataset/sensor.h"
 
 #include <cmath>
 
-#include "common/error.h"
-#include "dataset/container.h"
+#include "runner/common/error.h"
+#include "runner/dataset/container.h"
 
 namespace slamperf::dataset {
 

@@ -1,9 +1,9 @@
-#include "dataset/sensor_table.h"
+#include "runner/dataset/sensor_table.h"
 
 #include <cmath>
 
-#include "dataset/format.h"
-#include "dataset/payload_layout.h"
+#include "runner/dataset/format.h"
+#include "runner/dataset/payload_layout.h"
 
 namespace slamperf::dataset {
 namespace {

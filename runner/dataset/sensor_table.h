@@ -8,8 +8,8 @@
 #include <utility>
 #include <vector>
 
-#include "dataset/little_endian.h"
-#include "dataset/sensor.h"
+#include "runner/dataset/little_endian.h"
+#include "runner/dataset/sensor.h"
 
 namespace slamperf::dataset {
 

@@ -1,4 +1,4 @@
-#include "dataset/tum_time.h"
+#include "runner/dataset/tum_time.h"
 
 #include <cstdio>
 

@@ -4,12 +4,12 @@
 #include <cmath>
 #include <cstring>
 
-#include "common/error.h"
-#include "dataset/container.h"
-#include "dataset/container_internal.h"
-#include "dataset/crc32.h"
-#include "dataset/format.h"
-#include "dataset/frame_record.h"
+#include "runner/common/error.h"
+#include "runner/dataset/container.h"
+#include "runner/dataset/container_internal.h"
+#include "runner/dataset/crc32.h"
+#include "runner/dataset/format.h"
+#include "runner/dataset/frame_record.h"
 
 namespace slamperf::dataset {
 namespace {

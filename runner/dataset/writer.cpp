@@ -6,14 +6,14 @@
 #include <cstring>
 #include <system_error>
 
-#include "common/error.h"
-#include "dataset/codec.h"
-#include "dataset/container.h"
-#include "dataset/crc32.h"
-#include "dataset/format.h"
-#include "dataset/frame_record.h"
-#include "dataset/payload_layout.h"
-#include "dataset/sensor_table.h"
+#include "runner/common/error.h"
+#include "runner/dataset/codec.h"
+#include "runner/dataset/container.h"
+#include "runner/dataset/crc32.h"
+#include "runner/dataset/format.h"
+#include "runner/dataset/frame_record.h"
+#include "runner/dataset/payload_layout.h"
+#include "runner/dataset/sensor_table.h"
 
 namespace slamperf::dataset {
 namespace {

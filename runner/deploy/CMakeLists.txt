@@ -19,7 +19,7 @@ add_library(slamperf_deploy STATIC
   remote_run_args.cpp
   remote_run.cpp)
 add_library(slamperf::deploy ALIAS slamperf_deploy)
-target_include_directories(slamperf_deploy PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_include_directories(slamperf_deploy PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(slamperf_deploy PUBLIC slamperf::common slamperf::run nlohmann_json::nlohmann_json)
 slamperf_target_defaults(slamperf_deploy)
 

@@ -1,4 +1,4 @@
-#include "deploy/board_dataset_cache.h"
+#include "runner/deploy/board_dataset_cache.h"
 
 #include <unistd.h>
 
@@ -6,11 +6,11 @@
 
 #include <cstdio>
 
-#include "common/error.h"
-#include "deploy/remote_shell.h"
-#include "deploy/stamped_memo.h"
-#include "run/file_hash.h"
-#include "run/run_session.h"
+#include "runner/common/error.h"
+#include "runner/deploy/remote_shell.h"
+#include "runner/deploy/stamped_memo.h"
+#include "runner/run/file_hash.h"
+#include "runner/run/run_session.h"
 
 namespace fs = std::filesystem;
 

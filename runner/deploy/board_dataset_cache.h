@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <string>
 
-#include "deploy/remote_target.h"
+#include "runner/deploy/remote_target.h"
 
 namespace slamperf::deploy {
 

@@ -1,11 +1,11 @@
-#include "deploy/board_deploy.h"
+#include "runner/deploy/board_deploy.h"
 
 #include <algorithm>
 #include <cstdio>
 
-#include "common/error.h"
-#include "deploy/elf_info.h"
-#include "deploy/remote_shell.h"
+#include "runner/common/error.h"
+#include "runner/deploy/elf_info.h"
+#include "runner/deploy/remote_shell.h"
 
 namespace slamperf::deploy {
 namespace {

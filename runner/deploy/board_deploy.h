@@ -3,8 +3,8 @@
 #pragma once
 #include <string>
 
-#include "deploy/bundle_assembler.h"
-#include "deploy/remote_target.h"
+#include "runner/deploy/bundle_assembler.h"
+#include "runner/deploy/remote_target.h"
 
 namespace slamperf::deploy {
 

@@ -1,4 +1,4 @@
-#include "deploy/bundle_assembler.h"
+#include "runner/deploy/bundle_assembler.h"
 
 #include <algorithm>
 #include <cctype>
@@ -8,11 +8,11 @@
 #include <set>
 #include <sstream>
 
-#include "common/error.h"
-#include "deploy/debug_split.h"
-#include "deploy/elf_info.h"
-#include "deploy/stamped_memo.h"
-#include "run/file_hash.h"
+#include "runner/common/error.h"
+#include "runner/deploy/debug_split.h"
+#include "runner/deploy/elf_info.h"
+#include "runner/deploy/stamped_memo.h"
+#include "runner/run/file_hash.h"
 
 namespace fs = std::filesystem;
 

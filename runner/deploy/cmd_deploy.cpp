@@ -5,13 +5,13 @@
 #include <cstdio>
 #include <thread>
 
-#include "profile/board_profile.h"
-#include "cli/command_registry.h"
-#include "common/error.h"
-#include "deploy/board_deploy.h"
-#include "deploy/bundle_assembler.h"
-#include "deploy/process.h"
-#include "deploy/remote_shell.h"
+#include "boards/profile/board_profile.h"
+#include "runner/cli/command_registry.h"
+#include "runner/common/error.h"
+#include "runner/deploy/board_deploy.h"
+#include "runner/deploy/bundle_assembler.h"
+#include "runner/deploy/process.h"
+#include "runner/deploy/remote_shell.h"
 
 namespace po = boost::program_options;
 namespace fs = std::filesystem;

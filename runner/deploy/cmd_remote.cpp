@@ -7,12 +7,12 @@
 #include <algorithm>
 #include <cstdio>
 
-#include "cli/command_registry.h"
-#include "common/error.h"
-#include "deploy/remote_run.h"
-#include "deploy/remote_run_args.h"
-#include "deploy/remote_shell.h"
-#include "run/run_options.h"
+#include "runner/cli/command_registry.h"
+#include "runner/common/error.h"
+#include "runner/deploy/remote_run.h"
+#include "runner/deploy/remote_run_args.h"
+#include "runner/deploy/remote_shell.h"
+#include "runner/run/run_options.h"
 
 namespace po = boost::program_options;
 

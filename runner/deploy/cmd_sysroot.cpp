@@ -3,9 +3,9 @@
 #include <boost/program_options.hpp>
 #include <cstdio>
 
-#include "cli/command_registry.h"
-#include "common/error.h"
-#include "deploy/sysroot_pull.h"
+#include "runner/cli/command_registry.h"
+#include "runner/common/error.h"
+#include "runner/deploy/sysroot_pull.h"
 
 namespace po = boost::program_options;
 

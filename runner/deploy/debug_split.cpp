@@ -1,10 +1,10 @@
-#include "deploy/debug_split.h"
+#include "runner/deploy/debug_split.h"
 
 #include <cstdlib>
 #include <sstream>
 
-#include "common/error.h"
-#include "deploy/process.h"
+#include "runner/common/error.h"
+#include "runner/deploy/process.h"
 
 namespace fs = std::filesystem;
 

@@ -1,11 +1,11 @@
-#include "deploy/elf_info.h"
+#include "runner/deploy/elf_info.h"
 
 #include <cstdint>
 #include <cstring>
 #include <fstream>
 
-#include "common/error.h"
-#include "deploy/process.h"
+#include "runner/common/error.h"
+#include "runner/deploy/process.h"
 
 namespace fs = std::filesystem;
 

@@ -1,4 +1,4 @@
-#include "deploy/process.h"
+#include "runner/deploy/process.h"
 
 #include <fcntl.h>
 #include <poll.h>
@@ -9,8 +9,8 @@
 #include <cstdio>
 #include <cstring>
 
-#include "common/error.h"
-#include "run/parent_death.h"
+#include "runner/common/error.h"
+#include "runner/run/parent_death.h"
 
 namespace slamperf::deploy {
 

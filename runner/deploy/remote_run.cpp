@@ -1,4 +1,4 @@
-#include "deploy/remote_run.h"
+#include "runner/deploy/remote_run.h"
 
 #include <signal.h>
 #include <unistd.h>
@@ -8,15 +8,15 @@
 #include <cstdio>
 #include <fstream>
 
-#include "common/error.h"
-#include "common/output_dir.h"
-#include "deploy/board_dataset_cache.h"
-#include "deploy/board_deploy.h"
-#include "deploy/remote_run_args.h"
-#include "deploy/remote_shell.h"
-#include "run/json_file.h"
-#include "run/run_interrupt.h"
-#include "run/run_session.h"
+#include "runner/common/error.h"
+#include "runner/common/output_dir.h"
+#include "runner/deploy/board_dataset_cache.h"
+#include "runner/deploy/board_deploy.h"
+#include "runner/deploy/remote_run_args.h"
+#include "runner/deploy/remote_shell.h"
+#include "runner/run/json_file.h"
+#include "runner/run/run_interrupt.h"
+#include "runner/run/run_session.h"
 
 namespace fs = std::filesystem;
 

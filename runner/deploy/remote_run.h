@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "deploy/remote_target.h"
+#include "runner/deploy/remote_target.h"
 
 namespace slamperf::deploy {
 

@@ -1,6 +1,6 @@
-#include "deploy/remote_run_args.h"
+#include "runner/deploy/remote_run_args.h"
 
-#include "common/error.h"
+#include "runner/common/error.h"
 
 namespace slamperf::deploy {
 namespace {

@@ -1,11 +1,11 @@
-#include "deploy/remote_shell.h"
+#include "runner/deploy/remote_shell.h"
 
 #include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
 
-#include "common/error.h"
+#include "runner/common/error.h"
 
 namespace slamperf::deploy {
 

@@ -3,8 +3,8 @@
 #pragma once
 #include <string>
 
-#include "deploy/process.h"
-#include "deploy/remote_target.h"
+#include "runner/deploy/process.h"
+#include "runner/deploy/remote_target.h"
 
 namespace slamperf::deploy {
 

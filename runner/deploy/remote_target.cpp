@@ -1,9 +1,9 @@
-#include "deploy/remote_target.h"
+#include "runner/deploy/remote_target.h"
 
 #include <cctype>
 #include <cstdlib>
 
-#include "common/error.h"
+#include "runner/common/error.h"
 
 namespace slamperf::deploy {
 

@@ -1,8 +1,8 @@
-#include "deploy/stamped_memo.h"
+#include "runner/deploy/stamped_memo.h"
 
 #include <fstream>
 
-#include "run/json_file.h"
+#include "runner/run/json_file.h"
 
 namespace fs = std::filesystem;
 

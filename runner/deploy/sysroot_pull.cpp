@@ -1,10 +1,10 @@
-#include "deploy/sysroot_pull.h"
+#include "runner/deploy/sysroot_pull.h"
 
 #include <system_error>
 
-#include "common/error.h"
-#include "deploy/process.h"
-#include "deploy/remote_shell.h"
+#include "runner/common/error.h"
+#include "runner/deploy/process.h"
+#include "runner/deploy/remote_shell.h"
 
 namespace fs = std::filesystem;
 

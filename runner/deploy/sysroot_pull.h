@@ -4,7 +4,7 @@
 #pragma once
 #include <filesystem>
 
-#include "deploy/remote_target.h"
+#include "runner/deploy/remote_target.h"
 
 namespace slamperf::deploy {
 

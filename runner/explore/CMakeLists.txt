@@ -10,7 +10,7 @@ endif()
 
 set(SLAMPERF_EXPLORE_PAGMO_MODULE_FILE libslamperf-explore-pagmo.so)
 add_library(slamperf_explore_pagmo MODULE pagmo/pagmo_module.cpp)
-target_include_directories(slamperf_explore_pagmo PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_include_directories(slamperf_explore_pagmo PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(slamperf_explore_pagmo PRIVATE Pagmo::pagmo)
 set_target_properties(slamperf_explore_pagmo PROPERTIES
   OUTPUT_NAME slamperf-explore-pagmo PREFIX lib
@@ -32,7 +32,7 @@ add_library(slamperf_explore STATIC
   pareto_front.cpp
   campaign.cpp)
 add_library(slamperf::explore ALIAS slamperf_explore)
-target_include_directories(slamperf_explore PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_include_directories(slamperf_explore PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(slamperf_explore PUBLIC slamperf::common slamperf::run slamperf::sweep nlohmann_json::nlohmann_json
   PRIVATE ${CMAKE_DL_LIBS})
 # --optimizer tpe: Optuna (python3-optuna) in a python3 helper beside the runtime modules.

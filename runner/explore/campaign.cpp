@@ -1,17 +1,17 @@
-#include "explore/campaign.h"
+#include "runner/explore/campaign.h"
 
 #include <cstdio>
 #include <fstream>
 #include <limits>
 #include <sstream>
 
-#include "common/checked_file.h"
-#include "common/error.h"
-#include "common/output_dir.h"
-#include "common/printable.h"
-#include "explore/optimizer.h"
-#include "explore/pareto_front.h"
-#include "explore/trials_table.h"
+#include "runner/common/checked_file.h"
+#include "runner/common/error.h"
+#include "runner/common/output_dir.h"
+#include "runner/common/printable.h"
+#include "runner/explore/optimizer.h"
+#include "runner/explore/pareto_front.h"
+#include "runner/explore/trials_table.h"
 
 namespace fs = std::filesystem;
 

@@ -12,9 +12,9 @@
 #include <string>
 #include <vector>
 
-#include "explore/objectives.h"
-#include "explore/search_space.h"
-#include "explore/trial_executor.h"
+#include "runner/explore/objectives.h"
+#include "runner/explore/search_space.h"
+#include "runner/explore/trial_executor.h"
 
 namespace slamperf::explore {
 

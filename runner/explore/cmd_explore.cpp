@@ -6,18 +6,18 @@
 #include <cstdio>
 #include <set>
 
-#include "cli/command_registry.h"
-#include "common/error.h"
-#include "common/printable.h"
-#include "dataset/container.h"
-#include "explore/campaign.h"
-#include "explore/engine_executor.h"
-#include "run/plugin_library.h"
-#include "run/plugin_search.h"
-#include "run/run_plan.h"
-#include "run/run_session.h"
-#include "sweep/job_engine.h"
-#include "sweep/sweep_plan.h"
+#include "runner/cli/command_registry.h"
+#include "runner/common/error.h"
+#include "runner/common/printable.h"
+#include "runner/dataset/container.h"
+#include "runner/explore/campaign.h"
+#include "runner/explore/engine_executor.h"
+#include "runner/run/plugin_library.h"
+#include "runner/run/plugin_search.h"
+#include "runner/run/run_plan.h"
+#include "runner/run/run_session.h"
+#include "runner/sweep/job_engine.h"
+#include "runner/sweep/sweep_plan.h"
 
 namespace po = boost::program_options;
 namespace fs = std::filesystem;

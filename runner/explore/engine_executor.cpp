@@ -1,10 +1,10 @@
-#include "explore/engine_executor.h"
+#include "runner/explore/engine_executor.h"
 
 #include <map>
 
-#include "common/error.h"
-#include "common/printable.h"
-#include "sweep/sweep_jobs.h"
+#include "runner/common/error.h"
+#include "runner/common/printable.h"
+#include "runner/sweep/sweep_jobs.h"
 
 namespace fs = std::filesystem;
 

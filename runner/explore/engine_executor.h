@@ -6,9 +6,9 @@
 #include <memory>
 #include <vector>
 
-#include "explore/trial_executor.h"
-#include "sweep/job_engine.h"
-#include "sweep/sweep_plan.h"
+#include "runner/explore/trial_executor.h"
+#include "runner/sweep/job_engine.h"
+#include "runner/sweep/sweep_plan.h"
 
 namespace slamperf::explore {
 

@@ -6,10 +6,10 @@
 #include <cstring>
 #include <map>
 
-#include "common/error.h"
-#include "common/printable.h"
-#include "explore/trial_executor.h"
-#include "run/parent_death.h"
+#include "runner/common/error.h"
+#include "runner/common/printable.h"
+#include "runner/explore/trial_executor.h"
+#include "runner/run/parent_death.h"
 
 namespace slamperf::explore {
 namespace {

@@ -1,9 +1,9 @@
 #include <algorithm>
 #include <exception>
 
-#include "common/error.h"
-#include "explore/optimizer.h"
-#include "explore/pagmo_module.h"
+#include "runner/common/error.h"
+#include "runner/explore/optimizer.h"
+#include "runner/explore/pagmo_module.h"
 
 namespace slamperf::explore {
 namespace {

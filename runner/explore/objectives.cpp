@@ -1,4 +1,4 @@
-#include "explore/objectives.h"
+#include "runner/explore/objectives.h"
 
 #include <nlohmann/json.hpp>
 
@@ -10,8 +10,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "common/error.h"
-#include "explore/search_space.h"
+#include "runner/common/error.h"
+#include "runner/explore/search_space.h"
 
 namespace fs = std::filesystem;
 

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "explore/search_space.h"
+#include "runner/explore/search_space.h"
 
 namespace slamperf::explore {
 

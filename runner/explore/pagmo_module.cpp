@@ -1,10 +1,10 @@
-#include "explore/pagmo_module.h"
+#include "runner/explore/pagmo_module.h"
 
 #include <dlfcn.h>
 
-#include "common/error.h"
-#include "common/printable.h"
-#include "common/runtime_module.h"
+#include "runner/common/error.h"
+#include "runner/common/printable.h"
+#include "runner/common/runtime_module.h"
 
 namespace slamperf::explore {
 

@@ -4,7 +4,7 @@
 
 #include <cstddef>
 
-#include "explore/pagmo/pagmo_module_abi.h"
+#include "runner/explore/pagmo/pagmo_module_abi.h"
 
 namespace slamperf::explore {
 

@@ -1,12 +1,12 @@
-#include "explore/pareto_front.h"
+#include "runner/explore/pareto_front.h"
 
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
 
-#include "common/checked_file.h"
-#include "common/error.h"
-#include "explore/pagmo_module.h"
+#include "runner/common/checked_file.h"
+#include "runner/common/error.h"
+#include "runner/explore/pagmo_module.h"
 
 namespace slamperf::explore {
 namespace {

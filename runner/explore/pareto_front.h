@@ -8,8 +8,8 @@
 #include <filesystem>
 #include <vector>
 
-#include "explore/objectives.h"
-#include "explore/trials_table.h"
+#include "runner/explore/objectives.h"
+#include "runner/explore/trials_table.h"
 
 namespace slamperf::explore {
 

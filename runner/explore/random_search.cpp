@@ -1,7 +1,7 @@
 #include <cmath>
 #include <random>
 
-#include "explore/optimizer.h"
+#include "runner/explore/optimizer.h"
 
 namespace slamperf::explore {
 

@@ -1,4 +1,4 @@
-#include "explore/search_space.h"
+#include "runner/explore/search_space.h"
 
 #include <algorithm>
 #include <cerrno>
@@ -7,7 +7,7 @@
 #include <cstdlib>
 #include <set>
 
-#include "common/error.h"
+#include "runner/common/error.h"
 
 namespace slamperf::explore {
 namespace {

@@ -10,11 +10,11 @@
 #include <cstring>
 #include <filesystem>
 
-#include "common/error.h"
-#include "common/printable.h"
-#include "common/runtime_module.h"
-#include "explore/optimizer.h"
-#include "run/parent_death.h"
+#include "runner/common/error.h"
+#include "runner/common/printable.h"
+#include "runner/common/runtime_module.h"
+#include "runner/explore/optimizer.h"
+#include "runner/run/parent_death.h"
 
 namespace slamperf::explore {
 namespace {

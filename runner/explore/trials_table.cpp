@@ -1,4 +1,4 @@
-#include "explore/trials_table.h"
+#include "runner/explore/trials_table.h"
 
 #include <cerrno>
 #include <cmath>
@@ -6,9 +6,9 @@
 #include <fstream>
 #include <sstream>
 
-#include "common/error.h"
-#include "common/printable.h"
-#include "explore/search_space.h"
+#include "runner/common/error.h"
+#include "runner/common/printable.h"
+#include "runner/explore/search_space.h"
 
 namespace fs = std::filesystem;
 

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "common/checked_file.h"
+#include "runner/common/checked_file.h"
 
 namespace slamperf::explore {
 

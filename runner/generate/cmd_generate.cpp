@@ -5,9 +5,9 @@
 #include <filesystem>
 #include <regex>
 
-#include "cli/command_registry.h"
-#include "common/error.h"
-#include "generate/generator.h"
+#include "runner/cli/command_registry.h"
+#include "runner/common/error.h"
+#include "runner/generate/generator.h"
 
 namespace po = boost::program_options;
 

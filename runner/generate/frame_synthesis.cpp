@@ -1,6 +1,6 @@
-#include "generate/frame_synthesis.h"
+#include "runner/generate/frame_synthesis.h"
 
-#include "generate/hash_random.h"
+#include "runner/generate/hash_random.h"
 
 namespace slamperf::generate {
 namespace {

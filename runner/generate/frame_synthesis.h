@@ -4,11 +4,11 @@
 #include <cstdint>
 #include <vector>
 
-#include "generate/generator.h"
-#include "generate/renderer.h"
-#include "generate/scene.h"
-#include "generate/sensor_models.h"
-#include "generate/trajectory.h"
+#include "runner/generate/generator.h"
+#include "runner/generate/renderer.h"
+#include "runner/generate/scene.h"
+#include "runner/generate/sensor_models.h"
+#include "runner/generate/trajectory.h"
 
 namespace slamperf::generate {
 

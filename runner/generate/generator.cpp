@@ -1,4 +1,4 @@
-#include "generate/generator.h"
+#include "runner/generate/generator.h"
 
 #include <Eigen/Geometry>
 #include <algorithm>
@@ -8,11 +8,11 @@
 #include <sstream>
 #include <thread>
 
-#include "common/error.h"
-#include "dataset/container.h"
-#include "generate/frame_synthesis.h"
-#include "generate/hash_random.h"
-#include "generate/ordered_pipeline.h"
+#include "runner/common/error.h"
+#include "runner/dataset/container.h"
+#include "runner/generate/frame_synthesis.h"
+#include "runner/generate/hash_random.h"
+#include "runner/generate/ordered_pipeline.h"
 
 namespace slamperf::generate {
 namespace {

@@ -1,4 +1,4 @@
-#include "generate/renderer.h"
+#include "runner/generate/renderer.h"
 
 #include <algorithm>
 #include <cmath>

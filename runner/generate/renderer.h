@@ -7,7 +7,7 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "generate/scene.h"
+#include "runner/generate/scene.h"
 
 namespace slamperf::generate {
 

@@ -1,4 +1,4 @@
-#include "generate/scene.h"
+#include "runner/generate/scene.h"
 
 #include <Eigen/Geometry>
 #include <algorithm>
@@ -6,7 +6,7 @@
 #include <limits>
 #include <numbers>
 
-#include "common/error.h"
+#include "runner/common/error.h"
 
 namespace slamperf::generate {
 namespace {

@@ -10,7 +10,7 @@
 #include <span>
 #include <vector>
 
-#include "generate/texture.h"
+#include "runner/generate/texture.h"
 
 namespace slamperf::generate {
 

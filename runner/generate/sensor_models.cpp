@@ -1,9 +1,9 @@
-#include "generate/sensor_models.h"
+#include "runner/generate/sensor_models.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "generate/hash_random.h"
+#include "runner/generate/hash_random.h"
 
 namespace slamperf::generate {
 namespace {

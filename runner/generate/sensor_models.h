@@ -8,8 +8,8 @@
 
 #include <Eigen/Core>
 
-#include "generate/renderer.h"
-#include "generate/trajectory.h"
+#include "runner/generate/renderer.h"
+#include "runner/generate/trajectory.h"
 
 namespace slamperf::generate {
 

@@ -1,8 +1,8 @@
-#include "generate/texture.h"
+#include "runner/generate/texture.h"
 
 #include <cmath>
 
-#include "generate/hash_random.h"
+#include "runner/generate/hash_random.h"
 
 namespace slamperf::generate {
 namespace {

@@ -1,12 +1,12 @@
-#include "generate/trajectory.h"
+#include "runner/generate/trajectory.h"
 
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <array>
 #include <numbers>
 
-#include "common/error.h"
-#include "generate/jet.h"
+#include "runner/common/error.h"
+#include "runner/generate/jet.h"
 
 namespace slamperf::generate {
 namespace {

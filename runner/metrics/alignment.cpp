@@ -1,7 +1,7 @@
-#include "metrics/alignment.h"
+#include "runner/metrics/alignment.h"
 
-#include "common/error.h"
-#include "metrics/umeyama.h"
+#include "runner/common/error.h"
+#include "runner/metrics/umeyama.h"
 
 namespace slamperf::metrics {
 namespace {

@@ -4,7 +4,7 @@
 #include <Eigen/Geometry>
 #include <vector>
 
-#include "metrics/evaluate.h"
+#include "runner/metrics/evaluate.h"
 
 namespace slamperf::metrics {
 

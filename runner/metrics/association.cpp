@@ -1,10 +1,10 @@
-#include "metrics/association.h"
+#include "runner/metrics/association.h"
 
 #include <algorithm>
 #include <cmath>
 #include <tuple>
 
-#include "common/error.h"
+#include "runner/common/error.h"
 
 namespace slamperf::metrics {
 namespace {

@@ -3,7 +3,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "trajectory/trajectory.h"
+#include "runner/trajectory/trajectory.h"
 
 namespace slamperf::metrics {
 

@@ -1,4 +1,4 @@
-#include "metrics/cloud_distances.h"
+#include "runner/metrics/cloud_distances.h"
 
 #include <nanoflann.hpp>
 
@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <thread>
 
-#include "metrics/statistics.h"
+#include "runner/metrics/statistics.h"
 
 namespace slamperf::metrics {
 namespace {

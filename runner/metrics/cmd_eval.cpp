@@ -7,13 +7,13 @@
 #include <string>
 #include <vector>
 
-#include "cli/command_registry.h"
-#include "common/bulk_heap.h"
-#include "common/error.h"
-#include "common/printable.h"
-#include "metrics/eval_table.h"
-#include "metrics/evaluate.h"
-#include "trajectory/trajectory_io.h"
+#include "runner/cli/command_registry.h"
+#include "runner/common/bulk_heap.h"
+#include "runner/common/error.h"
+#include "runner/common/printable.h"
+#include "runner/metrics/eval_table.h"
+#include "runner/metrics/evaluate.h"
+#include "runner/trajectory/trajectory_io.h"
 
 namespace po = boost::program_options;
 

@@ -5,11 +5,11 @@
 #include <cstdio>
 #include <string>
 
-#include "cli/command_registry.h"
-#include "cloud/ply_reader.h"
-#include "common/error.h"
-#include "metrics/reconstruction_error.h"
-#include "metrics/recorded_alignment.h"
+#include "runner/cli/command_registry.h"
+#include "runner/cloud/ply_reader.h"
+#include "runner/common/error.h"
+#include "runner/metrics/reconstruction_error.h"
+#include "runner/metrics/recorded_alignment.h"
 
 namespace po = boost::program_options;
 

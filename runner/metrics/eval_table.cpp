@@ -1,4 +1,4 @@
-#include "metrics/eval_table.h"
+#include "runner/metrics/eval_table.h"
 
 namespace slamperf::metrics {
 namespace {

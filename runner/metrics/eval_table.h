@@ -3,7 +3,7 @@
 #include <cstdio>
 #include <string>
 
-#include "metrics/evaluate.h"
+#include "runner/metrics/evaluate.h"
 
 namespace slamperf::metrics {
 

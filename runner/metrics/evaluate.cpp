@@ -1,16 +1,16 @@
 // The evaluation pipeline: associate → align → APE, RPE, KITTI segments, SLAMBench mean ATE.
-#include "metrics/evaluate.h"
+#include "runner/metrics/evaluate.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
 
-#include "common/error.h"
-#include "metrics/alignment.h"
-#include "metrics/association.h"
-#include "metrics/kitti_segments.h"
-#include "metrics/pose_errors.h"
+#include "runner/common/error.h"
+#include "runner/metrics/alignment.h"
+#include "runner/metrics/association.h"
+#include "runner/metrics/kitti_segments.h"
+#include "runner/metrics/pose_errors.h"
 
 namespace slamperf::metrics {
 namespace {

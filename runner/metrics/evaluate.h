@@ -9,8 +9,8 @@
 #include <optional>
 #include <string>
 
-#include "metrics/statistics.h"
-#include "trajectory/trajectory.h"
+#include "runner/metrics/statistics.h"
+#include "runner/trajectory/trajectory.h"
 
 namespace slamperf::metrics {
 

@@ -1,11 +1,11 @@
-#include "metrics/kitti_segments.h"
+#include "runner/metrics/kitti_segments.h"
 
 #include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 
-#include "common/error.h"
+#include "runner/common/error.h"
 
 namespace slamperf::metrics {
 namespace {

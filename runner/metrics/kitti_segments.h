@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "metrics/alignment.h"
+#include "runner/metrics/alignment.h"
 
 namespace slamperf::metrics {
 

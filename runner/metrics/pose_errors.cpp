@@ -1,9 +1,9 @@
-#include "metrics/pose_errors.h"
+#include "runner/metrics/pose_errors.h"
 
 #include <cmath>
 #include <numbers>
 
-#include "common/error.h"
+#include "runner/common/error.h"
 
 namespace slamperf::metrics {
 

@@ -5,7 +5,7 @@
 #include <utility>
 #include <vector>
 
-#include "metrics/alignment.h"
+#include "runner/metrics/alignment.h"
 
 namespace slamperf::metrics {
 

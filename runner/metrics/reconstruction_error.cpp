@@ -1,11 +1,11 @@
-#include "metrics/reconstruction_error.h"
+#include "runner/metrics/reconstruction_error.h"
 
 #include <cmath>
 #include <cstdint>
 #include <string>
 #include <vector>
 
-#include "common/error.h"
+#include "runner/common/error.h"
 
 namespace slamperf::metrics {
 namespace {

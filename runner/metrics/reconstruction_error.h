@@ -8,7 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <span>
 
-#include "metrics/cloud_distances.h"
+#include "runner/metrics/cloud_distances.h"
 
 namespace slamperf::metrics {
 

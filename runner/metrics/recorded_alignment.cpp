@@ -1,9 +1,9 @@
-#include "metrics/recorded_alignment.h"
+#include "runner/metrics/recorded_alignment.h"
 
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "common/error.h"
+#include "runner/common/error.h"
 
 namespace slamperf::metrics {
 namespace fs = std::filesystem;

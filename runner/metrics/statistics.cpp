@@ -1,4 +1,4 @@
-#include "metrics/statistics.h"
+#include "runner/metrics/statistics.h"
 
 #include <algorithm>
 #include <cmath>

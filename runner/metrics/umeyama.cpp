@@ -1,4 +1,4 @@
-#include "metrics/umeyama.h"
+#include "runner/metrics/umeyama.h"
 
 #include <Eigen/LU>
 #include <Eigen/SVD>
@@ -7,7 +7,7 @@
 #include <limits>
 #include <string>
 
-#include "common/error.h"
+#include "runner/common/error.h"
 
 namespace slamperf::metrics {
 

@@ -1,4 +1,4 @@
-#include "run/algorithm_child.h"
+#include "runner/run/algorithm_child.h"
 
 #include <fcntl.h>
 #include <time.h>
@@ -11,11 +11,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include "run/final_cloud.h"
-#include "run/frame_feeder.h"
-#include "run/heap_counters.h"
-#include "run/parent_death.h"
-#include "run/plugin_host.h"
+#include "runner/run/final_cloud.h"
+#include "runner/run/frame_feeder.h"
+#include "runner/run/heap_counters.h"
+#include "runner/run/parent_death.h"
+#include "runner/run/plugin_host.h"
 
 namespace slamperf::run {
 namespace {

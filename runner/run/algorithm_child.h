@@ -5,10 +5,10 @@
 #include <filesystem>
 #include <span>
 
-#include "dataset/container.h"
-#include "run/algorithm_spec.h"
-#include "run/child_protocol.h"
-#include "run/measurement.h"
+#include "runner/dataset/container.h"
+#include "runner/run/algorithm_spec.h"
+#include "runner/run/child_protocol.h"
+#include "runner/run/measurement.h"
 
 namespace slamperf::run {
 

@@ -1,10 +1,10 @@
-#include "run/algorithm_result.h"
+#include "runner/run/algorithm_result.h"
 
 #include <algorithm>
 #include <cmath>
 #include <numeric>
 
-#include "run/plugin_library.h"
+#include "runner/run/plugin_library.h"
 
 namespace slamperf::run {
 

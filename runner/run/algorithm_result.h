@@ -10,10 +10,10 @@
 #include <string>
 #include <vector>
 
-#include "run/algorithm_spec.h"
-#include "run/child_protocol.h"
-#include "run/measurement.h"
-#include "trajectory/trajectory.h"
+#include "runner/run/algorithm_spec.h"
+#include "runner/run/child_protocol.h"
+#include "runner/run/measurement.h"
+#include "runner/trajectory/trajectory.h"
 
 namespace slamperf::run {
 

@@ -7,10 +7,10 @@
 #include <string>
 #include <vector>
 
-#include "run/frame_schedule.h"
-#include "run/param_store.h"
-#include "run/plugin_library.h"
-#include "run/sensor_selection.h"
+#include "runner/run/frame_schedule.h"
+#include "runner/run/param_store.h"
+#include "runner/run/plugin_library.h"
+#include "runner/run/sensor_selection.h"
 
 namespace slamperf::run {
 

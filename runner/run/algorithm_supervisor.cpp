@@ -1,4 +1,4 @@
-#include "run/algorithm_supervisor.h"
+#include "runner/run/algorithm_supervisor.h"
 
 #include <fcntl.h>
 #include <poll.h>
@@ -11,11 +11,11 @@
 #include <cstdio>
 #include <cstring>
 
-#include "common/error.h"
-#include "run/algorithm_child.h"
-#include "run/parent_death.h"
-#include "run/plugin_host.h"
-#include "run/run_interrupt.h"
+#include "runner/common/error.h"
+#include "runner/run/algorithm_child.h"
+#include "runner/run/parent_death.h"
+#include "runner/run/plugin_host.h"
+#include "runner/run/run_interrupt.h"
 
 namespace slamperf::run {
 namespace {

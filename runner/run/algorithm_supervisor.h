@@ -7,11 +7,11 @@
 #include <filesystem>
 #include <span>
 
-#include "dataset/container.h"
-#include "run/algorithm_result.h"
-#include "run/algorithm_spec.h"
-#include "run/measurement.h"
-#include "run/results_writer.h"
+#include "runner/dataset/container.h"
+#include "runner/run/algorithm_result.h"
+#include "runner/run/algorithm_spec.h"
+#include "runner/run/measurement.h"
+#include "runner/run/results_writer.h"
 
 namespace slamperf::run {
 

@@ -1,4 +1,4 @@
-#include "run/child_protocol.h"
+#include "runner/run/child_protocol.h"
 
 #include <sys/mman.h>
 #include <sys/uio.h>
@@ -8,7 +8,7 @@
 #include <cstring>
 #include <new>
 
-#include "common/error.h"
+#include "runner/common/error.h"
 
 namespace slamperf::run {
 

@@ -2,10 +2,10 @@
 #include <cstdio>
 #include <exception>
 
-#include "cli/command_registry.h"
-#include "common/error.h"
-#include "run/plugin_library.h"
-#include "run/plugin_search.h"
+#include "runner/cli/command_registry.h"
+#include "runner/common/error.h"
+#include "runner/run/plugin_library.h"
+#include "runner/run/plugin_search.h"
 
 namespace {
 

@@ -3,11 +3,11 @@
 #include <boost/program_options.hpp>
 #include <cstdio>
 
-#include "cli/command_registry.h"
-#include "common/error.h"
-#include "run/plugin_library.h"
-#include "run/plugin_search.h"
-#include "run/run_plan.h"
+#include "runner/cli/command_registry.h"
+#include "runner/common/error.h"
+#include "runner/run/plugin_library.h"
+#include "runner/run/plugin_search.h"
+#include "runner/run/run_plan.h"
 
 namespace po = boost::program_options;
 

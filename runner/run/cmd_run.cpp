@@ -1,11 +1,11 @@
 // `slamperf run`: benchmark one or several algorithm plugins on a dataset.
 #include <unistd.h>
 
-#include "cli/command_registry.h"
-#include "common/error.h"
-#include "run/providers/provider_table.h"
-#include "run/run_options.h"
-#include "run/run_session.h"
+#include "runner/cli/command_registry.h"
+#include "runner/common/error.h"
+#include "runner/run/providers/provider_table.h"
+#include "runner/run/run_options.h"
+#include "runner/run/run_session.h"
 
 namespace {
 

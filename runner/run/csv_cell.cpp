@@ -1,4 +1,4 @@
-#include "run/csv_cell.h"
+#include "runner/run/csv_cell.h"
 
 namespace slamperf::run {
 

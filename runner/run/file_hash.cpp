@@ -1,4 +1,4 @@
-#include "run/file_hash.h"
+#include "runner/run/file_hash.h"
 
 #include <openssl/evp.h>
 
@@ -6,7 +6,7 @@
 #include <memory>
 #include <vector>
 
-#include "common/error.h"
+#include "runner/common/error.h"
 
 namespace slamperf::run {
 namespace {

@@ -1,10 +1,10 @@
-#include "run/final_cloud.h"
+#include "runner/run/final_cloud.h"
 
 #include <exception>
 #include <span>
 
-#include "cloud/ply_writer.h"
-#include "run/heap_counters.h"
+#include "runner/cloud/ply_writer.h"
+#include "runner/run/heap_counters.h"
 
 namespace slamperf::run {
 

@@ -1,11 +1,11 @@
-#include "run/frame_feeder.h"
+#include "runner/run/frame_feeder.h"
 
 #include <cstdio>
 #include <exception>
 
-#include "common/error.h"
-#include "run/heap_counters.h"
-#include "run/plugin_host.h"
+#include "runner/common/error.h"
+#include "runner/run/heap_counters.h"
+#include "runner/run/plugin_host.h"
 
 namespace slamperf::run {
 namespace {

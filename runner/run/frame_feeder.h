@@ -11,9 +11,9 @@
 #include <thread>
 #include <vector>
 
-#include "common/error.h"
-#include "dataset/container.h"
-#include "run/frame_schedule.h"
+#include "runner/common/error.h"
+#include "runner/dataset/container.h"
+#include "runner/run/frame_schedule.h"
 
 namespace slamperf::run {
 

@@ -1,8 +1,8 @@
-#include "run/frame_schedule.h"
+#include "runner/run/frame_schedule.h"
 
 #include <algorithm>
 
-#include "common/error.h"
+#include "runner/common/error.h"
 
 namespace slamperf::run {
 

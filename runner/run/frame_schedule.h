@@ -7,7 +7,7 @@
 #include <optional>
 #include <vector>
 
-#include "dataset/container.h"
+#include "runner/dataset/container.h"
 
 namespace slamperf::run {
 

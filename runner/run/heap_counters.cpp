@@ -1,4 +1,4 @@
-#include "run/heap_counters.h"
+#include "runner/run/heap_counters.h"
 
 namespace slamperf::run::heap {
 namespace {

@@ -9,7 +9,7 @@
 #include <cstdlib>
 #include <new>
 
-#include "run/heap_counters.h"
+#include "runner/run/heap_counters.h"
 
 extern "C" {
 void* __libc_malloc(size_t size);

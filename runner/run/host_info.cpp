@@ -1,4 +1,4 @@
-#include "run/host_info.h"
+#include "runner/run/host_info.h"
 
 #include <sys/utsname.h>
 #include <unistd.h>

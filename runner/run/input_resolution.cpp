@@ -5,12 +5,12 @@
 #include <cstdlib>
 #include <vector>
 
-#include "common/error.h"
-#include "common/printable.h"
-#include "convert/convert_directory.h"
-#include "dataset/container.h"
-#include "run/file_hash.h"
-#include "run/run_session.h"
+#include "runner/common/error.h"
+#include "runner/common/printable.h"
+#include "runner/convert/convert_directory.h"
+#include "runner/dataset/container.h"
+#include "runner/run/file_hash.h"
+#include "runner/run/run_session.h"
 
 namespace fs = std::filesystem;
 

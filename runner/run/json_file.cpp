@@ -1,9 +1,9 @@
-#include "run/json_file.h"
+#include "runner/run/json_file.h"
 
 #include <ctime>
 
-#include "common/checked_file.h"
-#include "common/printable.h"
+#include "runner/common/checked_file.h"
+#include "runner/common/printable.h"
 
 namespace slamperf::run {
 

@@ -1,11 +1,11 @@
-#include "run/param_store.h"
+#include "runner/run/param_store.h"
 
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
 #include <stdexcept>
 
-#include "common/error.h"
+#include "runner/common/error.h"
 
 namespace slamperf::run {
 namespace {

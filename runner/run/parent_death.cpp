@@ -1,4 +1,4 @@
-#include "run/parent_death.h"
+#include "runner/run/parent_death.h"
 
 #include <signal.h>
 #include <sys/prctl.h>

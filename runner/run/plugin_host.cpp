@@ -1,4 +1,4 @@
-#include "run/plugin_host.h"
+#include "runner/run/plugin_host.h"
 
 #include <time.h>
 
@@ -6,7 +6,7 @@
 #include <cctype>
 #include <cstring>
 
-#include "run/heap_counters.h"
+#include "runner/run/heap_counters.h"
 
 namespace slamperf::run {
 

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "run/param_store.h"
+#include "runner/run/param_store.h"
 
 namespace slamperf::run {
 

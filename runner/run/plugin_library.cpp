@@ -1,10 +1,10 @@
-#include "run/plugin_library.h"
+#include "runner/run/plugin_library.h"
 
 #include <dlfcn.h>
 
 #include <iterator>
 
-#include "common/error.h"
+#include "runner/common/error.h"
 
 namespace slamperf::run {
 namespace {

@@ -1,4 +1,4 @@
-#include "run/plugin_search.h"
+#include "runner/run/plugin_search.h"
 
 #include <unistd.h>
 
@@ -6,7 +6,7 @@
 #include <cstdlib>
 #include <set>
 
-#include "common/error.h"
+#include "runner/common/error.h"
 
 namespace fs = std::filesystem;
 

@@ -1,4 +1,4 @@
-#include "run/preload_budget.h"
+#include "runner/run/preload_budget.h"
 
 #include <sys/sysinfo.h>
 
@@ -10,7 +10,7 @@
 #include <limits>
 #include <string>
 
-#include "common/error.h"
+#include "runner/common/error.h"
 
 namespace slamperf::run {
 namespace {

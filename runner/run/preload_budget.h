@@ -7,8 +7,8 @@
 #include <cstdint>
 #include <string>
 
-#include "dataset/container.h"
-#include "run/frame_schedule.h"
+#include "runner/dataset/container.h"
+#include "runner/run/frame_schedule.h"
 
 namespace slamperf::run {
 

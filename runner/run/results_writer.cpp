@@ -1,4 +1,4 @@
-#include "run/results_writer.h"
+#include "runner/run/results_writer.h"
 
 #include <unistd.h>
 
@@ -8,9 +8,9 @@
 #include <cmath>
 #include <cstdio>
 
-#include "common/error.h"
-#include "run/csv_cell.h"
-#include "run/plugin_host.h"
+#include "runner/common/error.h"
+#include "runner/run/csv_cell.h"
+#include "runner/run/plugin_host.h"
 
 namespace slamperf::run {
 namespace {

@@ -13,8 +13,8 @@
 #include <string>
 #include <vector>
 
-#include "common/checked_file.h"
-#include "run/child_protocol.h"
+#include "runner/common/checked_file.h"
+#include "runner/run/child_protocol.h"
 
 namespace slamperf::run {
 

@@ -1,8 +1,8 @@
-#include "run/run_accuracy.h"
+#include "runner/run/run_accuracy.h"
 
 #include <exception>
 
-#include "metrics/evaluate.h"
+#include "runner/metrics/evaluate.h"
 
 namespace slamperf::run {
 

@@ -5,8 +5,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "dataset/container.h"
-#include "trajectory/trajectory.h"
+#include "runner/dataset/container.h"
+#include "runner/trajectory/trajectory.h"
 
 namespace slamperf::run {
 

@@ -1,4 +1,4 @@
-#include "run/run_interrupt.h"
+#include "runner/run/run_interrupt.h"
 
 #include <signal.h>
 #include <string.h>

@@ -1,10 +1,10 @@
-#include "run/run_options.h"
+#include "runner/run/run_options.h"
 
 #include <cmath>
 #include <cstdio>
 
-#include "common/error.h"
-#include "run/providers/provider_table.h"
+#include "runner/common/error.h"
+#include "runner/run/providers/provider_table.h"
 
 namespace po = boost::program_options;
 

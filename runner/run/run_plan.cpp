@@ -1,14 +1,14 @@
-#include "run/run_plan.h"
+#include "runner/run/run_plan.h"
 
 #include <algorithm>
 #include <cctype>
 #include <map>
 #include <set>
 
-#include "common/error.h"
-#include "run/heap_counters.h"
-#include "run/plugin_host.h"
-#include "run/plugin_search.h"
+#include "runner/common/error.h"
+#include "runner/run/heap_counters.h"
+#include "runner/run/plugin_host.h"
+#include "runner/run/plugin_search.h"
 
 namespace slamperf::run {
 namespace {

@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "dataset/container.h"
-#include "run/algorithm_spec.h"
+#include "runner/dataset/container.h"
+#include "runner/run/algorithm_spec.h"
 
 namespace slamperf::run {
 

@@ -1,11 +1,11 @@
-#include "run/run_reconstruction.h"
+#include "runner/run/run_reconstruction.h"
 
 #include <exception>
 #include <vector>
 
-#include "cloud/ply_reader.h"
-#include "metrics/reconstruction_error.h"
-#include "run/final_cloud.h"
+#include "runner/cloud/ply_reader.h"
+#include "runner/metrics/reconstruction_error.h"
+#include "runner/run/final_cloud.h"
 
 namespace slamperf::run {
 namespace {

@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "dataset/container.h"
+#include "runner/dataset/container.h"
 
 namespace slamperf::run {
 

@@ -1,24 +1,24 @@
-#include "run/run_session.h"
+#include "runner/run/run_session.h"
 
 #include <csignal>
 #include <cstdio>
 
-#include "common/build_info.h"
-#include "common/error.h"
-#include "common/output_dir.h"
-#include "dataset/container.h"
-#include "run/algorithm_supervisor.h"
-#include "run/file_hash.h"
-#include "run/heap_counters.h"
-#include "run/host_info.h"
-#include "run/json_file.h"
-#include "run/preload_budget.h"
-#include "run/results_writer.h"
-#include "run/run_accuracy.h"
-#include "run/run_interrupt.h"
-#include "run/run_plan.h"
-#include "run/run_reconstruction.h"
-#include "summary/summary_table.h"
+#include "runner/common/build_info.h"
+#include "runner/common/error.h"
+#include "runner/common/output_dir.h"
+#include "runner/dataset/container.h"
+#include "runner/run/algorithm_supervisor.h"
+#include "runner/run/file_hash.h"
+#include "runner/run/heap_counters.h"
+#include "runner/run/host_info.h"
+#include "runner/run/json_file.h"
+#include "runner/run/preload_budget.h"
+#include "runner/run/results_writer.h"
+#include "runner/run/run_accuracy.h"
+#include "runner/run/run_interrupt.h"
+#include "runner/run/run_plan.h"
+#include "runner/run/run_reconstruction.h"
+#include "runner/summary/summary_table.h"
 
 namespace fs = std::filesystem;
 

@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "common/output_dir.h"
-#include "run/algorithm_spec.h"
-#include "run/measurement.h"
+#include "runner/common/output_dir.h"
+#include "runner/run/algorithm_spec.h"
+#include "runner/run/measurement.h"
 
 namespace slamperf::run {
 

@@ -1,10 +1,10 @@
-#include "run/sensor_selection.h"
+#include "runner/run/sensor_selection.h"
 
 #include <algorithm>
 #include <cstring>
 
-#include "common/error.h"
-#include "run/plugin_library.h"
+#include "runner/common/error.h"
+#include "runner/run/plugin_library.h"
 
 namespace slamperf::run {
 namespace {

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "dataset/container.h"
+#include "runner/dataset/container.h"
 
 namespace slamperf::run {
 

@@ -3,9 +3,9 @@
 #include <filesystem>
 #include <fstream>
 
-#include "cli/command_registry.h"
-#include "common/error.h"
-#include "summary/summary_table.h"
+#include "runner/cli/command_registry.h"
+#include "runner/common/error.h"
+#include "runner/summary/summary_table.h"
 
 namespace {
 

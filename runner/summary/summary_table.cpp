@@ -1,4 +1,4 @@
-#include "summary/summary_table.h"
+#include "runner/summary/summary_table.h"
 
 #include <unistd.h>
 
@@ -9,7 +9,7 @@
 #include <cstring>
 #include <vector>
 
-#include "common/printable.h"
+#include "runner/common/printable.h"
 
 namespace slamperf::summary {
 namespace {

@@ -9,7 +9,7 @@ add_library(slamperf_sweep STATIC
   sweep_plan.cpp
   sweep_jobs.cpp)
 add_library(slamperf::sweep ALIAS slamperf_sweep)
-target_include_directories(slamperf_sweep PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_include_directories(slamperf_sweep PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(slamperf_sweep PUBLIC slamperf::common slamperf::deploy slamperf::run nlohmann_json::nlohmann_json
                       PRIVATE yaml-cpp slamperf_boards Threads::Threads)
 slamperf_target_defaults(slamperf_sweep)

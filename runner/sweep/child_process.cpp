@@ -1,4 +1,4 @@
-#include "sweep/child_process.h"
+#include "runner/sweep/child_process.h"
 
 #include <fcntl.h>
 #include <sys/wait.h>
@@ -8,8 +8,8 @@
 #include <cstdio>
 #include <cstring>
 
-#include "common/error.h"
-#include "run/parent_death.h"
+#include "runner/common/error.h"
+#include "runner/run/parent_death.h"
 
 namespace slamperf::sweep {
 

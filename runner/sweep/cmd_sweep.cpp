@@ -6,12 +6,12 @@
 #include <cstdio>
 #include <fstream>
 
-#include "cli/command_registry.h"
-#include "common/error.h"
-#include "common/output_dir.h"
-#include "sweep/job_engine.h"
-#include "sweep/sweep_jobs.h"
-#include "sweep/sweep_plan.h"
+#include "runner/cli/command_registry.h"
+#include "runner/common/error.h"
+#include "runner/common/output_dir.h"
+#include "runner/sweep/job_engine.h"
+#include "runner/sweep/sweep_jobs.h"
+#include "runner/sweep/sweep_plan.h"
 
 namespace fs = std::filesystem;
 namespace po = boost::program_options;

@@ -3,8 +3,8 @@
 #include <map>
 #include <thread>
 
-#include "sweep/child_process.h"
-#include "sweep/job_engine.h"
+#include "runner/sweep/child_process.h"
+#include "runner/sweep/job_engine.h"
 
 namespace slamperf::sweep {
 

@@ -6,10 +6,10 @@
 // a re-run of the same batch passes `--resume-failed`, so parallel skips the jobs that succeeded.
 #include <fstream>
 
-#include "common/error.h"
-#include "deploy/remote_target.h"
-#include "sweep/child_process.h"
-#include "sweep/job_engine.h"
+#include "runner/common/error.h"
+#include "runner/deploy/remote_target.h"
+#include "runner/sweep/child_process.h"
+#include "runner/sweep/job_engine.h"
 
 namespace fs = std::filesystem;
 

@@ -16,10 +16,10 @@
 #include <sstream>
 #include <thread>
 
-#include "common/error.h"
-#include "deploy/process.h"
-#include "deploy/remote_target.h"
-#include "sweep/job_engine.h"
+#include "runner/common/error.h"
+#include "runner/deploy/process.h"
+#include "runner/deploy/remote_target.h"
+#include "runner/sweep/job_engine.h"
 
 namespace fs = std::filesystem;
 

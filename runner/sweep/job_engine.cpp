@@ -1,4 +1,4 @@
-#include "sweep/job_engine.h"
+#include "runner/sweep/job_engine.h"
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -14,8 +14,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "common/error.h"
-#include "sweep/child_process.h"
+#include "runner/common/error.h"
+#include "runner/sweep/child_process.h"
 
 namespace fs = std::filesystem;
 

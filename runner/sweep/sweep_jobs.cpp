@@ -1,9 +1,9 @@
-#include "sweep/sweep_jobs.h"
+#include "runner/sweep/sweep_jobs.h"
 
-#include "profile/board_profile.h"
-#include "common/error.h"
-#include "deploy/remote_shell.h"
-#include "run/plugin_search.h"
+#include "boards/profile/board_profile.h"
+#include "runner/common/error.h"
+#include "runner/deploy/remote_shell.h"
+#include "runner/run/plugin_search.h"
 
 namespace fs = std::filesystem;
 

@@ -8,8 +8,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "sweep/job_engine.h"
-#include "sweep/sweep_plan.h"
+#include "runner/sweep/job_engine.h"
+#include "runner/sweep/sweep_plan.h"
 
 namespace slamperf::sweep {
 

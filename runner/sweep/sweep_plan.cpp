@@ -1,4 +1,4 @@
-#include "sweep/sweep_plan.h"
+#include "runner/sweep/sweep_plan.h"
 
 #include <yaml-cpp/yaml.h>
 
@@ -7,8 +7,8 @@
 #include <set>
 #include <sstream>
 
-#include "common/error.h"
-#include "deploy/remote_target.h"
+#include "runner/common/error.h"
+#include "runner/deploy/remote_target.h"
 
 namespace fs = std::filesystem;
 

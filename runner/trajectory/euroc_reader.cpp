@@ -3,9 +3,9 @@
 #include <string>
 #include <vector>
 
-#include "trajectory/pose_checks.h"
-#include "trajectory/text_lines.h"
-#include "trajectory/trajectory_io.h"
+#include "runner/trajectory/pose_checks.h"
+#include "runner/trajectory/text_lines.h"
+#include "runner/trajectory/trajectory_io.h"
 
 namespace slamperf {
 

@@ -1,4 +1,4 @@
-#include "trajectory/pose_checks.h"
+#include "runner/trajectory/pose_checks.h"
 
 #include <cmath>
 #include <cstdio>

@@ -2,7 +2,7 @@
 #pragma once
 #include <Eigen/Geometry>
 
-#include "trajectory/text_lines.h"
+#include "runner/trajectory/text_lines.h"
 
 namespace slamperf::detail {
 

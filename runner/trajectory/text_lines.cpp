@@ -1,4 +1,4 @@
-#include "trajectory/text_lines.h"
+#include "runner/trajectory/text_lines.h"
 
 #include <charconv>
 #include <cmath>
@@ -7,7 +7,7 @@
 #include <sstream>
 #include <system_error>
 
-#include "common/error.h"
+#include "runner/common/error.h"
 
 namespace slamperf::detail {
 

@@ -1,4 +1,4 @@
-#include "trajectory/trajectory.h"
+#include "runner/trajectory/trajectory.h"
 
 namespace slamperf {
 

@@ -1,11 +1,11 @@
-#include "trajectory/trajectory_format.h"
+#include "runner/trajectory/trajectory_format.h"
 
 #include <optional>
 #include <string>
 #include <vector>
 
-#include "common/error.h"
-#include "trajectory/text_lines.h"
+#include "runner/common/error.h"
+#include "runner/trajectory/text_lines.h"
 
 namespace slamperf {
 

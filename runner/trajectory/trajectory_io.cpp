@@ -1,5 +1,5 @@
 // Format dispatch and the writers.
-#include "trajectory/trajectory_io.h"
+#include "runner/trajectory/trajectory_io.h"
 
 #include <Eigen/Geometry>
 #include <cerrno>
@@ -8,7 +8,7 @@
 #include <cstring>
 #include <memory>
 
-#include "common/error.h"
+#include "runner/common/error.h"
 
 namespace slamperf {
 

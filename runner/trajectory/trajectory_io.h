@@ -6,8 +6,8 @@
 #pragma once
 #include <filesystem>
 
-#include "trajectory/trajectory.h"
-#include "trajectory/trajectory_format.h"
+#include "runner/trajectory/trajectory.h"
+#include "runner/trajectory/trajectory_format.h"
 
 namespace slamperf {
 

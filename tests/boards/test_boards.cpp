@@ -4,13 +4,13 @@
 #include <atomic>
 #include <fstream>
 
-#include "../power/power_fixtures.h"
-#include "common/error.h"
-#include "detect/board_detect.h"
-#include "profile/board_profile.h"
-#include "simulate/sensor_simulator.h"
-#include "support/test_support.h"
-#include "sysfs/sysfs_file.h"
+#include "boards/detect/board_detect.h"
+#include "boards/profile/board_profile.h"
+#include "boards/simulate/sensor_simulator.h"
+#include "power/sysfs/sysfs_file.h"
+#include "runner/common/error.h"
+#include "tests/power/power_fixtures.h"
+#include "tests/support/test_support.h"
 
 using namespace slamperf::boards;
 using slamperf::test::copy_fixture;

@@ -1,5 +1,5 @@
 // The executable's top level: help, version, unknown commands.
-#include "support/test_support.h"
+#include "tests/support/test_support.h"
 
 using slamperf::test::run_slamperf;
 

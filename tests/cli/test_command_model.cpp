@@ -7,7 +7,7 @@
 #include <set>
 #include <sstream>
 
-#include "support/test_support.h"
+#include "tests/support/test_support.h"
 
 using slamperf::test::run_slamperf;
 

@@ -1,8 +1,8 @@
 // The registry in-process: sub-command dispatch and the Invocation a handler gets.
 #include <gtest/gtest.h>
 
-#include "cli/command_registry.h"
-#include "common/error.h"
+#include "runner/cli/command_registry.h"
+#include "runner/common/error.h"
 
 namespace po = boost::program_options;
 using slamperf::cli::Args;

@@ -1,12 +1,12 @@
-#include "convert_test_helpers.h"
+#include "tests/convert/convert_test_helpers.h"
 
 #include <cstring>
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "common/error.h"
-#include "support/test_support.h"
+#include "runner/common/error.h"
+#include "tests/support/test_support.h"
 
 namespace fs = std::filesystem;
 

@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "convert/convert_options.h"
-#include "dataset/container.h"
+#include "runner/convert/convert_options.h"
+#include "runner/dataset/container.h"
 
 namespace slamperf::convert::test {
 

@@ -2,9 +2,9 @@
 // repeated, order), compression choices, and one-line errors with the right exit codes.
 #include <gtest/gtest.h>
 
-#include "convert_test_helpers.h"
-#include "dataset/container.h"
-#include "support/test_support.h"
+#include "runner/dataset/container.h"
+#include "tests/convert/convert_test_helpers.h"
+#include "tests/support/test_support.h"
 
 namespace fs = std::filesystem;
 using namespace slamperf::convert::test;

@@ -5,12 +5,12 @@
 #include <cstring>
 #include <fstream>
 
-#include "common/error.h"
-#include "convert/convert_directory.h"
-#include "convert/euroc_converter.h"
-#include "convert/text_table.h"
-#include "convert_test_helpers.h"
-#include "support/test_support.h"
+#include "runner/common/error.h"
+#include "runner/convert/convert_directory.h"
+#include "runner/convert/euroc_converter.h"
+#include "runner/convert/text_table.h"
+#include "tests/convert/convert_test_helpers.h"
+#include "tests/support/test_support.h"
 
 namespace fs = std::filesystem;
 using namespace slamperf::convert;

@@ -5,16 +5,16 @@
 
 #include <nlohmann/json.hpp>
 
-#include "common/error.h"
-#include "common/output_guard.h"
-#include "common/printable.h"
-#include "convert/iclnuim_converter.h"
-#include "convert/text_table.h"
-#include "convert/euroc_converter.h"
-#include "convert/rgbd_folder_converter.h"
-#include "convert/tum_converter.h"
-#include "convert_test_helpers.h"
-#include "support/test_support.h"
+#include "runner/common/error.h"
+#include "runner/common/output_guard.h"
+#include "runner/common/printable.h"
+#include "runner/convert/euroc_converter.h"
+#include "runner/convert/iclnuim_converter.h"
+#include "runner/convert/rgbd_folder_converter.h"
+#include "runner/convert/text_table.h"
+#include "runner/convert/tum_converter.h"
+#include "tests/convert/convert_test_helpers.h"
+#include "tests/support/test_support.h"
 
 namespace fs = std::filesystem;
 using namespace slamperf::convert::test;

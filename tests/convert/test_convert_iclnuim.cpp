@@ -6,10 +6,10 @@
 #include <Eigen/Geometry>
 #include <cstring>
 
-#include "convert/convert_directory.h"
-#include "convert/iclnuim_converter.h"
-#include "convert_test_helpers.h"
-#include "support/test_support.h"
+#include "runner/convert/convert_directory.h"
+#include "runner/convert/iclnuim_converter.h"
+#include "tests/convert/convert_test_helpers.h"
+#include "tests/support/test_support.h"
 
 namespace fs = std::filesystem;
 using namespace slamperf::convert;

@@ -5,14 +5,14 @@
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
 
-#include "cloud/ply_reader.h"
-#include "common/error.h"
-#include "convert/freiburg_camera.h"
-#include "convert/image_pipeline.h"
-#include "convert/rgbd_folder_converter.h"
-#include "convert/text_table.h"
-#include "convert/tum_association.h"
-#include "support/test_support.h"
+#include "runner/cloud/ply_reader.h"
+#include "runner/common/error.h"
+#include "runner/convert/freiburg_camera.h"
+#include "runner/convert/image_pipeline.h"
+#include "runner/convert/rgbd_folder_converter.h"
+#include "runner/convert/text_table.h"
+#include "runner/convert/tum_association.h"
+#include "tests/support/test_support.h"
 
 namespace fs = std::filesystem;
 using namespace slamperf::convert;

@@ -5,10 +5,10 @@
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
 
-#include "common/error.h"
-#include "convert/rgbd_folder_converter.h"
-#include "convert_test_helpers.h"
-#include "support/test_support.h"
+#include "runner/common/error.h"
+#include "runner/convert/rgbd_folder_converter.h"
+#include "tests/convert/convert_test_helpers.h"
+#include "tests/support/test_support.h"
 
 namespace fs = std::filesystem;
 using namespace slamperf::convert;

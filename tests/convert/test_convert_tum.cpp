@@ -7,11 +7,11 @@
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
 
-#include "common/error.h"
-#include "convert/convert_directory.h"
-#include "convert/tum_converter.h"
-#include "convert_test_helpers.h"
-#include "support/test_support.h"
+#include "runner/common/error.h"
+#include "runner/convert/convert_directory.h"
+#include "runner/convert/tum_converter.h"
+#include "tests/convert/convert_test_helpers.h"
+#include "tests/support/test_support.h"
 
 namespace fs = std::filesystem;
 using namespace slamperf::convert;

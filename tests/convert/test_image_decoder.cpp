@@ -14,10 +14,10 @@
 #include <optional>
 #include <random>
 
-#include "convert/image_decoder.h"
-#include "convert/pixel_rows.h"
-#include "convert_test_helpers.h"
-#include "support/test_support.h"
+#include "runner/convert/image_decoder.h"
+#include "runner/convert/pixel_rows.h"
+#include "tests/convert/convert_test_helpers.h"
+#include "tests/support/test_support.h"
 
 namespace fs = std::filesystem;
 using slamperf::dataset::PixelFormat;

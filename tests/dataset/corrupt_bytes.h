@@ -6,7 +6,7 @@
 #include <cstring>
 #include <vector>
 
-#include "dataset/crc32.h"
+#include "runner/dataset/crc32.h"
 
 namespace slamperf::dataset::testing {
 

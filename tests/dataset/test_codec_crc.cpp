@@ -4,10 +4,10 @@
 #include <numeric>
 #include <string_view>
 
-#include "common/error.h"
-#include "dataset/codec.h"
-#include "dataset/crc32.h"
-#include "dataset/tum_time.h"
+#include "runner/common/error.h"
+#include "runner/dataset/codec.h"
+#include "runner/dataset/crc32.h"
+#include "runner/dataset/tum_time.h"
 
 namespace ds = slamperf::dataset;
 

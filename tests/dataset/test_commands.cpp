@@ -12,11 +12,11 @@
 #include <chrono>
 #include <thread>
 
-#include "cloud/ply_reader.h"
-#include "corrupt_bytes.h"
-#include "dataset/container.h"
-#include "dataset/testing/sample_sequence.h"
-#include "support/test_support.h"
+#include "runner/cloud/ply_reader.h"
+#include "runner/dataset/container.h"
+#include "runner/dataset/testing/sample_sequence.h"
+#include "tests/dataset/corrupt_bytes.h"
+#include "tests/support/test_support.h"
 
 namespace ds = slamperf::dataset;
 namespace dt = slamperf::dataset::testing;

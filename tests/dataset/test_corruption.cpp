@@ -8,11 +8,11 @@
 
 #include <algorithm>
 
-#include "common/error.h"
-#include "corrupt_bytes.h"
-#include "dataset/container.h"
-#include "dataset/testing/sample_sequence.h"
-#include "support/test_support.h"
+#include "runner/common/error.h"
+#include "runner/dataset/container.h"
+#include "runner/dataset/testing/sample_sequence.h"
+#include "tests/dataset/corrupt_bytes.h"
+#include "tests/support/test_support.h"
 
 namespace ds = slamperf::dataset;
 namespace dt = slamperf::dataset::testing;

@@ -7,9 +7,9 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 
-#include "common/error.h"
-#include "dataset/container.h"
-#include "support/test_support.h"
+#include "runner/common/error.h"
+#include "runner/dataset/container.h"
+#include "tests/support/test_support.h"
 
 namespace ds = slamperf::dataset;
 using slamperf::test::run_slamperf;

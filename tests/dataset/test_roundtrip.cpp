@@ -4,9 +4,9 @@
 
 #include <tuple>
 
-#include "dataset/container.h"
-#include "dataset/testing/sample_sequence.h"
-#include "support/test_support.h"
+#include "runner/dataset/container.h"
+#include "runner/dataset/testing/sample_sequence.h"
+#include "tests/support/test_support.h"
 
 namespace ds = slamperf::dataset;
 namespace dt = slamperf::dataset::testing;

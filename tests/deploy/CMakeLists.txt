@@ -1,6 +1,6 @@
 # Boards over ssh: --host parsing and quoting, `slamperf sysroot pull` against a throwaway sshd.
 add_library(slamperf_sshd_fixture STATIC sshd_fixture.cpp)
-target_include_directories(slamperf_sshd_fixture PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_include_directories(slamperf_sshd_fixture PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(slamperf_sshd_fixture PUBLIC slamperf_test_support GTest::gtest)
 slamperf_target_defaults(slamperf_sshd_fixture)
 

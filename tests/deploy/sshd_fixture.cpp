@@ -1,4 +1,4 @@
-#include "deploy/sshd_fixture.h"
+#include "tests/deploy/sshd_fixture.h"
 
 #include <arpa/inet.h>
 #include <netinet/in.h>

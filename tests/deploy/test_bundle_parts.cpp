@@ -10,12 +10,12 @@
 #include <set>
 #include <iterator>
 
-#include "common/error.h"
-#include "deploy/bundle_assembler.h"
-#include "deploy/debug_split.h"
-#include "deploy/elf_info.h"
-#include "deploy/remote_run_args.h"
-#include "support/test_support.h"
+#include "runner/common/error.h"
+#include "runner/deploy/bundle_assembler.h"
+#include "runner/deploy/debug_split.h"
+#include "runner/deploy/elf_info.h"
+#include "runner/deploy/remote_run_args.h"
+#include "tests/support/test_support.h"
 
 namespace fs = std::filesystem;
 using namespace slamperf::deploy;

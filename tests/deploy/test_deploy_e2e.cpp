@@ -18,8 +18,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "deploy/sshd_fixture.h"
-#include "support/test_support.h"
+#include "tests/deploy/sshd_fixture.h"
+#include "tests/support/test_support.h"
 
 namespace fs = std::filesystem;
 using slamperf::test::read_file;

@@ -9,8 +9,8 @@
 #include <string>
 #include <thread>
 
-#include "deploy/process.h"
-#include "support/test_support.h"
+#include "runner/deploy/process.h"
+#include "tests/support/test_support.h"
 
 namespace {
 

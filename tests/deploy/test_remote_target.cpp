@@ -1,9 +1,9 @@
 // Parsing of --host, the ssh/rsync command lines and shell quoting of remote arguments.
 #include <gtest/gtest.h>
 
-#include "common/error.h"
-#include "deploy/remote_target.h"
-#include "support/test_support.h"
+#include "runner/common/error.h"
+#include "runner/deploy/remote_target.h"
+#include "tests/support/test_support.h"
 
 using namespace slamperf::deploy;
 

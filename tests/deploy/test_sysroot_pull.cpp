@@ -6,11 +6,11 @@
 #include <fstream>
 #include <functional>
 
-#include "common/error.h"
-#include "deploy/remote_shell.h"
-#include "deploy/sshd_fixture.h"
-#include "deploy/sysroot_pull.h"
-#include "support/test_support.h"
+#include "runner/common/error.h"
+#include "runner/deploy/remote_shell.h"
+#include "runner/deploy/sysroot_pull.h"
+#include "tests/deploy/sshd_fixture.h"
+#include "tests/support/test_support.h"
 
 namespace fs = std::filesystem;
 using namespace slamperf::deploy;

@@ -1,4 +1,4 @@
-#include "explore_test_data.h"
+#include "tests/explore/explore_test_data.h"
 
 #include <unistd.h>
 
@@ -6,7 +6,7 @@
 #include <cstdlib>
 #include <sstream>
 
-#include "explore/trials_table.h"
+#include "runner/explore/trials_table.h"
 
 namespace fs = std::filesystem;
 

@@ -13,7 +13,7 @@
 #include <set>
 #include <thread>
 
-#include "explore_test_data.h"
+#include "tests/explore/explore_test_data.h"
 
 namespace fs = std::filesystem;
 using namespace slamperf::test;

@@ -13,10 +13,10 @@
 #include <set>
 #include <thread>
 
-#include "deploy/sshd_fixture.h"
-#include "explore_test_data.h"
-#include "sweep/job_engine.h"
-#include "sweep/slurm_fixture.h"
+#include "runner/sweep/job_engine.h"
+#include "tests/deploy/sshd_fixture.h"
+#include "tests/explore/explore_test_data.h"
+#include "tests/sweep/slurm_fixture.h"
 
 namespace fs = std::filesystem;
 using namespace slamperf::test;

@@ -4,10 +4,10 @@
 
 #include <cmath>
 
-#include "common/error.h"
-#include "explore/pareto_front.h"
-#include "explore/search_space.h"
-#include "explore/trials_table.h"
+#include "runner/common/error.h"
+#include "runner/explore/pareto_front.h"
+#include "runner/explore/search_space.h"
+#include "runner/explore/trials_table.h"
 
 using namespace slamperf;
 using namespace slamperf::explore;

@@ -1,4 +1,4 @@
-#include "generated_sequence.h"
+#include "tests/generate/generated_sequence.h"
 
 #include <gtest/gtest.h>
 

@@ -6,8 +6,8 @@
 #include <filesystem>
 #include <vector>
 
-#include "dataset/container.h"
-#include "generate/generator.h"
+#include "runner/dataset/container.h"
+#include "runner/generate/generator.h"
 
 namespace slamperf::generate::test {
 

@@ -1,8 +1,8 @@
 // `slamperf generate` through the real executable: output, options, bad input.
 #include <gtest/gtest.h>
 
-#include "dataset/container.h"
-#include "support/test_support.h"
+#include "runner/dataset/container.h"
+#include "tests/support/test_support.h"
 
 using slamperf::dataset::Container;
 using slamperf::dataset::SensorType;

@@ -5,12 +5,12 @@
 #include <cmath>
 #include <cstring>
 
-#include "common/error.h"
-#include "generate/scene.h"
-#include "generate/sensor_models.h"
-#include "generate/trajectory.h"
-#include "generated_sequence.h"
-#include "support/test_support.h"
+#include "runner/common/error.h"
+#include "runner/generate/scene.h"
+#include "runner/generate/sensor_models.h"
+#include "runner/generate/trajectory.h"
+#include "tests/generate/generated_sequence.h"
+#include "tests/support/test_support.h"
 
 using namespace slamperf::generate;
 using namespace slamperf::generate::test;

@@ -6,9 +6,9 @@
 #include <opencv2/core.hpp>
 #include <opencv2/features2d.hpp>
 
-#include "generate/renderer.h"
-#include "generate/sensor_models.h"
-#include "generate/trajectory.h"
+#include "runner/generate/renderer.h"
+#include "runner/generate/sensor_models.h"
+#include "runner/generate/trajectory.h"
 
 using namespace slamperf::generate;
 using Eigen::Vector3d;

@@ -3,8 +3,8 @@
 
 #include <random>
 
-#include "generate/scene.h"
-#include "generate/trajectory.h"
+#include "runner/generate/scene.h"
+#include "runner/generate/trajectory.h"
 
 using namespace slamperf::generate;
 using Eigen::Vector3d;

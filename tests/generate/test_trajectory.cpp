@@ -4,9 +4,9 @@
 
 #include <Eigen/Geometry>
 
-#include "common/error.h"
-#include "generate/sensor_models.h"
-#include "generate/trajectory.h"
+#include "runner/common/error.h"
+#include "runner/generate/sensor_models.h"
+#include "runner/generate/trajectory.h"
 
 using namespace slamperf::generate;
 using Eigen::Matrix3d;

@@ -5,10 +5,10 @@
 // fails for any other reason, they run (and fail) as before.
 #pragma once
 
-#include "plugin_harness.h"
-#include "synthetic_scene.h"
+#include "tests/kfusion/plugin_harness.h"
+#include "tests/kfusion/synthetic_scene.h"
 
-#include "support/test_support.h"
+#include "tests/support/test_support.h"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "plugin_harness.h"
+#include "tests/kfusion/plugin_harness.h"
 
 #include <dlfcn.h>
 

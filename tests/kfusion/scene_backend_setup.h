@@ -3,7 +3,7 @@
 #pragma once
 
 #include "backend.h"
-#include "synthetic_scene.h"
+#include "tests/kfusion/synthetic_scene.h"
 
 namespace slamperf::test {
 

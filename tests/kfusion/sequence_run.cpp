@@ -1,4 +1,4 @@
-#include "sequence_run.h"
+#include "tests/kfusion/sequence_run.h"
 
 #include <Eigen/Geometry>
 

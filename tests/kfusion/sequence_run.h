@@ -2,8 +2,8 @@
 // ATE RMSE after SE(3) alignment, lost frames, per-frame pose agreement, cloud distances.
 #pragma once
 
-#include "plugin_harness.h"
-#include "synthetic_scene.h"
+#include "tests/kfusion/plugin_harness.h"
+#include "tests/kfusion/synthetic_scene.h"
 
 #include <map>
 #include <string>

@@ -1,4 +1,4 @@
-#include "synthetic_scene.h"
+#include "tests/kfusion/synthetic_scene.h"
 
 #include <Eigen/Geometry>
 

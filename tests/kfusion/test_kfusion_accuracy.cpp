@@ -1,7 +1,7 @@
 // 300-frame accuracy of both KinectFusion back-ends on the synthetic room sweep, at default
 // parameters: ATE RMSE, lost frames, back-end agreement and the reconstructed surface.
-#include "opencl_under_emulation.h"
-#include "sequence_run.h"
+#include "tests/kfusion/opencl_under_emulation.h"
+#include "tests/kfusion/sequence_run.h"
 
 #include <gtest/gtest.h>
 

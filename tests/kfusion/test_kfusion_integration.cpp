@@ -4,8 +4,8 @@
 // then whole volumes and raycasts of a real frame with either kernel, and on one thread or many.
 #include "cpu_backend.h"
 #include "pose_math.h"
-#include "scene_backend_setup.h"
-#include "synthetic_scene.h"
+#include "tests/kfusion/scene_backend_setup.h"
+#include "tests/kfusion/synthetic_scene.h"
 #include "tsdf_blocks.h"
 #include "tsdf_integration.h"
 

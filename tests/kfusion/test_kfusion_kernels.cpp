@@ -4,8 +4,8 @@
 #include "cpu_backend.h"
 #include "opencl_backend.h"
 #include "pose_math.h"
-#include "scene_backend_setup.h"
-#include "synthetic_scene.h"
+#include "tests/kfusion/scene_backend_setup.h"
+#include "tests/kfusion/synthetic_scene.h"
 
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>

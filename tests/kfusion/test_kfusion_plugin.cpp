@@ -1,9 +1,9 @@
 // kfusion-cpp / kfusion-opencl through the C ABI: descriptor, parameters, bad input,
 // phases, status, a short sequence and the PLY surface.
-#include "opencl_under_emulation.h"
-#include "sequence_run.h"
+#include "tests/kfusion/opencl_under_emulation.h"
+#include "tests/kfusion/sequence_run.h"
 
-#include "support/test_support.h"
+#include "tests/support/test_support.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>

@@ -6,8 +6,8 @@
 #include "block_reach.h"
 #include "cpu_backend.h"
 #include "pose_math.h"
-#include "scene_backend_setup.h"
-#include "synthetic_scene.h"
+#include "tests/kfusion/scene_backend_setup.h"
+#include "tests/kfusion/synthetic_scene.h"
 
 #include <gtest/gtest.h>
 

@@ -7,7 +7,7 @@
 
 #include <fstream>
 
-#include "support/test_support.h"
+#include "tests/support/test_support.h"
 
 namespace fs = std::filesystem;
 using slamperf::test::run_slamperf;

@@ -12,8 +12,8 @@
 #include <sstream>
 #include <vector>
 
-#include "opencl_under_emulation.h"
-#include "support/test_support.h"
+#include "tests/kfusion/opencl_under_emulation.h"
+#include "tests/support/test_support.h"
 
 namespace fs = std::filesystem;
 using slamperf::test::run_slamperf;

@@ -1,11 +1,11 @@
 // kfusion on a real TUM RGB-D depth image (../shared/data/tum_single_frame, 5000 units/m):
 // the dataset's depth scale is honoured, a static camera stays put, and a 4-pixel image shift
 // is recovered as the matching rotation.
-#include "opencl_under_emulation.h"
-#include "plugin_harness.h"
-#include "synthetic_scene.h"
+#include "tests/kfusion/opencl_under_emulation.h"
+#include "tests/kfusion/plugin_harness.h"
+#include "tests/kfusion/synthetic_scene.h"
 
-#include "support/test_support.h"
+#include "tests/support/test_support.h"
 
 #include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>

@@ -66,7 +66,7 @@ RANK["test-support"] = RANK["common"]
 # here until every include names its top folder; then this list is empty and a bare include
 # (own folder or another root) fails.
 INCLUDE_ROOTS = ["include"]
-LEGACY_INCLUDE_ROOTS = ["runner", "power", "boards", "tests", "tests/metrics", "tests/kfusion"]
+LEGACY_INCLUDE_ROOTS = []
 
 # Where a bare include would have been found before, to say which path it should name.
 OLD_LAYOUT_ROOTS = ["runner", "power", "boards", "tests"]

@@ -4,9 +4,9 @@
 #include <filesystem>
 #include <string>
 
-#include "support/test_support.h"
-#include "trajectory/trajectory.h"
-#include "trajectory/trajectory_io.h"
+#include "runner/trajectory/trajectory.h"
+#include "runner/trajectory/trajectory_io.h"
+#include "tests/support/test_support.h"
 
 namespace slamperf::test {
 

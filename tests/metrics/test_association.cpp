@@ -2,10 +2,10 @@
 // TUM's greedy one-to-one, on synthetic stamps and on the real fr1/xyz files.
 #include <gtest/gtest.h>
 
-#include "common/error.h"
-#include "metrics/association.h"
-#include "metrics_test_data.h"
-#include "reference_metrics.h"
+#include "runner/common/error.h"
+#include "runner/metrics/association.h"
+#include "tests/metrics/metrics_test_data.h"
+#include "tests/metrics/reference_metrics.h"
 
 namespace slamperf::metrics {
 namespace {

@@ -5,7 +5,7 @@
 
 #include <cstdlib>
 
-#include "common/bulk_heap.h"
+#include "runner/common/bulk_heap.h"
 
 namespace {
 

@@ -10,12 +10,12 @@
 #include <random>
 #include <vector>
 
-#include "cloud/ply_reader.h"
-#include "cloud/ply_writer.h"
-#include "common/error.h"
-#include "metrics/cloud_distances.h"
-#include "metrics/reconstruction_error.h"
-#include "support/test_support.h"
+#include "runner/cloud/ply_reader.h"
+#include "runner/cloud/ply_writer.h"
+#include "runner/common/error.h"
+#include "runner/metrics/cloud_distances.h"
+#include "runner/metrics/reconstruction_error.h"
+#include "tests/support/test_support.h"
 
 namespace m = slamperf::metrics;
 

@@ -4,7 +4,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "support/test_support.h"
+#include "tests/support/test_support.h"
 
 namespace {
 

@@ -7,8 +7,8 @@
 #include <nlohmann/json.hpp>
 #include <vector>
 
-#include "cloud/ply_writer.h"
-#include "support/test_support.h"
+#include "runner/cloud/ply_writer.h"
+#include "tests/support/test_support.h"
 
 namespace {
 

@@ -1,10 +1,10 @@
 // evaluate(): ground truth that ends early or has gaps, monocular Sim(3), errors, JSON shape.
 #include <gtest/gtest.h>
 
-#include "common/error.h"
-#include "metrics/evaluate.h"
-#include "metrics_test_data.h"
-#include "reference_metrics.h"
+#include "runner/common/error.h"
+#include "runner/metrics/evaluate.h"
+#include "tests/metrics/metrics_test_data.h"
+#include "tests/metrics/reference_metrics.h"
 
 namespace slamperf::metrics {
 namespace {

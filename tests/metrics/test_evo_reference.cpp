@@ -2,9 +2,9 @@
 // the library against the straightforward reference on the same pairs.
 #include <gtest/gtest.h>
 
-#include "metrics/evaluate.h"
-#include "metrics_test_data.h"
-#include "reference_metrics.h"
+#include "runner/metrics/evaluate.h"
+#include "tests/metrics/metrics_test_data.h"
+#include "tests/metrics/reference_metrics.h"
 
 namespace slamperf::metrics {
 namespace {

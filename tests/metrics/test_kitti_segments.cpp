@@ -2,10 +2,10 @@
 // example estimates against the literal devkit re-implementation in reference_metrics.h.
 #include <gtest/gtest.h>
 
-#include "metrics/evaluate.h"
-#include "metrics/kitti_segments.h"
-#include "metrics_test_data.h"
-#include "reference_metrics.h"
+#include "runner/metrics/evaluate.h"
+#include "runner/metrics/kitti_segments.h"
+#include "tests/metrics/metrics_test_data.h"
+#include "tests/metrics/reference_metrics.h"
 
 namespace slamperf::metrics {
 namespace {

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <numbers>
 
-#include "metrics/pose_errors.h"
-#include "metrics_test_data.h"
+#include "runner/metrics/pose_errors.h"
+#include "tests/metrics/metrics_test_data.h"
 
 namespace slamperf::metrics {
 namespace {

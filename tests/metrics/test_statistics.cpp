@@ -4,7 +4,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "metrics/statistics.h"
+#include "runner/metrics/statistics.h"
 
 namespace slamperf::metrics {
 namespace {

@@ -3,10 +3,10 @@
 
 #include <random>
 
-#include "common/error.h"
-#include "metrics/alignment.h"
-#include "metrics/umeyama.h"
-#include "metrics_test_data.h"
+#include "runner/common/error.h"
+#include "runner/metrics/alignment.h"
+#include "runner/metrics/umeyama.h"
+#include "tests/metrics/metrics_test_data.h"
 
 namespace slamperf::metrics {
 namespace {

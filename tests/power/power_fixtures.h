@@ -9,7 +9,7 @@
 #include <functional>
 #include <vector>
 
-#include "attribution/energy_curve.h"
+#include "power/attribution/energy_curve.h"
 
 namespace slamperf::test {
 

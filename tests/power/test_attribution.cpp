@@ -4,9 +4,9 @@
 
 #include <cmath>
 
-#include "attribution/energy_report.h"
-#include "attribution/frame_energy.h"
-#include "power_fixtures.h"
+#include "power/attribution/energy_report.h"
+#include "power/attribution/frame_energy.h"
+#include "tests/power/power_fixtures.h"
 
 using namespace slamperf::power;
 using slamperf::test::averaging_sensor;

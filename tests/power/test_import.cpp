@@ -5,10 +5,10 @@
 #include <cmath>
 #include <fstream>
 
-#include "common/error.h"
-#include "gpio/frame_marker.h"
-#include "gpio/trace_import.h"
-#include "support/test_support.h"
+#include "power/gpio/frame_marker.h"
+#include "power/gpio/trace_import.h"
+#include "runner/common/error.h"
+#include "tests/support/test_support.h"
 
 using namespace slamperf::power;
 using slamperf::test::TempDir;

@@ -5,8 +5,8 @@
 #include <array>
 #include <fstream>
 
-#include "papi/frame_counters.h"
-#include "support/test_support.h"
+#include "power/papi/frame_counters.h"
+#include "tests/support/test_support.h"
 
 using namespace slamperf::power;
 

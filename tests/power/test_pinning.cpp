@@ -2,9 +2,9 @@
 // board profile decides) and --pin parsing.
 #include <gtest/gtest.h>
 
-#include "common/error.h"
-#include "pinning/cpu_topology.h"
-#include "power_fixtures.h"
+#include "power/pinning/cpu_topology.h"
+#include "runner/common/error.h"
+#include "tests/power/power_fixtures.h"
 
 using namespace slamperf::power;
 

@@ -13,11 +13,11 @@
 #include <string>
 #include <vector>
 
-#include "common/error.h"
-#include "power_fixtures.h"
-#include "profile/board_profile.h"
-#include "sensor/discovery.h"
-#include "support/test_support.h"
+#include "boards/profile/board_profile.h"
+#include "power/sensor/discovery.h"
+#include "runner/common/error.h"
+#include "tests/power/power_fixtures.h"
+#include "tests/support/test_support.h"
 
 namespace slamperf::power {
 

@@ -10,13 +10,13 @@
 #include <fstream>
 #include <thread>
 
-#include "../run/run_test_data.h"
-#include "power_fixtures.h"
-#include "profile/board_profile.h"
-#include "run/providers/gpu_memory_measurement.h"
-#include "run/providers/power_measurement.h"
-#include "simulate/sensor_simulator.h"
-#include "support/test_support.h"
+#include "boards/profile/board_profile.h"
+#include "boards/simulate/sensor_simulator.h"
+#include "runner/run/providers/gpu_memory_measurement.h"
+#include "runner/run/providers/power_measurement.h"
+#include "tests/power/power_fixtures.h"
+#include "tests/run/run_test_data.h"
+#include "tests/support/test_support.h"
 
 using namespace slamperf;
 using slamperf::test::copy_fixture;

@@ -4,10 +4,10 @@
 
 #include <fstream>
 
-#include "power_fixtures.h"
-#include "sensor/discovery.h"
-#include "support/test_support.h"
-#include "sysfs/sysfs_file.h"
+#include "power/sensor/discovery.h"
+#include "power/sysfs/sysfs_file.h"
+#include "tests/power/power_fixtures.h"
+#include "tests/support/test_support.h"
 
 using namespace slamperf::power;
 using slamperf::test::copy_fixture;

@@ -8,11 +8,11 @@
 #include <fstream>
 #include <thread>
 
-#include "common/error.h"
-#include "power_fixtures.h"
-#include "sampler/power_sampler.h"
-#include "sensor/discovery.h"
-#include "support/test_support.h"
+#include "power/sampler/power_sampler.h"
+#include "power/sensor/discovery.h"
+#include "runner/common/error.h"
+#include "tests/power/power_fixtures.h"
+#include "tests/support/test_support.h"
 
 using namespace slamperf::power;
 

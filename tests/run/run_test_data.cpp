@@ -1,4 +1,4 @@
-#include "run_test_data.h"
+#include "tests/run/run_test_data.h"
 
 #include <unistd.h>
 
@@ -9,8 +9,8 @@
 #include <stdexcept>
 #include <thread>
 
-#include "generate/generator.h"
-#include "support/test_support.h"
+#include "runner/generate/generator.h"
+#include "tests/support/test_support.h"
 
 namespace fs = std::filesystem;
 

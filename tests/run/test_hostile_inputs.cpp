@@ -6,9 +6,9 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "run/json_file.h"
-#include "run/run_session.h"
-#include "support/test_support.h"
+#include "runner/run/json_file.h"
+#include "runner/run/run_session.h"
+#include "tests/support/test_support.h"
 
 namespace fs = std::filesystem;
 

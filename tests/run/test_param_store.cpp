@@ -1,8 +1,8 @@
 // The typed parameter store: declarations, parsing, validation errors.
 #include <gtest/gtest.h>
 
-#include "common/error.h"
-#include "run/param_store.h"
+#include "runner/common/error.h"
+#include "runner/run/param_store.h"
 
 using slamperf::UsageError;
 using slamperf::run::ParamStore;

@@ -1,7 +1,7 @@
 // Heap attribution: the allocator interposer counts the plugin's allocations per frame (live
 // and peak) and not the runner's own.
-#include "run_test_data.h"
-#include "support/test_support.h"
+#include "tests/run/run_test_data.h"
+#include "tests/support/test_support.h"
 
 using namespace slamperf::test;
 

@@ -5,10 +5,10 @@
 #include <cstring>
 #include <limits>
 
-#include "dataset/container.h"
+#include "runner/dataset/container.h"
 
-#include "run_test_data.h"
-#include "support/test_support.h"
+#include "tests/run/run_test_data.h"
+#include "tests/support/test_support.h"
 
 namespace fs = std::filesystem;
 using namespace slamperf::test;

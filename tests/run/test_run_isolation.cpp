@@ -8,8 +8,8 @@
 #include <fstream>
 #include <thread>
 
-#include "run_test_data.h"
-#include "support/test_support.h"
+#include "tests/run/run_test_data.h"
+#include "tests/support/test_support.h"
 
 namespace fs = std::filesystem;
 using namespace slamperf::test;

@@ -1,7 +1,7 @@
 // Command-line handling of `slamperf run`: parameter validation before anything runs,
 // duplicates, order independence, --start/--frames, --realtime.
-#include "run_test_data.h"
-#include "support/test_support.h"
+#include "tests/run/run_test_data.h"
+#include "tests/support/test_support.h"
 
 namespace fs = std::filesystem;
 using namespace slamperf::test;

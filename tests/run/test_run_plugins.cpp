@@ -1,8 +1,8 @@
 // Plugin loading errors, `slamperf list`, `slamperf params`, sensor matching.
 #include <fstream>
 
-#include "run_test_data.h"
-#include "support/test_support.h"
+#include "tests/run/run_test_data.h"
+#include "tests/support/test_support.h"
 
 namespace fs = std::filesystem;
 using namespace slamperf::test;

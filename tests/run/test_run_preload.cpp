@@ -3,12 +3,12 @@
 #include <algorithm>
 #include <cstdint>
 
-#include "../dataset/corrupt_bytes.h"
-#include "dataset/container.h"
-#include "dataset/testing/sample_sequence.h"
-#include "run/preload_budget.h"
-#include "run_test_data.h"
-#include "support/test_support.h"
+#include "runner/dataset/container.h"
+#include "runner/dataset/testing/sample_sequence.h"
+#include "runner/run/preload_budget.h"
+#include "tests/dataset/corrupt_bytes.h"
+#include "tests/run/run_test_data.h"
+#include "tests/support/test_support.h"
 
 namespace fs = std::filesystem;
 namespace ds = slamperf::dataset;

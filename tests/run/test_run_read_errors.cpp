@@ -1,9 +1,9 @@
 // A frame that fails its CRC check as the run goes is reported at its own frame, prefetching
 // and with --preload alike.
-#include "dataset/container.h"
-#include "dataset/testing/sample_sequence.h"
-#include "run_test_data.h"
-#include "support/test_support.h"
+#include "runner/dataset/container.h"
+#include "runner/dataset/testing/sample_sequence.h"
+#include "tests/run/run_test_data.h"
+#include "tests/support/test_support.h"
 
 namespace fs = std::filesystem;
 namespace ds = slamperf::dataset;

@@ -6,12 +6,12 @@
 #include <fstream>
 #include <vector>
 
-#include "cloud/ply_writer.h"
-#include "dataset/container.h"
-#include "dataset/testing/sample_sequence.h"
-#include "run/final_cloud.h"
-#include "run/run_reconstruction.h"
-#include "support/test_support.h"
+#include "runner/cloud/ply_writer.h"
+#include "runner/dataset/container.h"
+#include "runner/dataset/testing/sample_sequence.h"
+#include "runner/run/final_cloud.h"
+#include "runner/run/run_reconstruction.h"
+#include "tests/support/test_support.h"
 
 namespace ds = slamperf::dataset;
 namespace dt = slamperf::dataset::testing;

@@ -4,8 +4,8 @@
 #include <string>
 #include <vector>
 
-#include "run_test_data.h"
-#include "support/test_support.h"
+#include "tests/run/run_test_data.h"
+#include "tests/support/test_support.h"
 
 namespace fs = std::filesystem;
 using namespace slamperf::test;

@@ -1,7 +1,7 @@
 // Which sensors an algorithm gets: the first declared set the dataset offers, or the ones named
 // by --sensors; an algorithm the dataset cannot serve is skipped while the others run.
-#include "run_test_data.h"
-#include "support/test_support.h"
+#include "tests/run/run_test_data.h"
+#include "tests/support/test_support.h"
 
 namespace fs = std::filesystem;
 using namespace slamperf::test;

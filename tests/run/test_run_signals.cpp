@@ -10,8 +10,8 @@
 #include <thread>
 #include <vector>
 
-#include "run_test_data.h"
-#include "support/test_support.h"
+#include "tests/run/run_test_data.h"
+#include "tests/support/test_support.h"
 
 using namespace slamperf::test;
 using Clock = std::chrono::steady_clock;

@@ -10,11 +10,11 @@
 #include <cstring>
 #include <fstream>
 
-#include "common/error.h"
-#include "common/checked_file.h"
-#include "run/results_writer.h"
-#include "run_test_data.h"
-#include "support/test_support.h"
+#include "runner/common/checked_file.h"
+#include "runner/common/error.h"
+#include "runner/run/results_writer.h"
+#include "tests/run/run_test_data.h"
+#include "tests/support/test_support.h"
 
 namespace fs = std::filesystem;
 using namespace slamperf::test;

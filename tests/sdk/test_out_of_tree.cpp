@@ -1,6 +1,6 @@
 // An out-of-tree plugin builds against the installed SDK alone — with CMake's
 // find_package(slamperf) and with pkg-config — and the installed runner loads it.
-#include "support/test_support.h"
+#include "tests/support/test_support.h"
 
 #include <cstdlib>
 

@@ -3,7 +3,7 @@
 // quadtree's spreading on its own.
 #include "orb_extractor.h"
 #include "quadtree.h"
-#include "textured_image.h"
+#include "tests/sparse-orb/textured_image.h"
 
 #include <gtest/gtest.h>
 

@@ -3,7 +3,7 @@
 // against its test pairs sampled one by one. Both must agree exactly.
 #include "fast_grid.h"
 #include "rotated_brief.h"
-#include "textured_image.h"
+#include "tests/sparse-orb/textured_image.h"
 
 #include <gtest/gtest.h>
 

@@ -3,7 +3,7 @@
 // 5 % of their bits differing. Skips, saying why, where there is no usable OpenCL device.
 #include "opencl_extractor.h"
 #include "orb_extractor.h"
-#include "textured_image.h"
+#include "tests/sparse-orb/textured_image.h"
 
 #include <gtest/gtest.h>
 

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "support/test_support.h"
+#include "tests/support/test_support.h"
 
 namespace fs = std::filesystem;
 using slamperf::test::run_slamperf;

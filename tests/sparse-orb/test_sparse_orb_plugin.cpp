@@ -1,8 +1,8 @@
 // The sparse-orb plugin through its C ABI (the kfusion tests' dlopen host): the sensor sets it
 // declares and their order, which input each set runs on, stereo images paired by time only,
 // and the init errors naming what is missing or wrong.
-#include "plugin_harness.h"
-#include "textured_image.h"
+#include "tests/kfusion/plugin_harness.h"
+#include "tests/sparse-orb/textured_image.h"
 
 #include <gtest/gtest.h>
 

@@ -10,7 +10,7 @@
 #include <fstream>
 #include <string>
 
-#include "support/test_support.h"
+#include "tests/support/test_support.h"
 
 namespace fs = std::filesystem;
 using slamperf::test::run_slamperf;

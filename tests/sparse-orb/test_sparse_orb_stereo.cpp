@@ -7,7 +7,7 @@
 #include "orb_extractor.h"
 #include "stereo_matcher.h"
 #include "stereo_rectifier.h"
-#include "textured_image.h"
+#include "tests/sparse-orb/textured_image.h"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "textured_image.h"
+#include "tests/sparse-orb/textured_image.h"
 
 #include <opencv2/imgproc.hpp>
 

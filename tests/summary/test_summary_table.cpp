@@ -4,8 +4,8 @@
 #include <fstream>
 #include <regex>
 
-#include "summary/summary_table.h"
-#include "support/test_support.h"
+#include "runner/summary/summary_table.h"
+#include "tests/support/test_support.h"
 
 using nlohmann::json;
 

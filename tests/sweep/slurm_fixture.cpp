@@ -1,4 +1,4 @@
-#include "sweep/slurm_fixture.h"
+#include "tests/sweep/slurm_fixture.h"
 
 #include <signal.h>
 #include <unistd.h>
@@ -8,8 +8,8 @@
 #include <fstream>
 #include <thread>
 
-#include "deploy/sshd_fixture.h"
-#include "support/test_support.h"
+#include "tests/deploy/sshd_fixture.h"
+#include "tests/support/test_support.h"
 
 namespace fs = std::filesystem;
 

@@ -16,10 +16,10 @@
 #include <sstream>
 #include <thread>
 
-#include "deploy/sshd_fixture.h"
-#include "support/test_support.h"
-#include "sweep/job_engine.h"
-#include "sweep/slurm_fixture.h"
+#include "runner/sweep/job_engine.h"
+#include "tests/deploy/sshd_fixture.h"
+#include "tests/support/test_support.h"
+#include "tests/sweep/slurm_fixture.h"
 
 namespace fs = std::filesystem;
 using slamperf::sweep::Attempt;

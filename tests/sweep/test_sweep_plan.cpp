@@ -3,10 +3,10 @@
 
 #include <fstream>
 
-#include "common/error.h"
-#include "support/test_support.h"
-#include "sweep/sweep_jobs.h"
-#include "sweep/sweep_plan.h"
+#include "runner/common/error.h"
+#include "runner/sweep/sweep_jobs.h"
+#include "runner/sweep/sweep_plan.h"
+#include "tests/support/test_support.h"
 
 namespace fs = std::filesystem;
 using slamperf::sweep::parse_plan_text;

@@ -3,9 +3,9 @@
 
 #include <fstream>
 
-#include "common/error.h"
-#include "support/test_support.h"
-#include "trajectory/trajectory_io.h"
+#include "runner/common/error.h"
+#include "runner/trajectory/trajectory_io.h"
+#include "tests/support/test_support.h"
 
 namespace slamperf {
 namespace {

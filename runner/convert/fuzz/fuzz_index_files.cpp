@@ -10,9 +10,9 @@
 #include <filesystem>
 #include <string>
 
-#include "common/error.h"
-#include "convert/text_table.h"
-#include "trajectory/trajectory_io.h"
+#include "runner/common/error.h"
+#include "runner/convert/text_table.h"
+#include "runner/trajectory/trajectory_io.h"
 
 namespace fs = std::filesystem;
 

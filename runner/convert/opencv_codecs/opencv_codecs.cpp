@@ -2,7 +2,7 @@
 // runner's own PNG and JPEG readers do not take. Only `convert` ever loads it.
 #include <opencv2/imgcodecs.hpp>
 
-#include "convert/image_codec_module_abi.h"
+#include "runner/convert/image_codec_module_abi.h"
 
 extern "C" __attribute__((visibility("default"))) int slamperf_codec_decode(const char* path,
                                                                             slamperf_decoded_image* image) try {

@@ -5,8 +5,8 @@
 #include <cstdlib>
 #include <vector>
 
-#include "common/error.h"
-#include "dataset/container.h"
+#include "runner/common/error.h"
+#include "runner/dataset/container.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   namespace ds = slamperf::dataset;

@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <string>
 
-#include "dataset/testing/sample_sequence.h"
+#include "runner/dataset/testing/sample_sequence.h"
 
 int main(int argc, char** argv) {
   namespace ds = slamperf::dataset;

@@ -1,12 +1,12 @@
-#include "dataset/testing/sample_sequence.h"
+#include "runner/dataset/testing/sample_sequence.h"
 
 #include <cmath>
 #include <cstring>
 #include <fstream>
 #include <iterator>
 
-#include "common/error.h"
-#include "dataset/payload_layout.h"
+#include "runner/common/error.h"
+#include "runner/dataset/payload_layout.h"
 
 namespace slamperf::dataset::testing {
 

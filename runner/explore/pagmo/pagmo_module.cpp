@@ -1,6 +1,6 @@
 // pagmo2 behind the C interface of pagmo_module_abi.h: NSGA-II with a batch evaluator that
 // hands each generation to slamperf explore at once, and the exact hypervolume.
-#include "explore/pagmo/pagmo_module_abi.h"
+#include "runner/explore/pagmo/pagmo_module_abi.h"
 
 #include <pagmo/algorithms/nsga2.hpp>
 #include <pagmo/batch_evaluators/default_bfe.hpp>

@@ -1,4 +1,4 @@
-#include "run/providers/board_context.h"
+#include "runner/run/providers/board_context.h"
 
 namespace po = boost::program_options;
 

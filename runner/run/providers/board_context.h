@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "detect/board_detect.h"
+#include "boards/detect/board_detect.h"
 
 namespace slamperf::run {
 

@@ -1,7 +1,7 @@
-#include "run/providers/frame_log.h"
+#include "runner/run/providers/frame_log.h"
 
-#include "common/checked_file.h"
-#include "run/csv_cell.h"
+#include "runner/common/checked_file.h"
+#include "runner/run/csv_cell.h"
 
 namespace slamperf::run {
 

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "run/measurement.h"
+#include "runner/run/measurement.h"
 
 namespace slamperf::run {
 

@@ -1,4 +1,4 @@
-#include "run/providers/gpio_marker_measurement.h"
+#include "runner/run/providers/gpio_marker_measurement.h"
 
 namespace po = boost::program_options;
 

@@ -6,8 +6,8 @@
 #include <memory>
 #include <string>
 
-#include "gpio/frame_marker.h"
-#include "run/providers/provider_table.h"
+#include "power/gpio/frame_marker.h"
+#include "runner/run/providers/provider_table.h"
 
 namespace slamperf::run {
 

@@ -1,4 +1,4 @@
-#include "run/providers/gpu_memory_measurement.h"
+#include "runner/run/providers/gpu_memory_measurement.h"
 
 #include <sys/mman.h>
 #include <unistd.h>
@@ -8,8 +8,8 @@
 #include <cstdint>
 #include <new>
 
-#include "sampler/power_sampler.h"
-#include "gpumem/nvmap.h"
+#include "power/gpumem/nvmap.h"
+#include "power/sampler/power_sampler.h"
 
 namespace po = boost::program_options;
 

@@ -11,8 +11,8 @@
 #include <utility>
 #include <vector>
 
-#include "run/providers/frame_log.h"
-#include "run/providers/provider_table.h"
+#include "runner/run/providers/frame_log.h"
+#include "runner/run/providers/provider_table.h"
 
 namespace slamperf::run {
 

@@ -1,9 +1,9 @@
-#include "run/providers/papi_measurement.h"
+#include "runner/run/providers/papi_measurement.h"
 
 #include <cstdio>
 #include <sstream>
 
-#include "common/error.h"
+#include "runner/common/error.h"
 
 namespace po = boost::program_options;
 

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "papi/frame_counters.h"
-#include "run/providers/provider_table.h"
+#include "power/papi/frame_counters.h"
+#include "runner/run/providers/provider_table.h"
 
 namespace slamperf::run {
 

@@ -1,4 +1,4 @@
-#include "run/providers/pin_measurement.h"
+#include "runner/run/providers/pin_measurement.h"
 
 #include <cstdio>
 

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "pinning/cpu_topology.h"
-#include "run/providers/provider_table.h"
+#include "power/pinning/cpu_topology.h"
+#include "runner/run/providers/provider_table.h"
 
 namespace slamperf::run {
 

@@ -1,4 +1,4 @@
-#include "run/providers/power_measurement.h"
+#include "runner/run/providers/power_measurement.h"
 
 #include <algorithm>
 #include <chrono>
@@ -7,7 +7,7 @@
 #include <limits>
 #include <thread>
 
-#include "common/error.h"
+#include "runner/common/error.h"
 
 namespace po = boost::program_options;
 

@@ -8,10 +8,10 @@
 #include <memory>
 #include <vector>
 
-#include "attribution/energy_report.h"
-#include "run/providers/frame_log.h"
-#include "run/providers/provider_table.h"
-#include "sampler/power_sampler.h"
+#include "power/attribution/energy_report.h"
+#include "power/sampler/power_sampler.h"
+#include "runner/run/providers/frame_log.h"
+#include "runner/run/providers/provider_table.h"
 
 namespace slamperf::run {
 

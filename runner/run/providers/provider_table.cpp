@@ -1,10 +1,10 @@
-#include "run/providers/provider_table.h"
+#include "runner/run/providers/provider_table.h"
 
-#include "run/providers/gpio_marker_measurement.h"
-#include "run/providers/gpu_memory_measurement.h"
-#include "run/providers/papi_measurement.h"
-#include "run/providers/pin_measurement.h"
-#include "run/providers/power_measurement.h"
+#include "runner/run/providers/gpio_marker_measurement.h"
+#include "runner/run/providers/gpu_memory_measurement.h"
+#include "runner/run/providers/papi_measurement.h"
+#include "runner/run/providers/pin_measurement.h"
+#include "runner/run/providers/power_measurement.h"
 
 namespace slamperf::run {
 

@@ -7,8 +7,8 @@
 #include <memory>
 #include <vector>
 
-#include "run/measurement.h"
-#include "run/providers/board_context.h"
+#include "runner/run/measurement.h"
+#include "runner/run/providers/board_context.h"
 
 namespace slamperf::run {
 
