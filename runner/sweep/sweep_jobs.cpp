@@ -3,7 +3,9 @@
 #include "boards/profile/board_profile.h"
 #include "runner/common/error.h"
 #include "runner/deploy/remote_shell.h"
+#include "runner/run/plugin_library.h"
 #include "runner/run/plugin_search.h"
+#include "runner/run/run_plan.h"
 
 namespace fs = std::filesystem;
 
@@ -42,8 +44,11 @@ fs::path engine_dir(const fs::path& out) { return out / ".sweep"; }
 
 void check_boards(const SweepPlan& plan) {
   for (const PlanAlgorithm& algo : plan.algorithms) {
+    // The plugin's own declarations judge each parameter, as `run` would on every board.
     try {
-      run::find_plugin(algo.plugin);
+      auto library = run::PluginLibrary::load(run::find_plugin(algo.plugin));
+      auto declared = run::probe_parameters(*library);
+      for (const auto& [name, value] : algo.params) declared.set(name, value, "params." + name);
     } catch (const UserError& e) {
       throw UsageError(at(plan.file, algo.line) + "algorithm " + algo.alias + ": " + e.what());
     }

@@ -240,6 +240,18 @@ TEST_F(SweepEngines, BadBoardsAreRefusedBeforeAnythingRuns) {
   EXPECT_FALSE(fs::exists(out()));
 }
 
+TEST_F(SweepEngines, AParameterThePluginDoesNotDeclareIsRefusedBeforeAnythingRuns) {
+  const fs::path plan = write_plan(local_boards_yaml(), 1);
+  std::string text = slamperf::test::read_file(plan);
+  text.replace(text.find("plugin: test-noop}"), 18, "plugin: test-noop, params: {bogus: 1}}");
+  std::ofstream(plan) << text;
+  auto r = run_slamperf(sweep(plan, ""));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find(plan.string() + ":3: algorithm noop: "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("bogus"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out()));
+}
+
 TEST_F(SweepEngines, ParallelRunsOverTwoSshBoardsOneSlotEach) {
   REQUIRE_BOARDS();
   REQUIRE_PARALLEL();
