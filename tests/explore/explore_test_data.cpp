@@ -13,20 +13,9 @@ namespace fs = std::filesystem;
 namespace slamperf::test {
 namespace {
 
-struct GeneratedFile {
-  fs::path path;
-  ~GeneratedFile() {
-    std::error_code ec;
-    if (!path.empty()) fs::remove(path, ec);
-  }
-};
-
 // Made once per test binary with `slamperf generate` (removed at exit).
 fs::path generate(const std::string& name, int gt_points) {
-  const char* bin = std::getenv("SLAMPERF_BINARY_DIR");
-  fs::path dir = fs::path(bin ? bin : ".") / "test-tmp";
-  fs::create_directories(dir);
-  fs::path out = dir / (name + "-" + std::to_string(getpid()) + ".spseq");
+  const fs::path out = ProcessFile::path_for(name, ".spseq");
   auto r = run_slamperf("generate -o '" + out.string() + "' --frames 600 --size 32x24 --compression none --threads 1 "
                         "--gt-points " + std::to_string(gt_points));
   EXPECT_EQ(r.exit_code, 0) << r.err;
@@ -36,13 +25,13 @@ fs::path generate(const std::string& name, int gt_points) {
 }  // namespace
 
 const fs::path& explore_sequence() {
-  static GeneratedFile file;
+  static ProcessFile file;
   if (file.path.empty()) file.path = generate("explore", 300);
   return file.path;
 }
 
 const fs::path& explore_sequence_without_cloud() {
-  static GeneratedFile file;
+  static ProcessFile file;
   if (file.path.empty()) file.path = generate("explore-nocloud", 0);
   return file.path;
 }

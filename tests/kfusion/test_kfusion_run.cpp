@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "tests/kfusion/opencl_under_emulation.h"
+#include "tests/support/summary_json.h"
 #include "tests/support/test_support.h"
 
 namespace fs = std::filesystem;
@@ -48,12 +49,6 @@ std::vector<TumPose> read_tum(const fs::path& file) {
   return poses;
 }
 
-const nlohmann::json* algorithm(const nlohmann::json& summary, const std::string& alias) {
-  for (const auto& a : summary["algorithms"])
-    if (a["alias"] == alias) return &a;
-  return nullptr;
-}
-
 // Generates the sequence, runs both back-ends in one `slamperf run`, checks accuracy and agreement.
 void run_both_backends(const std::string& noise, double ate_limit_m) {
   TempDir dir;
@@ -76,7 +71,7 @@ void run_both_backends(const std::string& noise, double ate_limit_m) {
   const auto summary = nlohmann::json::parse(in);
   EXPECT_EQ(summary["status"], "ok");
   for (const std::string& alias : aliases) {
-    const auto* a = algorithm(summary, alias);
+    const auto* a = slamperf::test::summary_algorithm(summary, alias);
     ASSERT_NE(a, nullptr) << alias;
     EXPECT_EQ((*a)["status"], "ok") << alias << ": " << (*a)["error"];
     EXPECT_EQ((*a)["frames"]["processed"], kFrames) << alias;

@@ -3,6 +3,7 @@
 
 #include <fstream>
 
+#include "tests/support/summary_json.h"
 #include "tests/support/test_support.h"
 
 namespace fs = std::filesystem;
@@ -24,12 +25,6 @@ const fs::path& room() {
   return file;
 }
 
-const nlohmann::json* algorithm(const nlohmann::json& summary, const std::string& alias) {
-  for (const auto& a : summary["algorithms"])
-    if (a["alias"] == alias) return &a;
-  return nullptr;
-}
-
 }  // namespace
 
 TEST(OpenCvRgbd, TracksTheGeneratedRoomWithEveryGeometricMethod) {
@@ -41,7 +36,7 @@ TEST(OpenCvRgbd, TracksTheGeneratedRoomWithEveryGeometricMethod) {
   std::ifstream in(out / "summary.json");
   auto summary = nlohmann::json::parse(in);
   for (auto [alias, limit_m] : {std::pair{"rgbdicp", 0.01}, std::pair{"icp", 0.02}}) {
-    const auto* a = algorithm(summary, alias);
+    const auto* a = slamperf::test::summary_algorithm(summary, alias);
     ASSERT_NE(a, nullptr) << alias;
     EXPECT_EQ((*a)["status"], "ok") << alias;
     EXPECT_EQ((*a)["frames"]["processed"], 90) << alias;

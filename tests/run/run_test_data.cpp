@@ -17,20 +17,9 @@ namespace fs = std::filesystem;
 namespace slamperf::test {
 namespace {
 
-struct GeneratedFile {
-  fs::path path;
-  ~GeneratedFile() {
-    std::error_code ec;
-    if (!path.empty()) fs::remove(path, ec);
-  }
-};
-
 // Made once per test binary, removed at exit.
 fs::path generate_small(const std::string& name, int64_t frames, int width, int height, bool stereo) {
-  const char* bin = std::getenv("SLAMPERF_BINARY_DIR");
-  fs::path dir = fs::path(bin ? bin : ".") / "test-tmp";
-  fs::create_directories(dir);
-  fs::path out = dir / (name + "-" + std::to_string(getpid()) + ".spseq");
+  const fs::path out = ProcessFile::path_for(name, ".spseq");
   generate::GeneratorOptions options;
   options.frames = frames;
   options.width = width;
@@ -49,19 +38,19 @@ fs::path generate_small(const std::string& name, int64_t frames, int width, int 
 }  // namespace
 
 const fs::path& rgbd_sequence() {
-  static GeneratedFile file;
+  static ProcessFile file;
   if (file.path.empty()) file.path = generate_small("run-rgbd", 12, 64, 48, false);
   return file.path;
 }
 
 const fs::path& long_rgbd_sequence() {
-  static GeneratedFile file;
+  static ProcessFile file;
   if (file.path.empty()) file.path = generate_small("run-rgbd-long", 150, 32, 24, false);
   return file.path;
 }
 
 const fs::path& stereo_sequence() {
-  static GeneratedFile file;
+  static ProcessFile file;
   if (file.path.empty()) file.path = generate_small("run-stereo", 12, 64, 48, true);
   return file.path;
 }

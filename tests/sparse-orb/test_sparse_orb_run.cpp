@@ -10,6 +10,7 @@
 #include <fstream>
 #include <string>
 
+#include "tests/support/summary_json.h"
 #include "tests/support/test_support.h"
 
 namespace fs = std::filesystem;
@@ -21,12 +22,6 @@ namespace {
 constexpr int kFrames = 60;
 
 std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
-
-const nlohmann::json* algorithm(const nlohmann::json& summary, const std::string& alias) {
-  for (const auto& a : summary["algorithms"])
-    if (a["alias"] == alias) return &a;
-  return nullptr;
-}
 
 fs::path generate_room(const TempDir& dir) {
   const fs::path seq = dir / "room.spseq";
@@ -44,7 +39,7 @@ nlohmann::json run_entry(const TempDir& dir, const fs::path& seq, const std::str
   EXPECT_EQ(r.exit_code, exit_code) << r.err << r.out;
   std::ifstream in(out / "summary.json");
   const auto summary = nlohmann::json::parse(in);
-  const auto* a = algorithm(summary, "sparse-orb");
+  const auto* a = slamperf::test::summary_algorithm(summary, "sparse-orb");
   if (!a) ADD_FAILURE() << "no sparse-orb in the summary";
   return a ? *a : nlohmann::json();
 }
@@ -133,7 +128,7 @@ TEST(SparseOrbRun, TracksTheRoomWithKinectNoiseToASubCentimetreAteWithoutLosingA
   ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
   std::ifstream in(out / "summary.json");
   const auto summary = nlohmann::json::parse(in);
-  const auto* a = algorithm(summary, "sparse-orb");
+  const auto* a = slamperf::test::summary_algorithm(summary, "sparse-orb");
   ASSERT_NE(a, nullptr);
   EXPECT_EQ((*a)["status"], "ok") << (*a)["error"];
   EXPECT_EQ((*a)["frames"]["processed"], kFrames);

@@ -21,6 +21,18 @@ fs::path shared_data() {
   return fs::exists(p) ? fs::canonical(p) : fs::path{};
 }
 
+ProcessFile::~ProcessFile() {
+  std::error_code ec;
+  if (!path.empty()) fs::remove(path, ec);
+}
+
+fs::path ProcessFile::path_for(const std::string& name, const std::string& extension) {
+  const char* bin = std::getenv("SLAMPERF_BINARY_DIR");
+  const fs::path dir = fs::path(bin ? bin : ".") / "test-tmp";
+  fs::create_directories(dir);
+  return dir / (name + "-" + std::to_string(getpid()) + extension);
+}
+
 TempDir::TempDir() {
   static std::atomic<int> counter{0};
   const char* bin = std::getenv("SLAMPERF_BINARY_DIR");

@@ -33,6 +33,17 @@ class TempDir {
   std::filesystem::path path_;
 };
 
+// A file made once per test binary (a generated sequence shared by its tests), removed when the
+// binary exits. path_for() names it per process under the build tree's test-tmp/.
+struct ProcessFile {
+  std::filesystem::path path;
+  ProcessFile() = default;
+  ProcessFile(const ProcessFile&) = delete;
+  ProcessFile& operator=(const ProcessFile&) = delete;
+  ~ProcessFile();
+  static std::filesystem::path path_for(const std::string& name, const std::string& extension);
+};
+
 // Path of the built `slamperf` executable.
 std::filesystem::path slamperf_exe();
 
