@@ -192,6 +192,20 @@ TEST(PowerRun, PinAloneStartsNoPowerMachinery) {
   EXPECT_TRUE(manifest["algorithms"][0]["measurements"]["pin"].is_object()) << manifest["algorithms"][0].dump(1);
 }
 
+TEST(PowerRun, GpuMemoryAloneStartsOnlyItsPoller) {
+  TempDir dir;
+  const auto out = dir / "out";
+  auto r = test::run_slamperf("run -i '" + test::rgbd_sequence().string() + "' -a test-noop -o '" + out.string() +
+                              "' --gpu-memory");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto manifest = test::read_json(out / "manifest.json");
+  const auto& m = manifest["measurements"];
+  EXPECT_TRUE(m.contains("gpu_memory")) << m.dump(1);
+  EXPECT_FALSE(m.contains("power")) << m.dump(1);
+  EXPECT_FALSE(m.contains("pin")) << m.dump(1);
+  EXPECT_FALSE(std::filesystem::exists(out / "power.csv"));
+}
+
 TEST(PowerRun, BadMeasurementOptionsAreClearErrors) {
   TempDir dir;
   // --overwrite: a run that fails once the folder is made leaves a summary.json saying so.

@@ -84,11 +84,15 @@ void GpuMemoryMeasurement::end_run(nlohmann::json&, nlohmann::json& manifest) {
 
 namespace {
 
-void add_options(po::options_description&) {}  // follows --board, --sysfs-root and --power
+void add_options(po::options_description& options) {
+  options.add_options()("gpu-memory", po::bool_switch(),
+                        "poll the GPU memory the algorithm's process holds (Tegra nvmap debugfs, every 100 ms) "
+                        "into gpu_nvmap.csv; also on with --power, --board or --sysfs-root");
+}
 
 std::unique_ptr<Measurement> create(const po::variables_map& vm, const std::shared_ptr<BoardContext>& board) {
-  const bool power = vm.count("power") && vm["power"].as<bool>();
-  if (!board->given() && !power) return nullptr;
+  const auto on = [&](const char* name) { return vm.count(name) && vm[name].as<bool>(); };
+  if (!board->given() && !on("power") && !on("gpu-memory")) return nullptr;
   return std::make_unique<GpuMemoryMeasurement>(board);
 }
 
