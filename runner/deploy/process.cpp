@@ -10,7 +10,7 @@
 #include <cstring>
 
 #include "runner/common/error.h"
-#include "runner/run/parent_death.h"
+#include "runner/run/child_program.h"
 
 namespace slamperf::deploy {
 
@@ -19,22 +19,7 @@ ProcessResult run_process(const std::vector<std::string>& argv, bool pass_stdout
   int out_pipe[2], err_pipe[2];
   if (pipe2(out_pipe, O_CLOEXEC) != 0 || pipe2(err_pipe, O_CLOEXEC) != 0)
     throw UserError(std::string("cannot create a pipe: ") + std::strerror(errno));
-  std::vector<char*> args;
-  for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-  args.push_back(nullptr);
-  const pid_t parent = getpid();
-  pid_t pid = fork();
-  if (pid < 0) throw UserError(std::string("cannot start ") + argv[0] + ": " + std::strerror(errno));
-  if (pid == 0) {
-    run::end_with_parent(parent);  // no ssh or rsync left running after a killed slamperf
-    if (!pass_stdout) dup2(out_pipe[1], STDOUT_FILENO);
-    dup2(err_pipe[1], STDERR_FILENO);
-    int devnull = open("/dev/null", O_RDONLY);
-    if (devnull >= 0) dup2(devnull, STDIN_FILENO);  // ssh must never wait for a password
-    execvp(args[0], args.data());
-    dprintf(STDERR_FILENO, "%s: %s\n", args[0], std::strerror(errno));
-    _exit(127);
-  }
+  const pid_t pid = run::start_child(argv, {.stdout_fd = pass_stdout ? -1 : out_pipe[1], .stderr_fd = err_pipe[1]});
   close(out_pipe[1]);
   close(err_pipe[1]);
   ProcessResult r;
@@ -58,34 +43,14 @@ ProcessResult run_process(const std::vector<std::string>& argv, bool pass_stdout
       }
     }
   }
-  int status = 0;
-  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-  }
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  r.exit_code = run::wait_child(pid);
   return r;
 }
 
 int run_process_streamed(const std::vector<std::string>& argv, const std::function<void(pid_t)>& tick) {
-  SLAMPERF_CHECK(!argv.empty());
-  std::vector<char*> args;
-  for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-  args.push_back(nullptr);
-  std::fflush(nullptr);
-  const pid_t parent = getpid();
-  pid_t pid = fork();
-  if (pid < 0) throw UserError(std::string("cannot start ") + argv[0] + ": " + std::strerror(errno));
-  if (pid == 0) {
-    // Its own group keeps a terminal's Ctrl-C from it, so only its parent's death can stop it
-    // when slamperf is SIGKILLed: the ssh session then drops and the board's run stops (SIGHUP).
-    run::end_with_parent(parent);
-    setpgid(0, 0);
-    int devnull = open("/dev/null", O_RDONLY);
-    if (devnull >= 0) dup2(devnull, STDIN_FILENO);
-    execvp(args[0], args.data());
-    dprintf(STDERR_FILENO, "%s: %s\n", args[0], std::strerror(errno));
-    _exit(127);
-  }
-  setpgid(pid, pid);  // also here: no race with a Ctrl-C right after fork
+  // Its own group keeps a terminal's Ctrl-C from it, so only its parent's death can stop it
+  // when slamperf is SIGKILLed: the ssh session then drops and the board's run stops (SIGHUP).
+  const pid_t pid = run::start_child(argv, {.own_group = true});
   int status = 0;
   while (true) {
     pid_t r = waitpid(pid, &status, WNOHANG);
@@ -94,7 +59,7 @@ int run_process_streamed(const std::vector<std::string>& argv, const std::functi
     tick(pid);
     usleep(50000);
   }
-  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  return run::exit_status(status);
 }
 
 std::vector<std::string> split_lines(const std::string& text) {

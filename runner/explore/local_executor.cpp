@@ -9,7 +9,7 @@
 #include "runner/common/error.h"
 #include "runner/common/printable.h"
 #include "runner/explore/trial_executor.h"
-#include "runner/run/parent_death.h"
+#include "runner/run/child_program.h"
 
 namespace slamperf::explore {
 namespace {
@@ -36,38 +36,24 @@ class LocalExecutor final : public TrialExecutor {
       if (it == running.end()) continue;
       TrialDone d;
       d.trial = it->second;
-      d.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+      d.exit_code = run::exit_status(status);
       running.erase(it);
       done(d);
     }
   }
 
  private:
+  // Each run in a process group of its own, so a terminal's Ctrl-C reaches explore only.
   static pid_t start(const TrialJob& job) {
     const int log = open(job.log.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
     if (log < 0)
       throw UserError("cannot write '" + printable(job.log.string()) + "': " + std::strerror(errno));
-    std::vector<char*> argv;
-    for (const auto& a : job.argv) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    const pid_t parent = getpid();
-    const pid_t pid = fork();
-    if (pid < 0) {
+    pid_t pid = -1;
+    try {
+      pid = run::start_child(job.argv, {.stdout_fd = log, .stderr_fd = log, .own_group = true});
+    } catch (...) {
       close(log);
-      throw UserError(std::string("explore: cannot start a trial: ") + std::strerror(errno));
-    }
-    if (pid == 0) {
-      run::end_with_parent(parent);
-      setpgid(0, 0);
-      const int null_in = open("/dev/null", O_RDONLY);
-      if (null_in >= 0) dup2(null_in, STDIN_FILENO);
-      dup2(log, STDOUT_FILENO);
-      dup2(log, STDERR_FILENO);
-      execv(argv[0], argv.data());
-      const char* why = std::strerror(errno);
-      (void)!write(STDERR_FILENO, "cannot start slamperf run: ", 27);
-      (void)!write(STDERR_FILENO, why, std::strlen(why));
-      _exit(127);
+      throw;
     }
     close(log);
     return pid;

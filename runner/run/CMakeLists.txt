@@ -18,6 +18,7 @@ add_library(slamperf_run STATIC
   algorithm_result.cpp
   algorithm_supervisor.cpp
   parent_death.cpp
+  child_program.cpp
   run_interrupt.cpp
   results_writer.cpp
   csv_cell.cpp
