@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "runner/generate/generator.h"
+#include "tests/support/summary_json.h"
 #include "tests/support/test_support.h"
 
 namespace fs = std::filesystem;
@@ -138,9 +139,8 @@ size_t wait_for_rows(const fs::path& dir, size_t rows) {
 }
 
 nlohmann::json algorithm_block(const nlohmann::json& summary, const std::string& alias) {
-  for (const auto& a : summary["algorithms"])
-    if (a["alias"] == alias) return a;
-  return nullptr;
+  const nlohmann::json* block = summary_algorithm(summary, alias);
+  return block ? *block : nlohmann::json(nullptr);
 }
 
 }  // namespace slamperf::test

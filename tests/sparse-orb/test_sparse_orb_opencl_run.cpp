@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "tests/support/summary_json.h"
 #include "tests/support/test_support.h"
 
 namespace fs = std::filesystem;
@@ -25,8 +26,7 @@ constexpr int kFrames = 30;
 std::string quoted(const fs::path& p) { return "'" + p.string() + "'"; }
 
 const nlohmann::json& entry(const nlohmann::json& summary, const std::string& alias) {
-  for (const auto& a : summary["algorithms"])
-    if (a["alias"] == alias) return a;
+  if (const nlohmann::json* block = slamperf::test::summary_algorithm(summary, alias)) return *block;
   throw std::runtime_error("no '" + alias + "' in summary.json");
 }
 
