@@ -51,8 +51,9 @@ void run_parallel(const JobBatch& batch, const std::vector<size_t>& pending) {
   const fs::path joblog = dir / ("parallel-" + batch_key(batch) + ".joblog");
   write_file(input, args);
   const bool resume = fs::exists(joblog);
-  // parallel splits --ssh into words: the shell's path is quoted.
-  std::vector<std::string> argv{"parallel", "--will-cite", "--sshloginfile", (dir / "sshlogins").string(),
+  // parallel splits --ssh into words: the shell's path is quoted. It runs each job with the
+  // caller's $SHELL, which may be nologin or unset (a CI runner, a service): /bin/sh is pinned.
+  std::vector<std::string> argv{"env", "PARALLEL_SHELL=/bin/sh", "parallel", "--will-cite", "--sshloginfile", (dir / "sshlogins").string(),
                                 "--ssh", deploy::shell_quote(shell.string()), "--hostgroups", "-j1", "--joblog", joblog.string()};
   if (resume) argv.push_back("--resume-failed");
   argv.push_back(deploy::shell_join({self_exe().string(), "sweep", "--exec-job", batch_file(batch).string(), "--job"}) + " {}");

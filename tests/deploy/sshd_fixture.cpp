@@ -3,6 +3,7 @@
 #include <arpa/inet.h>
 #include <netinet/in.h>
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -98,6 +99,8 @@ SshdFixture::SshdFixture(const std::string& board_path, const std::vector<std::s
   fs::create_directories("/run/sshd", ec);  // sshd's privilege separation directory
   pid_t pid = fork();
   if (pid == 0) {
+    // A test that crashes must not leave sshd holding ctest's output pipe open.
+    prctl(PR_SET_PDEATHSIG, SIGTERM);
     execl(sshd.c_str(), sshd.c_str(), "-D", "-e", "-f", (d / "sshd_config").c_str(), static_cast<char*>(nullptr));
     _exit(127);
   }

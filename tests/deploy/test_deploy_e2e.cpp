@@ -226,7 +226,9 @@ TEST_F(DeployE2E, DatasetIsCopiedOnceAndRedeployCopiesOnlyWhatChanged) {
   quoted_evil += "'";
   auto c = run_slamperf(remote_args("run -i " + quoted_evil + kAlgo + "--frames 3 -o " + q(out3.path())));
   EXPECT_EQ(c.exit_code, 0) << c.err;
-  for (const fs::path& where : {fs::path(dest_), fs::current_path(), evil_dir.path(), fs::path(std::getenv("HOME"))})
+  std::vector<fs::path> places{fs::path(dest_), fs::current_path(), evil_dir.path()};
+  if (const char* home = std::getenv("HOME")) places.emplace_back(home);  // unset under env -i
+  for (const fs::path& where : places)
     EXPECT_FALSE(fs::exists(where / "INJECTED")) << "a file name ran as a command (" << where << ")";
   EXPECT_EQ(csv_rows(out3 / "frames.csv"), 3u);
 

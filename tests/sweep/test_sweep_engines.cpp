@@ -270,6 +270,16 @@ TEST_F(SweepEngines, ParallelResumesAfterTheSweepIsKilled) {
   kill_and_resume(write_plan(local_boards_yaml(), 3), "parallel", 6, false);
 }
 
+TEST_F(SweepEngines, ParallelDoesNotDependOnTheCallersLoginShell) {
+  REQUIRE_PARALLEL();
+  // A CI runner or a service account often has nologin as $SHELL, which GNU parallel would run
+  // every job with.
+  auto plan = write_plan(local_boards_yaml(), 1);
+  auto r = run_command("SHELL=/usr/sbin/nologin " + q(slamperf::test::slamperf_exe()) + " " + sweep(plan, "--engine parallel"));
+  ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
+  check_sweep(2);
+}
+
 TEST_F(SweepEngines, SlurmSerialisesEachBoardWithItsLicence) {
   REQUIRE_BOARDS();
   slamperf::test::SlurmFixture slurm({"ssh-a", "ssh-b"});
