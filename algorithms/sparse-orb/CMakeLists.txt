@@ -5,6 +5,7 @@ add_library(sparse_orb_core STATIC
   core/camera_model.cpp
   core/frame.cpp
   core/map.cpp
+  core/mapping_worker.cpp
   core/pose_optimizer.cpp
   core/projection_matcher.cpp
   core/scale_levels.cpp

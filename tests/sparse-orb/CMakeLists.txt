@@ -10,6 +10,8 @@ slamperf_add_test(test_sparse_orb_extractor SOURCES test_sparse_orb_extractor.cp
 slamperf_add_test(test_sparse_orb_fast_grid SOURCES test_sparse_orb_fast_grid.cpp textured_image.cpp
                   LIBS sparse_orb_cpu opencv_features2d opencv_imgproc opencv_core)
 slamperf_add_test(test_sparse_orb_pose SOURCES test_sparse_orb_pose.cpp LIBS sparse_orb_core)
+# The local-mapping thread: inline with threads=1, job replacement, every job ended once.
+slamperf_add_test(test_sparse_orb_mapping_worker SOURCES test_sparse_orb_mapping_worker.cpp LIBS sparse_orb_core)
 # Generating and tracking 60 frames at 640x480 takes seconds natively, minutes under qemu-user.
 slamperf_add_test(test_sparse_orb_run SOURCES test_sparse_orb_run.cpp LIBS nlohmann_json::nlohmann_json
                   LABELS slow TIMEOUT 600)
