@@ -9,7 +9,7 @@ add_library(kfusion_core STATIC
   core/surface_cloud.cpp
   core/kfusion_algorithm.cpp)
 target_include_directories(kfusion_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/core)
-target_link_libraries(kfusion_core PUBLIC slamperf::sdk Eigen3::Eigen)
+target_link_libraries(kfusion_core PUBLIC slamperf::sdk Eigen3::Eigen slamperf_plugin_ply)
 slamperf_target_defaults(kfusion_core)
 # block_reach.cpp's byte loops and raw_depth_max.cpp's, vectorised (cloned for AVX-512 and AVX2, core/simd_clones.h).
 set_source_files_properties(core/block_reach.cpp core/raw_depth_max.cpp PROPERTIES COMPILE_OPTIONS -O3)

@@ -15,7 +15,7 @@ add_library(sparse_orb_core STATIC
   core/stereo_rectifier.cpp
   core/tracker.cpp)
 target_include_directories(sparse_orb_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/core)
-target_link_libraries(sparse_orb_core PUBLIC slamperf::sdk Eigen3::Eigen opencv_calib3d opencv_imgproc opencv_core)
+target_link_libraries(sparse_orb_core PUBLIC slamperf::sdk Eigen3::Eigen opencv_calib3d opencv_imgproc opencv_core slamperf_plugin_ply)
 target_compile_options(sparse_orb_core PRIVATE -O2)
 slamperf_target_defaults(sparse_orb_core)
 set_target_properties(sparse_orb_core PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)

@@ -6,9 +6,11 @@
 // run with, refused at init.
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include "tests/support/summary_json.h"
 #include "tests/support/test_support.h"
@@ -55,6 +57,22 @@ nlohmann::json run_tracked(const TempDir& dir, const fs::path& seq, int frames) 
   for (const char* phase : {"extraction", "stereo-matching", "tracking", "local-mapping"})
     EXPECT_TRUE(a["phases"].contains(phase)) << phase;
   return a;
+}
+
+// The vertices of a binary little-endian xyz PLY (empty, with a failure, when it is not one).
+std::vector<float> read_ply_points(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::string line;
+  size_t vertices = 0;
+  while (std::getline(in, line) && line != "end_header")
+    if (line.rfind("element vertex ", 0) == 0) vertices = std::stoul(line.substr(15));
+  std::vector<float> xyz(3 * vertices);
+  in.read(reinterpret_cast<char*>(xyz.data()), static_cast<std::streamsize>(xyz.size() * sizeof(float)));
+  if (!in || line != "end_header") {
+    ADD_FAILURE() << file << " is not a PLY of " << vertices << " points";
+    return {};
+  }
+  return xyz;
 }
 
 // Expects sparse-orb to fail at init (exit status 3) and returns its error.
@@ -140,8 +158,29 @@ TEST(SparseOrbRun, TracksTheRoomWithKinectNoiseToASubCentimetreAteWithoutLosingA
   EXPECT_LE(ate, 0.01);
   for (const char* phase : {"extraction", "stereo-matching", "tracking", "local-mapping"})
     EXPECT_TRUE((*a)["phases"].contains(phase)) << phase;
+  // The sparse map, in the output directory: points on the generated room's walls and objects.
+  const auto xyz = read_ply_points(out / "sparse-orb-map.ply");
+  EXPECT_GT(xyz.size() / 3, 1000u);
+  for (float c : xyz) ASSERT_TRUE(std::isfinite(c) && std::abs(c) < 10) << c;
   std::printf("[ sparse-orb ] kinect noise, %d frames: ATE RMSE %.3f mm, fps %.2f\n", kFrames, ate * 1e3,
               (*a)["fps"].get<double>());
+}
+
+TEST(SparseOrbRun, TheMapFileIsNamedByCloudFileAndNotWrittenWhenItIsEmpty) {
+  TempDir dir;
+  const fs::path seq = dir / "tiny.spseq";
+  const auto r = run_slamperf("generate -o " + q(seq) + " --frames 2 --size 320x240 --gt-points 0");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  run_entry(dir, seq, "-p sparse-orb.cloud-file=map.ply", 0);
+  EXPECT_FALSE(read_ply_points(dir / "results" / "map.ply").empty());
+  EXPECT_FALSE(fs::exists(dir / "results" / "sparse-orb-map.ply"));
+  fs::remove_all(dir / "results");
+  run_entry(dir, seq, "-p sparse-orb.cloud-file=", 0);
+  for (const auto& entry : fs::directory_iterator(dir / "results"))
+    EXPECT_NE(entry.path().extension(), ".ply") << entry.path();
+  fs::remove_all(dir / "results");
+  const std::string error = init_error(dir, seq, "-p sparse-orb.cloud-file=maps/map.ply");
+  EXPECT_NE(error.find("parameter 'cloud-file' must be a plain file name"), std::string::npos) << error;
 }
 
 TEST(SparseOrbRun, AFallbackThresholdAboveTheThresholdFailsAtInitNamingBoth) {

@@ -3,6 +3,8 @@
 #include "pose_math.h"
 #include "surface_cloud.h"
 
+#include "algorithms/common/ply/point_cloud_ply.h"
+
 #include <cstring>
 #include <filesystem>
 #include <stdexcept>
@@ -112,7 +114,7 @@ bool KFusionAlgorithm::update_outputs(slamperf_outputs& outputs) {
     outputs.points_xyz = cloud_.data();
     outputs.point_count = cloud_.size() / 3;
     const std::string dir = host().output_dir();
-    if (!dir.empty()) write_ply(std::filesystem::path(dir) / config_.cloud_file, cloud_);
+    if (!dir.empty()) ply::write_points(std::filesystem::path(dir) / config_.cloud_file, cloud_, "slamperf kfusion TSDF surface");
   }
   return true;
 }

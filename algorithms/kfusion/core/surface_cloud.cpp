@@ -1,10 +1,7 @@
 #include "surface_cloud.h"
 
-#include <bit>
 #include <cmath>
 #include <cstring>
-#include <fstream>
-#include <stdexcept>
 
 namespace slamperf::kfusion {
 
@@ -42,17 +39,6 @@ std::vector<float> extract_surface(const std::vector<Voxel>& volume, const Volum
         }
       }
   return out;
-}
-
-void write_ply(const std::filesystem::path& file, const std::vector<float>& xyz) {
-  std::ofstream f(file, std::ios::binary);
-  if (!f) throw std::runtime_error("cannot write " + file.string());
-  f << "ply\nformat binary_little_endian 1.0\ncomment slamperf kfusion TSDF surface\n"
-    << "element vertex " << xyz.size() / 3 << "\nproperty float x\nproperty float y\n"
-    << "property float z\nend_header\n";
-  static_assert(std::endian::native == std::endian::little, "PLY writer assumes little-endian");
-  f.write(reinterpret_cast<const char*>(xyz.data()), static_cast<std::streamsize>(xyz.size() * sizeof(float)));
-  if (!f) throw std::runtime_error("cannot write " + file.string());
 }
 
 }  // namespace slamperf::kfusion

@@ -1,9 +1,12 @@
 #include "sparse_algorithm.h"
 
+#include "algorithms/common/ply/point_cloud_ply.h"
+
 #include <opencv2/imgproc.hpp>
 
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <stdexcept>
 #include <string>
 
@@ -52,6 +55,27 @@ CameraCalibration calibration(const slamperf_sensor_info& s) {
 }  // namespace
 
 SparseAlgorithm::SparseAlgorithm(Host host) : Algorithm(host) { declare_parameters(host); }
+
+SparseAlgorithm::~SparseAlgorithm() {
+  // The end of the run (clean): untimed, and the map is final.
+  const std::string dir = host().output_dir();
+  if (!tracker_ || config_.cloud_file.empty() || dir.empty()) return;
+  try {
+    world_cloud();
+    ply::write_points(std::filesystem::path(dir) / config_.cloud_file, cloud_, "slamperf sparse-orb map points");
+  } catch (const std::exception& e) {
+    host().log(SLAMPERF_LOG_WARNING, std::string("sparse map not written: ") + e.what());
+  }
+}
+
+void SparseAlgorithm::world_cloud() {
+  cloud_ = tracker_->map().cloud();
+  // Map points are in the first camera's frame; the cloud is in the world (body) frame.
+  for (size_t i = 0; i + 2 < cloud_.size(); i += 3) {
+    const Eigen::Vector3d p = T_body_camera_ * Eigen::Vector3d(cloud_[i], cloud_[i + 1], cloud_[i + 2]);
+    for (int a = 0; a < 3; ++a) cloud_[i + static_cast<size_t>(a)] = static_cast<float>(p[a]);
+  }
+}
 
 bool SparseAlgorithm::init(std::span<const slamperf_sensor_info> sensors) {
   config_ = read_config(host());
@@ -203,12 +227,7 @@ bool SparseAlgorithm::update_outputs(slamperf_outputs& outputs) {
   outputs.timestamp_ns = timestamp_ns_;
   outputs.tracking_status = status_;
   if (outputs.want_point_cloud) {
-    cloud_ = tracker_->map().cloud();
-    // Map points are in the first camera's frame; the cloud is in the world (body) frame.
-    for (size_t i = 0; i + 2 < cloud_.size(); i += 3) {
-      const Eigen::Vector3d p = T_body_camera_ * Eigen::Vector3d(cloud_[i], cloud_[i + 1], cloud_[i + 2]);
-      for (int a = 0; a < 3; ++a) cloud_[i + static_cast<size_t>(a)] = static_cast<float>(p[a]);
-    }
+    world_cloud();
     outputs.points_xyz = cloud_.data();
     outputs.point_count = cloud_.size() / 3;
   }

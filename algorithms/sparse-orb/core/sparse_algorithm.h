@@ -25,6 +25,7 @@ namespace slamperf::sparse_orb {
 class SparseAlgorithm : public Algorithm {
  public:
   explicit SparseAlgorithm(Host host);
+  ~SparseAlgorithm() override;  // writes the map's PLY
 
   bool init(std::span<const slamperf_sensor_info> sensors) override;
   bool update_frame(const slamperf_frame& frame) override;
@@ -40,6 +41,8 @@ class SparseAlgorithm : public Algorithm {
 
   void init_rgbd(const slamperf_sensor_info& rgb, const slamperf_sensor_info& depth);
   void init_stereo(const slamperf_sensor_info& left, const slamperf_sensor_info& right);
+  // The map's good points in the world (body) frame, into cloud_.
+  void world_cloud();
 
   Config config_;
   bool stereo_ = false;

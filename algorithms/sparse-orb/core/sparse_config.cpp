@@ -29,6 +29,8 @@ void declare_parameters(const Host& host) {
   host.declare_double("stereo-max-disparity", "stereo: largest disparity searched [px]; 0: the focal length "
                       "(depth down to one baseline)", "0", 0, 10000);
   host.declare_double("depth-threshold", "close points are nearer than this many baselines", "40", 1, 10000);
+  host.declare_string("cloud-file", "PLY file name (in the output dir) of the sparse map, written after the run; "
+                      "empty: none", "sparse-orb-map.ply");
 }
 
 Config read_config(const Host& host) {
@@ -55,6 +57,10 @@ Config read_config(const Host& host) {
   t.depth_threshold = host.get_double("depth-threshold");
   c.stereo.max_distance = static_cast<int>(host.get_int("stereo-match-distance"));
   c.stereo.max_disparity = host.get_double("stereo-max-disparity");
+  c.cloud_file = host.get_string("cloud-file");
+  if (c.cloud_file.find('/') != std::string::npos || c.cloud_file == "." || c.cloud_file == "..")
+    throw std::invalid_argument("parameter 'cloud-file' must be a plain file name (or empty for none), not '" +
+                                c.cloud_file + "'");
   return c;
 }
 

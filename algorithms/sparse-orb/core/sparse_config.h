@@ -7,6 +7,8 @@
 
 #include <slamperf/plugin.hpp>
 
+#include <string>
+
 namespace slamperf::sparse_orb {
 
 struct ExtractorConfig {
@@ -31,6 +33,7 @@ struct TrackingConfig {
 };
 
 struct Config {
+  std::string cloud_file = "sparse-orb-map.ply";  // the map's points, written in the output dir at the end
   ExtractorConfig extractor;
   TrackingConfig tracking;
   StereoMatchSettings stereo;
