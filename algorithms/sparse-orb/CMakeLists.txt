@@ -7,6 +7,7 @@ add_library(sparse_orb_core STATIC
   core/map.cpp
   core/pose_optimizer.cpp
   core/projection_matcher.cpp
+  core/relocaliser.cpp
   core/scale_levels.cpp
   core/sparse_algorithm.cpp
   core/sparse_config.cpp

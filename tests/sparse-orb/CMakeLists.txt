@@ -23,6 +23,12 @@ if(TARGET sparse_orb_opencl)
                     LABELS slow TIMEOUT 600)
   add_dependencies(test_sparse_orb_opencl_run slamperf sparse-orb sparse-orb-opencl)
 endif()
+# Relocalisation: PnP in RANSAC and the relocaliser on a synthetic map; and end to end through
+# the CLI on a generated room with a jump (generating 60 frames at 640x480 takes seconds).
+slamperf_add_test(test_sparse_orb_reloc SOURCES test_sparse_orb_reloc.cpp LIBS sparse_orb_core)
+slamperf_add_test(test_sparse_orb_reloc_run SOURCES test_sparse_orb_reloc_run.cpp
+                  LIBS slamperf::dataset nlohmann_json::nlohmann_json LABELS slow TIMEOUT 600)
+add_dependencies(test_sparse_orb_reloc_run slamperf sparse-orb)
 slamperf_add_test(test_sparse_orb_stereo SOURCES test_sparse_orb_stereo.cpp textured_image.cpp
                   LIBS sparse_orb_cpu opencv_calib3d opencv_imgproc opencv_core)
 # Through the C ABI with the kfusion tests' dlopen host.

@@ -29,6 +29,10 @@ void declare_parameters(const Host& host) {
   host.declare_double("stereo-max-disparity", "stereo: largest disparity searched [px]; 0: the focal length "
                       "(depth down to one baseline)", "0", 0, 10000);
   host.declare_double("depth-threshold", "close points are nearer than this many baselines", "40", 1, 10000);
+  host.declare_int("reloc-keyframes", "relocalisation: the newest keyframes a lost frame is matched with", 20, 1, 1000);
+  host.declare_int("reloc-min-inliers", "relocalisation: inliers that accept a pose", 50, 10, 10000);
+  host.declare_int("reloc-frames", "lost frames relocalisation is tried on before the map re-anchors at the "
+                   "predicted pose (0: at once)", 30, 0, 1000000);
 }
 
 Config read_config(const Host& host) {
@@ -53,6 +57,9 @@ Config read_config(const Host& host) {
   t.pose_iterations = static_cast<int>(host.get_int("pose-iterations"));
   t.virtual_baseline = host.get_double("virtual-baseline");
   t.depth_threshold = host.get_double("depth-threshold");
+  t.reloc_keyframes = static_cast<int>(host.get_int("reloc-keyframes"));
+  t.reloc_min_inliers = static_cast<int>(host.get_int("reloc-min-inliers"));
+  t.reloc_frames = static_cast<int>(host.get_int("reloc-frames"));
   c.stereo.max_distance = static_cast<int>(host.get_int("stereo-match-distance"));
   c.stereo.max_disparity = host.get_double("stereo-max-disparity");
   return c;

@@ -28,6 +28,9 @@ struct TrackingConfig {
   int pose_iterations = 10;           // Levenberg-Marquardt steps per motion-only BA round
   double virtual_baseline = 0.08;     // metres: RGB-D depth as a stereo disparity u_R = u - f b / d
   double depth_threshold = 40;        // close points: depth below this many baselines
+  int reloc_keyframes = 20;           // relocalisation: newest keyframes tried
+  int reloc_min_inliers = 50;         // ... inliers that accept a relocalised pose
+  int reloc_frames = 30;              // lost frames relocalisation is tried on before the map re-anchors
 };
 
 struct Config {

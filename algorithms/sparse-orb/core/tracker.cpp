@@ -15,6 +15,7 @@ constexpr int kMinNewPoints = 100;       // a keyframe creates at least this man
 
 Tracker::Tracker(const TrackingConfig& config, const Camera& camera, const ScaleLevels& levels)
     : config_(config), camera_(camera), levels_(levels), matcher_(config_, camera_, levels_),
+      relocaliser_(config_, camera_, levels_),
       close_depth_(config.depth_threshold * camera.baseline) {
   solver_.iterations = config.pose_iterations;
 }
@@ -78,6 +79,12 @@ TrackingOutcome Tracker::track_frame(Frame& frame) {
   }
   frame.T_cw = have_velocity_ ? velocity_ * last_.T_cw : last_.T_cw;
   const Eigen::Isometry3d predicted = frame.T_cw;
+  if (after_relocalisation_) {
+    // No velocity to predict with: the relocalised frame's points matched by descriptor.
+    after_relocalisation_ = false;
+    if ((inliers_ = relocaliser_.track_reference(last_, frame, map_, frame_id_)) > 0) return located(out, false);
+    frame.T_cw = predicted;
+  }
 
   // 1. The previous frame's points around their predicted positions (wider when too few).
   int matches = matcher_.match_last_frame(last_, frame, map_, frame_id_, config_.last_frame_radius);
@@ -111,22 +118,53 @@ TrackingOutcome Tracker::track_frame(Frame& frame) {
   out.inliers = inliers;
   inliers_ = inliers;
 
+  // Weakly tracked (fewer inliers than a relocalisation needs, e.g. a wrong pose after a jump):
+  // a relocalisation that finds more inliers wins.
+  if (inliers < config_.reloc_min_inliers && relocalise(frame, inliers)) return located(out, true);
   if (inliers < kMinInliers) {
-    // Lost: keep the prediction and start again from here (insert_keyframe re-anchors).
+    // Lost: keep the prediction; after reloc_frames such frames in a row the map re-anchors
+    // here (insert_keyframe) so tracking can go on, in a frame off by the prediction's error.
     out.status = SLAMPERF_TRACKING_LOST;
     frame.T_cw = predicted;
     forget_matches(frame);
-    lost_ = true;
+    lost_ = ++frames_lost_ > config_.reloc_frames;
+    if (lost_) frames_lost_ = 0;
     return out;
   }
-  lost_ = false;
+  return located(out, false);
+}
+
+bool Tracker::relocalise(Frame& frame, int tracked_inliers) {
+  const Eigen::Isometry3d tracked = frame.T_cw;
+  saved_points_ = frame.map_point;
+  saved_outliers_ = frame.outlier;
+  forget_matches(frame);
+  const int found = relocaliser_.relocalise(frame, map_, frame_id_);
+  if (found > tracked_inliers) {
+    inliers_ = found;
+    return true;
+  }
+  frame.T_cw = tracked;
+  frame.map_point = saved_points_;
+  frame.outlier = saved_outliers_;
+  for (int id : frame.map_point)
+    if (id >= 0) map_.points[static_cast<size_t>(id)].last_matched_frame = frame_id_;
+  return false;
+}
+
+TrackingOutcome Tracker::located(TrackingOutcome out, bool relocalised) {
   out.status = SLAMPERF_TRACKING_OK;
+  out.inliers = inliers_;
+  lost_ = false;
+  frames_lost_ = 0;
+  relocalised_ = relocalised;
   return out;
 }
 
 bool Tracker::wants_keyframe(const Frame& frame) const {
   if (map_.keyframes.empty()) return false;
   if (lost_) return true;  // re-anchor the map where tracking failed
+  if (frames_lost_ > 0) return false;  // lost, still relocalising
   if (inliers_ <= 15) return false;
   const int reference = map_.keyframes.back().tracked;
   int tracked_close = 0, untracked_close = 0;
@@ -196,8 +234,12 @@ void Tracker::insert_keyframe(Frame& frame) {
 }
 
 void Tracker::finish(Frame& frame) {
-  // A lost frame's pose is the prediction: the velocity stays what it was.
-  if (have_last_ && initialised_ && last_status_ == SLAMPERF_TRACKING_OK) {
+  // A lost frame's pose is the prediction: the velocity stays what it was. A relocalised
+  // frame's motion since the last tracked one is unknown: the velocity starts again.
+  if (relocalised_) {
+    have_velocity_ = relocalised_ = false;
+    after_relocalisation_ = true;
+  } else if (have_last_ && initialised_ && last_status_ == SLAMPERF_TRACKING_OK) {
     velocity_ = frame.T_cw * last_.T_cw.inverse();
     have_velocity_ = true;
   }

@@ -10,6 +10,7 @@
 #include "map.h"
 #include "pose_optimizer.h"
 #include "projection_matcher.h"
+#include "relocaliser.h"
 #include "sparse_config.h"
 
 #include <slamperf/plugin.h>
@@ -43,12 +44,18 @@ class Tracker {
   bool initialise(Frame& frame);
   int optimise(Frame& frame);
   void forget_matches(Frame& frame);
+  // Relocalises a frame tracked with `tracked_inliers`; keeps the frame as tracked unless the
+  // relocalisation finds more inliers.
+  bool relocalise(Frame& frame, int tracked_inliers);
+  // The outcome of a frame whose pose was found (inliers_ set).
+  TrackingOutcome located(TrackingOutcome out, bool relocalised);
   bool is_close(float depth) const { return depth > 0 && depth < close_depth_; }
 
   TrackingConfig config_;
   Camera camera_;
   ScaleLevels levels_;
   ProjectionMatcher matcher_;
+  Relocaliser relocaliser_;
   PoseSolverSettings solver_;
   double close_depth_;
   Map map_;
@@ -57,6 +64,11 @@ class Tracker {
   bool initialised_ = false, have_last_ = false, have_velocity_ = false, lost_ = false;
   Eigen::Isometry3d velocity_ = Eigen::Isometry3d::Identity();  // T_cw(k) * T_cw(k-1)^-1
   int frame_id_ = -1, frames_since_keyframe_ = 0, inliers_ = 0;
+  int frames_lost_ = 0;       // in a row, not relocalised
+  bool relocalised_ = false;  // this frame: the velocity starts again
+  bool after_relocalisation_ = false;  // the next frame is tracked without a prediction
+  std::vector<int> saved_points_;
+  std::vector<uint8_t> saved_outliers_;
   std::vector<PoseObservation> observations_;
   std::vector<int> observed_feature_, local_;
 };

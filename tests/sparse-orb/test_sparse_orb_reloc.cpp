@@ -1,0 +1,231 @@
+// Relocalisation: PnP in RANSAC against the true pose of a synthetic scene (exact, with 30 %
+// outliers, with pixel noise); the relocaliser on a synthetic map (keyframes, points with
+// descriptors) for a frame far from every keyframe, and its refusal of a frame that matches
+// nothing or too little.
+#include "relocaliser.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <random>
+#include <vector>
+
+namespace slamperf::sparse_orb {
+namespace {
+
+const Camera kCamera(640, 480, 525, 525, 319.5, 239.5, 0.08);
+
+Eigen::Isometry3d pose(double angle, const Eigen::Vector3d& axis, const Eigen::Vector3d& centre) {
+  // Camera at `centre` (world), turned by `angle` about `axis`: T_cw.
+  Eigen::Isometry3d T_wc = Eigen::Isometry3d::Identity();
+  T_wc.linear() = Eigen::AngleAxisd(angle, axis.normalized()).toRotationMatrix();
+  T_wc.translation() = centre;
+  return T_wc.inverse();
+}
+
+double rotation_error_deg(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
+  return Eigen::AngleAxisd(a.linear() * b.linear().transpose()).angle() * 180 / M_PI;
+}
+double centre_error(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
+  return (a.inverse().translation() - b.inverse().translation()).norm();
+}
+
+Eigen::Vector3d random_point(std::mt19937& rng) {
+  std::uniform_real_distribution<double> x(-2, 2), y(-1.5, 1.5), z(3, 6);
+  return {x(rng), y(rng), z(rng)};
+}
+
+struct Correspondences {
+  std::vector<cv::Point3d> world;
+  std::vector<cv::Point2d> pixels;
+};
+
+// 200 points in view of `T_cw`; a share `outliers` of them seen at random pixels, the others at
+// their projection plus Gaussian noise of `noise_px`.
+Correspondences scene(const Eigen::Isometry3d& T_cw, double outliers, double noise_px, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> unit(0, 1), u(0, kCamera.width), v(0, kCamera.height);
+  std::normal_distribution<double> noise(0, noise_px > 0 ? noise_px : 1);
+  Correspondences c;
+  const Eigen::Isometry3d T_wc = T_cw.inverse();
+  while (c.world.size() < 200) {
+    const Eigen::Vector3d pc = random_point(rng);  // in the camera
+    const Eigen::Vector2d px = kCamera.project(pc);
+    if (!kCamera.in_image(px.x(), px.y())) continue;
+    const Eigen::Vector3d pw = T_wc * pc;
+    c.world.emplace_back(pw.x(), pw.y(), pw.z());
+    if (unit(rng) < outliers) c.pixels.emplace_back(u(rng), v(rng));
+    else if (noise_px > 0) c.pixels.emplace_back(px.x() + noise(rng), px.y() + noise(rng));
+    else c.pixels.emplace_back(px.x(), px.y());
+  }
+  return c;
+}
+
+const Eigen::Isometry3d kTruth = pose(0.4, {0.3, 1, -0.2}, {0.5, -0.3, 1.2});
+
+TEST(SparseOrbPnp, RecoversTheTruePoseFromExactCorrespondences) {
+  const Correspondences c = scene(kTruth, 0, 0, 1);
+  Eigen::Isometry3d T;
+  std::vector<int> inliers;
+  ASSERT_TRUE(solve_pnp_ransac(c.world, c.pixels, kCamera, {}, T, inliers));
+  EXPECT_EQ(inliers.size(), c.world.size());
+  EXPECT_LT(centre_error(T, kTruth), 1e-6);
+  EXPECT_LT(rotation_error_deg(T, kTruth), 1e-6);
+}
+
+TEST(SparseOrbPnp, RejectsThirtyPercentOutliers) {
+  const Correspondences c = scene(kTruth, 0.3, 0, 2);
+  Eigen::Isometry3d T;
+  std::vector<int> inliers;
+  ASSERT_TRUE(solve_pnp_ransac(c.world, c.pixels, kCamera, {}, T, inliers));
+  EXPECT_GE(inliers.size(), 120u);
+  EXPECT_LE(inliers.size(), 150u);
+  EXPECT_LT(centre_error(T, kTruth), 1e-6);
+  EXPECT_LT(rotation_error_deg(T, kTruth), 1e-6);
+}
+
+TEST(SparseOrbPnp, StaysWithinMillimetresWithOutliersAndPixelNoise) {
+  const Correspondences c = scene(kTruth, 0.3, 0.5, 3);
+  Eigen::Isometry3d T;
+  std::vector<int> inliers;
+  ASSERT_TRUE(solve_pnp_ransac(c.world, c.pixels, kCamera, {}, T, inliers));
+  EXPECT_GE(inliers.size(), 120u);
+  EXPECT_LT(centre_error(T, kTruth), 0.01);
+  EXPECT_LT(rotation_error_deg(T, kTruth), 0.2);
+  std::printf("[ sparse-orb ] PnP RANSAC, 30 %% outliers, 0.5 px noise: %.2f mm, %.3f deg\n",
+              centre_error(T, kTruth) * 1e3, rotation_error_deg(T, kTruth));
+}
+
+TEST(SparseOrbPnp, RefusesTooFewCorrespondences) {
+  Correspondences c = scene(kTruth, 0, 0, 4);
+  c.world.resize(5);
+  c.pixels.resize(5);
+  Eigen::Isometry3d T;
+  std::vector<int> inliers;
+  EXPECT_FALSE(solve_pnp_ransac(c.world, c.pixels, kCamera, {}, T, inliers));
+}
+
+// A map of 600 points with random descriptors, seen by five keyframes along a 40 cm line.
+struct SyntheticMap {
+  Map map;
+  std::vector<Eigen::Isometry3d> keyframe_poses;
+
+  explicit SyntheticMap(const ScaleLevels& levels) {
+    std::mt19937 rng(7);
+    std::uniform_int_distribution<int> byte(0, 255);
+    for (int k = 0; k < 5; ++k) keyframe_poses.push_back(pose(0, {0, 1, 0}, {0.1 * k, 0, 0}));
+    for (int i = 0; i < 600; ++i) {
+      MapPoint p;
+      p.position = random_point(rng);
+      for (auto& b : p.descriptor) b = static_cast<uint8_t>(byte(rng));
+      const Eigen::Vector3d ray = p.position;  // from the first keyframe
+      p.normal = ray.normalized();
+      p.max_distance = ray.norm() * levels.scale[2];
+      p.min_distance = p.max_distance / levels.scale.back();
+      map.points.push_back(p);
+    }
+    for (int k = 0; k < 5; ++k) {
+      KeyFrame kf;
+      kf.id = k;
+      kf.T_cw = keyframe_poses[static_cast<size_t>(k)];
+      for (size_t i = 0; i < map.points.size(); ++i) {
+        const Eigen::Vector3d pc = kf.T_cw * map.points[i].position;
+        const Eigen::Vector2d px = kCamera.project(pc);
+        if (pc.z() > 0 && kCamera.in_image(px.x(), px.y())) kf.points.push_back(static_cast<int>(i));
+      }
+      kf.tracked = static_cast<int>(kf.points.size());
+      map.keyframes.push_back(kf);
+    }
+  }
+};
+
+// What a camera at `T_cw` sees of `map`: each point in view as a feature at its projection
+// (0.5 px noise, level 0..2) with its descriptor a few bits off and, for every other one, a
+// depth; a fifth of them with a foreign descriptor (outliers); 300 features matching nothing.
+Frame query_frame(const Map& map, const Eigen::Isometry3d& T_cw, bool matching, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> noise(0, 0.5);
+  std::uniform_int_distribution<int> byte(0, 255), bit(0, 255), level(0, 2);
+  std::uniform_real_distribution<double> unit(0, 1), u(0, kCamera.width - 1), v(0, kCamera.height - 1);
+  Frame f;
+  auto add = [&](double x, double y, const Descriptor& d, double depth) {
+    cv::KeyPoint k(static_cast<float>(x), static_cast<float>(y), 31, -1, 0, level(rng));
+    f.features.keys.push_back(k);
+    f.features.descriptors.push_back(d);
+    f.points.push_back(k.pt);
+    f.depth.push_back(static_cast<float>(depth));
+    f.u_right.push_back(depth > 0 ? static_cast<float>(x - kCamera.bf / depth) : -1.f);
+  };
+  auto random_descriptor = [&] {
+    Descriptor d;
+    for (auto& b : d) b = static_cast<uint8_t>(byte(rng));
+    return d;
+  };
+  for (size_t i = 0; i < map.points.size(); ++i) {
+    const Eigen::Vector3d pc = T_cw * map.points[i].position;
+    const Eigen::Vector2d px = kCamera.project(pc);
+    if (pc.z() <= 0 || !kCamera.in_image(px.x(), px.y())) continue;
+    Descriptor d = map.points[i].descriptor;
+    for (int b = 0; b < 12; ++b) {
+      const int k = bit(rng);
+      d[static_cast<size_t>(k / 8)] ^= static_cast<uint8_t>(1 << (k % 8));
+    }
+    if (!matching || unit(rng) < 0.2) d = random_descriptor();
+    const double x = std::clamp(px.x() + noise(rng), 0.0, kCamera.width - 1.0);
+    const double y = std::clamp(px.y() + noise(rng), 0.0, kCamera.height - 1.0);
+    add(x, y, d, i % 2 ? pc.z() * (1 + 0.002 * noise(rng)) : -1);
+  }
+  for (int i = 0; i < 300; ++i) add(u(rng), v(rng), random_descriptor(), -1);
+  f.index(kCamera);
+  return f;
+}
+
+TEST(SparseOrbRelocaliser, FindsAFrameFarFromTheLastKeyframe) {
+  const ScaleLevels levels(8, 1.2);
+  const TrackingConfig config;
+  SyntheticMap m(levels);
+  // 60 cm behind the first keyframe, 25 cm off the keyframes' line, turned 12 degrees.
+  const Eigen::Isometry3d truth = pose(12 * M_PI / 180, {0.2, 1, 0.1}, {-0.6, 0.25, -0.3});
+  Frame frame = query_frame(m.map, truth, true, 11);
+  Relocaliser relocaliser(config, kCamera, levels);
+  const int inliers = relocaliser.relocalise(frame, m.map, 100);
+  ASSERT_GE(inliers, config.reloc_min_inliers);
+  EXPECT_LT(centre_error(frame.T_cw, truth), 0.003);
+  EXPECT_LT(rotation_error_deg(frame.T_cw, truth), 0.1);
+  // Every accepted match is the point the feature was made from.
+  int wrong = 0;
+  for (size_t i = 0; i < frame.size(); ++i) {
+    if (frame.map_point[i] < 0 || frame.outlier[i]) continue;
+    const Eigen::Vector2d px = kCamera.project(truth * m.map.points[static_cast<size_t>(frame.map_point[i])].position);
+    if ((px - Eigen::Vector2d(frame.points[i].x, frame.points[i].y)).norm() > 3) ++wrong;
+  }
+  EXPECT_EQ(wrong, 0);
+  std::printf("[ sparse-orb ] relocalised with %d inliers: %.2f mm, %.4f deg off\n", inliers,
+              centre_error(frame.T_cw, truth) * 1e3, rotation_error_deg(frame.T_cw, truth));
+}
+
+TEST(SparseOrbRelocaliser, RefusesAFrameThatMatchesNothingAndLeavesItUnmatched) {
+  const ScaleLevels levels(8, 1.2);
+  const TrackingConfig config;
+  SyntheticMap m(levels);
+  Frame frame = query_frame(m.map, pose(0, {0, 1, 0}, {0.2, 0, 0}), false, 12);
+  Relocaliser relocaliser(config, kCamera, levels);
+  EXPECT_EQ(relocaliser.relocalise(frame, m.map, 100), 0);
+  for (size_t i = 0; i < frame.size(); ++i) EXPECT_EQ(frame.map_point[i], -1);
+}
+
+TEST(SparseOrbRelocaliser, NeedsTheConfiguredInliers) {
+  const ScaleLevels levels(8, 1.2);
+  TrackingConfig config;
+  config.reloc_min_inliers = 10000;  // more than the frame has features
+  SyntheticMap m(levels);
+  Frame frame = query_frame(m.map, pose(0, {0, 1, 0}, {0.2, 0, 0}), true, 13);
+  Relocaliser relocaliser(config, kCamera, levels);
+  EXPECT_EQ(relocaliser.relocalise(frame, m.map, 100), 0);
+}
+
+
+}  // namespace
+}  // namespace slamperf::sparse_orb
