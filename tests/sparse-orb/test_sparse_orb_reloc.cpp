@@ -65,46 +65,55 @@ Correspondences scene(const Eigen::Isometry3d& T_cw, double outliers, double noi
 
 const Eigen::Isometry3d kTruth = pose(0.4, {0.3, 1, -0.2}, {0.5, -0.3, 1.2});
 
+struct PnpResult {
+  bool solved = false;
+  Eigen::Isometry3d T_cw = Eigen::Isometry3d::Identity();
+  std::vector<int> inliers;
+  double centre_error = 0, rotation_error_deg = 0;  // against kTruth
+};
+
+PnpResult solve(const Correspondences& c) {
+  PnpResult r;
+  r.solved = solve_pnp_ransac(c.world, c.pixels, kCamera, {}, r.T_cw, r.inliers);
+  r.centre_error = centre_error(r.T_cw, kTruth);
+  r.rotation_error_deg = rotation_error_deg(r.T_cw, kTruth);
+  return r;
+}
+
 TEST(SparseOrbPnp, RecoversTheTruePoseFromExactCorrespondences) {
   const Correspondences c = scene(kTruth, 0, 0, 1);
-  Eigen::Isometry3d T;
-  std::vector<int> inliers;
-  ASSERT_TRUE(solve_pnp_ransac(c.world, c.pixels, kCamera, {}, T, inliers));
-  EXPECT_EQ(inliers.size(), c.world.size());
-  EXPECT_LT(centre_error(T, kTruth), 1e-6);
-  EXPECT_LT(rotation_error_deg(T, kTruth), 1e-6);
+  const PnpResult r = solve(c);
+  ASSERT_TRUE(r.solved);
+  EXPECT_EQ(r.inliers.size(), c.world.size());
+  EXPECT_LT(r.centre_error, 1e-6);
+  EXPECT_LT(r.rotation_error_deg, 1e-6);
 }
 
 TEST(SparseOrbPnp, RejectsThirtyPercentOutliers) {
-  const Correspondences c = scene(kTruth, 0.3, 0, 2);
-  Eigen::Isometry3d T;
-  std::vector<int> inliers;
-  ASSERT_TRUE(solve_pnp_ransac(c.world, c.pixels, kCamera, {}, T, inliers));
-  EXPECT_GE(inliers.size(), 120u);
-  EXPECT_LE(inliers.size(), 150u);
-  EXPECT_LT(centre_error(T, kTruth), 1e-6);
-  EXPECT_LT(rotation_error_deg(T, kTruth), 1e-6);
+  const PnpResult r = solve(scene(kTruth, 0.3, 0, 2));
+  ASSERT_TRUE(r.solved);
+  EXPECT_GE(r.inliers.size(), 120u);
+  EXPECT_LE(r.inliers.size(), 150u);
+  EXPECT_LT(r.centre_error, 1e-6);
+  EXPECT_LT(r.rotation_error_deg, 1e-6);
 }
 
 TEST(SparseOrbPnp, StaysWithinMillimetresWithOutliersAndPixelNoise) {
-  const Correspondences c = scene(kTruth, 0.3, 0.5, 3);
-  Eigen::Isometry3d T;
-  std::vector<int> inliers;
-  ASSERT_TRUE(solve_pnp_ransac(c.world, c.pixels, kCamera, {}, T, inliers));
-  EXPECT_GE(inliers.size(), 120u);
-  EXPECT_LT(centre_error(T, kTruth), 0.01);
-  EXPECT_LT(rotation_error_deg(T, kTruth), 0.2);
-  std::printf("[ sparse-orb ] PnP RANSAC, 30 %% outliers, 0.5 px noise: %.2f mm, %.3f deg\n",
-              centre_error(T, kTruth) * 1e3, rotation_error_deg(T, kTruth));
+  // Points 3 to 6 m away: 0.5 px is 3 to 6 mm of lateral position each.
+  const PnpResult r = solve(scene(kTruth, 0.3, 0.5, 3));
+  ASSERT_TRUE(r.solved);
+  EXPECT_GE(r.inliers.size(), 120u);
+  EXPECT_LT(r.centre_error, 0.01);
+  EXPECT_LT(r.rotation_error_deg, 0.2);
+  std::printf("[ sparse-orb ] PnP RANSAC, 30 %% outliers, 0.5 px noise: %.2f mm, %.3f deg\n", r.centre_error * 1e3,
+              r.rotation_error_deg);
 }
 
 TEST(SparseOrbPnp, RefusesTooFewCorrespondences) {
   Correspondences c = scene(kTruth, 0, 0, 4);
   c.world.resize(5);
   c.pixels.resize(5);
-  Eigen::Isometry3d T;
-  std::vector<int> inliers;
-  EXPECT_FALSE(solve_pnp_ransac(c.world, c.pixels, kCamera, {}, T, inliers));
+  EXPECT_FALSE(solve(c).solved);
 }
 
 // A map of 600 points with random descriptors, seen by five keyframes along a 40 cm line.

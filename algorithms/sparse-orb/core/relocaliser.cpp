@@ -1,5 +1,7 @@
 #include "relocaliser.h"
 
+#include "frame_pose.h"
+
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core/eigen.hpp>
 
@@ -122,26 +124,7 @@ int Relocaliser::match_points(const std::vector<int>& points, Frame& frame, Map&
 }
 
 int Relocaliser::optimise(Frame& frame, const Map& map) {
-  observations_.clear();
-  observed_feature_.clear();
-  for (size_t i = 0; i < frame.size(); ++i) {
-    if (frame.map_point[i] < 0) continue;
-    PoseObservation o;
-    o.point_world = map.points[static_cast<size_t>(frame.map_point[i])].position;
-    o.u = frame.points[i].x;
-    o.v = frame.points[i].y;
-    o.u_right = frame.u_right[i];
-    o.inv_sigma2 = levels_.inv_sigma2[static_cast<size_t>(frame.features.keys[i].octave)];
-    observations_.push_back(o);
-    observed_feature_.push_back(static_cast<int>(i));
-  }
-  if (observations_.size() < static_cast<size_t>(kMinBaInliers)) return 0;
-  Eigen::Isometry3d T = frame.T_cw;
-  const int inliers = optimise_pose(observations_, camera_, T, solver_);
-  frame.T_cw = T;
-  for (size_t k = 0; k < observations_.size(); ++k)
-    frame.outlier[static_cast<size_t>(observed_feature_[k])] = observations_[k].outlier ? 1 : 0;
-  return inliers;
+  return optimise_frame_pose(frame, map, camera_, levels_, solver_, kMinBaInliers, observations_, observed_feature_);
 }
 
 void Relocaliser::points_around(const Map& map, size_t k) {
