@@ -1,8 +1,11 @@
 // Relocalisation: PnP in RANSAC against the true pose of a synthetic scene (exact, with 30 %
 // outliers, with pixel noise); the relocaliser on a synthetic map (keyframes, points with
 // descriptors) for a frame far from every keyframe, and its refusal of a frame that matches
-// nothing or too little.
+// nothing or too little; the tracker on synthetic frames through a loss: lost while frames are
+// blank, no keyframe made, relocalised when the camera reappears far from the prediction, and
+// re-anchored instead after reloc-frames lost frames.
 #include "relocaliser.h"
+#include "tracker.h"
 
 #include <gtest/gtest.h>
 
@@ -235,6 +238,129 @@ TEST(SparseOrbRelocaliser, NeedsTheConfiguredInliers) {
   EXPECT_EQ(relocaliser.relocalise(frame, m.map, 100), 0);
 }
 
+
+
+// The tracker on synthetic frames: a world of 2000 points with descriptors; a frame sees each
+// point in view as a feature at its projection (0.3 px noise), its descriptor 8 bits off, with
+// its depth (RGB-D). A blank frame has no feature.
+class SyntheticWorld {
+ public:
+  SyntheticWorld() {
+    std::mt19937 rng(21);
+    std::uniform_real_distribution<double> x(-3, 3), y(-2, 2), z(3, 7);
+    std::uniform_int_distribution<int> byte(0, 255);
+    for (int i = 0; i < 2000; ++i) {
+      points_.emplace_back(x(rng), y(rng), z(rng));
+      Descriptor d;
+      for (auto& b : d) b = static_cast<uint8_t>(byte(rng));
+      descriptors_.push_back(d);
+    }
+  }
+
+  Frame frame_at(const Eigen::Isometry3d& T_cw, unsigned seed) const {
+    std::mt19937 rng(seed);
+    std::normal_distribution<double> noise(0, 0.3);
+    std::uniform_int_distribution<int> bit(0, 255);
+    Frame f;
+    for (size_t i = 0; i < points_.size(); ++i) {
+      const Eigen::Vector3d pc = T_cw * points_[i];
+      const Eigen::Vector2d px = kCamera.project(pc);
+      if (pc.z() <= 0 || !kCamera.in_image(px.x() + 1, px.y() + 1) || !kCamera.in_image(px.x() - 1, px.y() - 1))
+        continue;
+      Descriptor d = descriptors_[i];
+      for (int b = 0; b < 8; ++b) {
+        const int k = bit(rng);
+        d[static_cast<size_t>(k / 8)] ^= static_cast<uint8_t>(1 << (k % 8));
+      }
+      const cv::KeyPoint k(static_cast<float>(px.x() + noise(rng)), static_cast<float>(px.y() + noise(rng)), 31);
+      f.features.keys.push_back(k);
+      f.features.descriptors.push_back(d);
+      f.points.push_back(k.pt);
+      f.depth.push_back(static_cast<float>(pc.z()));
+      f.u_right.push_back(static_cast<float>(k.pt.x - kCamera.bf / pc.z()));
+    }
+    f.index(kCamera);
+    return f;
+  }
+
+  static Frame blank() {
+    Frame f;
+    f.index(kCamera);
+    return f;
+  }
+
+ private:
+  std::vector<Eigen::Vector3d> points_;
+  std::vector<Descriptor> descriptors_;
+};
+
+// Tracks `frame` as the plugin does: track, keyframe decision, finish.
+slamperf_tracking_status step(Tracker& tracker, Frame frame, Eigen::Isometry3d& T_cw) {
+  const slamperf_tracking_status status = tracker.track(frame).status;
+  if (tracker.wants_keyframe(frame)) tracker.insert_keyframe(frame);
+  T_cw = frame.T_cw;
+  tracker.finish(frame);
+  return status;
+}
+
+// The camera 2 cm a frame along x for 10 frames, then `blank` frames without features, then
+// moved on to 60 cm and turned 10 degrees (the prediction 34 cm behind), then on 2 cm a frame.
+struct LossRun {
+  std::vector<slamperf_tracking_status> status;
+  std::vector<double> error;  // camera centre against the truth, m
+  std::vector<size_t> keyframes;
+};
+
+LossRun run_with_loss(const TrackingConfig& config, int blank) {
+  const ScaleLevels levels(8, 1.2);
+  const SyntheticWorld world;
+  Tracker tracker(config, kCamera, levels);
+  LossRun run;
+  auto record = [&](slamperf_tracking_status s, const Eigen::Isometry3d& T, const Eigen::Isometry3d* truth) {
+    run.status.push_back(s);
+    run.error.push_back(truth ? centre_error(T, *truth) : -1);
+    run.keyframes.push_back(tracker.map().keyframes.size());
+  };
+  Eigen::Isometry3d T;
+  unsigned seed = 100;
+  for (int k = 0; k < 10; ++k) {
+    const Eigen::Isometry3d truth = pose(0, {0, 1, 0}, {0.02 * k, 0, 0});
+    record(step(tracker, world.frame_at(truth, seed++), T), T, &truth);
+  }
+  for (int k = 0; k < blank; ++k) record(step(tracker, SyntheticWorld::blank(), T), T, nullptr);
+  for (int k = 0; k < 4; ++k) {
+    const Eigen::Isometry3d truth = pose(10 * M_PI / 180, {0, 1, 0}, {0.6 + 0.02 * k, 0, 0});
+    record(step(tracker, world.frame_at(truth, seed++), T), T, &truth);
+  }
+  return run;
+}
+
+TEST(SparseOrbTracker, KeepsTryingWhileLostAndRelocalisesWithoutReanchoring) {
+  const TrackingConfig config;  // reloc-frames 30
+  const LossRun run = run_with_loss(config, 3);
+  ASSERT_EQ(run.status.size(), 17u);
+  for (size_t k = 0; k < 10; ++k) EXPECT_EQ(run.status[k], SLAMPERF_TRACKING_OK) << k;
+  for (size_t k = 10; k < 13; ++k) {
+    EXPECT_EQ(run.status[k], SLAMPERF_TRACKING_LOST) << k;
+    EXPECT_EQ(run.keyframes[k], run.keyframes[9]) << "a keyframe made while lost, frame " << k;
+  }
+  for (size_t k = 13; k < 17; ++k) {
+    EXPECT_EQ(run.status[k], SLAMPERF_TRACKING_OK) << k;
+    EXPECT_LT(run.error[k], 0.01) << k;  // before the loss: up to 4 mm (the map's own error)
+  }
+  std::printf("[ sparse-orb ] relocalised after 3 blank frames: %.2f mm, then %.2f mm\n", run.error[13] * 1e3,
+              run.error[16] * 1e3);
+}
+
+TEST(SparseOrbTracker, ReanchorsAfterRelocFramesLostFrames) {
+  TrackingConfig config;
+  config.reloc_frames = 1;
+  const LossRun run = run_with_loss(config, 3);
+  ASSERT_EQ(run.status.size(), 17u);
+  EXPECT_EQ(run.status[10], SLAMPERF_TRACKING_LOST);
+  EXPECT_EQ(run.keyframes[10], run.keyframes[9]);  // the first lost frame: no keyframe
+  EXPECT_EQ(run.keyframes[11], run.keyframes[9] + 1);  // the second: the map re-anchors
+}
 
 }  // namespace
 }  // namespace slamperf::sparse_orb
