@@ -83,7 +83,7 @@ TEST(SparseOrbRelocalisation, TheTrackerRelocalisesAfterTheCameraJumps) {
               ate * 1e3);
 
   // The same without relocalisation: the pose tracked from the prediction is kept, some
-  // 30 degrees off, and everything after it with it.
+  // 38 degrees off, and everything after it with it.
   const auto b = run(dir, cut, "-p sparse-orb.reloc-min-inliers=10000");
   ASSERT_TRUE(b.contains("ate")) << b.dump();
   const double ate_without = b["ate"]["rmse"].get<double>();

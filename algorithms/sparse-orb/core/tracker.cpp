@@ -11,6 +11,7 @@ constexpr int kMinInitialPoints = 500;  // features with depth to start a map (O
 constexpr int kMinLastFrameMatches = 20;
 constexpr int kMinInliersAfterLastFrame = 10;
 constexpr int kMinInliers = 30;
+constexpr int kSuddenDrop = 4;           // inliers fell below 1/kSuddenDrop of the previous frame's
 constexpr int kMinNewPoints = 100;       // a keyframe creates at least this many points when it can
 
 }  // namespace
@@ -98,11 +99,14 @@ TrackingOutcome Tracker::track_frame(Frame& frame) {
   for (size_t i = 0; i < frame.size(); ++i)
     if (frame.map_point[i] >= 0 && !frame.outlier[i]) ++map_.points[static_cast<size_t>(frame.map_point[i])].found;
   out.inliers = inliers;
+  const int previous_inliers = inliers_;
   inliers_ = inliers;
 
-  // Weakly tracked (fewer inliers than a relocalisation needs, e.g. a wrong pose after a jump):
-  // a relocalisation that finds more inliers wins.
-  if (inliers < config_.reloc_min_inliers && relocalise(frame, inliers)) return located(out, true);
+  // Lost, or tracked weakly (fewer inliers than a relocalisation needs) after a sudden drop, the
+  // sign of a jump that left a wrong pose only chance matches agree with: a relocalisation that
+  // finds more inliers wins. A steadily weak track does not pay for one every frame.
+  const bool dropped = inliers < kMinInliers || inliers * kSuddenDrop < previous_inliers;
+  if (inliers < config_.reloc_min_inliers && dropped && relocalise(frame, inliers)) return located(out, true);
   if (inliers < kMinInliers) {
     // Lost: keep the prediction; after reloc_frames such frames in a row the map re-anchors
     // here (insert_keyframe) so tracking can go on, in a frame off by the prediction's error.
