@@ -86,29 +86,47 @@ void Relocaliser::drop_outliers(Frame& frame, Map& map) {
     }
 }
 
+int Relocaliser::nearest_feature(const MapPoint& p, const Frame& frame, int& distance) const {
+  int best = std::numeric_limits<int>::max(), second = best, best_feature = -1;
+  for (size_t i = 0; i < frame.size(); ++i) {
+    if (frame.points[i].x < 0) continue;  // undistorted out of the image
+    const int d = hamming(p.descriptor, frame.features.descriptors[i]);
+    if (d < best) {
+      if (best_feature < 0 || !same_corner(frame, static_cast<size_t>(best_feature), i)) second = best;
+      best = d;
+      best_feature = static_cast<int>(i);
+    } else if (d < second && !same_corner(frame, static_cast<size_t>(best_feature), i)) {
+      second = d;
+    }
+  }
+  if (best_feature < 0 || best > kMaxDistance || best > kRatio * second) return -1;
+  distance = best;
+  return best_feature;
+}
+
+void Relocaliser::start(const Map& map) {
+  ++stamp_;
+  point_stamp_.resize(map.points.size(), -1);
+  point_feature_.resize(map.points.size(), -1);
+  point_distance_.resize(map.points.size(), 0);
+}
+
 int Relocaliser::match_points(const std::vector<int>& points, Frame& frame, Map& map, int frame_id) {
   const size_t n = frame.size();
   best_point_.assign(n, -1);
   best_distance_.assign(n, std::numeric_limits<int>::max());
   for (int id : points) {
-    const MapPoint& p = map.points[static_cast<size_t>(id)];
-    if (p.bad) continue;
-    int best = std::numeric_limits<int>::max(), second = best, best_feature = -1;
-    for (size_t i = 0; i < n; ++i) {
-      if (frame.points[i].x < 0) continue;  // undistorted out of the image
-      const int d = hamming(p.descriptor, frame.features.descriptors[i]);
-      if (d < best) {
-        if (best_feature < 0 || !same_corner(frame, static_cast<size_t>(best_feature), i)) second = best;
-        best = d;
-        best_feature = static_cast<int>(i);
-      } else if (d < second && !same_corner(frame, static_cast<size_t>(best_feature), i)) {
-        second = d;
-      }
+    const size_t k = static_cast<size_t>(id);
+    if (map.points[k].bad) continue;
+    // The newest keyframes share most of their points: each is matched once per frame.
+    if (point_stamp_[k] != stamp_) {
+      point_stamp_[k] = stamp_;
+      point_feature_[k] = nearest_feature(map.points[k], frame, point_distance_[k]);
     }
-    if (best_feature < 0 || best > kMaxDistance || best > kRatio * second) continue;
-    const size_t f = static_cast<size_t>(best_feature);
-    if (best < best_distance_[f]) {
-      best_distance_[f] = best;
+    if (point_feature_[k] < 0) continue;
+    const size_t f = static_cast<size_t>(point_feature_[k]);
+    if (point_distance_[k] < best_distance_[f]) {
+      best_distance_[f] = point_distance_[k];
       best_point_[f] = id;
     }
   }
@@ -175,6 +193,7 @@ int Relocaliser::locate(const std::vector<int>& points, size_t around, Frame& fr
 }
 
 int Relocaliser::relocalise(Frame& frame, Map& map, int frame_id) {
+  start(map);
   const size_t count = map.keyframes.size();
   const size_t tries = std::min(count, static_cast<size_t>(config_.reloc_keyframes));
   for (size_t t = 0; t < tries; ++t) {
@@ -186,6 +205,7 @@ int Relocaliser::relocalise(Frame& frame, Map& map, int frame_id) {
 }
 
 int Relocaliser::track_reference(const Frame& reference, Frame& frame, Map& map, int frame_id) {
+  start(map);
   reference_points_.clear();
   for (size_t i = 0; i < reference.size(); ++i)
     if (reference.map_point[i] >= 0 && !reference.outlier[i]) reference_points_.push_back(reference.map_point[i]);

@@ -52,8 +52,14 @@ class Relocaliser {
   // One attempt: descriptor matches of `points`, PnP, BA, the projection search over the
   // keyframes around keyframe `around`, BA; the inliers when enough, else 0.
   int locate(const std::vector<int>& points, size_t around, Frame& frame, Map& map, int frame_id);
-  // Descriptor matches of `points` into `frame` (frame.map_point); returns their number.
+  // Descriptor matches of `points` into `frame` (frame.map_point), a feature keeping the
+  // nearest point; returns their number.
   int match_points(const std::vector<int>& points, Frame& frame, Map& map, int frame_id);
+  // The feature nearest to `p` in Hamming distance when it passes the distance and ratio
+  // tests (`distance` set), else -1.
+  int nearest_feature(const MapPoint& p, const Frame& frame, int& distance) const;
+  // A new frame: no point's nearest feature known yet.
+  void start(const Map& map);
   // Motion-only BA over frame's matches from frame.T_cw; marks outliers, returns the inliers.
   int optimise(Frame& frame, const Map& map);
   // Unmatches the outliers of the last optimise() (their points may match again).
@@ -70,6 +76,8 @@ class Relocaliser {
   PnpRansacSettings ransac_;
   std::vector<int> best_point_, best_distance_, candidates_, kept_, reference_points_;
   std::vector<uint8_t> seen_;
+  std::vector<int> point_stamp_, point_feature_, point_distance_;  // per map point, this frame's match
+  int stamp_ = 0;
   std::vector<cv::Point3d> world_;
   std::vector<cv::Point2d> pixels_;
   std::vector<int> feature_of_;
