@@ -179,9 +179,8 @@ int Relocaliser::locate(const std::vector<int>& points, size_t around, Frame& fr
   if (!solved) return 0;
   // Only RANSAC's inliers go on to the BA.
   frame.T_cw = T;
-  for (int j : kept_) frame.outlier[static_cast<size_t>(feature_of_[static_cast<size_t>(j)])] = 2;
-  for (size_t i = 0; i < frame.size(); ++i)
-    if (frame.map_point[i] >= 0) frame.outlier[i] = frame.outlier[i] == 2 ? 0 : 1;
+  for (int i : feature_of_) frame.outlier[static_cast<size_t>(i)] = 1;
+  for (int j : kept_) frame.outlier[static_cast<size_t>(feature_of_[static_cast<size_t>(j)])] = 0;
   drop_outliers(frame, map);
   if (optimise(frame, map) < kMinBaInliers) return 0;
   drop_outliers(frame, map);

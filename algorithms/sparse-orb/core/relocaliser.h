@@ -42,7 +42,8 @@ class Relocaliser {
 
   // Tries to find `frame`'s pose in `map` (the frame indexed, with no matches); `frame_id` as
   // the tracker numbers frames. On success sets frame.T_cw, frame.map_point and frame.outlier
-  // and returns the inliers; otherwise returns 0 and leaves the frame without matches.
+  // and returns the inliers; otherwise returns 0 and leaves the frame without matches (and
+  // frame.T_cw undefined).
   int relocalise(Frame& frame, Map& map, int frame_id);
   // The same against the points `reference` (a frame just relocalised) tracked, with the
   // newest keyframes' points for the projection search: tracking without a prediction.
