@@ -4,10 +4,12 @@ add_library(sparse_orb_core STATIC
   core/camera.cpp
   core/camera_model.cpp
   core/frame.cpp
+  core/frame_pose.cpp
   core/map.cpp
   core/mapping_worker.cpp
   core/pose_optimizer.cpp
   core/projection_matcher.cpp
+  core/relocaliser.cpp
   core/scale_levels.cpp
   core/sparse_algorithm.cpp
   core/sparse_config.cpp

@@ -1,5 +1,7 @@
 #include "tracker.h"
 
+#include "frame_pose.h"
+
 #include <algorithm>
 
 namespace slamperf::sparse_orb {
@@ -9,12 +11,14 @@ constexpr int kMinInitialPoints = 500;  // features with depth to start a map (O
 constexpr int kMinLastFrameMatches = 20;
 constexpr int kMinInliersAfterLastFrame = 10;
 constexpr int kMinInliers = 30;
+constexpr int kSuddenDrop = 4;           // inliers fell below 1/kSuddenDrop of the previous frame's
 constexpr int kMinNewPoints = 100;       // a keyframe creates at least this many points when it can
 
 }  // namespace
 
 Tracker::Tracker(const TrackingConfig& config, const Camera& camera, const ScaleLevels& levels)
     : config_(config), camera_(camera), levels_(levels), matcher_(config_, camera_, levels_),
+      relocaliser_(config_, camera_, levels_),
       close_depth_(config.depth_threshold * camera.baseline) {
   solver_.iterations = config.pose_iterations;
 }
@@ -38,28 +42,8 @@ void Tracker::forget_matches(Frame& frame) {
 }
 
 int Tracker::optimise(Frame& frame) {
-  observations_.clear();
-  observed_feature_.clear();
-  for (size_t i = 0; i < frame.size(); ++i) {
-    if (frame.map_point[i] < 0) continue;
-    PoseObservation o;
-    o.point_world = map_.points[static_cast<size_t>(frame.map_point[i])].position;
-    o.u = frame.points[i].x;
-    o.v = frame.points[i].y;
-    o.u_right = frame.u_right[i];
-    o.inv_sigma2 = levels_.inv_sigma2[static_cast<size_t>(frame.features.keys[i].octave)];
-    observations_.push_back(o);
-    observed_feature_.push_back(static_cast<int>(i));
-  }
-  if (observations_.size() < static_cast<size_t>(kMinInliersAfterLastFrame)) return 0;
-  Eigen::Isometry3d T = frame.T_cw;
-  const int inliers = optimise_pose(observations_, camera_, T, solver_);
-  frame.T_cw = T;
-  for (size_t k = 0; k < observations_.size(); ++k) {
-    const size_t i = static_cast<size_t>(observed_feature_[k]);
-    frame.outlier[i] = observations_[k].outlier ? 1 : 0;
-  }
-  return inliers;
+  return optimise_frame_pose(frame, map_, camera_, levels_, solver_, kMinInliersAfterLastFrame, observations_,
+                             observed_feature_);
 }
 
 TrackingOutcome Tracker::track(Frame& frame) {
@@ -78,6 +62,12 @@ TrackingOutcome Tracker::track_frame(Frame& frame) {
   }
   frame.T_cw = have_velocity_ ? velocity_ * last_.T_cw : last_.T_cw;
   const Eigen::Isometry3d predicted = frame.T_cw;
+  if (after_relocalisation_) {
+    // No velocity to predict with: the relocalised frame's points matched by descriptor.
+    after_relocalisation_ = false;
+    if ((inliers_ = relocaliser_.track_reference(last_, frame, map_, frame_id_)) > 0) return located(out, false);
+    frame.T_cw = predicted;
+  }
 
   // 1. The previous frame's points around their predicted positions (wider when too few).
   int matches = matcher_.match_last_frame(last_, frame, map_, frame_id_, config_.last_frame_radius);
@@ -109,24 +99,58 @@ TrackingOutcome Tracker::track_frame(Frame& frame) {
   for (size_t i = 0; i < frame.size(); ++i)
     if (frame.map_point[i] >= 0 && !frame.outlier[i]) ++map_.points[static_cast<size_t>(frame.map_point[i])].found;
   out.inliers = inliers;
+  const int previous_inliers = inliers_;
   inliers_ = inliers;
 
+  // Lost, or tracked weakly (fewer inliers than a relocalisation needs) after a sudden drop, the
+  // sign of a jump that left a wrong pose only chance matches agree with: a relocalisation that
+  // finds more inliers wins. A steadily weak track does not pay for one every frame.
+  const bool dropped = inliers < kMinInliers || inliers * kSuddenDrop < previous_inliers;
+  if (inliers < config_.reloc_min_inliers && dropped && relocalise(frame, inliers)) return located(out, true);
   if (inliers < kMinInliers) {
-    // Lost: keep the prediction and start again from here (insert_keyframe re-anchors).
+    // Lost: keep the prediction; after reloc_frames such frames in a row the map re-anchors
+    // here (insert_keyframe) so tracking can go on, in a frame off by the prediction's error.
     out.status = SLAMPERF_TRACKING_LOST;
     frame.T_cw = predicted;
     forget_matches(frame);
-    lost_ = true;
+    lost_ = ++frames_lost_ > config_.reloc_frames;
+    if (lost_) frames_lost_ = 0;
     return out;
   }
-  lost_ = false;
+  return located(out, false);
+}
+
+bool Tracker::relocalise(Frame& frame, int tracked_inliers) {
+  const Eigen::Isometry3d tracked = frame.T_cw;
+  saved_points_ = frame.map_point;
+  saved_outliers_ = frame.outlier;
+  forget_matches(frame);
+  const int found = relocaliser_.relocalise(frame, map_, frame_id_);
+  if (found > tracked_inliers) {
+    inliers_ = found;
+    return true;
+  }
+  frame.T_cw = tracked;
+  frame.map_point = saved_points_;
+  frame.outlier = saved_outliers_;
+  for (int id : frame.map_point)
+    if (id >= 0) map_.points[static_cast<size_t>(id)].last_matched_frame = frame_id_;
+  return false;
+}
+
+TrackingOutcome Tracker::located(TrackingOutcome out, bool relocalised) {
   out.status = SLAMPERF_TRACKING_OK;
+  out.inliers = inliers_;
+  lost_ = false;
+  frames_lost_ = 0;
+  relocalised_ = relocalised;
   return out;
 }
 
 bool Tracker::wants_keyframe(const Frame& frame) const {
   if (map_.keyframes.empty()) return false;
   if (lost_) return true;  // re-anchor the map where tracking failed
+  if (frames_lost_ > 0) return false;  // lost, still relocalising
   if (inliers_ <= 15) return false;
   const int reference = map_.keyframes.back().tracked;
   int tracked_close = 0, untracked_close = 0;
@@ -196,8 +220,12 @@ void Tracker::insert_keyframe(Frame& frame) {
 }
 
 void Tracker::finish(Frame& frame) {
-  // A lost frame's pose is the prediction: the velocity stays what it was.
-  if (have_last_ && initialised_ && last_status_ == SLAMPERF_TRACKING_OK) {
+  // A lost frame's pose is the prediction: the velocity stays what it was. A relocalised
+  // frame's motion since the last tracked one is unknown: the velocity starts again.
+  if (relocalised_) {
+    have_velocity_ = relocalised_ = false;
+    after_relocalisation_ = true;
+  } else if (have_last_ && initialised_ && last_status_ == SLAMPERF_TRACKING_OK) {
     velocity_ = frame.T_cw * last_.T_cw.inverse();
     have_velocity_ = true;
   }
