@@ -14,18 +14,7 @@ Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
 }
 
 double chi2_of(const PoseObservation& o, const Eigen::Vector3d& r) {
-  const double e2 = o.stereo() ? r.squaredNorm() : r.head<2>().squaredNorm();
-  return e2 * o.inv_sigma2;
-}
-
-// Huber's rho of a squared whitened error and its weight for the normal equations.
-double robust_cost(double chi2, double delta2, bool robust) {
-  if (!robust || chi2 <= delta2) return chi2;
-  return 2 * std::sqrt(chi2 * delta2) - delta2;
-}
-double robust_weight(double chi2, double delta2, bool robust) {
-  if (!robust || chi2 <= delta2) return 1;
-  return std::sqrt(delta2 / chi2);
+  return whitened_chi2(r, o.stereo(), o.inv_sigma2);
 }
 
 double total_cost(const std::vector<PoseObservation>& obs, const Camera& camera, const Eigen::Isometry3d& T,
@@ -85,6 +74,20 @@ Eigen::Isometry3d solve(const std::vector<PoseObservation>& obs, const Camera& c
 }
 
 }  // namespace
+
+double whitened_chi2(const Eigen::Vector3d& r, bool stereo, double inv_sigma2) {
+  return (stereo ? r.squaredNorm() : r.head<2>().squaredNorm()) * inv_sigma2;
+}
+
+double robust_cost(double chi2, double delta2, bool robust) {
+  if (!robust || chi2 <= delta2) return chi2;
+  return 2 * std::sqrt(chi2 * delta2) - delta2;
+}
+
+double robust_weight(double chi2, double delta2, bool robust) {
+  if (!robust || chi2 <= delta2) return 1;
+  return std::sqrt(delta2 / chi2);
+}
 
 bool pose_residual(const PoseObservation& o, const Camera& camera, const Eigen::Isometry3d& T_cw,
                    Eigen::Vector3d& r, Eigen::Matrix<double, 3, 6>* J) {

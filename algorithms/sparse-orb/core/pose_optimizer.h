@@ -31,6 +31,13 @@ struct PoseSolverSettings {
   double chi2_mono = 5.991, chi2_stereo = 7.815;
 };
 
+// The squared error of a residual whitened by its level's variance (the third row only for
+// observations with a right coordinate), and Huber's rho of it with its weight for the
+// normal equations (`delta2`: the kernel's width squared; not robust: plain least squares).
+double whitened_chi2(const Eigen::Vector3d& r, bool stereo, double inv_sigma2);
+double robust_cost(double chi2, double delta2, bool robust);
+double robust_weight(double chi2, double delta2, bool robust);
+
 // Residual (predicted minus measured; the third row only for stereo observations) and, when
 // `J` is given, its Jacobian for the left update T_cw <- [Exp(phi) | rho] * T_cw with
 // xi = (rho, phi). False when the point lies behind the camera.
