@@ -5,6 +5,7 @@ add_library(sparse_orb_core STATIC
   core/camera_model.cpp
   core/frame.cpp
   core/local_bundle_adjuster.cpp
+  core/local_mapping.cpp
   core/map.cpp
   core/pose_optimizer.cpp
   core/projection_matcher.cpp

@@ -1,11 +1,14 @@
 // Local BA: the residual's pose and point Jacobians against central finite differences, and a
 // synthetic window (8 keyframes on an arc, 300 points, exact observations) recovered from
 // perturbed poses and points with the fixed keyframes holding the gauge, also with gross
-// outliers among the observations.
+// outliers among the observations; and the local mapping step on a map built from it: the
+// covisible window moves, the rest holds still, outlier observations leave the map.
 #include "local_bundle_adjuster.h"
+#include "local_mapping.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -13,6 +16,7 @@ namespace slamperf::sparse_orb {
 namespace {
 
 const Camera kCamera(640, 480, 525, 525, 319.5, 239.5, 0.08);
+constexpr double kSigma = 0.2;  // the disparity's, of the keypoint's
 
 Eigen::Isometry3d some_pose() {
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
@@ -31,7 +35,7 @@ void check_jacobians(bool stereo) {
   Eigen::Vector3d r;
   Eigen::Matrix<double, 3, 6> Jc;
   Eigen::Matrix3d Jx;
-  ASSERT_TRUE(ba_residual(o, kCamera, T, X, r, &Jc, &Jx));
+  ASSERT_TRUE(ba_residual(o, kCamera, T, X, kSigma, r, &Jc, &Jx));
   const double h = 1e-6;
   const auto expect_column = [&](const Eigen::Vector3d& numeric, const Eigen::Vector3d& analytic, const char* what,
                                  int k) {
@@ -43,15 +47,15 @@ void check_jacobians(bool stereo) {
     Vector6d xi = Vector6d::Zero();
     xi[k] = h;
     Eigen::Vector3d rp, rm;
-    ASSERT_TRUE(ba_residual(o, kCamera, apply_update(T, xi), X, rp, nullptr, nullptr));
-    ASSERT_TRUE(ba_residual(o, kCamera, apply_update(T, -xi), X, rm, nullptr, nullptr));
+    ASSERT_TRUE(ba_residual(o, kCamera, apply_update(T, xi), X, kSigma, rp, nullptr, nullptr));
+    ASSERT_TRUE(ba_residual(o, kCamera, apply_update(T, -xi), X, kSigma, rm, nullptr, nullptr));
     expect_column((rp - rm) / (2 * h), Jc.col(k), "pose", k);
   }
   for (int k = 0; k < 3; ++k) {
     const Eigen::Vector3d dx = Eigen::Vector3d::Unit(k) * h;
     Eigen::Vector3d rp, rm;
-    ASSERT_TRUE(ba_residual(o, kCamera, T, X + dx, rp, nullptr, nullptr));
-    ASSERT_TRUE(ba_residual(o, kCamera, T, X - dx, rm, nullptr, nullptr));
+    ASSERT_TRUE(ba_residual(o, kCamera, T, X + dx, kSigma, rp, nullptr, nullptr));
+    ASSERT_TRUE(ba_residual(o, kCamera, T, X - dx, kSigma, rm, nullptr, nullptr));
     expect_column((rp - rm) / (2 * h), Jx.col(k), "point", k);
   }
   if (!stereo) {
@@ -64,10 +68,32 @@ TEST(LocalBundleAdjuster, JacobiansMatchFiniteDifferencesForMonoObservations) { 
 
 TEST(LocalBundleAdjuster, JacobiansMatchFiniteDifferencesForStereoObservations) { check_jacobians(true); }
 
+TEST(LocalBundleAdjuster, TheThirdResidualIsTheDisparityOverItsSigma) {
+  // A keypoint 0.4 px off in u with u_R off the same way (its disparity exact) is off in u only;
+  // a disparity 0.1 px short is off by 0.1 / sigma in the third row and nowhere else.
+  const Eigen::Vector3d X(0.3, -0.2, 2.5);
+  const Eigen::Vector2d uv = kCamera.project(X);
+  const double disparity = kCamera.bf / X.z();
+  BaObservation o;
+  o.u = uv.x() + 0.4;
+  o.v = uv.y();
+  o.u_right = uv.x() + 0.4 - disparity;
+  Eigen::Vector3d r;
+  ASSERT_TRUE(ba_residual(o, kCamera, Eigen::Isometry3d::Identity(), X, kSigma, r, nullptr, nullptr));
+  EXPECT_NEAR(r.x(), -0.4, 1e-9);
+  EXPECT_NEAR(r.y(), 0, 1e-9);
+  EXPECT_NEAR(r.z(), 0, 1e-9);
+  o.u = uv.x();
+  o.u_right = uv.x() - (disparity - 0.1);
+  ASSERT_TRUE(ba_residual(o, kCamera, Eigen::Isometry3d::Identity(), X, kSigma, r, nullptr, nullptr));
+  EXPECT_NEAR(r.x(), 0, 1e-9);
+  EXPECT_NEAR(r.z(), 0.1 / kSigma, 1e-9);
+}
+
 TEST(LocalBundleAdjuster, BehindTheCameraIsReportedNotLinearised) {
   BaObservation o;
   Eigen::Vector3d r;
-  EXPECT_FALSE(ba_residual(o, kCamera, Eigen::Isometry3d::Identity(), Eigen::Vector3d(0, 0, -1), r, nullptr, nullptr));
+  EXPECT_FALSE(ba_residual(o, kCamera, Eigen::Isometry3d::Identity(), Eigen::Vector3d(0, 0, -1), kSigma, r, nullptr, nullptr));
 }
 
 // Keyframes on an arc looking at a cloud of points 2-4 m ahead; every point seen by every
@@ -140,7 +166,7 @@ double rms_residual(const Scene& s, bool inliers_only) {
   for (const BaObservation& o : s.observations) {
     if (inliers_only && o.outlier) continue;
     EXPECT_TRUE(ba_residual(o, kCamera, s.keyframes[static_cast<size_t>(o.keyframe)].T_cw,
-                            s.points[static_cast<size_t>(o.point)], r, nullptr, nullptr));
+                            s.points[static_cast<size_t>(o.point)], kSigma, r, nullptr, nullptr));
     sum += o.stereo() ? r.squaredNorm() : r.head<2>().squaredNorm();
     n += o.stereo() ? 3 : 2;
   }
@@ -226,6 +252,79 @@ TEST(LocalBundleAdjuster, ZeroIterationsOnlyGates) {
             static_cast<int>(s.observations.size()) - 1);
   EXPECT_TRUE(s.observations[3].outlier);
   for (size_t k = 0; k < s.keyframes.size(); ++k) EXPECT_TRUE(s.keyframes[k].T_cw.isApprox(truth.keyframes[k].T_cw, 0));
+}
+
+// The scene as a map: keyframe k's observations in order, at octave (index mod 4).
+Map as_map(const Scene& s) {
+  Map map;
+  for (const Eigen::Vector3d& X : s.points) {
+    MapPoint p;
+    p.position = X;
+    p.normal = Eigen::Vector3d::UnitZ();
+    map.points.push_back(p);
+  }
+  for (size_t k = 0; k < s.keyframes.size(); ++k) {
+    KeyFrame kf;
+    kf.id = static_cast<int>(k);
+    kf.T_cw = s.keyframes[k].T_cw;
+    map.keyframes.push_back(kf);
+  }
+  for (size_t i = 0; i < s.observations.size(); ++i) {
+    const BaObservation& o = s.observations[i];
+    KeyFrame& kf = map.keyframes[static_cast<size_t>(o.keyframe)];
+    kf.points.push_back(o.point);
+    kf.observations.push_back({static_cast<float>(o.u), static_cast<float>(o.v), static_cast<float>(o.u_right),
+                               static_cast<int>(i % 4)});
+    ++map.points[static_cast<size_t>(o.point)].observations;
+  }
+  return map;
+}
+
+TEST(LocalMapper, MovesTheCovisibleWindowOnlyAndDropsOutlierObservations) {
+  // Keyframes 4-7 and the points perturbed; with a window of 3 the newest keyframe and its
+  // three most covisible neighbours (4, 5, 6 on the arc) move back, 0-3 stay put.
+  const Scene truth = make_scene(8, 300, 4);
+  Scene perturbed = truth;
+  perturb(perturbed, 0.003, 0.01);
+  Map map = as_map(perturbed);
+  const Map original = map;
+  // One observation of the newest keyframe 50 px off (coordinates rounded to float are exact
+  // enough: a few micro-pixels).
+  KeyFrame& newest = map.keyframes.back();
+  newest.observations[10].u += 50;
+  newest.observations[10].u_right += newest.observations[10].u_right >= 0 ? 50 : 0;
+  const int outlier_point = newest.points[10];
+  const size_t newest_count = newest.points.size();
+
+  LocalMappingSettings settings;
+  settings.window = 3;
+  LocalMapper mapper(settings, kCamera, ScaleLevels(8, 1.2));
+  EXPECT_EQ(mapper.adjust(map, 7), 1);
+
+  for (size_t k = 0; k < 4; ++k)
+    EXPECT_TRUE(map.keyframes[k].T_cw.isApprox(original.keyframes[k].T_cw, 0)) << "keyframe " << k << " moved";
+  for (size_t k = 4; k < 8; ++k) {
+    const Eigen::Isometry3d d = map.keyframes[k].T_cw * truth.keyframes[k].T_cw.inverse();
+    EXPECT_LT(Eigen::AngleAxisd(d.linear()).angle(), 1e-5) << "keyframe " << k;
+    EXPECT_LT(d.translation().norm(), 1e-5) << "keyframe " << k;
+  }
+  EXPECT_EQ(map.keyframes.back().points.size(), newest_count - 1);
+  EXPECT_EQ(map.keyframes.back().observations.size(), newest_count - 1);
+  EXPECT_EQ(std::count(map.keyframes.back().points.begin(), map.keyframes.back().points.end(), outlier_point), 0);
+  EXPECT_EQ(map.points[static_cast<size_t>(outlier_point)].observations,
+            original.points[static_cast<size_t>(outlier_point)].observations - 1);
+}
+
+TEST(LocalMapper, ZeroIterationsLeaveTheMapAlone) {
+  Scene s = make_scene(4, 60, 1);
+  perturb(s, 0.003, 0.01);
+  Map map = as_map(s);
+  LocalMappingSettings settings;
+  settings.iterations = 0;
+  LocalMapper mapper(settings, kCamera, ScaleLevels(8, 1.2));
+  EXPECT_EQ(mapper.adjust(map, 3), 0);
+  for (size_t k = 0; k < 4; ++k) EXPECT_TRUE(map.keyframes[k].T_cw.isApprox(s.keyframes[k].T_cw, 0));
+  for (size_t p = 0; p < s.points.size(); ++p) EXPECT_EQ(map.points[p].position, s.points[p]);
 }
 
 }  // namespace

@@ -23,10 +23,16 @@ PoseObservation as_pose_observation(const BaObservation& o, const Eigen::Vector3
 }  // namespace
 
 bool ba_residual(const BaObservation& o, const Camera& camera, const Eigen::Isometry3d& T_cw,
-                 const Eigen::Vector3d& point, Eigen::Vector3d& r, Eigen::Matrix<double, 3, 6>* J_pose,
-                 Eigen::Matrix3d* J_point) {
+                 const Eigen::Vector3d& point, double disparity_sigma, Eigen::Vector3d& r,
+                 Eigen::Matrix<double, 3, 6>* J_pose, Eigen::Matrix3d* J_point) {
   Eigen::Matrix<double, 3, 6> J;
   if (!pose_residual(as_pose_observation(o, point), camera, T_cw, r, J_pose || J_point ? &J : nullptr)) return false;
+  if (o.stereo()) {
+    // pose_residual's third row is u_R's; the disparity residual is (u - u_R)'s.
+    const double k = 1 / disparity_sigma;
+    r.z() = k * (r.x() - r.z());
+    J.row(2) = k * (J.row(0) - J.row(2));
+  }
   if (J_pose) *J_pose = J;
   // The update's translation part moves the camera-frame point one for one, so its columns
   // are d(residual)/d(camera-frame point); the world point reaches it through R_cw.
@@ -45,7 +51,7 @@ double LocalBundleAdjuster::total_cost(const std::vector<BaKeyFrame>& keyframes,
     const double delta2 = gate_of(o, s);
     const size_t k = static_cast<size_t>(o.keyframe), p = static_cast<size_t>(o.point);
     // A point that moved behind the camera costs as much as the gate allows.
-    cost += ba_residual(o, camera, keyframes[k].T_cw, points[p], r, nullptr, nullptr)
+    cost += ba_residual(o, camera, keyframes[k].T_cw, points[p], s.disparity_sigma, r, nullptr, nullptr)
                 ? robust_cost(whitened_chi2(r, o.stereo(), o.inv_sigma2), delta2, robust)
                 : robust_cost(4 * delta2, delta2, true);
   }
@@ -67,7 +73,7 @@ void LocalBundleAdjuster::linearise(const std::vector<BaKeyFrame>& keyframes,
     const BaObservation& o = observations[i];
     W_[i].setZero();
     const size_t k = static_cast<size_t>(o.keyframe), p = static_cast<size_t>(o.point);
-    if (o.outlier || !ba_residual(o, camera, keyframes[k].T_cw, points[p], r, &Jc, &Jx)) continue;
+    if (o.outlier || !ba_residual(o, camera, keyframes[k].T_cw, points[p], s.disparity_sigma, r, &Jc, &Jx)) continue;
     const double w = robust_weight(whitened_chi2(r, o.stereo(), o.inv_sigma2), gate_of(o, s), robust) * o.inv_sigma2;
     const int rows = o.stereo() ? 3 : 2;
     const auto Jc_rows = Jc.topRows(rows);
@@ -101,15 +107,16 @@ bool LocalBundleAdjuster::step(double lambda, size_t point_count) {
       if (ci < 0) continue;
       WVinv_[i].noalias() = W_[i] * V_inv_[p];
       rhs_.segment<6>(6 * ci).noalias() += WVinv_[i] * g_point_[p];
+      // The lower block triangle only: the LDLT below reads no more.
       for (int b = point_start_[p]; b < point_start_[p + 1]; ++b) {
         const size_t j = static_cast<size_t>(by_point_[static_cast<size_t>(b)]);
         const int cj = obs_keyframe[j];
-        if (cj >= 0) S_.block<6, 6>(6 * ci, 6 * cj).noalias() -= WVinv_[i] * W_[j].transpose();
+        if (cj >= 0 && cj <= ci) S_.block<6, 6>(6 * ci, 6 * cj).noalias() -= WVinv_[i] * W_[j].transpose();
       }
     }
   }
   pose_step_.setZero();
-  if (S_.rows() > 0) pose_step_ = S_.ldlt().solve(rhs_);
+  if (S_.rows() > 0) pose_step_ = S_.ldlt().solve(rhs_);  // reads the lower triangle
   if (!pose_step_.allFinite()) return false;
   for (size_t p = 0; p < point_count; ++p) {
     point_step_[p].setZero();
@@ -122,6 +129,13 @@ bool LocalBundleAdjuster::step(double lambda, size_t point_count) {
     point_step_[p] = V_inv_[p] * b;
     if (!point_step_[p].allFinite()) return false;
   }
+  return true;
+}
+
+bool LocalBundleAdjuster::step_is_tiny(size_t point_count) const {
+  if (pose_step_.size() > 0 && pose_step_.lpNorm<Eigen::Infinity>() > 1e-12) return false;
+  for (size_t p = 0; p < point_count; ++p)
+    if (point_step_[p].lpNorm<Eigen::Infinity>() > 1e-12) return false;
   return true;
 }
 
@@ -173,7 +187,8 @@ void LocalBundleAdjuster::solve(std::vector<BaKeyFrame>& keyframes, std::vector<
       for (size_t p = 0; p < P; ++p) trial_points_[p] = points[p] + point_step_[p];
       const double c = total_cost(trial_keyframes_, trial_points_, observations, camera, s, robust);
       if (c < cost) {
-        const bool converged = cost - c < 1e-10 * cost;
+        // Converged when the cost stalls or the step stops moving anything.
+        const bool converged = cost - c < 1e-8 * cost || step_is_tiny(P);
         std::swap(keyframes, trial_keyframes_);
         std::swap(points, trial_points_);
         cost = c;
@@ -196,7 +211,7 @@ int LocalBundleAdjuster::optimise(std::vector<BaKeyFrame>& keyframes, std::vecto
     Eigen::Vector3d r;
     for (BaObservation& o : observations) {
       const size_t k = static_cast<size_t>(o.keyframe), p = static_cast<size_t>(o.point);
-      o.outlier = !ba_residual(o, camera, keyframes[k].T_cw, points[p], r, nullptr, nullptr) ||
+      o.outlier = !ba_residual(o, camera, keyframes[k].T_cw, points[p], settings.disparity_sigma, r, nullptr, nullptr) ||
                   whitened_chi2(r, o.stereo(), o.inv_sigma2) > gate_of(o, settings);
       inliers += o.outlier ? 0 : 1;
     }

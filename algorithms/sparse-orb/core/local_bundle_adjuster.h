@@ -1,7 +1,11 @@
 // Local bundle adjustment: keyframe poses and the points they observe refined together,
 // ORB-SLAM2's way — Levenberg-Marquardt over SE(3) poses (the left update pose_optimizer uses)
-// and 3-D points, the reprojection residuals (u, v and, with a right coordinate, u_R) weighted
-// by the inverse variance of their pyramid level. Two rounds: the first with a Huber kernel,
+// and 3-D points, the reprojection residuals weighted by the inverse variance of their pyramid
+// level. An observation with a right coordinate has a third residual, the disparity u - u_R
+// rather than ORB-SLAM2's u_R: u_R is u less a disparity measured far more precisely than the
+// keypoint (stereo patch matching, or RGB-D depth), so the two errors are not independent and
+// weighting them so would let keypoint noise move points along their depth; the disparity gets
+// its own, smaller, sigma. Two rounds: the first with a Huber kernel,
 // then observations failing the chi-square gate (5.991 for 2-D, 7.815 for 3-D ones) or behind
 // their camera are set aside and the rest optimised again without it; the gate then flags the
 // outliers. Each step solves the normal equations by the Schur complement: the 3x3 point blocks
@@ -37,15 +41,16 @@ struct BaObservation {
 
 struct LocalBaSettings {
   int iterations = 10;  // Levenberg-Marquardt iterations of the second round; the first has half
+  double disparity_sigma = 0.2;  // of the keypoint's sigma at its level
   double chi2_mono = 5.991, chi2_stereo = 7.815;
 };
 
-// Residual (predicted minus measured; the third row only with a right coordinate) and, when
-// given, its Jacobians for pose_residual's left pose update and for the point's world
-// coordinates. False when the point lies behind the camera.
+// Residual (predicted minus measured: u, v and, with a right coordinate, the disparity divided
+// by `disparity_sigma`; else 0) and, when given, its Jacobians for pose_residual's left pose
+// update and for the point's world coordinates. False when the point lies behind the camera.
 bool ba_residual(const BaObservation& o, const Camera& camera, const Eigen::Isometry3d& T_cw,
-                 const Eigen::Vector3d& point, Eigen::Vector3d& r, Eigen::Matrix<double, 3, 6>* J_pose,
-                 Eigen::Matrix3d* J_point);
+                 const Eigen::Vector3d& point, double disparity_sigma, Eigen::Vector3d& r,
+                 Eigen::Matrix<double, 3, 6>* J_pose, Eigen::Matrix3d* J_point);
 
 class LocalBundleAdjuster {
  public:
@@ -69,6 +74,7 @@ class LocalBundleAdjuster {
                  bool robust);
   // The damped step into pose_step_ and point_step_; false when it is not finite.
   bool step(double lambda, size_t point_count);
+  bool step_is_tiny(size_t point_count) const;
 
   // Per solve: each keyframe's and each observation's pose variable (-1: fixed), the inlier
   // observations grouped by point (by_point_[point_start_[p] .. point_start_[p + 1])).

@@ -28,10 +28,18 @@ struct MapPoint {
   int predict_level(double distance, const ScaleLevels& levels) const;
 };
 
+// Where a keyframe saw one of its points: the feature's pinhole position, right-image column
+// (< 0: none) and pyramid level, what bundle adjustment measures the point against.
+struct KeyPointObservation {
+  float u = 0, v = 0, u_right = -1;
+  int octave = 0;
+};
+
 struct KeyFrame {
   int id = 0;
   Eigen::Isometry3d T_cw = Eigen::Isometry3d::Identity();
   std::vector<int> points;  // map points it observes
+  std::vector<KeyPointObservation> observations;  // parallel to points
   int tracked = 0;          // of those, matched (not made) when it was inserted
 };
 

@@ -29,6 +29,11 @@ void declare_parameters(const Host& host) {
   host.declare_double("stereo-max-disparity", "stereo: largest disparity searched [px]; 0: the focal length "
                       "(depth down to one baseline)", "0", 0, 10000);
   host.declare_double("depth-threshold", "close points are nearer than this many baselines", "40", 1, 10000);
+  host.declare_int("ba-window", "local BA: covisible keyframes optimised with each new keyframe", 10, 1, 100);
+  host.declare_int("ba-iterations", "local BA: Levenberg-Marquardt iterations (the first round has half); "
+                   "0: no local BA", 10, 0, 100);
+  host.declare_double("ba-disparity-sigma", "local BA: sigma of a disparity (u - u_R), as a share of its "
+                      "keypoint's", "0.2", 0.01, 10);
 }
 
 Config read_config(const Host& host) {
@@ -53,6 +58,9 @@ Config read_config(const Host& host) {
   t.pose_iterations = static_cast<int>(host.get_int("pose-iterations"));
   t.virtual_baseline = host.get_double("virtual-baseline");
   t.depth_threshold = host.get_double("depth-threshold");
+  t.ba_window = static_cast<int>(host.get_int("ba-window"));
+  t.ba_iterations = static_cast<int>(host.get_int("ba-iterations"));
+  t.ba_disparity_sigma = host.get_double("ba-disparity-sigma");
   c.stereo.max_distance = static_cast<int>(host.get_int("stereo-match-distance"));
   c.stereo.max_disparity = host.get_double("stereo-max-disparity");
   return c;

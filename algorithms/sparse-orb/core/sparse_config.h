@@ -28,6 +28,9 @@ struct TrackingConfig {
   int pose_iterations = 10;           // Levenberg-Marquardt steps per motion-only BA round
   double virtual_baseline = 0.08;     // metres: RGB-D depth as a stereo disparity u_R = u - f b / d
   double depth_threshold = 40;        // close points: depth below this many baselines
+  int ba_window = 10;                 // local BA: covisible keyframes optimised with a new keyframe
+  int ba_iterations = 10;             // local BA: Levenberg-Marquardt iterations; 0: none
+  double ba_disparity_sigma = 0.2;    // local BA: the disparity's sigma, of the keypoint's
 };
 
 struct Config {

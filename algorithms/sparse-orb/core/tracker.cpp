@@ -11,11 +11,17 @@ constexpr int kMinInliersAfterLastFrame = 10;
 constexpr int kMinInliers = 30;
 constexpr int kMinNewPoints = 100;       // a keyframe creates at least this many points when it can
 
+KeyPointObservation observed_at(const Frame& frame, size_t i) {
+  return {frame.points[i].x, frame.points[i].y, frame.u_right[i], frame.features.keys[i].octave};
+}
+
 }  // namespace
 
 Tracker::Tracker(const TrackingConfig& config, const Camera& camera, const ScaleLevels& levels)
     : config_(config), camera_(camera), levels_(levels), matcher_(config_, camera_, levels_),
-      close_depth_(config.depth_threshold * camera.baseline) {
+      close_depth_(config.depth_threshold * camera.baseline),
+      local_mapper_({.window = config.ba_window, .iterations = config.ba_iterations,
+                     .disparity_sigma = config.ba_disparity_sigma}, camera_, levels_) {
   solver_.iterations = config.pose_iterations;
 }
 
@@ -150,6 +156,7 @@ void Tracker::insert_keyframe(Frame& frame) {
     const int id = frame.map_point[i];
     if (id < 0 || frame.outlier[i]) continue;
     kf.points.push_back(id);
+    kf.observations.push_back(observed_at(frame, i));
     ++map_.points[static_cast<size_t>(id)].observations;
   }
   // New points from the unmatched features with depth, nearest first: all close ones, and
@@ -177,6 +184,7 @@ void Tracker::insert_keyframe(Frame& frame) {
     const int id = static_cast<int>(map_.points.size());
     map_.points.push_back(p);
     kf.points.push_back(id);
+    kf.observations.push_back(observed_at(frame, i));
     frame.map_point[i] = id;
     frame.outlier[i] = 0;
     ++made;
@@ -193,6 +201,9 @@ void Tracker::insert_keyframe(Frame& frame) {
   map_.keyframes.push_back(std::move(kf));
   frames_since_keyframe_ = 0;
   lost_ = false;
+  // The frame is the keyframe: it leaves with the adjusted pose.
+  local_mapper_.adjust(map_, static_cast<int>(map_.keyframes.size()) - 1);
+  if (!getenv("NOPOSE")) frame.T_cw = map_.keyframes.back().T_cw;
 }
 
 void Tracker::finish(Frame& frame) {

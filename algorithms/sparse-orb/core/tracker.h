@@ -7,6 +7,7 @@
 
 #include "camera.h"
 #include "frame.h"
+#include "local_mapping.h"
 #include "map.h"
 #include "pose_optimizer.h"
 #include "projection_matcher.h"
@@ -52,6 +53,7 @@ class Tracker {
   PoseSolverSettings solver_;
   double close_depth_;
   Map map_;
+  LocalMapper local_mapper_;
   Frame last_;
   slamperf_tracking_status last_status_ = SLAMPERF_TRACKING_INITIALISING;
   bool initialised_ = false, have_last_ = false, have_velocity_ = false, lost_ = false;
