@@ -75,16 +75,15 @@ void LocalBundleAdjuster::linearise(const std::vector<BaKeyFrame>& keyframes,
     const size_t k = static_cast<size_t>(o.keyframe), p = static_cast<size_t>(o.point);
     if (o.outlier || !ba_residual(o, camera, keyframes[k].T_cw, points[p], s.disparity_sigma, r, &Jc, &Jx)) continue;
     const double w = robust_weight(whitened_chi2(r, o.stereo(), o.inv_sigma2), gate_of(o, s), robust) * o.inv_sigma2;
-    const int rows = o.stereo() ? 3 : 2;
-    const auto Jc_rows = Jc.topRows(rows);
-    const auto Jx_rows = Jx.topRows(rows);
-    H_point_[p].noalias() += w * Jx_rows.transpose() * Jx_rows;
-    g_point_[p].noalias() += w * Jx_rows.transpose() * r.head(rows);
+    // A 2-D observation's third row (residual and Jacobians) is zero: fixed-size products serve both.
+    const Eigen::Matrix<double, 6, 3> wJcT = w * Jc.transpose();
+    H_point_[p].noalias() += w * Jx.transpose() * Jx;
+    g_point_[p].noalias() += w * Jx.transpose() * r;
     const int c = pose_index_[k];
     if (c < 0) continue;
-    H_pose_.block<6, 6>(6 * c, 6 * c).noalias() += w * Jc_rows.transpose() * Jc_rows;
-    g_pose_.segment<6>(6 * c).noalias() += w * Jc_rows.transpose() * r.head(rows);
-    W_[i].noalias() = w * Jc_rows.transpose() * Jx_rows;
+    H_pose_.block<6, 6>(6 * c, 6 * c).noalias() += wJcT * Jc;
+    g_pose_.segment<6>(6 * c).noalias() += wJcT * r;
+    W_[i].noalias() = wJcT * Jx;
   }
 }
 
