@@ -315,6 +315,24 @@ TEST(LocalMapper, MovesTheCovisibleWindowOnlyAndDropsOutlierObservations) {
             original.points[static_cast<size_t>(outlier_point)].observations - 1);
 }
 
+TEST(LocalMapper, TheWindowsOldestKeyframeHoldsTheGaugeWhenNothingElseDoes) {
+  // Keyframe 0 sees none of the others' points (as after a re-anchor): keyframes 1 and 2 are
+  // all there is, 1 holds still and 2 moves back.
+  const Scene truth = make_scene(3, 200, 2);
+  Scene perturbed = truth;
+  perturb(perturbed, 0.003, 0.0);
+  Map map = as_map(perturbed);
+  for (int id : map.keyframes[0].points) --map.points[static_cast<size_t>(id)].observations;
+  map.keyframes[0].points.clear();
+  map.keyframes[0].observations.clear();
+  LocalMapper mapper(LocalMappingSettings{}, kCamera, ScaleLevels(8, 1.2));
+  mapper.adjust(map, 2);
+  EXPECT_TRUE(map.keyframes[1].T_cw.isApprox(truth.keyframes[1].T_cw, 0));
+  const Eigen::Isometry3d d = map.keyframes[2].T_cw * truth.keyframes[2].T_cw.inverse();
+  EXPECT_LT(Eigen::AngleAxisd(d.linear()).angle(), 1e-5);
+  EXPECT_LT(d.translation().norm(), 1e-5);
+}
+
 TEST(LocalMapper, ZeroIterationsLeaveTheMapAlone) {
   Scene s = make_scene(4, 60, 1);
   perturb(s, 0.003, 0.01);
