@@ -186,8 +186,9 @@ void LocalBundleAdjuster::solve(std::vector<BaKeyFrame>& keyframes, std::vector<
       for (size_t p = 0; p < P; ++p) trial_points_[p] = points[p] + point_step_[p];
       const double c = total_cost(trial_keyframes_, trial_points_, observations, camera, s, robust);
       if (c < cost) {
-        // Converged when the cost stalls or the step stops moving anything.
-        const bool converged = cost - c < 1e-8 * cost || step_is_tiny(P);
+        // Converged when a step gains under 0.01 % (further steps do not change the
+        // trajectory measurably) or stops moving anything.
+        const bool converged = cost - c < 1e-4 * cost || step_is_tiny(P);
         std::swap(keyframes, trial_keyframes_);
         std::swap(points, trial_points_);
         cost = c;
