@@ -203,7 +203,7 @@ void Tracker::insert_keyframe(Frame& frame) {
   lost_ = false;
   // The frame is the keyframe: it leaves with the adjusted pose.
   local_mapper_.adjust(map_, static_cast<int>(map_.keyframes.size()) - 1);
-  if (!getenv("NOPOSE")) frame.T_cw = map_.keyframes.back().T_cw;
+  frame.T_cw = map_.keyframes.back().T_cw;
 }
 
 void Tracker::finish(Frame& frame) {
