@@ -1,4 +1,4 @@
-# Sparse feature SLAM tests: the ORB extractor and the motion-only BA as units, and the
+# Sparse feature SLAM tests: the ORB extractor, the motion-only and the local BA as units, and the
 # sparse-orb plugin end to end through the CLI on a short generated room.
 if(NOT TARGET sparse-orb)
   message(STATUS "slamperf: sparse-orb tests skipped (sparse-orb is not built)")
