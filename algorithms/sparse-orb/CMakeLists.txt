@@ -5,6 +5,8 @@ add_library(sparse_orb_core STATIC
   core/camera_model.cpp
   core/frame.cpp
   core/frame_pose.cpp
+  core/local_bundle_adjuster.cpp
+  core/local_mapping.cpp
   core/map.cpp
   core/mapping_worker.cpp
   core/pose_optimizer.cpp

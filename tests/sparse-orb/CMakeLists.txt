@@ -1,4 +1,4 @@
-# Sparse feature SLAM tests: the ORB extractor and the motion-only BA as units, and the
+# Sparse feature SLAM tests: the ORB extractor, the motion-only and the local BA as units, and the
 # sparse-orb plugin end to end through the CLI on a short generated room.
 if(NOT TARGET sparse-orb)
   message(STATUS "slamperf: sparse-orb tests skipped (sparse-orb is not built)")
@@ -12,6 +12,7 @@ slamperf_add_test(test_sparse_orb_fast_grid SOURCES test_sparse_orb_fast_grid.cp
 slamperf_add_test(test_sparse_orb_pose SOURCES test_sparse_orb_pose.cpp LIBS sparse_orb_core)
 # The local-mapping thread: inline with threads=1, job replacement, every job ended once.
 slamperf_add_test(test_sparse_orb_mapping_worker SOURCES test_sparse_orb_mapping_worker.cpp LIBS sparse_orb_core)
+slamperf_add_test(test_sparse_orb_local_ba SOURCES test_sparse_orb_local_ba.cpp LIBS sparse_orb_core)
 # Generating and tracking 60 frames at 640x480 takes seconds natively, minutes under qemu-user.
 slamperf_add_test(test_sparse_orb_run SOURCES test_sparse_orb_run.cpp LIBS nlohmann_json::nlohmann_json
                   LABELS slow TIMEOUT 600)
