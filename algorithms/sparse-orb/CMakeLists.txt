@@ -12,7 +12,9 @@ add_library(sparse_orb_core STATIC
   core/sparse_config.cpp
   core/stereo_matcher.cpp
   core/stereo_rectifier.cpp
-  core/tracker.cpp)
+  core/tracker.cpp
+  core/triangulation.cpp
+  core/two_view_initialiser.cpp)
 target_include_directories(sparse_orb_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/core)
 target_link_libraries(sparse_orb_core PUBLIC slamperf::sdk Eigen3::Eigen opencv_calib3d opencv_imgproc opencv_core)
 target_compile_options(sparse_orb_core PRIVATE -O2)

@@ -10,6 +10,8 @@ slamperf_add_test(test_sparse_orb_extractor SOURCES test_sparse_orb_extractor.cp
 slamperf_add_test(test_sparse_orb_fast_grid SOURCES test_sparse_orb_fast_grid.cpp textured_image.cpp
                   LIBS sparse_orb_cpu opencv_features2d opencv_imgproc opencv_core)
 slamperf_add_test(test_sparse_orb_pose SOURCES test_sparse_orb_pose.cpp LIBS sparse_orb_core)
+# Monocular geometry: triangulation and the two-view initialiser on exact synthetic scenes.
+slamperf_add_test(test_sparse_orb_two_view SOURCES test_sparse_orb_two_view.cpp LIBS sparse_orb_core)
 # Generating and tracking 60 frames at 640x480 takes seconds natively, minutes under qemu-user.
 slamperf_add_test(test_sparse_orb_run SOURCES test_sparse_orb_run.cpp LIBS nlohmann_json::nlohmann_json
                   LABELS slow TIMEOUT 600)
