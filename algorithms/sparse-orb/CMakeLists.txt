@@ -5,6 +5,8 @@ add_library(sparse_orb_core STATIC
   core/camera_model.cpp
   core/frame.cpp
   core/map.cpp
+  core/mono_bundle_adjuster.cpp
+  core/mono_point_maker.cpp
   core/pose_optimizer.cpp
   core/projection_matcher.cpp
   core/scale_levels.cpp

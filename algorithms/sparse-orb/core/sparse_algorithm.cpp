@@ -67,13 +67,11 @@ bool SparseAlgorithm::init(std::span<const slamperf_sensor_info> sensors) {
     init_stereo(*grey[0], *grey[1]);
   } else if (rgb && depth) {
     init_rgbd(*rgb, *depth);
+  } else if (grey.size() == 1 || rgb) {
+    init_mono(grey.size() == 1 ? *grey[0] : *rgb);
   } else {
-    std::string missing = !rgb && !depth ? "an RGB and a depth camera"
-                          : !rgb         ? "an RGB camera beside the depth camera"
-                                         : "a depth camera beside the RGB camera";
-    throw std::invalid_argument("sparse feature SLAM needs two grey cameras (stereo) or an RGB and a depth "
-                                "camera; the sensors given have " + std::to_string(grey.size()) +
-                                " grey camera(s) and lack " + missing);
+    throw std::invalid_argument("sparse feature SLAM needs two grey cameras (stereo), an RGB and a depth camera, "
+                                "or one grey or RGB camera (monocular); the sensors given have no camera");
   }
   tracker_ = std::make_unique<Tracker>(config_.tracking, camera_,
                                        ScaleLevels(config_.extractor.levels, config_.extractor.scale_factor));
@@ -129,7 +127,33 @@ void SparseAlgorithm::init_stereo(const slamperf_sensor_info& left, const slampe
   host().log(SLAMPERF_LOG_INFO, line + extractor_->describe());
 }
 
+void SparseAlgorithm::init_mono(const slamperf_sensor_info& camera) {
+  const slamperf_camera_info& c = camera.camera;
+  const std::string name = sensor_name(camera, "camera");
+  mono_ = true;
+  mono_grey_ = camera.type == SLAMPERF_SENSOR_GREY;
+  if (c.pixel_format != (mono_grey_ ? SLAMPERF_PIXEL_GREY8 : SLAMPERF_PIXEL_RGB8))
+    throw std::invalid_argument("camera '" + name + "' is not " + (mono_grey_ ? "GREY8" : "RGB8"));
+  if (!(c.fx > 0 && c.fy > 0)) throw std::invalid_argument("camera '" + name + "' needs positive focal lengths");
+  const int w = static_cast<int>(c.width), h = static_cast<int>(c.height);
+  camera_ = Camera(w, h, c.fx, c.fy, c.cx, c.cy, 0, lens_model(c, name));  // no baseline: monocular
+  rgb_id_ = camera.id;
+  T_body_camera_ = to_isometry(camera.T_body_sensor);
+  extractor_ = make_extractor(config_.extractor, w, h);
+  host().log(SLAMPERF_LOG_INFO, "sparse SLAM, monocular '" + name + "' (two-view initialisation, scale " +
+                                    "arbitrary); " + extractor_->describe());
+}
+
 bool SparseAlgorithm::update_frame(const slamperf_frame& f) {
+  if (mono_) {
+    if (f.sensor_id != rgb_id_) return false;
+    if (mono_grey_)
+      copy_image(f, camera_.width, camera_.height, CV_8UC1, SLAMPERF_PIXEL_GREY8, "grey", grey_);
+    else
+      copy_image(f, camera_.width, camera_.height, CV_8UC3, SLAMPERF_PIXEL_RGB8, "RGB", rgb_);
+    timestamp_ns_ = f.timestamp_ns;
+    return true;
+  }
   if (stereo_) {
     // Left and right images of one time step; the pose belongs to the left one's time. An
     // image whose partner is missing waits until one of its own time replaces it.
@@ -170,7 +194,7 @@ bool SparseAlgorithm::process_once() {
       extractor_->extract(grey_, frame_.features);
       right_extractor_->extract(right_grey_, right_features_);
     } else {
-      cv::cvtColor(rgb_, grey_, cv::COLOR_RGB2GRAY);
+      if (!mono_grey_) cv::cvtColor(rgb_, grey_, cv::COLOR_RGB2GRAY);
       extractor_->extract(grey_, frame_.features);
     }
   }
@@ -178,10 +202,14 @@ bool SparseAlgorithm::process_once() {
     ScopedPhase phase(host(), phase_ids_[kStereoMatching]);
     camera_.undistort(frame_.features.keys, frame_.points);  // a copy once rectified
     frame_.index(camera_);
-    if (stereo_)
+    if (stereo_) {
       stereo_matcher_->match(right_features_, grey_, right_grey_, frame_);
-    else
+    } else if (mono_) {
+      frame_.depth.assign(frame_.size(), -1.f);
+      frame_.u_right.assign(frame_.size(), -1.f);
+    } else {
       attach_depth(frame_, camera_, depth_, metres_per_unit_);
+    }
   }
   {
     ScopedPhase phase(host(), phase_ids_[kTracking]);

@@ -1,5 +1,6 @@
 // The slamperf plugin side of the sparse feature SLAM, shared by every extraction back-end:
-// sensor checks, stereo (rectified, matched along rows) or RGB-D frame pairs, phases, outputs
+// sensor checks, stereo (rectified, matched along rows) or RGB-D frame pairs or one camera
+// (monocular), phases, outputs
 // (pose, status, the sparse map as cloud).
 #pragma once
 
@@ -40,9 +41,10 @@ class SparseAlgorithm : public Algorithm {
 
   void init_rgbd(const slamperf_sensor_info& rgb, const slamperf_sensor_info& depth);
   void init_stereo(const slamperf_sensor_info& left, const slamperf_sensor_info& right);
+  void init_mono(const slamperf_sensor_info& camera);
 
   Config config_;
-  bool stereo_ = false;
+  bool stereo_ = false, mono_ = false, mono_grey_ = false;
   Camera camera_;
   std::unique_ptr<FeatureExtractor> extractor_, right_extractor_;
   std::unique_ptr<StereoRectifier> rectifier_;

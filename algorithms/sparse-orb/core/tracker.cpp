@@ -17,9 +17,16 @@ Tracker::Tracker(const TrackingConfig& config, const Camera& camera, const Scale
     : config_(config), camera_(camera), levels_(levels), matcher_(config_, camera_, levels_),
       close_depth_(config.depth_threshold * camera.baseline) {
   solver_.iterations = config.pose_iterations;
+  if (!(camera_.baseline > 0)) mono_ = std::make_unique<MonoPointMaker>(camera_, levels_);
 }
 
 bool Tracker::initialise(Frame& frame) {
+  if (mono_) {
+    if (!mono_->initialise(frame, map_, frame_id_, velocity_)) return false;
+    have_velocity_ = initialised_ = true;
+    frames_since_keyframe_ = 0;
+    return true;
+  }
   int with_depth = 0;
   for (size_t i = 0; i < frame.size(); ++i) with_depth += frame.has_depth(i) ? 1 : 0;
   if (with_depth < kMinInitialPoints) return false;
@@ -126,7 +133,7 @@ TrackingOutcome Tracker::track_frame(Frame& frame) {
 
 bool Tracker::wants_keyframe(const Frame& frame) const {
   if (map_.keyframes.empty()) return false;
-  if (lost_) return true;  // re-anchor the map where tracking failed
+  if (lost_) return !mono_;  // re-anchor the map where tracking failed (with depth only)
   if (inliers_ <= 15) return false;
   const int reference = map_.keyframes.back().tracked;
   int tracked_close = 0, untracked_close = 0;
@@ -181,6 +188,7 @@ void Tracker::insert_keyframe(Frame& frame) {
     frame.outlier[i] = 0;
     ++made;
   }
+  if (mono_) made += mono_->triangulate(frame, kf, map_, frame_id_);
   // Points made by the previous keyframes but rarely found where predicted are dropped
   // (ORB-SLAM2's culling rule: found in under a quarter of the frames they should be in).
   if (!map_.keyframes.empty())
@@ -191,6 +199,7 @@ void Tracker::insert_keyframe(Frame& frame) {
   // What later frames are compared with: the points this frame tracked, or made when it tracked none.
   kf.tracked = matched + made;
   map_.keyframes.push_back(std::move(kf));
+  if (mono_) mono_->add_keyframe(frame, map_);
   frames_since_keyframe_ = 0;
   lost_ = false;
 }

@@ -8,12 +8,14 @@
 #include "camera.h"
 #include "frame.h"
 #include "map.h"
+#include "mono_point_maker.h"
 #include "pose_optimizer.h"
 #include "projection_matcher.h"
 #include "sparse_config.h"
 
 #include <slamperf/plugin.h>
 
+#include <memory>
 #include <vector>
 
 namespace slamperf::sparse_orb {
@@ -27,6 +29,10 @@ struct TrackingOutcome {
 class Tracker {
  public:
   Tracker(const TrackingConfig& config, const Camera& camera, const ScaleLevels& levels);
+
+  // A camera without a baseline is monocular: the map starts from two views and keyframes
+  // triangulate their points.
+  bool monocular() const { return mono_ != nullptr; }
 
   // Tracks `frame` (features, depth and grid set); sets frame.T_cw.
   TrackingOutcome track(Frame& frame);
@@ -59,6 +65,7 @@ class Tracker {
   int frame_id_ = -1, frames_since_keyframe_ = 0, inliers_ = 0;
   std::vector<PoseObservation> observations_;
   std::vector<int> observed_feature_, local_;
+  std::unique_ptr<MonoPointMaker> mono_;
 };
 
 }  // namespace slamperf::sparse_orb

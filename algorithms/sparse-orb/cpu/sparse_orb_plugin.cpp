@@ -17,7 +17,8 @@ class SparseOrbCpu final : public SparseAlgorithm {
 }  // namespace slamperf::sparse_orb
 
 SLAMPERF_PLUGIN(slamperf::sparse_orb::SparseOrbCpu, "sparse-orb", "0.1",
-                "Sparse ORB feature SLAM (ORB-SLAM2-style tracking against a local map), stereo or RGB-D "
-                "as virtual stereo, ORB extraction on the CPU",
+                "Sparse ORB feature SLAM (ORB-SLAM2-style tracking against a local map), stereo, RGB-D "
+                "as virtual stereo or monocular, ORB extraction on the CPU",
                 SLAMPERF_SENSOR_BIT(SLAMPERF_SENSOR_GREY) | SLAMPERF_SENSOR_BIT_STEREO,
-                SLAMPERF_SENSOR_BIT(SLAMPERF_SENSOR_RGB) | SLAMPERF_SENSOR_BIT(SLAMPERF_SENSOR_DEPTH))
+                SLAMPERF_SENSOR_BIT(SLAMPERF_SENSOR_RGB) | SLAMPERF_SENSOR_BIT(SLAMPERF_SENSOR_DEPTH),
+                SLAMPERF_SENSOR_BIT(SLAMPERF_SENSOR_GREY), SLAMPERF_SENSOR_BIT(SLAMPERF_SENSOR_RGB))

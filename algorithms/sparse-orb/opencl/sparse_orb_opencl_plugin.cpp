@@ -30,7 +30,8 @@ class SparseOrbOpencl final : public SparseAlgorithm {
 }  // namespace slamperf::sparse_orb
 
 SLAMPERF_PLUGIN(slamperf::sparse_orb::SparseOrbOpencl, "sparse-orb-opencl", "0.1",
-                "Sparse ORB feature SLAM (ORB-SLAM2-style tracking against a local map), stereo or RGB-D "
-                "as virtual stereo, ORB extraction as OpenCL 1.2 kernels",
+                "Sparse ORB feature SLAM (ORB-SLAM2-style tracking against a local map), stereo, RGB-D "
+                "as virtual stereo or monocular, ORB extraction as OpenCL 1.2 kernels",
                 SLAMPERF_SENSOR_BIT(SLAMPERF_SENSOR_GREY) | SLAMPERF_SENSOR_BIT_STEREO,
-                SLAMPERF_SENSOR_BIT(SLAMPERF_SENSOR_RGB) | SLAMPERF_SENSOR_BIT(SLAMPERF_SENSOR_DEPTH))
+                SLAMPERF_SENSOR_BIT(SLAMPERF_SENSOR_RGB) | SLAMPERF_SENSOR_BIT(SLAMPERF_SENSOR_DEPTH),
+                SLAMPERF_SENSOR_BIT(SLAMPERF_SENSOR_GREY), SLAMPERF_SENSOR_BIT(SLAMPERF_SENSOR_RGB))

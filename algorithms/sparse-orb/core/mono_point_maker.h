@@ -1,0 +1,64 @@
+// Map points for monocular input, where no feature has a depth: the initial map from two views
+// (a reference frame and the first later frame the two-view initialiser reconstructs from), and
+// each later keyframe's points by triangulating its unmatched features against the newest
+// earlier keyframes (ORB-SLAM2's CreateNewMapPoints: descriptor matches that lie on the epipolar
+// line, then the triangulation checks and a scale consistency check).
+#pragma once
+
+#include "camera.h"
+#include "frame.h"
+#include "map.h"
+#include "mono_bundle_adjuster.h"
+#include "two_view_initialiser.h"
+
+#include <Eigen/Geometry>
+
+#include <deque>
+
+namespace slamperf::sparse_orb {
+
+class MonoPointMaker {
+ public:
+  MonoPointMaker(const Camera& camera, const ScaleLevels& levels);
+
+  // Until it returns true: the frame becomes the reference or is reconstructed against it.
+  // True when the map was started: two keyframes (the reference at the world origin, then
+  // `frame`, its pose set), their points matched in `frame`; `velocity` the motion per frame
+  // between them. `frame_id` counts the frames given to the tracker.
+  bool initialise(Frame& frame, Map& map, int frame_id, Eigen::Isometry3d& velocity);
+
+  // New points for the keyframe `kf` being made from `frame` (its pose set): its unmatched
+  // features triangulated against the newest earlier keyframes. Returns the points made.
+  int triangulate(Frame& frame, KeyFrame& kf, Map& map, int frame_id);
+  // After the keyframe is in the map: records its observations, keeps its features for the
+  // next keyframes' triangulation, and refines the newest keyframes and their points (local
+  // bundle adjustment); `frame` takes the keyframe's refined pose.
+  void add_keyframe(Frame& frame, Map& map);
+
+  const TwoViewResult& last_attempt() const { return attempt_; }
+
+ private:
+  struct KeyFrameFeatures {
+    int id = 0;
+    Frame frame;  // features, pinhole positions and which of them have a map point
+  };
+
+  MapPoint make_point(const Eigen::Vector3d& position, const Frame& frame, size_t feature,
+                      const Eigen::Vector3d& other_centre, int keyframe_id, int frame_id) const;
+  void set_reference(const Frame& frame, int frame_id);
+  void observe(int point, int keyframe, const Frame& frame, size_t feature);
+  void remember(const Frame& frame, int keyframe_id);
+  int triangulate_against(Frame& frame, KeyFrame& kf, KeyFrameFeatures& other, Map& map, int frame_id);
+
+  const Camera& camera_;
+  const ScaleLevels& levels_;
+  TwoViewSettings settings_;
+  bool have_reference_ = false;
+  Frame reference_;
+  int reference_frame_id_ = 0;
+  TwoViewResult attempt_;
+  std::deque<KeyFrameFeatures> recent_;  // newest last
+  std::vector<std::vector<BundleObservation>> observations_;  // per map point
+};
+
+}  // namespace slamperf::sparse_orb
