@@ -1,7 +1,8 @@
 // sparse-orb end to end through the CLI: `slamperf generate` (the room with Kinect noise, 60
 // frames: the whole sweep, up to 8 cm and 4.6 degrees a frame) -> `slamperf run` at default
 // parameters -> no lost frame, ATE and phases from summary.json; the same room seen by the
-// generator's stereo pair (30 frames); the real EuRoC V1_01 excerpt converted and run stereo
+// generator's stereo pair (30 frames), and its left camera alone (monocular, 90 frames); the
+// real EuRoC V1_01 excerpt converted and run stereo
 // (skipped without the shared sample data); and a parameter combination the extractor cannot
 // run with, refused at init.
 #include <nlohmann/json.hpp>
@@ -82,6 +83,39 @@ TEST(SparseOrbRun, TracksTheGeneratedStereoPairToASubCentimetreAte) {
   const double ate = a["ate"]["rmse"].get<double>();
   EXPECT_LE(ate, 0.01);
   std::printf("[ sparse-orb ] generated stereo, %d frames: ATE RMSE %.3f mm\n", kStereoFrames, ate * 1e3);
+}
+
+TEST(SparseOrbRun, TracksTheGeneratedRoomMonocularlyWithSim3AteUnderFourCentimetres) {
+  // One grey camera of the stereo room (90 frames: about 2.2 cm and 1.9 degrees a frame). The
+  // map starts from two views, so the first frames are initialising; none may be lost after.
+  constexpr int kMonoFrames = 90;
+  TempDir dir;
+  const fs::path seq = dir / "mono.spseq";
+  const auto g = run_slamperf("generate -o " + q(seq) + " --frames " + std::to_string(kMonoFrames) +
+                              " --gt-points 0 --noise kinect --stereo");
+  ASSERT_EQ(g.exit_code, 0) << g.err;
+  const auto a = run_entry(dir, seq, "--sensors sparse-orb=cam0 --frame-timeout 600", 0);
+  ASSERT_FALSE(a.is_null());
+  EXPECT_EQ(a["status"], "ok") << a["error"];
+  EXPECT_EQ(a["sensor_set"], nlohmann::json({"grey"}));
+  EXPECT_EQ(a["frames"]["processed"], kMonoFrames);
+  EXPECT_EQ(a["frames"]["lost"], 0);
+  const int initialising = a["frames"]["initialising"].get<int>();
+  EXPECT_GE(initialising, 1);  // two views are needed
+  EXPECT_LE(initialising, 20);
+  ASSERT_TRUE(a.contains("ate")) << a.dump();
+  EXPECT_EQ(a["ate"]["alignment"]["type"], "sim3");
+  const double ate = a["ate"]["rmse"].get<double>();
+  EXPECT_LE(ate, 0.04);
+  std::printf("[ sparse-orb ] generated room, cam0 monocular, %d frames (%d initialising): ATE RMSE %.1f mm\n",
+              kMonoFrames, initialising, ate * 1e3);
+  // The RGB camera alone is monocular too.
+  const auto rgb = run_entry(dir, seq, "--sensors sparse-orb=rgb --frames 20 --overwrite", 0);
+  ASSERT_FALSE(rgb.is_null());
+  EXPECT_EQ(rgb["status"], "ok") << rgb["error"];
+  EXPECT_EQ(rgb["sensor_set"], nlohmann::json({"rgb"}));
+  EXPECT_EQ(rgb["frames"]["lost"], 0);
+  EXPECT_LT(rgb["frames"]["initialising"].get<int>(), 20);
 }
 
 TEST(SparseOrbRun, TracksTheEurocExcerptInStereoWithoutLosingAFrame) {

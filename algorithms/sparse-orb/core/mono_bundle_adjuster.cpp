@@ -175,9 +175,9 @@ int bundle_adjust_local(const Camera& camera, Map& map, std::vector<std::vector<
       pb.points.push_back(id);
       for (const BundleObservation& o : observations[i]) fixed_outside |= !in_window[static_cast<size_t>(o.keyframe)];
     }
-  // The gauge: keyframes outside the window stay; without any, the window's first does (and the
-  // scale stays free, held by the damping).
-  const int free_from = fixed_outside || first > 0 ? first : first + 1;
+  // The gauge: keyframes outside the window that observe its points stay; without any, the
+  // window's first does (and the scale stays free, held by the damping).
+  const int free_from = fixed_outside ? first : first + 1;
   for (int k = free_from; k < count; ++k) pb.pose_of.emplace(k, static_cast<int>(pb.pose_of.size()));
   solve(camera, map, pb, observations, settings, true);
   // Gate the observations on the refined map, then refine once more without the kernel.

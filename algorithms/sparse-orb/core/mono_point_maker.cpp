@@ -16,6 +16,10 @@ constexpr int kMaxTriangulationDistance = 50;   // Hamming (ORB-SLAM2's TH_LOW)
 constexpr double kTriangulationRatio = 0.8;     // best below this share of the second best on the line
 constexpr double kEpipolarChi2 = 3.841;         // 1 dof, 95 %: distance to the epipolar line / sigma
 constexpr double kMinBaselineToDepth = 0.01;    // a keyframe pair closer than this share of the depth is skipped
+// Keyframes the local bundle adjustment refines. Monocular keyframes come every frame or two in
+// the generated room; eight of them let its scale collapse where the camera moves backwards
+// (points near the epipole hold no depth), 25 hold it.
+constexpr int kBundleWindow = 25;
 
 Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
   Eigen::Matrix3d m;
@@ -227,7 +231,9 @@ void MonoPointMaker::add_keyframe(Frame& frame, Map& map) {
   const int id = map.keyframes.back().id;
   for (size_t i = 0; i < frame.size(); ++i)
     if (frame.map_point[i] >= 0 && !frame.outlier[i]) observe(frame.map_point[i], id, frame, i);
-  bundle_adjust_local(camera_, map, observations_);
+  BundleSettings settings;
+  settings.window = kBundleWindow;
+  bundle_adjust_local(camera_, map, observations_, settings);
   frame.T_cw = map.keyframes.back().T_cw;
   remember(frame, id);
 }
