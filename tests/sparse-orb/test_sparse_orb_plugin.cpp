@@ -1,6 +1,6 @@
 // The sparse-orb plugin through its C ABI (the kfusion tests' dlopen host): the sensor sets it
-// declares and their order, which input each set runs on, stereo images paired by time only,
-// and the init errors naming what is missing or wrong.
+// declares and their order, which input each set runs on (one camera: monocular), stereo
+// images paired by time only, and the init errors naming what is missing or wrong.
 #include "tests/kfusion/plugin_harness.h"
 #include "tests/sparse-orb/textured_image.h"
 
@@ -55,12 +55,14 @@ bool logged(const slamperf::test::PluginHarness& h, const std::string& text) {
                      [&](const std::string& l) { return l.find(text) != std::string::npos; });
 }
 
-TEST(SparseOrbPlugin, PrefersStereoOverRgbd) {
+TEST(SparseOrbPlugin, PrefersStereoOverRgbdOverOneCamera) {
   slamperf::test::PluginHarness h("sparse-orb");
   const auto& d = h.descriptor();
-  ASSERT_EQ(d.sensor_set_count, 2u);
+  ASSERT_EQ(d.sensor_set_count, 4u);
   EXPECT_EQ(d.sensor_sets[0], SLAMPERF_SENSOR_BIT(SLAMPERF_SENSOR_GREY) | SLAMPERF_SENSOR_BIT_STEREO);
   EXPECT_EQ(d.sensor_sets[1], SLAMPERF_SENSOR_BIT(SLAMPERF_SENSOR_RGB) | SLAMPERF_SENSOR_BIT(SLAMPERF_SENSOR_DEPTH));
+  EXPECT_EQ(d.sensor_sets[2], SLAMPERF_SENSOR_BIT(SLAMPERF_SENSOR_GREY));
+  EXPECT_EQ(d.sensor_sets[3], SLAMPERF_SENSOR_BIT(SLAMPERF_SENSOR_RGB));
 }
 
 TEST(SparseOrbPlugin, ProcessesAStereoPairOnlyWhenBothImagesAreOfOneTime) {
@@ -82,12 +84,28 @@ TEST(SparseOrbPlugin, ProcessesAStereoPairOnlyWhenBothImagesAreOfOneTime) {
   EXPECT_EQ(h.outputs().timestamp_ns, 2 * kPeriod);
 }
 
-TEST(SparseOrbPlugin, OneGreyCameraIsRefusedAtInitSayingWhatIsMissing) {
+TEST(SparseOrbPlugin, OneGreyCameraRunsMonocularAndInitialisesFromTwoViews) {
   slamperf::test::PluginHarness h("sparse-orb");
   ASSERT_TRUE(h.configure({}));
-  EXPECT_FALSE(h.init({grey_camera(0, "cam0", 0)}));
-  EXPECT_TRUE(logged(h, "needs two grey cameras (stereo) or an RGB and a depth camera")) << h.logs().back();
-  EXPECT_TRUE(logged(h, "have 1 grey camera(s) and lack an RGB and a depth camera")) << h.logs().back();
+  ASSERT_TRUE(h.init({grey_camera(0, "cam0", 0)})) << h.logs().back();
+  EXPECT_TRUE(logged(h, "monocular 'cam0'"));
+  // Every image is a frame; the first one becomes the reference, so it cannot be tracked yet.
+  const cv::Mat base = test::textured_image(kW + 32, kH, 5);
+  EXPECT_TRUE(h.feed(image_frame(0, 0, base(cv::Rect(0, 0, kW, kH)).clone())));
+  EXPECT_EQ(h.outputs().tracking_status, SLAMPERF_TRACKING_INITIALISING);
+  EXPECT_TRUE(h.feed(image_frame(0, 33'333'333, base(cv::Rect(2, 0, kW, kH)).clone())));
+  EXPECT_EQ(h.outputs().timestamp_ns, 33'333'333);
+}
+
+TEST(SparseOrbPlugin, ADepthCameraAloneIsRefusedAtInitSayingWhatIsNeeded) {
+  slamperf::test::PluginHarness h("sparse-orb");
+  ASSERT_TRUE(h.configure({}));
+  slamperf_sensor_info depth = grey_camera(0, "depth", 0);
+  depth.type = SLAMPERF_SENSOR_DEPTH;
+  depth.camera.pixel_format = SLAMPERF_PIXEL_DEPTH_U16;
+  depth.camera.depth_scale = 5000;
+  EXPECT_FALSE(h.init({depth}));
+  EXPECT_TRUE(logged(h, "or one grey or RGB camera (monocular); the sensors given have no camera")) << h.logs().back();
 }
 
 TEST(SparseOrbPlugin, ANonFiniteExtrinsicIsRefusedAtInitNamingTheCamera) {
