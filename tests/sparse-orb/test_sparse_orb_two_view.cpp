@@ -129,22 +129,20 @@ TEST(Triangulation, ChecksRejectPointsBehindOffTheirRaysOrWithoutParallax) {
   EXPECT_FALSE(triangulate_checked(kCamera, {T1, kCamera.project(T1 * far), 1}, {T2, kCamera.project(T2 * far), 1}, {}, P));
 }
 
-TEST(TwoViewInitialiser, APlanarSceneChoosesTheHomographyAndRecoversTheMotion) {
+// Reconstructs the planar or 3-D scene and checks the model chosen (R_H against 0.45) and the motion.
+void expect_model_and_motion(bool planar) {
   const Eigen::Isometry3d truth = motion();
-  const Scene s = make_scene(true, truth);
+  const Scene s = make_scene(planar, truth);
   const TwoViewResult r = reconstruct_two_view(kCamera, s.ref, s.cur, s.sigma2, {});
-  EXPECT_TRUE(r.homography) << "R_H " << r.score_ratio;
-  EXPECT_GT(r.score_ratio, 0.45);
+  EXPECT_EQ(r.homography, planar) << "R_H " << r.score_ratio;
+  EXPECT_EQ(r.score_ratio > 0.45, planar) << "R_H " << r.score_ratio;
   expect_motion_and_points(s, r, truth);
 }
 
+TEST(TwoViewInitialiser, APlanarSceneChoosesTheHomographyAndRecoversTheMotion) { expect_model_and_motion(true); }
+
 TEST(TwoViewInitialiser, AThreeDimensionalSceneChoosesTheFundamentalMatrixAndRecoversTheMotion) {
-  const Eigen::Isometry3d truth = motion();
-  const Scene s = make_scene(false, truth);
-  const TwoViewResult r = reconstruct_two_view(kCamera, s.ref, s.cur, s.sigma2, {});
-  EXPECT_FALSE(r.homography) << "R_H " << r.score_ratio;
-  EXPECT_LT(r.score_ratio, 0.45);
-  expect_motion_and_points(s, r, truth);
+  expect_model_and_motion(false);
 }
 
 TEST(TwoViewInitialiser, APureRotationIsRefusedForWantOfParallax) {

@@ -128,7 +128,14 @@ bool MonoPointMaker::initialise(Frame& frame, Map& map, int frame_id, Eigen::Iso
   std::vector<double> depths;
   for (int id : map.keyframes.back().points)
     if (!map.points[static_cast<size_t>(id)].bad) depths.push_back(map.points[static_cast<size_t>(id)].position.z());
-  if (depths.empty()) return false;
+  if (static_cast<int>(depths.size()) < settings_.min_triangulated) {  // the adjustment dropped too many: no map yet
+    map = Map();
+    observations_.clear();
+    frame.index(camera_);
+    frame.T_cw = Eigen::Isometry3d::Identity();
+    reference_.map_point.assign(reference_.size(), -1);
+    return false;
+  }
   std::nth_element(depths.begin(), depths.begin() + static_cast<std::ptrdiff_t>(depths.size() / 2), depths.end());
   const double scale = 1 / depths[depths.size() / 2];
   for (int id : map.keyframes.back().points) map.points[static_cast<size_t>(id)].position *= scale;
