@@ -18,8 +18,8 @@ constexpr double kEpipolarChi2 = 3.841;         // 1 dof, 95 %: distance to the 
 constexpr double kMinBaselineToDepth = 0.01;    // a keyframe pair closer than this share of the depth is skipped
 // Keyframes the local bundle adjustment refines. Monocular keyframes come every frame or two in
 // the generated room; eight of them let its scale collapse where the camera moves backwards
-// (points near the epipole hold no depth), 25 hold it.
-constexpr int kBundleWindow = 25;
+// (points near the epipole hold no depth), 25 mostly and 40 always held it there.
+constexpr int kBundleWindow = 40;
 
 Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
   Eigen::Matrix3d m;
