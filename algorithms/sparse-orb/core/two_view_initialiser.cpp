@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 namespace slamperf::sparse_orb {
 namespace {
@@ -109,7 +110,7 @@ Hypothesis check_motion(const Camera& camera, const Matrix3& R, const Eigen::Vec
   if (!cosines.empty()) {
     std::sort(cosines.begin(), cosines.end());
     const double c = cosines[std::min(kParallaxRank, cosines.size() - 1)];
-    h.parallax_deg = std::acos(std::clamp(c, -1.0, 1.0)) * 180.0 / M_PI;
+    h.parallax_deg = std::acos(std::clamp(c, -1.0, 1.0)) * 180.0 / std::numbers::pi;
   }
   return h;
 }
