@@ -35,8 +35,6 @@ class MonoPointMaker {
   // bundle adjustment); `frame` takes the keyframe's refined pose.
   void add_keyframe(Frame& frame, Map& map);
 
-  const TwoViewResult& last_attempt() const { return attempt_; }
-
  private:
   struct KeyFrameFeatures {
     int id = 0;

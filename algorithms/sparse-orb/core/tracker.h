@@ -2,7 +2,7 @@
 // thread: predict the pose with a constant-velocity model, match the previous frame's points
 // by projection, motion-only BA, match the local map's points, motion-only BA again; then
 // decide whether the frame becomes a keyframe, which back-projects its unmatched close
-// features into new map points.
+// features into new map points (monocular: see mono_point_maker.h).
 #pragma once
 
 #include "camera.h"
