@@ -9,6 +9,8 @@ add_library(sparse_orb_core STATIC
   core/local_mapping.cpp
   core/map.cpp
   core/mapping_worker.cpp
+  core/mono_bundle_adjuster.cpp
+  core/mono_point_maker.cpp
   core/pose_optimizer.cpp
   core/projection_matcher.cpp
   core/relocaliser.cpp
@@ -17,7 +19,9 @@ add_library(sparse_orb_core STATIC
   core/sparse_config.cpp
   core/stereo_matcher.cpp
   core/stereo_rectifier.cpp
-  core/tracker.cpp)
+  core/tracker.cpp
+  core/triangulation.cpp
+  core/two_view_initialiser.cpp)
 target_include_directories(sparse_orb_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/core)
 target_link_libraries(sparse_orb_core PUBLIC slamperf::sdk Eigen3::Eigen opencv_calib3d opencv_imgproc opencv_core slamperf_plugin_ply)
 target_compile_options(sparse_orb_core PRIVATE -O2)

@@ -13,6 +13,8 @@ slamperf_add_test(test_sparse_orb_pose SOURCES test_sparse_orb_pose.cpp LIBS spa
 # The local-mapping thread: inline with threads=1, job replacement, every job ended once.
 slamperf_add_test(test_sparse_orb_mapping_worker SOURCES test_sparse_orb_mapping_worker.cpp LIBS sparse_orb_core)
 slamperf_add_test(test_sparse_orb_local_ba SOURCES test_sparse_orb_local_ba.cpp LIBS sparse_orb_core)
+# Monocular geometry: triangulation and the two-view initialiser on exact synthetic scenes.
+slamperf_add_test(test_sparse_orb_two_view SOURCES test_sparse_orb_two_view.cpp LIBS sparse_orb_core)
 # Generating and tracking 60 frames at 640x480 takes seconds natively, minutes under qemu-user.
 slamperf_add_test(test_sparse_orb_run SOURCES test_sparse_orb_run.cpp LIBS nlohmann_json::nlohmann_json
                   LABELS slow TIMEOUT 600)

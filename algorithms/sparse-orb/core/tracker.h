@@ -2,13 +2,14 @@
 // thread: predict the pose with a constant-velocity model, match the previous frame's points
 // by projection, motion-only BA, match the local map's points, motion-only BA again; then
 // decide whether the frame becomes a keyframe, which back-projects its unmatched close
-// features into new map points.
+// features into new map points (monocular: see mono_point_maker.h).
 #pragma once
 
 #include "camera.h"
 #include "frame.h"
 #include "local_mapping.h"
 #include "map.h"
+#include "mono_point_maker.h"
 #include "pose_optimizer.h"
 #include "projection_matcher.h"
 #include "relocaliser.h"
@@ -16,6 +17,7 @@
 
 #include <slamperf/plugin.h>
 
+#include <memory>
 #include <vector>
 
 namespace slamperf::sparse_orb {
@@ -29,6 +31,10 @@ struct TrackingOutcome {
 class Tracker {
  public:
   Tracker(const TrackingConfig& config, const Camera& camera, const ScaleLevels& levels);
+
+  // A camera without a baseline is monocular: the map starts from two views and keyframes
+  // triangulate their points.
+  bool monocular() const { return mono_ != nullptr; }
 
   // Tracks `frame` (features, depth and grid set); sets frame.T_cw.
   TrackingOutcome track(Frame& frame);
@@ -73,6 +79,7 @@ class Tracker {
   std::vector<uint8_t> saved_outliers_;
   std::vector<PoseObservation> observations_;
   std::vector<int> observed_feature_, local_;
+  std::unique_ptr<MonoPointMaker> mono_;
 };
 
 }  // namespace slamperf::sparse_orb
