@@ -9,7 +9,6 @@ add_library(sparse_orb_core STATIC
   core/local_mapping.cpp
   core/map.cpp
   core/mapping_worker.cpp
-  core/mono_bundle_adjuster.cpp
   core/mono_point_maker.cpp
   core/pose_optimizer.cpp
   core/projection_matcher.cpp

@@ -3,7 +3,6 @@
 // fundamental matrix) and recovered motion, and the local bundle adjustment.
 #include <gtest/gtest.h>
 
-#include "mono_bundle_adjuster.h"
 #include "pose_optimizer.h"
 #include "triangulation.h"
 #include "two_view_initialiser.h"
@@ -152,62 +151,4 @@ TEST(TwoViewInitialiser, APureRotationIsRefusedForWantOfParallax) {
   const TwoViewResult r = reconstruct_two_view(kCamera, s.ref, s.cur, s.sigma2, {});
   EXPECT_FALSE(r.ok);
   EXPECT_FALSE(r.reason.empty());
-}
-
-TEST(MonoBundleAdjuster, RecoversPerturbedPosesAndPointsHeldByFixedKeyframes) {
-  // Five keyframes along a curve; the two oldest lie outside a window of three and hold the
-  // gauge (scale included), so the exact poses and points are the unique optimum.
-  std::mt19937 rng(3);
-  std::uniform_real_distribution<double> u(40, 600), v(40, 440), depth(2, 6), jitter(-1, 1);
-  Map map;
-  std::vector<Eigen::Isometry3d> truth;
-  for (int k = 0; k < 5; ++k) {
-    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-    T.linear() = Eigen::AngleAxisd(0.03 * k, Eigen::Vector3d::UnitY()).toRotationMatrix();
-    T.translation() = Eigen::Vector3d(-0.1 * k, 0.01 * k, 0.02 * k);
-    truth.push_back(T);
-    KeyFrame kf;
-    kf.id = k;
-    kf.T_cw = T;
-    map.keyframes.push_back(kf);
-  }
-  std::vector<std::vector<BundleObservation>> observations;
-  std::vector<Eigen::Vector3d> points;
-  while (points.size() < 200) {
-    const double z = depth(rng);
-    const Eigen::Vector3d X((u(rng) - kCamera.cx) / kCamera.fx * z, (v(rng) - kCamera.cy) / kCamera.fy * z, z);
-    std::vector<BundleObservation> obs;
-    for (int k = 0; k < 5; ++k) {
-      const Eigen::Vector3d p = truth[static_cast<size_t>(k)] * X;
-      const Eigen::Vector2d px = kCamera.project(p);
-      if (p.z() > 0 && kCamera.in_image(px.x(), px.y())) obs.push_back({k, px, 1.0});
-    }
-    if (obs.size() < 4) continue;
-    const int id = static_cast<int>(map.points.size());
-    MapPoint p;
-    p.normal = Eigen::Vector3d::UnitZ();
-    p.position = X + 0.02 * Eigen::Vector3d(jitter(rng), jitter(rng), jitter(rng));
-    map.points.push_back(p);
-    for (const auto& o : obs) map.keyframes[static_cast<size_t>(o.keyframe)].points.push_back(id);
-    observations.push_back(obs);
-    points.push_back(X);
-  }
-  for (int k = 2; k < 5; ++k) {
-    Vector6d xi;
-    xi << 0.01 * jitter(rng), 0.01 * jitter(rng), 0.01 * jitter(rng), 0.005 * jitter(rng), 0.005 * jitter(rng),
-        0.005 * jitter(rng);
-    map.keyframes[static_cast<size_t>(k)].T_cw = apply_update(truth[static_cast<size_t>(k)], xi);
-  }
-  BundleSettings settings;
-  settings.window = 3;
-  settings.iterations = 20;
-  size_t before = 0;
-  for (const auto& o : observations) before += o.size();
-  EXPECT_EQ(bundle_adjust_local(kCamera, map, observations, settings), static_cast<int>(before));
-  for (int k = 0; k < 5; ++k) {
-    const Eigen::Isometry3d& T = map.keyframes[static_cast<size_t>(k)].T_cw;
-    EXPECT_LT(rotation_angle(T.linear(), truth[static_cast<size_t>(k)].linear()), 1e-6) << k;
-    EXPECT_LT((T.translation() - truth[static_cast<size_t>(k)].translation()).norm(), 1e-6) << k;
-  }
-  for (size_t i = 0; i < points.size(); ++i) EXPECT_LT((map.points[i].position - points[i]).norm(), 1e-5) << i;
 }

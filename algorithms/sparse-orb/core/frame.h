@@ -5,6 +5,7 @@
 
 #include "camera.h"
 #include "feature_set.h"
+#include "map.h"
 
 #include <Eigen/Geometry>
 
@@ -41,5 +42,10 @@ class Frame {
 // RGB-D as virtual stereo: each feature's depth read (at its detected pixel, where the depth image
 // is registered) from `depth` (CV_16UC1, raw units) and its right coordinate u_R = u - bf / d.
 void attach_depth(Frame& frame, const Camera& camera, const cv::Mat& depth, double metres_per_unit);
+
+// Where feature i of `frame` was seen, as a keyframe records it for local BA.
+inline KeyPointObservation observed_at(const Frame& frame, size_t i) {
+  return {frame.points[i].x, frame.points[i].y, frame.u_right[i], frame.features.keys[i].octave};
+}
 
 }  // namespace slamperf::sparse_orb

@@ -16,10 +16,6 @@ constexpr int kMaxTriangulationDistance = 50;   // Hamming (ORB-SLAM2's TH_LOW)
 constexpr double kTriangulationRatio = 0.8;     // best below this share of the second best on the line
 constexpr double kEpipolarChi2 = 3.841;         // 1 dof, 95 %: distance to the epipolar line / sigma
 constexpr double kMinBaselineToDepth = 0.01;    // a keyframe pair closer than this share of the depth is skipped
-// Keyframes the local bundle adjustment refines. Monocular keyframes come every frame or two in
-// the generated room; eight of them let its scale collapse where the camera moves backwards
-// (points near the epipole hold no depth), 25 mostly and 40 always held it there.
-constexpr int kBundleWindow = 40;
 
 Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
   Eigen::Matrix3d m;
@@ -51,7 +47,8 @@ Eigen::Vector2d pixel(const Frame& f, size_t i) { return {f.points[i].x, f.point
 
 }  // namespace
 
-MonoPointMaker::MonoPointMaker(const Camera& camera, const ScaleLevels& levels) : camera_(camera), levels_(levels) {}
+MonoPointMaker::MonoPointMaker(const Camera& camera, const ScaleLevels& levels, LocalMapper& mapper)
+    : camera_(camera), levels_(levels), mapper_(mapper) {}
 
 void MonoPointMaker::set_reference(const Frame& frame, int frame_id) {
   have_reference_ = frame.size() >= kMinReferenceFeatures;
@@ -113,10 +110,10 @@ bool MonoPointMaker::initialise(Frame& frame, Map& map, int frame_id, Eigen::Iso
     const int id = static_cast<int>(map.points.size());
     map.points.push_back(make_point(attempt_.points[k], frame, c, ref_centre, second.id, frame_id));
     first.points.push_back(id);
+    first.observations.push_back(observed_at(reference_, r));
     second.points.push_back(id);
+    second.observations.push_back(observed_at(frame, c));
     reference_.map_point[r] = id;
-    observe(id, first.id, reference_, r);
-    observe(id, second.id, frame, c);
     frame.map_point[c] = id;
     frame.outlier[c] = 0;
   }
@@ -124,13 +121,12 @@ bool MonoPointMaker::initialise(Frame& frame, Map& map, int frame_id, Eigen::Iso
   map.keyframes.push_back(std::move(first));
   map.keyframes.push_back(std::move(second));
   // Both views refined together, then the map scaled back to a median depth of 1.
-  bundle_adjust_local(camera_, map, observations_);
+  mapper_.adjust(map, map.keyframes.back().id);
   std::vector<double> depths;
   for (int id : map.keyframes.back().points)
     if (!map.points[static_cast<size_t>(id)].bad) depths.push_back(map.points[static_cast<size_t>(id)].position.z());
   if (static_cast<int>(depths.size()) < settings_.min_triangulated) {  // the adjustment dropped too many: no map yet
     map = Map();
-    observations_.clear();
     frame.index(camera_);
     frame.T_cw = Eigen::Isometry3d::Identity();
     reference_.map_point.assign(reference_.size(), -1);
@@ -215,35 +211,18 @@ int MonoPointMaker::triangulate_against(Frame& frame, KeyFrame& kf, KeyFrameFeat
     const int id = static_cast<int>(map.points.size());
     map.points.push_back(make_point(X, frame, i, c2, kf.id, frame_id));
     kf.points.push_back(id);
+    kf.observations.push_back(observed_at(frame, i));
     other_kf.points.push_back(id);
+    other_kf.observations.push_back(observed_at(f2, j));
     frame.map_point[i] = id;
     frame.outlier[i] = 0;
     other.frame.map_point[j] = id;
-    observe(id, other.id, f2, j);
     ++made;
   }
   return made;
 }
 
-void MonoPointMaker::observe(int point, int keyframe, const Frame& frame, size_t feature) {
-  const auto id = static_cast<size_t>(point);
-  if (observations_.size() <= id) observations_.resize(id + 1);
-  for (const BundleObservation& o : observations_[id])
-    if (o.keyframe == keyframe) return;
-  observations_[id].push_back(
-      {keyframe, pixel(frame, feature), levels_.inv_sigma2[static_cast<size_t>(frame.features.keys[feature].octave)]});
-}
-
-void MonoPointMaker::add_keyframe(Frame& frame, Map& map) {
-  const int id = map.keyframes.back().id;
-  for (size_t i = 0; i < frame.size(); ++i)
-    if (frame.map_point[i] >= 0 && !frame.outlier[i]) observe(frame.map_point[i], id, frame, i);
-  BundleSettings settings;
-  settings.window = kBundleWindow;
-  bundle_adjust_local(camera_, map, observations_, settings);
-  frame.T_cw = map.keyframes.back().T_cw;
-  remember(frame, id);
-}
+void MonoPointMaker::add_keyframe(const Frame& frame, const Map& map) { remember(frame, map.keyframes.back().id); }
 
 void MonoPointMaker::remember(const Frame& frame, int keyframe_id) {
   recent_.push_back({keyframe_id, frame});

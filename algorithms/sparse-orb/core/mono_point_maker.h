@@ -8,7 +8,7 @@
 #include "camera.h"
 #include "frame.h"
 #include "map.h"
-#include "mono_bundle_adjuster.h"
+#include "local_mapping.h"
 #include "two_view_initialiser.h"
 
 #include <Eigen/Geometry>
@@ -19,7 +19,8 @@ namespace slamperf::sparse_orb {
 
 class MonoPointMaker {
  public:
-  MonoPointMaker(const Camera& camera, const ScaleLevels& levels);
+  // `mapper` refines the first two-view map (the tracker's local BA).
+  MonoPointMaker(const Camera& camera, const ScaleLevels& levels, LocalMapper& mapper);
 
   // Until it returns true: the frame becomes the reference or is reconstructed against it.
   // True when the map was started: two keyframes (the reference at the world origin, then
@@ -30,10 +31,8 @@ class MonoPointMaker {
   // New points for the keyframe `kf` being made from `frame` (its pose set): its unmatched
   // features triangulated against the newest earlier keyframes. Returns the points made.
   int triangulate(Frame& frame, KeyFrame& kf, Map& map, int frame_id);
-  // After the keyframe is in the map: records its observations, keeps its features for the
-  // next keyframes' triangulation, and refines the newest keyframes and their points (local
-  // bundle adjustment); `frame` takes the keyframe's refined pose.
-  void add_keyframe(Frame& frame, Map& map);
+  // After the keyframe is in the map: keeps its features for the next keyframes' triangulation.
+  void add_keyframe(const Frame& frame, const Map& map);
 
  private:
   struct KeyFrameFeatures {
@@ -44,19 +43,18 @@ class MonoPointMaker {
   MapPoint make_point(const Eigen::Vector3d& position, const Frame& frame, size_t feature,
                       const Eigen::Vector3d& other_centre, int keyframe_id, int frame_id) const;
   void set_reference(const Frame& frame, int frame_id);
-  void observe(int point, int keyframe, const Frame& frame, size_t feature);
   void remember(const Frame& frame, int keyframe_id);
   int triangulate_against(Frame& frame, KeyFrame& kf, KeyFrameFeatures& other, Map& map, int frame_id);
 
   const Camera& camera_;
   const ScaleLevels& levels_;
+  LocalMapper& mapper_;
   TwoViewSettings settings_;
   bool have_reference_ = false;
   Frame reference_;
   int reference_frame_id_ = 0;
   TwoViewResult attempt_;
   std::deque<KeyFrameFeatures> recent_;  // newest last
-  std::vector<std::vector<BundleObservation>> observations_;  // per map point
 };
 
 }  // namespace slamperf::sparse_orb

@@ -36,6 +36,8 @@ void declare_parameters(const Host& host) {
   host.declare_string("cloud-file", "PLY file name (in the output dir) of the sparse map, written after the run; "
                       "empty: none", "sparse-orb-map.ply");
   host.declare_int("ba-window", "local BA: covisible keyframes optimised with each new keyframe", 10, 1, 100);
+  host.declare_int("mono-ba-window", "local BA, monocular input: covisible keyframes optimised with each new "
+                   "keyframe", 40, 1, 200);
   host.declare_int("ba-iterations", "local BA: Levenberg-Marquardt iterations (the first round has half); "
                    "0: no local BA", 10, 0, 100);
   host.declare_double("ba-disparity-sigma", "local BA: sigma of a disparity (u - u_R), as a share of its "
@@ -68,6 +70,7 @@ Config read_config(const Host& host) {
   t.reloc_min_inliers = static_cast<int>(host.get_int("reloc-min-inliers"));
   t.reloc_frames = static_cast<int>(host.get_int("reloc-frames"));
   t.ba_window = static_cast<int>(host.get_int("ba-window"));
+  t.mono_ba_window = static_cast<int>(host.get_int("mono-ba-window"));
   t.ba_iterations = static_cast<int>(host.get_int("ba-iterations"));
   t.ba_disparity_sigma = host.get_double("ba-disparity-sigma");
   c.stereo.max_distance = static_cast<int>(host.get_int("stereo-match-distance"));

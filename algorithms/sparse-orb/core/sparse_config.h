@@ -34,6 +34,7 @@ struct TrackingConfig {
   int reloc_min_inliers = 50;         // ... inliers that accept a relocalised pose
   int reloc_frames = 30;              // lost frames relocalisation is tried on before the map re-anchors
   int ba_window = 10;                 // local BA: covisible keyframes optimised with a new keyframe
+  int mono_ba_window = 40;            // ... the same for monocular input
   int ba_iterations = 10;             // local BA: Levenberg-Marquardt iterations; 0: none
   double ba_disparity_sigma = 0.2;    // local BA: the disparity's sigma, of the keypoint's
 };

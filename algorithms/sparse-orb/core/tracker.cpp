@@ -14,20 +14,16 @@ constexpr int kMinInliers = 30;
 constexpr int kSuddenDrop = 4;           // inliers fell below 1/kSuddenDrop of the previous frame's
 constexpr int kMinNewPoints = 100;       // a keyframe creates at least this many points when it can
 
-KeyPointObservation observed_at(const Frame& frame, size_t i) {
-  return {frame.points[i].x, frame.points[i].y, frame.u_right[i], frame.features.keys[i].octave};
-}
-
 }  // namespace
 
 Tracker::Tracker(const TrackingConfig& config, const Camera& camera, const ScaleLevels& levels)
     : config_(config), camera_(camera), levels_(levels), matcher_(config_, camera_, levels_),
       relocaliser_(config_, camera_, levels_),
       close_depth_(config.depth_threshold * camera.baseline),
-      local_mapper_({.window = config.ba_window, .iterations = config.ba_iterations,
+      local_mapper_({.window = camera.baseline > 0 ? config.ba_window : config.mono_ba_window, .iterations = config.ba_iterations,
                      .disparity_sigma = config.ba_disparity_sigma}, camera_, levels_) {
   solver_.iterations = config.pose_iterations;
-  if (!(camera_.baseline > 0)) mono_ = std::make_unique<MonoPointMaker>(camera_, levels_);
+  if (!(camera_.baseline > 0)) mono_ = std::make_unique<MonoPointMaker>(camera_, levels_, local_mapper_);
 }
 
 bool Tracker::initialise(Frame& frame) {
