@@ -12,7 +12,9 @@
  *   configure -> init -> { update_frame [-> process_once -> update_outputs] }* -> clean
  *
  * All calls for one instance happen on one thread ([runner-thread]); several instances of the
- * same plugin may live in one process, so plugins must keep all state in the instance.
+ * same plugin may live in one process, so plugins must keep all state in the instance. A
+ * plugin may run threads of its own; the only host call they may make is
+ * concurrent_phase_end (and log, gpu_memory, output_dir).
  *
  * Conventions (fixed everywhere in slamperf):
  *  - time: int64 nanoseconds since the dataset's epoch;
@@ -36,7 +38,7 @@ extern "C" {
 #endif
 
 #define SLAMPERF_ABI_VERSION_MAJOR 1u
-#define SLAMPERF_ABI_VERSION_MINOR 1u
+#define SLAMPERF_ABI_VERSION_MINOR 2u
 #define SLAMPERF_PLUGIN_ENTRY_SYMBOL "slamperf_plugin_entry"
 
 #if defined(_WIN32)
@@ -223,7 +225,28 @@ typedef struct slamperf_host {
 
   /* [any] Directory where the plugin may write files (e.g. a PLY); valid until clean. */
   const char* (*output_dir)(const struct slamperf_host* host);
+
+  /* Since ABI 1.2: work of a declared phase that starts during a frame's processing and ends
+   * later on another thread (e.g. local mapping), reported as a phase of the frame it started
+   * on (summary.json marks the phase "concurrent"). A runner new enough to load the plugin
+   * has these fields; SLAMPERF_HOST_HAS() tells a plugin that also wants to run on an
+   * older host.
+   * [process_once/update_outputs] Starts the work; returns a ticket (>= 0), or -1 on an
+   * unknown phase, outside a frame, or when too many tickets are open (see
+   * SLAMPERF_MAX_OPEN_CONCURRENT_PHASES). */
+  int32_t (*concurrent_phase_begin)(const struct slamperf_host* host, int32_t phase);
+  /* [any thread] Ends the work of a ticket, exactly once; lock-free, no allocation or I/O.
+   * Tickets still open when the instance is cleaned are counted as unfinished. */
+  void (*concurrent_phase_end)(const struct slamperf_host* host, int32_t ticket);
 } slamperf_host;
+
+/* Tickets of concurrent phases that can be open at once, per instance. */
+#define SLAMPERF_MAX_OPEN_CONCURRENT_PHASES 256
+
+/* True when `host` (a host of any version) has the field `member` of slamperf_host. */
+#define SLAMPERF_HOST_HAS(host, member)                                              \
+  ((host)->struct_size >= offsetof(slamperf_host, member) + sizeof((host)->member) && \
+   (host)->member != NULL)
 
 /* ---------------------------------------------------------------------------------------- */
 /* Outputs                                                                                   */

@@ -117,6 +117,13 @@ class Host {
   int32_t add_phase(const char* name) const { return host_->add_phase(host_, name); }
   void phase_begin(int32_t phase) const { host_->phase_begin(host_, phase); }
   void phase_end(int32_t phase) const { host_->phase_end(host_, phase); }
+  // Concurrent phases (ABI 1.2); -1 / no-op on an older host. See ConcurrentPhase.
+  int32_t concurrent_phase_begin(int32_t phase) const {
+    return SLAMPERF_HOST_HAS(host_, concurrent_phase_begin) ? host_->concurrent_phase_begin(host_, phase) : -1;
+  }
+  void concurrent_phase_end(int32_t ticket) const {
+    if (SLAMPERF_HOST_HAS(host_, concurrent_phase_end)) host_->concurrent_phase_end(host_, ticket);
+  }
   void gpu_memory(int64_t delta_bytes) const { host_->gpu_memory(host_, delta_bytes); }
   std::string output_dir() const { return host_->output_dir(host_); }
 
@@ -152,6 +159,45 @@ class ScopedPhase {
  private:
   const Host& host_;
   int32_t phase_;
+};
+
+// Work of a phase that starts in process_once and ends on another thread (ABI 1.2): created
+// on the runner thread, moved along with the work, ended there with end() (or by the
+// destructor). Its time counts for the frame it was created in.
+//   jobs.push({keyframe, slamperf::ConcurrentPhase(host(), mapping_phase_)});   // process_once
+//   ...map(job.keyframe); job.phase.end();                                      // mapping thread
+class ConcurrentPhase {
+ public:
+  ConcurrentPhase() = default;
+  ConcurrentPhase(const Host& host, int32_t phase)
+      : host_(host.raw()), ticket_(host.concurrent_phase_begin(phase)) {}
+  ConcurrentPhase(ConcurrentPhase&& other) noexcept : host_(other.host_), ticket_(other.ticket_) {
+    other.ticket_ = -1;
+  }
+  ConcurrentPhase& operator=(ConcurrentPhase&& other) noexcept {
+    if (this != &other) {
+      end();
+      host_ = other.host_;
+      ticket_ = other.ticket_;
+      other.ticket_ = -1;
+    }
+    return *this;
+  }
+  ConcurrentPhase(const ConcurrentPhase&) = delete;
+  ConcurrentPhase& operator=(const ConcurrentPhase&) = delete;
+  ~ConcurrentPhase() { end(); }
+
+  // Ends the work; later calls do nothing. Any thread, lock-free.
+  void end() {
+    if (ticket_ >= 0) Host(host_).concurrent_phase_end(ticket_);
+    ticket_ = -1;
+  }
+  // False when the host gave no ticket (unknown phase, table full, older host).
+  bool open() const { return ticket_ >= 0; }
+
+ private:
+  const slamperf_host* host_ = nullptr;
+  int32_t ticket_ = -1;
 };
 
 // Base class of a C++ plugin. The constructor is the `configure` call.

@@ -61,7 +61,7 @@ class ChildRun {
         fd_(fd), status_(status), params_(spec.params),
         host_(params_, true, output_dir.string(),
               [this](uint32_t level, const char* message) { send_log(level, message); }),
-        cloud_file_(estimated_cloud_file(output_dir, spec.alias)) {}
+        cloud_file_(estimated_cloud_file(output_dir, spec.alias)), concurrent_(PluginHost::kMaxOpenTickets) {}
 
   int run() {
     nlohmann::json end = {{"status", "ok"}, {"error", nullptr}, {"failure_frame", nullptr}};
@@ -142,6 +142,14 @@ class ChildRun {
     send(MessageType::Log, std::span<const uint8_t>(buf, 4 + len));
   }
 
+  // Concurrent phase work that ended since the last call, in one message (none when empty).
+  void send_concurrent() {
+    const size_t n = host_.drain_concurrent(concurrent_);
+    if (n == 0) return;
+    send(MessageType::ConcurrentPhases,
+         std::span(reinterpret_cast<const uint8_t*>(concurrent_.data()), n * sizeof(ConcurrentPhaseWire)));
+  }
+
   void loop(void* instance, nlohmann::json& end) {
     const auto& d = spec_.library->descriptor();
     const auto& items = spec_.schedule.items;
@@ -205,7 +213,7 @@ class ChildRun {
       out.struct_size = sizeof out;
       out.timestamp_ns = entry.timestamp_ns;
       for (int k = 0; k < 4; ++k) out.T_world_body[k * 5] = 1.0;
-      host_.begin_frame();
+      host_.begin_frame(item.frame);
       heap::reset_peak();
       for (auto* m : measurements_) m->child_frame_begin();
 
@@ -222,6 +230,7 @@ class ChildRun {
       const int64_t tcpu1 = clock_ns(CLOCK_THREAD_CPUTIME_ID);
       const int64_t cpu1 = clock_ns(CLOCK_PROCESS_CPUTIME_ID);
       // ---- end of the timed window ----
+      host_.end_frame();
       for (auto& v : counter_values) v = -1;
       for (size_t m = 0; m < measurements_.size(); ++m)
         measurements_[m]->child_frame_end(std::span<int64_t>(counter_values.data() + counter_offsets_[m],
@@ -253,6 +262,7 @@ class ChildRun {
       }
       if (counters) std::memcpy(tail + 8 * phases, counter_values.data(), 8 * counters);  // data() may be null
       send(MessageType::Frame, record);
+      send_concurrent();
       // Steady state starts once the prefetch ring's buffers have been sized.
       if (++processed == kWarmupFrames) runner_allocs_after_first = hc.runner_allocations.load(std::memory_order_relaxed);
       if (!ok) {
@@ -289,6 +299,15 @@ class ChildRun {
       heap::Scope algorithm(false);
       spec_.library->descriptor().clean(instance);
     }
+    // Work that ended on the plugin's threads up to clean (which should have joined them).
+    send_concurrent();
+    if (const uint64_t bad = host_.concurrent_end_misuse_count())
+      send_log(SLAMPERF_LOG_PLUGIN_MISBEHAVING,
+               ("concurrent_phase_end: " + std::to_string(bad) + " call(s) with an unknown or already ended ticket").c_str());
+    nlohmann::json concurrent = nlohmann::json::array();
+    for (size_t p = 0; p < host_.phase_names().size(); ++p)
+      if (host_.ran_concurrently(p)) concurrent.push_back(host_.phase_names()[p]);
+    end["concurrent_phases"] = {{"phases", concurrent}, {"unfinished", host_.open_tickets()}};
     enter(ChildStage::Done, -1);
     nlohmann::json reports = nlohmann::json::object();
     for (auto* m : measurements_) {
@@ -317,6 +336,7 @@ class ChildRun {
   std::vector<size_t> counter_offsets_;
   std::filesystem::path cloud_file_;
   int64_t processed_frames_ = 0;
+  std::vector<ConcurrentPhaseWire> concurrent_;
 };
 
 }  // namespace

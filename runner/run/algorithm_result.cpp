@@ -44,6 +44,22 @@ void AlgorithmResult::add_frame(const FrameRecordWire& r, const int64_t* phase_n
   trajectory.push_back(r.timestamp_ns, pose);
 }
 
+void AlgorithmResult::mark_concurrent(size_t p) {
+  phase_total_s.resize(phases.size(), 0);
+  phase_frames.resize(phases.size(), 0);
+  phase_concurrent.resize(phases.size(), false);
+  phase_concurrent_s.resize(phases.size(), 0);
+  if (p < phases.size()) phase_concurrent[p] = true;
+}
+
+void AlgorithmResult::add_concurrent(const ConcurrentPhaseWire& w) {
+  if (w.phase < 0 || static_cast<size_t>(w.phase) >= phases.size()) return;
+  const auto p = static_cast<size_t>(w.phase);
+  mark_concurrent(p);
+  phase_total_s[p] += static_cast<double>(w.ns) / 1e9;
+  phase_concurrent_s[p] += static_cast<double>(w.ns) / 1e9;
+}
+
 nlohmann::json result_warnings(const AlgorithmResult& r) {
   nlohmann::json warnings = nlohmann::json::array();
   const auto processed = static_cast<int64_t>(r.durations_s.size());
@@ -53,6 +69,11 @@ nlohmann::json result_warnings(const AlgorithmResult& r) {
     warnings.push_back({{"code", "most_frames_lost"},
                         {"message", std::to_string(r.count_lost) + " of " + std::to_string(processed) +
                                         " frames lost: fps and accuracy describe lost tracking"}});
+  // Work the plugin's own threads never ended is missing from its phases' totals.
+  if (r.concurrent_unfinished.value_or(0) > 0)
+    warnings.push_back({{"code", "concurrent_unfinished"},
+                        {"message", std::to_string(*r.concurrent_unfinished) +
+                                        " piece(s) of concurrent phase work never ended: phase totals lack them"}});
   return warnings;
 }
 
@@ -90,10 +111,16 @@ nlohmann::json summary_block(const AlgorithmSpec& spec, const AlgorithmResult& r
     j["fps"] = nullptr;
   }
   nlohmann::json phases = nlohmann::json::object();
-  for (size_t p = 0; p < r.phases.size() && p < r.phase_total_s.size(); ++p)
-    phases[r.phases[p]] = {{"total_s", r.phase_total_s[p]},
-                           {"mean_s", d.empty() ? 0.0 : r.phase_total_s[p] / static_cast<double>(d.size())}};
+  for (size_t p = 0; p < r.phases.size() && p < r.phase_total_s.size(); ++p) {
+    const bool concurrent = p < r.phase_concurrent.size() && r.phase_concurrent[p];
+    auto& entry = phases[r.phases[p]];
+    entry = {{"total_s", r.phase_total_s[p]},
+             {"mean_s", d.empty() ? 0.0 : r.phase_total_s[p] / static_cast<double>(d.size())},
+             {"concurrent", concurrent}};
+    if (concurrent) entry["concurrent_s"] = r.phase_concurrent_s[p];
+  }
   j["phases"] = phases;
+  j["concurrent_unfinished"] = r.concurrent_unfinished ? nlohmann::json(*r.concurrent_unfinished) : nlohmann::json(nullptr);
   j["memory"] = {{"heap_peak_bytes", opt(r.heap_peak)},
                  {"heap_end_bytes", r.heap_end ? nlohmann::json(*r.heap_end) : nlohmann::json(nullptr)},
                  {"rss_peak_bytes", opt(r.rss_peak)},

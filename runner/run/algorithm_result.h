@@ -26,6 +26,12 @@ struct AlgorithmResult {
   std::vector<double> cpu_s;
   std::vector<double> phase_total_s;
   std::vector<int64_t> phase_frames;
+  // Per phase: ran as a concurrent phase (begun with concurrent_phase_begin), and the part of
+  // phase_total_s that came from such work.
+  std::vector<bool> phase_concurrent;
+  std::vector<double> phase_concurrent_s;
+  // Concurrent phase work begun but never ended; nullopt when the child did not report it.
+  std::optional<int64_t> concurrent_unfinished;
   int64_t count_ok = 0, count_lost = 0, count_initialising = 0, count_failed = 0, skipped = 0;
   int64_t heap_peak = -1, rss_peak = -1, gpu_peak = -1;
   std::optional<int64_t> heap_end;
@@ -36,6 +42,8 @@ struct AlgorithmResult {
   nlohmann::json reports = nlohmann::json::object();
 
   void add_frame(const FrameRecordWire& record, const int64_t* phase_ns);
+  void add_concurrent(const ConcurrentPhaseWire& work);
+  void mark_concurrent(size_t phase);
 };
 
 // The summary.json block of one algorithm (without the accuracy, harness and measurement

@@ -68,6 +68,17 @@ class Collector {
         last_error_log_ = level >= SLAMPERF_LOG_ERROR ? text : last_error_log_;
         break;
       }
+      case MessageType::ConcurrentPhases: {
+        if (payload.size() % sizeof(ConcurrentPhaseWire) != 0) break;
+        for (size_t off = 0; off < payload.size(); off += sizeof(ConcurrentPhaseWire)) {
+          ConcurrentPhaseWire w;
+          std::memcpy(&w, payload.data() + off, sizeof w);
+          if (w.phase < 0 || static_cast<size_t>(w.phase) >= result_.phases.size()) continue;
+          writer_.concurrent(w, result_.phases[static_cast<size_t>(w.phase)]);
+          result_.add_concurrent(w);
+        }
+        break;
+      }
       case MessageType::End: {
         end_ = nlohmann::json::parse(payload.begin(), payload.end());
         break;
@@ -213,6 +224,14 @@ AlgorithmResult run_isolated(const AlgorithmSpec& spec, const dataset::Container
     if (end.contains("reports")) result.reports = end["reports"];
     if (end.contains("heap_end_bytes") && !end["heap_end_bytes"].is_null())
       result.heap_end = end["heap_end_bytes"].get<int64_t>();
+    if (end.contains("concurrent_phases")) {
+      const auto& c = end["concurrent_phases"];
+      for (const auto& name : c.value("phases", nlohmann::json::array())) {
+        auto it = std::find(result.phases.begin(), result.phases.end(), name.get<std::string>());
+        if (it != result.phases.end()) result.mark_concurrent(static_cast<size_t>(it - result.phases.begin()));
+      }
+      result.concurrent_unfinished = c.value("unfinished", int64_t{0});
+    }
     if (end.value("misuse_count", uint64_t{0}) > 0 && result.log.size() < 100)
       result.log.push_back({{"level", "plugin-misbehaving"},
                             {"message", std::to_string(end["misuse_count"].get<uint64_t>()) + " host API misuse(s)"}});

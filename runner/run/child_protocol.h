@@ -16,6 +16,7 @@ enum class MessageType : uint32_t {
   Frame = 2,   // FrameRecordWire + int64 phases[] + int64 counters[]
   Log = 3,     // uint32 level + text
   End = 4,     // JSON: {"status","error","failure_frame","harness":{..},"reports":{..}}
+  ConcurrentPhases = 5,  // ConcurrentPhaseWire[]: concurrent phase work ended since the last one
 };
 
 struct MessageHeader {
@@ -40,6 +41,14 @@ struct FrameRecordWire {
   uint32_t counter_count;
   uint32_t reserved;
   double T_world_body[16];
+};
+
+// One ended piece of work of a concurrent phase (host->concurrent_phase_begin/end).
+struct ConcurrentPhaseWire {
+  int64_t frame;     // the frame whose processing started it (frames.csv `frame`)
+  int32_t phase;     // index into the header's phases
+  uint32_t reserved;
+  int64_t ns;        // CLOCK_MONOTONIC time from begin to end
 };
 
 enum class FrameStatus : uint32_t { Ok = 0, Lost = 1, Initialising = 2, Failed = 3 };

@@ -36,10 +36,13 @@ PluginHost::PluginHost(ParamStore& params, bool declarations_frozen, std::string
   host_.phase_end = &PluginHost::phase_end;
   host_.gpu_memory = &PluginHost::gpu_memory;
   host_.output_dir = &PluginHost::output_dir;
+  host_.concurrent_phase_begin = &PluginHost::concurrent_phase_begin;
+  host_.concurrent_phase_end = &PluginHost::concurrent_phase_end;
   phase_names_.reserve(kMaxPhases);
 }
 
-void PluginHost::begin_frame() {
+void PluginHost::begin_frame(int64_t frame) {
+  current_frame_ = frame;
   std::fill(phase_frame_ns_.begin(), phase_frame_ns_.begin() + phase_names_.size(), 0);
   gpu_peak_.store(gpu_live_.load(std::memory_order_relaxed), std::memory_order_relaxed);
 }
@@ -166,6 +169,73 @@ void PluginHost::phase_end(const slamperf_host* h, int32_t phase) {
   if (!s.phase_open_[phase]) return s.misuse("phase_end: phase not open");
   s.phase_open_[phase] = false;
   s.phase_frame_ns_[phase] += now - s.phase_started_ns_[phase];
+}
+
+namespace {
+// Tickets are generation * kMaxOpenTickets + slot, kept below INT32_MAX.
+constexpr uint32_t kTicketGenerations = static_cast<uint32_t>(INT32_MAX / PluginHost::kMaxOpenTickets);
+uint64_t ticket_word(int32_t ticket, uint32_t state) {
+  return (static_cast<uint64_t>(static_cast<uint32_t>(ticket)) << 32) | state;
+}
+}  // namespace
+
+int32_t PluginHost::concurrent_phase_begin(const slamperf_host* h, int32_t phase) {
+  auto& s = self(h);
+  if (s.current_frame_ < 0) {
+    s.misuse("concurrent_phase_begin called outside process_once/update_outputs");
+    return -1;
+  }
+  if (phase < 0 || static_cast<size_t>(phase) >= s.phase_names_.size()) {
+    s.misuse("concurrent_phase_begin: unknown phase id");
+    return -1;
+  }
+  for (size_t k = 0; k < kMaxOpenTickets; ++k) {
+    const size_t i = (s.next_ticket_slot_ + k) % kMaxOpenTickets;
+    TicketSlot& slot = s.tickets_[i];
+    if ((slot.word.load(std::memory_order_relaxed) & 0xffffffffu) != Free) continue;
+    slot.generation = (slot.generation + 1) % kTicketGenerations;
+    const auto ticket = static_cast<int32_t>(slot.generation * kMaxOpenTickets + i);
+    slot.frame = s.current_frame_;
+    slot.phase = phase;
+    slot.begin_ns = monotonic_ns();
+    slot.word.store(ticket_word(ticket, Open), std::memory_order_release);
+    s.next_ticket_slot_ = (i + 1) % kMaxOpenTickets;
+    ++s.open_tickets_;
+    s.phase_concurrent_[phase] = true;
+    return ticket;
+  }
+  s.misuse("concurrent_phase_begin: too many open tickets");
+  return -1;
+}
+
+void PluginHost::concurrent_phase_end(const slamperf_host* h, int32_t ticket) {
+  const int64_t now = monotonic_ns();
+  auto& s = self(h);
+  if (ticket >= 0) {
+    TicketSlot& slot = s.tickets_[static_cast<size_t>(ticket) % kMaxOpenTickets];
+    uint64_t expected = ticket_word(ticket, Open);
+    if (slot.word.compare_exchange_strong(expected, ticket_word(ticket, Ending), std::memory_order_acquire,
+                                          std::memory_order_relaxed)) {
+      slot.end_ns = now;
+      slot.word.store(ticket_word(ticket, Ended), std::memory_order_release);
+      return;
+    }
+  }
+  // Counted only: logging would write to the result pipe from the plugin's thread.
+  s.end_misuse_.fetch_add(1, std::memory_order_relaxed);
+}
+
+size_t PluginHost::drain_concurrent(std::span<ConcurrentPhaseWire> out) {
+  size_t n = 0;
+  for (size_t i = 0; i < kMaxOpenTickets && open_tickets_ > 0 && n < out.size(); ++i) {
+    TicketSlot& slot = tickets_[i];
+    const uint64_t word = slot.word.load(std::memory_order_acquire);
+    if ((word & 0xffffffffu) != Ended) continue;
+    out[n++] = {slot.frame, slot.phase, 0, slot.end_ns - slot.begin_ns};
+    slot.word.store(word & ~uint64_t{0xffffffffu}, std::memory_order_relaxed);  // Free
+    --open_tickets_;
+  }
+  return n;
 }
 
 void PluginHost::gpu_memory(const slamperf_host* h, int64_t delta) {

@@ -1,5 +1,6 @@
 // The slamperf_host services of one plugin instance: parameter declaration and getters over a
-// ParamStore, logging into the run record, named phase timers and GPU memory reporting.
+// ParamStore, logging into the run record, named phase timers (per frame, and concurrent ones
+// that end on a plugin's own thread) and GPU memory reporting.
 // Phase and GPU calls are on the hot path: no allocation, no I/O.
 #pragma once
 
@@ -9,9 +10,11 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <span>
 #include <string>
 #include <vector>
 
+#include "runner/run/child_protocol.h"
 #include "runner/run/param_store.h"
 
 namespace slamperf::run {
@@ -32,14 +35,29 @@ class PluginHost {
   const slamperf_host* raw() const { return &host_; }
   void set_stage(Stage stage) { stage_ = stage; }
 
+  static constexpr size_t kMaxOpenTickets = SLAMPERF_MAX_OPEN_CONCURRENT_PHASES;
+
   const std::vector<std::string>& phase_names() const { return phase_names_; }
-  // Hot path: zero the per-frame phase times and the GPU peak.
-  void begin_frame();
+  // Hot path: zero the per-frame phase times and the GPU peak; concurrent phases begun until
+  // end_frame() belong to `frame`.
+  void begin_frame(int64_t frame);
+  void end_frame() { current_frame_ = -1; }
+  // [runner thread] Moves the concurrent phase work ended so far into `out` (room for
+  // kMaxOpenTickets) and frees its tickets; returns how many. No allocation.
+  size_t drain_concurrent(std::span<ConcurrentPhaseWire> out);
+  // Tickets begun and not yet drained as ended (after a final drain: unfinished work).
+  size_t open_tickets() const { return open_tickets_; }
+  bool ran_concurrently(size_t phase) const { return phase_concurrent_[phase]; }
+  // concurrent_phase_end calls with an unknown or already ended ticket (never logged from the
+  // plugin's thread; also in misuse_count()).
+  uint64_t concurrent_end_misuse_count() const { return end_misuse_.load(std::memory_order_relaxed); }
   int64_t phase_ns(size_t phase) const { return phase_frame_ns_[phase]; }
   int64_t gpu_live_bytes() const { return gpu_live_.load(std::memory_order_relaxed); }
   int64_t gpu_peak_bytes() const { return gpu_peak_.load(std::memory_order_relaxed); }
   // Count of API misuses (nested or unbalanced phases, ...), reported after the run.
-  uint64_t misuse_count() const { return misuse_.load(std::memory_order_relaxed); }
+  uint64_t misuse_count() const {
+    return misuse_.load(std::memory_order_relaxed) + end_misuse_.load(std::memory_order_relaxed);
+  }
 
  private:
   static PluginHost& self(const slamperf_host* h) { return *static_cast<PluginHost*>(h->host_data); }
@@ -54,6 +72,8 @@ class PluginHost {
   static int32_t add_phase(const slamperf_host* h, const char* name);
   static void phase_begin(const slamperf_host* h, int32_t phase);
   static void phase_end(const slamperf_host* h, int32_t phase);
+  static int32_t concurrent_phase_begin(const slamperf_host* h, int32_t phase);
+  static void concurrent_phase_end(const slamperf_host* h, int32_t ticket);
   static void gpu_memory(const slamperf_host* h, int64_t delta);
   static const char* output_dir(const slamperf_host* h);
 
@@ -70,6 +90,22 @@ class PluginHost {
   std::array<int64_t, kMaxPhases> phase_frame_ns_{};
   std::array<int64_t, kMaxPhases> phase_started_ns_{};
   std::array<bool, kMaxPhases> phase_open_{};
+  // A ticket's slot: `word` = (ticket << 32) | TicketState. Only the runner thread moves a
+  // slot Free -> Open and Ended -> Free; concurrent_phase_end moves Open -> Ending -> Ended with
+  // a compare-exchange on the whole word, so a stale ticket never ends a reused slot's work.
+  enum TicketState : uint32_t { Free = 0, Open = 1, Ending = 2, Ended = 3 };
+  struct TicketSlot {
+    std::atomic<uint64_t> word{0};
+    int64_t frame = -1, begin_ns = 0;
+    int64_t end_ns = 0;  // written by the ending thread before it publishes Ended
+    int32_t phase = -1;
+    uint32_t generation = 0;  // runner thread only
+  };
+  std::array<TicketSlot, kMaxOpenTickets> tickets_{};
+  size_t next_ticket_slot_ = 0, open_tickets_ = 0;
+  int64_t current_frame_ = -1;
+  std::array<bool, kMaxPhases> phase_concurrent_{};
+  std::atomic<uint64_t> end_misuse_{0};
   std::atomic<int64_t> gpu_live_{0};
   std::atomic<int64_t> gpu_peak_{0};
   std::atomic<uint64_t> misuse_{0};

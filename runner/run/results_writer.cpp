@@ -85,6 +85,15 @@ std::filesystem::path ResultsWriter::phases_path(const std::string& alias) const
   return dir_ / (alias + ".phases.csv");
 }
 
+std::filesystem::path ResultsWriter::concurrent_path(const std::string& alias) const {
+  return dir_ / (alias + ".concurrent.csv");
+}
+
+void ResultsWriter::close_algorithm_files() {
+  for (AppendFile* f : {&tum_, &phases_, &concurrent_})
+    if (f->is_open() && !f->close()) record_error(f->error());
+}
+
 void ResultsWriter::begin_algorithm(const std::string& alias, const std::vector<std::string>& phases,
                                     const std::vector<std::string>& counters, int64_t frames_in_window) {
   counter_map_.assign(measurement_cols_.size(), -1);
@@ -93,8 +102,7 @@ void ResultsWriter::begin_algorithm(const std::string& alias, const std::vector<
       if (counters[k] == measurement_cols_[i]) counter_map_[i] = static_cast<int>(k);
   alias_ = alias;
   phase_count_ = phases.size();
-  if (tum_.is_open() && !tum_.close()) record_error(tum_.error());
-  if (phases_.is_open() && !phases_.close()) record_error(phases_.error());
+  close_algorithm_files();
   if (error_.empty() && !tum_.open(trajectory_path(alias), true)) record_error(tum_.error());
   if (error_.empty() && !phases.empty()) {
     if (!phases_.open(phases_path(alias), true)) {
@@ -213,9 +221,24 @@ void ResultsWriter::progress(bool final) {
   std::fflush(stderr);
 }
 
+void ResultsWriter::concurrent(const ConcurrentPhaseWire& w, const std::string& phase) {
+  if (!error_.empty()) return;
+  if (!concurrent_.is_open()) {
+    if (!concurrent_.open(concurrent_path(alias_), true)) return record_error(concurrent_.error());
+    append_line(concurrent_, {"frame", "phase", "seconds"});
+  }
+  line_.clear();
+  add_int(line_, w.frame);
+  line_ += ',';
+  append_csv_cell(line_, phase);
+  line_ += ',';
+  add_num(line_, static_cast<double>(w.ns) / 1e9);
+  line_ += '\n';
+  if (error_.empty() && !concurrent_.append(line_)) record_error(concurrent_.error());
+}
+
 void ResultsWriter::end_algorithm() {
-  if (tum_.is_open() && !tum_.close()) record_error(tum_.error());
-  if (phases_.is_open() && !phases_.close()) record_error(phases_.error());
+  close_algorithm_files();
   if (alias_.size()) progress(true);
 }
 

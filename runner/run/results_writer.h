@@ -1,5 +1,6 @@
 // The parent's reporters of frame records: frames.csv (one row per processed frame and
-// algorithm), <alias>.tum and <alias>.phases.csv, each line written once as it arrives; plus
+// algorithm), <alias>.tum, <alias>.phases.csv and <alias>.concurrent.csv (work of concurrent
+// phases, created at its first row), each line written once as it arrives; plus
 // the per-frame table of --log-frames on stdout and the progress line on a terminal.
 // frames.csv's columns are fixed when it is created (the measurements' columns are known
 // before the first frame), so no file is ever rewritten. A write fault (full disk, I/O error)
@@ -33,10 +34,13 @@ class ResultsWriter {
                        const std::vector<std::string>& counters, int64_t frames_in_window);
   void frame(const FrameRecordWire& record, std::span<const int64_t> phases,
              std::span<const int64_t> counters);
+  // One ended piece of work of the concurrent phase `phase`, started during frame w.frame.
+  void concurrent(const ConcurrentPhaseWire& w, const std::string& phase);
   void end_algorithm();
 
   std::filesystem::path trajectory_path(const std::string& alias) const;
   std::filesystem::path phases_path(const std::string& alias) const;
+  std::filesystem::path concurrent_path(const std::string& alias) const;
   // The first write fault ("cannot write 'out/frames.csv': No space left on device"), or empty.
   const std::string& error() const { return error_; }
   // Frames of the current (or last) algorithm that are in all of its files.
@@ -46,10 +50,11 @@ class ResultsWriter {
   void progress(bool final);
   void append_line(AppendFile& file, const std::vector<std::string>& cells);
   void record_error(const std::string& message);
+  void close_algorithm_files();
 
   std::filesystem::path dir_, csv_path_;
   bool log_frames_, progress_;
-  AppendFile csv_, tum_, phases_;
+  AppendFile csv_, tum_, phases_, concurrent_;
   std::string error_;
   std::vector<std::string> measurement_cols_;
   std::vector<int> counter_map_;  // measurement column -> index in this algorithm's values

@@ -31,7 +31,7 @@ struct RunRequest {
 };
 
 // summary.json's format version (docs/results-format.md).
-inline constexpr int kSummarySchemaVersion = 3;
+inline constexpr int kSummarySchemaVersion = 4;
 // manifest.json's format version.
 inline constexpr int kManifestSchemaVersion = 2;
 

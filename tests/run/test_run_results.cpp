@@ -40,7 +40,7 @@ TEST(RunResults, NoopWritesEveryFile) {
   EXPECT_TRUE(std::regex_search(tum, std::regex(R"(^0\.000000000 0 0 0 0 0 0 1\n)")));
 
   auto summary = read_json(out / "summary.json");
-  EXPECT_EQ(summary["schema_version"], 3);
+  EXPECT_EQ(summary["schema_version"], 4);
   EXPECT_EQ(summary["status"], "ok");
   EXPECT_TRUE(summary["error"].is_null());
   auto a = algorithm_block(summary, "test-noop");
@@ -66,7 +66,7 @@ TEST(RunResults, NoopWritesEveryFile) {
   EXPECT_EQ(manifest["dataset"]["size_bytes"], fs::file_size(rgbd_sequence()));
   ASSERT_EQ(manifest["algorithms"].size(), 1u);
   EXPECT_TRUE(std::regex_match(manifest["algorithms"][0]["sha256"].get<std::string>(), sha));
-  EXPECT_EQ(manifest["algorithms"][0]["abi"], "1.1");
+  EXPECT_EQ(manifest["algorithms"][0]["abi"], "1.2");
   EXPECT_EQ(manifest["command_line"][0], "slamperf");
   EXPECT_EQ(manifest["command_line"][1], "run");
   EXPECT_FALSE(manifest["slamperf"]["git_hash"].get<std::string>().empty());

@@ -42,3 +42,17 @@ TEST(SdkAbi, SensorTypesOnlyGrow) {
   EXPECT_GE(SLAMPERF_ABI_VERSION_MINOR, 1u);
   EXPECT_LT(SLAMPERF_SENSOR_BIT(SLAMPERF_SENSOR_ACCELEROMETER), SLAMPERF_SENSOR_BIT_STEREO);
 }
+
+TEST(SdkAbi, HostFieldsOfAMinorVersionAreAppended) {
+  // ABI 1.2's concurrent phase calls come after every 1.1 field, so a 1.1 host's struct_size
+  // ends before them and SLAMPERF_HOST_HAS() says they are missing.
+  EXPECT_GT(offsetof(slamperf_host, concurrent_phase_begin), offsetof(slamperf_host, output_dir));
+  EXPECT_GT(offsetof(slamperf_host, concurrent_phase_end), offsetof(slamperf_host, concurrent_phase_begin));
+  slamperf_host host{};
+  host.concurrent_phase_begin = [](const slamperf_host*, int32_t) -> int32_t { return 0; };
+  host.struct_size = static_cast<uint32_t>(offsetof(slamperf_host, concurrent_phase_begin));
+  EXPECT_FALSE(SLAMPERF_HOST_HAS(&host, concurrent_phase_begin));
+  host.struct_size = sizeof host;
+  EXPECT_TRUE(SLAMPERF_HOST_HAS(&host, concurrent_phase_begin));
+  EXPECT_FALSE(SLAMPERF_HOST_HAS(&host, concurrent_phase_end)) << "NULL";
+}
