@@ -236,8 +236,12 @@ typedef struct slamperf_host {
    * SLAMPERF_MAX_OPEN_CONCURRENT_PHASES). */
   int32_t (*concurrent_phase_begin)(const struct slamperf_host* host, int32_t phase);
   /* [any thread] Ends the work of a ticket, exactly once; lock-free, no allocation or I/O.
-   * Tickets still open when the instance is cleaned are counted as unfinished. */
+   * The time counted runs from begin (or start) to end. Tickets still open when the
+   * instance is cleaned are counted as unfinished. */
   void (*concurrent_phase_end)(const struct slamperf_host* host, int32_t ticket);
+  /* [any thread, before end] Optional: the work really starts now (taken from a queue by
+   * the worker), so the time it waited is not counted. Lock-free, no allocation or I/O. */
+  void (*concurrent_phase_start)(const struct slamperf_host* host, int32_t ticket);
 } slamperf_host;
 
 /* Tickets of concurrent phases that can be open at once, per instance. */

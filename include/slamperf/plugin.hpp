@@ -124,6 +124,9 @@ class Host {
   void concurrent_phase_end(int32_t ticket) const {
     if (SLAMPERF_HOST_HAS(host_, concurrent_phase_end)) host_->concurrent_phase_end(host_, ticket);
   }
+  void concurrent_phase_start(int32_t ticket) const {
+    if (SLAMPERF_HOST_HAS(host_, concurrent_phase_start)) host_->concurrent_phase_start(host_, ticket);
+  }
   void gpu_memory(int64_t delta_bytes) const { host_->gpu_memory(host_, delta_bytes); }
   std::string output_dir() const { return host_->output_dir(host_); }
 
@@ -163,9 +166,10 @@ class ScopedPhase {
 
 // Work of a phase that starts in process_once and ends on another thread (ABI 1.2): created
 // on the runner thread, moved along with the work, ended there with end() (or by the
-// destructor). Its time counts for the frame it was created in.
+// destructor). Its time counts for the frame it was created in: from creation, or from
+// start() when the worker calls it on taking the work from its queue.
 //   jobs.push({keyframe, slamperf::ConcurrentPhase(host(), mapping_phase_)});   // process_once
-//   ...map(job.keyframe); job.phase.end();                                      // mapping thread
+//   job.phase.start(); map(job.keyframe); job.phase.end();                      // mapping thread
 class ConcurrentPhase {
  public:
   ConcurrentPhase() = default;
@@ -187,6 +191,10 @@ class ConcurrentPhase {
   ConcurrentPhase& operator=(const ConcurrentPhase&) = delete;
   ~ConcurrentPhase() { end(); }
 
+  // The work really starts now: the time before is not counted. Any thread, before end().
+  void start() const {
+    if (ticket_ >= 0) Host(host_).concurrent_phase_start(ticket_);
+  }
   // Ends the work; later calls do nothing. Any thread, lock-free.
   void end() {
     if (ticket_ >= 0) Host(host_).concurrent_phase_end(ticket_);

@@ -301,9 +301,9 @@ class ChildRun {
     }
     // Work that ended on the plugin's threads up to clean (which should have joined them).
     send_concurrent();
-    if (const uint64_t bad = host_.concurrent_end_misuse_count())
+    if (const uint64_t bad = host_.concurrent_ticket_misuse_count())
       send_log(SLAMPERF_LOG_PLUGIN_MISBEHAVING,
-               ("concurrent_phase_end: " + std::to_string(bad) + " call(s) with an unknown or already ended ticket").c_str());
+               ("concurrent_phase_end/start: " + std::to_string(bad) + " call(s) with an unknown or already ended ticket").c_str());
     nlohmann::json concurrent = nlohmann::json::array();
     for (size_t p = 0; p < host_.phase_names().size(); ++p)
       if (host_.ran_concurrently(p)) concurrent.push_back(host_.phase_names()[p]);

@@ -38,6 +38,7 @@ PluginHost::PluginHost(ParamStore& params, bool declarations_frozen, std::string
   host_.output_dir = &PluginHost::output_dir;
   host_.concurrent_phase_begin = &PluginHost::concurrent_phase_begin;
   host_.concurrent_phase_end = &PluginHost::concurrent_phase_end;
+  host_.concurrent_phase_start = &PluginHost::concurrent_phase_start;
   phase_names_.reserve(kMaxPhases);
 }
 
@@ -214,15 +215,36 @@ void PluginHost::concurrent_phase_end(const slamperf_host* h, int32_t ticket) {
   if (ticket >= 0) {
     TicketSlot& slot = s.tickets_[static_cast<size_t>(ticket) % kMaxOpenTickets];
     uint64_t expected = ticket_word(ticket, Open);
-    if (slot.word.compare_exchange_strong(expected, ticket_word(ticket, Ending), std::memory_order_acquire,
-                                          std::memory_order_relaxed)) {
+    // A start on another thread holds the slot for a few instructions: wait for it.
+    while (!slot.word.compare_exchange_weak(expected, ticket_word(ticket, Ending), std::memory_order_acquire,
+                                            std::memory_order_relaxed)) {
+      if (expected != ticket_word(ticket, Open) && expected != ticket_word(ticket, Starting)) break;
+      expected = ticket_word(ticket, Open);
+    }
+    if (expected == ticket_word(ticket, Open)) {
       slot.end_ns = now;
       slot.word.store(ticket_word(ticket, Ended), std::memory_order_release);
       return;
     }
   }
   // Counted only: logging would write to the result pipe from the plugin's thread.
-  s.end_misuse_.fetch_add(1, std::memory_order_relaxed);
+  s.ticket_misuse_.fetch_add(1, std::memory_order_relaxed);
+}
+
+void PluginHost::concurrent_phase_start(const slamperf_host* h, int32_t ticket) {
+  const int64_t now = monotonic_ns();
+  auto& s = self(h);
+  if (ticket >= 0) {
+    TicketSlot& slot = s.tickets_[static_cast<size_t>(ticket) % kMaxOpenTickets];
+    uint64_t expected = ticket_word(ticket, Open);
+    if (slot.word.compare_exchange_strong(expected, ticket_word(ticket, Starting), std::memory_order_acquire,
+                                          std::memory_order_relaxed)) {
+      slot.begin_ns = now;
+      slot.word.store(ticket_word(ticket, Open), std::memory_order_release);
+      return;
+    }
+  }
+  s.ticket_misuse_.fetch_add(1, std::memory_order_relaxed);
 }
 
 size_t PluginHost::drain_concurrent(std::span<ConcurrentPhaseWire> out) {

@@ -48,15 +48,15 @@ class PluginHost {
   // Tickets begun and not yet drained as ended (after a final drain: unfinished work).
   size_t open_tickets() const { return open_tickets_; }
   bool ran_concurrently(size_t phase) const { return phase_concurrent_[phase]; }
-  // concurrent_phase_end calls with an unknown or already ended ticket (never logged from the
-  // plugin's thread; also in misuse_count()).
-  uint64_t concurrent_end_misuse_count() const { return end_misuse_.load(std::memory_order_relaxed); }
+  // concurrent_phase_end/start calls with an unknown or already ended ticket (never logged
+  // from the plugin's thread; also in misuse_count()).
+  uint64_t concurrent_ticket_misuse_count() const { return ticket_misuse_.load(std::memory_order_relaxed); }
   int64_t phase_ns(size_t phase) const { return phase_frame_ns_[phase]; }
   int64_t gpu_live_bytes() const { return gpu_live_.load(std::memory_order_relaxed); }
   int64_t gpu_peak_bytes() const { return gpu_peak_.load(std::memory_order_relaxed); }
   // Count of API misuses (nested or unbalanced phases, ...), reported after the run.
   uint64_t misuse_count() const {
-    return misuse_.load(std::memory_order_relaxed) + end_misuse_.load(std::memory_order_relaxed);
+    return misuse_.load(std::memory_order_relaxed) + ticket_misuse_.load(std::memory_order_relaxed);
   }
 
  private:
@@ -74,6 +74,7 @@ class PluginHost {
   static void phase_end(const slamperf_host* h, int32_t phase);
   static int32_t concurrent_phase_begin(const slamperf_host* h, int32_t phase);
   static void concurrent_phase_end(const slamperf_host* h, int32_t ticket);
+  static void concurrent_phase_start(const slamperf_host* h, int32_t ticket);
   static void gpu_memory(const slamperf_host* h, int64_t delta);
   static const char* output_dir(const slamperf_host* h);
 
@@ -91,13 +92,15 @@ class PluginHost {
   std::array<int64_t, kMaxPhases> phase_started_ns_{};
   std::array<bool, kMaxPhases> phase_open_{};
   // A ticket's slot: `word` = (ticket << 32) | TicketState. Only the runner thread moves a
-  // slot Free -> Open and Ended -> Free; concurrent_phase_end moves Open -> Ending -> Ended with
-  // a compare-exchange on the whole word, so a stale ticket never ends a reused slot's work.
-  enum TicketState : uint32_t { Free = 0, Open = 1, Ending = 2, Ended = 3 };
+  // slot Free -> Open and Ended -> Free; concurrent_phase_end moves Open -> Ending -> Ended
+  // and concurrent_phase_start Open -> Starting -> Open, each with a compare-exchange on the
+  // whole word, so a stale ticket never touches a reused slot's work.
+  enum TicketState : uint32_t { Free = 0, Open = 1, Ending = 2, Ended = 3, Starting = 4 };
   struct TicketSlot {
     std::atomic<uint64_t> word{0};
-    int64_t frame = -1, begin_ns = 0;
-    int64_t end_ns = 0;  // written by the ending thread before it publishes Ended
+    int64_t frame = -1;
+    int64_t begin_ns = 0;  // rewritten by concurrent_phase_start while it holds Starting
+    int64_t end_ns = 0;    // written by the ending thread before it publishes Ended
     int32_t phase = -1;
     uint32_t generation = 0;  // runner thread only
   };
@@ -105,7 +108,7 @@ class PluginHost {
   size_t next_ticket_slot_ = 0, open_tickets_ = 0;
   int64_t current_frame_ = -1;
   std::array<bool, kMaxPhases> phase_concurrent_{};
-  std::atomic<uint64_t> end_misuse_{0};
+  std::atomic<uint64_t> ticket_misuse_{0};
   std::atomic<int64_t> gpu_live_{0};
   std::atomic<int64_t> gpu_peak_{0};
   std::atomic<uint64_t> misuse_{0};

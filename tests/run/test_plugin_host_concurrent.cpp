@@ -2,6 +2,7 @@
 // a full table, collection by the runner thread.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <thread>
 #include <vector>
 
@@ -62,7 +63,7 @@ TEST_F(HostFixture, AStaleTicketNeverEndsTheWorkOfAReusedSlot) {
   for (int32_t t : second) ASSERT_GE(t, 0);
   for (int32_t t : first) h()->concurrent_phase_end(h(), t);
   EXPECT_EQ(drain(), 0u);
-  EXPECT_EQ(host.concurrent_end_misuse_count(), PluginHost::kMaxOpenTickets);
+  EXPECT_EQ(host.concurrent_ticket_misuse_count(), PluginHost::kMaxOpenTickets);
   EXPECT_EQ(host.open_tickets(), PluginHost::kMaxOpenTickets);
 }
 
@@ -79,6 +80,22 @@ TEST_F(HostFixture, TicketsEndFromManyThreadsAtOnce) {
     });
   for (auto& t : threads) t.join();
   EXPECT_EQ(drain(), PluginHost::kMaxOpenTickets);
-  EXPECT_EQ(host.concurrent_end_misuse_count(), 3 * PluginHost::kMaxOpenTickets);
+  EXPECT_EQ(host.concurrent_ticket_misuse_count(), 3 * PluginHost::kMaxOpenTickets);
   EXPECT_EQ(host.open_tickets(), 0u);
+}
+
+TEST_F(HostFixture, StartMovesTheBeginningToWhenTheWorkIsTaken) {
+  host.begin_frame(2);
+  const int32_t t = h()->concurrent_phase_begin(h(), phase);
+  host.end_frame();
+  std::this_thread::sleep_for(std::chrono::milliseconds(50));  // queued
+  std::thread([&] {
+    h()->concurrent_phase_start(h(), t);
+    h()->concurrent_phase_end(h(), t);
+  }).join();
+  ASSERT_EQ(drain(), 1u);
+  EXPECT_LT(out[0].ns, 50'000'000) << "the time queued is not counted";
+  h()->concurrent_phase_start(h(), t);  // after its end
+  h()->concurrent_phase_start(h(), -5);
+  EXPECT_EQ(host.concurrent_ticket_misuse_count(), 2u);
 }

@@ -58,6 +58,18 @@ TEST(RunConcurrent, WorkEndedOnThePluginsThreadIsAPhaseOfTheFrameItStartedOn) {
   for (const auto& row : phases.rows) EXPECT_EQ(std::stod(row[static_cast<size_t>(phases.column("phase_mapping_s"))]), 0);
 }
 
+TEST(RunConcurrent, WorkCountedFromItsStartOnThePluginsThread) {
+  TempDir out;
+  auto r = run_on(rgbd_sequence(), out, "-a test-concurrent=s -p s.start=true -p s.sleep-ms=5");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto work = read_frames(out / "s.concurrent.csv");
+  ASSERT_EQ(work.rows.size(), 4u);
+  for (const auto& row : work.rows) EXPECT_GE(std::stod(row[2]), 0.005);
+  const auto a = algorithm_block(read_json(out / "summary.json"), "s");
+  EXPECT_EQ(a["log"], nlohmann::json::array()) << "start() is no misuse";
+  EXPECT_NEAR(a["phases"]["mapping"]["total_s"].get<double>(), sum_seconds(work), 1e-6);
+}
+
 TEST(RunConcurrent, AnAlgorithmWithoutConcurrentPhasesGetsNoFile) {
   TempDir out;
   auto r = run_on(rgbd_sequence(), out, "-a test-misbehave=m -p m.mode=fail -p m.at-frame=100");
@@ -95,7 +107,7 @@ TEST(RunConcurrent, MisuseIsCountedNotFatal) {
   std::set<std::string> messages;
   for (const auto& l : a["log"]) messages.insert(l["message"].get<std::string>());
   EXPECT_TRUE(messages.count("concurrent_phase_begin: too many open tickets")) << a["log"].dump(1);
-  EXPECT_TRUE(messages.count("concurrent_phase_end: 3 call(s) with an unknown or already ended ticket")) << a["log"].dump(1);
+  EXPECT_TRUE(messages.count("concurrent_phase_end/start: 3 call(s) with an unknown or already ended ticket")) << a["log"].dump(1);
   EXPECT_TRUE(messages.count("10 host API misuse(s)")) << a["log"].dump(1);
 }
 

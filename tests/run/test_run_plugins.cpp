@@ -22,7 +22,7 @@ TEST(RunPlugins, WrongAbiNamesThePathAndBothVersions) {
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find(so.string()), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("plugin ABI 99.0"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("supports ABI 1.1"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("supports ABI 1.2"), std::string::npos) << r.err;
 }
 
 TEST(RunPlugins, MissingEntrySymbolIsNamed) {

@@ -4,7 +4,8 @@
 // mode=leak begins tickets and never ends them (unfinished); mode=misuse, on the first frame,
 // ends unknown and already ended tickets and begins more tickets than the host has;
 // mode=crash raises SIGSEGV at processed frame `crash-at`. With wait=true each process_once
-// first waits until the thread has ended all earlier work.
+// first waits until the thread has ended all earlier work; with start=true the thread calls
+// start() when it takes a piece of work, so time queued is not counted.
 #include <slamperf/plugin.hpp>
 
 #include <chrono>
@@ -26,6 +27,7 @@ class Concurrent : public slamperf::Algorithm {
     host.declare_int("sleep-ms", "duration of one piece of mapping work", 20, 0, 10000);
     host.declare_int("crash-at", "processed frame (from 0) of mode=crash", 7, 0, 1000000);
     host.declare_bool("wait", "wait for earlier mapping work in each process_once", false);
+    host.declare_bool("start", "count mapping work from when the thread takes it", false);
   }
   ~Concurrent() override {
     {
@@ -42,6 +44,7 @@ class Concurrent : public slamperf::Algorithm {
     sleep_ = std::chrono::milliseconds(host().get_int("sleep-ms"));
     crash_at_ = host().get_int("crash-at");
     wait_ = host().get_bool("wait");
+    start_ = host().get_bool("start");
     track_ = host().add_phase("track");
     mapping_ = host().add_phase("mapping");
     worker_ = std::thread([this] { map(); });
@@ -83,6 +86,7 @@ class Concurrent : public slamperf::Algorithm {
       jobs_.pop_front();
       busy_ = true;
       lock.unlock();
+      if (start_) work.start();
       std::this_thread::sleep_for(sleep_);
       work.end();
       lock.lock();
@@ -108,7 +112,7 @@ class Concurrent : public slamperf::Algorithm {
   std::string mode_;
   long long every_ = 3, crash_at_ = 7, count_ = 0;
   std::chrono::milliseconds sleep_{20};
-  bool wait_ = false;
+  bool wait_ = false, start_ = false;
   int32_t track_ = -1, mapping_ = -1;
   std::mutex mutex_;
   std::condition_variable wake_, idle_;
