@@ -38,6 +38,11 @@ def frame_time(run: RunData, out: str, target_fps: float) -> Optional[Figure]:
         stack.append(np.clip(rest, 0, None))
         labels.append("other (outside phases)")
         ax.stackplot(frames, *stack, labels=labels, step="mid", alpha=0.85)
+        # Work on the plugin's own threads is outside the timed window: a line, not a layer.
+        for phase, per_frame in sorted(algo.concurrent.items()):
+            v = np.asarray([per_frame.get(int(f), 0.0) for f in frames]) * 1e3
+            ax.plot(frames, v, ls=":", lw=1.2, drawstyle="steps-mid",
+                    label=f"{phase} (concurrent, by frame begun)")
         ax.axhline(1e3 / target_fps, color="red", ls="--", lw=1, label=f"{target_fps:g} fps target")
         ax.set_title(f"{algo.alias}: time per frame by phase")
         ax.set_xlabel("frame")
@@ -45,7 +50,8 @@ def frame_time(run: RunData, out: str, target_fps: float) -> Optional[Figure]:
         ax.legend(loc="upper right", fontsize=7, ncol=2)
     fig.tight_layout()
     return save(fig, out, f"time-{run.run_id}", "Time per frame, stacked by phase",
-                "Timed window = process_once + update_outputs; dashed line: frame-rate target.")
+                "Timed window = process_once + update_outputs; dashed line: frame-rate target; "
+                "dotted: concurrent phases, work on the plugin's own threads by the frame it began in.")
 
 
 def memory(run: RunData, out: str) -> Optional[Figure]:

@@ -26,6 +26,9 @@ class AlgorithmRun:
     summary: dict = field(default_factory=dict)   # its block of summary.json (may be empty)
     frames: Dict[str, List[str]] = field(default_factory=dict)  # frames.csv columns of its rows
     estimate: Optional["Trajectory"] = None       # <alias>.tum
+    # <alias>.concurrent.csv: phase -> frame it began in -> seconds of work done on the plugin's
+    # own threads (outside the timed window)
+    concurrent: Dict[str, Dict[int, float]] = field(default_factory=dict)
 
     def column(self, name: str) -> List[float]:
         return [to_float(v) for v in self.frames.get(name, [])]
@@ -300,6 +303,18 @@ def _load_keyed_frame_files(run: RunData) -> None:
                 _join_columns(run, algo, header, rows, name)
             except (OSError, ValueError, StopIteration) as e:
                 run.notes.append(f"{name} unreadable ({e}); phase figures skipped")
+        name = f"{alias}.concurrent.csv"
+        p = os.path.join(run.path, name)
+        if os.path.exists(p):
+            try:
+                header, rows = _read_csv(p)
+                col = {h: header.index(h) for h in ("frame", "phase", "seconds")}
+                for row in rows:
+                    per_frame = algo.concurrent.setdefault(row[col["phase"]], {})
+                    frame = int(row[col["frame"]])
+                    per_frame[frame] = per_frame.get(frame, 0.0) + float(row[col["seconds"]])
+            except (OSError, ValueError, StopIteration) as e:
+                run.notes.append(f"{name} unreadable ({e}); concurrent phases not shown")
     for name in KEYED_FRAME_FILES:
         p = os.path.join(run.path, name)
         if not os.path.exists(p):

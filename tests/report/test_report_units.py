@@ -116,6 +116,18 @@ class LoaderTest(unittest.TestCase):
             self.assertEqual(algo.column("phase_tracking_s"), [0.005] * 6)
             self.assertEqual(list(_energy_per_frame(run, "algo")), [0.1] * 6)
 
+    def test_concurrent_phases_are_summed_by_frame_and_drawn(self):
+        from slamperf_report.figures_run import frame_time
+        with tempfile.TemporaryDirectory() as root:
+            d = make_run(root, "r", n=6, ms=10.0)
+            with open(os.path.join(d, "algo.concurrent.csv"), "w") as f:
+                f.write("frame,phase,seconds\n2,mapping,0.02\n2,mapping,0.01\n5,mapping,0.04\n")
+            (run,), _ = load_runs([d])
+            self.assertEqual(run.algorithms["algo"].concurrent, {"mapping": {2: 0.03, 5: 0.04}})
+            fig = frame_time(run, os.path.join(root, "out"), 30.0)
+            self.assertIsNotNone(fig)
+            self.assertIn("concurrent", fig.caption)
+
     def test_energy_and_phases_in_frames_csv_still_load(self):
         from slamperf_report.figures_compare import _energy_per_frame
         with tempfile.TemporaryDirectory() as root:
