@@ -147,3 +147,27 @@ TEST(WriteFaults, RunPastAFileSizeLimitFailsWithTheReasonAndKeepsWholeRows) {
   EXPECT_EQ(s.exit_code, 3) << s.out << s.err;
   EXPECT_NE(s.out.find("run failed: " + why), std::string::npos) << s.out;
 }
+
+// A concurrent phases file that cannot be written fails the writing like the others, named.
+TEST(WriteFaults, AConcurrentPhasesFileThatCannotBeWrittenIsNamed) {
+  TempDir dir;
+  fs::create_symlink("/dev/full", dir / "a.concurrent.csv");
+  slamperf::run::ResultsWriter writer(dir.path(), {}, false, false);
+  writer.begin_algorithm("a", {"mapping"}, {}, 1);
+  EXPECT_EQ(writer.error(), "");
+  writer.concurrent({0, 0, 0, 1000}, "mapping");
+  EXPECT_EQ(writer.error(), "cannot write '" + (dir / "a.concurrent.csv").string() + "': " + std::strerror(ENOSPC));
+  writer.concurrent({1, 0, 0, 1000}, "mapping");  // nothing more is written
+  writer.end_algorithm();
+}
+
+TEST(WriteFaults, ConcurrentPhaseRowsAreWrittenAsTheyArrive) {
+  TempDir dir;
+  slamperf::run::ResultsWriter writer(dir.path(), {}, false, false);
+  writer.begin_algorithm("a", {"track", "local,mapping"}, {}, 1);
+  EXPECT_FALSE(fs::exists(dir / "a.concurrent.csv")) << "created with its first row";
+  writer.concurrent({4, 1, 0, 1500000000}, "local,mapping");
+  EXPECT_EQ(read_file(dir / "a.concurrent.csv"), "frame,phase,seconds\n4,\"local,mapping\",1.5\n");
+  writer.end_algorithm();
+  EXPECT_EQ(writer.error(), "");
+}
