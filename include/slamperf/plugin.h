@@ -14,7 +14,7 @@
  * All calls for one instance happen on one thread ([runner-thread]); several instances of the
  * same plugin may live in one process, so plugins must keep all state in the instance. A
  * plugin may run threads of its own; the only host call they may make is
- * concurrent_phase_end (and log, gpu_memory, output_dir).
+ * concurrent_phase_start/end (and log, gpu_memory, output_dir).
  *
  * Conventions (fixed everywhere in slamperf):
  *  - time: int64 nanoseconds since the dataset's epoch;
@@ -188,8 +188,8 @@ typedef enum slamperf_log_level {
 } slamperf_log_level;
 
 /* Services the runner offers each instance. The pointer and every function stay valid for
- * the instance's whole life. Calls are cheap; phase_begin/phase_end and gpu_memory are safe
- * inside the timed window (no allocation, no I/O). */
+ * the instance's whole life. Calls are cheap; phase_begin/phase_end, the concurrent_phase_*
+ * calls and gpu_memory are safe inside the timed window (no allocation, no I/O). */
 typedef struct slamperf_host {
   uint32_t struct_size;
   slamperf_abi_version abi;

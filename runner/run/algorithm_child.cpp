@@ -1,9 +1,11 @@
 #include "runner/run/algorithm_child.h"
 
 #include <fcntl.h>
+#include <limits.h>
 #include <time.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstring>
 #include <exception>
@@ -142,12 +144,15 @@ class ChildRun {
     send(MessageType::Log, std::span<const uint8_t>(buf, 4 + len));
   }
 
-  // Concurrent phase work that ended since the last call, in one message (none when empty).
+  // Concurrent phase work that ended since the last call. Each message stays within PIPE_BUF,
+  // so it is written whole even while a plugin thread logs.
   void send_concurrent() {
+    constexpr size_t kPerMessage = (PIPE_BUF - sizeof(MessageHeader)) / sizeof(ConcurrentPhaseWire);
     const size_t n = host_.drain_concurrent(concurrent_);
-    if (n == 0) return;
-    send(MessageType::ConcurrentPhases,
-         std::span(reinterpret_cast<const uint8_t*>(concurrent_.data()), n * sizeof(ConcurrentPhaseWire)));
+    for (size_t i = 0; i < n; i += kPerMessage)
+      send(MessageType::ConcurrentPhases,
+           std::span(reinterpret_cast<const uint8_t*>(concurrent_.data() + i),
+                     std::min(kPerMessage, n - i) * sizeof(ConcurrentPhaseWire)));
   }
 
   void loop(void* instance, nlohmann::json& end) {
