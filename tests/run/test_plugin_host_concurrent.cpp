@@ -99,3 +99,22 @@ TEST_F(HostFixture, StartMovesTheBeginningToWhenTheWorkIsTaken) {
   h()->concurrent_phase_start(h(), -5);
   EXPECT_EQ(host.concurrent_ticket_misuse_count(), 2u);
 }
+
+TEST_F(HostFixture, AnEndRacingAStartOnAnotherThreadStillEndsTheWork) {
+  host.begin_frame(1);
+  std::vector<int32_t> tickets;
+  for (size_t i = 0; i < PluginHost::kMaxOpenTickets; ++i) tickets.push_back(h()->concurrent_phase_begin(h(), phase));
+  host.end_frame();
+  // A start that loses the race to its end is misuse; the end itself always wins.
+  std::thread starter([&] {
+    for (int32_t t : tickets) h()->concurrent_phase_start(h(), t);
+  });
+  std::thread ender([&] {
+    for (int32_t t : tickets) h()->concurrent_phase_end(h(), t);
+  });
+  starter.join();
+  ender.join();
+  EXPECT_EQ(drain(), PluginHost::kMaxOpenTickets);
+  EXPECT_LE(host.concurrent_ticket_misuse_count(), PluginHost::kMaxOpenTickets);
+  EXPECT_EQ(host.open_tickets(), 0u);
+}
