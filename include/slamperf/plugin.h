@@ -244,7 +244,8 @@ typedef struct slamperf_host {
   void (*concurrent_phase_start)(const struct slamperf_host* host, int32_t ticket);
 } slamperf_host;
 
-/* Tickets of concurrent phases that can be open at once, per instance. */
+/* Tickets of concurrent phases an instance can hold at once: open ones, and ended ones the
+ * runner has not collected yet (it collects after each frame). */
 #define SLAMPERF_MAX_OPEN_CONCURRENT_PHASES 256
 
 /* True when `host` (a host of any version) has the field `member` of slamperf_host. */
