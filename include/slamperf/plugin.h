@@ -12,7 +12,9 @@
  *   configure -> init -> { update_frame [-> process_once -> update_outputs] }* -> clean
  *
  * All calls for one instance happen on one thread ([runner-thread]); several instances of the
- * same plugin may live in one process, so plugins must keep all state in the instance.
+ * same plugin may live in one process, so plugins must keep all state in the instance. A
+ * plugin may run threads of its own; the only host call they may make is
+ * concurrent_phase_start/end (and log, gpu_memory, output_dir).
  *
  * Conventions (fixed everywhere in slamperf):
  *  - time: int64 nanoseconds since the dataset's epoch;
@@ -36,7 +38,7 @@ extern "C" {
 #endif
 
 #define SLAMPERF_ABI_VERSION_MAJOR 1u
-#define SLAMPERF_ABI_VERSION_MINOR 1u
+#define SLAMPERF_ABI_VERSION_MINOR 2u
 #define SLAMPERF_PLUGIN_ENTRY_SYMBOL "slamperf_plugin_entry"
 
 #if defined(_WIN32)
@@ -186,8 +188,8 @@ typedef enum slamperf_log_level {
 } slamperf_log_level;
 
 /* Services the runner offers each instance. The pointer and every function stay valid for
- * the instance's whole life. Calls are cheap; phase_begin/phase_end and gpu_memory are safe
- * inside the timed window (no allocation, no I/O). */
+ * the instance's whole life. Calls are cheap; phase_begin/phase_end, the concurrent_phase_*
+ * calls and gpu_memory are safe inside the timed window (no allocation, no I/O). */
 typedef struct slamperf_host {
   uint32_t struct_size;
   slamperf_abi_version abi;
@@ -223,7 +225,33 @@ typedef struct slamperf_host {
 
   /* [any] Directory where the plugin may write files (e.g. a PLY); valid until clean. */
   const char* (*output_dir)(const struct slamperf_host* host);
+
+  /* Since ABI 1.2: work of a declared phase that starts during a frame's processing and ends
+   * later on another thread (e.g. local mapping), reported as a phase of the frame it started
+   * on (summary.json marks the phase "concurrent"). A runner new enough to load the plugin
+   * has these fields; SLAMPERF_HOST_HAS() tells a plugin that also wants to run on an
+   * older host.
+   * [process_once/update_outputs] Starts the work; returns a ticket (>= 0), or -1 on an
+   * unknown phase, outside a frame, or when too many tickets are open (see
+   * SLAMPERF_MAX_OPEN_CONCURRENT_PHASES). */
+  int32_t (*concurrent_phase_begin)(const struct slamperf_host* host, int32_t phase);
+  /* [any thread] Ends the work of a ticket, exactly once; lock-free, no allocation or I/O.
+   * The time counted runs from begin (or start) to end. Tickets still open when the
+   * instance is cleaned are counted as unfinished. */
+  void (*concurrent_phase_end)(const struct slamperf_host* host, int32_t ticket);
+  /* [any thread, before end] Optional: the work really starts now (taken from a queue by
+   * the worker), so the time it waited is not counted. Lock-free, no allocation or I/O. */
+  void (*concurrent_phase_start)(const struct slamperf_host* host, int32_t ticket);
 } slamperf_host;
+
+/* Tickets of concurrent phases an instance can hold at once: open ones, and ended ones the
+ * runner has not collected yet (it collects after each frame). */
+#define SLAMPERF_MAX_OPEN_CONCURRENT_PHASES 256
+
+/* True when `host` (a host of any version) has the field `member` of slamperf_host. */
+#define SLAMPERF_HOST_HAS(host, member)                                              \
+  ((host)->struct_size >= offsetof(slamperf_host, member) + sizeof((host)->member) && \
+   (host)->member != NULL)
 
 /* ---------------------------------------------------------------------------------------- */
 /* Outputs                                                                                   */
