@@ -10,7 +10,7 @@ slamperf_add_test(test_sparse_orb_extractor SOURCES test_sparse_orb_extractor.cp
 slamperf_add_test(test_sparse_orb_fast_grid SOURCES test_sparse_orb_fast_grid.cpp textured_image.cpp
                   LIBS sparse_orb_cpu opencv_features2d opencv_imgproc opencv_core)
 slamperf_add_test(test_sparse_orb_pose SOURCES test_sparse_orb_pose.cpp LIBS sparse_orb_core)
-# The local-mapping thread: inline with threads=1, job replacement, every job ended once.
+# The local-mapping thread: its own thread, job replacement, finished on destruction.
 slamperf_add_test(test_sparse_orb_mapping_worker SOURCES test_sparse_orb_mapping_worker.cpp LIBS sparse_orb_core)
 slamperf_add_test(test_sparse_orb_local_ba SOURCES test_sparse_orb_local_ba.cpp LIBS sparse_orb_core)
 # Monocular geometry: triangulation and the two-view initialiser on exact synthetic scenes.

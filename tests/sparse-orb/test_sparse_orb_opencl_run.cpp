@@ -52,8 +52,9 @@ TEST(SparseOrbOpenclRun, TracksLikeSparseOrbOnTheSameRoom) {
                         " --size 320x240 --gt-points 0 --noise kinect");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const fs::path out = dir / "results";
-  r = run_slamperf("run -i " + quoted(seq) + " -a sparse-orb -a sparse-orb-opencl --frame-timeout 600 -o " +
-                   quoted(out));
+  // threads=1: the local BA inline, so both give the same trajectory for the same features.
+  r = run_slamperf("run -i " + quoted(seq) + " -a sparse-orb -a sparse-orb-opencl -p sparse-orb.threads=1 " +
+                   "-p sparse-orb-opencl.threads=1 --frame-timeout 600 -o " + quoted(out));
   std::ifstream in(out / "summary.json");
   const auto summary = nlohmann::json::parse(in);
   const auto& gpu = entry(summary, "sparse-orb-opencl");

@@ -311,7 +311,8 @@ struct LossRun {
   std::vector<size_t> keyframes;
 };
 
-LossRun run_with_loss(const TrackingConfig& config, int blank) {
+LossRun run_with_loss(TrackingConfig config, int blank) {
+  config.threads = 1;  // local BA inline: the same run every time
   const ScaleLevels levels(8, 1.2);
   const SyntheticWorld world;
   Tracker tracker(config, kCamera, levels);

@@ -54,7 +54,7 @@ void cut_frames(const fs::path& in, const fs::path& out, int first, int count) {
 // Runs sparse-orb on `seq` with `options`; returns its summary entry (null when there is none).
 nlohmann::json run(const TempDir& dir, const fs::path& seq, const std::string& options) {
   const fs::path out = dir / "results";
-  const auto r = run_slamperf("run --overwrite -i " + q(seq) + " -a sparse-orb --frame-timeout 600 " + options +
+  const auto r = run_slamperf("run --overwrite -i " + q(seq) + " -a sparse-orb -p sparse-orb.threads=1 --frame-timeout 600 " + options +
                               " -o " + q(out));
   EXPECT_EQ(r.exit_code, 0) << r.err << r.out;
   std::ifstream in(out / "summary.json");

@@ -1,6 +1,7 @@
 // sparse-orb end to end through the CLI: `slamperf generate` (the room with Kinect noise, 60
 // frames: the whole sweep, up to 8 cm and 4.6 degrees a frame) -> `slamperf run` at default
-// parameters -> no lost frame, ATE and phases from summary.json; the same room seen by the
+// parameters (the mapping thread) -> no lost frame, ATE and phases from summary.json; the
+// other runs with threads=1 (deterministic): the same room seen by the
 // generator's stereo pair (30 frames), and its left camera alone (monocular, 90 frames); the
 // real EuRoC V1_01 excerpt converted and run stereo
 // (skipped without the shared sample data); and a parameter combination the extractor cannot
@@ -10,6 +11,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -34,11 +36,12 @@ fs::path generate_room(const TempDir& dir) {
   return seq;
 }
 
-// Runs sparse-orb alone on `seq` with `options`, expects `exit_code`, and returns its
-// summary.json entry (null when there is none).
+// Runs sparse-orb alone on `seq` with `options` (and threads=1), expects `exit_code`, and returns
+// its summary.json entry (null when there is none).
 nlohmann::json run_entry(const TempDir& dir, const fs::path& seq, const std::string& options, int exit_code) {
   const fs::path out = dir / "results";
-  const auto r = run_slamperf("run -i " + q(seq) + " -a sparse-orb " + options + " -o " + q(out));
+  // threads=1: the local BA inline, so each run of a sequence gives the same trajectory.
+  const auto r = run_slamperf("run -i " + q(seq) + " -a sparse-orb -p sparse-orb.threads=1 " + options + " -o " + q(out));
   EXPECT_EQ(r.exit_code, exit_code) << r.err << r.out;
   std::ifstream in(out / "summary.json");
   const auto summary = nlohmann::json::parse(in);
@@ -192,6 +195,22 @@ TEST(SparseOrbRun, TracksTheRoomWithKinectNoiseToASubCentimetreAteWithoutLosingA
   EXPECT_LE(ate, 0.01);
   for (const char* phase : {"extraction", "stereo-matching", "tracking", "local-mapping"})
     EXPECT_TRUE((*a)["phases"].contains(phase)) << phase;
+  // threads=2 (the default): local BA in the mapping thread, its time a concurrent phase of the
+  // frames that made the keyframes.
+  EXPECT_EQ((*a)["phases"]["local-mapping"]["concurrent"], true) << (*a)["phases"].dump();
+  EXPECT_GT((*a)["phases"]["local-mapping"].value("concurrent_s", 0.0), 0.0);
+  EXPECT_EQ((*a)["phases"]["tracking"]["concurrent"], false);
+  EXPECT_EQ((*a)["concurrent_unfinished"], 0);
+  std::istringstream concurrent(slamperf::test::read_file(out / "sparse-orb.concurrent.csv"));
+  std::string row;
+  std::getline(concurrent, row);
+  EXPECT_EQ(row, "frame,phase,seconds");
+  int rows = 0;
+  while (std::getline(concurrent, row)) {
+    EXPECT_EQ(row.substr(row.find(',')), ",local-mapping" + row.substr(row.rfind(','))) << row;
+    ++rows;
+  }
+  EXPECT_GT(rows, 10);
   // The sparse map, in the output directory: points on the generated room's walls and objects.
   const auto xyz = read_ply_points(out / "sparse-orb-map.ply");
   EXPECT_GT(xyz.size() / 3, 1000u);

@@ -8,6 +8,7 @@ LocalMapper::LocalMapper(const LocalMappingSettings& settings, const Camera& cam
     : settings_(settings), camera_(camera), levels_(levels) {}
 
 bool LocalMapper::gather(const Map& map, int keyframe) {
+  if (settings_.iterations <= 0) return false;
   const size_t K = map.keyframes.size(), P = map.points.size();
   const auto good = [&](int id) { return !map.points[static_cast<size_t>(id)].bad; };
 
@@ -118,12 +119,16 @@ int LocalMapper::write_back(Map& map) {
   return removed;
 }
 
-int LocalMapper::adjust(Map& map, int keyframe) {
-  if (settings_.iterations <= 0 || !gather(map, keyframe)) return 0;
+void LocalMapper::solve() {
   LocalBaSettings s;
   s.iterations = settings_.iterations;
   s.disparity_sigma = settings_.disparity_sigma;
   solver_.optimise(ba_keyframes_, ba_points_, ba_observations_, camera_, s);
+}
+
+int LocalMapper::adjust(Map& map, int keyframe) {
+  if (!gather(map, keyframe)) return 0;
+  solve();
   return write_back(map);
 }
 

@@ -28,10 +28,14 @@ class LocalMapper {
   // Adjusts the window around keyframe `keyframe` of `map`; returns the outlier observations removed.
   int adjust(Map& map, int keyframe);
 
- private:
-  // The window and its fixed neighbours as the solver's indices; false when nothing can move.
+  // adjust() in three steps, for the mapping thread: only the first and the last read or write
+  // the map (under the tracker's lock); between them the map may grow (keyframes and points
+  // appended, points culled), never shrink. gather() is false when nothing can move.
   bool gather(const Map& map, int keyframe);
+  void solve();
   int write_back(Map& map);
+
+ private:
 
   LocalMappingSettings settings_;
   Camera camera_;

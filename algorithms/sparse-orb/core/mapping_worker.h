@@ -1,9 +1,13 @@
-// Where the expensive part of a keyframe's mapping (the local bundle adjustment) runs: beside
-// tracking in a thread of its own, so that tracking keeps the frame rate on a 2-core board, or
-// inline in the caller's thread (`threads=1`), where every run of a sequence is the same.
+// The local-mapping thread: runs the expensive part of a keyframe's mapping (the local bundle
+// adjustment) beside tracking, so that tracking keeps the frame rate on a 2-core board
+// (`threads` 2; with 1 the tracker runs it inline and every run of a sequence is the same).
 // At most one job waits: a newer keyframe's job replaces one that has not started yet, because
 // its window of keyframes covers the older one's (what ORB-SLAM2 gets by interrupting its BA).
+// Each job carries its concurrent phase, started when the job starts and ended when it ends,
+// so the run reports the mapping time against the frame that made the keyframe.
 #pragma once
+
+#include <slamperf/plugin.hpp>
 
 #include <condition_variable>
 #include <functional>
@@ -14,27 +18,24 @@ namespace slamperf::sparse_orb {
 
 class MappingWorker {
  public:
-  // `work(keyframe)` does the job; `ended(ticket, ran)` follows every submitted job, in the
-  // thread that ran or dropped it (ran = false for a job replaced before it started).
-  MappingWorker(bool concurrent, std::function<void(int keyframe)> work, std::function<void(int ticket, bool ran)> ended);
+  explicit MappingWorker(std::function<void(int keyframe)> work);
   ~MappingWorker();  // finishes the running and the waiting job, then joins
   MappingWorker(const MappingWorker&) = delete;
   MappingWorker& operator=(const MappingWorker&) = delete;
 
-  bool concurrent() const { return concurrent_; }
-  void submit(int keyframe, int ticket);
+  // A replaced waiting job's phase ends at once (in this thread), with no work counted.
+  void submit(int keyframe, ConcurrentPhase phase);
   // Returns once no job runs or waits.
   void wait_idle();
 
  private:
   struct Job {
-    int keyframe = -1, ticket = -1;
+    int keyframe = -1;
+    ConcurrentPhase phase;
   };
   void loop();
 
-  const bool concurrent_;
   std::function<void(int)> work_;
-  std::function<void(int, bool)> ended_;
   std::mutex mutex_;
   std::condition_variable wake_, idle_;
   Job waiting_;

@@ -69,7 +69,8 @@ SparseAlgorithm::~SparseAlgorithm() {
 }
 
 void SparseAlgorithm::world_cloud() {
-  cloud_ = tracker_->map().cloud();
+  tracker_->wait_mapping();
+  cloud_ = tracker_->cloud();
   // Map points are in the first camera's frame; the cloud is in the world (body) frame.
   for (size_t i = 0; i + 2 < cloud_.size(); i += 3) {
     const Eigen::Vector3d p = T_body_camera_ * Eigen::Vector3d(cloud_[i], cloud_[i + 1], cloud_[i + 2]);
@@ -104,6 +105,9 @@ bool SparseAlgorithm::init(std::span<const slamperf_sensor_info> sensors) {
     phase_ids_[p] = host().add_phase(names[p]);
     if (phase_ids_[p] < 0) throw std::runtime_error(std::string("cannot declare phase ") + names[p]);
   }
+  host().log(SLAMPERF_LOG_INFO, tracker_->mapping_concurrent()
+                                    ? "local BA in a mapping thread beside tracking (threads=2)"
+                                    : "local BA inline in each keyframe's frame (threads=1)");
   return true;
 }
 
@@ -241,7 +245,9 @@ bool SparseAlgorithm::process_once() {
   }
   {
     ScopedPhase phase(host(), phase_ids_[kLocalMapping]);
-    if (tracker_->wants_keyframe(frame_)) tracker_->insert_keyframe(frame_);
+    if (tracker_->wants_keyframe(frame_))
+      tracker_->insert_keyframe(frame_, tracker_->mapping_concurrent() ? ConcurrentPhase(host(), phase_ids_[kLocalMapping])
+                                                                       : ConcurrentPhase());
   }
   T_cw_ = frame_.T_cw;
   tracker_->finish(frame_);

@@ -36,6 +36,8 @@ void declare_parameters(const Host& host) {
   host.declare_string("cloud-file", "PLY file name (in the output dir) of the sparse map, written after the run; "
                       "empty: none", "sparse-orb-map.ply");
   host.declare_int("ba-window", "local BA: covisible keyframes optimised with each new keyframe", 10, 1, 100);
+  host.declare_int("threads", "2: local BA runs in a mapping thread beside tracking; 1: inline in the frame, "
+                   "every run the same", 2, 1, 2);
   host.declare_int("mono-ba-window", "local BA, monocular input: covisible keyframes optimised with each new "
                    "keyframe", 40, 1, 200);
   host.declare_int("ba-iterations", "local BA: Levenberg-Marquardt iterations (the first round has half); "
@@ -71,6 +73,7 @@ Config read_config(const Host& host) {
   t.reloc_frames = static_cast<int>(host.get_int("reloc-frames"));
   t.ba_window = static_cast<int>(host.get_int("ba-window"));
   t.mono_ba_window = static_cast<int>(host.get_int("mono-ba-window"));
+  t.threads = static_cast<int>(host.get_int("threads"));
   t.ba_iterations = static_cast<int>(host.get_int("ba-iterations"));
   t.ba_disparity_sigma = host.get_double("ba-disparity-sigma");
   c.stereo.max_distance = static_cast<int>(host.get_int("stereo-match-distance"));

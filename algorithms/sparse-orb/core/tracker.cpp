@@ -24,6 +24,9 @@ Tracker::Tracker(const TrackingConfig& config, const Camera& camera, const Scale
                      .disparity_sigma = config.ba_disparity_sigma}, camera_, levels_) {
   solver_.iterations = config.pose_iterations;
   if (!(camera_.baseline > 0)) mono_ = std::make_unique<MonoPointMaker>(camera_, levels_, local_mapper_);
+  // Monocular keyframes triangulate against the previous ones' poses: each needs its local BA
+  // before the next (a lagging BA let the scale collapse), so monocular maps inline.
+  if (config.threads > 1 && !mono_) worker_ = std::make_unique<MappingWorker>([this](int keyframe) { adjust_in_background(keyframe); });
 }
 
 bool Tracker::initialise(Frame& frame) {
@@ -37,7 +40,7 @@ bool Tracker::initialise(Frame& frame) {
   for (size_t i = 0; i < frame.size(); ++i) with_depth += frame.has_depth(i) ? 1 : 0;
   if (with_depth < kMinInitialPoints) return false;
   frame.T_cw = Eigen::Isometry3d::Identity();
-  insert_keyframe(frame);
+  make_keyframe(frame);
   initialised_ = true;
   return true;
 }
@@ -56,6 +59,7 @@ int Tracker::optimise(Frame& frame) {
 }
 
 TrackingOutcome Tracker::track(Frame& frame) {
+  std::lock_guard lock(map_mutex_);
   ++frame_id_;
   const TrackingOutcome out = track_frame(frame);
   last_status_ = out.status;
@@ -157,6 +161,7 @@ TrackingOutcome Tracker::located(TrackingOutcome out, bool relocalised) {
 }
 
 bool Tracker::wants_keyframe(const Frame& frame) const {
+  std::lock_guard lock(map_mutex_);
   if (map_.keyframes.empty()) return false;
   if (lost_) return !mono_;  // re-anchor the map where tracking failed (with depth only)
   if (frames_lost_ > 0) return false;  // lost, still relocalising
@@ -173,7 +178,7 @@ bool Tracker::wants_keyframe(const Frame& frame) const {
          inliers_ < config_.keyframe_ratio * reference || need_close;
 }
 
-void Tracker::insert_keyframe(Frame& frame) {
+void Tracker::make_keyframe(Frame& frame) {
   KeyFrame kf;
   kf.id = static_cast<int>(map_.keyframes.size());
   kf.T_cw = frame.T_cw;
@@ -230,9 +235,39 @@ void Tracker::insert_keyframe(Frame& frame) {
   if (mono_) mono_->add_keyframe(frame, map_);
   frames_since_keyframe_ = 0;
   lost_ = false;
+}
+
+void Tracker::insert_keyframe(Frame& frame, ConcurrentPhase phase) {
+  std::unique_lock lock(map_mutex_);
+  make_keyframe(frame);
+  const int keyframe = static_cast<int>(map_.keyframes.size()) - 1;
+  if (worker_) {
+    lock.unlock();
+    worker_->submit(keyframe, std::move(phase));
+    return;
+  }
   // The frame is the keyframe: it leaves with the adjusted pose.
-  local_mapper_.adjust(map_, static_cast<int>(map_.keyframes.size()) - 1);
+  local_mapper_.adjust(map_, keyframe);
   frame.T_cw = map_.keyframes.back().T_cw;
+}
+
+void Tracker::adjust_in_background(int keyframe) {
+  {
+    std::lock_guard lock(map_mutex_);
+    if (!local_mapper_.gather(map_, keyframe)) return;
+  }
+  local_mapper_.solve();
+  std::lock_guard lock(map_mutex_);
+  local_mapper_.write_back(map_);
+}
+
+void Tracker::wait_mapping() {
+  if (worker_) worker_->wait_idle();
+}
+
+std::vector<float> Tracker::cloud() const {
+  std::lock_guard lock(map_mutex_);
+  return map_.cloud();
 }
 
 void Tracker::finish(Frame& frame) {

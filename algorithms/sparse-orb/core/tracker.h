@@ -9,6 +9,7 @@
 #include "frame.h"
 #include "local_mapping.h"
 #include "map.h"
+#include "mapping_worker.h"
 #include "mono_point_maker.h"
 #include "pose_optimizer.h"
 #include "projection_matcher.h"
@@ -18,6 +19,8 @@
 #include <slamperf/plugin.h>
 
 #include <memory>
+#include <memory>
+#include <mutex>
 #include <vector>
 
 namespace slamperf::sparse_orb {
@@ -38,17 +41,29 @@ class Tracker {
 
   // Tracks `frame` (features, depth and grid set); sets frame.T_cw.
   TrackingOutcome track(Frame& frame);
-  // After track(): whether the frame should become a keyframe, and making it one.
+  // After track(): whether the frame should become a keyframe, and making it one. Its local BA
+  // runs inline (and the frame leaves with the adjusted pose), or in the mapping thread
+  // (`threads` 2), timed by `phase`.
   bool wants_keyframe(const Frame& frame) const;
-  void insert_keyframe(Frame& frame);
+  void insert_keyframe(Frame& frame, ConcurrentPhase phase = {});
   // The frame becomes the previous frame of the next track() (call after insert_keyframe).
   void finish(Frame& frame);
 
+  bool mapping_concurrent() const { return worker_ != nullptr; }
+  // Returns once the mapping thread has no job running or waiting.
+  void wait_mapping();
+  // The map's good points (see Map::cloud).
+  std::vector<float> cloud() const;
+  // For tests: the map, with no mapping job running.
   const Map& map() const { return map_; }
 
  private:
   TrackingOutcome track_frame(Frame& frame);
   bool initialise(Frame& frame);
+  // The keyframe and its new points, without local BA (the map's lock held).
+  void make_keyframe(Frame& frame);
+  // The mapping thread's job: local BA around `keyframe`, the map locked only to read and write.
+  void adjust_in_background(int keyframe);
   int optimise(Frame& frame);
   void forget_matches(Frame& frame);
   // Relocalises a frame tracked with `tracked_inliers`; keeps the frame as tracked unless the
@@ -80,6 +95,9 @@ class Tracker {
   std::vector<PoseObservation> observations_;
   std::vector<int> observed_feature_, local_;
   std::unique_ptr<MonoPointMaker> mono_;
+  // Tracking and the mapping thread share the map: whoever reads or writes it holds this.
+  mutable std::mutex map_mutex_;
+  std::unique_ptr<MappingWorker> worker_;  // last: joined before the map is destroyed
 };
 
 }  // namespace slamperf::sparse_orb
