@@ -311,8 +311,9 @@ struct LossRun {
   std::vector<size_t> keyframes;
 };
 
-LossRun run_with_loss(TrackingConfig config, int blank) {
-  config.threads = 1;  // local BA inline: the same run every time
+// threads 1: local BA inline, the same run every time.
+LossRun run_with_loss(TrackingConfig config, int blank, int threads = 1) {
+  config.threads = threads;
   const ScaleLevels levels(8, 1.2);
   const SyntheticWorld world;
   Tracker tracker(config, kCamera, levels);
@@ -333,6 +334,7 @@ LossRun run_with_loss(TrackingConfig config, int blank) {
     const Eigen::Isometry3d truth = pose(10 * M_PI / 180, {0, 1, 0}, {0.6 + 0.02 * k, 0, 0});
     record(step(tracker, world.frame_at(truth, seed++), T), T, &truth);
   }
+  tracker.wait_mapping();
   return run;
 }
 
@@ -361,6 +363,16 @@ TEST(SparseOrbTracker, ReanchorsAfterRelocFramesLostFrames) {
   EXPECT_EQ(run.status[10], SLAMPERF_TRACKING_LOST);
   EXPECT_EQ(run.keyframes[10], run.keyframes[9]);  // the first lost frame: no keyframe
   EXPECT_EQ(run.keyframes[11], run.keyframes[9] + 1);  // the second: the map re-anchors
+}
+
+TEST(SparseOrbTracker, TracksAndRelocalisesWithLocalBaInTheMappingThread) {
+  // threads 2: each keyframe's local BA runs beside tracking, the map shared under its lock.
+  const LossRun run = run_with_loss(TrackingConfig(), 3, 2);
+  ASSERT_EQ(run.status.size(), 17u);
+  for (size_t k : {0u, 1u, 2u, 3u, 4u, 5u, 6u, 7u, 8u, 9u, 13u, 14u, 15u, 16u}) {
+    EXPECT_EQ(run.status[k], SLAMPERF_TRACKING_OK) << k;
+    EXPECT_LT(run.error[k], 0.01) << k;
+  }
 }
 
 }  // namespace
