@@ -2,7 +2,6 @@
 // 0 and prints its usage and options; an unknown option, an option without its value and a
 // missing argument exit 2 with one line in the one wording (docs/cli.md).
 #include <algorithm>
-#include <future>
 #include <regex>
 #include <set>
 #include <sstream>
@@ -26,14 +25,29 @@ std::vector<std::string> command_paths() {
 
 // `slamperf <path><suffix>` for every path, a few side by side: each test starts one process
 // per command, whose start-up is all the time it takes (and under qemu, all its memory).
+// Six commands at a time, side by side, started by one shell: not from threads of this test,
+// because under qemu-user a fork beside other threads can deadlock the child.
 std::vector<slamperf::test::CommandResult> run_each(const std::vector<std::string>& paths, const std::string& suffix) {
   constexpr size_t kSideBySide = 6;
   std::vector<slamperf::test::CommandResult> results;
   for (size_t first = 0; first < paths.size(); first += kSideBySide) {
-    std::vector<std::future<slamperf::test::CommandResult>> running;
-    for (size_t i = first; i < std::min(paths.size(), first + kSideBySide); ++i)
-      running.push_back(std::async(std::launch::async, run_slamperf, paths[i] + suffix));
-    for (auto& r : running) results.push_back(r.get());
+    const size_t last = std::min(paths.size(), first + kSideBySide);
+    slamperf::test::TempDir dir;
+    const auto file = [&](size_t i, const char* what) { return "'" + (dir / (std::to_string(i) + what)).string() + "'"; };
+    std::string script;
+    for (size_t i = first; i < last; ++i)
+      script += "{ " + slamperf::test::slamperf_command_line(paths[i] + suffix) + " >" + file(i, ".out") + " 2>" +
+                file(i, ".err") + "; echo $? >" + file(i, ".rc") + "; } &\n";
+    script += "wait\n";
+    slamperf::test::run_command(script);
+    for (size_t i = first; i < last; ++i) {
+      slamperf::test::CommandResult r;
+      r.out = slamperf::test::read_file(dir / (std::to_string(i) + ".out"));
+      r.err = slamperf::test::read_file(dir / (std::to_string(i) + ".err"));
+      const std::string rc = slamperf::test::read_file(dir / (std::to_string(i) + ".rc"));
+      r.exit_code = rc.empty() ? -1 : std::stoi(rc);
+      results.push_back(r);
+    }
   }
   return results;
 }

@@ -77,14 +77,16 @@ CommandResult run_command(const std::string& command_line) {
   return r;
 }
 
-CommandResult run_slamperf(const std::string& args) {
+std::string slamperf_command_line(const std::string& args) {
 #ifdef SLAMPERF_DEFAULT_EMULATOR
   const std::string emulator = SLAMPERF_DEFAULT_EMULATOR;  // "'qemu/emulator.sh' 'aarch64' 'root' "
 #else
   const std::string emulator;
 #endif
-  return run_command(emulator + "'" + slamperf_exe().string() + "' " + args);
+  return emulator + "'" + slamperf_exe().string() + "' " + args;
 }
+
+CommandResult run_slamperf(const std::string& args) { return run_command(slamperf_command_line(args)); }
 
 bool process_ended(int pid) {
   const std::string stat = read_file("/proc/" + std::to_string(pid) + "/stat");

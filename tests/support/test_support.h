@@ -57,6 +57,8 @@ struct CommandResult {
 CommandResult run_command(const std::string& command_line);
 // Runs `slamperf <args>`.
 CommandResult run_slamperf(const std::string& args);
+// The shell command line run_slamperf runs (under the emulator in a cross build).
+std::string slamperf_command_line(const std::string& args);
 
 // True in a cross build, whose tests run under qemu-user (CMAKE_CROSSCOMPILING_EMULATOR). For
 // skipping what cannot work there (an OpenCL driver, hardware counters), never for loosening a check.
