@@ -16,7 +16,7 @@ slamperf_add_test(test_sparse_orb_local_ba SOURCES test_sparse_orb_local_ba.cpp 
 # Monocular geometry: triangulation and the two-view initialiser on exact synthetic scenes.
 slamperf_add_test(test_sparse_orb_two_view SOURCES test_sparse_orb_two_view.cpp LIBS sparse_orb_core)
 # Generating and tracking 60 frames at 640x480 takes seconds natively, minutes under qemu-user.
-slamperf_add_test(test_sparse_orb_run SOURCES test_sparse_orb_run.cpp LIBS nlohmann_json::nlohmann_json
+slamperf_add_test(test_sparse_orb_run SOURCES test_sparse_orb_run.cpp LIBS slamperf::cloud nlohmann_json::nlohmann_json
                   LABELS slow TIMEOUT 600)
 add_dependencies(test_sparse_orb_run slamperf sparse-orb)
 # sparse-orb-opencl's extractor against the CPU one (skips without an OpenCL device).

@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "runner/cloud/ply_reader.h"
 #include "tests/support/summary_json.h"
 #include "tests/support/test_support.h"
 
@@ -61,22 +62,6 @@ nlohmann::json run_tracked(const TempDir& dir, const fs::path& seq, int frames) 
   for (const char* phase : {"extraction", "stereo-matching", "tracking", "local-mapping"})
     EXPECT_TRUE(a["phases"].contains(phase)) << phase;
   return a;
-}
-
-// The vertices of a binary little-endian xyz PLY (empty, with a failure, when it is not one).
-std::vector<float> read_ply_points(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::string line;
-  size_t vertices = 0;
-  while (std::getline(in, line) && line != "end_header")
-    if (line.rfind("element vertex ", 0) == 0) vertices = std::stoul(line.substr(15));
-  std::vector<float> xyz(3 * vertices);
-  in.read(reinterpret_cast<char*>(xyz.data()), static_cast<std::streamsize>(xyz.size() * sizeof(float)));
-  if (!in || line != "end_header") {
-    ADD_FAILURE() << file << " is not a PLY of " << vertices << " points";
-    return {};
-  }
-  return xyz;
 }
 
 // Expects sparse-orb to fail at init (exit status 3) and returns its error.
@@ -212,7 +197,7 @@ TEST(SparseOrbRun, TracksTheRoomWithKinectNoiseToASubCentimetreAteWithoutLosingA
   }
   EXPECT_GT(rows, 10);
   // The sparse map, in the output directory: points on the generated room's walls and objects.
-  const auto xyz = read_ply_points(out / "sparse-orb-map.ply");
+  const auto xyz = slamperf::cloud::read_ply_vertices(out / "sparse-orb-map.ply");
   EXPECT_GT(xyz.size() / 3, 1000u);
   for (float c : xyz) ASSERT_TRUE(std::isfinite(c) && std::abs(c) < 10) << c;
   std::printf("[ sparse-orb ] kinect noise, %d frames: ATE RMSE %.3f mm, fps %.2f\n", kFrames, ate * 1e3,
@@ -225,7 +210,7 @@ TEST(SparseOrbRun, TheMapFileIsNamedByCloudFileAndNotWrittenWhenItIsEmpty) {
   const auto r = run_slamperf("generate -o " + q(seq) + " --frames 2 --size 320x240 --gt-points 0");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   run_entry(dir, seq, "-p sparse-orb.cloud-file=map.ply", 0);
-  EXPECT_FALSE(read_ply_points(dir / "results" / "map.ply").empty());
+  EXPECT_FALSE(slamperf::cloud::read_ply_vertices(dir / "results" / "map.ply").empty());
   EXPECT_FALSE(fs::exists(dir / "results" / "sparse-orb-map.ply"));
   fs::remove_all(dir / "results");
   run_entry(dir, seq, "-p sparse-orb.cloud-file=", 0);

@@ -20,13 +20,16 @@ Tracker::Tracker(const TrackingConfig& config, const Camera& camera, const Scale
     : config_(config), camera_(camera), levels_(levels), matcher_(config_, camera_, levels_),
       relocaliser_(config_, camera_, levels_),
       close_depth_(config.depth_threshold * camera.baseline),
-      local_mapper_({.window = camera.baseline > 0 ? config.ba_window : config.mono_ba_window, .iterations = config.ba_iterations,
-                     .disparity_sigma = config.ba_disparity_sigma}, camera_, levels_) {
+      local_mapper_({.window = camera.baseline > 0 ? config.ba_window : config.mono_ba_window,
+                     .iterations = config.ba_iterations,
+                     .disparity_sigma = config.ba_disparity_sigma},
+                    camera_, levels_) {
   solver_.iterations = config.pose_iterations;
   if (!(camera_.baseline > 0)) mono_ = std::make_unique<MonoPointMaker>(camera_, levels_, local_mapper_);
   // Monocular keyframes triangulate against the previous ones' poses: each needs its local BA
   // before the next (a lagging BA let the scale collapse), so monocular maps inline.
-  if (config.threads > 1 && !mono_) worker_ = std::make_unique<MappingWorker>([this](int keyframe) { adjust_in_background(keyframe); });
+  if (config.threads > 1 && !mono_)
+    worker_ = std::make_unique<MappingWorker>([this](int keyframe) { adjust_in_background(keyframe); });
 }
 
 bool Tracker::initialise(Frame& frame) {
