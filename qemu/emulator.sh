@@ -22,6 +22,18 @@ if [ ! -d "$sysroot" ]; then
   exit 127
 fi
 export QEMU_LD_PREFIX=$sysroot
+# The sysroot's PoCL, when it has one (qemu/make-sysroot.sh). qemu-user applies QEMU_LD_PREFIX to
+# open() but not to faccessat(), with which PoCL looks for its kernel library next to its own
+# file: so the ICD loader is given libpocl by its host path, and PoCL then finds the library
+# there. (A file, not a vendors folder: a 32-bit guest's readdir fails on a 64-bit host's
+# directory offsets.) Kernels compile once into the cache in the sysroot and are linked by the host's
+# cross linker (.slamperf-host-tools). OCL_ICD_VENDORS set by the caller wins.
+libpocl=$(ls "$sysroot"/usr/lib/*-linux-gnu*/libpocl.so.2 2>/dev/null | head -n 1 || true)
+if [ -n "$libpocl" ] && [ -z "${OCL_ICD_VENDORS:-}" ]; then
+  export OCL_ICD_VENDORS=$libpocl
+  export PATH="$sysroot/.slamperf-host-tools:$PATH"
+  export POCL_CACHE_DIR=${POCL_CACHE_DIR:-$sysroot/var/cache/pocl-kcache}
+fi
 # A shell script (a bundle's launcher, say) runs on the host shell; everything ARM inside it is
 # started through binfmt_misc where registered.
 if head -c 2 "$1" 2>/dev/null | grep -q '#!'; then exec "$@"; fi

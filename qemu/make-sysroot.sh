@@ -41,6 +41,7 @@ while IFS= read -r p; do
                                       libopencv-calib3d-dev libopencv-features2d-dev) ;;
     libopencv-contrib-dev) want_rgbd=1 ;;
     libclang-rt-*|libbenchmark-dev|libpagmo-dev) ;;   # optional / desktop-only tools
+    pocl-opencl-icd) DEFAULT_PACKAGES+=("$p") ;;      # the OpenCL driver the emulated tests use
     lib*-dev|*-opencl-dev|*-headers|nlohmann-json3-dev) DEFAULT_PACKAGES+=("$p") ;;
   esac
 done < <(host_packages)
@@ -104,8 +105,39 @@ provide_opencv_rgbd() {
   return $rc
 }
 
+# PoCL compiles each kernel with the target's LLVM (inside the emulator) and then links it by
+# running `<triple>-ld` through clang's driver. The emulator starts that as a host program, so
+# give it the host's cross linker for the target, taking the library folders it is passed from
+# the sysroot where they exist there (the paths are the target's; clang may also name the host's
+# cross libgcc folder, which is kept). Written next to the packages, found through PATH
+# (qemu/emulator.sh); the sysroot is located from the script's own path, so it may be moved.
+provide_pocl_linker() {
+  local root=$1 triple host_ld tools=$1/.slamperf-host-tools
+  [ -n "$(ls "$root"/usr/lib/*-linux-gnu*/libpocl.so.2 2>/dev/null)" ] || return 0
+  case $arch in
+    arm64) triple=aarch64-unknown-linux-gnu host_ld=aarch64-linux-gnu-ld ;;
+    armhf) triple=armv7-unknown-linux-gnueabihf host_ld=arm-linux-gnueabihf-ld ;;
+  esac
+  mkdir -p "$tools"
+  cat >"$tools/$triple-ld" <<EOS
+#!/bin/sh
+# Links a PoCL kernel for $triple with the host's $host_ld (see qemu/make-sysroot.sh).
+root=\$(cd "\$(dirname "\$0")/.." && pwd)
+for arg do
+  shift
+  case \$arg in
+    -L/*) if [ -d "\$root\${arg#-L}" ]; then set -- "\$@" "-L\$root\${arg#-L}"; else set -- "\$@" "\$arg"; fi ;;
+    *) set -- "\$@" "\$arg" ;;
+  esac
+done
+exec $host_ld --sysroot="\$root" "\$@"
+EOS
+  chmod +x "$tools/$triple-ld"
+}
+
 if [ -f "$stamp" ] && [ "$(cat "$stamp")" = "$want" ]; then
   provide_alternatives "$dir"
+  provide_pocl_linker "$dir"
   if [ $want_rgbd -eq 1 ]; then provide_opencv_rgbd "$dir"; fi
   echo "$dir"; exit 0
 fi
@@ -121,6 +153,7 @@ rm -f "$tmp"/var/cache/apt/archives/*.deb   # the unpacked files are all we need
 if [ $want_rgbd -eq 1 ]; then provide_opencv_rgbd "$tmp"; fi
 "$here/relative-symlinks.sh" "$tmp" >&2
 provide_alternatives "$tmp"
+provide_pocl_linker "$tmp"
 rm -rf "$dir"
 mv "$tmp" "$dir"
 echo "$want" >"$stamp"

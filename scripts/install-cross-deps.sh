@@ -7,9 +7,9 @@
 #
 # Why not `dpkg --add-architecture arm64` + the :arm64 -dev packages in the host root: apt then
 # removes the host's libopencv-dev (libgdal32, libgdcm-dev and libopenexr-dev are not Multi-Arch
-# co-installable), and arm64 and armhf exclude each other for the same reason. Not installed
-# either: pocl-opencl-icd for the target ("held broken packages"): OpenCL links through the
-# ICD loader and OpenCL tests skip under emulation.
+# co-installable), and arm64 and armhf exclude each other for the same reason. The same holds
+# for pocl-opencl-icd for the target ("held broken packages"): it goes into the sysroots too,
+# and the emulated OpenCL tests run on it (qemu/emulator.sh).
 set -euo pipefail
 export DEBIAN_FRONTEND=noninteractive
 SUDO=""; [ "$(id -u)" -eq 0 ] || SUDO="sudo"
