@@ -19,7 +19,7 @@ if(SLAMPERF_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-# slamperf_add_test(<name> SOURCES <files...> [LIBS <targets...>] [LABELS <labels...>] [TIMEOUT s])
+# slamperf_add_test(<name> [OPENCL] SOURCES <files...> [LIBS <targets...>] [LABELS <labels...>] [TIMEOUT s])
 # Test names are prefixed with the executable's name (ctest -R '^test_metrics\.').
 # A GoogleTest executable registered with CTest, test by test (gtest_discover_tests), run from
 # the build tree. SLAMPERF_SHARED_DATA, SLAMPERF_BINARY_DIR, SLAMPERF_SOURCE_DIR,
@@ -28,7 +28,7 @@ endif()
 set(SLAMPERF_EMULATED_SLOW_TIMEOUT_FACTOR 4 CACHE STRING
     "Cross builds: TIMEOUT of `slow`-labelled tests is multiplied by this under qemu-user")
 function(slamperf_add_test name)
-  cmake_parse_arguments(T "" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(T "OPENCL" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   slamperf_target_defaults(${name})
   # slamperf_test_support provides main(), which sets the test environment (test_main.cpp).
@@ -48,9 +48,17 @@ function(slamperf_add_test name)
     # Under qemu-user optimised numeric code runs several times slower than natively.
     math(EXPR T_TIMEOUT "${T_TIMEOUT} * ${SLAMPERF_EMULATED_SLOW_TIMEOUT_FACTOR}")
   endif()
+  # OPENCL: every test of the executable uses an OpenCL device. Under qemu-user PoCL compiles
+  # each program inside the emulator (a minute or more), once into its kernel cache: these tests
+  # take turns, so that two of them do not compile the same program side by side. (Executables
+  # that mix CPU and OpenCL tests are not marked: their CPU tests would wait for no reason.)
+  set(lock "")
+  if(T_OPENCL AND CMAKE_CROSSCOMPILING_EMULATOR)
+    set(lock RESOURCE_LOCK pocl-kernel-cache)
+  endif()
   gtest_discover_tests(${name}
     DISCOVERY_TIMEOUT 120
     DISCOVERY_MODE PRE_TEST
     TEST_PREFIX "${name}."
-    PROPERTIES TIMEOUT ${T_TIMEOUT} LABELS "${T_LABELS}")
+    PROPERTIES TIMEOUT ${T_TIMEOUT} LABELS "${T_LABELS}" ${lock})
 endfunction()

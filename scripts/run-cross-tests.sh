@@ -21,9 +21,16 @@
 # the emulated ctest: they play the board with an sshd on this machine and deploy a bundle to it,
 # so they run from the host build (scripts/deploy-e2e-tests.sh, the `aarch64-deploy` part below,
 # deploys the aarch64 bundle); run emulated they took 120-165 s each (and failed as of fe251a3).
-# Tests that cannot work under qemu-user skip with a message, which is printed after each suite:
-# kfusion-opencl (the target sysroots have the OpenCL ICD loader but no driver) and whatever else
-# scripts/ctest-skips.sh finds in the log.
+# OpenCL tests run on the sysroot's PoCL (qemu/emulator.sh), which compiles each kernel program
+# with the target's LLVM inside the emulator: about a minute per kfusion program on aarch64, and
+# longer on armhf, once per run into the kernel cache. The `ci` suite checks every kernel of
+# both OpenCL back-ends against the CPU code, but kfusion's kernel agreement at 108x84 only (the
+# 320x240 copies run the same kernels), not the portable and GPU-shaped variants of the kfusion
+# program (two more programs to compile; the host stage checks them on PoCL) and, of
+# kfusion-opencl's plugin tests, not the two that track whole sweeps (OPENCL_EMULATED_EXCLUDE);
+# `full` runs them all.
+# Tests that cannot work under qemu-user skip with a message, which is printed after each suite
+# (scripts/ctest-skips.sh).
 #
 # Hook: after the aarch64 build, scripts/deploy-e2e-tests.sh (when present and executable) runs as
 # the timed part `aarch64-deploy` with the aarch64 build directory as its argument.
@@ -43,16 +50,24 @@ case $suite in ci|full|core) ;; *) echo "run-cross-tests: SLAMPERF_CROSS_SUITE m
 
 source scripts/core-tests.sh
 source scripts/timed-parts.sh
-# emulated_tests <preset> <build dir> <ctest args...>: ctest, then the skipped tests and why
-# (also when some failed).
+# emulated_tests <preset> <sysroot> <build dir> <ctest args...>: ctest, then the skipped tests
+# and why (also when some failed). The sysroot has PoCL, so an OpenCL test that skipped for want
+# of a platform means the emulated OpenCL set-up broke: that fails the suite.
 emulated_tests() {
-  local preset=$1 junit=$PWD/$2/Testing/emulated-tests.xml rc=0; shift 2
+  local preset=$1 sysroot=$2 junit=$PWD/$3/Testing/emulated-tests.xml rc=0 skips; shift 3
   rm -f "$junit"
   ctest --preset "$preset" -j "$JOBS" --output-junit "$junit" "$@" || rc=$?
-  scripts/ctest-skips.sh "$junit" "$preset: skipped under emulation" || true
+  skips=$(scripts/ctest-skips.sh "$junit" "$preset: skipped under emulation" || true)
+  echo "$skips"
+  if ls "$sysroot"/usr/lib/*-linux-gnu*/libpocl.so.2 >/dev/null 2>&1 &&
+     grep -q "skipped: .*no OpenCL platform" <<<"$skips"; then
+    echo "run-cross-tests: $preset: OpenCL tests found no platform although $sysroot has PoCL (see qemu/emulator.sh)" >&2
+    rc=1
+  fi
   return $rc
 }
 
+OPENCL_EMULATED_EXCLUDE='KernelAgreement\..*/320x240|KernelAgreement\.(PortableKernelCode|GpuShapes)|TracksAShortSweepAndWritesTheSurface/kfusion_opencl|KFusionOpencl\.IcpLoopOnTheDeviceTracksLikeTheHostLoop'
 echo "run-cross-tests: suite '$suite' for ${presets[*]}"
 qemu/setup-binfmt.sh || echo "note: binfmt_misc unavailable; ARM programs started by tests go through qemu/emulator.sh"
 for preset in "${presets[@]}"; do
@@ -63,6 +78,7 @@ for preset in "${presets[@]}"; do
   esac
   dir=build/$preset
   part "$preset-sysroot" qemu/make-sysroot.sh "$arch"
+  sysroot=$(qemu/make-sysroot.sh "$arch")
   part "$preset-configure" cmake --preset "$preset"
   case $suite in
     full) part "$preset-build" cmake --build --preset "$preset" -j "$JOBS" ;;
@@ -73,15 +89,16 @@ for preset in "${presets[@]}"; do
     part aarch64-deploy scripts/deploy-e2e-tests.sh "$dir"
   fi
   echo "note: tests labelled 'deploy-e2e' are not run emulated: they run from the host build against the aarch64 bundle (part aarch64-deploy)"
-  echo "note: OpenCL tests skip under emulation: the $arch sysroot has the ICD loader but no OpenCL driver (pocl:$arch cannot be installed next to the rest)"
+  echo "note: OpenCL tests run on the $arch sysroot's PoCL; the first test of each kernel program compiles it inside the emulator"
   case $suite in
-    full) part "$preset-test" emulated_tests "$preset" "$dir" -LE '^deploy-e2e$' ;;
+    full) part "$preset-test" emulated_tests "$preset" "$sysroot" "$dir" -LE '^deploy-e2e$' ;;
     ci)
       echo "note: tests labelled 'slow' (300-frame kfusion accuracy runs: test_kfusion_accuracy, test_kfusion_run) are not run under emulation in CI (too slow for its budget; the host stage runs them; SLAMPERF_CROSS_SUITE=full runs them here)"
       # Their executables are not built (target tests-not-slow), so their placeholder tests
       # <exe>_NOT_BUILT are excluded too; every other executable was built by the part above.
-      part "$preset-test" emulated_tests "$preset" "$dir" -LE '^(slow|deploy-e2e)$' -E '_NOT_BUILT$' ;;
-    core) part "$preset-test" emulated_tests "$preset" "$dir" -R "$(core_tests_regex)" ;;
+      echo "note: OpenCL tests left to the full suite under emulation: kfusion's kernel agreement at 320x240 (the same kernels run at 108x84), its portable and GPU-shaped program variants (checked by the host stage) and kfusion-opencl's two whole-sweep plugin tests"
+      part "$preset-test" emulated_tests "$preset" "$sysroot" "$dir" -LE '^(slow|deploy-e2e)$' -E "_NOT_BUILT\$|$OPENCL_EMULATED_EXCLUDE" ;;
+    core) part "$preset-test" emulated_tests "$preset" "$sysroot" "$dir" -R "$(core_tests_regex)" ;;
   esac
 done
 

@@ -48,7 +48,7 @@ if(TARGET kfusion-opencl)
     add_dependencies(test_kfusion_accuracy kfusion-opencl)
   endif()
   add_dependencies(test_kfusion_tum kfusion-opencl)
-  slamperf_add_test(test_kfusion_kernels SOURCES test_kfusion_kernels.cpp
+  slamperf_add_test(test_kfusion_kernels OPENCL SOURCES test_kfusion_kernels.cpp
                     LIBS kfusion_test_harness kfusion_cpu kfusion_opencl_backend)
   # End to end through the CLI: `slamperf generate` sequences, one `slamperf run` of both
   # back-ends, accuracy and agreement from summary.json and the .tum files.

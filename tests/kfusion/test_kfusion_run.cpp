@@ -58,7 +58,7 @@ void run_both_backends(const std::string& noise, double ate_limit_m) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
 
   const fs::path out = dir / "results";
-  // Under qemu-user there is no OpenCL driver: kfusion-cpp alone is run and checked.
+  // Under qemu-user with a sysroot without an OpenCL driver, kfusion-cpp alone is run and checked.
   const std::string no_opencl = slamperf::test::opencl_missing_under_emulation();
   std::vector<std::string> aliases = {"kfusion-cpp"};
   if (no_opencl.empty()) aliases.push_back("kfusion-opencl");

@@ -21,7 +21,7 @@ slamperf_add_test(test_sparse_orb_run SOURCES test_sparse_orb_run.cpp LIBS slamp
 add_dependencies(test_sparse_orb_run slamperf sparse-orb)
 # sparse-orb-opencl's extractor against the CPU one (skips without an OpenCL device).
 if(TARGET sparse_orb_opencl)
-  slamperf_add_test(test_sparse_orb_opencl SOURCES test_sparse_orb_opencl.cpp textured_image.cpp
+  slamperf_add_test(test_sparse_orb_opencl OPENCL SOURCES test_sparse_orb_opencl.cpp textured_image.cpp
                     LIBS sparse_orb_opencl opencv_core)
   # Both plugins through the CLI on one generated room: the same trajectory.
   slamperf_add_test(test_sparse_orb_opencl_run SOURCES test_sparse_orb_opencl_run.cpp LIBS nlohmann_json::nlohmann_json
