@@ -14,3 +14,13 @@ if(TARGET sparse_orb_opencl)
   target_link_libraries(sparse_orb_bench PRIVATE sparse_orb_opencl)
   target_compile_definitions(sparse_orb_bench PRIVATE SLAMPERF_BENCH_HAVE_OPENCL)
 endif()
+# `bench_sparse_orb_slam`: the whole plugins against kfusion-cpp and opencv-rgbd on one sequence
+# (bench/sparse-orb/sparse_orb_slam_bench.py; run the script itself for --input and --rounds).
+add_custom_target(bench_sparse_orb_slam
+  COMMAND ${SLAMPERF_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/sparse_orb_slam_bench.py --slamperf $<TARGET_FILE:slamperf>
+  USES_TERMINAL)
+foreach(p slamperf sparse-orb sparse-orb-opencl kfusion-cpp opencv-rgbd)
+  if(TARGET ${p})
+    add_dependencies(bench_sparse_orb_slam ${p})
+  endif()
+endforeach()

@@ -42,3 +42,14 @@ if(TARGET kfusion_test_harness)
                     LIBS kfusion_test_harness opencv_imgproc opencv_core)
   add_dependencies(test_sparse_orb_plugin sparse-orb)
 endif()
+# bench/sparse-orb/sparse_orb_slam_bench.py end to end on a short generated room: it runs the
+# five plugins through `slamperf run` and prints the table and every ratio with a number.
+if(NOT CMAKE_CROSSCOMPILING AND TARGET sparse-orb-opencl AND TARGET kfusion-cpp AND TARGET opencv-rgbd)
+  add_test(NAME bench.sparse_orb_slam
+    COMMAND ${SLAMPERF_PYTHON} ${PROJECT_SOURCE_DIR}/bench/sparse-orb/sparse_orb_slam_bench.py
+            --slamperf $<TARGET_FILE:slamperf> --frames 12 --rounds 1)
+  set_tests_properties(bench.sparse_orb_slam PROPERTIES
+    ENVIRONMENT "SLAMPERF_PLUGIN_PATH=${SLAMPERF_PLUGIN_OUTPUT_DIR};POCL_CACHE_DIR=${CMAKE_BINARY_DIR}/pocl-cache"
+    PASS_REGULAR_EXPRESSION "fps, sparse-orb / opencv-rgbd: +[0-9.]+.*ATE, kfusion-cpp / sparse-orb: +[0-9.]+.*sparse-orb-opencl / sparse-orb: [0-9.]+"
+    TIMEOUT 300)
+endif()
