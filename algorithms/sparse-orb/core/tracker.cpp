@@ -232,6 +232,15 @@ void Tracker::make_keyframe(Frame& frame) {
       MapPoint& p = map_.points[static_cast<size_t>(id)];
       if (p.visible >= 4 && p.found * 4 < p.visible) p.bad = true;
     }
+  // And points made two keyframes ago that no later keyframe observes (ORB-SLAM2's second rule;
+  // a monocular point starts with its two keyframes).
+  if (kf.id >= 2) {
+    const int made_by = kf.id - 2, keep_above = mono_ ? 2 : 1;
+    for (int id : map_.keyframes[static_cast<size_t>(made_by)].points) {
+      MapPoint& p = map_.points[static_cast<size_t>(id)];
+      if (p.created_keyframe == made_by && p.observations <= keep_above) p.bad = true;
+    }
+  }
   // What later frames are compared with: the points this frame tracked, or made when it tracked none.
   kf.tracked = matched + made;
   map_.keyframes.push_back(std::move(kf));
