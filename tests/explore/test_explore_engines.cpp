@@ -121,6 +121,9 @@ TEST(ExploreEngines, ParallelResumesAfterExploreIsKilled) {
   }
   kill(-pid, SIGKILL);
   for (int i = 0; i < 200 && !process_ended(pid); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  // parallel puts each job in a process group of its own, and its worker TERMs the job once
+  // parallel is gone: the half-run trials may still be saving their results.
+  ASSERT_TRUE(wait_until_no_process_mentions((dir / "c").string(), 30000)) << "the killed campaign's runs did not end";
   const auto first = read_trials(dir / "c");
   ASSERT_GE(first.size(), 2u) << "trial 0 was recorded before the kill";
   ASSERT_LT(first.size(), 7u) << "the campaign ended before it was killed";

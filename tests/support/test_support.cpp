@@ -3,12 +3,15 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <random>
 #include <sstream>
+#include <thread>
 
 namespace fs = std::filesystem;
 
@@ -93,6 +96,27 @@ bool process_ended(int pid) {
   if (stat.empty()) return true;
   const size_t paren = stat.rfind(')');  // the name in parentheses may hold anything
   return paren != std::string::npos && paren + 2 < stat.size() && stat[paren + 2] == 'Z';
+}
+
+bool wait_until_no_process_mentions(const std::string& text, int timeout_ms) {
+  const std::string self = std::to_string(getpid());
+  for (int waited = 0;; waited += 20) {
+    bool found = false;
+    std::error_code ec;
+    for (const auto& entry : fs::directory_iterator("/proc", ec)) {
+      const std::string pid = entry.path().filename().string();
+      if (pid.empty() || pid.find_first_not_of("0123456789") != std::string::npos || pid == self) continue;
+      std::string cmdline = read_file(entry.path() / "cmdline");
+      std::replace(cmdline.begin(), cmdline.end(), '\0', ' ');
+      if (cmdline.find(text) != std::string::npos && !process_ended(std::stoi(pid))) {
+        found = true;
+        break;
+      }
+    }
+    if (!found) return true;
+    if (waited >= timeout_ms) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
 }
 
 bool running_under_emulation() {

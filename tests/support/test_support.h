@@ -69,4 +69,10 @@ std::string read_file(const std::filesystem::path& p);
 // True once process `pid` has ended: gone, or a zombie waiting for whoever adopted it.
 bool process_ended(int pid);
 
+// Waits up to `timeout_ms` until no live process (but this one) has `text` in its command line;
+// false if one still has. For the jobs of a killed sweep or explore: GNU parallel's worker ends
+// a job whose parallel died with TERM, TERM, TERM, KILL over about 0.4 s, and a TERMed run
+// still saves what it measured, so they may write into the campaign after its parent is gone.
+bool wait_until_no_process_mentions(const std::string& text, int timeout_ms);
+
 }  // namespace slamperf::test

@@ -126,6 +126,12 @@ class SweepEngines : public ::testing::Test {
     kill(-pid, SIGKILL);
     for (int i = 0; i < 200 && !slamperf::test::process_ended(pid); ++i)
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    // Jobs of parallel (a process group each, TERMed by its worker once parallel is gone) may
+    // still be ending; Slurm's outlive the sweep by design and are waited for by the resume.
+    if (!jobs_outlive_the_sweep) {
+      ASSERT_TRUE(slamperf::test::wait_until_no_process_mentions(out().string(), 30000))
+          << "the killed sweep's jobs did not end";
+    }
     before = slamperf::sweep::read_attempts(out() / ".sweep");
     size_t done = 0;
     for (const Attempt& a : before) done += a.exit_code == 0;
