@@ -28,7 +28,11 @@ export QEMU_LD_PREFIX=$sysroot
 # there. (A file, not a vendors folder: a 32-bit guest's readdir fails on a 64-bit host's
 # directory offsets.) Kernels compile once into the cache in the sysroot and are linked by the host's
 # cross linker (.slamperf-host-tools). OCL_ICD_VENDORS set by the caller wins.
-libpocl=$(ls "$sysroot"/usr/lib/*-linux-gnu*/libpocl.so.2 2>/dev/null | head -n 1 || true)
+# (A glob, not ls: this runs at every emulated process start.)
+libpocl=""
+for candidate in "$sysroot"/usr/lib/*-linux-gnu*/libpocl.so.2; do
+  if [ -e "$candidate" ]; then libpocl=$candidate; break; fi
+done
 if [ -n "$libpocl" ] && [ -z "${OCL_ICD_VENDORS:-}" ]; then
   export OCL_ICD_VENDORS=$libpocl
   export PATH="$sysroot/.slamperf-host-tools:$PATH"

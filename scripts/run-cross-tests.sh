@@ -67,6 +67,12 @@ emulated_tests() {
   return $rc
 }
 
+# make_sysroot <arch>: qemu/make-sysroot.sh once, its path kept in $sysroot for the suite.
+make_sysroot() {
+  sysroot=$(qemu/make-sysroot.sh "$1")
+  echo "$sysroot"
+}
+
 OPENCL_EMULATED_EXCLUDE='KernelAgreement\..*/320x240|KernelAgreement\.(PortableKernelCode|GpuShapes)|TracksAShortSweepAndWritesTheSurface/kfusion_opencl|KFusionOpencl\.IcpLoopOnTheDeviceTracksLikeTheHostLoop'
 echo "run-cross-tests: suite '$suite' for ${presets[*]}"
 qemu/setup-binfmt.sh || echo "note: binfmt_misc unavailable; ARM programs started by tests go through qemu/emulator.sh"
@@ -77,8 +83,7 @@ for preset in "${presets[@]}"; do
     *) echo "run-cross-tests: unknown preset '$preset'" >&2; exit 2 ;;
   esac
   dir=build/$preset
-  part "$preset-sysroot" qemu/make-sysroot.sh "$arch"
-  sysroot=$(qemu/make-sysroot.sh "$arch")
+  part "$preset-sysroot" make_sysroot "$arch"
   part "$preset-configure" cmake --preset "$preset"
   case $suite in
     full) part "$preset-build" cmake --build --preset "$preset" -j "$JOBS" ;;
