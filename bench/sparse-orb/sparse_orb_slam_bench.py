@@ -3,9 +3,9 @@
 
 Runs `slamperf run` with sparse-orb (mapping thread), sparse-orb inline (threads=1),
 sparse-orb-opencl, kfusion-cpp and opencv-rgbd on the same RGB-D sequence, --rounds times,
-and prints each one's compute-only fps (median of the rounds), ATE RMSE and lost frames, then
-the ratios the plugin is held to: fps against opencv-rgbd, ATE against opencv-rgbd and
-kfusion-cpp, and sparse-orb-opencl's time per frame against sparse-orb's.
+and prints each one's compute-only fps (median of the rounds), ATE RMSE and lost frames (of the
+first round), then the ratios the plugin is held to: fps against opencv-rgbd, ATE against
+opencv-rgbd and kfusion-cpp, and sparse-orb-opencl's time per frame against sparse-orb's.
 
 Without --input it generates the default 640x480 room (300 frames, one 170-degree sweep) with
 Kinect noise (`slamperf generate --noise kinect`), where all five track every frame; give a
@@ -17,7 +17,6 @@ measure on real data.
 import argparse
 import json
 import os
-import shutil
 import statistics
 import subprocess
 import sys
@@ -48,6 +47,11 @@ def run(command):
     return done.returncode, done.stdout + done.stderr
 
 
+def last_line(text):
+    lines = text.strip().splitlines()
+    return lines[-1] if lines else ""
+
+
 def ratio(a, b):
     return a / b if a is not None and b not in (None, 0) else None
 
@@ -73,8 +77,15 @@ def main():
     if args.input and not os.path.exists(args.input):
         fail(f"--input: {args.input} does not exist")
 
-    out = args.out or tempfile.mkdtemp(prefix="sparse-orb-slam-bench-")
-    os.makedirs(out, exist_ok=True)
+    if args.out:
+        os.makedirs(args.out, exist_ok=True)
+        measure(args, args.out)
+    else:
+        with tempfile.TemporaryDirectory(prefix="sparse-orb-slam-bench-") as out:
+            measure(args, out)
+
+
+def measure(args, out):
     sequence = args.input
     if not sequence:
         sequence = os.path.join(out, "room.spseq")
@@ -83,7 +94,7 @@ def main():
         rc, text = run([args.slamperf, "generate", "-o", sequence, "--frames", str(args.frames or 300),
                         "--gt-points", "0", "--noise", "kinect"])
         if rc != 0:
-            fail(f"slamperf generate failed (exit {rc}): {text.strip().splitlines()[-1] if text.strip() else ''}")
+            fail(f"slamperf generate failed (exit {rc}): {last_line(text)}")
 
     fps = {alias: [] for _, alias, _ in ALGORITHMS}
     first = {}
@@ -99,7 +110,7 @@ def main():
         rc, text = run(command)
         summary_path = os.path.join(results, "summary.json")
         if not os.path.exists(summary_path):
-            fail(f"slamperf run wrote no {summary_path} (exit {rc}): {text.strip().splitlines()[-1] if text.strip() else ''}")
+            fail(f"slamperf run wrote no {summary_path} (exit {rc}): {last_line(text)}")
         with open(summary_path) as f:
             summary = json.load(f)
         for a in summary["algorithms"]:
@@ -140,8 +151,6 @@ def main():
     print(f"  ATE, kfusion-cpp / sparse-orb:           {show(ratio(ate_mm.get('kfusion-cpp'), ate_mm.get('sparse-orb')), '%.2f')}  (>= 2 on real TUM RGB-D)")
     print(f"  time per frame, sparse-orb-opencl / sparse-orb: "
           f"{show(ratio(median_fps.get('sparse-orb'), median_fps.get('sparse-orb-opencl')), '%.2f')}  (<= 1.5)")
-    if not args.out:
-        shutil.rmtree(out, ignore_errors=True)
     missing = [alias for alias in ("sparse-orb", "opencv-rgbd") if median_fps.get(alias) is None]
     if missing:
         fail(f"no measurement for {', '.join(missing)} (see the table above)")

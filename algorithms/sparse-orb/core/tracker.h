@@ -19,7 +19,6 @@
 #include <slamperf/plugin.h>
 
 #include <memory>
-#include <memory>
 #include <mutex>
 #include <vector>
 
