@@ -10,6 +10,7 @@ add_library(sparse_orb_core STATIC
   core/map.cpp
   core/mapping_worker.cpp
   core/mono_point_maker.cpp
+  core/point_fuser.cpp
   core/pose_optimizer.cpp
   core/projection_matcher.cpp
   core/relocaliser.cpp

@@ -13,6 +13,8 @@ slamperf_add_test(test_sparse_orb_pose SOURCES test_sparse_orb_pose.cpp LIBS spa
 # The local-mapping thread: its own thread, job replacement, finished on destruction.
 slamperf_add_test(test_sparse_orb_mapping_worker SOURCES test_sparse_orb_mapping_worker.cpp LIBS sparse_orb_core)
 slamperf_add_test(test_sparse_orb_local_ba SOURCES test_sparse_orb_local_ba.cpp LIBS sparse_orb_core)
+# Point fusion: duplicates merged, unmatched features gaining earlier points, misfits left alone.
+slamperf_add_test(test_sparse_orb_point_fusion SOURCES test_sparse_orb_point_fusion.cpp LIBS sparse_orb_core)
 # Monocular geometry: triangulation and the two-view initialiser on exact synthetic scenes.
 slamperf_add_test(test_sparse_orb_two_view SOURCES test_sparse_orb_two_view.cpp LIBS sparse_orb_core)
 # Generating and tracking 60 frames at 640x480 takes seconds natively, minutes under qemu-user.

@@ -315,6 +315,33 @@ TEST(LocalMapper, MovesTheCovisibleWindowOnlyAndDropsOutlierObservations) {
             original.points[static_cast<size_t>(outlier_point)].observations - 1);
 }
 
+TEST(LocalMapper, AnObservationRewrittenSinceGatherIsLeftAsItIs) {
+  // As the mapping thread sees it: between gather() and write_back() point fusion compacted
+  // the newest keyframe's points (its first observation removed, so every slot moved up by
+  // one). The outlier found by the solve is no longer where gather() saw it: nothing of the
+  // rewritten keyframe is removed, and no other observation in its place.
+  const Scene truth = make_scene(8, 300, 4);
+  Scene perturbed = truth;
+  perturb(perturbed, 0.003, 0.01);
+  Map map = as_map(perturbed);
+  KeyFrame& newest = map.keyframes.back();
+  newest.observations[10].u += 50;
+  newest.observations[10].u_right += newest.observations[10].u_right >= 0 ? 50 : 0;
+  const int outlier_point = newest.points[10];
+  LocalMappingSettings settings;
+  settings.window = 3;
+  LocalMapper mapper(settings, kCamera, ScaleLevels(8, 1.2));
+  ASSERT_TRUE(mapper.gather(map, 7));
+  mapper.solve();
+  newest.points.erase(newest.points.begin());
+  newest.observations.erase(newest.observations.begin());
+  const std::vector<int> rewritten = newest.points;
+  const int observations = map.points[static_cast<size_t>(outlier_point)].observations;
+  EXPECT_EQ(mapper.write_back(map), 0);
+  EXPECT_EQ(map.keyframes.back().points, rewritten);
+  EXPECT_EQ(map.points[static_cast<size_t>(outlier_point)].observations, observations);
+}
+
 TEST(LocalMapper, TheWindowsOldestKeyframeHoldsTheGaugeWhenNothingElseDoes) {
   // Keyframe 0 sees none of the others' points (as after a re-anchor): keyframes 1 and 2 are
   // all there is, 1 holds still and 2 moves back.

@@ -97,7 +97,10 @@ int LocalMapper::write_back(Map& map) {
   for (size_t i = 0; i < ba_observations_.size(); ++i) {
     if (!ba_observations_[i].outlier) continue;
     KeyFrame& kf = map.keyframes[static_cast<size_t>(slot_[i].first)];
-    int& id = kf.points[static_cast<size_t>(slot_[i].second)];
+    // Point fusion may have rewritten the keyframe's points since gather().
+    const auto j = static_cast<size_t>(slot_[i].second);
+    if (j >= kf.points.size() || kf.points[j] != point_of_[static_cast<size_t>(ba_observations_[i].point)]) continue;
+    int& id = kf.points[j];
     MapPoint& p = map.points[static_cast<size_t>(id)];
     if (--p.observations < 1) p.bad = true;
     id = -1;

@@ -30,7 +30,9 @@ class LocalMapper {
 
   // adjust() in three steps, for the mapping thread: only the first and the last read or write
   // the map (under the tracker's lock); between them the map may grow (keyframes and points
-  // appended, points culled), never shrink. gather() is false when nothing can move.
+  // appended, points culled or merged by point fusion, which rewrites keyframes' point lists):
+  // an outlier observation whose place in its keyframe changed since gather() stays. gather()
+  // is false when nothing can move.
   bool gather(const Map& map, int keyframe);
   void solve();
   int write_back(Map& map);

@@ -22,6 +22,7 @@ struct MapPoint {
   int created_keyframe = 0;
   int last_local_stamp = -1;       // deduplication while building the local map
   int last_matched_frame = -1;     // already matched in this frame
+  int merged_into = -1;            // point fusion: the point this one became (then bad)
   bool bad = false;
 
   // The pyramid level a feature of this point should appear at from `distance` away.

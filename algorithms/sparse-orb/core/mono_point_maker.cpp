@@ -10,7 +10,8 @@ namespace slamperf::sparse_orb {
 namespace {
 
 constexpr size_t kMinReferenceFeatures = 100;  // a frame with fewer cannot be the reference
-constexpr int kMaxReferenceAge = 30;            // frames: an older reference failing still is replaced
+constexpr int kMaxReferenceAge = 60;            // frames: an older reference failing still is replaced (a slow
+                                                // camera needs more than 30 for the parallax)
 constexpr size_t kTriangulationKeyframes = 5;   // earlier keyframes a new keyframe triangulates against
 constexpr int kMaxTriangulationDistance = 50;   // Hamming (ORB-SLAM2's TH_LOW)
 constexpr double kTriangulationRatio = 0.8;     // best below this share of the second best on the line

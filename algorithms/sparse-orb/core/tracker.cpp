@@ -23,7 +23,8 @@ Tracker::Tracker(const TrackingConfig& config, const Camera& camera, const Scale
       local_mapper_({.window = camera.baseline > 0 ? config.ba_window : config.mono_ba_window,
                      .iterations = config.ba_iterations,
                      .disparity_sigma = config.ba_disparity_sigma},
-                    camera_, levels_) {
+                    camera_, levels_),
+      fuser_({.window = camera.baseline > 0 ? config.fuse_window : config.mono_fuse_window}, camera_, levels_) {
   solver_.iterations = config.pose_iterations;
   if (!(camera_.baseline > 0)) mono_ = std::make_unique<MonoPointMaker>(camera_, levels_, local_mapper_);
   // Monocular keyframes triangulate against the previous ones' poses: each needs its local BA
@@ -244,6 +245,8 @@ void Tracker::make_keyframe(Frame& frame) {
   // What later frames are compared with: the points this frame tracked, or made when it tracked none.
   kf.tracked = matched + made;
   map_.keyframes.push_back(std::move(kf));
+  // The earlier points this keyframe's features duplicate or did not match (see point_fuser.h).
+  fuser_.fuse(map_, frame);
   if (mono_) mono_->add_keyframe(frame, map_);
   frames_since_keyframe_ = 0;
   lost_ = false;

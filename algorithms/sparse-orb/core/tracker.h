@@ -2,7 +2,8 @@
 // thread: predict the pose with a constant-velocity model, match the previous frame's points
 // by projection, motion-only BA, match the local map's points, motion-only BA again; then
 // decide whether the frame becomes a keyframe, which back-projects its unmatched close
-// features into new map points (monocular: see mono_point_maker.h).
+// features into new map points (monocular: see mono_point_maker.h) and fuses the newest
+// keyframes' points into it (point_fuser.h).
 #pragma once
 
 #include "camera.h"
@@ -11,6 +12,7 @@
 #include "map.h"
 #include "mapping_worker.h"
 #include "mono_point_maker.h"
+#include "point_fuser.h"
 #include "pose_optimizer.h"
 #include "projection_matcher.h"
 #include "relocaliser.h"
@@ -81,6 +83,7 @@ class Tracker {
   double close_depth_;
   Map map_;
   LocalMapper local_mapper_;
+  PointFuser fuser_;
   Frame last_;
   slamperf_tracking_status last_status_ = SLAMPERF_TRACKING_INITIALISING;
   bool initialised_ = false, have_last_ = false, have_velocity_ = false, lost_ = false;
