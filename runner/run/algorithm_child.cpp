@@ -168,7 +168,7 @@ class ChildRun {
     auto& hc = heap::counters();
 
     int64_t plugin_ns = 0, sleep_ns = 0, processed = 0, skipped = 0;
-    uint64_t runner_allocs_after_first = 0;
+    uint64_t runner_allocs_after_first = 0, algorithm_allocs_after_first = 0;
     const int64_t loop_start = monotonic_ns();
     const int64_t ts0 = items.empty() ? 0 : items.front().timestamp_ns;
 
@@ -269,7 +269,10 @@ class ChildRun {
       send(MessageType::Frame, record);
       send_concurrent();
       // Steady state starts once the prefetch ring's buffers have been sized.
-      if (++processed == kWarmupFrames) runner_allocs_after_first = hc.runner_allocations.load(std::memory_order_relaxed);
+      if (++processed == kWarmupFrames) {
+        runner_allocs_after_first = hc.runner_allocations.load(std::memory_order_relaxed);
+        algorithm_allocs_after_first = hc.algorithm_allocations.load(std::memory_order_relaxed);
+      }
       if (!ok) {
         end["status"] = "failed";
         end["error"] = "process_once or update_outputs returned false";
@@ -281,6 +284,7 @@ class ChildRun {
     processed_frames_ = processed;
     // Snapshot before building the report below, whose JSON allocations are not the loop's.
     const uint64_t runner_allocs_end = hc.runner_allocations.load(std::memory_order_relaxed);
+    const uint64_t algorithm_allocs_end = hc.algorithm_allocations.load(std::memory_order_relaxed);
     const int64_t outside = loop_ns - plugin_ns - feeder.wait_ns() - sleep_ns;
     end["frames_skipped"] = skipped;
     end["harness"] = {
@@ -291,7 +295,14 @@ class ChildRun {
         {"outside_plugin_us_per_frame", processed ? outside / 1e3 / static_cast<double>(processed) : 0.0},
         {"runner_allocations_steady_state",
          heap_on && processed >= kWarmupFrames ? nlohmann::json(runner_allocs_end - runner_allocs_after_first)
-                                               : nlohmann::json(nullptr)}};
+                                               : nlohmann::json(nullptr)},
+        // The algorithm's own (all its threads), per frame after the same warm-up: what a
+        // plugin allocates in its steady state.
+        {"algorithm_allocations_per_frame",
+         heap_on && processed > kWarmupFrames
+             ? nlohmann::json(static_cast<double>(algorithm_allocs_end - algorithm_allocs_after_first) /
+                              static_cast<double>(processed - kWarmupFrames))
+             : nlohmann::json(nullptr)}};
   }
 
   int finish(nlohmann::json& end, const std::string& status, std::optional<std::string> error,

@@ -27,6 +27,11 @@ TEST(RunHeap, KnownAllocationsPerFrameAreAttributedToThePlugin) {
   }
   auto a = algorithm_block(read_json(out / "summary.json"), "a");
   EXPECT_GE(a["memory"]["heap_peak_bytes"].get<int64_t>(), 12 * keep + temp);
+  // Two allocations a frame (the kept and the temporary block), and now and then its list of
+  // kept blocks growing.
+  const double per_frame = a["harness"]["algorithm_allocations_per_frame"].get<double>();
+  EXPECT_GE(per_frame, 2.0) << a["harness"].dump();
+  EXPECT_LT(per_frame, 3.0) << a["harness"].dump();
   EXPECT_GT(a["memory"]["rss_peak_bytes"].get<int64_t>(), 12 * keep);
 
   // The no-op plugin allocates nothing per frame, and the runner's loop nothing either.
@@ -38,4 +43,5 @@ TEST(RunHeap, KnownAllocationsPerFrameAreAttributedToThePlugin) {
   EXPECT_EQ(nf.rows.front()[static_cast<size_t>(c)], nf.rows.back()[static_cast<size_t>(c)]);
   auto block = algorithm_block(read_json(noop / "summary.json"), "test-noop");
   EXPECT_EQ(block["harness"]["runner_allocations_steady_state"], 0) << block["harness"].dump();
+  EXPECT_EQ(block["harness"]["algorithm_allocations_per_frame"], 0.0) << block["harness"].dump();
 }
