@@ -14,14 +14,22 @@ constexpr int kDepthEdgeRatio = 20;
 void Frame::index(const Camera& camera) {
   grid_cols_ = (camera.width + kCell - 1) / kCell;
   grid_rows_ = (camera.height + kCell - 1) / kCell;
-  grid_.resize(static_cast<size_t>(grid_cols_ * grid_rows_));
-  for (auto& cell : grid_) cell.clear();
+  const size_t cells = static_cast<size_t>(grid_cols_ * grid_rows_);
+  cell_start_.assign(cells + 1, 0);
+  feature_cell_.resize(points.size());
   for (size_t i = 0; i < points.size(); ++i) {
     const int cx = static_cast<int>(std::floor(points[i].x / kCell));
     const int cy = static_cast<int>(std::floor(points[i].y / kCell));
-    if (cx < 0 || cy < 0 || cx >= grid_cols_ || cy >= grid_rows_) continue;  // undistorted out of the image
-    grid_[static_cast<size_t>(cy * grid_cols_ + cx)].push_back(static_cast<int>(i));
+    const bool inside = cx >= 0 && cy >= 0 && cx < grid_cols_ && cy < grid_rows_;  // undistorted into the image
+    feature_cell_[i] = inside ? cy * grid_cols_ + cx : -1;
+    if (inside) ++cell_start_[static_cast<size_t>(feature_cell_[i]) + 1];
   }
+  for (size_t c = 0; c < cells; ++c) cell_start_[c + 1] += cell_start_[c];
+  cell_items_.resize(static_cast<size_t>(cell_start_[cells]));
+  cursor_.assign(cell_start_.begin(), cell_start_.end() - 1);
+  for (size_t i = 0; i < points.size(); ++i)
+    if (feature_cell_[i] >= 0)
+      cell_items_[static_cast<size_t>(cursor_[static_cast<size_t>(feature_cell_[i])]++)] = static_cast<int>(i);
   map_point.assign(points.size(), -1);
   outlier.assign(points.size(), 0);
 }
@@ -36,7 +44,8 @@ void Frame::features_in_area(double u, double v, double radius, int min_level, i
   const double r2 = radius * radius;
   for (int y = y0; y <= y1; ++y)
     for (int x = x0; x <= x1; ++x)
-      for (int i : grid_[static_cast<size_t>(y * grid_cols_ + x)]) {
+      for (int c = y * grid_cols_ + x, j = cell_start_[static_cast<size_t>(c)]; j < cell_start_[static_cast<size_t>(c) + 1]; ++j) {
+        const int i = cell_items_[static_cast<size_t>(j)];
         const cv::KeyPoint& k = features.keys[static_cast<size_t>(i)];
         if (k.octave < min_level || k.octave > max_level) continue;
         const double du = points[static_cast<size_t>(i)].x - u, dv = points[static_cast<size_t>(i)].y - v;

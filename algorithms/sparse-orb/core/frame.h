@@ -36,7 +36,9 @@ class Frame {
  private:
   static constexpr int kCell = 10;  // grid cell, pixels
   int grid_cols_ = 0, grid_rows_ = 0;
-  std::vector<std::vector<int>> grid_;
+  // The features of cell c are cell_items_[cell_start_[c] .. cell_start_[c + 1]), in index
+  // order: flat arrays that keep their capacity from frame to frame (no allocation per cell).
+  std::vector<int> cell_start_, cell_items_, feature_cell_, cursor_;
 };
 
 // RGB-D as virtual stereo: each feature's depth read (at its detected pixel, where the depth image

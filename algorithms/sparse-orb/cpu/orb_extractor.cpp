@@ -16,6 +16,7 @@ OrbExtractor::OrbExtractor(const ExtractorConfig& config, int width, int height)
     pyramid_.emplace_back(levels_.size(l), CV_8UC1);
     smoothed_.emplace_back(levels_.size(l), CV_8UC1);
   }
+  fast_.resize(pyramid_.size());
 }
 
 std::string OrbExtractor::describe() const {
@@ -36,7 +37,7 @@ void OrbExtractor::extract(const cv::Mat& grey, Features& out) {
   for (int l = 0; l < levels_.count(); ++l) {
     const size_t li = static_cast<size_t>(l);
     corners_.clear();
-    fast_.detect(pyramid_[li], kEdgeThreshold, config_.fast_threshold, config_.fast_min_threshold, corners_);
+    fast_[li].detect(pyramid_[li], kEdgeThreshold, config_.fast_threshold, config_.fast_min_threshold, corners_);
     kept_.clear();
     levels_.distribute(l, corners_, kept_);
     cv::GaussianBlur(pyramid_[li], smoothed_[li], cv::Size(7, 7), 2, 2, cv::BORDER_REFLECT_101);

@@ -30,7 +30,7 @@ class OrbExtractor final : public FeatureExtractor {
   ExtractorConfig config_;
   OrbLevels levels_;
   std::vector<cv::Mat> pyramid_, smoothed_;
-  FastGrid fast_;
+  std::vector<FastGrid> fast_;  // one per level: its score buffers keep their size between frames
   std::vector<cv::KeyPoint> corners_, kept_;
 };
 
