@@ -28,12 +28,12 @@ target_compile_options(sparse_orb_core PRIVATE -O2)
 slamperf_target_defaults(sparse_orb_core)
 set_target_properties(sparse_orb_core PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 
-add_library(sparse_orb_cpu STATIC cpu/fast_grid.cpp cpu/orb_extractor.cpp cpu/orb_levels.cpp cpu/quadtree.cpp cpu/rotated_brief.cpp)
+add_library(sparse_orb_cpu STATIC cpu/fast_grid.cpp cpu/gaussian_blur.cpp cpu/orb_extractor.cpp cpu/orb_levels.cpp cpu/quadtree.cpp cpu/rotated_brief.cpp)
 target_include_directories(sparse_orb_cpu PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cpu)
 target_link_libraries(sparse_orb_cpu PUBLIC sparse_orb_core opencv_features2d opencv_imgproc opencv_core)
 target_compile_options(sparse_orb_cpu PRIVATE -O2)
-# The FAST scores' and the descriptor's lane loops, unrolled and vectorised (SSE2 / NEON).
-set_source_files_properties(cpu/fast_grid.cpp cpu/rotated_brief.cpp PROPERTIES COMPILE_OPTIONS -O3)
+# The FAST scores', the blur's and the descriptor's lane loops, unrolled and vectorised (SSE2 / NEON).
+set_source_files_properties(cpu/fast_grid.cpp cpu/gaussian_blur.cpp cpu/rotated_brief.cpp PROPERTIES COMPILE_OPTIONS -O3)
 slamperf_target_defaults(sparse_orb_cpu)
 set_target_properties(sparse_orb_cpu PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 slamperf_add_plugin(sparse-orb SOURCES cpu/sparse_orb_plugin.cpp LIBS sparse_orb_cpu)

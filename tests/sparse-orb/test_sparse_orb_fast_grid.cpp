@@ -1,7 +1,9 @@
 // The CPU extractor's vectorised stages against the plain code they replace: FastGrid against
 // cv::FAST run on every cell on its own (ORB-SLAM2's loop), and the rotated BRIEF descriptor
-// against its test pairs sampled one by one. Both must agree exactly.
+// against its test pairs sampled one by one, and the 7x7 blur before the descriptor against
+// cv::GaussianBlur. All must agree exactly.
 #include "fast_grid.h"
+#include "gaussian_blur.h"
 #include "rotated_brief.h"
 #include "tests/sparse-orb/textured_image.h"
 
@@ -114,6 +116,26 @@ Descriptor brief_point_by_point(const cv::Mat& image, int x, int y, float angle_
   for (size_t i = 0; i < 256; ++i)
     if (at(points[2 * i]) < at(points[2 * i + 1])) d[i / 8] = static_cast<uint8_t>(d[i / 8] | (1u << (i % 8)));
   return d;
+}
+
+TEST(Gaussian7, EqualsOpenCvsBlurBitForBit) {
+  cv::Mat noise(97, 131, CV_8UC1);
+  cv::randu(noise, 0, 256);
+  // Textured, low-contrast and odd-sized images, random noise, images narrower than the
+  // kernel, and bright ones (the column pass's saturated sums).
+  const cv::Mat images[] = {test::textured_image(640, 480, 3), test::textured_image(333, 217, 4, 0.15),
+                            test::textured_image(53, 200, 5), noise, noise(cv::Rect(0, 0, 6, 5)).clone(),
+                            noise(cv::Rect(0, 0, 2, 3)).clone(), noise(cv::Rect(0, 0, 1, 1)).clone(),
+                            cv::Mat(30, 40, CV_8UC1, cv::Scalar(255)), cv::Mat(30, 40, CV_8UC1, cv::Scalar(254))};
+  Gaussian7 blur;
+  cv::Mat ours, theirs;
+  for (const cv::Mat& img : images) {  // one Gaussian7 for all: its buffer resizes between them
+    blur.apply(img, ours);
+    cv::GaussianBlur(img, theirs, cv::Size(7, 7), 2, 2, cv::BORDER_REFLECT_101);
+    ASSERT_EQ(ours.size(), img.size());
+    EXPECT_EQ(cv::countNonZero(ours != theirs), 0) << img.cols << "x" << img.rows;
+  }
+  EXPECT_THROW(blur.apply(images[0], const_cast<cv::Mat&>(images[0])), std::invalid_argument);
 }
 
 TEST(RotatedBrief, EqualsTheTestsSampledOneByOne) {

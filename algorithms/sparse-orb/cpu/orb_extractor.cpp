@@ -40,7 +40,7 @@ void OrbExtractor::extract(const cv::Mat& grey, Features& out) {
     fast_[li].detect(pyramid_[li], kEdgeThreshold, config_.fast_threshold, config_.fast_min_threshold, corners_);
     kept_.clear();
     levels_.distribute(l, corners_, kept_);
-    cv::GaussianBlur(pyramid_[li], smoothed_[li], cv::Size(7, 7), 2, 2, cv::BORDER_REFLECT_101);
+    blur_.apply(pyramid_[li], smoothed_[li]);
     for (const cv::KeyPoint& k : kept_) {
       const int x = static_cast<int>(std::lround(k.pt.x)), y = static_cast<int>(std::lround(k.pt.y));
       const float angle = intensity_centroid_angle(pyramid_[li], x, y);

@@ -5,6 +5,7 @@
 #pragma once
 
 #include "fast_grid.h"
+#include "gaussian_blur.h"
 #include "feature_set.h"
 #include "orb_levels.h"
 #include "sparse_config.h"
@@ -30,7 +31,8 @@ class OrbExtractor final : public FeatureExtractor {
   ExtractorConfig config_;
   OrbLevels levels_;
   std::vector<cv::Mat> pyramid_, smoothed_;
-  std::vector<FastGrid> fast_;  // one per level: its score buffers keep their size between frames
+  std::vector<FastGrid> fast_;
+  Gaussian7 blur_;  // one per level: its score buffers keep their size between frames
   std::vector<cv::KeyPoint> corners_, kept_;
 };
 

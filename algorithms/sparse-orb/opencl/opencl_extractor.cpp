@@ -1,6 +1,7 @@
 #include "opencl_extractor.h"
 
 #include "fast_grid.h"
+#include "gaussian_blur.h"
 #include "orb_kernels_source.h"
 #include "rotated_brief.h"
 
@@ -29,23 +30,6 @@ std::vector<cl_int4> resize_taps(int src, int dst) {
     taps.push_back({{o, std::min(o + 1, src - 1), cvRound((1.f - f) * 2048), cvRound(f * 2048)}});
   }
   return taps;
-}
-
-// The 7-tap weights of OpenCV's 8-bit Gaussian blur (sigma 2, 8-bit fixed point): read from its
-// blur of a bright vertical line, whose rows come out as 255 w / 256 rounded, that is w (< 128).
-std::vector<cl_int> gaussian_weights() {
-  cv::Mat line(9, 15, CV_8UC1, cv::Scalar(0));
-  line.col(7).setTo(255);
-  cv::Mat blurred;
-  cv::GaussianBlur(line, blurred, cv::Size(7, 7), 2, 2, cv::BORDER_REFLECT_101);
-  std::vector<cl_int> w;
-  int sum = 0;
-  for (int i = 0; i < 7; ++i) {
-    w.push_back(blurred.at<uint8_t>(4, 4 + i));
-    sum += w.back();
-  }
-  if (sum != 256) throw std::runtime_error("sparse-orb-opencl: OpenCV's Gaussian weights do not sum to 256");
-  return w;
 }
 
 }  // namespace
@@ -108,7 +92,7 @@ OpenclExtractor::OpenclExtractor(const ExtractorConfig& config, int width, int h
   }
   level_info_ = upload(info.data(), info.size() * sizeof info[0]);
   row_table_ = upload(rows.data(), rows.size() * sizeof rows[0]);
-  const std::vector<cl_int> w = gaussian_weights();
+  const std::vector<cl_int> w(gaussian7_weights().begin(), gaussian7_weights().end());
   blur_weights_ = upload(w.data(), w.size() * sizeof w[0]);
   std::vector<cl_int> extent;
   for (int v = 0; v <= kPatchRadius; ++v)
