@@ -115,7 +115,7 @@ bool LocalBundleAdjuster::step(double lambda, size_t point_count) {
     }
   }
   pose_step_.setZero();
-  if (S_.rows() > 0) pose_step_ = S_.ldlt().solve(rhs_);  // reads the lower triangle
+  if (S_.rows() > 0) pose_step_ = ldlt_.compute(S_).solve(rhs_);  // reads the lower triangle
   if (!pose_step_.allFinite()) return false;
   for (size_t p = 0; p < point_count; ++p) {
     point_step_[p].setZero();

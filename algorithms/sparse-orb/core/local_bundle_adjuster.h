@@ -16,6 +16,7 @@
 #include "camera.h"
 #include "pose_optimizer.h"
 
+#include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
@@ -82,6 +83,7 @@ class LocalBundleAdjuster {
   // The normal equations: reduced-system blocks and per-observation pose-point blocks.
   Eigen::MatrixXd H_pose_, S_;
   Eigen::VectorXd g_pose_, rhs_, pose_step_;
+  Eigen::LDLT<Eigen::MatrixXd> ldlt_;  // a member: its storage is kept between steps
   std::vector<Eigen::Matrix3d> H_point_, V_inv_;
   std::vector<Eigen::Vector3d> g_point_, point_step_;
   std::vector<Matrix63> W_, WVinv_;
