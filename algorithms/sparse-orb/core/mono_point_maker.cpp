@@ -12,7 +12,6 @@ namespace {
 constexpr size_t kMinReferenceFeatures = 100;  // a frame with fewer cannot be the reference
 constexpr int kMaxReferenceAge = 60;            // frames: an older reference failing still is replaced (a slow
                                                 // camera needs more than 30 for the parallax)
-constexpr size_t kTriangulationKeyframes = 5;   // earlier keyframes a new keyframe triangulates against
 constexpr int kMaxTriangulationDistance = 50;   // Hamming (ORB-SLAM2's TH_LOW)
 constexpr double kTriangulationRatio = 0.8;     // best below this share of the second best on the line
 constexpr double kEpipolarChi2 = 3.841;         // 1 dof, 95 %: distance to the epipolar line / sigma
@@ -48,8 +47,10 @@ Eigen::Vector2d pixel(const Frame& f, size_t i) { return {f.points[i].x, f.point
 
 }  // namespace
 
-MonoPointMaker::MonoPointMaker(const Camera& camera, const ScaleLevels& levels, LocalMapper& mapper)
-    : camera_(camera), levels_(levels), mapper_(mapper) {}
+MonoPointMaker::MonoPointMaker(const Camera& camera, const ScaleLevels& levels, LocalMapper& mapper,
+                               int triangulation_keyframes)
+    : camera_(camera), levels_(levels), mapper_(mapper),
+      triangulation_keyframes_(static_cast<size_t>(std::max(1, triangulation_keyframes))) {}
 
 void MonoPointMaker::set_reference(const Frame& frame, int frame_id) {
   have_reference_ = frame.size() >= kMinReferenceFeatures;
@@ -227,7 +228,7 @@ void MonoPointMaker::add_keyframe(const Frame& frame, const Map& map) { remember
 
 void MonoPointMaker::remember(const Frame& frame, int keyframe_id) {
   recent_.push_back({keyframe_id, frame});
-  while (recent_.size() > kTriangulationKeyframes) recent_.pop_front();
+  while (recent_.size() > triangulation_keyframes_) recent_.pop_front();
 }
 
 }  // namespace slamperf::sparse_orb

@@ -19,8 +19,9 @@ namespace slamperf::sparse_orb {
 
 class MonoPointMaker {
  public:
-  // `mapper` refines the first two-view map (the tracker's local BA).
-  MonoPointMaker(const Camera& camera, const ScaleLevels& levels, LocalMapper& mapper);
+  // `mapper` refines the first two-view map (the tracker's local BA); each keyframe
+  // triangulates against the newest `triangulation_keyframes` earlier ones.
+  MonoPointMaker(const Camera& camera, const ScaleLevels& levels, LocalMapper& mapper, int triangulation_keyframes);
 
   // Until it returns true: the frame becomes the reference or is reconstructed against it.
   // True when the map was started: two keyframes (the reference at the world origin, then
@@ -54,6 +55,7 @@ class MonoPointMaker {
   Frame reference_;
   int reference_frame_id_ = 0;
   TwoViewResult attempt_;
+  size_t triangulation_keyframes_;
   std::deque<KeyFrameFeatures> recent_;  // newest last
 };
 

@@ -43,6 +43,8 @@ void declare_parameters(const Host& host) {
   host.declare_int("fuse-window", "point fusion, stereo and RGB-D: the newest keyframes whose points are merged "
                    "with a new keyframe's duplicates or join its unmatched features; 0: no fusion", 0, 0, 1000);
   host.declare_int("mono-fuse-window", "point fusion, monocular input: the same", 20, 0, 1000);
+  host.declare_int("mono-triangulation-keyframes", "monocular input: the newest earlier keyframes a new keyframe "
+                   "triangulates its unmatched features against", 3, 1, 20);
   host.declare_int("ba-iterations", "local BA: Levenberg-Marquardt iterations (the first round has half); "
                    "0: no local BA", 10, 0, 100);
   host.declare_double("ba-disparity-sigma", "local BA: sigma of a disparity (u - u_R), as a share of its "
@@ -79,6 +81,7 @@ Config read_config(const Host& host) {
   t.threads = static_cast<int>(host.get_int("threads"));
   t.fuse_window = static_cast<int>(host.get_int("fuse-window"));
   t.mono_fuse_window = static_cast<int>(host.get_int("mono-fuse-window"));
+  t.mono_triangulation_keyframes = static_cast<int>(host.get_int("mono-triangulation-keyframes"));
   t.ba_iterations = static_cast<int>(host.get_int("ba-iterations"));
   t.ba_disparity_sigma = host.get_double("ba-disparity-sigma");
   c.stereo.max_distance = static_cast<int>(host.get_int("stereo-match-distance"));

@@ -37,6 +37,7 @@ struct TrackingConfig {
   int mono_ba_window = 40;            // ... the same for monocular input
   int fuse_window = 0;                // point fusion: newest keyframes fused into a new one; 0: none
   int mono_fuse_window = 20;          // ... the same for monocular input
+  int mono_triangulation_keyframes = 3;  // monocular: earlier keyframes a new one triangulates against
   int threads = 2;                   // 2: local BA in a mapping thread; 1: inline, deterministic
   int ba_iterations = 10;             // local BA: Levenberg-Marquardt iterations; 0: none
   double ba_disparity_sigma = 0.2;    // local BA: the disparity's sigma, of the keypoint's
