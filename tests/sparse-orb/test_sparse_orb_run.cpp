@@ -2,7 +2,8 @@
 // frames: the whole sweep, up to 8 cm and 4.6 degrees a frame) -> `slamperf run` at default
 // parameters (the mapping thread) -> no lost frame, ATE and phases from summary.json; the
 // other runs with threads=1 (deterministic): the same room seen by the
-// generator's stereo pair (30 frames), and its left camera alone (monocular, 90 frames); the
+// generator's stereo pair (30 frames), and its left camera alone (monocular, 90 frames, and
+// the default slow 300-frame sweep against the 3 cm goal); the
 // real EuRoC V1_01 excerpt converted and run stereo
 // (skipped without the shared sample data); and a parameter combination the extractor cannot
 // run with, refused at init.
@@ -122,6 +123,25 @@ TEST(SparseOrbRun, TracksTheGeneratedRoomMonocularlyWithSim3AteUnderFourCentimet
   EXPECT_EQ(rgb["sensor_set"], nlohmann::json({"rgb"}));
   EXPECT_EQ(rgb["frames"]["lost"], 0);
   EXPECT_LT(rgb["frames"]["initialising"].get<int>(), 20);
+}
+
+TEST(SparseOrbRun, MeetsTheThreeCentimetreGoalMonocularlyOnTheDefaultSlowSweep) {
+  // The generator's default 300 frames: the same sweep at a fifth of the speed, the case where
+  // the monocular scale drifts (see docs/sparse-orb.md, Monocular). The goal: Sim(3) ATE <= 3 cm.
+  TempDir dir;
+  const fs::path seq = dir / "slow.spseq";
+  const auto g = run_slamperf("generate -o " + q(seq) + " --gt-points 0 --noise kinect --stereo");
+  ASSERT_EQ(g.exit_code, 0) << g.err;
+  const auto a = run_entry(dir, seq, "--sensors sparse-orb=cam0 --frame-timeout 600", 0);
+  ASSERT_FALSE(a.is_null());
+  EXPECT_EQ(a["status"], "ok") << a["error"];
+  EXPECT_EQ(a["frames"]["processed"], 300);
+  EXPECT_EQ(a["frames"]["lost"], 0);
+  EXPECT_LE(a["frames"]["initialising"].get<int>(), 40);
+  ASSERT_TRUE(a.contains("ate")) << a.dump();
+  const double ate = a["ate"]["rmse"].get<double>();
+  EXPECT_LE(ate, 0.03);
+  std::printf("[ sparse-orb ] generated room, cam0 monocular, 300 frames: ATE RMSE %.1f mm\n", ate * 1e3);
 }
 
 TEST(SparseOrbRun, TracksTheEurocExcerptInStereoWithoutLosingAFrame) {
