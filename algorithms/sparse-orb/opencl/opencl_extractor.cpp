@@ -185,6 +185,10 @@ void OpenclExtractor::enqueue_levels(const cv::Mat& grey) {
   run2d(k_scores_, blocks, total_rows_);
   set_args(k_peaks_, scores_, row_table_, border, peaks_);
   run2d(k_peaks_, blocks, total_rows_);
+}
+
+void OpenclExtractor::enqueue_blur() {
+  const size_t blocks = static_cast<size_t>(levels_.size(0).width + 15) / 16;
   set_args(k_blur_rows_, pyramid_, row_table_, blur_weights_, blur_tmp_);
   run2d(k_blur_rows_, blocks, total_rows_);
   set_args(k_blur_columns_, blur_tmp_, row_table_, blur_weights_, smoothed_);
@@ -198,10 +202,18 @@ void OpenclExtractor::extract(const cv::Mat& grey, Features& out) {
                                 std::to_string(s0.height) + " grey");
   cl_command_queue q = rt_->queue();
   enqueue_levels(grey);
+  cl_event peaks_read = nullptr;
   cl::check(clEnqueueReadBuffer(q, scores_, CL_FALSE, 0, total_, scores_host_.data(), 0, nullptr, nullptr),
             "clEnqueueReadBuffer");
-  cl::check(clEnqueueReadBuffer(q, peaks_, CL_TRUE, 0, total_, peaks_host_.data(), 0, nullptr, nullptr),
+  cl::check(clEnqueueReadBuffer(q, peaks_, CL_FALSE, 0, total_, peaks_host_.data(), 0, nullptr, &peaks_read),
             "clEnqueueReadBuffer");
+  // The blur (only the descriptors need it) runs on the device while the host collects the
+  // cells' corners from the scores and peaks read back.
+  enqueue_blur();
+  cl::check(clFlush(q), "clFlush");
+  const cl_int waited = clWaitForEvents(1, &peaks_read);
+  clReleaseEvent(peaks_read);
+  cl::check(waited, "clWaitForEvents");
   kept_.clear();
   kept_level_.clear();
   keys_host_.clear();

@@ -40,7 +40,9 @@ class OpenclExtractor final : public FeatureExtractor {
   cl_mem buffer(size_t bytes);
   void run2d(cl_kernel k, size_t w, size_t h);
   void run1d(cl_kernel k, size_t n);
+  // The pyramid, FAST scores and peaks; then the blurred levels.
   void enqueue_levels(const cv::Mat& grey);
+  void enqueue_blur();
 
   ExtractorConfig config_;
   OrbLevels levels_;
