@@ -43,14 +43,16 @@ void Frame::features_in_area(double u, double v, double radius, int min_level, i
   const int y1 = std::min(grid_rows_ - 1, static_cast<int>(std::floor((v + radius) / kCell)));
   const double r2 = radius * radius;
   for (int y = y0; y <= y1; ++y)
-    for (int x = x0; x <= x1; ++x)
-      for (int c = y * grid_cols_ + x, j = cell_start_[static_cast<size_t>(c)]; j < cell_start_[static_cast<size_t>(c) + 1]; ++j) {
+    for (int x = x0; x <= x1; ++x) {
+      const auto c = static_cast<size_t>(y * grid_cols_ + x);
+      for (int j = cell_start_[c]; j < cell_start_[c + 1]; ++j) {
         const int i = cell_items_[static_cast<size_t>(j)];
         const cv::KeyPoint& k = features.keys[static_cast<size_t>(i)];
         if (k.octave < min_level || k.octave > max_level) continue;
         const double du = points[static_cast<size_t>(i)].x - u, dv = points[static_cast<size_t>(i)].y - v;
         if (du * du + dv * dv <= r2) out.push_back(i);
       }
+    }
 }
 
 void attach_depth(Frame& frame, const Camera& camera, const cv::Mat& depth, double metres_per_unit) {

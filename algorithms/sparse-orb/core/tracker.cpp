@@ -26,7 +26,8 @@ Tracker::Tracker(const TrackingConfig& config, const Camera& camera, const Scale
                     camera_, levels_),
       fuser_({.window = camera.baseline > 0 ? config.fuse_window : config.mono_fuse_window}, camera_, levels_) {
   solver_.iterations = config.pose_iterations;
-  if (!(camera_.baseline > 0)) mono_ = std::make_unique<MonoPointMaker>(camera_, levels_, local_mapper_, config.mono_triangulation_keyframes);
+  if (!(camera_.baseline > 0))
+    mono_ = std::make_unique<MonoPointMaker>(camera_, levels_, local_mapper_, config.mono_triangulation_keyframes);
   // Monocular keyframes triangulate against the previous ones' poses: each needs its local BA
   // before the next (a lagging BA let the scale collapse), so monocular maps inline.
   if (config.threads > 1 && !mono_)
