@@ -186,6 +186,9 @@ bool Tracker::wants_keyframe(const Frame& frame) const {
 void Tracker::make_keyframe(Frame& frame) {
   KeyFrame kf;
   kf.id = static_cast<int>(map_.keyframes.size());
+  // Each feature gives at most one observation (fusion may add a few more): one allocation each.
+  kf.points.reserve(frame.size() + frame.size() / 4);
+  kf.observations.reserve(frame.size() + frame.size() / 4);
   kf.T_cw = frame.T_cw;
   const Eigen::Isometry3d T_wc = frame.T_cw.inverse();
   const Eigen::Vector3d centre = T_wc.translation();
@@ -198,7 +201,8 @@ void Tracker::make_keyframe(Frame& frame) {
   }
   // New points from the unmatched features with depth, nearest first: all close ones, and
   // farther ones until at least kMinNewPoints were made.
-  std::vector<size_t> fresh;
+  std::vector<size_t>& fresh = fresh_;
+  fresh.clear();
   for (size_t i = 0; i < frame.size(); ++i)
     if (frame.has_depth(i) && (frame.map_point[i] < 0 || frame.outlier[i])) fresh.push_back(i);
   std::sort(fresh.begin(), fresh.end(), [&](size_t a, size_t b) { return frame.depth[a] < frame.depth[b]; });

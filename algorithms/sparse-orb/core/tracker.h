@@ -96,6 +96,7 @@ class Tracker {
   std::vector<uint8_t> saved_outliers_;
   std::vector<PoseObservation> observations_;
   std::vector<int> observed_feature_, local_;
+  std::vector<size_t> fresh_;  // make_keyframe: unmatched features with depth
   std::unique_ptr<MonoPointMaker> mono_;
   // Tracking and the mapping thread share the map: whoever reads or writes it holds this.
   mutable std::mutex map_mutex_;
