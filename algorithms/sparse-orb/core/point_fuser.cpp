@@ -33,18 +33,15 @@ int PointFuser::fuse(Map& map, Frame& frame) {
       mark = kCandidate;
       candidates_.push_back(id);
     }
-  return fuse_into(map, newest, frame, candidates_);
+  return fuse_candidates(map, frame);
 }
 
-int PointFuser::fuse_into(Map& map, int keyframe, Frame& frame, const std::vector<int>& candidates) {
-  KeyFrame& kf = map.keyframes[static_cast<size_t>(keyframe)];
-  observers_.assign(map.points.size(), 0);
-  for (int id : kf.points) observers_[static_cast<size_t>(id)] = kInKeyframe;
-
+int PointFuser::fuse_candidates(Map& map, Frame& frame) {
+  KeyFrame& kf = map.keyframes.back();
   const Eigen::Vector3d centre = kf.T_cw.inverse().translation();
   targets_.clear();
   int fused = 0;
-  for (int id : candidates) {
+  for (int id : candidates_) {
     MapPoint& p = map.points[static_cast<size_t>(id)];
     if (p.bad || observers_[static_cast<size_t>(id)] == kInKeyframe) continue;
     const Eigen::Vector3d pc = kf.T_cw * p.position;

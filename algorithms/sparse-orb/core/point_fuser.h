@@ -36,8 +36,9 @@ class PointFuser {
   static int resolve(const Map& map, int id);
 
  private:
-  // Fuses `candidates` into keyframe `keyframe`, whose features `frame` holds.
-  int fuse_into(Map& map, int keyframe, Frame& frame, const std::vector<int>& candidates);
+  // Fuses candidates_ (marked in observers_, as the keyframe's own points are) into the
+  // newest keyframe, whose features `frame` holds.
+  int fuse_candidates(Map& map, Frame& frame);
   // Rewrites every keyframe's points after merges; each keyframe observes a point once.
   void apply_merges(Map& map);
 
