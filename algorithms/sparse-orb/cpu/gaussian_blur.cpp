@@ -18,7 +18,8 @@ U16x8 load_u8x8(const uint8_t* p) {
   return __builtin_convertvector(v, U16x8);
 }
 
-// Index i reflected into [0, n) without repeating the edge (OpenCV's BORDER_REFLECT_101).
+// Index i reflected into [0, n) without repeating the edge: cv::borderInterpolate's
+// BORDER_REFLECT_101, kept inline because it runs for every tap near a border.
 int reflect101(int i, int n) {
   if (n == 1) return 0;
   while (i < 0 || i >= n) i = i < 0 ? -i : 2 * n - 2 - i;
